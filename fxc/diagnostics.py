@@ -1,0 +1,222 @@
+"""Diagnostics: collected errors and warnings, printed in the fxc/ReShade form.
+
+Takes: a code, a message and a place (a `Location`, or a `Span` of the unit being compiled).
+Gives: `Diagnostic` records, a `Diagnostics` collector shared by every stage, `FxError` (raised
+only at API boundaries, carrying every diagnostic), and text like
+
+    effects/x.fx(12,9): error X3004: undeclared identifier 'foo'
+        float y = foo;
+                  ^~~
+
+Codes follow Microsoft's fxc where fxc has one (X1xxx preprocessor, X3xxx front end, X4xxx
+stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnnn (see README).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable
+
+from .source import Location, Span, Unit
+
+# -- the code catalogue (one place; README lists it) ------------------------------------------
+CODES = {
+    # preprocessor
+    "X1500": "preprocessor syntax error",
+    "X1501": "#error directive",
+    "X1503": "macro redefinition",
+    "X1504": "bad macro invocation",
+    "X1505": "include cycle",
+    "X1507": "failed to open source file",
+    "X1508": "bad #if expression",
+    "X1509": "unterminated conditional / stray directive",
+    "X1510": "#warning / case-mismatched include",
+    "X1519": "too many nested includes or macro expansions",
+    # front end (fxc's own codes)
+    "X3000": "syntax error",
+    "X3003": "redefinition",
+    "X3004": "undeclared identifier",
+    "X3009": "reserved word used as identifier",
+    "X3013": "no matching function overload / wrong argument count",
+    "X3014": "incorrect number of arguments to numeric-type constructor",
+    "X3017": "cannot convert / implicit conversion not allowed",
+    "X3018": "invalid subscript or swizzle",
+    "X3020": "type mismatch",
+    "X3022": "scalar, vector, or matrix expected",
+    "X3025": "l-value specifies const object / not an l-value",
+    "X3037": "constructors only defined for numeric base types",
+    "X3039": "local variable cannot be 'uniform'/'extern'",
+    "X3059": "array dimension must be a literal or constant",
+    "X3067": "ambiguous function call",
+    "X3080": "function must return a value",
+    "X3081": "comparison of different types / bad operand",
+    "X3082": "int or unsigned int type required",
+    "X3083": "break/continue outside of a loop",
+    "X3084": "void function returning a value",
+    "X3202": "unreachable / unused (informational)",
+    "X3203": "signed/unsigned mismatch",
+    "X3205": "conversion from larger type to smaller, possible loss of data",
+    "X3206": "implicit truncation of vector type",
+    "X3501": "entrypoint not found",
+    "X3531": "technique/pass problem",
+    # effect layer (our own: fxc has no code)
+    "FX1001": "bad compile target / profile",
+    "FX1002": "entry point does not fit its stage",
+    "FX1003": "bad compile argument for a uniform parameter",
+    "FX1004": "unknown or bad render/sampler state",
+    "FX1005": "duplicate technique or pass",
+    "FX1006": "bad annotation",
+    "FX2001": "unknown SAS Script command",
+    "FX2002": "bad SAS Script value",
+    "FX2003": "SAS Script refers to something missing",
+    "FX2004": "SAS Script command accepted and ignored",
+    "FX9000": "input is not text",
+}
+
+
+@dataclass
+class Note:
+    message: str
+    loc: Location | None = None
+
+
+@dataclass
+class Diagnostic:
+    severity: str  # "error" | "warning" | "note"
+    code: str
+    message: str
+    loc: Location | None
+    length: int = 1
+    notes: list[Note] = field(default_factory=list)
+
+    def where(self) -> str:
+        if self.loc is None:
+            return "fxc"
+        line, col = self.loc.line_col
+        return f"{self.loc.path}({line},{col})"
+
+    def headline(self) -> str:
+        code = f" {self.code}" if self.code else ""
+        return f"{self.where()}: {self.severity}{code}: {self.message}"
+
+    def render(self, caret: bool = True) -> str:
+        out = [self.headline()]
+        if caret and self.loc is not None:
+            out.extend(_caret_lines(self.loc, self.length))
+        for exp in (self.loc.expansions if self.loc else ()):
+            where = ""
+            if exp.defined_at is not None:
+                line, col = exp.defined_at.line_col
+                where = f"{exp.defined_at.path}({line},{col}): "
+            out.append(f"{where}note: in expansion of macro '{exp.macro}'")
+        for n in self.notes:
+            if n.loc is not None:
+                line, col = n.loc.line_col
+                out.append(f"{n.loc.path}({line},{col}): note: {n.message}")
+            else:
+                out.append(f"note: {n.message}")
+        return "\n".join(out)
+
+    def __str__(self) -> str:
+        return self.headline()
+
+
+def _caret_lines(loc: Location, length: int) -> list[str]:
+    line, col = loc.file.line_col(loc.offset)
+    text = loc.file.line_text(line)
+    if not text.strip():
+        return []
+    prefix = "".join(c if c == "\t" else " " for c in text[: col - 1])
+    width = max(1, min(length, len(text) - (col - 1)))
+    return ["    " + text.rstrip(), "    " + prefix + "^" + "~" * (width - 1)]
+
+
+class Diagnostics:
+    """Collector shared by all stages of one compile. Spans resolve through `unit`."""
+
+    def __init__(self, unit: Unit | None = None, max_errors: int = 200):
+        self.unit = unit
+        self.items: list[Diagnostic] = []
+        self.max_errors = max_errors
+        self._seen: set = set()
+
+    # -- adding ----------------------------------------------------------------------------
+    def _loc(self, at) -> tuple[Location | None, int]:
+        if at is None:
+            return None, 1
+        if isinstance(at, Location):
+            return at, 1
+        if isinstance(at, tuple) and self.unit is not None:  # Span
+            loc = self.unit.locate(at[0])
+            length = 1
+            if loc is not None and not loc.expansions:
+                end = self.unit.locate(max(at[0], at[1] - 1))
+                if end is not None and end.file is loc.file and end.offset >= loc.offset:
+                    length = end.offset - loc.offset + 1
+            return loc, length
+        return None, 1
+
+    def add(self, severity: str, code: str, message: str, at=None,
+            notes: Iterable[Note] = (), length: int | None = None) -> Diagnostic | None:
+        loc, ln = self._loc(at)
+        key = (severity, code, message, loc.file.path if loc else None, loc.offset if loc else None)
+        if key in self._seen:  # the same complaint at the same place once
+            return None
+        self._seen.add(key)
+        d = Diagnostic(severity, code, message, loc, length or ln, list(notes))
+        if severity == "error" and self.error_count >= self.max_errors:
+            return None
+        self.items.append(d)
+        return d
+
+    def error(self, code: str, message: str, at=None, notes: Iterable[Note] = (), length=None):
+        return self.add("error", code, message, at, notes, length)
+
+    def warning(self, code: str, message: str, at=None, notes: Iterable[Note] = (), length=None):
+        return self.add("warning", code, message, at, notes, length)
+
+    def note(self, message: str, at=None) -> Note:
+        loc, _ = self._loc(at)
+        return Note(message, loc)
+
+    def extend(self, other: "Diagnostics | Iterable[Diagnostic]") -> None:
+        for d in (other.items if isinstance(other, Diagnostics) else other):
+            self.items.append(d)
+
+    # -- reading ---------------------------------------------------------------------------
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.items if d.severity == "error"]
+
+    @property
+    def warnings(self) -> list[Diagnostic]:
+        return [d for d in self.items if d.severity == "warning"]
+
+    @property
+    def error_count(self) -> int:
+        return sum(1 for d in self.items if d.severity == "error")
+
+    @property
+    def has_errors(self) -> bool:
+        return any(d.severity == "error" for d in self.items)
+
+    def sorted(self) -> list[Diagnostic]:
+        def key(d: Diagnostic):
+            if d.loc is None:
+                return ("", 0, 0)
+            return (d.loc.path, *d.loc.line_col)
+        return sorted(self.items, key=key)
+
+    def render(self, caret: bool = True) -> str:
+        return "\n".join(d.render(caret) for d in self.sorted())
+
+    def raise_if_errors(self) -> None:
+        if self.has_errors:
+            raise FxError(self.sorted())
+
+
+class FxError(Exception):
+    """Raised at the API boundary when a compile has errors; carries every diagnostic."""
+
+    def __init__(self, diagnostics: list[Diagnostic]):
+        self.diagnostics = diagnostics
+        super().__init__("\n".join(d.render() for d in diagnostics))

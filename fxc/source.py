@@ -1,0 +1,165 @@
+"""Source files, spans and locations.
+
+Takes: file paths / text.  Gives: `SourceFile` (text + line table), `Span` (offsets into the
+preprocessed text of one translation unit, kept on every AST node), `Location` (file, line,
+column, macro-expansion chain) computed only when a diagnostic is printed, and `SourceMap`, the
+preprocessor's record of where every byte of its output came from.
+"""
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+
+class SourceFile:
+    """One file's text and a lazily built table of line starts."""
+
+    __slots__ = ("path", "text", "_lines")
+
+    def __init__(self, path: str, text: str):
+        self.path = path
+        self.text = text
+        self._lines: list[int] | None = None
+
+    def _line_starts(self) -> list[int]:
+        if self._lines is None:
+            starts = [0]
+            find = self.text.find
+            i = find("\n")
+            while i >= 0:
+                starts.append(i + 1)
+                i = find("\n", i + 1)
+            self._lines = starts
+        return self._lines
+
+    def line_col(self, offset: int) -> tuple[int, int]:
+        """1-based (line, column) of a character offset."""
+        starts = self._line_starts()
+        i = bisect.bisect_right(starts, offset) - 1
+        return i + 1, offset - starts[i] + 1
+
+    def line_text(self, line: int) -> str:
+        starts = self._line_starts()
+        if not 1 <= line <= len(starts):
+            return ""
+        s = starts[line - 1]
+        e = starts[line] - 1 if line < len(starts) else len(self.text)
+        return self.text[s:e].rstrip("\r")
+
+    def __repr__(self) -> str:
+        return f"SourceFile({self.path!r})"
+
+
+class Span(NamedTuple):
+    """Half-open range of offsets in a unit's preprocessed text."""
+
+    start: int
+    end: int
+
+    def cover(self, other: "Span") -> "Span":
+        return Span(min(self.start, other.start), max(self.end, other.end))
+
+
+@dataclass(frozen=True)
+class Expansion:
+    """One macro expansion a token went through: the macro's name and where it is defined."""
+
+    macro: str
+    defined_at: "Location | None"
+
+
+@dataclass(frozen=True)
+class Location:
+    file: SourceFile
+    offset: int
+    # `#line` directives rename/renumber; (line_delta, path override) applied when printing.
+    line_delta: int = 0
+    path_override: str | None = None
+    expansions: tuple[Expansion, ...] = ()
+
+    @property
+    def path(self) -> str:
+        return self.path_override or self.file.path
+
+    @property
+    def line_col(self) -> tuple[int, int]:
+        line, col = self.file.line_col(self.offset)
+        return line + self.line_delta, col
+
+    @property
+    def physical_line(self) -> int:
+        return self.file.line_col(self.offset)[0]
+
+
+@dataclass
+class Segment:
+    """Output text from `out_start` on came from `file` at `file_offset` (advancing together),
+    or, when `fixed` is set, every output character maps to the single origin `file_offset`
+    (macro-expansion text maps to its invocation site)."""
+
+    out_start: int
+    file: SourceFile
+    file_offset: int
+    fixed: bool = False
+    line_delta: int = 0
+    path_override: str | None = None
+    expansions: tuple[Expansion, ...] = ()
+
+
+class SourceMap:
+    """Maps offsets of preprocessed text back to user locations."""
+
+    def __init__(self) -> None:
+        self.segments: list[Segment] = []
+        self._starts: list[int] = []
+
+    def add(self, seg: Segment) -> None:
+        if self.segments and self._starts[-1] == seg.out_start:
+            self.segments[-1] = seg
+        else:
+            self.segments.append(seg)
+            self._starts.append(seg.out_start)
+
+    def resolve(self, offset: int) -> Location | None:
+        if not self.segments:
+            return None
+        i = bisect.bisect_right(self._starts, offset) - 1
+        if i < 0:
+            i = 0
+        seg = self.segments[i]
+        off = seg.file_offset if seg.fixed else seg.file_offset + (offset - seg.out_start)
+        off = max(0, min(off, len(seg.file.text)))
+        return Location(seg.file, off, seg.line_delta, seg.path_override, seg.expansions)
+
+    @classmethod
+    def identity(cls, file: SourceFile) -> "SourceMap":
+        m = cls()
+        m.add(Segment(0, file, 0))
+        return m
+
+
+@dataclass(frozen=True)
+class Pragma:
+    """A `#pragma` line the preprocessor kept: its text after `pragma`, the offset in the
+    output text where it stood (position-dependent pragmas such as `pack_matrix` apply to the
+    declarations after it) and where it was written."""
+
+    offset: int
+    text: str
+    loc: Location
+
+
+@dataclass
+class Unit:
+    """A preprocessed translation unit: the text the parser sees and where it came from."""
+
+    text: str
+    source_map: SourceMap
+    main_file: SourceFile
+    files: list[SourceFile] = field(default_factory=list)
+    pragmas: list[Pragma] = field(default_factory=list)
+
+    def locate(self, span_or_offset) -> Location | None:
+        off = span_or_offset[0] if isinstance(span_or_offset, tuple) else span_or_offset
+        return self.source_map.resolve(off)

@@ -1,0 +1,319 @@
+"""HLSL types as small hashable values.
+
+Takes: type names as written in FX source.  Gives: `Scalar`, `Vector`, `Matrix`, `Array`,
+`StructType`, `SamplerType`, `TextureType`, `StringType`, `VoidType`, the shader/state-object
+types of effect files, and the shape helpers the checker and backends share.
+
+Convention: `Matrix(kind, rows, cols)` is HLSL `kind{rows}x{cols}`; a `Vector` is never a
+matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both ways).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"
+SCALAR_KINDS = (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)
+# Names that spell scalar kinds (SM4 min-precision types and `dword` fold onto the basic kinds).
+KIND_ALIASES = {
+    "bool": BOOL, "int": INT, "uint": UINT, "dword": UINT, "unsigned int": UINT,
+    "half": HALF, "float": FLOAT, "double": DOUBLE,
+    "min16float": HALF, "min10float": HALF, "min16int": INT, "min12int": INT, "min16uint": UINT,
+}
+# Rank of kinds for "the wider of two" in binary arithmetic (HLSL: bool < int < uint < half < float < double).
+KIND_RANK = {BOOL: 0, INT: 1, UINT: 2, HALF: 3, FLOAT: 4, DOUBLE: 5}
+
+
+class Type:
+    __slots__ = ()
+
+    # shape helpers; overridden where meaningful
+    @property
+    def is_numeric(self) -> bool:
+        return False
+
+    @property
+    def kind(self) -> str | None:
+        return None
+
+    @property
+    def size(self) -> int:
+        """Number of scalar components (numeric types)."""
+        return 0
+
+    def name(self) -> str:  # HLSL spelling
+        raise NotImplementedError
+
+    def __str__(self) -> str:
+        return self.name()
+
+
+@dataclass(frozen=True)
+class Scalar(Type):
+    k: str
+
+    @property
+    def is_numeric(self):
+        return True
+
+    @property
+    def kind(self):
+        return self.k
+
+    @property
+    def size(self):
+        return 1
+
+    def name(self):
+        return self.k
+
+
+@dataclass(frozen=True)
+class Vector(Type):
+    k: str
+    n: int
+
+    @property
+    def is_numeric(self):
+        return True
+
+    @property
+    def kind(self):
+        return self.k
+
+    @property
+    def size(self):
+        return self.n
+
+    def name(self):
+        return f"{self.k}{self.n}"
+
+
+@dataclass(frozen=True)
+class Matrix(Type):
+    k: str
+    rows: int
+    cols: int
+
+    @property
+    def is_numeric(self):
+        return True
+
+    @property
+    def kind(self):
+        return self.k
+
+    @property
+    def size(self):
+        return self.rows * self.cols
+
+    def name(self):
+        return f"{self.k}{self.rows}x{self.cols}"
+
+
+@dataclass(frozen=True)
+class Array(Type):
+    elem: Type
+    length: int | None  # None: unsized (only in parameters / initialised declarations)
+
+    @property
+    def size(self):
+        return self.elem.size * (self.length or 0)
+
+    def name(self):
+        return f"{self.elem.name()}[{'' if self.length is None else self.length}]"
+
+
+@dataclass(frozen=True)
+class Field:
+    name: str
+    type: Type
+    semantic: str | None = None
+    interpolation: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, eq=False)
+class StructType(Type):
+    """Struct types compare by identity: two structs with the same fields are different types."""
+
+    sname: str
+    fields: tuple[Field, ...]
+
+    def field(self, name: str) -> Field | None:
+        for f in self.fields:
+            if f.name == name:
+                return f
+        return None
+
+    @property
+    def size(self):
+        return sum(f.type.size for f in self.fields)
+
+    def name(self):
+        return self.sname
+
+    def __hash__(self):
+        return id(self)
+
+    def __eq__(self, other):
+        return self is other
+
+
+@dataclass(frozen=True)
+class SamplerType(Type):
+    dim: str  # "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
+
+    def name(self):
+        return {"": "sampler", "State": "SamplerState", "CmpState": "SamplerComparisonState"}.get(
+            self.dim, "sampler" + self.dim)
+
+
+@dataclass(frozen=True)
+class TextureType(Type):
+    dim: str  # "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
+    elem: Type | None = None  # SM4 `Texture2D<float4>`
+    sm4: bool = False
+
+    def name(self):
+        if self.sm4:
+            base = "Texture" + ("Cube" if self.dim == "CUBE" else self.dim)
+            return f"{base}<{self.elem.name()}>" if self.elem else base
+        return "texture" + self.dim
+
+
+@dataclass(frozen=True)
+class StringType(Type):
+    def name(self):
+        return "string"
+
+
+@dataclass(frozen=True)
+class VoidType(Type):
+    def name(self):
+        return "void"
+
+
+@dataclass(frozen=True)
+class ShaderType(Type):
+    """`vertexshader`/`pixelshader` variables (`vertexshader vs = compile vs_3_0 f();`)."""
+
+    stage: str  # "vertex" | "pixel" | "geometry" | ...
+
+    def name(self):
+        return {"vertex": "vertexshader", "pixel": "pixelshader"}.get(self.stage, self.stage + "shader")
+
+
+@dataclass(frozen=True)
+class StateObjectType(Type):
+    """D3D10 state objects: BlendState, DepthStencilState, RasterizerState."""
+
+    sname: str
+
+    def name(self):
+        return self.sname
+
+
+@dataclass(frozen=True)
+class ErrorType(Type):
+    """The type of an expression that already produced a diagnostic; converts to anything."""
+
+    def name(self):
+        return "<error>"
+
+
+VOID = VoidType()
+STRING = StringType()
+ERROR = ErrorType()
+BOOL_T, INT_T, UINT_T, HALF_T, FLOAT_T, DOUBLE_T = (Scalar(k) for k in SCALAR_KINDS)
+
+_NUMERIC_NAME = re.compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|min16uint)([1-4])?(?:x([1-4]))?$")
+_SAMPLER_NAMES = {"sampler": "", "sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D",
+                  "samplerCUBE": "CUBE", "sampler_state": "", "SamplerState": "State",
+                  "SamplerComparisonState": "CmpState"}
+_TEXTURE_NAMES = {"texture": "", "Texture": "", "texture1D": "1D", "texture2D": "2D", "texture3D": "3D",
+                  "textureCUBE": "CUBE", "Texture1D": "1D", "Texture2D": "2D", "Texture3D": "3D",
+                  "TextureCube": "CUBE", "Texture1DArray": "1DArray", "Texture2DArray": "2DArray",
+                  "Texture2DMS": "2DMS", "TextureCubeArray": "CUBEArray"}
+STATE_OBJECT_NAMES = ("BlendState", "DepthStencilState", "RasterizerState")
+SHADER_TYPE_NAMES = {"vertexshader": "vertex", "pixelshader": "pixel", "VertexShader": "vertex",
+                     "PixelShader": "pixel", "GeometryShader": "geometry", "geometryshader": "geometry"}
+
+
+def numeric(kind: str, rows: int = 0, cols: int = 0) -> Type:
+    """kind, kindN (rows=N, cols=0) or kindRxC."""
+    if cols:
+        return Matrix(kind, rows, cols)
+    if rows:
+        return Vector(kind, rows)
+    return Scalar(kind)
+
+
+def builtin_type(name: str) -> Type | None:
+    """The type a built-in type name spells, or None."""
+    m = _NUMERIC_NAME.match(name)
+    if m:
+        kind = KIND_ALIASES[m.group(1)]
+        r = int(m.group(2)) if m.group(2) else 0
+        c = int(m.group(3)) if m.group(3) else 0
+        if c and not r:
+            return None
+        return numeric(kind, r, c)
+    if name in ("vector",):
+        return Vector(FLOAT, 4)
+    if name in ("matrix",):
+        return Matrix(FLOAT, 4, 4)
+    if name in _SAMPLER_NAMES:
+        return SamplerType(_SAMPLER_NAMES[name])
+    if name in _TEXTURE_NAMES:
+        return TextureType(_TEXTURE_NAMES[name], None, name[0] == "T" and name != "Texture")
+    if name == "string":
+        return STRING
+    if name == "void":
+        return VOID
+    if name in SHADER_TYPE_NAMES:
+        return ShaderType(SHADER_TYPE_NAMES[name])
+    if name in STATE_OBJECT_NAMES:
+        return StateObjectType(name)
+    return None
+
+
+# -- shape helpers ---------------------------------------------------------------------------
+def dims(t: Type) -> tuple[int, int]:
+    """(rows, cols) for numeric types: scalar (1,1), vectorN (1,N), matrix (R,C)."""
+    if isinstance(t, Scalar):
+        return (1, 1)
+    if isinstance(t, Vector):
+        return (1, t.n)
+    if isinstance(t, Matrix):
+        return (t.rows, t.cols)
+    return (0, 0)
+
+
+def with_kind(t: Type, kind: str) -> Type:
+    if isinstance(t, Scalar):
+        return Scalar(kind)
+    if isinstance(t, Vector):
+        return Vector(kind, t.n)
+    if isinstance(t, Matrix):
+        return Matrix(kind, t.rows, t.cols)
+    return t
+
+
+def is_sampler(t: Type) -> bool:
+    return isinstance(t, SamplerType)
+
+
+def is_texture(t: Type) -> bool:
+    return isinstance(t, TextureType)
+
+
+def is_float_kind(kind: str | None) -> bool:
+    return kind in (HALF, FLOAT, DOUBLE)
+
+
+def is_int_kind(kind: str | None) -> bool:
+    return kind in (INT, UINT)
+
+
+def wider_kind(a: str, b: str) -> str:
+    return a if KIND_RANK[a] >= KIND_RANK[b] else b
