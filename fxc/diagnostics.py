@@ -57,6 +57,8 @@ CODES = {
     "X3205": "conversion from larger type to smaller, possible loss of data",
     "X3206": "implicit truncation of vector type",
     "X3501": "entrypoint not found",
+    "X3502": "entry point parameter missing semantics",
+    "X3504": "array index out of bounds",
     "X3531": "technique/pass problem",
     # effect layer (our own: fxc has no code)
     "FX1001": "bad compile target / profile",
@@ -70,6 +72,7 @@ CODES = {
     "FX2003": "SAS Script refers to something missing",
     "FX2004": "SAS Script command accepted and ignored",
     "FX9000": "input is not text",
+    "FX9999": "internal compiler error",
 }
 
 

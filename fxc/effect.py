@@ -1,0 +1,731 @@
+"""The effect model: plain records that later stages read without re-parsing shader text.
+
+Takes: a checked `Program` (fxc.check) and the `Diagnostics` of its unit.  Gives: an `Effect`
+with its parameters (name, type, semantic, annotations, default value, which passes use it),
+textures (incl. render targets: format, size ratio, mips), samplers and their states,
+techniques → passes → stage entry points with their bound `uniform` arguments, render states,
+SAS `Script`s parsed into commands, and the `STANDARDSGLOBAL` parameter.  Technique validation
+happens here: every `compile` must name an existing function, its arguments must fit the
+function's `uniform` parameters and its signature must fit the stage.
+
+Everything is JSON-able through `Effect.to_json()` (the `fxc info --json` output).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+from . import sas
+from . import states as S
+from . import types as T
+from .check import FunctionSymbol, Program, StateObjectSymbol, Values, VarSymbol
+from .consteval import Const
+from .diagnostics import Diagnostics
+from .syntax import ast as A
+
+PROFILE = re.compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
+                     r"(?:_level_9_[1-3])?$", re.IGNORECASE)
+STAGES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
+STAGE_STATE = {"vertexshader": "vertex", "pixelshader": "pixel", "geometryshader": "geometry",
+               "hullshader": "hull", "domainshader": "domain", "computeshader": "compute"}
+
+
+# ----------------------------------------------------------------------------- records
+@dataclass
+class Annotation:
+    name: str
+    type: str
+    value: Any  # JSON-able: number, bool, string, list
+
+
+@dataclass
+class Parameter:
+    """A uniform effect parameter (numeric, struct, string, texture or sampler)."""
+
+    name: str
+    type: str
+    semantic: str | None
+    annotations: dict[str, Annotation]
+    default: Any  # JSON-able nested value, or None
+    modifiers: list[str]
+    register: str | None = None
+    used_by: list[str] = field(default_factory=list)  # "Technique/Pass"
+    where: str = ""  # file(line,col)
+    type_obj: Any = field(default=None, repr=False, compare=False)
+
+    def annotation(self, name: str, default=None):
+        for k, a in self.annotations.items():
+            if k.lower() == name.lower():
+                return a.value
+        return default
+
+
+@dataclass
+class Texture:
+    name: str
+    type: str
+    semantic: str | None
+    render_target: str | None  # "color" | "depth" | None
+    resource_name: str | None
+    resource_type: str | None
+    format: str | None
+    viewport_ratio: list | None
+    dimensions: list | None
+    mip_levels: int | None
+    used_by: list[str] = field(default_factory=list)
+
+
+@dataclass
+class StateValue:
+    """`Name[index] = value`: value is a number/bool, an enumerant (lower-cased canonical
+    string), {"param": name}, {"texture": name}, {"state_object": name}, or a list."""
+
+    name: str
+    index: int | None
+    value: Any
+    kind: str = "render"
+
+
+@dataclass
+class Sampler:
+    name: str
+    type: str
+    texture: str | None
+    states: list[StateValue]
+    used_by: list[str] = field(default_factory=list)
+
+
+@dataclass
+class BoundArg:
+    """A compile-time argument bound to a `uniform` parameter of an entry point."""
+
+    param: str
+    type: str
+    value: Any  # folded constant (JSON-able) or {"sampler": n} / {"texture": n} / {"param": n}
+
+
+@dataclass
+class EntryPoint:
+    stage: str
+    profile: str
+    function: str
+    bound_args: list[BoundArg]
+    signature: str = ""
+    symbol: Any = field(default=None, repr=False, compare=False)
+
+
+@dataclass
+class PassModel:
+    name: str
+    annotations: dict[str, Annotation]
+    script: list[sas.ScriptCommand]
+    states: list[StateValue]
+    shaders: dict[str, EntryPoint]  # stage -> entry point ("vertex", "pixel", ...)
+
+    @property
+    def vertex(self):
+        return self.shaders.get("vertex")
+
+    @property
+    def pixel(self):
+        return self.shaders.get("pixel")
+
+
+@dataclass
+class TechniqueModel:
+    name: str
+    keyword: str
+    annotations: dict[str, Annotation]
+    script: list[sas.ScriptCommand]
+    passes: list[PassModel]
+
+
+@dataclass
+class StandardsGlobal:
+    parameter: str
+    script_class: str | None
+    script_order: str | None
+    script_output: str | None
+    script: list[sas.ScriptCommand]
+
+
+@dataclass
+class Effect:
+    path: str
+    parameters: list[Parameter]
+    textures: list[Texture]
+    samplers: list[Sampler]
+    techniques: list[TechniqueModel]
+    standards_global: StandardsGlobal | None
+    state_objects: dict[str, list[StateValue]] = field(default_factory=dict)
+    program: Any = field(default=None, repr=False, compare=False)
+    unit: Any = field(default=None, repr=False, compare=False)
+
+    def parameter(self, name: str) -> Parameter | None:
+        return next((p for p in self.parameters if p.name == name), None)
+
+    def by_semantic(self, semantic: str) -> list[Parameter]:
+        return [p for p in self.parameters if p.semantic and p.semantic.lower() == semantic.lower()]
+
+    def technique(self, name: str) -> TechniqueModel | None:
+        return next((t for t in self.techniques if t.name == name), None)
+
+    @property
+    def render_targets(self) -> list[Texture]:
+        return [t for t in self.textures if t.render_target]
+
+    def to_json(self) -> dict:
+        return _jsonify(self)
+
+
+def _jsonify(v):
+    if isinstance(v, (Effect, Parameter, Texture, StateValue, Sampler, BoundArg, EntryPoint,
+                      PassModel, TechniqueModel, StandardsGlobal, Annotation)):
+        out = {}
+        for k in v.__dataclass_fields__:
+            if k in ("program", "unit", "type_obj", "symbol"):
+                continue
+            out[k] = _jsonify(getattr(v, k))
+        return out
+    if isinstance(v, sas.ScriptCommand):
+        d = {"command": v.name, "index": v.index, "value": v.value}
+        if v.options:
+            d["options"] = list(v.options)
+        if v.ignored:
+            d["ignored"] = True
+        return d
+    if isinstance(v, dict):
+        return {k: _jsonify(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_jsonify(x) for x in v]
+    if isinstance(v, float) and (v != v or v in (float("inf"), float("-inf"))):
+        return repr(v)
+    return v
+
+
+def _json_value(c: Const | None):
+    return None if c is None else c.to_json()
+
+
+# ----------------------------------------------------------------------------- builder
+class EffectBuilder:
+    def __init__(self, prog: Program, diags: Diagnostics, path: str, unit=None):
+        self.p = prog
+        self.d = diags
+        self.path = path
+        self.unit = unit
+        self.params: dict[str, Parameter] = {}
+        self.textures: dict[str, Texture] = {}
+        self.samplers: dict[str, Sampler] = {}
+
+    def where(self, span) -> str:
+        if self.unit is None:
+            return ""
+        loc = self.unit.locate(span)
+        if loc is None:
+            return ""
+        line, col = loc.line_col
+        return f"{loc.path}({line},{col})"
+
+    def build(self) -> Effect:
+        sg = None
+        for sym in self.p.globals.values():
+            if not sym.is_uniform:
+                continue
+            self.parameter(sym)
+            if sym.semantic and sym.semantic.upper() == "STANDARDSGLOBAL":
+                if sg is not None:
+                    self.d.warning("FX1006", "more than one STANDARDSGLOBAL parameter; the first one is used",
+                                   sym.span)
+                else:
+                    sg = self.standards_global(sym)
+        state_objects = {}
+        for name, so in self.p.state_objects.items():
+            state_objects[name] = [self.state_value(st, S.state_object_state(so.kind, st.name), "d3d10")
+                                   for st in so.decl.states]
+        techniques = self.techniques()
+        eff = Effect(self.path, list(self.params.values()), list(self.textures.values()),
+                     list(self.samplers.values()), techniques, sg, state_objects, self.p, self.unit)
+        self.check_scripts(eff)
+        self.compute_uses(eff)
+        return eff
+
+    # -- parameters ---------------------------------------------------------------------
+    def annotations(self, anns: list[A.Annotation]) -> dict[str, Annotation]:
+        out = {}
+        for a in anns:
+            v = a.value
+            if isinstance(v, A.StringLiteral):
+                val = v.value
+            elif isinstance(v, A.Name) and v.symbol is None:
+                val = v.name  # bare word (UIWidget = slider)
+            else:
+                t = a.type.resolved or T.ERROR
+                c = _fold_annotation(self.p, v, t)
+                val = _json_value(c)
+            if a.name in out:
+                self.d.warning("FX1006", f"annotation '{a.name}' given twice; the last one is used", a.span)
+            out[a.name] = Annotation(a.name, a.type.resolved.name() if a.type.resolved else a.type.name, val)
+        return out
+
+    def parameter(self, sym: VarSymbol):
+        decl = sym.declarator
+        anns = self.annotations(decl.annotations) if isinstance(decl, A.Declarator) else {}
+        reg = None
+        if isinstance(decl, A.Declarator) and decl.register is not None:
+            reg = decl.register.slot if not decl.register.profile else f"{decl.register.profile}, {decl.register.slot}"
+        default = _json_value(sym.value)
+        p = Parameter(sym.name, sym.type.name(), sym.semantic, anns, default, list(sym.modifiers), reg,
+                      where=self.where(sym.span), type_obj=sym.type)
+        self.params[sym.name] = p
+        t = sym.type
+        base = t.elem if isinstance(t, T.Array) else t
+        if isinstance(base, T.TextureType):
+            self.texture(sym, anns)
+        elif isinstance(base, T.SamplerType):
+            self.sampler(sym)
+
+    def texture(self, sym: VarSymbol, anns: dict[str, Annotation]):
+        def ann(*names):
+            for n in names:
+                for k, a in anns.items():
+                    if k.lower() == n.lower():
+                        return a.value
+            return None
+        sem = (sym.semantic or "").upper()
+        rt = "color" if sem == "RENDERCOLORTARGET" else "depth" if sem == "RENDERDEPTHSTENCILTARGET" else None
+        ratio = ann("ViewPortRatio", "ViewportRatio")
+        if isinstance(ratio, (int, float)):
+            ratio = [ratio, ratio]
+        dims = ann("Dimensions")
+        w, h = ann("Width"), ann("Height")
+        if dims is None and w is not None and h is not None:
+            dims = [w, h]
+        if rt and ratio is None and dims is None:
+            ratio = [1.0, 1.0]
+        mips = ann("MipLevels", "MIPLEVELS")
+        fmt = ann("Format")
+        if rt and fmt is None:
+            fmt = "D24S8" if rt == "depth" else "A8R8G8B8"
+        self.textures[sym.name] = Texture(sym.name, sym.type.name(), sym.semantic, rt, ann("ResourceName"),
+                                          ann("ResourceType"), fmt, ratio, dims,
+                                          int(mips) if isinstance(mips, (int, float)) else None)
+
+    def sampler(self, sym: VarSymbol):
+        decl = sym.decl
+        states, tex = [], None
+        blocks = []
+        if isinstance(decl, A.StateObjectDecl):
+            blocks = decl.states
+        elif isinstance(sym.declarator, A.Declarator) and isinstance(sym.declarator.init, A.SamplerStateBlock):
+            blocks = sym.declarator.init.states
+        for st in blocks:
+            sv = self.state_value(st, S.sampler_state(st.name), "sampler")
+            if sv.name.lower() == "texture":
+                v = sv.value
+                tex = v.get("texture") or v.get("param") if isinstance(v, dict) else None
+                if tex is not None and tex not in self.textures:
+                    self.d.error("X3017", f"sampler '{sym.name}': 'Texture' must name a texture, '{tex}' is not one",
+                                 st.value.span)
+            states.append(sv)
+        self.samplers[sym.name] = Sampler(sym.name, sym.type.name(), tex, states)
+
+    def state_value(self, st: A.StateAssign, info, kind: str) -> StateValue:
+        name = info.name if info is not None else st.name
+        idx = None
+        if st.index is not None:
+            c = self.p_fold(st.index)
+            idx = int(c.values[0]) if c is not None else None
+        return StateValue(name, idx, self.value_of(st.value), info.kind if info is not None else kind)
+
+    def p_fold(self, e):
+        return _VALUES.fold(e)
+
+    def value_of(self, v: A.Expr):
+        if isinstance(v, A.TextureRef):
+            return {"texture": v.name}
+        if isinstance(v, A.NullShader):
+            return None
+        if isinstance(v, A.Name):
+            sym = v.symbol
+            if isinstance(sym, StateObjectSymbol):
+                return {"state_object": sym.name}
+            if isinstance(sym, VarSymbol):
+                if isinstance(sym.type, T.TextureType):
+                    return {"texture": sym.name}
+                if sym.const and sym.value is not None:
+                    return _json_value(sym.value)
+                return {"param": sym.name}
+            return v.name.lower()
+        if isinstance(v, A.Binary) and v.op == "|" and _flags(v) is not None:
+            return "|".join(_flags(v))
+        c = self.p_fold(v)
+        if c is not None:
+            return _json_value(c)
+        names = sorted({n.name for n in A.walk(v) if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol)})
+        return {"expression": True, "params": names}
+
+    def standards_global(self, sym: VarSymbol) -> StandardsGlobal:
+        decl = sym.declarator
+        anns = {a.name.lower(): a for a in decl.annotations} if isinstance(decl, A.Declarator) else {}
+        def s(name):
+            a = anns.get(name.lower())
+            return a.value.value if a is not None and isinstance(a.value, A.StringLiteral) else None
+        script = []
+        a = anns.get("script")
+        if a is not None and isinstance(a.value, A.StringLiteral):
+            script = self.script(a.value, "global")
+        cls, order, out = s("ScriptClass"), s("ScriptOrder"), s("ScriptOutput")
+        for label, value, allowed in (("ScriptClass", cls, ("object", "scene", "sceneorobject")),
+                                      ("ScriptOrder", order, ("standard", "preprocess", "postprocess")),
+                                      ("ScriptOutput", out, ("color",))):
+            if value is not None and value.lower() not in allowed:
+                self.d.error("FX2002", f"STANDARDSGLOBAL {label} '{value}' is not one of: {', '.join(allowed)}",
+                             anns[label.lower()].value.span)
+        return StandardsGlobal(sym.name, cls, order, out, script)
+
+    def script(self, lit: A.StringLiteral, where: str) -> list[sas.ScriptCommand]:
+        parts = lit.parts or [(lit.value, lit.span)]
+
+        def locate(offset: int):
+            acc = 0
+            for text, span in parts:
+                if offset <= acc + len(text):
+                    return self.d._loc(type(span)(span.start + 1 + (offset - acc), span.start + 2 + (offset - acc)))[0] \
+                        if self.unit is not None else None
+                acc += len(text)
+            return None
+
+        return sas.parse_script(lit.value, where, self.d, locate)
+
+    # -- techniques ---------------------------------------------------------------------
+    def techniques(self) -> list[TechniqueModel]:
+        out, seen = [], {}
+        for i, t in enumerate(self.p.techniques):
+            name = t.name or f"technique{i}"
+            if name in seen:
+                self.d.error("FX1005", f"duplicate technique '{name}'", t.span,
+                             [self.d.note("first defined here", seen[name])])
+                continue
+            seen[name] = t.span
+            anns = self.annotations(t.annotations)
+            script = []
+            for a in t.annotations:
+                if a.name.lower() == "script" and isinstance(a.value, A.StringLiteral):
+                    script = self.script(a.value, "technique")
+            passes, pseen = [], {}
+            for j, ps in enumerate(t.passes):
+                pname = ps.name or f"p{j}"
+                if pname in pseen:
+                    self.d.error("FX1005", f"duplicate pass '{pname}' in technique '{name}'", ps.span,
+                                 [self.d.note("first defined here", pseen[pname])])
+                    continue
+                pseen[pname] = ps.span
+                passes.append(self.pass_(ps, pname, t))
+            out.append(TechniqueModel(name, t.keyword, anns, script, passes))
+        return out
+
+    def pass_(self, ps: A.Pass, name: str, tech: A.Technique) -> PassModel:
+        anns = self.annotations(ps.annotations)
+        script = []
+        for a in ps.annotations:
+            if a.name.lower() == "script" and isinstance(a.value, A.StringLiteral):
+                script = self.script(a.value, "pass")
+        states, shaders = [], {}
+        for st in ps.states:
+            if isinstance(st, A.StateCall):
+                self.state_call(st, states, shaders)
+                continue
+            stage = STAGE_STATE.get(st.name.lower())
+            if stage is not None:
+                ep = self.shader_value(st.value, stage, st.span)
+                if ep is not None:
+                    shaders[stage] = ep
+                continue
+            info = S.pass_state(st.name)
+            if info is None:
+                self.d.error("FX1004", f"unknown render state '{st.name}'", st.span)
+                continue
+            states.append(self.state_value(st, info, "render"))
+        if tech.keyword == "technique" and shaders and "vertex" in shaders and "pixel" not in shaders:
+            pass  # D3D9 fixed-function pixel stage: allowed
+        return PassModel(name, anns, script, states, shaders)
+
+    def state_call(self, st: A.StateCall, states: list, shaders: dict):
+        key = S.D3D10_PASS_CALLS.get(st.name.lower())
+        if key is None:
+            self.d.error("FX1004", f"unknown pass function '{st.name}'", st.span)
+            return
+        if key.endswith("Shader"):
+            if len(st.args) != 1:
+                self.d.error("X3013", f"'{st.name}' takes 1 argument", st.span)
+                return
+            ep = self.shader_value(st.args[0], STAGE_STATE[key.lower()], st.span)
+            if ep is not None:
+                shaders[STAGE_STATE[key.lower()]] = ep
+            return
+        if not st.args:
+            self.d.error("X3013", f"'{st.name}' needs a state object argument", st.span)
+            return
+        vals = [self.value_of(a) for a in st.args]
+        states.append(StateValue(key, None, vals if len(vals) > 1 else vals[0], "d3d10"))
+
+    def shader_value(self, v: A.Expr, stage: str, span) -> EntryPoint | None:
+        if isinstance(v, A.NullShader) or (isinstance(v, A.Name) and v.name == "NULL"):
+            return None
+        if isinstance(v, (A.Name, A.TextureRef)):
+            sym = v.symbol if isinstance(v, A.Name) else None
+            if sym is None and self.p.globals.get(getattr(v, "name", "")):
+                sym = self.p.globals[v.name]
+            init = getattr(getattr(sym, "declarator", None), "init", None)
+            if isinstance(sym, VarSymbol) and isinstance(sym.type, T.ShaderType) and isinstance(init, A.Compile):
+                return self.compile_(init, stage)
+            self.d.error("FX1002", f"'{getattr(v, 'name', '?')}' is not a shader compiled with 'compile'", v.span)
+            return None
+        if isinstance(v, A.Compile):
+            return self.compile_(v, stage)
+        self.d.error("FX1002", "a shader state needs 'compile <profile> <function>(...)' or NULL", v.span)
+        return None
+
+    def compile_(self, c: A.Compile, stage: str) -> EntryPoint | None:
+        m = PROFILE.match(c.profile)
+        if not m:
+            self.d.error("FX1001", f"unknown compile target '{c.profile}'", c.span)
+            return None
+        pstage = STAGES[m.group("stage").lower()]
+        if pstage != stage:
+            self.d.error("FX1001", f"a {stage} shader state cannot take a '{c.profile}' ({pstage}) shader", c.span)
+            return None
+        overloads = self.p.function(c.entry)
+        where = c.entry_span if c.entry_span != A.NO_SPAN else c.span
+        if not overloads:
+            self.d.error("X3501", f"'{c.entry}': entrypoint not found", where)
+            return None
+        defined = [f for f in overloads if f.defined]
+        if not defined:
+            self.d.error("X3501", f"'{c.entry}': entrypoint is declared but never defined", where)
+            return None
+        fn = self._pick_entry(defined, c)
+        if fn is None:
+            return None
+        bound = self.bind_args(fn, c)
+        self.check_signature(fn, stage, c)
+        return EntryPoint(stage, c.profile, fn.name, bound, fn.signature(), fn)
+
+    def _pick_entry(self, overloads: list[FunctionSymbol], c: A.Compile) -> FunctionSymbol | None:
+        fits = []
+        for f in overloads:
+            uni = [p for p in f.params if p.is_uniform]
+            need = sum(1 for p in uni if not p.has_default)
+            if need <= len(c.args) <= len(uni):
+                fits.append(f)
+        if len(fits) == 1:
+            return fits[0]
+        if not fits:
+            f = overloads[0]
+            uni = [p for p in f.params if p.is_uniform]
+            self.d.error("FX1003", f"'{c.entry}' has {len(uni)} uniform parameter{'s' if len(uni) != 1 else ''}, "
+                                   f"but 'compile' gives {len(c.args)} argument{'s' if len(c.args) != 1 else ''}",
+                         c.span, [self.d.note(f"declared here: {f.signature()}", f.decl.name_span or f.decl.span)])
+            return None
+        self.d.error("X3067", f"'{c.entry}': ambiguous entry point: several overloads take these arguments", c.span)
+        return None
+
+    def bind_args(self, fn: FunctionSymbol, c: A.Compile) -> list[BoundArg]:
+        from . import intrinsics
+        out = []
+        uni = [p for p in fn.params if p.is_uniform]
+        for i, p in enumerate(uni):
+            if i >= len(c.args):
+                out.append(BoundArg(p.name, p.type.name(), _json_value(p.default)))
+                continue
+            a = c.args[i]
+            at = a.type or T.ERROR
+            if not isinstance(at, T.ErrorType) and intrinsics.conversion_cost(at, p.type) is None:
+                ok, _ = _VALUES.can_convert(at, p.type)
+                if not ok:
+                    self.d.error("FX1003", f"compile argument {i + 1} of '{fn.name}': cannot convert from "
+                                           f"'{at.name()}' to uniform parameter '{p.type.name()} {p.name}'", a.span)
+                    continue
+            if isinstance(a, A.Name) and isinstance(a.symbol, VarSymbol):
+                sym = a.symbol
+                if isinstance(sym.type, T.SamplerType):
+                    out.append(BoundArg(p.name, p.type.name(), {"sampler": sym.name}))
+                    continue
+                if isinstance(sym.type, T.TextureType):
+                    out.append(BoundArg(p.name, p.type.name(), {"texture": sym.name}))
+                    continue
+                if not sym.const and sym.is_uniform:
+                    out.append(BoundArg(p.name, p.type.name(), {"param": sym.name}))
+                    continue
+            cst = _VALUES.fold(a)
+            if cst is None:
+                self.d.error("FX1003", f"compile argument {i + 1} of '{fn.name}' must be a constant, a parameter or a "
+                                       "sampler", a.span)
+                continue
+            from . import consteval as CE
+            if T.dims(p.type) != (0, 0):
+                cst = CE.convert(cst, p.type)
+            out.append(BoundArg(p.name, p.type.name(), _json_value(cst)))
+        return out
+
+    def check_signature(self, fn: FunctionSymbol, stage: str, c: A.Compile):
+        """The varying inputs need semantics; a vertex shader must output a position, a pixel
+        shader a colour or depth."""
+        decl = fn.decl
+        for p in fn.params:
+            if p.is_uniform:
+                continue
+            if not _has_semantics(p.type, p.semantic):
+                self.d.error("X3502", f"'{fn.name}': {'output' if 'out' in p.modifiers else 'input'} parameter "
+                                      f"'{p.name}' missing semantics", p.span)
+        outs = []
+        if not isinstance(fn.ret, T.VoidType):
+            if not _has_semantics(fn.ret, fn.semantic):
+                self.d.error("X3502", f"'{fn.name}': function return value missing semantics",
+                             decl.name_span or decl.span)
+            outs += _semantics(fn.ret, fn.semantic)
+        for p in fn.params:
+            if p.is_out and not p.is_uniform:
+                outs += _semantics(p.type, p.semantic)
+        outs = [o.upper() for o in outs]
+        if stage == "vertex":
+            if not any(re.fullmatch(r"(SV_)?POSITION\d*", o) for o in outs):
+                self.d.error("FX1002", f"'{fn.name}' cannot be a vertex shader: it outputs no POSITION "
+                                       "(or SV_Position)", c.span,
+                             [self.d.note(f"declared here: {fn.signature()}", decl.name_span or decl.span)])
+        elif stage == "pixel":
+            if not any(re.fullmatch(r"COLOR\d*|SV_TARGET\d*|DEPTH\d*|SV_DEPTH", o) for o in outs):
+                self.d.error("FX1002", f"'{fn.name}' cannot be a pixel shader: it outputs no COLOR, SV_Target "
+                                       "or DEPTH", c.span,
+                             [self.d.note(f"declared here: {fn.signature()}", decl.name_span or decl.span)])
+
+    # -- scripts and uses ---------------------------------------------------------------
+    def check_scripts(self, eff: Effect):
+        params = {p.name for p in eff.parameters}
+        textures = {t.name for t in eff.textures}
+        rts = {t.name for t in eff.textures if t.render_target == "color"}
+        dts = {t.name for t in eff.textures if t.render_target == "depth"}
+        techs = [t.name for t in eff.techniques]
+        if eff.standards_global is not None:
+            sas.check_references(eff.standards_global.script, self.d, parameters=params, textures=textures,
+                                 render_targets=rts, depth_targets=dts, techniques=techs)
+        for t in eff.techniques:
+            passes = [p.name for p in t.passes]
+            sas.check_references(t.script, self.d, parameters=params, textures=textures, render_targets=rts,
+                                 depth_targets=dts, passes=passes, techniques=techs)
+            for p in t.passes:
+                sas.check_references(p.script, self.d, parameters=params, textures=textures, render_targets=rts,
+                                     depth_targets=dts, passes=passes, techniques=techs)
+
+    def compute_uses(self, eff: Effect):
+        for t in eff.techniques:
+            tech_refs = _script_refs(t.script)
+            for name in tech_refs:
+                self._use(name, t.name)
+            for p in t.passes:
+                where = f"{t.name}/{p.name}"
+                names = set(_script_refs(p.script))
+                for ep in p.shaders.values():
+                    _, globs = ep.symbol.reachable()
+                    names |= {g.name for g in globs}
+                    for b in ep.bound_args:
+                        if isinstance(b.value, dict):
+                            names |= set(v for v in b.value.values() if isinstance(v, str))
+                for sv in p.states:
+                    names |= _value_refs(sv.value)
+                for n in sorted(names):
+                    self._use(n, where)
+
+    def _use(self, name: str, where: str, _depth=0):
+        p = self.params.get(name)
+        if p is None:
+            return
+        if where not in p.used_by:
+            p.used_by.append(where)
+        s = self.samplers.get(name)
+        if s is not None:
+            if where not in s.used_by:
+                s.used_by.append(where)
+            if s.texture:
+                self._use(s.texture, where)
+        tx = self.textures.get(name)
+        if tx is not None and where not in tx.used_by:
+            tx.used_by.append(where)
+
+
+_VALUES = Values()
+
+
+def _fold_annotation(prog, v, t):
+    if isinstance(v, A.InitList):
+        return _VALUES.fold_init(v, t)
+    c = _VALUES.fold(v)
+    if c is not None and T.dims(t) != (0, 0) and T.dims(c.type) != (0, 0):
+        from . import consteval as CE
+        return CE.convert(c, t)
+    return c
+
+
+def _flags(e) -> list[str] | None:
+    if isinstance(e, A.Binary) and e.op == "|":
+        a, b = _flags(e.left), _flags(e.right)
+        return None if a is None or b is None else a + b
+    if isinstance(e, A.Name) and e.symbol is None:
+        return [e.name.lower()]
+    if isinstance(e, A.IntLiteral):
+        return [str(e.value)]
+    return None
+
+
+def _semantics(t: T.Type, sem: str | None) -> list[str]:
+    if sem:
+        return [sem]
+    if isinstance(t, T.StructType):
+        out = []
+        for f in t.fields:
+            out += _semantics(f.type, f.semantic)
+        return out
+    return []
+
+
+def _has_semantics(t: T.Type, sem: str | None) -> bool:
+    if sem:
+        return True
+    if isinstance(t, T.StructType):
+        return all(_has_semantics(f.type, f.semantic) for f in t.fields) and bool(t.fields)
+    return isinstance(t, T.ErrorType)
+
+
+_REF_COMMANDS = {"rendercolortarget", "renderdepthstenciltarget", "clearsetcolor", "clearsetdepth",
+                 "clearsetstencil", "loopbycount", "loopgetindex", "loopgetcount"}
+
+
+def _script_refs(cmds) -> list[str]:
+    out = []
+    for c in cmds:
+        if c.name.lower() in _REF_COMMANDS and c.value and not c.ignored:
+            out.extend(x for x in c.choices if x and not x.isdigit())
+    return out
+
+
+def _value_refs(v) -> set[str]:
+    if isinstance(v, dict):
+        out = set()
+        for k, x in v.items():
+            if isinstance(x, str) and k in ("param", "texture", "state_object"):
+                out.add(x)
+            elif isinstance(x, list):
+                out |= {y for y in x if isinstance(y, str)}
+        return out
+    if isinstance(v, list):
+        out = set()
+        for x in v:
+            out |= _value_refs(x)
+        return out
+    return set()
+
+
+def build_effect(prog: Program, diagnostics: Diagnostics, path: str, unit=None) -> Effect:
+    return EffectBuilder(prog, diagnostics, path, unit).build()

@@ -1,0 +1,68 @@
+"""The front end in one call: preprocess → parse → check → effect model.
+
+Takes: a path (or text), `-D` defines and `-I` folders.  Gives: a `FrontEndResult` with the
+preprocessed `Unit`, the AST, the checked `Program`, the `Effect` model and every diagnostic.
+Nothing here raises for bad input: an unexpected internal failure becomes an "internal
+compiler error" diagnostic (set FXC_DEBUG=1 to let the Python exception through).
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from .diagnostics import Diagnostics, FxError
+from .source import Unit
+
+
+@dataclass
+class FrontEndResult:
+    unit: Unit | None
+    ast: object | None
+    program: object | None
+    effect: object | None
+    diagnostics: Diagnostics
+
+    @property
+    def ok(self) -> bool:
+        return not self.diagnostics.has_errors
+
+
+def run_frontend(path: str | None = None, text: str | bytes | None = None, *,
+                 defines=None, include_dirs=(), stop_after: str = "effect") -> FrontEndResult:
+    """`stop_after`: "preprocess", "parse", "check" or "effect"."""
+    from .preprocess import preprocess
+
+    diags = Diagnostics()
+    unit = ast = prog = eff = None
+    try:
+        unit = preprocess(path, text, defines=defines, include_dirs=list(include_dirs), diagnostics=diags)
+        diags.unit = unit
+        if stop_after == "preprocess":
+            return FrontEndResult(unit, None, None, None, diags)
+        from .syntax.parser import parse
+        ast = parse(unit, diags)
+        if stop_after == "parse" or ast is None:
+            return FrontEndResult(unit, ast, None, None, diags)
+        from .check import check
+        prog = check(ast, diags, unit.pragmas)
+        if stop_after == "check":
+            return FrontEndResult(unit, ast, prog, None, diags)
+        from .effect import build_effect
+        eff = build_effect(prog, diags, unit.main_file.path if unit.main_file else (path or "<input>"), unit)
+    except RecursionError:
+        diags.error("X3000", "input nested too deeply to compile", None)
+    except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
+        if os.environ.get("FXC_DEBUG"):
+            raise
+        diags.error("FX9999", f"internal compiler error: {type(exc).__name__}: {exc} "
+                              "(please report this with the input file; FXC_DEBUG=1 shows the traceback)", None)
+    return FrontEndResult(unit, ast, prog, eff, diags)
+
+
+def load_effect(path: str | None = None, text=None, *, defines=None, include_dirs=()):
+    """The effect model of a file, or `FxError` carrying every diagnostic."""
+    r = run_frontend(path, text, defines=defines, include_dirs=include_dirs)
+    if r.diagnostics.has_errors or r.effect is None:
+        raise FxError(r.diagnostics.sorted())
+    r.effect.diagnostics = r.diagnostics
+    return r.effect

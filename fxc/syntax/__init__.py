@@ -1,0 +1,1 @@
+"""Syntax: the Lark grammar loader, the typed AST, the tree→AST transformer and the FX printer."""

@@ -1,0 +1,133 @@
+"""The `fxc check` / `fxc info` command line: exit codes, diagnostics form, bad input."""
+from __future__ import annotations
+
+import json
+import os
+import random
+import re
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+from fxc.frontend import run_frontend
+
+DIAG = re.compile(r"^(?P<path>[^\n(]+)\((?P<line>\d+),(?P<col>\d+)\): (?P<sev>error|warning) (?P<code>(X|FX)\d{4}): .+$",
+                  re.M)
+POST = "tests/in/fxcomposer_post.fx"
+
+
+def fxc(*args, cwd=ROOT):
+    env = dict(os.environ)
+    env.pop("FXC_DEBUG", None)
+    return subprocess.run([sys.executable, "-m", "fxc", *args], capture_output=True, text=True, cwd=cwd, env=env)
+
+
+def test_check_clean_file_exits_0():
+    p = fxc("check", "effects/phong.fx", POST)
+    assert p.returncode == 0, p.stderr
+    assert "error" not in p.stderr
+
+
+def test_check_reports_in_fxc_form_with_caret(tmp_path):
+    f = tmp_path / "bad.fx"
+    f.write_text("float4 PS() : COLOR\n{\n    return foo;\n}\n")
+    p = fxc("check", str(f))
+    assert p.returncode == 1
+    m = DIAG.search(p.stderr)
+    assert m and m["code"] == "X3004" and (m["line"], m["col"]) == ("3", "12"), p.stderr
+    lines = p.stderr.splitlines()
+    i = next(k for k, s in enumerate(lines) if "X3004" in s)
+    assert lines[i + 1].strip() == "return foo;"
+    assert lines[i + 2].index("^") == lines[i + 1].index("foo")
+    assert "Traceback" not in p.stderr
+
+
+def test_several_errors_reported_together(tmp_path):
+    f = tmp_path / "many.fx"
+    f.write_text("float a = b;\nfloat4 f() : COLOR { return float4(1,2,3); }\n"
+                 "float g() { return c; }\nvoid h() { int x = 1 }\n")
+    p = fxc("check", str(f))
+    codes = [m["code"] for m in DIAG.finditer(p.stderr)]
+    assert {"X3004", "X3014", "X3000"} <= set(codes) and codes.count("X3004") == 2, p.stderr
+
+
+def test_missing_file(tmp_path):
+    p = fxc("check", str(tmp_path / "nope.fx"))
+    assert p.returncode == 1 and "X1507" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_binary_garbage_gives_diagnostic_not_traceback(tmp_path):
+    rng = random.Random(1234)
+    f = tmp_path / "garbage.fx"
+    f.write_bytes(bytes(rng.randrange(256) for _ in range(4096)))
+    p = fxc("check", str(f))
+    assert p.returncode == 1
+    assert "Traceback" not in p.stderr and DIAG.search(p.stderr), p.stderr
+
+
+def test_text_garbage_without_nul(tmp_path):
+    rng = random.Random(99)
+    f = tmp_path / "noise.fx"
+    f.write_text("".join(rng.choice("{}()[];:<>=+-*/%&|^!~?,.#@$\"'\\ \nabcXYZ0123") for _ in range(3000)))
+    p = fxc("check", str(f))
+    assert p.returncode == 1 and "Traceback" not in p.stderr and DIAG.search(p.stderr)
+
+
+SOURCES = sorted((ROOT / "tests" / "in").glob("*.fx")) + sorted((ROOT / "effects").glob("*.fx"))
+
+
+@pytest.mark.parametrize("src", SOURCES, ids=lambda p: p.name)
+def test_truncated_files_give_located_diagnostics(src, tmp_path):
+    text = src.read_text()
+    for frac in (0.13, 0.31, 0.5, 0.77, 0.96):
+        cut = text[: int(len(text) * frac)]
+        f = src.parent / f".trunc_{src.name}"  # same folder so includes resolve
+        try:
+            f.write_text(cut)
+            r = run_frontend(str(f))
+        finally:
+            f.unlink(missing_ok=True)
+        errs = r.diagnostics.errors
+        assert errs, f"{src.name} cut at {frac}: no error"
+        assert all(d.loc is not None for d in errs)
+        assert not any(d.code == "FX9999" for d in errs), r.diagnostics.render()
+
+
+def test_truncated_file_via_cli(tmp_path):
+    f = tmp_path / "cut.fx"
+    f.write_text((ROOT / "effects" / "phong.fx").read_text()[:900])
+    p = fxc("check", str(f))
+    assert p.returncode == 1 and "Traceback" not in p.stderr and DIAG.search(p.stderr)
+
+
+def test_info_json_is_the_effect_model():
+    p = fxc("info", POST, "--json")
+    assert p.returncode == 0, p.stderr
+    model = json.loads(p.stdout)
+    assert model["standards_global"]["script_order"] == "postprocess"
+    names = [t["name"] for t in model["techniques"]]
+    assert "Main" in names and "Main10" not in names
+
+
+def test_info_text_shows_full_scripts():
+    p = fxc("info", POST)
+    assert p.returncode == 0, p.stderr
+    assert "Technique=Technique?Main:Main10;" in p.stdout
+    assert "ScriptExternal=color;" in p.stdout and "Draw=Buffer;" in p.stdout
+    assert "RenderColorTarget0=;" in p.stdout
+
+
+def test_defines_from_cli_select_technique10():
+    p = fxc("info", POST, "--json", "-D", "DIRECT3D_VERSION=0xa00")
+    assert p.returncode == 0, p.stderr
+    names = [t["name"] for t in json.loads(p.stdout)["techniques"]]
+    assert "Main10" in names
+    p2 = fxc("info", POST, "--json", "/DDIRECT3D_VERSION=0xa00")
+    assert json.loads(p2.stdout) == json.loads(p.stdout)
+
+
+def test_usage_without_command():
+    p = fxc()
+    assert p.returncode == 2
