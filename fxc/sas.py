@@ -340,12 +340,18 @@ def check_references(commands: Iterable[ScriptCommand], diagnostics, *,
                      parameters: set[str] = frozenset(), textures: set[str] = frozenset(),
                      render_targets: set[str] = frozenset(),
                      depth_targets: set[str] = frozenset(), passes: list[str] = (),
-                     techniques: list[str] = ()) -> None:
+                     techniques: list[str] = (), all_choices: bool = False) -> None:
     """Report FX2003 for commands naming something the effect lacks.  Names are HLSL
     identifiers and match case-sensitively.  `textures` is every texture (used to say "is a
     texture but not a render target"); `render_targets` the RENDERCOLORTARGET ones,
     `depth_targets` the RENDERDEPTHSTENCILTARGET ones; `passes` the passes of the technique
-    whose Script this is."""
+    whose Script this is.
+
+    Conditionals: every choice of a parameter-selected `sel?a:b` must exist.  The global
+    `Technique=Technique?A:B` means "the first of A, B that exists and validates", and
+    FX Composer style effects keep e.g. a technique10 behind `#if DIRECT3D_VERSION >= 0xa00`,
+    so by default only "none of the choices exists" is an error; `all_choices=True` demands
+    every choice."""
 
     def err(cmd: ScriptCommand, message: str) -> None:
         place = cmd.value_span if cmd.value_span is not None else cmd.span
@@ -367,9 +373,16 @@ def check_references(commands: Iterable[ScriptCommand], diagnostics, *,
             if not (cmd.name == "Technique" and sel.lower() == "technique"):
                 need_param(cmd, sel, "selector parameter")
         if cmd.name == "Technique":
-            for t in choices:
-                if t and t not in techniques:
-                    err(cmd, f"Script command 'Technique' names no technique '{t}'")
+            missing = [t for t in choices if t and t not in techniques]
+            first_valid = cmd.is_conditional and (cmd.selector or "").lower() == "technique"
+            if first_valid and not all_choices:
+                if missing and len(missing) == len([t for t in choices if t]):
+                    listed = ", ".join(f"'{t}'" for t in missing)
+                    err(cmd, f"Script command 'Technique' names no existing technique "
+                        f"(none of {listed})")
+                continue
+            for t in missing:
+                err(cmd, f"Script command 'Technique' names no technique '{t}'")
         elif cmd.name == "Pass":
             for p in choices:
                 if p and p not in passes:

@@ -1,17 +1,11 @@
 """fxc.sas: SAS Script strings into commands, and their reference checks."""
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import pytest
 
-if str(Path(__file__).resolve().parents[1]) not in sys.path:  # run without an install
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from fxc.diagnostics import Diagnostics  # noqa: E402
-from fxc.sas import COMMANDS, ScriptCommand, check_references, parse_script  # noqa: E402
-from fxc.source import Location, SourceFile, Span  # noqa: E402
+from fxc.diagnostics import Diagnostics
+from fxc.sas import COMMANDS, ScriptCommand, check_references, parse_script
+from fxc.source import Location, SourceFile, Span
 
 
 def parse(text, where="technique"):
@@ -369,7 +363,7 @@ def test_locate_none_gives_no_location():
 
 
 # -- references -----------------------------------------------------------------------------
-EFFECT = dict(parameters={"ClearColor", "ClearDepth", "Passes", "PassIndex", "UseHDR"},
+EFFECT = dict(parameters={"ClearColor", "ClearDepth", "Passes", "PassIndex", "UseHDR", "Flag"},
               textures={"SceneTexture", "HalfTexture", "DepthBuffer", "Diffuse"},
               render_targets={"SceneTexture", "HalfTexture"}, depth_targets={"DepthBuffer"},
               passes=["Blur", "Composite"], techniques=["Main", "Main10"])
@@ -404,8 +398,9 @@ def test_references_ok():
     ("LoopByCount=Missing;LoopEnd=;", "technique", "no parameter 'Missing'"),
     ("LoopByCount=2;LoopGetIndex=Missing;LoopEnd=;", "technique", "no parameter 'Missing'"),
     ("Technique=Lighting;", "global", "no technique 'Lighting'"),
-    ("Technique=Technique?Main:Missing;", "global", "no technique 'Missing'"),
-    ("Technique=Flag?Main:Main10;", "global", "no selector parameter 'Flag'"),
+    ("Technique=Technique?Nope:Missing;", "global", "none of 'Nope', 'Missing'"),
+    ("Technique=Flag?Main:Missing;", "global", "no technique 'Missing'"),
+    ("Technique=Choice?Main:Main10;", "global", "no selector parameter 'Choice'"),
 ])
 def test_reference_errors(text, where, needle):
     d = refs(text, where)
@@ -418,9 +413,22 @@ def test_reference_names_are_case_sensitive():
     assert codes(d) == ["FX2003"]
 
 
-def test_reference_every_conditional_option_checked():
+def test_reference_technique_first_valid():
+    # "try Main then Main10": Main10 may sit behind #if DIRECT3D_VERSION >= 0xa00
+    assert not refs("Technique=Technique?Main:Main10;", "global", techniques=["Main"]).items
+    assert not refs("Technique=Technique?Main10:Main;", "global", techniques=["Main"]).items
     d = refs("Technique=Technique?A:B;", "global")
+    assert codes(d) == ["FX2003"]
+
+
+def test_reference_every_conditional_option_checked():
+    d = refs("Technique=Technique?A:B;", "global", all_choices=True)
     assert codes(d) == ["FX2003", "FX2003"]
+    d = refs("Technique=Technique?Main:Main10;", "global", techniques=["Main"],
+             all_choices=True)
+    assert codes(d) == ["FX2003"] and "'Main10'" in d.items[0].message
+    d = refs("Pass=Flag?Blur:Nope;")  # a parameter selector may pick any choice
+    assert codes(d) == ["FX2003"]
 
 
 def test_reference_location_is_value():

@@ -74,7 +74,7 @@ struct VSOutput
 VSOutput SurfaceVS(VSInput IN)
 {
     VSOutput OUT = (VSOutput)0;
-    ConstScalar scale = 1.0 + dot(BoneRows[IN.Bone % 96], float4(0, 0, 0, 0));
+    ConstScalar scale = 1.0 + dot(BoneRows[IN.Bone % 96u], float4(0, 0, 0, 0));
     float4 world = mul(float4(IN.Position * scale, 1.0), World);
     OUT.Position = mul(float4(IN.Position * scale, 1.0), WorldViewProj);
     [unroll] for (int i = 0; i < 8; i++)
