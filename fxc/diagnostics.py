@@ -141,6 +141,11 @@ class Diagnostics:
         self.items: list[Diagnostic] = []
         self.max_errors = max_errors
         self._seen: set = set()
+        # Cascade control: the stage now running, and the (file, line)s where an earlier stage
+        # already reported an error. A later stage's error on such a line is a consequence
+        # (e.g. a failed macro call leaves a `return ;`), so it is not reported again.
+        self.stage = 0
+        self._error_lines: dict[tuple, int] = {}
 
     # -- adding ----------------------------------------------------------------------------
     def _loc(self, at) -> tuple[Location | None, int]:
@@ -166,8 +171,14 @@ class Diagnostics:
             return None
         self._seen.add(key)
         d = Diagnostic(severity, code, message, loc, length or ln, list(notes))
-        if severity == "error" and self.error_count >= self.max_errors:
-            return None
+        if severity == "error":
+            if self.error_count >= self.max_errors:
+                return None
+            if loc is not None:
+                where = (loc.file.path, loc.physical_line)
+                first = self._error_lines.setdefault(where, self.stage)
+                if first < self.stage:
+                    return None
         self.items.append(d)
         return d
 

@@ -24,6 +24,11 @@ from .consteval import Const
 from .diagnostics import Diagnostics
 from .syntax import ast as A
 
+
+def print_expr(e) -> str:
+    from .syntax.printer import print_expr as pe
+    return pe(e)
+
 PROFILE = re.compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
                      r"(?:_level_9_[1-3])?$", re.IGNORECASE)
 STAGES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
@@ -102,7 +107,9 @@ class BoundArg:
 
     param: str
     type: str
-    value: Any  # folded constant (JSON-able) or {"sampler": n} / {"texture": n} / {"param": n}
+    value: Any  # folded constant (JSON-able) or {"sampler": n} / {"texture": n} / {"param": n} /
+    # {"static": n} / {"expression": text, "globals": [...]}
+    expr: Any = field(default=None, repr=False, compare=False)  # the AST of a non-constant argument
 
 
 @dataclass
@@ -184,7 +191,7 @@ def _jsonify(v):
                       PassModel, TechniqueModel, StandardsGlobal, Annotation)):
         out = {}
         for k in v.__dataclass_fields__:
-            if k in ("program", "unit", "type_obj", "symbol"):
+            if k in ("program", "unit", "type_obj", "symbol", "expr"):
                 continue
             out[k] = _jsonify(getattr(v, k))
         return out
@@ -556,13 +563,15 @@ class EffectBuilder:
                 if isinstance(sym.type, T.TextureType):
                     out.append(BoundArg(p.name, p.type.name(), {"texture": sym.name}))
                     continue
-                if not sym.const and sym.is_uniform:
-                    out.append(BoundArg(p.name, p.type.name(), {"param": sym.name}))
-                    continue
             cst = _VALUES.fold(a)
             if cst is None:
-                self.d.error("FX1003", f"compile argument {i + 1} of '{fn.name}' must be a constant, a parameter or a "
-                                       "sampler", a.span)
+                # not a constant: a uniform/static global or an expression over them, which the
+                # backend evaluates in the shader (FX Composer passes e.g. texel offsets this way)
+                if isinstance(a, A.Name) and isinstance(a.symbol, VarSymbol):
+                    out.append(BoundArg(p.name, p.type.name(), {("param" if a.symbol.is_uniform else "static"): a.symbol.name}))
+                else:
+                    names = sorted({n.name for n in A.walk(a) if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol)})
+                    out.append(BoundArg(p.name, p.type.name(), {"expression": print_expr(a), "globals": names}, a))
                 continue
             from . import consteval as CE
             if T.dims(p.type) != (0, 0):

@@ -37,16 +37,19 @@ def run_frontend(path: str | None = None, text: str | bytes | None = None, *,
     try:
         unit = preprocess(path, text, defines=defines, include_dirs=list(include_dirs), diagnostics=diags)
         diags.unit = unit
+        diags.stage = 1
         if stop_after == "preprocess":
             return FrontEndResult(unit, None, None, None, diags)
         from .syntax.parser import parse
         ast = parse(unit, diags)
         if stop_after == "parse" or ast is None:
             return FrontEndResult(unit, ast, None, None, diags)
+        diags.stage = 2
         from .check import check
         prog = check(ast, diags, unit.pragmas)
         if stop_after == "check":
             return FrontEndResult(unit, ast, prog, None, diags)
+        diags.stage = 3
         from .effect import build_effect
         eff = build_effect(prog, diags, unit.main_file.path if unit.main_file else (path or "<input>"), unit)
     except RecursionError:

@@ -73,10 +73,11 @@ __all__ = ["preprocess"]
 # ---------------------------------------------------------------------------------------------
 # Tokens
 # ---------------------------------------------------------------------------------------------
-# One regex does the whole tokeniser: group 1 is the whitespace / comments / splices before the
-# token, then exactly one of the groups below matches; its number is the token kind.
+# One regex does the whole tokeniser: groups 1-2 are the whitespace before the token (1: plain
+# blanks, 2: anything after them -- comments, splices -- so "only blanks" is a cheap test), then
+# exactly one of the groups below matches; its number is the token kind.
 _TOKEN = re.compile(r"""
-    ((?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/|//(?:\\\r?\n|[^\n])*)*)
+    ([ \t]*)((?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/|//(?:\\\r?\n|[^\n])*)*)
     (?:(\n)
       |([A-Za-z_][A-Za-z0-9_]*)
       |(\.?[0-9](?:[eEpP][+-]|[A-Za-z0-9_.])*)
@@ -88,8 +89,11 @@ _TOKEN = re.compile(r"""
       |(.)
       |(\Z))
 """, re.S | re.X)
-NL, ID, NUM, STR, CHR, PUNCT, UNTERM, OTHER, EOF = 2, 3, 4, 5, 6, 7, 8, 9, 10
+NL, ID, NUM, STR, CHR, PUNCT, UNTERM, OTHER, EOF = 3, 4, 5, 6, 7, 8, 9, 10, 11
 PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescanning
+# Several macro-body tokens as one piece of text (see _Macro.ops); made only where rescanning
+# cannot look inside it.
+BLOCK = 1
 
 # Fast path: a line can be copied unlexed if none of these occur outside strings ...
 _SPECIAL = re.compile(r'[#"\'\\]|/[/*]')
@@ -151,7 +155,7 @@ class _Origin:
 
 class _Macro:
     __slots__ = ("name", "params", "variadic", "body", "pindex", "loc", "expansion", "builtin",
-                 "plain", "sig", "self_hs")
+                 "ops", "sig", "self_hs")
 
     def __init__(self, name, params, variadic, body, loc, defined_at, builtin=None):
         self.name = name
@@ -162,9 +166,29 @@ class _Macro:
         self.loc = loc
         self.expansion = Expansion(name, defined_at)
         self.builtin = builtin
-        # No parameter use, no # or ##: substitution is a plain copy.
-        self.plain = not any(t.kind == PUNCT and t.text in ("#", "##") or
-                             (t.kind == ID and t.text in self.pindex) for t in body)
+        # Without # and ##, substitution is "copy these tokens, insert that argument": `ops`
+        # holds (param index, its ws) steps and (None, tokens, their text, their identifiers)
+        # steps -- the text lets a run of tokens go out as one BLOCK.  With # or ##: None.
+        self.ops = None
+        if not any(t.kind == PUNCT and (t.text == "##" or (t.text == "#" and params is not None))
+                   for t in body):
+            ops: list = []
+            run: list[Tok] = []
+            for t in body + [None]:
+                if t is None or (t.kind == ID and t.text in self.pindex):
+                    if run:
+                        parts = [run[0].text]
+                        for x in run[1:]:
+                            if x.ws or _glues(parts[-1][-1], x.text[0]):
+                                parts.append(" ")
+                            parts.append(x.text)
+                        ops.append((None, run, "".join(parts), [x.text for x in run if x.kind == ID]))
+                        run = []
+                    if t is not None:
+                        ops.append((self.pindex[t.text], t.ws))
+                else:
+                    run.append(t)
+            self.ops = ops
         self.sig = (params, variadic, tuple((t.text, t.ws) for t in body))
         self.self_hs = frozenset((name,))
 
@@ -186,7 +210,8 @@ class _Cond:
 class _Ctx:
     """State of one file being processed (includes nest these)."""
 
-    __slots__ = ("sf", "key", "dir", "lx", "conds", "active", "ld", "po", "pend", "gs", "guard")
+    __slots__ = ("sf", "key", "dir", "lx", "conds", "active", "ld", "po", "pend", "gs", "guard",
+                 "crlf")
 
     def __init__(self, sf, key, pp):
         self.sf = sf
@@ -202,6 +227,7 @@ class _Ctx:
         # the file, 2 after its #endif, -1 not a guarded file
         self.gs = 0
         self.guard: tuple[str, _Cond] | None = None
+        self.crlf = "\r" in sf.text  # the fast path then goes line by line, dropping each \r
 
 
 class _Lexer:
@@ -218,14 +244,15 @@ class _Lexer:
         text = self.text
         m = _TOKEN.match(text, self.pos)
         k = m.lastindex
-        s, e = m.span(1)
+        p = m.start()
+        s, e = m.span(2)
         end = m.end()
         if k >= UNTERM and k != EOF:
             c = text[e]
             if k == UNTERM:  # `/*` without `*/`: the rest of the file is comment
                 self.pp._err("X1500", "unterminated comment", Location(self.sf, e))
                 self.pos = len(text)
-                return Tok(EOF, "", True, text.count("\n", s), self.sf, len(text))
+                return Tok(EOF, "", True, text.count("\n", p), self.sf, len(text))
             if c == '"' or c == "'":  # unterminated literal: take the rest of the line
                 end = text.find("\n", e)
                 if end < 0:
@@ -236,7 +263,7 @@ class _Lexer:
                     self.pp._err("X1500", f"missing terminating {c} character", Location(self.sf, e))
                 k = STR if c == '"' else CHR
         self.pos = end
-        return Tok(k, text[e:end], s != e, text.count("\n", s, e) if s != e else 0, self.sf, e)
+        return Tok(k, text[e:end], p != e, text.count("\n", s, e) if s != e else 0, self.sf, e)
 
 
 def _split_tokens(s: str) -> list[tuple[int, str]] | None:
@@ -245,7 +272,7 @@ def _split_tokens(s: str) -> list[tuple[int, str]] | None:
     while pos < len(s):
         m = _TOKEN.match(s, pos)
         k = m.lastindex
-        if m.end(1) != m.start(1) or k in (NL, UNTERM, EOF):
+        if m.end(2) != m.start() or k in (NL, UNTERM, EOF):
             return None
         out.append((k, m.group(k)))
         pos = m.end()
@@ -696,17 +723,42 @@ class _Preprocessor:
             pos = lx.pos
 
     def _fast(self, ctx: _Ctx, pos: int) -> int:
-        """Copy lines that need no lexing; stop at the first one that does."""
+        """Copy lines that need no lexing; stop at the first one that does.  Jumps from one
+        special character to the next: the whole lines between are checked for macro names
+        with one findall."""
         sf = ctx.sf
         text = sf.text
         n = len(text)
         find = text.find
+        rfind = text.rfind
         special = _SPECIAL.search
         idents = _IDENT.findall
         names = self.mnames
         watch = ctx.gs == 0 or ctx.gs == 2
+        crlf = ctx.crlf
         run = pos
         while pos < n:
+            if not crlf:
+                m = special(text, pos)
+                stop = m.start() if m is not None else n
+                ls = rfind("\n", pos, stop) + 1  # start of the line holding `stop`
+                if ls > pos:  # whole lines [pos, ls) without special characters
+                    if not names.isdisjoint(idents(text, pos, ls)):
+                        for mm in _IDENT.finditer(text, pos, ls):
+                            if mm.group() in names:
+                                ls = rfind("\n", pos, mm.start()) + 1
+                                break
+                        if ls <= pos:
+                            break
+                        stop = -1  # the line at ls has a macro: the slow path takes it
+                    if watch and text[pos:ls].strip():
+                        ctx.gs = -1
+                        watch = False
+                    pos = ls
+                    if stop < 0:
+                        break
+                    continue
+            # one line, holding a special character (or any line of a \r\n file)
             eol = find("\n", pos)
             if eol < 0:
                 eol = n
@@ -779,29 +831,64 @@ class _Preprocessor:
         return pos
 
     def _text_line(self, ctx: _Ctx, t: Tok) -> None:
-        """Tokens up to the end of the line (further if a macro call spans lines)."""
+        """Tokens up to the end of the line (further if a macro call spans lines).  Tokens
+        separated by nothing but blanks are copied as one run of source text; only macro
+        names and odd tokens become `Tok` objects."""
         lx = ctx.lx
+        sf = ctx.sf
+        text = sf.text
         names = self.mnames
-        emit = self._emit
+        match = _TOKEN.match
         if ctx.gs == 0 or ctx.gs == 2:
             if t.kind != NL:
                 ctx.gs = -1
+        rs = re_ = -1          # the pending run of plain tokens: text[rs:re_] ...
+        r_ws, r_nls = False, 0  # ... and the whitespace before its first token
         while True:
+            if t is None:
+                m = match(text, lx.pos)
+                k = m.lastindex
+                p = m.start()
+                g, e = m.span(2)
+                end = m.end()
+                if k == ID:
+                    if text[e:end] in names:
+                        t = lx.next()
+                        continue
+                elif k == NL or k == EOF or k == UNTERM or (k == OTHER and text[e] in "\"'"):
+                    t = lx.next()
+                    continue
+                lx.pos = end
+                if g == e and rs >= 0 and re_ == p:  # only blanks since the run: extend it
+                    re_ = end
+                    continue
+                if rs >= 0:
+                    self._copy_run(sf, rs, re_, r_ws, r_nls)
+                rs, re_, r_ws = e, end, p != e
+                r_nls = text.count("\n", g, e) if g != e else 0
+                continue
             k = t.kind
-            if k == NL:
-                self._emit_nl(t)
-                return
-            if k == EOF:
-                return
             if k == ID and t.text in names:
+                if rs >= 0:
+                    self._copy_run(sf, rs, re_, r_ws, r_nls)
+                    rs = -1
                 if t.nls:
                     ctx.pend += t.nls
-                self._expand([t], lx, emit)
-            else:
-                emit(t)
-            t = lx.next()
+                buf: list[Tok] = []
+                self._expand([t], lx, buf)
+                self._emit_many(buf)
+            elif k == NL or k == EOF:
+                if rs >= 0:
+                    self._copy_run(sf, rs, re_, r_ws, r_nls)
+                if k == NL:
+                    self._emit_nl(t)
+                return
+            else:  # a token the run loop left to the lexer (unterminated literal, ...)
+                if rs >= 0:
+                    self._copy_run(sf, rs, re_, r_ws, r_nls)
+                rs, re_, r_ws, r_nls = t.off, t.off + len(t.text), t.ws, t.nls
+            t = None
 
-    # -- output ----------------------------------------------------------------------------
     def _check_size(self, sf, off):
         if self.n > self.max_out:
             self._err("X1519", f"preprocessed output too large (more than {self.max_out} "
@@ -853,80 +940,100 @@ class _Preprocessor:
             self._blank(sf, t.off, count - 1)
         self.last = "\n"
 
-    def _emit(self, t: Tok) -> None:
-        """Append one token: the separator it needs, and a map segment unless the current one
-        already maps it."""
-        chunks = self.chunks
-        text = t.text
-        o = t.exp
-        if o is None:  # spelled by the user: maps to its own characters
-            f, off = t.file, t.off
-            if self.xf is f:
-                xo = self.xo
-                if xo == off or (xo < off and not t.nls and not f.text[xo:off].strip(" \t")):
-                    if xo < off:
-                        chunks.append(f.text[xo:off])
-                    chunks.append(text)
-                    self.n += off - xo + len(text)
-                    self.xo = off + len(text)
-                    self.last = text[-1]
-                    if self.n > self.max_out:
-                        self._check_size(f, off)
-                    return
-            sep = self._sep(t)
+    def _copy_run(self, f: SourceFile, a: int, b: int, ws: bool, nls: int) -> None:
+        """Append user-written text f[a:b] (whole tokens) with the separator it needs; the
+        current segment goes on when only blanks lie between it and `a` in the source."""
+        text = f.text
+        xo = self.xo
+        if self.xf is f and xo <= a and not nls and (xo == a or not text[xo:a].strip(" \t")):
+            chunk = text[xo:b]
+        else:
+            if nls:
+                sep = "\n" * nls
+            elif ws or _glues(self.last, text[a]):
+                sep = " "
+            else:
+                sep = ""
             if sep:
-                chunks.append(sep)
+                self.chunks.append(sep)
                 self.n += len(sep)
-            self.map.add(Segment(self.n, f, off, False, self.ld, self.po))
-            chunks.append(text)
-            self.n += len(text)
-            self.xf, self.xo, self.seg = f, off + len(text), None
-        else:  # made by an expansion: maps to the invocation site
+            self.map.add(Segment(self.n, f, a, False, self.ld, self.po))
+            chunk = text[a:b]
+        self.chunks.append(chunk)
+        self.n += len(chunk)
+        self.last = chunk[-1]
+        self.xf, self.xo, self.seg = f, b, None
+        if self.n > self.max_out:
+            self._check_size(f, a)
+
+    def _emit_many(self, toks: list[Tok]) -> None:
+        """Append the tokens of one expansion.  Macro-made tokens map to their invocation site
+        (one fixed segment per run of tokens with the same origin); argument tokens the user
+        wrote map to themselves."""
+        chunks = self.chunks
+        i, n = 0, len(toks)
+        while i < n:
+            t = toks[i]
+            o = t.exp
+            text = t.text
+            i += 1
+            if o is None:
+                self._copy_run(t.file, t.off, t.off + len(text), t.ws, 0)
+                continue
             sep = None
             if self.xf is o.file and self.xo <= o.off:
-                # first token of an expansion right after copied text: keep the user's spacing
+                # first token after copied text: keep the user's spacing before the macro name
                 gap = o.file.text[self.xo:o.off]
                 if gap and not gap.strip(" \t"):
                     sep = gap
             if sep is None:
-                sep = self._sep(t)
+                sep = " " if t.ws or _glues(self.last, text[0]) else ""
             if sep:
                 chunks.append(sep)
                 self.n += len(sep)
             if self.seg is not o:
                 self.map.add(Segment(self.n, o.file, o.off, True, o.ld, o.po, o.chain))
                 self.seg = o
-            chunks.append(text)
-            self.n += len(text)
+            parts = [text]
+            last = text[-1]
+            wordish, pairs = _WORDISH, _GLUE_PAIRS
+            while i < n:
+                t = toks[i]
+                if t.exp is not o:
+                    break
+                x = t.text
+                if t.ws or (last in wordish and x[0] in wordish) or (last + x[0]) in pairs:
+                    parts.append(" ")
+                parts.append(x)
+                last = x[-1]
+                i += 1
+            s = "".join(parts)
+            chunks.append(s)
+            self.n += len(s)
+            self.last = last
             self.xf = None
-        self.last = text[-1]
         if self.n > self.max_out:
-            self._check_size(t.file, t.off)
-
-    def _sep(self, t: Tok) -> str:
-        if t.nls and t.exp is None:
-            return "\n" * t.nls
-        if t.ws or _glues(self.last, t.text[0]):
-            return " "
-        return ""
+            self._check_size(self.ctx.sf, self.ctx.lx.pos)
 
     # -- macro expansion (Prosser's algorithm) ---------------------------------------------
-    def _expand(self, stack: list[Tok], lx: _Lexer | None, out) -> None:
-        """Expand the tokens on `stack` (next token last) into `out`.  When a macro call needs
+    def _expand(self, stack: list[Tok], lx: _Lexer | None, out: list[Tok]) -> None:
+        """Expand the tokens on `stack` (next token last) onto `out`.  When a macro call needs
         more tokens than the stack holds they come from `lx` (None: an isolated list, e.g. a
         macro argument, where a call cannot reach beyond the list)."""
         macros = self.macros
+        names = self.mnames
+        emit = out.append
         while stack:
             t = stack.pop()
             if t.kind != ID:
-                out(t)
+                emit(t)
                 continue
             m = macros.get(t.text)
             if m is None or (t.hs is not None and t.text in t.hs):
-                out(t)
+                emit(t)
                 continue
             if m.builtin:
-                out(self._builtin(m, t))
+                emit(self._builtin(m, t))
                 continue
             if m.params is None:
                 hs = m.self_hs if t.hs is None else t.hs | m.self_hs
@@ -936,7 +1043,7 @@ class _Preprocessor:
                 body = self._subst(m, None, hs, o)
             else:
                 if not self._paren_follows(stack, lx):
-                    out(t)
+                    emit(t)
                     continue
                 o = self._origin(m, t)
                 args, rp = self._collect(m, t, stack, lx)
@@ -949,8 +1056,18 @@ class _Preprocessor:
                 body = self._subst(m, args, hs, o)
             if body:
                 body[0].ws = t.ws
-                body.reverse()
-                stack.extend(body)
+                # Rescanning can only start at a macro name: what comes before one goes out now.
+                i = 0
+                for x in body:
+                    if x.kind == ID and x.text in names:
+                        break
+                    i += 1
+                if i:
+                    out.extend(body[:i] if i < len(body) else body)
+                if i < len(body):
+                    rest = body[i:]
+                    rest.reverse()
+                    stack.extend(rest)
 
     def _origin(self, m: _Macro, t: Tok) -> _Origin | None:
         e = t.exp
@@ -1062,18 +1179,49 @@ class _Preprocessor:
         return args, u
 
     def _subst(self, m: _Macro, args, hs, o: _Origin) -> list[Tok]:
-        body = m.body
-        self.work_left -= len(body)
-        if m.plain:
-            out = [Tok(b.kind, b.text, b.ws, 0, b.file, b.off, o, hs) for b in body]
+        ops = m.ops
+        if ops is not None:
+            out: list[Tok] = []
+            expanded: dict[int, list[Tok]] = {}
+            # BLOCKs only in text expansion (an expanded argument is rescanned in a new
+            # context) and only before anything rescanning could expand or take as arguments
+            names = self.mnames
+            blocks = self.arg_depth == 0
+            for op in ops:
+                j = op[0]
+                if j is None:
+                    g = op[1]
+                    if blocks:
+                        if names.isdisjoint(op[3]):
+                            b = g[0]
+                            out.append(Tok(BLOCK, op[2], b.ws, 0, b.file, b.off, o, None))
+                            continue
+                        blocks = False
+                    out.extend([Tok(b.kind, b.text, b.ws, 0, b.file, b.off, o, hs) for b in g])
+                    continue
+                ex = expanded.get(j)
+                if ex is None:
+                    ex = expanded[j] = self._expand_list(args[j])
+                if ex:
+                    first = len(out)
+                    out.extend([Tok(x.kind, x.text, x.ws, 0, x.file, x.off, x.exp,
+                                    hs if x.hs is None or x.hs is hs else x.hs | hs) for x in ex])
+                    out[first].ws = op[1]
+                    if blocks:
+                        for x in ex:
+                            if x.kind == ID and x.text in names:
+                                blocks = False
+                                break
+            self.work_left -= len(out)
             if self.work_left < 0:
                 self._too_much(o)
             return out
+        body = m.body
         pindex = m.pindex
         funclike = m.params is not None
         va = len(m.params) - 1 if m.variadic else -1
-        expanded: dict[int, list[Tok]] = {}
-        out: list[Tok] = []
+        expanded = {}
+        out = []
         pm = False
 
         def raw(a):
@@ -1177,7 +1325,7 @@ class _Preprocessor:
                           f"{self.max_exp} levels)", self._loc(toks[0]))
                 return toks
             out: list[Tok] = []
-            self._expand(toks[::-1], None, out.append)
+            self._expand(toks[::-1], None, out)
             return out
         finally:
             self.arg_depth -= 1
@@ -1508,7 +1656,7 @@ class _Preprocessor:
                 gname = gm and (gm.group(1) or gm.group(2))
                 if gname and gname in self.macros:
                     break  # its guard stops the recursion: include it (it comes out empty)
-                chain = [s.path for _, s, _ in self.stack[i:]] + [sf.path]
+                chain = [f"'{s.path}'" for _, s, _ in self.stack[i:]] + [f"'{sf.path}'"]
                 notes = [Note(f"'{s.path}' included from here", loc)
                          for _, s, loc in self.stack[i:] if loc is not None]
                 self._err("X1505", "include cycle: " + " -> ".join(chain), at, notes)

@@ -1,0 +1,1868 @@
+"""The FX parser: text of a preprocessed unit -> typed AST (`fxc.syntax.ast`).
+
+Takes: a `Unit` (its `text`) and a `Diagnostics`.  Gives: an `ast.TranslationUnit`; syntax
+errors become X3000 diagnostics and the returned AST is then partial.  `parse` never raises
+for bad input.
+
+How it works
+------------
+* `grammar/fx.lark` is an LALR(1) grammar run by Lark with the contextual lexer.  It is loaded
+  once (lazily) from the checkout (`<repo>/grammar/fx.lark`) or, in an installed wheel, from the
+  `fxc.grammar` package data.
+* The AST is built *while parsing*: `_Builder` is passed to Lark as its inline transformer, so
+  each reduction directly returns an AST node (no parse tree is ever built).  The grammar keeps
+  all tokens (`keep_all_tokens=True`), so every callback sees its punctuation and keywords and
+  computes exact spans from token offsets.
+* `_PostLex` sits between the lexer and the parser.  It turns an IDENT into TYPE_NAME when the
+  identifier spells a built-in type (`fxc.types.builtin_type`, plus the SM4/SM5 object types
+  listed in `_EXTRA_TYPE_NAMES`) or a name declared earlier by `struct NAME` / `typedef ... NAME`
+  (scoped by braces).  Because Lark pulls tokens lazily, a struct declared on line 10 is a type
+  name on line 11.  An identifier right after `.` is always left an IDENT (`v.x`, `t.Sample`).
+  Hard keywords are forced back to keywords wherever they appear (`float return;` is an error,
+  not a variable named `return`); soft keywords (`linear`, `sample`, `point`, ...) are keywords
+  only where the grammar accepts them (the contextual lexer decides), identifiers elsewhere.
+* Binary operators are parsed as a flat chain and grouped by C precedence here (`_Builder.binary`).
+* Error recovery (`_Context.on_error`, Lark's `on_error` hook): a readable message from the set of
+  tokens the parser would have accepted; then either a one-token repair (insert a missing `;`,
+  `)`, `]` or `>` when that lets the offending token through) or panic mode: pop the parser
+  stack to the nearest declaration/statement/state list, shift the ERR terminal there, and
+  skip input up to the next `;` or the end of a balanced `{...}` block.  Errors within a few
+  tokens of the previous one are not reported (no cascades).  At end of file the missing
+  closers are inserted.  Unknown characters are reported and skipped.
+* Nesting limits: expressions deeper than `MAX_EXPR_DEPTH` and statements deeper than
+  `MAX_STMT_DEPTH` are replaced by a placeholder with an "expression nested too deeply" error,
+  so no later recursive pass (printer, checker, `==`) can hit Python's recursion limit.
+"""
+from __future__ import annotations
+
+import gc
+import re
+import threading
+from copy import copy
+from pathlib import Path
+
+from lark import Lark, Token, Transformer
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.lark import PostLex
+from lark.lexer import Lexer
+
+from ..diagnostics import Diagnostics
+from ..source import SourceFile, SourceMap, Span, Unit
+from ..types import builtin_type
+from . import ast as A
+
+__all__ = ["parse", "parse_text", "grammar_text", "MAX_EXPR_DEPTH", "MAX_STMT_DEPTH"]
+
+MAX_EXPR_DEPTH = 256
+MAX_STMT_DEPTH = 128
+
+# SM4/SM5 object types that `fxc.types.builtin_type` does not know (the checker reports them as
+# unsupported) but that must parse as types: `TriangleStream<GSOut> s`, `RWTexture2D<float4> t`.
+_EXTRA_TYPE_NAMES = frozenset("""
+    Buffer RWBuffer StructuredBuffer RWStructuredBuffer AppendStructuredBuffer
+    ConsumeStructuredBuffer ByteAddressBuffer RWByteAddressBuffer
+    RWTexture1D RWTexture1DArray RWTexture2D RWTexture2DArray RWTexture3D
+    Texture2DMSArray TextureCubeArray
+    PointStream LineStream TriangleStream InputPatch OutputPatch
+    HullShader DomainShader ComputeShader hullshader domainshader computeshader
+    SamplerComparisonState SamplerState
+""".split())
+
+# Keywords that are also common identifiers: only keywords where the grammar expects them.
+_SOFT_KEYWORDS = frozenset("linear centroid nointerpolation noperspective sample "
+                           "point line triangle lineadj triangleadj".split())
+
+_tnew = tuple.__new__
+
+
+def _span(a: int, b: int) -> Span:
+    return _tnew(Span, (a, b))
+
+
+def _start(x) -> int:
+    return x.start_pos if isinstance(x, Token) else x.span[0]
+
+
+def _end(x) -> int:
+    return x.end_pos if isinstance(x, Token) else x.span[1]
+
+
+# ============================================================================ grammar loading
+def grammar_text() -> str:
+    """The text of fx.lark: from the checkout if there is one, else from the installed package."""
+    here = Path(__file__).resolve().parent.parent.parent / "grammar" / "fx.lark"
+    if here.is_file():
+        return here.read_text(encoding="utf-8")
+    from importlib.resources import files
+
+    return (files("fxc.grammar") / "fx.lark").read_text(encoding="utf-8")
+
+
+# ============================================================================ post-lexer
+_BUILTIN_MEMO: dict[str, bool] = {}
+
+
+def _is_builtin_type_name(v: str) -> bool:
+    r = _BUILTIN_MEMO.get(v)
+    if r is None:
+        r = builtin_type(v) is not None or v in _EXTRA_TYPE_NAMES
+        if len(_BUILTIN_MEMO) > 100_000:
+            _BUILTIN_MEMO.clear()
+        _BUILTIN_MEMO[v] = r
+    return r
+
+
+class _Names:
+    """Per-parse state of the identifier classification shared by `_PostLex` and `_FxLexer`:
+    the declared type names (scoped by braces) and the struct/typedef declaration trackers."""
+
+    # effect codes of the tokens that matter for classification
+    STRUCT, TYPEDEF, LBRACE, RBRACE, SEMI, OPEN, CLOSE = range(1, 8)
+
+    def __init__(self, kw: dict, t: dict):
+        self.kw = kw  # hard keyword text -> terminal name
+        self.user: dict[str, int] = {}  # user type name -> number of live declarations
+        self.scopes: list[list[str]] = [[]]
+        self.prev: Token | None = None  # the last token classified (postlex path)
+        self.struct_pending = False  # the next identifier is a struct's name
+        self.typedef = False  # inside `typedef ... ;`
+        self.tdepth = 0  # bracket depth inside a typedef
+        self.pending = False  # struct_pending or a typedef name may come next
+        self.memo = _BUILTIN_MEMO
+        self.DOT = t["."]
+        effects = {kw["struct"]: self.STRUCT, kw["typedef"]: self.TYPEDEF,
+                   t["{"]: self.LBRACE, t["}"]: self.RBRACE, t[";"]: self.SEMI}
+        for p in "([<":
+            effects[t[p]] = self.OPEN
+        for p in ")]>":
+            effects[t[p]] = self.CLOSE
+        self.effects = effects
+
+    def declare(self, name: str) -> None:
+        self.user[name] = self.user.get(name, 0) + 1
+        self.scopes[-1].append(name)
+
+    def is_type(self, v: str) -> bool:
+        if v in self.user:
+            return True
+        r = self.memo.get(v)
+        return _is_builtin_type_name(v) if r is None else r
+
+    def pending_ident(self, v: str) -> str:
+        """The type of identifier `v` (not a keyword) while a struct or typedef name may come."""
+        if self.struct_pending:
+            self.struct_pending = False
+            self.pending = self.typedef and self.tdepth == 0
+            self.declare(v)
+            return "IDENT"
+        if self.is_type(v):
+            return "TYPE_NAME"
+        self.declare(v)  # the name a typedef declares
+        return "IDENT"
+
+    def effect(self, e: int) -> None:
+        if e == 1:
+            self.struct_pending = True
+        elif e == 2:
+            self.typedef = True
+            self.tdepth = 0
+        elif e == 3:
+            self.scopes.append([])
+        elif e == 4:
+            if len(self.scopes) > 1:
+                for name in self.scopes.pop():
+                    n = self.user.get(name, 0) - 1
+                    if n > 0:
+                        self.user[name] = n
+                    else:
+                        self.user.pop(name, None)
+        elif e == 5:
+            self.typedef = False
+        elif self.typedef:
+            self.tdepth += 1 if e == 6 else -1
+        self.pending = self.struct_pending or (self.typedef and self.tdepth == 0)
+
+    def classify(self, tok: Token) -> Token:
+        """Classify one token (the post-lexer path; `_FxLexer.lex` inlines the same logic)."""
+        prev = self.prev
+        self.prev = tok
+        ty = tok.type
+        if ty == "IDENT":
+            if prev is not None and prev.type == self.DOT:
+                return tok  # member / swizzle name: always an identifier
+            v = tok.value
+            k = self.kw.get(v)
+            if k is None:
+                if self.pending:
+                    tok.type = self.pending_ident(v)
+                elif self.is_type(v):
+                    tok.type = "TYPE_NAME"
+                return tok
+            tok.type = ty = k  # a hard keyword where the grammar did not expect one
+        if self.struct_pending:
+            self.struct_pending = False
+            self.pending = self.typedef and self.tdepth == 0
+        e = self.effects.get(ty)
+        if e is not None and (e < 5 or self.typedef):
+            self.effect(e)
+        return tok
+
+
+class _PostLex(PostLex):
+    always_accept = ("IDENT",)
+
+    def __init__(self):
+        self.names: _Names | None = None
+
+    def process(self, stream):
+        classify = self.names.classify
+        for tok in stream:
+            yield classify(tok)
+
+
+class _Tok(Token):
+    """A Lark token made cheaply (offsets only: spans never need line/column)."""
+
+    __slots__ = ()
+    line = column = end_line = end_column = None
+
+    def __new__(cls, type_, value, start, end):
+        self = str.__new__(cls, value)
+        self.type = type_
+        self.value = value
+        self.start_pos = start
+        self.end_pos = end
+        return self
+
+
+class _FxLexer(Lexer):
+    """The default lexer: one compiled regex over the grammar's own terminal patterns, made
+    contextual by consulting the LALR parser state, exactly like Lark's contextual lexer does:
+    a soft keyword is a keyword only where the state accepts it, a multi-character operator
+    the state does not accept is split (`>>` -> `>` `>`, `>=` -> `>` `=` after `<...`), and
+    `asm {...}` is one ASM_BLOCK token only where one is accepted.  Classification of
+    identifiers (TYPE_NAME, hard keywords) is shared with `_PostLex` (`_Names.classify`).
+
+    About 5x faster than Lark's lexers, which alone would cap the parser near 12k lines/s."""
+
+    __future_interface__ = 2
+
+    def __init__(self, conf):
+        by_name = {t.name: t for t in conf.terminals}
+        self.punct: dict[str, str] = {}
+        self.soft: dict[str, str] = {}
+        for t in conf.terminals:
+            if t.pattern.type == "str":
+                v = t.pattern.value
+                if v[:1].isalpha() or v[:1] == "_":
+                    if v in _SOFT_KEYWORDS:
+                        self.soft[v] = t.name
+                else:
+                    self.punct[v] = t.name
+
+        def rx(name):
+            return by_name[name].pattern.to_regexp()
+
+        ignore = "|".join(rx(n) for n in conf.ignore)
+        puncts = "|".join(re.escape(p) for p in sorted(self.punct, key=len, reverse=True))
+        self.rx = re.compile(
+            f"(?:{ignore})*(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
+            f"|(?P<S>{rx('STRING')})|(?P<P>{puncts})|(?P<B>[^ \\t\\f\\r\\n]))")
+        self.raw_rx = self.rx
+        self.asm_rx = re.compile(rx("ASM_BLOCK"))
+        self.names: _Names | None = None
+        self.ctx: _Context | None = None
+
+    def lex(self, lexer_state, parser_state):
+        text = lexer_state.text
+        text = getattr(text, "text", text)
+        lc = lexer_state.line_ctr
+        pos = lc.char_pos
+        match = self.rx.match
+        names = self.names
+        user = names.user
+        memo_get = names.memo.get
+        kw_get = names.kw.get
+        effects_get = names.effects.get
+        DOT = names.DOT
+        stack = parser_state.state_stack
+        states = parser_state.parse_conf.states
+        punct = self.punct
+        soft_get = self.soft.get
+        Tok = _Tok
+        new = str.__new__
+        prev_dot = False
+        while True:
+            m = match(text, pos)
+            if m is None:
+                lc.char_pos = len(text)
+                return
+            g = m.lastgroup
+            end = m.end()
+            v = m.group(g)
+            start = end - len(v)
+            if g == "I":
+                if prev_dot:
+                    ty = "IDENT"  # member / swizzle name
+                    prev_dot = False
+                else:
+                    ty = kw_get(v)
+                    if ty is not None:  # a hard keyword
+                        e = effects_get(ty)
+                        if names.struct_pending:
+                            names.struct_pending = False
+                            names.pending = names.typedef and names.tdepth == 0
+                        if e is not None:
+                            names.effect(e)
+                    elif names.pending:
+                        ty = names.pending_ident(v)
+                    elif v in user:
+                        ty = "TYPE_NAME"
+                    else:
+                        r = memo_get(v)
+                        if r is None:
+                            r = _is_builtin_type_name(v)
+                        if r:
+                            ty = "TYPE_NAME"
+                        else:
+                            ty = "IDENT"
+                            st = soft_get(v)
+                            if st is not None:
+                                if st in states[stack[-1]]:
+                                    ty = st
+                            elif (len(v) == 3 and v.lower() == "asm"
+                                  and "ASM_BLOCK" in states[stack[-1]]):
+                                m2 = self.asm_rx.match(text, start)
+                                if m2 is not None:
+                                    ty = "ASM_BLOCK"
+                                    v = m2.group()
+                                    end = m2.end()
+            elif g == "P":
+                ty = punct[v]
+                if len(v) > 1:
+                    acc = states[stack[-1]]
+                    if ty not in acc:  # split `>>`, `>=`, ... where only `>` fits
+                        for k in range(len(v) - 1, 0, -1):
+                            t2 = punct.get(v[:k])
+                            if t2 is not None and t2 in acc:
+                                v = v[:k]
+                                ty = t2
+                                end = start + k
+                                break
+                prev_dot = ty == DOT
+                if names.struct_pending:
+                    names.struct_pending = False
+                    names.pending = names.typedef and names.tdepth == 0
+                e = effects_get(ty)
+                if e is not None and (e < 5 or names.typedef):
+                    names.effect(e)
+            elif g == "F":
+                ty = "FLOAT"
+                prev_dot = False
+            elif g == "N":
+                ty = "INT"
+                prev_dot = False
+            elif g == "S":
+                ty = "STRING"
+                prev_dot = False
+            else:
+                pos = self.ctx.bad_character(start)
+                lc.char_pos = pos
+                if v != '"':
+                    continue
+                # an unterminated string: a STRING up to the end of the line
+                ty = "STRING"
+                v = text[start:pos]
+                end = pos
+                prev_dot = False
+            pos = end
+            lc.char_pos = end
+            t = new(Tok, v)
+            t.type = ty
+            t.value = v
+            t.start_pos = start
+            t.end_pos = end
+            yield t
+
+    def raw_next(self, lexer_state):
+        """The next token without a parser context (used while skipping after an error)."""
+        text = lexer_state.text
+        text = getattr(text, "text", text)
+        lc = lexer_state.line_ctr
+        while True:
+            m = self.rx.match(text, lc.char_pos)
+            if m is None:
+                lc.char_pos = len(text)
+                return None
+            g = m.lastgroup
+            end = m.end()
+            v = m.group(g)
+            start = end - len(v)
+            if g == "B":
+                lc.char_pos = self.ctx.bad_character(start)
+                continue
+            lc.char_pos = end
+            ty = {"I": "IDENT", "F": "FLOAT", "N": "INT", "S": "STRING"}.get(g) or self.punct[v]
+            return self.names.classify(_Tok(ty, v, start, end))
+
+
+# ============================================================================ AST builder
+class _Dims(list):
+    """The dimensions of `[2][]` (None for `[]`), with the source range they cover."""
+
+    __slots__ = ("start", "end")
+
+
+class _Anns(list):
+    __slots__ = ("start", "end")
+
+
+class _Attrs(list):
+    __slots__ = ("start", "end")
+
+
+class _Mods(list):
+    __slots__ = ("start",)
+
+
+class _Label:
+    __slots__ = ("expr", "span")
+
+    def __init__(self, expr, span):
+        self.expr = expr
+        self.span = span
+
+
+_PREC = {"||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6, "<": 7, ">": 7,
+         "<=": 7, ">=": 7, "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10}
+
+_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"', "'": "'", "a": "\a",
+            "b": "\b", "f": "\f", "v": "\v", "?": "?"}
+
+
+def _decode_string(lit: str) -> str:
+    body = lit[1:-1] if len(lit) > 1 and lit.endswith('"') else lit[1:]  # (unterminated)
+    if "\\" not in body:
+        return body
+    out = []
+    i, n = 0, len(body)
+    while i < n:
+        ch = body[i]
+        if ch != "\\" or i + 1 >= n:
+            out.append(ch)
+            i += 1
+            continue
+        e = body[i + 1]
+        if e in _ESCAPES:
+            out.append(_ESCAPES[e])
+            i += 2
+        elif e in "01234567":
+            j = i + 1
+            while j < n and j < i + 4 and body[j] in "01234567":
+                j += 1
+            out.append(chr(int(body[i + 1:j], 8)))
+            i = j
+        elif e == "x":
+            j = i + 2
+            while j < n and j < i + 4 and body[j] in "0123456789abcdefABCDEF":
+                j += 1
+            out.append(chr(int(body[i + 2:j], 16)) if j > i + 2 else "x")
+            i = j
+        else:
+            out.append(e)
+            i += 2
+    return "".join(out)
+
+
+def _int_value(text: str) -> tuple[int, str]:
+    body = text.rstrip("uUlL")
+    sfx = text[len(body):].lower()
+    suffix = ("u" if "u" in sfx else "") + ("l" if "l" in sfx else "")
+    if suffix == "lu":
+        suffix = "ul"
+    if body[:2] in ("0x", "0X"):
+        return int(body[2:], 16), _norm_int_suffix(sfx)
+    if len(body) > 1 and body[0] == "0" and all(c in "01234567" for c in body):
+        return int(body, 8), _norm_int_suffix(sfx)
+    return int(body, 10), _norm_int_suffix(sfx)
+
+
+def _norm_int_suffix(sfx: str) -> str:
+    if not sfx:
+        return ""
+    return ("u" if "u" in sfx else "") + ("l" if "l" in sfx else "")
+
+
+def _float_value(text: str) -> tuple[float, str]:
+    low = text.lower()
+    if low.endswith("lf"):
+        return float(text[:-2]), "lf"
+    if low[-1] in "fhl":
+        return float(text[:-1]), low[-1]
+    return float(text), ""
+
+
+class _Builder(Transformer):
+    """Inline transformer: one method per grammar rule/alias, each returns an AST node."""
+
+    def __init__(self):
+        super().__init__(visit_tokens=False)
+        self.ctx: _Context | None = None
+
+    # ----------------------------------------------------------------- depth limiting
+    def _too_deep(self, node, what="expression"):
+        ctx = self.ctx
+        sp = node.span
+        last = ctx.deep_span
+        if last is None or not (sp[0] <= last[0] and last[1] <= sp[1]):
+            ctx.diags.error("X3000", f"syntax error: {what} nested too deeply", at=sp)
+        ctx.deep_span = sp
+        if what == "statement":
+            return A.Block([], span=sp)
+        return A.Name("<error>", span=sp)
+
+    def _expr(self, node, *kids):
+        d = 1
+        for k in kids:
+            kd = k.__dict__.get("_d", 1)
+            if kd > d:
+                d = kd
+        d += 1
+        if d > MAX_EXPR_DEPTH:
+            return self._too_deep(node)
+        node._d = d
+        return node
+
+    def _exprs(self, node, kids):
+        d = 1
+        for k in kids:
+            kd = k.__dict__.get("_d", 1)
+            if kd > d:
+                d = kd
+        d += 1
+        if d > MAX_EXPR_DEPTH:
+            return self._too_deep(node)
+        node._d = d
+        return node
+
+    def _stmt(self, node, *kids):
+        d = 1
+        for k in kids:
+            if k is not None:
+                kd = k.__dict__.get("_sd", 1)
+                if kd > d:
+                    d = kd
+        d += 1
+        if d > MAX_STMT_DEPTH:
+            return self._too_deep(node, "statement")
+        node._sd = d
+        return node
+
+    # ----------------------------------------------------------------- the file
+    def start(self, c):
+        return A.TranslationUnit(c[0], span=_span(0, len(self.ctx.text)))
+
+    def decls_empty(self, c):
+        return self.ctx.decls
+
+    def decls_more(self, c):
+        lst = c[0]
+        if c[1] is not None:
+            lst.append(c[1])
+        return lst
+
+    def empty_decl(self, c):
+        return None
+
+    def error_item(self, c):
+        return None
+
+    # ----------------------------------------------------------------- types
+    def type_simple(self, c):
+        t = c[0]
+        return A.TypeRef(t.value, span=_tnew(Span, (t.start_pos, t.end_pos)))
+
+    def type_template(self, c):
+        t = c[0]
+        return A.TypeRef(t.value, tuple(c[2]), span=_span(t.start_pos, c[3].end_pos))
+
+    def type_unsigned(self, c):
+        return A.TypeRef("unsigned " + c[1].value, span=_span(c[0].start_pos, c[1].end_pos))
+
+    def type_args(self, c):
+        a = c[-1]
+        if isinstance(a, A.IntLiteral):
+            a = a.value
+        if len(c) == 1:
+            return [a]
+        c[0].append(a)
+        return c[0]
+
+    # ----------------------------------------------------------------- modifiers
+    def modifier(self, c):
+        return c[0]
+
+    field_modifier = modifier
+    param_modifier = modifier
+
+    def modifiers(self, c):
+        m = _Mods(t.value for t in c)
+        m.start = c[0].start_pos
+        return m
+
+    # ----------------------------------------------------------------- declarations
+    def var_decl(self, c):
+        if len(c) == 3:
+            t, decls, semi = c
+            return A.VarDecl([], t, decls, span=_span(t.span[0], semi.end_pos))
+        mods, t, decls, semi = c
+        return A.VarDecl(list(mods), t, decls, span=_span(mods.start, semi.end_pos))
+
+    def declarators(self, c):
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[2])
+        return c[0]
+
+    def declarator(self, c):
+        name = c[0]
+        d = A.Declarator(name.value)
+        end = name.end_pos
+        i, n = 1, len(c)
+        while i < n:
+            x = c[i]
+            tx = type(x)
+            if tx is _Dims:
+                d.array_dims = list(x)
+                end = x.end
+            elif tx is list:  # decl_posts
+                for kind, val, e in x:
+                    if kind == 0:
+                        d.semantic = val
+                    elif kind == 1:
+                        d.register = val
+                    else:
+                        d.packoffset = val
+                    end = e
+            elif tx is _Anns:
+                d.annotations = list(x)
+                end = x.end
+            else:  # '=' initializer
+                init = c[i + 1]
+                d.init = init
+                end = init.span[1]
+                i += 1
+            i += 1
+        d.span = _span(name.start_pos, end)
+        return d
+
+    def array_dims(self, c):
+        d = _Dims(x[0] for x in c)
+        d.start = c[0][1]
+        d.end = c[-1][2]
+        return d
+
+    def array_dim(self, c):
+        return (c[1], c[0].start_pos, c[2].end_pos)
+
+    def array_dim_unsized(self, c):
+        return (None, c[0].start_pos, c[1].end_pos)
+
+    def decl_posts(self, c):
+        return list(c)
+
+    def post_semantic(self, c):
+        return (0, c[1].value, c[1].end_pos)
+
+    def post_register(self, c):
+        return (1, c[1], c[1].span[1])
+
+    def post_packoffset(self, c):
+        text = "".join(t.value for t in c[3:-1])
+        return (2, text, c[-1].end_pos)
+
+    def register(self, c):
+        if len(c) == 4:
+            return A.Register(None, c[2], span=_span(c[0].start_pos, c[3].end_pos))
+        return A.Register(c[2].value, c[4], span=_span(c[0].start_pos, c[5].end_pos))
+
+    def reg_slot(self, c):
+        return "".join(t.value for t in c)
+
+    def asm_block(self, c):
+        t = c[0]
+        sp = _span(t.start_pos, t.end_pos)
+        self.ctx.diags.error("X3000", "syntax error: asm blocks are not supported "
+                             "(compile the shader from HLSL instead)", at=sp)
+        return A.NullShader(span=sp)
+
+    def init_list(self, c):
+        items = c[1] if len(c) > 2 else []
+        node = A.InitList(items, span=_span(c[0].start_pos, c[-1].end_pos))
+        return self._exprs(node, items) if items else node
+
+    def init_items(self, c):
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[2])
+        return c[0]
+
+    def list_empty(self, c):
+        return []
+
+    def list_more(self, c):
+        lst = c[0]
+        if c[1] is not None:
+            lst.append(c[1])
+        return lst
+
+    def sampler_state(self, c):
+        states = c[2]
+        return A.SamplerStateBlock(states, span=_span(c[0].start_pos, c[-1].end_pos))
+
+    # ----------------------------------------------------------------- annotations
+    def annotations(self, c):
+        a = _Anns(c[1])
+        a.start = c[0].start_pos
+        a.end = c[-1].end_pos
+        return a
+
+    def annotation(self, c):
+        t = c[0]
+        dims = list(c[2]) if len(c) == 6 else []
+        value = c[-2]
+        return A.Annotation(t, c[1].value, value, dims, span=_span(t.span[0], c[-1].end_pos))
+
+    # ----------------------------------------------------------------- structs, typedefs
+    def struct_decl(self, c):
+        fields = []
+        for f in c[3]:
+            fields.extend(f)
+        return A.StructDecl(c[1].value, fields, span=_span(c[0].start_pos, c[-1].end_pos))
+
+    def struct_field(self, c):
+        mods = []
+        i = 0
+        while isinstance(c[i], Token):
+            mods.append(c[i].value)
+            i += 1
+        t = c[i]
+        start = c[0].start_pos if mods else t.span[0]
+        out = []
+        for fd in c[i + 1:-1]:
+            if isinstance(fd, Token):
+                continue
+            name, dims, sem, end = fd
+            out.append(A.StructField(list(mods), t, name, dims, sem, span=_span(start, end)))
+        return out
+
+    def field_declarator(self, c):
+        name = c[0]
+        dims = []
+        sem = None
+        end = name.end_pos
+        for x in c[1:]:
+            if type(x) is _Dims:
+                dims = list(x)
+                end = x.end
+            elif x.type != "COLON":
+                sem = x.value
+                end = x.end_pos
+        return (name.value, dims, sem, end)
+
+    def typedef_decl(self, c):
+        mods = []
+        i = 1
+        if isinstance(c[1], Token):
+            mods.append(c[1].value)
+            i = 2
+        t = c[i]
+        names = [x for x in c[i + 1:-1] if not isinstance(x, Token)]
+        return A.Typedef(mods, t, names, span=_span(c[0].start_pos, c[-1].end_pos))
+
+    def typedef_name(self, c):
+        return (c[0].value, list(c[1]) if len(c) > 1 else [])
+
+    # ----------------------------------------------------------------- cbuffers
+    def buffer_decl(self, c):
+        kind = c[0].value
+        name = c[1].value
+        reg = None
+        anns = []
+        i = 2
+        while True:
+            x = c[i]
+            if isinstance(x, A.Register):
+                reg = x
+            elif type(x) is _Anns:
+                anns = list(x)
+            elif x.type == "LBRACE":
+                break
+            i += 1
+        members = c[i + 1]
+        return A.BufferDecl(kind, name, reg, members, anns,
+                            span=_span(c[0].start_pos, c[-1].end_pos))
+
+    # ----------------------------------------------------------------- functions
+    def function_def(self, c):
+        i = 0
+        attrs = []
+        mods = []
+        start = None
+        x = c[0]
+        if type(x) is _Attrs:
+            attrs = list(x)
+            start = x.start
+            i += 1
+            x = c[i]
+        if type(x) is _Mods:
+            mods = list(x)
+            if start is None:
+                start = x.start
+            i += 1
+        rtype = c[i]
+        if start is None:
+            start = rtype.span[0]
+        name = c[i + 1]
+        i += 3  # type, name, '('
+        params = []
+        if type(c[i]) is list:
+            params = c[i]
+            i += 1
+        i += 1  # ')'
+        sem = None
+        if isinstance(c[i], Token) and c[i].type == "COLON":
+            sem = c[i + 1].value
+            i += 2
+        last = c[i]
+        body = last if isinstance(last, A.Block) else None
+        if (len(params) == 1 and params[0].name == "" and params[0].type.name == "void"
+                and not params[0].type.args and not params[0].array_dims
+                and not params[0].modifiers):
+            params = []
+        return A.FunctionDecl(mods, rtype, name.value, params, sem, body, attrs,
+                              name_span=_span(name.start_pos, name.end_pos),
+                              span=_span(start, _end(last)))
+
+    def params(self, c):
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[2])
+        return c[0]
+
+    def param(self, c):
+        mods = []
+        i = 0
+        while isinstance(c[i], Token):
+            mods.append(c[i].value)
+            i += 1
+        t = c[i]
+        start = c[0].start_pos if mods else t.span[0]
+        end = t.span[1]
+        p = A.Param(mods, t, "")
+        i += 1
+        n = len(c)
+        while i < n:
+            x = c[i]
+            if type(x) is _Dims:
+                p.array_dims = list(x)
+                end = x.end
+            elif isinstance(x, Token):
+                if x.type == "IDENT":
+                    p.name = x.value
+                    end = x.end_pos
+                elif x.type == "COLON":
+                    p.semantic = c[i + 1].value
+                    end = c[i + 1].end_pos
+                    i += 1
+                else:  # '='
+                    p.default = c[i + 1]
+                    end = p.default.span[1]
+                    i += 1
+            i += 1
+        p.span = _span(start, end)
+        return p
+
+    def attributes(self, c):
+        a = _Attrs(c)
+        a.start = c[0].span[0]
+        a.end = c[-1].span[1]
+        return a
+
+    def attribute(self, c):
+        args = c[3] if len(c) == 6 else []
+        return A.Attribute(c[1].value, args, span=_span(c[0].start_pos, c[-1].end_pos))
+
+    # ----------------------------------------------------------------- statements
+    def block(self, c):
+        stmts = c[1]
+        node = A.Block(stmts, span=_span(c[0].start_pos, c[-1].end_pos))
+        return self._stmt(node, *stmts) if stmts else node
+
+    def decl_stmt(self, c):
+        d = c[0]
+        return A.DeclStmt(d, span=d.span)
+
+    def expr_stmt(self, c):
+        e = c[0]
+        return A.ExprStmt(e, span=_span(e.span[0], c[1].end_pos))
+
+    def empty_stmt(self, c):
+        t = c[0]
+        return A.ExprStmt(None, span=_span(t.start_pos, t.end_pos))
+
+    def if_stmt(self, c):
+        otherwise = c[6] if len(c) == 7 else None
+        node = A.If(c[2], c[4], otherwise, span=_span(c[0].start_pos, _end(c[-1])))
+        return self._stmt(node, c[4], otherwise)
+
+    def for_stmt(self, c):
+        init = c[2]
+        i = 3
+        cond = step = None
+        if not isinstance(c[i], Token):
+            cond = c[i]
+            i += 1
+        i += 1  # ';'
+        if not isinstance(c[i], Token):
+            step = c[i]
+            i += 1
+        body = c[-1]
+        node = A.For(init, cond, step, body, span=_span(c[0].start_pos, _end(body)))
+        return self._stmt(node, body)
+
+    def while_stmt(self, c):
+        body = c[4]
+        node = A.While(c[2], body, span=_span(c[0].start_pos, _end(body)))
+        return self._stmt(node, body)
+
+    def do_stmt(self, c):
+        body = c[1]
+        node = A.DoWhile(body, c[4], span=_span(c[0].start_pos, c[-1].end_pos))
+        return self._stmt(node, body)
+
+    def switch_stmt(self, c):
+        cases: list[A.Case] = []
+        cur = None
+        for it in c[5]:
+            if type(it) is _Label:
+                if cur is None or cur.body:
+                    cur = A.Case([it.expr], [], span=it.span)
+                    cases.append(cur)
+                else:
+                    cur.labels.append(it.expr)
+                    cur.span = _span(cur.span[0], it.span[1])
+            elif cur is None:
+                self.ctx.diags.error("X3000", "syntax error: statement before the first "
+                                     "'case' label of a switch", at=it.span)
+            else:
+                cur.body.append(it)
+                cur.span = _span(cur.span[0], it.span[1])
+        node = A.Switch(c[2], cases, span=_span(c[0].start_pos, c[-1].end_pos))
+        return self._stmt(node, *[s for k in cases for s in k.body])
+
+    def case_label(self, c):
+        return _Label(c[1], _span(c[0].start_pos, c[2].end_pos))
+
+    def default_label(self, c):
+        return _Label(None, _span(c[0].start_pos, c[1].end_pos))
+
+    def attributed(self, c):
+        attrs, stmt = c
+        stmt.attributes = list(attrs)
+        stmt.span = _span(attrs.start, stmt.span[1])
+        return stmt
+
+    def return_stmt(self, c):
+        value = c[1] if len(c) == 3 else None
+        return A.Return(value, span=_span(c[0].start_pos, c[-1].end_pos))
+
+    def break_stmt(self, c):
+        return A.Break(span=_span(c[0].start_pos, c[1].end_pos))
+
+    def continue_stmt(self, c):
+        return A.Continue(span=_span(c[0].start_pos, c[1].end_pos))
+
+    def discard_stmt(self, c):
+        return A.Discard(span=_span(c[0].start_pos, c[1].end_pos))
+
+    def asm_stmt(self, c):
+        self.asm_block(c)
+        return None
+
+    # ----------------------------------------------------------------- expressions
+    def seq_start(self, c):
+        a, b = c[0], c[2]
+        return self._expr(A.Sequence([a, b], span=_span(a.span[0], b.span[1])), a, b)
+
+    def seq_more(self, c):
+        s, b = c[0], c[2]
+        if not isinstance(s, A.Sequence):  # replaced by a depth placeholder
+            return s
+        s.items.append(b)
+        s.span = _span(s.span[0], b.span[1])
+        return self._expr(s, s, b)
+
+    def assignment(self, c):
+        t, op, v = c
+        return self._expr(A.Assign(op.value, t, v, span=_span(t.span[0], v.span[1])), t, v)
+
+    def conditional(self, c):
+        a, b, e = c[0], c[2], c[4]
+        return self._expr(A.Conditional(a, b, e, span=_span(a.span[0], e.span[1])), a, b, e)
+
+    def conditional_chain(self, c):
+        a, b, e = self.binary([c[0]]), c[2], c[4]
+        return self._expr(A.Conditional(a, b, e, span=_span(a.span[0], e.span[1])), a, b, e)
+
+    def chain_start(self, c):
+        return c
+
+    def chain_more(self, c):
+        lst = c[0]
+        lst.append(c[1])
+        lst.append(c[2])
+        return lst
+
+    def _bin(self, op, l, r):
+        node = A.Binary(op, l, r, span=_tnew(Span, (l.span[0], r.span[1])))
+        ld = l.__dict__.get("_d", 1)
+        rd = r.__dict__.get("_d", 1)
+        d = (ld if ld > rd else rd) + 1
+        if d > MAX_EXPR_DEPTH:
+            return self._too_deep(node)
+        node._d = d
+        return node
+
+    def binary(self, c):
+        items = c[0]
+        if len(items) == 3:
+            return self._bin(items[1].value, items[0], items[2])
+        prec = _PREC
+        out = [items[0]]
+        ops: list = []
+        for i in range(1, len(items), 2):
+            op = items[i].value
+            p = prec[op]
+            while ops and ops[-1][0] >= p:
+                o = ops.pop()[1]
+                r = out.pop()
+                out[-1] = self._bin(o, out[-1], r)
+            ops.append((p, op))
+            out.append(items[i + 1])
+        while ops:
+            o = ops.pop()[1]
+            r = out.pop()
+            out[-1] = self._bin(o, out[-1], r)
+        return out[0]
+
+    def prefix(self, c):
+        op, e = c
+        return self._expr(A.Unary(op.value, e, span=_span(op.start_pos, e.span[1])), e)
+
+    def cast(self, c):
+        t = c[1]
+        e = c[-1]
+        dims = list(c[2]) if len(c) == 5 else []
+        node = A.Cast(t, e, dims, span=_span(c[0].start_pos, e.span[1]))
+        return self._expr(node, e)
+
+    def index(self, c):
+        o, i = c[0], c[2]
+        return self._expr(A.Index(o, i, span=_span(o.span[0], c[3].end_pos)), o, i)
+
+    def member(self, c):
+        o = c[0]
+        return self._expr(A.Member(o, c[2].value, span=_tnew(Span, (o.span[0], c[2].end_pos))), o)
+
+    def method_call(self, c):
+        o = c[0]
+        args = c[4] if len(c) == 6 else []
+        node = A.MethodCall(o, c[2].value, args, span=_span(o.span[0], c[-1].end_pos))
+        return self._exprs(node, [o, *args])
+
+    def postfix_op(self, c):
+        e, op = c
+        return self._expr(A.Postfix(op.value, e, span=_span(e.span[0], op.end_pos)), e)
+
+    def name(self, c):
+        t = c[0]
+        return A.Name(t.value, span=_tnew(Span, (t.start_pos, t.end_pos)))
+
+    def int_lit(self, c):
+        t = c[0]
+        v, sfx = _int_value(t.value)
+        return A.IntLiteral(v, sfx, t.value, span=_tnew(Span, (t.start_pos, t.end_pos)))
+
+    def float_lit(self, c):
+        t = c[0]
+        v, sfx = _float_value(t.value)
+        return A.FloatLiteral(v, sfx, t.value, span=_tnew(Span, (t.start_pos, t.end_pos)))
+
+    def true_lit(self, c):
+        t = c[0]
+        return A.BoolLiteral(True, span=_span(t.start_pos, t.end_pos))
+
+    def false_lit(self, c):
+        t = c[0]
+        return A.BoolLiteral(False, span=_span(t.start_pos, t.end_pos))
+
+    def null(self, c):
+        t = c[0]
+        return A.NullShader(span=_span(t.start_pos, t.end_pos))
+
+    def string_lit(self, c):
+        t = c[-1]
+        text = _decode_string(t.value)
+        sp = _span(t.start_pos, t.end_pos)
+        if len(c) == 1:
+            return A.StringLiteral(text, [(text, sp)], span=sp)
+        s = c[0]
+        s.value += text
+        s.parts.append((text, sp))
+        s.span = _span(s.span[0], t.end_pos)
+        return s
+
+    def paren(self, c):
+        e = c[1]
+        e.span = _span(c[0].start_pos, c[2].end_pos)
+        return e
+
+    def args(self, c):
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[2])
+        return c[0]
+
+    def call(self, c):
+        t = c[0]
+        args = c[2] if len(c) == 4 else []
+        sp = _span(t.start_pos, c[-1].end_pos)
+        tsp = _span(t.start_pos, t.end_pos)
+        if t.value == "CompileShader":
+            if (len(args) == 2 and isinstance(args[0], A.Name) and isinstance(args[1], A.Call)):
+                entry = args[1]
+                node = A.Compile(args[0].name, entry.callee, entry.args, True,
+                                 entry_span=entry.callee_span, span=sp)
+                return self._exprs(node, entry.args)
+            self.ctx.diags.error("X3000", "syntax error: CompileShader expects "
+                                 "(profile, entry(arguments))", at=sp)
+        node = A.Call(t.value, args, callee_span=tsp, span=sp)
+        return self._exprs(node, args) if args else node
+
+    def constructor(self, c):
+        t = c[0]
+        args = c[2] if len(c) == 4 else []
+        node = A.Constructor(t, args, span=_span(t.span[0], c[-1].end_pos))
+        return self._exprs(node, args) if args else node
+
+    def compile(self, c):
+        entry = c[2]
+        args = c[4] if len(c) == 6 else []
+        node = A.Compile(c[1].value, entry.value, args, False,
+                         entry_span=_span(entry.start_pos, entry.end_pos),
+                         span=_span(c[0].start_pos, c[-1].end_pos))
+        return self._exprs(node, args) if args else node
+
+    def texture_ref(self, c):
+        return A.TextureRef(c[1].value, span=_span(c[0].start_pos, c[2].end_pos))
+
+    # ----------------------------------------------------------------- effect states
+    def state_assign(self, c):
+        name = c[0]
+        if len(c) == 4:
+            return A.StateAssign(name.value, c[2], None,
+                                 span=_span(name.start_pos, c[3].end_pos))
+        return A.StateAssign(name.value, c[5], c[2], span=_span(name.start_pos, c[6].end_pos))
+
+    def state_call(self, c):
+        args = c[2] if len(c) == 5 else []
+        return A.StateCall(c[0].value, args, span=_span(c[0].start_pos, c[-1].end_pos))
+
+    def state_object(self, c):
+        t = c[0]
+        name = c[1]
+        dims = []
+        anns = []
+        i = 2
+        while not isinstance(c[i], Token):
+            x = c[i]
+            if type(x) is _Dims:
+                dims = list(x)
+            else:
+                anns = list(x)
+            i += 1
+        states = c[i + 1]
+        return A.StateObjectDecl(t.name, name.value, states, dims, anns,
+                                 span=_span(t.span[0], c[-1].end_pos))
+
+    def technique(self, c):
+        kw = c[0]
+        name = None
+        anns = []
+        i = 1
+        while True:
+            x = c[i]
+            if type(x) is _Anns:
+                anns = list(x)
+            elif x.type == "IDENT":
+                name = x.value
+            else:
+                break
+            i += 1
+        passes = c[i + 1]
+        return A.Technique(kw.value, name, anns, passes, span=_span(kw.start_pos, c[-1].end_pos))
+
+    def pass_(self, c):
+        name = None
+        anns = []
+        i = 1
+        while True:
+            x = c[i]
+            if type(x) is _Anns:
+                anns = list(x)
+            elif x.type == "IDENT":
+                name = x.value
+            else:
+                break
+            i += 1
+        states = c[i + 1]
+        return A.Pass(name, anns, states, span=_span(c[0].start_pos, c[-1].end_pos))
+
+
+# `pass` is a Python keyword: the grammar rule `pass` is served by `pass_`.
+setattr(_Builder, "pass", _Builder.pass_)
+
+
+# ============================================================================ error recovery
+_CLOSERS_TO_INSERT = ("SEMICOLON", "RPAR", "RSQB", "MORETHAN")
+_EOF_CLOSERS = ("SEMICOLON", "RPAR", "RSQB", "MORETHAN", "RBRACE")
+_SUPPRESS_WINDOW = 3  # errors this many tokens after a recovery are not reported
+_MAX_RECOVERIES = 1000
+
+_CONTEXT_PHRASES = {
+    "var_decl": "declaration", "declarator": "declaration", "struct_field": "struct member",
+    "struct_decl": "struct definition", "typedef_decl": "typedef",
+    "expr_stmt": "expression", "return_stmt": "return statement",
+    "break_stmt": "'break'", "continue_stmt": "'continue'", "discard_stmt": "'discard'",
+    "do_stmt": "do-while loop", "state_assign": "state assignment",
+    "state_call": "state call", "annotation": "annotation",
+    "function_def": "function declaration",
+}
+
+_PREV_IDENT_RX = re.compile(r"(?:([;{}])|^)\s*([A-Za-z_][A-Za-z0-9_]*)\s*$")
+
+_TOKEN_WORDS = {"IDENT": "identifier", "TYPE_NAME": "type name", "INT": "number",
+                "FLOAT": "number", "STRING": "string", "$END": "end of file"}
+
+
+class _Context:
+    """Everything one parse needs besides the (shared, stateless) Lark machinery."""
+
+    def __init__(self, text: str, diags: Diagnostics, P: "_Parser"):
+        self.text = text
+        self.diags = diags
+        self.P = P
+        self.decls: list = []
+        self.names = _Names(P.keywords, P.punct)
+        self.deep_span = None
+        self.resume_pos = -1  # where the input resumed after the last recovery
+        self.recoveries = 0
+        self.last_char_error = -2
+
+    # ------------------------------------------------------------------ helpers
+    def _nocb(self, ps):
+        st = ps.copy(deepcopy_values=False) if hasattr(ps, "copy") else copy(ps)
+        conf = copy(ps.parse_conf)
+        conf.callbacks = {}
+        st.parse_conf = conf
+        return st
+
+    def _feeds(self, ps, types, record=None) -> bool:
+        """Would the parser accept these token types from state `ps`? (Tried on a copy.)"""
+        st = self._nocb(ps)
+        try:
+            for i, ty in enumerate(types):
+                if record is not None and i == len(types) - 1:
+                    st.parse_conf.callbacks = self.P.recorder(record)
+                st.feed_token(Token(ty, ""), ty == "$END")
+            return True
+        except UnexpectedToken:
+            return False
+        except Exception:
+            return False
+
+    def _accepts(self, ps) -> set:
+        states = ps.parse_conf.states
+        out = set()
+        for ty in states[ps.position]:
+            if ty.isupper() and self._feeds(ps, [ty]):
+                out.add(ty)
+        return out
+
+    def _report(self, msg: str, a: int, b: int) -> None:
+        self.diags.error("X3000", "syntax error: " + msg, at=_span(a, max(b, a + 1)))
+
+    def _suppressed(self, tok) -> bool:
+        """Is `tok` within a few tokens of where the last recovery resumed?"""
+        if self.resume_pos < 0:
+            return False
+        end = len(self.text) if tok.type == "$END" else tok.start_pos
+        if end < self.resume_pos:
+            return True
+        n = 0
+        for _ in self.P.scanner.rx.finditer(self.text, self.resume_pos, end):
+            n += 1
+            if n >= _SUPPRESS_WINDOW:
+                return False
+        return True
+
+    def _last_token_span(self, ps) -> tuple[int, int]:
+        """The last token the parser has consumed (for messages at the end of the file)."""
+        rx = self.P.scanner.rx
+        for v in reversed(ps.value_stack):
+            if isinstance(v, list) and v:
+                v = v[-1]
+            if isinstance(v, Token):
+                if v.end_pos > v.start_pos:
+                    return v.start_pos, v.end_pos
+                continue
+            sp = getattr(v, "span", None)
+            if isinstance(sp, tuple) and sp[1] > sp[0]:
+                last = None
+                for m in rx.finditer(self.text, sp[0], sp[1]):
+                    last = m
+                if last is not None and last.lastgroup:
+                    return last.start(last.lastgroup), last.end()
+                return sp[1] - 1, sp[1]
+        n = len(self.text)
+        return max(0, n - 1), n
+
+    def _show(self, tok) -> str:
+        if tok.type == "$END":
+            return "end of file"
+        v = str(tok.value)
+        if len(v) > 40:
+            v = v[:37] + "..."
+        return f"'{v}'"
+
+    # ------------------------------------------------------------------ the message
+    def _message(self, ps, tok) -> tuple[str, int, int]:
+        a, b = tok.start_pos, tok.end_pos
+        if tok.type == "$END":
+            a, b = self._last_token_span(ps)
+            return "unexpected end of file", a, b
+        E = self._accepts(ps)
+        P = self.P
+        n = self.names
+        if tok.type == "IDENT" and "TYPE_NAME" in E and "IDENT" not in E:
+            return f"unknown type '{tok.value}'", a, b
+        if "ERR" in E:  # between two declarations / statements / states
+            return f"unexpected token {self._show(tok)}", a, b
+        if tok.type == "IDENT":  # `Foo x` at the start of a statement: Foo is no type
+            lo = max(0, a - 200)
+            m = _PREV_IDENT_RX.search(self.text[lo:a])
+            if m is not None and (m.group(1) or lo == 0):
+                w = m.group(2)
+                if w not in P.keywords and not n.is_type(w):
+                    return f"unknown type '{w}'", lo + m.start(2), lo + m.end(2)
+        if tok.type in P.keyword_types and "IDENT" in E:
+            return f"expected identifier ('{tok.value}' is a reserved word)", a, b
+        expr_start = {"IDENT", "INT", "LPAR"} <= E
+        if "SEMICOLON" in E:
+            if expr_start:
+                return "expected expression or ';'", a, b
+            ctx = self._semicolon_context(ps, tok)
+            return ("expected ';'" + (f" after {ctx}" if ctx else "")), a, b
+        if expr_start and "RBRACE" not in E:
+            return "expected expression", a, b
+        operators = "PLUS" in E  # an expression could go on: `<` `>` are operators then
+        for ty in ("RPAR", "RSQB", "COLON", "MORETHAN", "EQUAL", "LBRACE", "LPAR"):
+            if ty in E and not (operators and ty == "MORETHAN"):
+                return f"expected '{P.term_text[ty]}'", a, b
+        if E and E <= {"IDENT", "TYPE_NAME"}:
+            if tok.type in P.keyword_types:
+                return f"expected identifier ('{tok.value}' is a reserved word)", a, b
+            return "expected identifier", a, b
+        if E == {"TYPE_NAME"} or (E and E <= P.type_starters):
+            return "expected type", a, b
+        return f"unexpected token {self._show(tok)}", a, b
+
+    def _semicolon_context(self, ps, tok) -> str | None:
+        after = self._nocb(ps)
+        try:
+            after.feed_token(Token("SEMICOLON", ";"))
+        except Exception:
+            return None
+        for la in (tok.type, "RBRACE", "$END", "IDENT", "TYPE_NAME"):
+            rec: list = []
+            if self._feeds(after, [la], record=rec):
+                for name in rec:
+                    if name in _CONTEXT_PHRASES:
+                        return _CONTEXT_PHRASES[name]
+                return None
+        return None
+
+    # ------------------------------------------------------------------ the hook
+    def on_error(self, e) -> bool:
+        try:
+            return self._on_error(e)
+        except Exception:  # never let recovery itself crash the parse
+            return False
+
+    def _on_error(self, e) -> bool:
+        self.recoveries += 1
+        if self.recoveries > _MAX_RECOVERIES:
+            return False
+        if isinstance(e, UnexpectedCharacters):
+            return self._bad_character(e)
+        if not isinstance(e, UnexpectedToken):
+            return False
+        ip = e.interactive_parser
+        ps = ip.parser_state
+        tok = e.token
+        n = self.names
+        if self.P.postlex is not None and tok.type != "$END" and tok is not n.prev:
+            n.classify(tok)  # a token the contextual lexer re-lexed: keep the books straight
+        if not self._suppressed(tok):
+            msg, a, b = self._message(ps, tok)
+            self._report(msg, a, b)
+        if tok.type == "$END":
+            ok = self._finish_at_eof(ps)
+        else:
+            ok = self._insert(ps, tok) or self._panic(ps, ip, tok)
+        lexer_thread = getattr(ip, "lexer_thread", None) or getattr(ip, "lexer_state")
+        self.resume_pos = lexer_thread.state.line_ctr.char_pos
+        return ok
+
+    def bad_character(self, pos: int) -> int:
+        """Report the character at `pos` that starts no token; returns where lexing resumes."""
+        text = self.text
+        ch = text[pos] if pos < len(text) else ""
+        if ch == '"':
+            eol = text.find("\n", pos)
+            if eol < 0:
+                eol = len(text)
+            self._report("unterminated string literal", pos, eol)
+            self.last_char_error = eol
+            self.resume_pos = eol
+            return eol
+        if pos != self.last_char_error + 1:  # one report per run of bad characters
+            shown = ch if ch.isprintable() else repr(ch)[1:-1]
+            self._report(f"unexpected character '{shown}'", pos, pos + 1)
+        self.last_char_error = pos
+        self.resume_pos = pos + 1
+        return pos + 1
+
+    def _bad_character(self, e) -> bool:  # Lark's lexers
+        pos = e.pos_in_stream
+        ip = e.interactive_parser
+        lexer_thread = getattr(ip, "lexer_thread", None) or getattr(ip, "lexer_state")
+        new = self.bad_character(pos)
+        lexer_thread.state.line_ctr.feed(self.text[pos:new])
+        if self.text[pos:pos + 1] == '"':  # an unterminated string: a STRING to end of line
+            tok = self.names.classify(Token("STRING", self.text[pos:new], pos, 0, 0, 0, 0, new))
+            if self._feeds(ip.parser_state, ["STRING"]):
+                ip.parser_state.feed_token(tok)
+        return True
+
+    def _insert(self, ps, tok) -> bool:
+        """One-token repair: a missing `;`, `)`, `]` or `>` right before `tok`."""
+        for ty in _CLOSERS_TO_INSERT:
+            if self._feeds(ps, [ty, tok.type]):
+                fake = Token.new_borrow_pos(ty, "", tok) if hasattr(Token, "new_borrow_pos") \
+                    else Token(ty, "")
+                fake.end_pos = fake.start_pos
+                ps.feed_token(fake)
+                ps.feed_token(tok)
+                return True
+        return False
+
+    def _panic(self, ps, ip, tok) -> bool:
+        states = ps.parse_conf.states
+        stack = ps.state_stack
+        values = ps.value_stack
+        paren = brace = 0
+        P = self.P
+        while len(stack) > 1 and "ERR" not in states[stack[-1]]:
+            stack.pop()
+            v = values.pop()
+            if isinstance(v, Token):
+                t = v.type
+                if t == "LPAR" or t == "LSQB":
+                    paren += 1
+                elif t == "RPAR" or t == "RSQB":
+                    paren -= 1
+                elif t == "LBRACE":
+                    brace += 1
+                elif t == "RBRACE":
+                    brace -= 1
+        if "ERR" not in states[stack[-1]]:
+            return False
+        paren = max(paren, 0)
+        brace = max(brace, 0)
+        lexer_thread = getattr(ip, "lexer_thread", None) or getattr(ip, "lexer_state")
+        pending = None
+        t = tok
+        while t is not None:
+            ty = t.type
+            if ty == "LPAR" or ty == "LSQB":
+                paren += 1
+            elif ty == "RPAR" or ty == "RSQB":
+                if paren > 0:
+                    paren -= 1
+            elif ty == "LBRACE":
+                brace += 1
+            elif ty == "RBRACE":
+                if brace == 0:
+                    pending = t  # closes an enclosing block: keep it
+                    break
+                brace -= 1
+                if brace == 0 and paren == 0:
+                    break
+            elif ty == "SEMICOLON" and brace == 0 and paren == 0:
+                break
+            t = self._next_raw(lexer_thread)
+        err = Token.new_borrow_pos("ERR", "", tok) if hasattr(Token, "new_borrow_pos") \
+            else Token("ERR", "")
+        ps.feed_token(err)
+        if pending is not None and self._feeds(ps, [pending.type]):
+            ps.feed_token(pending)
+        if t is None:  # hit the end of the file while skipping
+            self._finish_at_eof(ps)
+        return True
+
+    def _next_raw(self, lexer_thread):
+        """The next token, lexed without a parser context (while skipping)."""
+        if self.P.fxlexer is not None:
+            return self.P.fxlexer.raw_next(lexer_thread.state)
+        root = self.P.root_lexer
+        state = lexer_thread.state
+        while True:
+            try:
+                t = root.next_token(state)
+            except EOFError:
+                return None
+            except UnexpectedCharacters as ue:
+                pos = ue.pos_in_stream
+                new = self.bad_character(pos)
+                state.line_ctr.feed(self.text[pos:new])
+                continue
+            return self.names.classify(t)
+
+    def _finish_at_eof(self, ps) -> bool:
+        """Make `$END` acceptable: insert missing closers, or drop the unfinished construct."""
+        states = ps.parse_conf.states
+        for _ in range(10_000):
+            if self._feeds(ps, ["$END"]):
+                return True
+            for ty in _EOF_CLOSERS:
+                if self._feeds(ps, [ty]):
+                    ps.feed_token(Token(ty, "", len(self.text), 0, 0, 0, 0, len(self.text)))
+                    break
+            else:
+                stack = ps.state_stack
+                if "ERR" in states[stack[-1]] and self._feeds(ps, ["ERR"]):
+                    before = len(stack)
+                    ps.feed_token(Token("ERR", "", len(self.text), 0, 0, 0, 0, len(self.text)))
+                    if self._feeds(ps, ["$END"]):
+                        return True
+                    if len(stack) <= before and not any(self._feeds(ps, [c]) for c in _EOF_CLOSERS):
+                        if len(stack) <= 1:
+                            return False
+                        stack.pop()
+                        ps.value_stack.pop()
+                elif len(stack) > 1:
+                    stack.pop()
+                    ps.value_stack.pop()
+                else:
+                    return False
+        return False
+
+
+# ============================================================================ LALR driver
+# Lark's LALR driver (`ParserState.feed_token`) hashes and compares Rule objects and looks up
+# goto entries by Token-typed names on every reduction; those are Python-level calls.  The
+# driver below runs the very same parse table and callbacks, precomputed into plain tuples.
+# It is installed on this module's own Lark instance only (`_install_fast_driver`), and
+# InteractiveParser / on_error keep working since it is a ParserState subclass.
+try:
+    from lark.parsers.lalr_parser_state import ParseConf, ParserState
+except ImportError:  # lark < 1.2
+    from lark.parsers.lalr_parser import ParseConf, ParserState  # type: ignore
+from lark.parsers.lalr_parser import _Parser as _LarkLALRDriver
+from lark.parse_tree_builder import ExpandSingleChild
+try:
+    from lark.parsers.lalr_interactive_parser import InteractiveParser
+except ImportError:  # pragma: no cover
+    from lark.parsers.lalr_puppet import ParserPuppet as InteractiveParser  # type: ignore
+
+
+class _FastStateBase(ParserState):
+    __slots__ = ()
+    table: dict = {}
+    real_callbacks: dict = {}
+
+    def feed_token(self, token, is_end=False):
+        state_stack = self.state_stack
+        value_stack = self.value_stack
+        table = self.table
+        conf = self.parse_conf
+        end_state = conf.end_state
+        cbs = conf.callbacks
+        real = cbs is self.real_callbacks
+        ttype = token.type
+        while True:
+            try:
+                act = table[state_stack[-1]][ttype]
+            except KeyError:
+                expected = {t for t in table[state_stack[-1]] if t.isupper()}
+                raise UnexpectedToken(token, expected, state=self, interactive_parser=None)
+            if act[0]:  # shift
+                state_stack.append(act[1])
+                value_stack.append(token)
+                return None
+            if act[5]:  # `?rule: x` passing its only child through: just change state
+                state_stack[-1] = table[state_stack[-2]][act[3]][1]
+                if is_end and state_stack[-1] == end_state:
+                    return value_stack[-1]
+                continue
+            size = act[1]
+            if size:
+                s = value_stack[-size:]
+                del state_stack[-size:]
+                del value_stack[-size:]
+            else:
+                s = []
+            if real:
+                value = act[2](s)
+            elif cbs:
+                value = cbs[act[4]](s)
+            else:
+                value = s
+            state_stack.append(table[state_stack[-1]][act[3]][1])
+            value_stack.append(value)
+            if is_end and state_stack[-1] == end_state:
+                return value_stack[-1]
+
+
+class _FastDriver(_LarkLALRDriver):
+    state_class = _FastStateBase
+
+    def parse_from_state(self, state, last_token=None):
+        """Lark's main loop with `feed_token` inlined for the common case (the real callbacks);
+        errors are raised by the ordinary `feed_token`, so on_error sees what Lark would."""
+        if not isinstance(state, _FastStateBase) or state.parse_conf.callbacks is not \
+                state.real_callbacks:
+            return super().parse_from_state(state, last_token)
+        try:
+            token = last_token
+            state_stack = state.state_stack
+            value_stack = state.value_stack
+            table = state.table
+            for token in state.lexer.lex(state):
+                ttype = token.type
+                while True:
+                    try:
+                        act = table[state_stack[-1]][ttype]
+                    except KeyError:
+                        state.feed_token(token)  # raises UnexpectedToken
+                        raise
+                    if act[0]:  # shift
+                        state_stack.append(act[1])
+                        value_stack.append(token)
+                        break
+                    if act[5]:  # pass-through `?rule`
+                        state_stack[-1] = table[state_stack[-2]][act[3]][1]
+                        continue
+                    size = act[1]
+                    if size:
+                        s = value_stack[-size:]
+                        del state_stack[-size:]
+                        del value_stack[-size:]
+                    else:
+                        s = []
+                    state_stack.append(table[state_stack[-1]][act[3]][1])
+                    value_stack.append(act[2](s))
+            end_token = Token.new_borrow_pos("$END", "", token) if token else \
+                Token("$END", "", 0, 1, 1)
+            return state.feed_token(end_token, True)
+        except UnexpectedInput as e:
+            try:
+                e.interactive_parser = InteractiveParser(self, state, state.lexer)
+            except NameError:  # pragma: no cover
+                pass
+            raise e
+
+    def parse(self, lexer, start, value_stack=None, state_stack=None, start_interactive=False):
+        conf = ParseConf(self.parse_table, self.callbacks, start)
+        state = self.state_class(conf, lexer, state_stack, value_stack)
+        if start_interactive:
+            return InteractiveParser(self, state, state.lexer)
+        return self.parse_from_state(state)
+
+
+def _install_fast_driver(lark: Lark) -> bool:
+    try:
+        lalr = lark.parser.parser
+        old = lalr.parser
+        callbacks = old.callbacks
+        table = {}
+        for st, actions in old.parse_table.states.items():
+            row = {}
+            for key, (action, arg) in actions.items():
+                if action.name == "Shift":
+                    row[str(key)] = (True, arg)
+                else:
+                    cb = callbacks[arg]
+                    unit = (isinstance(cb, ExpandSingleChild) and len(arg.expansion) == 1
+                            and not arg.expansion[0].name.startswith("_"))
+                    row[str(key)] = (False, len(arg.expansion), cb, str(arg.origin.name),
+                                     arg, unit)
+            table[st] = row
+        cls = type("_FastState", (_FastStateBase,), {"__slots__": (), "table": table,
+                                                     "real_callbacks": callbacks})
+        new = _FastDriver(old.parse_table, callbacks, getattr(old, "debug", False))
+        new.state_class = cls
+        lalr.parser = new
+        return True
+    except Exception:  # an incompatible Lark: keep its own driver
+        return False
+
+
+# ============================================================================ the parser object
+class _Parser:
+    """The Lark parser and the tables derived from it, built once per process.
+
+    `lark_lexer=False` (the default): the grammar runs with `_FxLexer`.  `lark_lexer=True`:
+    the same grammar with Lark's own contextual lexer and `_PostLex` (slower; kept as the
+    reference the fast lexer is tested against, see tests/test_parser.py)."""
+
+    def __init__(self, lark_lexer: bool = False):
+        self.builder = _Builder()
+        common = dict(parser="lalr", start="start", keep_all_tokens=True,
+                      maybe_placeholders=False, propagate_positions=False,
+                      transformer=self.builder)
+        self.postlex = None
+        self.fxlexer = None
+        self.root_lexer = None
+        if lark_lexer:
+            self.postlex = _PostLex()
+            self.lark = Lark(grammar_text(), lexer="contextual", postlex=self.postlex, **common)
+            lexer = self.lark.parser.lexer
+            lexer = getattr(lexer, "lexer", lexer)  # PostLexConnector -> ContextualLexer
+            self.root_lexer = lexer.root_lexer
+        else:
+            self.lark = Lark(grammar_text(), lexer=_FxLexer, **common)
+            self.fxlexer = self.lark.parser.lexer
+        self.fast_driver = _install_fast_driver(self.lark)
+        self.scanner = self.fxlexer or _FxLexer(self.lark.lexer_conf)
+        self.keywords: dict[str, str] = {}
+        self.punct: dict[str, str] = {}
+        self.term_text: dict[str, str] = dict(_TOKEN_WORDS)
+        for t in self.lark.terminals:
+            if t.pattern.type != "str":
+                continue
+            v = t.pattern.value
+            self.term_text[t.name] = v
+            if v[:1].isalpha() or v[:1] == "_":
+                if v not in _SOFT_KEYWORDS:
+                    self.keywords[v] = t.name
+            else:
+                self.punct[v] = t.name
+        self.keyword_types = frozenset(self.keywords.values())
+        self.stmt_starters = frozenset({self.punct[";"], self.punct["{"], self.punct["}"]})
+        self.type_starters = frozenset({"TYPE_NAME", self.keywords.get("unsigned", "UNSIGNED")})
+        self._recorders: dict | None = None
+        self._record_target: list = []
+
+    def recorder(self, target: list) -> dict:
+        """A callbacks table that records the names of the rules reduced (for messages)."""
+        if self._recorders is None:
+            rules = self.lark.parser.parser.parser.callbacks.keys()
+            rec = {}
+            outer = self
+
+            def make(name):
+                def f(children):
+                    outer._record_target.append(name)
+                    return None
+                return f
+
+            for r in rules:
+                rec[r] = make(r.alias or r.origin.name)
+            self._recorders = rec
+        self._record_target = target
+        return self._recorders
+
+    def parse(self, unit: Unit, diagnostics: Diagnostics) -> A.TranslationUnit:
+        gc_was_enabled = gc.isenabled()
+        gc.disable()  # the parse allocates many small acyclic objects: no cycles to collect
+        try:
+            return self._parse(unit, diagnostics)
+        finally:
+            if gc_was_enabled:
+                gc.enable()
+
+    def _parse(self, unit: Unit, diagnostics: Diagnostics) -> A.TranslationUnit:
+        text = unit.text
+        ctx = _Context(text, diagnostics, self)
+        self.builder.ctx = ctx
+        if self.fxlexer is not None:
+            self.fxlexer.names = ctx.names
+            self.fxlexer.ctx = ctx
+        else:
+            self.postlex.names = ctx.names
+        try:
+            tu = self.lark.parse(text, on_error=ctx.on_error)
+            if not isinstance(tu, A.TranslationUnit):
+                tu = A.TranslationUnit(ctx.decls, span=_span(0, len(text)))
+        except UnexpectedInput as e:
+            if not diagnostics.has_errors:
+                pos = getattr(e, "pos_in_stream", None) or 0
+                diagnostics.error("X3000", "syntax error", at=_span(pos, pos + 1))
+            tu = A.TranslationUnit(ctx.decls, span=_span(0, len(text)))
+        except RecursionError:
+            diagnostics.error("X3000", "syntax error: expression nested too deeply",
+                              at=_span(0, 1))
+            tu = A.TranslationUnit(ctx.decls, span=_span(0, len(text)))
+        finally:
+            self.builder.ctx = None
+            if self.fxlexer is not None:
+                self.fxlexer.names = self.fxlexer.ctx = None
+            else:
+                self.postlex.names = None
+        return tu
+
+
+_PARSERS: dict[bool, _Parser] = {}
+_LOCK = threading.RLock()
+
+
+def _get_parser(lark_lexer: bool = False) -> _Parser:
+    p = _PARSERS.get(lark_lexer)
+    if p is None:
+        with _LOCK:
+            p = _PARSERS.get(lark_lexer)
+            if p is None:
+                p = _PARSERS[lark_lexer] = _Parser(lark_lexer)
+    return p
+
+
+# ============================================================================ API
+def parse(unit: Unit, diagnostics: Diagnostics, *, lark_lexer: bool = False) -> A.TranslationUnit:
+    """Parse a preprocessed unit into an AST.  Syntax errors go to `diagnostics` (X3000); the
+    AST is then partial.  Never raises for bad input.  (`lark_lexer=True` runs the same grammar
+    with Lark's contextual lexer + post-lexer instead of the fast lexer: same result, slower.)"""
+    P = _get_parser(lark_lexer)
+    with _LOCK:
+        return P.parse(unit, diagnostics)
+
+
+def parse_text(text: str, path: str = "<input>", *,
+               lark_lexer: bool = False) -> tuple[A.TranslationUnit, Diagnostics]:
+    """Parse `text` as if it were a whole preprocessed file (for tests and tools)."""
+    f = SourceFile(path, text)
+    unit = Unit(text, SourceMap.identity(f), f, [f])
+    diags = Diagnostics(unit)
+    return parse(unit, diags, lark_lexer=lark_lexer), diags
