@@ -1243,6 +1243,9 @@ class Checker(Values):
             self.err("X3018", f"'{ot.name()}' has no method '{e.method}'", e.span)
             return T.ERROR
         r = intrinsics.resolve_method(ot, e.method, args)
+        if r is None:
+            self.err("X3018", f"invalid subscript '{e.method}': '{ot.name()}' has no such method", e.span)
+            return T.ERROR
         return self.apply_resolution(e, f"{ot.name()}.{e.method}", r, e.args)
 
     def _e_Call(self, e: A.Call):

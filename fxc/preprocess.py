@@ -211,7 +211,7 @@ class _Ctx:
     """State of one file being processed (includes nest these)."""
 
     __slots__ = ("sf", "key", "dir", "lx", "conds", "active", "ld", "po", "pend", "gs", "guard",
-                 "crlf")
+                 "crlf", "stop", "stop_ls", "mline", "mver")
 
     def __init__(self, sf, key, pp):
         self.sf = sf
@@ -228,6 +228,7 @@ class _Ctx:
         self.gs = 0
         self.guard: tuple[str, _Cond] | None = None
         self.crlf = "\r" in sf.text  # the fast path then goes line by line, dropping each \r
+        self.stop = self.stop_ls = self.mline = self.mver = -1  # fast-path caches
 
 
 class _Lexer:
@@ -546,6 +547,7 @@ class _Preprocessor:
         self.work_left = max(max_output_chars // 8, 10_000)  # tokens made by substitution
         self.macros: dict[str, _Macro] = {}
         self.mnames: set[str] = set()   # == macros.keys(), as a set for isdisjoint()
+        self.mver = 0                   # bumped whenever the macro set changes
         self.files: list[SourceFile] = []
         self.cache: dict[str, SourceFile | None] = {}
         self.once: set[str] = set()
@@ -739,25 +741,26 @@ class _Preprocessor:
         run = pos
         while pos < n:
             if not crlf:
-                m = special(text, pos)
-                stop = m.start() if m is not None else n
-                ls = rfind("\n", pos, stop) + 1  # start of the line holding `stop`
-                if ls > pos:  # whole lines [pos, ls) without special characters
-                    if not names.isdisjoint(idents(text, pos, ls)):
-                        for mm in _IDENT.finditer(text, pos, ls):
-                            if mm.group() in names:
-                                ls = rfind("\n", pos, mm.start()) + 1
-                                break
-                        if ls <= pos:
-                            break
-                        stop = -1  # the line at ls has a macro: the slow path takes it
-                    if watch and text[pos:ls].strip():
+                # Caches (valid while pos has not passed them): the next special character and
+                # the start of its line; the first line before that holding a macro name.  The
+                # macro set only changes at directives, which are special, so both stay right.
+                if ctx.stop < pos:
+                    m = special(text, pos)
+                    ctx.stop = m.start() if m is not None else n
+                    ctx.stop_ls = rfind("\n", pos, ctx.stop) + 1 or pos
+                    ctx.mline = -1
+                stop_ls = ctx.stop_ls
+                if ctx.mline < pos or ctx.mver != self.mver:
+                    ctx.mline = self._macro_line(text, pos, max(pos, stop_ls))
+                    ctx.mver = self.mver
+                lim = min(ctx.mline, stop_ls)
+                if lim > pos:  # whole lines without special characters or macros
+                    if watch and text[pos:lim].strip():
                         ctx.gs = -1
                         watch = False
-                    pos = ls
-                    if stop < 0:
-                        break
-                    continue
+                    pos = lim
+                if pos < stop_ls:
+                    break  # the line at pos has a macro name: the slow path takes it
             # one line, holding a special character (or any line of a \r\n file)
             eol = find("\n", pos)
             if eol < 0:
@@ -794,6 +797,25 @@ class _Preprocessor:
         if run < pos:
             self._copy(sf, run, min(pos, n))
         return pos
+
+    def _macro_line(self, text: str, pos: int, end: int) -> int:
+        """Start of the first line in text[pos:end] (whole lines) naming a macro, or end.
+        Windows grow, so a hit close by costs little and a long clean stretch few calls."""
+        names = self.mnames
+        w = 256
+        while pos < end:
+            lim = end
+            if end - pos > w:
+                lim = text.rfind("\n", pos, pos + w) + 1
+                if lim <= pos:
+                    lim = text.find("\n", pos, end) + 1 or end
+                w = min(w * 2, 1 << 16)
+            if not names.isdisjoint(_IDENT.findall(text, pos, lim)):
+                for mm in _IDENT.finditer(text, pos, lim):
+                    if mm.group() in names:
+                        return text.rfind("\n", pos, mm.start()) + 1 or pos
+            pos = lim
+        return end
 
     def _skip(self, ctx: _Ctx, pos: int) -> int:
         """Skip a false #if group; only conditional directives are looked at."""
@@ -1382,6 +1404,7 @@ class _Preprocessor:
             else:
                 self.macros.pop(toks[0].text, None)
                 self.mnames.discard(toks[0].text)
+                self.mver += 1
         elif name in ("error", "warning"):
             msg = self._raw_text(lx)
             if name == "error":
@@ -1539,6 +1562,7 @@ class _Preprocessor:
             self._warn("X1503", f"'{name}': macro redefinition", loc, notes)
         self.macros[name] = m
         self.mnames.add(name)
+        self.mver += 1
 
     def _line(self, ctx: _Ctx, h: Tok, toks: list[Tok]) -> None:
         toks = self._expand_list(toks)

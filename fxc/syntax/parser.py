@@ -718,6 +718,10 @@ class _Builder(Transformer):
 
     def sampler_state(self, c):
         states = c[2]
+        kw = c[0]
+        if kw.type == "TYPE_NAME" and kw.value not in ("SamplerState", "SamplerComparisonState"):
+            self.ctx.diags.error("X3000", f"syntax error: expected 'sampler_state' before '{{', "
+                                 f"found '{kw.value}'", at=_span(kw.start_pos, kw.end_pos))
         return A.SamplerStateBlock(states, span=_span(c[0].start_pos, c[-1].end_pos))
 
     # ----------------------------------------------------------------- annotations
