@@ -254,7 +254,8 @@ class Values:
     def _fold(self, e) -> Const | None:
         t = e.type
         if isinstance(e, A.IntLiteral):
-            return Const(t or T.INT_T, (CE.wrap32(e.value, "u" in e.suffix.lower()),))
+            t = t or (T.UINT_T if "u" in e.suffix.lower() or e.value > 0x7FFFFFFF else T.INT_T)
+            return Const(t, (CE.wrap32(e.value, t.kind == T.UINT),))
         if isinstance(e, A.FloatLiteral):
             return Const(t or T.FLOAT_T, (float(e.value),))
         if isinstance(e, A.BoolLiteral):
@@ -506,7 +507,39 @@ class Checker(Values):
         elif isinstance(decl, A.StateObjectDecl):
             self.state_object(decl)
         elif isinstance(decl, A.Technique):
+            self.technique(decl)
             self.prog.techniques.append(decl)
+
+    def technique(self, t: A.Technique):
+        """Type the expressions of a technique: annotations, state values, compile arguments.
+        Which states exist and whether entry points fit is the effect layer's job."""
+        from . import states as S
+        for ann in t.annotations:
+            self.annotation(ann)
+        for ps in t.passes:
+            for ann in ps.annotations:
+                self.annotation(ann)
+            for st in ps.states:
+                if isinstance(st, A.StateCall):
+                    for a in st.args:
+                        if isinstance(a, A.Compile):
+                            self.compile_expr(a)
+                        elif isinstance(a, A.Name) and self.scope.lookup(a.name) is None and a.name != "NULL":
+                            self.err("X3004", f"undeclared identifier '{a.name}'", a.span)
+                        elif not isinstance(a, A.NullShader) and not (isinstance(a, A.Name) and a.name == "NULL"):
+                            self.check_expr(a)
+                    continue
+                info = S.pass_state(st.name)
+                if info is None:
+                    continue  # FX1004 from the effect layer; its value means nothing
+                if info.kind == "shader" and st.name.lower() in ("vertexshader", "pixelshader", "geometryshader"):
+                    v = st.value
+                    if isinstance(v, A.Compile):
+                        self.compile_expr(v)
+                    elif isinstance(v, A.Name) and v.name != "NULL":
+                        self.check_expr(v)
+                    continue
+                self.state_value(st, info)
 
     def struct(self, s: A.StructDecl):
         fields, names = [], set()
@@ -917,7 +950,8 @@ class Checker(Values):
         return m(e)
 
     def _e_IntLiteral(self, e):
-        return T.UINT_T if "u" in e.suffix.lower() else T.INT_T
+        # as in C: a literal too big for int (0xFFFFFFFF) is unsigned
+        return T.UINT_T if "u" in e.suffix.lower() or e.value > 0x7FFFFFFF else T.INT_T
 
     def _e_FloatLiteral(self, e):
         s = e.suffix.lower()

@@ -97,8 +97,9 @@ BLOCK = 1
 
 # Fast path: a line can be copied unlexed if none of these occur outside strings ...
 _SPECIAL = re.compile(r'[#"\'\\]|/[/*]')
-# ... and none of its identifiers is a macro (false positives just take the slow path).
-_IDENT = re.compile(r"\b[A-Za-z_]\w*")
+# ... and none of its identifiers is a macro (false positives, like the `f` of `1.0f`, just
+# take the slow path).
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # Whitespace and comments that may precede an `#include` file name on the same line.
 _INLINE_WS = re.compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", re.S)
 _SPLICE = re.compile(r"\\\r?\n")
@@ -800,16 +801,17 @@ class _Preprocessor:
 
     def _macro_line(self, text: str, pos: int, end: int) -> int:
         """Start of the first line in text[pos:end] (whole lines) naming a macro, or end.
-        Windows grow, so a hit close by costs little and a long clean stretch few calls."""
+        The window starts at one line and doubles, so a hit close by costs little and a long
+        clean stretch few calls."""
         names = self.mnames
-        w = 256
+        w = 0
         while pos < end:
             lim = end
             if end - pos > w:
                 lim = text.rfind("\n", pos, pos + w) + 1
                 if lim <= pos:
                     lim = text.find("\n", pos, end) + 1 or end
-                w = min(w * 2, 1 << 16)
+                w = min(max(2 * w, 128), 1 << 16)
             if not names.isdisjoint(_IDENT.findall(text, pos, lim)):
                 for mm in _IDENT.finditer(text, pos, lim):
                     if mm.group() in names:
@@ -866,34 +868,42 @@ class _Preprocessor:
                 ctx.gs = -1
         rs = re_ = -1          # the pending run of plain tokens: text[rs:re_] ...
         r_ws, r_nls = False, 0  # ... and the whitespace before its first token
+        pos = lx.pos
         while True:
             if t is None:
-                m = match(text, lx.pos)
+                m = match(text, pos)
                 k = m.lastindex
-                p = m.start()
                 g, e = m.span(2)
                 end = m.end()
                 if k == ID:
                     if text[e:end] in names:
+                        lx.pos = pos
                         t = lx.next()
                         continue
-                elif k == NL or k == EOF or k == UNTERM or (k == OTHER and text[e] in "\"'"):
+                elif k == NL:
+                    lx.pos = end
+                    if rs >= 0:
+                        self._copy_run(sf, rs, re_, r_ws, r_nls)
+                    self._nl(sf, e, text.count("\n", g, e) if g != e else 0)
+                    return
+                elif k >= UNTERM and (k != OTHER or text[e] in "\"'"):  # EOF, oddities
+                    lx.pos = pos
                     t = lx.next()
                     continue
-                lx.pos = end
-                if g == e and rs >= 0 and re_ == p:  # only blanks since the run: extend it
-                    re_ = end
+                if g == e and re_ == pos:  # only blanks since the run: extend it
+                    re_ = pos = end
                     continue
                 if rs >= 0:
                     self._copy_run(sf, rs, re_, r_ws, r_nls)
-                rs, re_, r_ws = e, end, p != e
+                rs, re_, r_ws = e, end, pos != e
                 r_nls = text.count("\n", g, e) if g != e else 0
+                pos = end
                 continue
             k = t.kind
             if k == ID and t.text in names:
                 if rs >= 0:
                     self._copy_run(sf, rs, re_, r_ws, r_nls)
-                    rs = -1
+                    rs = re_ = -1
                 if t.nls:
                     ctx.pend += t.nls
                 buf: list[Tok] = []
@@ -903,14 +913,16 @@ class _Preprocessor:
                 if rs >= 0:
                     self._copy_run(sf, rs, re_, r_ws, r_nls)
                 if k == NL:
-                    self._emit_nl(t)
+                    self._nl(sf, t.off, t.nls)
                 return
             else:  # a token the run loop left to the lexer (unterminated literal, ...)
                 if rs >= 0:
                     self._copy_run(sf, rs, re_, r_ws, r_nls)
                 rs, re_, r_ws, r_nls = t.off, t.off + len(t.text), t.ws, t.nls
             t = None
+            pos = lx.pos
 
+    # -- output ----------------------------------------------------------------------------
     def _check_size(self, sf, off):
         if self.n > self.max_out:
             self._err("X1519", f"preprocessed output too large (more than {self.max_out} "
@@ -948,18 +960,19 @@ class _Preprocessor:
         if self.n > self.max_out:
             self._check_size(sf, at)
 
-    def _emit_nl(self, t: Tok) -> None:
+    def _nl(self, sf: SourceFile, off: int, nls: int) -> None:
+        """The newline at sf[off] ending a text line, plus the newlines owed for comments
+        and multi-line macro calls on it."""
         ctx = self.ctx
-        count = 1 + t.nls + ctx.pend
+        count = 1 + nls + ctx.pend
         ctx.pend = 0
-        sf = t.file
-        if not (self.xf is sf and self.xo == t.off):
-            self.map.add(Segment(self.n, sf, t.off, False, self.ld, self.po))
+        if not (self.xf is sf and self.xo == off):
+            self.map.add(Segment(self.n, sf, off, False, self.ld, self.po))
         self.chunks.append("\n")
         self.n += 1
-        self.xf, self.xo, self.seg = sf, t.off + 1, None
+        self.xf, self.xo, self.seg = sf, off + 1, None
         if count > 1:  # owed newlines all stand for this one
-            self._blank(sf, t.off, count - 1)
+            self._blank(sf, off, count - 1)
         self.last = "\n"
 
     def _copy_run(self, f: SourceFile, a: int, b: int, ws: bool, nls: int) -> None:
@@ -1752,9 +1765,9 @@ class _Preprocessor:
 
 def _comment_cut(text: str, i: int, eol: int) -> int:
     """For the fast path: where the copyable part of the line text[..eol] ends -- the start of
-    a `//` comment outside strings, or eol -- given the first special character at i; -1 when
-    only the lexer can handle the line (directive, block comment, char literal, escapes,
-    splices)."""
+    a trailing comment outside strings, or eol -- given the first special character at i; -1
+    when only the lexer can handle the line (directive, other block comments, char literal,
+    escapes, splices)."""
     if text[eol - 1:eol] == "\\" or text[eol - 2:eol] == "\\\r":
         return -1
     inq = False
@@ -1767,6 +1780,13 @@ def _comment_cut(text: str, i: int, eol: int) -> int:
                 return -1
         elif s == "//":
             return m.start()
+        elif s == "/*":
+            # a one-line block comment with nothing but blanks or a // comment after it
+            c = text.find("*/", m.end(), eol)
+            if c < 0:
+                return -1
+            rest = text[c + 2:eol].strip(" \t\r")
+            return m.start() if not rest or rest.startswith("//") else -1
         else:
             return -1
     return -1 if inq else eol

@@ -1370,9 +1370,10 @@ class _Context:
                 w = m.group(2)
                 if w not in P.keywords and not n.is_type(w):
                     return f"unknown type '{w}'", lo + m.start(2), lo + m.end(2)
-        if tok.type in P.keyword_types and "IDENT" in E:
-            return f"expected identifier ('{tok.value}' is a reserved word)", a, b
         expr_start = {"IDENT", "INT", "LPAR"} <= E
+        if tok.type in P.keyword_types and "IDENT" in E:
+            what = "expression" if expr_start else "identifier"
+            return f"expected {what} ('{tok.value}' is a reserved word)", a, b
         if "SEMICOLON" in E:
             if expr_start:
                 return "expected expression or ';'", a, b
