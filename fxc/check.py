@@ -460,10 +460,11 @@ class Checker(Values):
                         n = max(1, total // elem_size)
                 t = T.Array(t, n)
                 continue
+            if dim.type is None:
+                self.check_expr(dim)
             c = self.fold(dim)
             if c is None or not isinstance(c.type, (T.Scalar, T.Vector)) or not isinstance(c.values[0], (int, bool)) \
                     and not (isinstance(c.values[0], float) and c.values[0].is_integer()):
-                self.check_expr(dim) if dim.type is None else None
                 self.err("X3059", "array dimensions must be literal scalar expressions", dim.span)
                 return T.ERROR
             n = int(c.values[0])

@@ -49,7 +49,17 @@ _D3D10_STENCILOP = frozenset(("keep", "zero", "replace", "incr_sat", "decr_sat",
 _D3D10_CULL = frozenset(("none", "front", "back"))
 _D3D10_FILL = frozenset(("wireframe", "solid"))
 _MATSRC = frozenset(("material", "color1", "color2"))
-_TOP = None  # texture-stage ops: left open (legacy fixed function, accepted without checking values)
+# fixed-function texture stages (legacy, accepted and reflected, not executed by the runtime)
+_TOP = frozenset(s.lower() for s in (
+    "Disable SelectArg1 SelectArg2 Modulate Modulate2x Modulate4x Add AddSigned AddSigned2x Subtract "
+    "AddSmooth BlendDiffuseAlpha BlendTextureAlpha BlendFactorAlpha BlendTextureAlphaPM BlendCurrentAlpha "
+    "PreModulate ModulateAlpha_AddColor ModulateColor_AddAlpha ModulateInvAlpha_AddColor "
+    "ModulateInvColor_AddAlpha BumpEnvMap BumpEnvMapLuminance DotProduct3 MultiplyAdd Lerp").split())
+_TA = frozenset(s.lower() for s in "Diffuse Current Texture TFactor Specular Temp Constant Complement AlphaReplicate".split())
+_TTF = frozenset(("disable", "count1", "count2", "count3", "count4", "projected"))
+_TCI = frozenset(("passthru", "cameraspacenormal", "cameraspaceposition", "cameraspacereflectionvector", "spheremap"))
+_FOG = frozenset(("none", "exp", "exp2", "linear"))
+_VBLEND = frozenset(("disable", "1weights", "2weights", "3weights", "tweening", "0weights"))
 
 
 def _table(kind: str, entries) -> dict[str, StateInfo]:
@@ -67,13 +77,13 @@ PASS_STATES.update(_table("render", [
     ("AlphaTestEnable", _BOOL), ("LastPixel", _BOOL), ("SrcBlend", _BLEND), ("DestBlend", _BLEND),
     ("CullMode", _CULL), ("ZFunc", _CMP), "AlphaRef", ("AlphaFunc", _CMP), ("DitherEnable", _BOOL),
     ("AlphaBlendEnable", _BOOL), ("FogEnable", _BOOL), ("SpecularEnable", _BOOL), "FogColor",
-    "FogTableMode", "FogStart", "FogEnd", "FogDensity", ("RangeFogEnable", _BOOL),
+    ("FogTableMode", _FOG), "FogStart", "FogEnd", "FogDensity", ("RangeFogEnable", _BOOL),
     ("StencilEnable", _BOOL), ("StencilFail", _STENCILOP), ("StencilZFail", _STENCILOP),
     ("StencilPass", _STENCILOP), ("StencilFunc", _CMP), "StencilRef", "StencilMask",
     "StencilWriteMask", "TextureFactor", *[f"Wrap{i}" for i in range(16)], ("Clipping", _BOOL),
-    ("Lighting", _BOOL), "Ambient", "FogVertexMode", ("ColorVertex", _BOOL), ("LocalViewer", _BOOL),
+    ("Lighting", _BOOL), "Ambient", ("FogVertexMode", _FOG), ("ColorVertex", _BOOL), ("LocalViewer", _BOOL),
     ("NormalizeNormals", _BOOL), ("DiffuseMaterialSource", _MATSRC), ("SpecularMaterialSource", _MATSRC),
-    ("AmbientMaterialSource", _MATSRC), ("EmissiveMaterialSource", _MATSRC), "VertexBlend",
+    ("AmbientMaterialSource", _MATSRC), ("EmissiveMaterialSource", _MATSRC), ("VertexBlend", _VBLEND),
     "ClipPlaneEnable", "PointSize", "PointSize_Min", ("PointSpriteEnable", _BOOL),
     ("PointScaleEnable", _BOOL), "PointScale_A", "PointScale_B", "PointScale_C",
     ("MultiSampleAntialias", _BOOL), "MultiSampleMask", "PatchEdgeStyle", "DebugMonitorToken",
@@ -99,10 +109,11 @@ PASS_STATES.update(_table("shader", [
     ("PixelShaderConstant3", None, True), ("PixelShaderConstant4", None, True), "FVF",
 ]))
 PASS_STATES.update(_table("texture_stage", [
-    (n, None, True) for n in (
-        "ColorOp ColorArg0 ColorArg1 ColorArg2 AlphaOp AlphaArg0 AlphaArg1 AlphaArg2 ResultArg "
-        "BumpEnvMat00 BumpEnvMat01 BumpEnvMat10 BumpEnvMat11 BumpEnvLScale BumpEnvLOffset "
-        "TexCoordIndex TextureTransformFlags Constant Texture Sampler").split()]))
+    ("ColorOp", _TOP, True), ("AlphaOp", _TOP, True),
+    *[(n, _TA, True) for n in "ColorArg0 ColorArg1 ColorArg2 AlphaArg0 AlphaArg1 AlphaArg2 ResultArg".split()],
+    *[(n, None, True) for n in ("BumpEnvMat00 BumpEnvMat01 BumpEnvMat10 BumpEnvMat11 BumpEnvLScale "
+                               "BumpEnvLOffset Constant Texture Sampler").split()],
+    ("TexCoordIndex", None, True), ("TextureTransformFlags", _TTF, True)]))
 PASS_STATES.update(_table("transform", [
     ("WorldTransform", None, True), "ViewTransform", "ProjectionTransform",
     ("TextureTransform", None, True), ("ClipPlane", None, True)]))

@@ -80,9 +80,12 @@ SOURCES = sorted((ROOT / "tests" / "in").glob("*.fx")) + sorted((ROOT / "effects
 
 @pytest.mark.parametrize("src", SOURCES, ids=lambda p: p.name)
 def test_truncated_files_give_located_diagnostics(src, tmp_path):
+    """Cut anywhere: no crash, every error located. A cut inside a `{` block must error (a
+    cut between declarations may leave a valid file)."""
     text = src.read_text()
-    for frac in (0.13, 0.31, 0.5, 0.77, 0.96):
-        cut = text[: int(len(text) * frac)]
+    last_brace = text.rindex("{") + 1
+    for cut_at in [int(len(text) * f) for f in (0.13, 0.31, 0.5, 0.77, 0.96)] + [last_brace]:
+        cut = text[:cut_at]
         f = src.parent / f".trunc_{src.name}"  # same folder so includes resolve
         try:
             f.write_text(cut)
@@ -90,9 +93,10 @@ def test_truncated_files_give_located_diagnostics(src, tmp_path):
         finally:
             f.unlink(missing_ok=True)
         errs = r.diagnostics.errors
-        assert errs, f"{src.name} cut at {frac}: no error"
         assert all(d.loc is not None for d in errs)
         assert not any(d.code == "FX9999" for d in errs), r.diagnostics.render()
+        if cut_at == last_brace:
+            assert errs, f"{src.name} cut after its last '{{': no error"
 
 
 def test_truncated_file_via_cli(tmp_path):

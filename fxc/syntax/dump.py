@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from . import ast as A
 
-_SKIP = {"span", "type", "resolved", "symbol", "target", "swizzle", "parts", "callee_span",
+_SKIP = {"span", "resolved", "symbol", "target", "swizzle", "parts", "callee_span",
          "entry_span", "name_span", "text"}
 
 
@@ -33,7 +33,7 @@ def _dump(n, ind: int, out: list[str], label: str):
     head = [type(n).__name__]
     kids = []
     for k in n.__dataclass_fields__:
-        if k in _SKIP:
+        if k in _SKIP or (k == "type" and isinstance(n, A.Expr)):
             continue
         v = getattr(n, k)
         if v is None or v == [] or v == ():

@@ -266,7 +266,7 @@ class _FxLexer(Lexer):
         ignore = "|".join(rx(n) for n in conf.ignore)
         puncts = "|".join(re.escape(p) for p in sorted(self.punct, key=len, reverse=True))
         self.rx = re.compile(
-            f"(?:{ignore})*(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
+            f"(?:{ignore})*+(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
             f"|(?P<S>{rx('STRING')})|(?P<P>{puncts})|(?P<B>[^ \\t\\f\\r\\n]))")
         self.raw_rx = self.rx
         self.asm_rx = re.compile(rx("ASM_BLOCK"))

@@ -1,0 +1,2 @@
+float in_a;
+#include "b.fxh"

@@ -1,0 +1,2 @@
+float in_b;
+#include "a.fxh"

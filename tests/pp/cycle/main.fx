@@ -1,0 +1,3 @@
+float main_start;
+#include "a.fxh"
+float main_end;

@@ -1,0 +1,1 @@
+float mixed_case;

@@ -1,0 +1,2 @@
+#include "case/mixedcase.FXH"
+float after;

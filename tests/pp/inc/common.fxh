@@ -1,0 +1,1 @@
+float common_value;

@@ -1,0 +1,1 @@
+float local_wins;

@@ -1,0 +1,1 @@
+float sysdir_loses;

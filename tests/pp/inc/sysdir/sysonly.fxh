@@ -1,0 +1,1 @@
+float from_sysdir;

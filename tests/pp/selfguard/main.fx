@@ -1,0 +1,5 @@
+#ifndef SELF_FX
+#define SELF_FX
+float once_only;
+#include "main.fx"
+#endif
