@@ -1296,7 +1296,8 @@ class Checker(Values):
         if intrinsics.is_intrinsic(e.callee):
             if any(isinstance(a, T.ErrorType) for a in args):
                 return T.ERROR
-            r = intrinsics.resolve_intrinsic(e.callee, args)
+            lits = [isinstance(a, (A.IntLiteral, A.FloatLiteral, A.BoolLiteral)) for a in e.args]
+            r = intrinsics.resolve_intrinsic(e.callee, args, lits)
             t = self.apply_resolution(e, e.callee, r, e.args)
             if self.func is not None and not isinstance(t, T.ErrorType):
                 self.func.intrinsics_used.add(e.callee)

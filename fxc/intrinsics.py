@@ -762,10 +762,18 @@ def resolve_intrinsic(name: str, arg_types: Sequence[Type],
                       literals: Sequence[bool] | None = None) -> "Resolution | NoMatch | Ambiguous | None":
     """Resolve a call of intrinsic `name`.  None if `name` is no intrinsic.  `literals[i]`: the
     i-th argument is a literal constant (steers kinds less; see the module docstring)."""
-    ovs = _INTRINSICS.get(name)
-    if ovs is None:
-        return None
-    return _resolve(name, ovs, arg_types, literals, False)
+    key = (name, tuple(arg_types), tuple(literals) if literals else None)
+    r = _MEMO.get(key, _MISSING)
+    if r is _MISSING:  # results are immutable and depend only on the key: memoise
+        ovs = _INTRINSICS.get(name)
+        r = None if ovs is None else _resolve(name, ovs, arg_types, literals, False)
+        if len(_MEMO) < 65536:
+            _MEMO[key] = r
+    return r
+
+
+_MEMO: dict = {}
+_MISSING = object()
 
 
 def resolve_method(tex: TextureType, method: str, arg_types: Sequence[Type],

@@ -83,13 +83,13 @@ _TOKEN = re.compile(r"""
       |(\.?[0-9](?:[eEpP][+-]|[A-Za-z0-9_.])*)
       |("(?:[^"\\\n]|\\(?:\r\n|.))*")
       |('(?:[^'\\\n]|\\(?:\r\n|.))*')
+      |(/\*)
       |(\#\#|\.\.\.|<<=|>>=|->|\+\+|--|<<|>>|<=|>=|==|!=|&&|\|\||[-+*/%&|^]=
         |[-+*/%&|^!~=<>?:;,.(){}\[\]\#])
-      |(/\*)
       |(.)
       |(\Z))
 """, re.S | re.X)
-NL, ID, NUM, STR, CHR, PUNCT, UNTERM, OTHER, EOF = 3, 4, 5, 6, 7, 8, 9, 10, 11
+NL, ID, NUM, STR, CHR, UNTERM, PUNCT, OTHER, EOF = 3, 4, 5, 6, 7, 8, 9, 10, 11
 PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescanning
 # Several macro-body tokens as one piece of text (see _Macro.ops); made only where rescanning
 # cannot look inside it.
@@ -249,7 +249,7 @@ class _Lexer:
         p = m.start()
         s, e = m.span(2)
         end = m.end()
-        if k >= UNTERM and k != EOF:
+        if k == UNTERM or k == OTHER:
             c = text[e]
             if k == UNTERM:  # `/*` without `*/`: the rest of the file is comment
                 self.pp._err("X1500", "unterminated comment", Location(self.sf, e))
@@ -886,7 +886,7 @@ class _Preprocessor:
                         self._copy_run(sf, rs, re_, r_ws, r_nls)
                     self._nl(sf, e, text.count("\n", g, e) if g != e else 0)
                     return
-                elif k >= UNTERM and (k != OTHER or text[e] in "\"'"):  # EOF, oddities
+                elif k == EOF or k == UNTERM or (k == OTHER and text[e] in "\"'"):
                     lx.pos = pos
                     t = lx.next()
                     continue
@@ -1570,7 +1570,9 @@ class _Preprocessor:
         loc = self._loc(nt)
         m = _Macro(name, params, variadic, body, loc, None if api else loc)
         old = self.macros.get(name)
-        if old is not None and old.sig != m.sig and not (api and old.loc is None):
+        if old is not None and old.sig == m.sig and old.builtin is None:
+            return  # an identical redefinition: keep the first (notes point there)
+        if old is not None and not (api and old.loc is None):
             notes = [Note("previous definition is here", old.loc)] if old.loc else []
             self._warn("X1503", f"'{name}': macro redefinition", loc, notes)
         self.macros[name] = m

@@ -9,6 +9,7 @@ matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both 
 """
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 
@@ -248,6 +249,7 @@ def numeric(kind: str, rows: int = 0, cols: int = 0) -> Type:
     return Scalar(kind)
 
 
+@functools.lru_cache(maxsize=1024)
 def builtin_type(name: str) -> Type | None:
     """The type a built-in type name spells, or None."""
     m = _NUMERIC_NAME.match(name)

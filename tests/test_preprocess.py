@@ -172,7 +172,7 @@ def test_paste_and_stringify():
     u, d = pp(src)
     assert not d.items
     assert toks(u.text) == toks('xy "pasted macro" 12 z w [ ] <<\n'
-                                r'"a \"q\\\"s\" \'c\'" "" "\n"')
+                                + r'"a \"q\\\"s\" ' + "'c'" + r'" "" "\n"')
 
 
 def test_xstr_two_level_stringification():
@@ -196,7 +196,7 @@ def test_variadic_macros():
     ("#define foo foo\nfoo", "foo"),
     ("#define a b\n#define b a\na b", "a b"),
     ("#define f(x) f(x + 1)\nf(f(2))", "f(f(2 + 1) + 1)"),
-    ("#define f(x) x f\nf(1)(2)(3)", "1 2 3 f"),
+    ("#define f(x) x f\nf(1)(2)(3)", "1 f(2)(3)"),  # as GCC and Clang
     ("#define f(a) a*g\n#define g(a) f(a)\nf(2)(9)", "2*9*g"),
     ("#define obj(x) x obj\n#define g obj\ng(1)(2)", "1 obj(2)"),
 ])
@@ -721,10 +721,11 @@ def test_random_token_soup_never_raises():
 
 
 def test_expansion_depth_limit():
-    src = "#define f(x) x f\nf(1)" + "(2)" * 40 + "\nfloat after;\n"
-    u, d = pp(src, max_expansion_depth=10)
+    src = "#define M0 x\n" + "".join(f"#define M{i} M{i - 1}\n" for i in range(1, 20))
+    u, d = pp(src + "M5 M19\nfloat after;\n", max_expansion_depth=10)
     assert codes(d) == ["X1519"]
-    assert "float after" in u.text
+    assert d.items[0].loc.line_col == (21, 4)
+    assert toks(u.text) == toks("x float after;")
 
 
 def test_deeply_nested_arguments_do_not_crash():
