@@ -105,9 +105,9 @@ _INLINE_WS = re.compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", re.S)
 _SPLICE = re.compile(r"\\\r?\n")
 _PATH_SEP = re.compile(r"[\\/]+")
 _CTRL = re.compile(r"[\x01-\x08\x0e-\x19\x1b-\x1f\x7f]")  # not \t \n \v \f \r, not DOS ^Z
-_LEADING_GUARD = re.compile(
-    r"(?:\s|//[^\n]*|/\*.*?\*/)*\#[ \t]*(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))",
-    re.S)
+_LEADING_GUARD = re.compile(  # `#ifndef G` / `#if !defined(G)` opening a file
+    r"(?:\s|//[^\n]*|/\*.*?\*/)*\#[ \t]*"
+    r"(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))", re.S)
 
 _WORDISH = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.")
 _GLUE_PAIRS = frozenset("++ -- += -= *= /= %= &= |= ^= << >> <= >= == != && || -> ## // /* */ ::"
@@ -183,7 +183,8 @@ class _Macro:
                             if x.ws or _glues(parts[-1][-1], x.text[0]):
                                 parts.append(" ")
                             parts.append(x.text)
-                        ops.append((None, run, "".join(parts), [x.text for x in run if x.kind == ID]))
+                        ids = [x.text for x in run if x.kind == ID]
+                        ops.append((None, run, "".join(parts), ids))
                         run = []
                     if t is not None:
                         ops.append((self.pindex[t.text], t.ws))
@@ -252,7 +253,7 @@ class _Lexer:
         if k == UNTERM or k == OTHER:
             c = text[e]
             if k == UNTERM:  # `/*` without `*/`: the rest of the file is comment
-                self.pp._err("X1500", "unterminated comment", Location(self.sf, e))
+                self.pp._err("X1500", "unterminated comment", self.pp._at(self.sf, e))
                 self.pos = len(text)
                 return Tok(EOF, "", True, text.count("\n", p), self.sf, len(text))
             if c == '"' or c == "'":  # unterminated literal: take the rest of the line
@@ -262,7 +263,8 @@ class _Lexer:
                 if text[end - 1] == "\r":
                     end -= 1
                 if not self.lenient:
-                    self.pp._err("X1500", f"missing terminating {c} character", Location(self.sf, e))
+                    self.pp._err("X1500", f"missing terminating {c} character",
+                                 self.pp._at(self.sf, e))
                 k = STR if c == '"' else CHR
         self.pos = end
         return Tok(k, text[e:end], p != e, text.count("\n", s, e) if s != e else 0, self.sf, e)
@@ -499,7 +501,7 @@ class _Eval:
 
     @staticmethod
     def _char(t):
-        body, v, i, n = t.text[1:-1], 0, 0, 0
+        body, v, i = t.text[1:-1], 0, 0
         if not t.text.endswith("'") or len(t.text) < 2 or not body:
             raise _ExprError("empty or unterminated character constant", t)
         while i < len(body):
@@ -523,7 +525,6 @@ class _Eval:
             else:
                 code = ord(c)
             v = (v << 8) | (code & 0xFF)
-            n += 1
         return (_wrap(v, False), False)
 
 
@@ -541,7 +542,7 @@ class _Preprocessor:
     def __init__(self, diagnostics: Diagnostics, include_dirs, max_include_depth,
                  max_expansion_depth, max_output_chars):
         self.diags = diagnostics
-        self.include_dirs = [d for d in include_dirs]
+        self.include_dirs = [os.fspath(d) for d in include_dirs or ()]
         self.max_inc = max_include_depth
         self.max_exp = max_expansion_depth
         self.max_out = max_output_chars
@@ -576,16 +577,20 @@ class _Preprocessor:
     def _warn(self, code, msg, at, notes=()):
         self.diags.warning(code, msg, at=at, notes=notes)
 
-    def _loc(self, t: Tok) -> Location:
-        if t.exp is not None:
-            return t.exp.location()
+    def _at(self, sf: SourceFile, off: int) -> Location:
+        """A place in a file, with that file's #line state when it is the current one."""
         ctx = self.ctx
-        if ctx is not None and t.file is ctx.sf:
-            return Location(t.file, t.off, ctx.ld, ctx.po)
-        return Location(t.file, t.off)
+        if ctx is not None and sf is ctx.sf:
+            return Location(sf, off, ctx.ld, ctx.po)
+        return Location(sf, off)
+
+    def _loc(self, t: Tok) -> Location:
+        return t.exp.location() if t.exp is not None else self._at(t.file, t.off)
 
     # -- entry -----------------------------------------------------------------------------
     def run(self, path, text, defines) -> Unit:
+        if path is not None:
+            path = os.fspath(path)
         name = path if path is not None else "<input>"
         key = None
         if text is None:
@@ -598,8 +603,8 @@ class _Preprocessor:
                         data = fh.read()
                 except (OSError, ValueError) as e:
                     main = SourceFile(name, "")
-                    self._err("X1507", f"failed to open source file: '{name}' "
-                              f"({getattr(e, 'strerror', None) or e})", Location(main, 0))
+                    self._err("X1507", f"failed to open source file: '{name}'",
+                              Location(main, 0), [_reason(e)])
                 else:
                     main = self._make_file(name, data)
                     key = _file_key(path)
@@ -717,12 +722,24 @@ class _Preprocessor:
             pos = self._fast(ctx, pos)
             if pos >= n:
                 break
-            lx.pos = pos
-            t = lx.next()
-            if t.kind == PUNCT and t.text == "#":
-                self._directive(ctx, t)
-            elif t.kind != EOF:
-                self._text_line(ctx, t)
+            # a line for the lexer: a directive, or text the fast path could not copy
+            q = pos
+            while text[q:q + 1] in (" ", "\t"):
+                q += 1
+            c = text[q:q + 1]
+            if c == "#" and text[q + 1:q + 2] != "#":
+                lx.pos = q + 1
+                self._directive(ctx, Tok(PUNCT, "#", q > pos, 0, ctx.sf, q))
+            elif c in ("/", "\\", "\r"):  # maybe a comment (or splice) before a directive
+                lx.pos = pos
+                t = lx.next()
+                if t.kind == PUNCT and t.text == "#":
+                    self._directive(ctx, t)
+                elif t.kind != EOF:
+                    self._text_line(ctx, t)
+            else:
+                lx.pos = pos
+                self._text_line(ctx, None)
             pos = lx.pos
 
     def _fast(self, ctx: _Ctx, pos: int) -> int:
@@ -854,17 +871,18 @@ class _Preprocessor:
         self._blank(sf, start, text.count("\n", start, pos))
         return pos
 
-    def _text_line(self, ctx: _Ctx, t: Tok) -> None:
-        """Tokens up to the end of the line (further if a macro call spans lines).  Tokens
-        separated by nothing but blanks are copied as one run of source text; only macro
-        names and odd tokens become `Tok` objects."""
+    def _text_line(self, ctx: _Ctx, t: Tok | None) -> None:
+        """Tokens up to the end of the line (further if a macro call spans lines), starting
+        with `t` or, if None, at the lexer's position.  Tokens separated by nothing but blanks
+        are copied as one run of source text; only macro names and odd tokens become `Tok`
+        objects."""
         lx = ctx.lx
         sf = ctx.sf
         text = sf.text
         names = self.mnames
         match = _TOKEN.match
         if ctx.gs == 0 or ctx.gs == 2:
-            if t.kind != NL:
+            if t is None or t.kind != NL:
                 ctx.gs = -1
         rs = re_ = -1          # the pending run of plain tokens: text[rs:re_] ...
         r_ws, r_nls = False, 0  # ... and the whitespace before its first token
@@ -926,7 +944,7 @@ class _Preprocessor:
     def _check_size(self, sf, off):
         if self.n > self.max_out:
             self._err("X1519", f"preprocessed output too large (more than {self.max_out} "
-                      "characters)", Location(sf, off, self.ld, self.po))
+                      "characters)", self._at(sf, off))
             raise _Abort()
 
     def _copy(self, sf: SourceFile, a: int, b: int) -> None:
@@ -1526,7 +1544,8 @@ class _Preprocessor:
                     u = toks[i]
                     if u.kind == ID and u.text != "__VA_ARGS__":
                         if u.text in plist:
-                            self._err("X1500", f"duplicate macro parameter '{u.text}'", self._loc(u))
+                            self._err("X1500", f"duplicate macro parameter '{u.text}'",
+                                      self._loc(u))
                             return
                         plist.append(u.text)
                         i += 1
@@ -1647,14 +1666,13 @@ class _Preprocessor:
                 eol = len(text)
             if q < 0 or q > eol:
                 close = '"' if c == '"' else ">"
-                self._err("X1500", f"missing terminating {close} in #include",
-                          Location(ctx.sf, p, ctx.ld, ctx.po))
+                self._err("X1500", f"missing terminating {close} in #include", self._at(ctx.sf, p))
                 lx.lenient = True
                 self._rest(lx)
                 lx.lenient = False
                 return
             fname, angled = text[p + 1:q], c == "<"
-            at = Location(ctx.sf, p, ctx.ld, ctx.po)
+            at = self._at(ctx.sf, p)
             lx.pos = q + 1
             self._rest(lx)
         else:
@@ -1711,8 +1729,7 @@ class _Preprocessor:
             with open(full, "rb") as fh:
                 data = fh.read()
         except (OSError, ValueError) as e:
-            self._err("X1507", f"failed to open source file: '{fname}' "
-                      f"({getattr(e, 'strerror', None) or e})", at)
+            self._err("X1507", f"failed to open source file: '{fname}'", at, [_reason(e)])
             self.cache[key] = None
             return None
         sf = self._make_file(os.path.normpath(full), data)
@@ -1752,7 +1769,7 @@ class _Preprocessor:
                 if entries is None:
                     try:
                         entries = sorted(os.listdir(cur or "."))
-                    except OSError:
+                    except (OSError, ValueError):
                         entries = []
                     self.listdirs[cur] = entries
                 hit = next((e for e in entries if e.lower() == low), None)
@@ -1805,6 +1822,10 @@ def _guard_name(kind: str, toks: list[Tok]) -> str | None:
         if len(s) == 5 and s[:3] == ["!", "defined", "("] and s[4] == ")" and toks[3].kind == ID:
             return s[3]
     return None
+
+
+def _reason(e: Exception) -> Note:
+    return Note(str(getattr(e, "strerror", None) or e))
 
 
 def _unescape(s: str) -> str:

@@ -784,7 +784,7 @@ def test_fast_lexer_agrees_on_the_corpus():
     ("float a; ) float b;", "syntax error: unexpected token ')'", 1, 10),
     ("void f( { }", "syntax error: expected ')'", 1, 9),
     ("float4 g() { return tex2D(s, uv; }", "syntax error: expected ')'", 1, 32),
-    ("void f() { a[1 = 2; }", "syntax error: expected ']'", 1, 16),
+    ("void f() { a[1 + 2; }", "syntax error: expected ']'", 1, 19),
     ("void f() { a ? b c; }", "syntax error: expected ':'", 1, 18),
     ("Texture2D<float4 t;", "syntax error: expected '>'", 1, 18),
     ("technique T pass p {}", "syntax error: expected '{'", 1, 13),
@@ -896,10 +896,17 @@ def test_many_errors_are_bounded():
 
 # ================================================================================ limits
 def test_deeply_nested_parentheses():
+    # parentheses make no AST node and the LALR driver is iterative: any depth is fine
     src = "float x = " + "(" * 2000 + "1" + ")" * 2000 + ";"
+    assert var(src).init == A.IntLiteral(1)
+    src = "float x = " + "(" * 2000 + "-" + ")" * 2000 + ";"
+    assert errors(src) == [("syntax error: expected expression", 1, 2012)]
+
+
+def test_deeply_nested_operators():
+    src = "float x = " + "-(" * 2000 + "1" + ")" * 2000 + ";"
     tu, d = parse_text(src)
-    msgs = [x.message for x in d.items]
-    assert msgs == ["syntax error: expression nested too deeply"]
+    assert [x.message for x in d.items] == ["syntax error: expression nested too deeply"]
 
 
 def test_deep_but_allowed_nesting():
@@ -952,15 +959,16 @@ technique T{i} {{ pass p0 {{ VertexShader = compile vs_3_0 vs{i}(); PixelShader 
     while len(out) < n_lines:
         out.extend(chunk.format(i=i).splitlines())
         i += 1
-    return "\n".join(out[:n_lines])
+    return "\n".join(out) + "\n"
 
 
 def test_parse_speed():
     """A loose floor (shared CI machines are slow); the target is 20k lines/s on a dev box."""
     src = _generated_effect(3000)
+    lines = src.count("\n")
     parse_text(src)  # build the parser
     best = min(_timed(src) for _ in range(3))
-    assert 3000 / best > 4000, f"{3000 / best:.0f} lines/s"
+    assert lines / best > 4000, f"{lines / best:.0f} lines/s"
 
 
 def _timed(src):

@@ -90,7 +90,8 @@ def test_plain_text_passes_through_unchanged_with_identity_map():
 
 
 def test_comments_become_whitespace_and_keep_lines():
-    src = "float a; // trailing\n/* one\n   two\n   three */ float b;\nfloat /* mid */ c;\nfloat d; /* x */\n"
+    src = ("float a; // trailing\n/* one\n   two\n   three */ float b;\nfloat /* mid */ c;\n"
+           "float d; /* x */\n")
     u, d = pp(src)
     assert not d.items
     assert "trailing" not in u.text and "three" not in u.text and "mid" not in u.text
@@ -111,7 +112,8 @@ def test_line_splices():
 
 
 def test_strings_are_not_expanded_and_keep_comment_markers():
-    src = '#define Name Oops\nstring s = "Name // not a comment /* nor this */";\nstring t = \'"\';\n'
+    src = ('#define Name Oops\nstring s = "Name // not a comment /* nor this */";\n'
+           'string t = \'"\';\n')
     u, d = pp(src)
     assert not d.items
     assert '"Name // not a comment /* nor this */"' in u.text
@@ -322,7 +324,8 @@ def test_expansion_location_and_chain():
     assert line_col(loc) == (4, 18) and not loc.expansions
     # a diagnostic at an expansion token renders the macro notes
     d2 = Diagnostics(u)
-    d2.error("X3004", "undeclared identifier 'scale'", at=(u.text.index("scale"), u.text.index("scale") + 5))
+    i = u.text.index("scale")
+    d2.error("X3004", "undeclared identifier 'scale'", at=(i, i + 5))
     text = d2.render()
     assert "t.fx(4,12): error X3004" in text
     assert "t.fx(1,9): note: in expansion of macro 'INNER'" in text
@@ -330,7 +333,8 @@ def test_expansion_location_and_chain():
 
 
 def test_redefinition_warns_and_later_wins():
-    u, d = pp("#define A 1\n#define A 1\n#define A  1 \n#define A 2\nA\n#define F(x) x\n#define F(y) y\n")
+    u, d = pp("#define A 1\n#define A 1\n#define A  1 \n#define A 2\nA\n"
+              "#define F(x) x\n#define F(y) y\n")
     assert codes(d) == ["X1503", "X1503"]
     assert d.items[0].loc.line_col == (4, 9)
     assert d.items[0].notes and d.items[0].notes[0].loc.line_col == (1, 9)
@@ -374,13 +378,17 @@ def test_undef_and_ifdef():
     ("10 / 3 == 3 && 10 % 3 == 1", True), ("-7 / 2 == -3 && -7 % 2 == -1", True),
     ("0x10 == 16 && 010 == 8 && 0 == 0", True), ("1u == 1 && 1UL == 1 && 3ll == 3", True),
     ("-1 < 0", True), ("-1 < 0u", False), ("~0u == 0xFFFFFFFFFFFFFFFF", True),
-    ("1 << 4 == 16 && 256 >> 4 == 16", True), ("(5 & 3) == 1 && (5 | 3) == 7 && (5 ^ 3) == 6", True),
+    ("1 << 4 == 16 && 256 >> 4 == 16", True),
+    ("(5 & 3) == 1 && (5 | 3) == 7 && (5 ^ 3) == 6", True),
     ("!0 && !!5 && !7 == 0", True), ("1 ? 2 : 3", True), ("0 ? 2 : 0", False),
-    ("1 ? 0 ? 5 : 6 : 7", True), ("(1 ? 0 ? 5 : 6 : 7) == 6", True), ("(0 ? 1 : 0 ? 2 : 3) == 3", True),
+    ("1 ? 0 ? 5 : 6 : 7", True), ("(1 ? 0 ? 5 : 6 : 7) == 6", True),
+    ("(0 ? 1 : 0 ? 2 : 3) == 3", True),
     ("defined A", True), ("defined(A)", True), ("defined B", False), ("!defined B", True),
-    ("defined ( A ) && !defined(B)", True), ("UNDEFINED_NAME", False), ("UNDEFINED_NAME == 0", True),
+    ("defined ( A ) && !defined(B)", True), ("UNDEFINED_NAME", False),
+    ("UNDEFINED_NAME == 0", True),
     ("A_VAL == 3", True), ("A_VAL * A_VAL - 1 == 8", True), ("FN(2) == 4", True),
-    ("'A' == 65 && '\\n' == 10 && '\\x41' == 65", True), ("0 && 1 / 0", False), ("1 || 1 / 0", True),
+    ("'A' == 65 && '\\n' == 10 && '\\x41' == 65", True), ("0 && 1 / 0", False),
+    ("1 || 1 / 0", True),
     ("0 ? 1 / 0 : 1", True), ("(1, 0)", False), ("9223372036854775807 + 1 < 0", True),
     ("__FXC__ == 1", True), ("defined(__FILE__) && defined __LINE__", True),
     ("defined DIRECT3D_VERSION", False),
@@ -440,7 +448,8 @@ def test_unterminated_if_reports_the_if_location():
 
 
 @pytest.mark.parametrize("src", ["#endif\n", "#else\n", "#elif 1\n",
-                                 "#if 1\n#else\n#else\n#endif\n", "#if 1\n#else\n#elif 1\n#endif\n"])
+                                 "#if 1\n#else\n#else\n#endif\n",
+                                 "#if 1\n#else\n#elif 1\n#endif\n"])
 def test_stray_conditionals(src):
     u, d = pp(src)
     assert "X1509" in codes(d)
@@ -474,7 +483,8 @@ def test_unknown_directive_is_an_error():
 
 
 def test_pragmas_are_recorded_with_output_offsets():
-    src = "float a;\n#pragma pack_matrix( row_major )\nfloat b;\n#pragma warning(disable : 3206) // x\n"
+    src = ("float a;\n#pragma pack_matrix( row_major )\nfloat b;\n"
+           "#pragma warning(disable : 3206) // x\n")
     u, d = pp(src)
     assert not d.items
     assert [p.text for p in u.pragmas] == ["pack_matrix( row_major )", "warning(disable : 3206)"]
@@ -486,7 +496,8 @@ def test_pragmas_are_recorded_with_output_offsets():
 
 # -- #line, __FILE__, __LINE__, predefined, API defines ---------------------------------------
 def test_line_directive_renumbers_and_renames():
-    src = 'float a;\n#line 100 "other.fx"\nfloat b = __LINE__;\nstring f = __FILE__;\n#line 7\n#error here\n'
+    src = ('float a;\n#line 100 "other.fx"\nfloat b = __LINE__;\nstring f = __FILE__;\n'
+           '#line 7\n#error here\n')
     u, d = pp(src)
     loc = at(u, "float b")
     assert loc.line_col == (100, 1) and loc.path == "other.fx" and loc.physical_line == 3
@@ -496,7 +507,8 @@ def test_line_directive_renumbers_and_renames():
 
 
 def test_file_line_and_fxc_macros():
-    src = "#define L __LINE__\nint a = __LINE__;\nint b =\n  L;\nint c = __FXC__;\nstring f = __FILE__;\n"
+    src = ("#define L __LINE__\nint a = __LINE__;\nint b =\n  L;\nint c = __FXC__;\n"
+           "string f = __FILE__;\n")
     u, d = pp(src, path="dir\\x.fx")
     assert not d.items
     assert toks(u.text) == toks('int a = 2; int b = 4; int c = 1; string f = "dir\\\\x.fx";')
@@ -512,7 +524,8 @@ def test_no_direct3d_version():
     ["QUALITY=3", "FLAG=", "F(x)=(x+1)"],
 ])
 def test_api_defines(defines):
-    u, d = pp("#if QUALITY == 3 && defined FLAG\nq = QUALITY; FLAG; F(2)\n#endif\n", defines=defines)
+    u, d = pp("#if QUALITY == 3 && defined FLAG\nq = QUALITY; FLAG; F(2)\n#endif\n",
+              defines=defines)
     assert not d.items
     assert toks(u.text) == toks("q = 3; ; (2+1)")
 
@@ -595,7 +608,8 @@ def test_include_search_order_and_forms(tmp_path):
     (tmp_path / "dirA" / "y.fxh").write_text("float dirA_y;\n")
     (tmp_path / "dirB" / "y.fxh").write_text("float dirB_y;\n")
     (tmp_path / "dirB" / "z.fxh").write_text("float dirB_z;\n")
-    (tmp_path / "sub" / "inner.fxh").write_text('#include "x.fxh"\n#include <y.fxh>\n#include <z.fxh>\n')
+    (tmp_path / "sub" / "inner.fxh").write_text(
+        '#include "x.fxh"\n#include <y.fxh>\n#include <z.fxh>\n')
     (tmp_path / "main.fx").write_text(
         '#include "sub/inner.fxh"\n#define HDR "sub/x.fxh"\n#define SYS <z.fxh>\n'
         '#include HDR\n#include SYS\n')
@@ -603,7 +617,8 @@ def test_include_search_order_and_forms(tmp_path):
                    include_dirs=[str(tmp_path / "dirA"), str(tmp_path / "dirB")])
     assert not d.items, d.render()
     # "x" and <y> both look in the including file's folder first, then the include dirs in order
-    assert toks(u.text) == toks("float sub_x; float dirA_y; float dirB_z; float sub_x; float dirB_z;")
+    assert toks(u.text) == toks("float sub_x; float dirA_y; float dirB_z; "
+                                "float sub_x; float dirB_z;")
 
 
 def test_bad_include_lines(tmp_path):
@@ -626,7 +641,8 @@ def test_include_depth_limit(tmp_path):
 
 def test_pragma_once_and_guard_skip_second_include(tmp_path):
     (tmp_path / "o.fxh").write_text("#pragma once\nfloat o;\n")
-    (tmp_path / "g.fxh").write_text("/* header */\n#if !defined(G_FXH)\n#define G_FXH\nfloat g;\n#endif\n")
+    (tmp_path / "g.fxh").write_text(
+        "/* header */\n#if !defined(G_FXH)\n#define G_FXH\nfloat g;\n#endif\n")
     (tmp_path / "main.fx").write_text('#include "o.fxh"\n#include "g.fxh"\n#include "o.fxh"\n'
                                       '#include "g.fxh"\n#undef G_FXH\n#include "g.fxh"\n')
     u, d = pp_file(str(tmp_path / "main.fx"))
@@ -738,7 +754,8 @@ def test_deeply_nested_arguments_do_not_crash():
 
 
 def test_output_size_limit():
-    src = "#define A0 x\n" + "".join(f"#define A{i} A{i - 1} A{i - 1}\n" for i in range(1, 41)) + "A40\n"
+    defs = "".join(f"#define A{i} A{i - 1} A{i - 1}\n" for i in range(1, 41))
+    src = "#define A0 x\n" + defs + "A40\n"
     t0 = time.process_time()
     u, d = pp(src, max_output_chars=100_000)
     assert time.process_time() - t0 < 10

@@ -86,13 +86,15 @@ def make(lines: int) -> str:
 
 
 def best_of(fn, k=3):
-    best = None
+    """Best wall-clock and best CPU seconds of k runs (CPU time is steadier on a busy box)."""
+    wall = cpu = None
     for _ in range(k):
-        t0 = time.perf_counter()
+        w0, c0 = time.perf_counter(), time.process_time()
         fn()
-        dt = time.perf_counter() - t0
-        best = dt if best is None or dt < best else best
-    return best
+        w, c = time.perf_counter() - w0, time.process_time() - c0
+        wall = w if wall is None else min(wall, w)
+        cpu = c if cpu is None else min(cpu, c)
+    return wall, cpu
 
 
 def run_ours(path, text):
@@ -128,10 +130,11 @@ def bench(tmp: str, sizes: list[int]) -> None:
         if pcpp is not None:
             theirs = best_of(lambda: run_pcpp(path, text), k=1 if lines > 20000 else 3)
             rows.append(("pcpp", nlines, theirs, None))
-    print(f"{'preprocessor':<16}{'lines':>9}{'seconds':>10}{'lines/s':>12}{'segments':>10}")
-    for name, nlines, secs, segs in rows:
-        print(f"{name:<16}{nlines:>9}{secs:>10.3f}{nlines / secs:>12,.0f}"
-              f"{segs if segs is not None else '-':>10}")
+    print(f"{'preprocessor':<16}{'lines':>9}{'wall s':>9}{'cpu s':>9}{'lines/s (cpu)':>15}"
+          f"{'map segments':>14}")
+    for name, nlines, (wall, cpu), segs in rows:
+        print(f"{name:<16}{nlines:>9}{wall:>9.3f}{cpu:>9.3f}{nlines / cpu:>15,.0f}"
+              f"{segs if segs is not None else '-':>14}")
     if pcpp is not None:
         print("(pcpp: best of 1 for the largest size -- it is slow)")
 
@@ -144,7 +147,20 @@ TRICKY = {
     "FX Composer stringify": (
         "#define TEX(N, Fmt) texture N < string Format = #Fmt; >;\nTEX(Scene, A8R8G8B8)\n"),
     "painted blue": "#define f(x) x f\n#define g f\ng(1)(2)\n",
+    "#if division by zero": "#if 1/0\nyes\n#else\nno\n#endif\n",
 }
+
+
+if pcpp is not None:
+    class _QuietPcpp(pcpp.Preprocessor):
+        """pcpp that collects its error messages instead of printing them."""
+
+        def __init__(self):
+            super().__init__()
+            self.messages: list[str] = []
+
+        def on_error(self, file, line, msg):
+            self.messages.append(f"{file}:{line}: {msg}")
 
 
 def tricky(tmp: str) -> None:
@@ -171,14 +187,16 @@ def tricky(tmp: str) -> None:
                 print(f"  fxc   : '{what}' maps to line {line} col {col}, expansions: {exps}")
         if pcpp is not None:
             try:
-                p = pcpp.Preprocessor()
+                p = _QuietPcpp()
                 p.add_path(tmp)
                 p.parse(src, path)
                 out = io.StringIO()
                 p.write(out)
                 text = out.getvalue()
                 squeezed = " | ".join(x.strip() for x in text.splitlines() if x.strip())
-                print(f"  pcpp  : {squeezed}")
+                print(f"  pcpp  : {squeezed.replace(tmp, '<tmp>')}")
+                for msg in p.messages:
+                    print(f"      !! {msg.replace(tmp, '<tmp>')}")
                 if title == "location through a macro":
                     print("  pcpp  : no per-token map: only '#line' directives in its output")
             except Exception as e:  # pcpp may raise on inputs it does not handle

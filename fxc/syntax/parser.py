@@ -915,10 +915,20 @@ class _Builder(Transformer):
         t = c[0]
         return A.ExprStmt(None, span=_span(t.start_pos, t.end_pos))
 
+    @staticmethod
+    def _body(s, after):
+        """A statement that error recovery replaced (None): an empty statement instead."""
+        if s is None:
+            e = _end(after)
+            return A.ExprStmt(None, span=_span(e, e))
+        return s
+
     def if_stmt(self, c):
-        otherwise = c[6] if len(c) == 7 else None
-        node = A.If(c[2], c[4], otherwise, span=_span(c[0].start_pos, _end(c[-1])))
-        return self._stmt(node, c[4], otherwise)
+        then = self._body(c[4], c[3])
+        otherwise = self._body(c[6], c[5]) if len(c) == 7 else None
+        last = otherwise if otherwise is not None else then
+        node = A.If(c[2], then, otherwise, span=_span(c[0].start_pos, last.span[1]))
+        return self._stmt(node, then, otherwise)
 
     def for_stmt(self, c):
         init = c[2]
@@ -931,17 +941,17 @@ class _Builder(Transformer):
         if not isinstance(c[i], Token):
             step = c[i]
             i += 1
-        body = c[-1]
+        body = self._body(c[-1], c[-2])
         node = A.For(init, cond, step, body, span=_span(c[0].start_pos, _end(body)))
         return self._stmt(node, body)
 
     def while_stmt(self, c):
-        body = c[4]
+        body = self._body(c[4], c[3])
         node = A.While(c[2], body, span=_span(c[0].start_pos, _end(body)))
         return self._stmt(node, body)
 
     def do_stmt(self, c):
-        body = c[1]
+        body = self._body(c[1], c[0])
         node = A.DoWhile(body, c[4], span=_span(c[0].start_pos, c[-1].end_pos))
         return self._stmt(node, body)
 
@@ -1240,7 +1250,8 @@ setattr(_Builder, "pass", _Builder.pass_)
 
 # ============================================================================ error recovery
 _CLOSERS_TO_INSERT = ("SEMICOLON", "RPAR", "RSQB", "MORETHAN")
-_EOF_CLOSERS = ("SEMICOLON", "RPAR", "RSQB", "MORETHAN", "RBRACE")
+# (`}` before `;`: inside a block an empty statement `;` is always acceptable, but useless)
+_EOF_CLOSERS = ("RPAR", "RSQB", "MORETHAN", "RBRACE", "SEMICOLON")
 _SUPPRESS_WINDOW = 3  # errors this many tokens after a recovery are not reported
 _MAX_RECOVERIES = 1000
 
@@ -1475,9 +1486,8 @@ class _Context:
         """One-token repair: a missing `;`, `)`, `]` or `>` right before `tok`."""
         for ty in _CLOSERS_TO_INSERT:
             if self._feeds(ps, [ty, tok.type]):
-                fake = Token.new_borrow_pos(ty, "", tok) if hasattr(Token, "new_borrow_pos") \
-                    else Token(ty, "")
-                fake.end_pos = fake.start_pos
+                text = self.P.term_text.get(ty, "")
+                fake = Token(ty, text, tok.start_pos, 0, 0, 0, 0, tok.start_pos)
                 ps.feed_token(fake)
                 ps.feed_token(tok)
                 return True
@@ -1555,33 +1565,50 @@ class _Context:
                 continue
             return self.names.classify(t)
 
+    def _closer(self, ps, semis: int = 0):
+        """A closing token to supply at end of file: one the parser accepts now and after
+        which it can still go on (so `>` is never taken as an operator), or None."""
+        for ty in _EOF_CLOSERS:
+            if ty == "SEMICOLON" and semis > 2:
+                continue
+            if self._feeds(ps, [ty]) and any(self._feeds(ps, [ty, nxt])
+                                             for nxt in ("$END",) + _EOF_CLOSERS):
+                return ty
+        return None
+
     def _finish_at_eof(self, ps) -> bool:
-        """Make `$END` acceptable: insert missing closers, or drop the unfinished construct."""
-        states = ps.parse_conf.states
-        for _ in range(10_000):
+        """Make `$END` acceptable: supply the missing closers (`)`, `]`, `>`, `}`, `;`); where
+        none fits, drop the innermost unfinished construct (shift ERR below it)."""
+        n = len(self.text)
+        semis = 0
+        for _ in range(1000):
             if self._feeds(ps, ["$END"]):
                 return True
-            for ty in _EOF_CLOSERS:
-                if self._feeds(ps, [ty]):
-                    ps.feed_token(Token(ty, "", len(self.text), 0, 0, 0, 0, len(self.text)))
+            ty = self._closer(ps, semis)
+            if ty is not None:
+                semis = semis + 1 if ty == "SEMICOLON" else 0
+                ps.feed_token(Token(ty, self.P.term_text.get(ty, ""), n, 0, 0, 0, 0, n))
+                continue
+            states = ps.parse_conf.states
+            stack = ps.state_stack
+            for k in range(len(stack) - 1, 0, -1):
+                if "ERR" not in states[stack[k - 1]]:
+                    continue
+                trial = self._nocb(ps)
+                del trial.state_stack[k:]
+                del trial.value_stack[k - 1:]
+                try:
+                    trial.feed_token(Token("ERR", ""))
+                except UnexpectedToken:
+                    continue
+                if self._feeds(trial, ["$END"]) or self._closer(trial) is not None:
+                    del stack[k:]
+                    del ps.value_stack[k - 1:]
+                    ps.feed_token(Token("ERR", "", n, 0, 0, 0, 0, n))
+                    semis = 0
                     break
             else:
-                stack = ps.state_stack
-                if "ERR" in states[stack[-1]] and self._feeds(ps, ["ERR"]):
-                    before = len(stack)
-                    ps.feed_token(Token("ERR", "", len(self.text), 0, 0, 0, 0, len(self.text)))
-                    if self._feeds(ps, ["$END"]):
-                        return True
-                    if len(stack) <= before and not any(self._feeds(ps, [c]) for c in _EOF_CLOSERS):
-                        if len(stack) <= 1:
-                            return False
-                        stack.pop()
-                        ps.value_stack.pop()
-                elif len(stack) > 1:
-                    stack.pop()
-                    ps.value_stack.pop()
-                else:
-                    return False
+                return False
         return False
 
 
