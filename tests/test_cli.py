@@ -135,3 +135,20 @@ def test_defines_from_cli_select_technique10():
 def test_usage_without_command():
     p = fxc()
     assert p.returncode == 2
+
+
+def test_include_dirs_backslashes_case_and_macro_notes(tmp_path):
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "lib" / "Common.fxh").write_text("#define BAD_MUL(a) ((a) * undefined_thing)\n")
+    (tmp_path / "fx").mkdir()
+    main = tmp_path / "fx" / "main.fx"
+    main.write_text("#include <lib\\\\common.fxh>\nfloat4 PS(float4 c : COLOR0) : COLOR0\n{\n"
+                    "    return BAD_MUL(c);\n}\ntechnique T { pass P { PixelShader = compile ps_2_0 PS(); } }\n")
+    p = fxc("check", str(main))
+    assert p.returncode == 1 and "X1507" in p.stderr  # lib/ is not beside main.fx
+    p = fxc("check", "-I", str(tmp_path), str(main))
+    assert p.returncode == 1 and "X1507" not in p.stderr, p.stderr
+    assert "warning X1510" in p.stderr  # matched Common.fxh only ignoring case
+    m = [m for m in DIAG.finditer(p.stderr) if m["code"] == "X3004"][0]
+    assert m["path"].endswith("main.fx") and m["line"] == "4"  # the user's line, not the macro's
+    assert "note: in expansion of macro 'BAD_MUL'" in p.stderr and "Common.fxh(1," in p.stderr
