@@ -35,9 +35,11 @@ What it does
 
 Output and source map
 ---------------------
-Lines without directives, comments, strings or defined macro names are copied wholesale (one
-map segment per run of lines); directive lines and skipped `#if` groups become empty lines, so
-line numbers of unchanged text tend to stay put, though the map is the authority.  In the map:
+Lines without directives or defined macro names are copied wholesale, less any trailing comment
+(one map segment per run of lines).  Directive lines and skipped `#if` groups become empty lines
+(an included file's text comes before the empty line of its `#include`), and the newlines a
+multi-line macro call swallows are added at the end of its last line, so line numbers of
+unchanged text tend to stay put -- but the map is the authority.  In the map:
 
 * text copied from a file is a non-fixed `Segment` (output and file offsets advance together);
 * text made by a macro expansion is a fixed `Segment` at the *outermost invocation* (the macro
@@ -51,7 +53,9 @@ line numbers of unchanged text tend to stay put, though the map is the authority
 Diagnostic codes: X1500 syntax, X1501 #error, X1503 redefinition (warning; the later definition
 wins), X1504 wrong argument count, X1505 include cycle, X1507 cannot open file, X1508 bad #if
 expression, X1509 unbalanced conditionals, X1510 #warning / case-mismatched include, X1519 too
-deep or too large (nested includes, nested expansions, output size), FX9000 not text.
+deep or too large (nested includes, nested expansions, output size; macro substitution may
+make at most max_output_chars/8 tokens, which stops exponential expansions early), FX9000 not
+text.  `#pragma once` is obeyed, not recorded in `Unit.pragmas`.
 
 Known simplifications: a splice inside a token (`ab\\<newline>c`) yields two tokens; a
 directive inside a macro call's arguments ends the call (X1500) instead of being executed;
@@ -1031,7 +1035,18 @@ class _Preprocessor:
             text = t.text
             i += 1
             if o is None:
-                self._copy_run(t.file, t.off, t.off + len(text), t.ws, 0)
+                # argument tokens the user wrote: one copy for a run of them that stands in
+                # the source just as here (only blanks between them)
+                f = t.file
+                a, b = t.off, t.off + len(text)
+                while i < n:
+                    u = toks[i]
+                    if u.exp is not None or u.file is not f or u.off < b or (
+                            u.off > b and f.text[b:u.off].strip(" \t")):
+                        break
+                    b = u.off + len(u.text)
+                    i += 1
+                self._copy_run(f, a, b, t.ws, 0)
                 continue
             sep = None
             if self.xf is o.file and self.xo <= o.off:

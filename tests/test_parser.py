@@ -863,10 +863,16 @@ def test_recovery_keeps_what_follows():
 
 
 def test_missing_closing_braces_at_end_of_file():
-    tu, d = parse_text("float4 f() { if (a) { return 1;")
+    # an unfinished function is dropped (its cut body would only cause follow-up errors)
+    tu, d = parse_text("float g;\nfloat4 f() { if (a) { return 1;")
     assert [x.message for x in d.items] == ["syntax error: unexpected end of file"]
-    assert tu.decls[0].name == "f"  # the closers were supplied: the function is kept
-    assert isinstance(tu.decls[0].body.stmts[0], A.If)
+    assert [type(x).__name__ for x in tu.decls] == ["VarDecl"]
+    # other constructs get their closers supplied
+    tu, d = parse_text("technique T < string s = \"x\"; > { pass P { ZEnable = true; ")
+    assert [x.message for x in d.items] == ["syntax error: unexpected end of file"]
+    assert tu.decls[0].passes[0].states == [A.StateAssign("ZEnable", A.BoolLiteral(True))]
+    tu, d = parse_text("float a[2] = {1, 2")
+    assert tu.decls[0].declarators[0].init == A.InitList([A.IntLiteral(1), A.IntLiteral(2)])
 
 
 def test_never_raises_on_garbage():

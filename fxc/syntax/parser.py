@@ -6,32 +6,43 @@ for bad input.
 
 How it works
 ------------
-* `grammar/fx.lark` is an LALR(1) grammar run by Lark with the contextual lexer.  It is loaded
-  once (lazily) from the checkout (`<repo>/grammar/fx.lark`) or, in an installed wheel, from the
-  `fxc.grammar` package data.
-* The AST is built *while parsing*: `_Builder` is passed to Lark as its inline transformer, so
-  each reduction directly returns an AST node (no parse tree is ever built).  The grammar keeps
-  all tokens (`keep_all_tokens=True`), so every callback sees its punctuation and keywords and
-  computes exact spans from token offsets.
-* `_PostLex` sits between the lexer and the parser.  It turns an IDENT into TYPE_NAME when the
-  identifier spells a built-in type (`fxc.types.builtin_type`, plus the SM4/SM5 object types
-  listed in `_EXTRA_TYPE_NAMES`) or a name declared earlier by `struct NAME` / `typedef ... NAME`
-  (scoped by braces).  Because Lark pulls tokens lazily, a struct declared on line 10 is a type
-  name on line 11.  An identifier right after `.` is always left an IDENT (`v.x`, `t.Sample`).
-  Hard keywords are forced back to keywords wherever they appear (`float return;` is an error,
-  not a variable named `return`); soft keywords (`linear`, `sample`, `point`, ...) are keywords
-  only where the grammar accepts them (the contextual lexer decides), identifiers elsewhere.
-* Binary operators are parsed as a flat chain and grouped by C precedence here (`_Builder.binary`).
-* Error recovery (`_Context.on_error`, Lark's `on_error` hook): a readable message from the set of
-  tokens the parser would have accepted; then either a one-token repair (insert a missing `;`,
-  `)`, `]` or `>` when that lets the offending token through) or panic mode: pop the parser
-  stack to the nearest declaration/statement/state list, shift the ERR terminal there, and
-  skip input up to the next `;` or the end of a balanced `{...}` block.  Errors within a few
-  tokens of the previous one are not reported (no cascades).  At end of file the missing
-  closers are inserted.  Unknown characters are reported and skipped.
+* `grammar/fx.lark` is an LALR(1) grammar run by Lark.  It is loaded once (lazily) from the
+  checkout (`<repo>/grammar/fx.lark`) or, in an installed wheel, from the `fxc.grammar`
+  package data.  The only LALR conflict is the dangling `else` (shift).
+* The AST is built *while parsing*: `_Builder` is Lark's inline transformer, so each reduction
+  directly returns an AST node (no parse tree is built).  All tokens are kept
+  (`keep_all_tokens=True`), so callbacks see their punctuation and keywords and compute exact
+  spans from token offsets.  Binary operators arrive as a flat chain and are grouped by C
+  precedence here (`_Builder.binary`).
+* Type names.  An IDENT becomes TYPE_NAME when it spells a built-in type
+  (`fxc.types.builtin_type`, plus the SM4/SM5 object types in `_EXTRA_TYPE_NAMES`) or a name
+  declared earlier by `struct NAME` / `typedef ... NAME` (scoped by braces).  Lark pulls tokens
+  lazily, so a struct declared on line 10 is a type name on line 11.  This makes `(T)x` a cast
+  and `(x)` a parenthesised expression without guessing.  An identifier right after `.` stays
+  an IDENT (`v.x`, `t.Sample`).  Hard keywords are keywords wherever they appear (`float
+  return;` is an error); soft keywords (`linear`, `sample`, `point`, ...) are keywords only
+  where the parser state accepts them, identifiers elsewhere.  The logic lives in `_Names`.
+* Two lexer set-ups run the same grammar and give the same result (tested):
+  - default: `_FxLexer`, a Lark custom lexer: one regex built from the grammar's own terminal
+    patterns, made contextual by consulting the LALR state the way Lark's contextual lexer
+    does (soft keywords, `>>` / `>=` split where only `>` fits, `asm {...}` blocks), with the
+    `_Names` classification inlined.  Lark's own lexers cost ~8us a token, which alone capped
+    the parser near 12k lines/s;
+  - `lark_lexer=True`: Lark's `lexer="contextual"` with `_PostLex` as its post-lexer.
+  Likewise `_FastDriver` replaces Lark's LALR loop (same parse table and callbacks, fewer
+  Python-level calls per token); it stays compatible with Lark's `on_error` / InteractiveParser.
+* Error recovery (`_Context.on_error`, Lark's `on_error` hook): a readable message from the
+  tokens the parser would have accepted; then a one-token repair (insert a missing `;`, `)`,
+  `]` or `>` when that lets the offending token through) or panic mode: pop the parser stack
+  to the nearest declaration/statement/state list, shift the ERR terminal there, and skip
+  input up to the next `;` or past a balanced `{...}` block.  Errors within a few tokens of the
+  previous recovery are not reported (no cascades).  At end of file an unfinished function is
+  dropped and other constructs get their missing closers.  Unknown characters are reported
+  and skipped; an unterminated string runs to the end of its line.
 * Nesting limits: expressions deeper than `MAX_EXPR_DEPTH` and statements deeper than
-  `MAX_STMT_DEPTH` are replaced by a placeholder with an "expression nested too deeply" error,
-  so no later recursive pass (printer, checker, `==`) can hit Python's recursion limit.
+  `MAX_STMT_DEPTH` are replaced by a placeholder with an "... nested too deeply" error, so no
+  later recursive pass (checker, `==`) can hit Python's recursion limit.  Parentheses create no
+  node, so any number of them is fine.
 """
 from __future__ import annotations
 
@@ -268,7 +279,6 @@ class _FxLexer(Lexer):
         self.rx = re.compile(
             f"(?:{ignore})*+(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
             f"|(?P<S>{rx('STRING')})|(?P<P>{puncts})|(?P<B>[^ \\t\\f\\r\\n]))")
-        self.raw_rx = self.rx
         self.asm_rx = re.compile(rx("ASM_BLOCK"))
         self.names: _Names | None = None
         self.ctx: _Context | None = None
@@ -1576,10 +1586,32 @@ class _Context:
                 return ty
         return None
 
+    @staticmethod
+    def _in_function(ps) -> bool:
+        """Is the parser inside a top-level function definition (`type name (` seen)?"""
+        vals = ps.value_stack
+        i = 1
+        while i < len(vals) and type(vals[i]) in (_Attrs, _Mods):
+            i += 1
+        return (i + 2 < len(vals) and isinstance(vals[i], A.TypeRef)
+                and isinstance(vals[i + 1], Token) and vals[i + 1].type == "IDENT"
+                and isinstance(vals[i + 2], Token) and vals[i + 2].type == "LPAR")
+
     def _finish_at_eof(self, ps) -> bool:
-        """Make `$END` acceptable: supply the missing closers (`)`, `]`, `>`, `}`, `;`); where
-        none fits, drop the innermost unfinished construct (shift ERR below it)."""
+        """Make `$END` acceptable.  An unfinished function is dropped (its cut-off body would
+        only breed follow-up errors in the checker); otherwise the missing closers (`)`, `]`,
+        `>`, `}`, `;`) are supplied, and where none fits the innermost unfinished construct
+        is dropped (ERR shifted below it)."""
         n = len(self.text)
+        if self._in_function(ps) and "ERR" in ps.parse_conf.states[ps.state_stack[1]]:
+            trial = self._nocb(ps)
+            del trial.state_stack[2:]
+            del trial.value_stack[1:]
+            if self._feeds(trial, ["ERR", "$END"]):
+                del ps.state_stack[2:]
+                del ps.value_stack[1:]
+                ps.feed_token(Token("ERR", "", n, 0, 0, 0, 0, n))
+                return True
         semis = 0
         for _ in range(1000):
             if self._feeds(ps, ["$END"]):
@@ -1631,14 +1663,20 @@ except ImportError:  # pragma: no cover
 
 
 class _FastStateBase(ParserState):
+    """A ParserState over `table`: state -> {symbol: action} where an action is an int, the
+    target state of a shift (>= 0) or `~i` for a reduction by `rules[i]` = (size, callback,
+    goto symbol, Lark rule, pass-through?)."""
+
     __slots__ = ()
     table: dict = {}
+    rules: list = []
     real_callbacks: dict = {}
 
     def feed_token(self, token, is_end=False):
         state_stack = self.state_stack
         value_stack = self.value_stack
         table = self.table
+        rules = self.rules
         conf = self.parse_conf
         end_state = conf.end_state
         cbs = conf.callbacks
@@ -1650,30 +1688,28 @@ class _FastStateBase(ParserState):
             except KeyError:
                 expected = {t for t in table[state_stack[-1]] if t.isupper()}
                 raise UnexpectedToken(token, expected, state=self, interactive_parser=None)
-            if act[0]:  # shift
-                state_stack.append(act[1])
+            if act >= 0:  # shift
+                state_stack.append(act)
                 value_stack.append(token)
                 return None
-            if act[5]:  # `?rule: x` passing its only child through: just change state
-                state_stack[-1] = table[state_stack[-2]][act[3]][1]
-                if is_end and state_stack[-1] == end_state:
-                    return value_stack[-1]
-                continue
-            size = act[1]
-            if size:
-                s = value_stack[-size:]
-                del state_stack[-size:]
-                del value_stack[-size:]
+            size, cb, goto, rule, unit = rules[~act]
+            if unit:  # `?rule: x` passing its only child through: just change state
+                state_stack[-1] = table[state_stack[-2]][goto]
             else:
-                s = []
-            if real:
-                value = act[2](s)
-            elif cbs:
-                value = cbs[act[4]](s)
-            else:
-                value = s
-            state_stack.append(table[state_stack[-1]][act[3]][1])
-            value_stack.append(value)
+                if size:
+                    s = value_stack[-size:]
+                    del state_stack[-size:]
+                    del value_stack[-size:]
+                else:
+                    s = []
+                if real:
+                    value = cb(s)
+                elif cbs:
+                    value = cbs[rule](s)
+                else:
+                    value = s
+                state_stack.append(table[state_stack[-1]][goto])
+                value_stack.append(value)
             if is_end and state_stack[-1] == end_state:
                 return value_stack[-1]
 
@@ -1692,6 +1728,9 @@ class _FastDriver(_LarkLALRDriver):
             state_stack = state.state_stack
             value_stack = state.value_stack
             table = state.table
+            rules = state.rules
+            push_state = state_stack.append
+            push_value = value_stack.append
             for token in state.lexer.lex(state):
                 ttype = token.type
                 while True:
@@ -1700,22 +1739,22 @@ class _FastDriver(_LarkLALRDriver):
                     except KeyError:
                         state.feed_token(token)  # raises UnexpectedToken
                         raise
-                    if act[0]:  # shift
-                        state_stack.append(act[1])
-                        value_stack.append(token)
+                    if act >= 0:  # shift
+                        push_state(act)
+                        push_value(token)
                         break
-                    if act[5]:  # pass-through `?rule`
-                        state_stack[-1] = table[state_stack[-2]][act[3]][1]
+                    size, cb, goto, _, unit = rules[~act]
+                    if unit:  # pass-through `?rule`
+                        state_stack[-1] = table[state_stack[-2]][goto]
                         continue
-                    size = act[1]
                     if size:
                         s = value_stack[-size:]
                         del state_stack[-size:]
                         del value_stack[-size:]
                     else:
                         s = []
-                    state_stack.append(table[state_stack[-1]][act[3]][1])
-                    value_stack.append(act[2](s))
+                    push_state(table[state_stack[-1]][goto])
+                    push_value(cb(s))
             end_token = Token.new_borrow_pos("$END", "", token) if token else \
                 Token("$END", "", 0, 1, 1)
             return state.feed_token(end_token, True)
@@ -1739,21 +1778,28 @@ def _install_fast_driver(lark: Lark) -> bool:
         lalr = lark.parser.parser
         old = lalr.parser
         callbacks = old.callbacks
-        table = {}
+        table: dict = {}
+        rules: list = []
+        rule_index: dict = {}
         for st, actions in old.parse_table.states.items():
             row = {}
             for key, (action, arg) in actions.items():
                 if action.name == "Shift":
-                    row[str(key)] = (True, arg)
+                    if not isinstance(arg, int) or arg < 0:
+                        return False
+                    row[str(key)] = arg
                 else:
-                    cb = callbacks[arg]
-                    unit = (isinstance(cb, ExpandSingleChild) and len(arg.expansion) == 1
-                            and not arg.expansion[0].name.startswith("_"))
-                    row[str(key)] = (False, len(arg.expansion), cb, str(arg.origin.name),
-                                     arg, unit)
+                    i = rule_index.get(arg)
+                    if i is None:
+                        cb = callbacks[arg]
+                        unit = (isinstance(cb, ExpandSingleChild) and len(arg.expansion) == 1
+                                and not arg.expansion[0].name.startswith("_"))
+                        i = rule_index[arg] = len(rules)
+                        rules.append((len(arg.expansion), cb, str(arg.origin.name), arg, unit))
+                    row[str(key)] = ~i
             table[st] = row
         cls = type("_FastState", (_FastStateBase,), {"__slots__": (), "table": table,
-                                                     "real_callbacks": callbacks})
+                                                     "rules": rules, "real_callbacks": callbacks})
         new = _FastDriver(old.parse_table, callbacks, getattr(old, "debug", False))
         new.state_class = cls
         lalr.parser = new
@@ -1803,7 +1849,6 @@ class _Parser:
             else:
                 self.punct[v] = t.name
         self.keyword_types = frozenset(self.keywords.values())
-        self.stmt_starters = frozenset({self.punct[";"], self.punct["{"], self.punct["}"]})
         self.type_starters = frozenset({"TYPE_NAME", self.keywords.get("unsigned", "UNSIGNED")})
         self._recorders: dict | None = None
         self._record_target: list = []
