@@ -894,6 +894,36 @@ def test_never_raises_on_garbage():
         assert isinstance(tu, A.TranslationUnit)
 
 
+def test_long_blank_runs_are_lexed_in_linear_time():
+    for tail in (" " * 20000, " \n\t" * 5000, "// c\n  " * 3000, " " * 20000 + "@"):
+        t0 = time.process_time()
+        tu, d = parse_text("float x;" + tail)
+        assert time.process_time() - t0 < 2.0
+        assert len(tu.decls) == 1
+
+
+def test_atomic_skip_fallback_regex_is_equivalent():
+    """The Python 3.10 spelling of the whitespace skip gives the same tokens."""
+    import re
+
+    lexer = P._get_parser().fxlexer
+    pattern = lexer.rx.pattern
+    assert pattern.startswith("(?:") or pattern.startswith("(?=")
+    ignore = pattern[3:pattern.index(")*+")] if ")*+" in pattern else None
+    if ignore is None:
+        pytest.skip("already the fallback form")
+    fallback = re.compile(f"(?=((?:{ignore})*))\\1" + pattern[pattern.index(")*+") + 3:])
+    text = open_corpus_text() + "  /* x */ @ \x01 'q' " + " " * 50
+    pos_a = pos_b = 0
+    while True:
+        a, b = lexer.rx.match(text, pos_a), fallback.match(text, pos_b)
+        assert (a is None) == (b is None)
+        if a is None:
+            break
+        assert (a.lastgroup, a.group(a.lastgroup), a.end()) == (b.lastgroup, b.group(b.lastgroup), b.end())
+        pos_a, pos_b = a.end(), b.end()
+
+
 def test_many_errors_are_bounded():
     src = "float a = ;\n" * 500
     tu, d = parse_text(src)

@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import gc
 import re
+import sys
 import threading
 from copy import copy
 from pathlib import Path
@@ -276,8 +277,14 @@ class _FxLexer(Lexer):
 
         ignore = "|".join(rx(n) for n in conf.ignore)
         puncts = "|".join(re.escape(p) for p in sorted(self.punct, key=len, reverse=True))
+        # Skip whitespace and comments *atomically*: a backtracking `(?:\s+|...)*` can split a
+        # long run of blanks in exponentially many ways when no token follows (end of file).
+        if sys.version_info >= (3, 11):
+            skip = f"(?:{ignore})*+"
+        else:  # the atomic-group idiom: a lookahead cannot be backtracked into
+            skip = f"(?=((?:{ignore})*))\\1"
         self.rx = re.compile(
-            f"(?:{ignore})*+(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
+            f"{skip}(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
             f"|(?P<S>{rx('STRING')})|(?P<P>{puncts})|(?P<B>[^ \\t\\f\\r\\n]))")
         self.asm_rx = re.compile(rx("ASM_BLOCK"))
         self.names: _Names | None = None
