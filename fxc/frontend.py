@@ -7,6 +7,7 @@ compiler error" diagnostic (set FXC_DEBUG=1 to let the Python exception through)
 """
 from __future__ import annotations
 
+import gc
 import os
 from dataclasses import dataclass
 
@@ -30,6 +31,19 @@ class FrontEndResult:
 def run_frontend(path: str | None = None, text: str | bytes | None = None, *,
                  defines=None, include_dirs=(), stop_after: str = "effect") -> FrontEndResult:
     """`stop_after`: "preprocess", "parse", "check" or "effect"."""
+    # The front end allocates millions of small, long-lived objects (tokens, AST nodes) and
+    # frees almost nothing: the cyclic GC's full collections over that growing heap made the
+    # 100k-line case superlinear. Pause it for the compile; cycles are collected afterwards.
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _run(path, text, defines, include_dirs, stop_after)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _run(path, text, defines, include_dirs, stop_after) -> FrontEndResult:
     from .preprocess import preprocess
 
     diags = Diagnostics()

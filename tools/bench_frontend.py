@@ -72,8 +72,11 @@ def time_stages(text: str, path: str, repeat: int) -> dict:
     from fxc.preprocess import preprocess
     from fxc.syntax.parser import parse
 
+    import gc
     best = {}
     for _ in range(repeat):
+        gc.collect()
+        gc.disable()  # as fxc.frontend.run_frontend does
         d = Diagnostics()
         t0 = time.perf_counter()
         unit = preprocess(path, text, diagnostics=d)
@@ -85,6 +88,7 @@ def time_stages(text: str, path: str, repeat: int) -> dict:
         t3 = time.perf_counter()
         build_effect(prog, d, path, unit)
         t4 = time.perf_counter()
+        gc.enable()
         if d.has_errors:
             raise SystemExit("benchmark input has errors:\n" + d.render()[:2000])
         for k, v in (("preprocess", t1 - t0), ("parse", t2 - t1), ("check", t3 - t2), ("effect", t4 - t3),
