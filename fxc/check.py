@@ -186,7 +186,7 @@ class Values:
             if isinstance(dst, T.Scalar):
                 return True, True
             if isinstance(src, T.Vector) and isinstance(dst, T.Vector):
-                return (dst.n <= src.n or explicit and False), dst.n < src.n
+                return dst.n <= src.n, dst.n < src.n
             if isinstance(src, T.Matrix) and isinstance(dst, T.Matrix):
                 ok = dst.rows <= src.rows and dst.cols <= src.cols
                 return ok, ok and (dst.rows, dst.cols) != (src.rows, src.cols)
@@ -550,8 +550,6 @@ class Checker(Values):
                 self.err("X3003", f"redefinition of '{f.name}'", f.span)
                 continue
             names.add(f.name)
-            if isinstance(ft, (T.SamplerType, T.TextureType)) and False:
-                pass
             fields.append(T.Field(f.name, ft, f.semantic, tuple(f.modifiers)))
         st = T.StructType(s.name, tuple(fields))
         s.resolved = st
@@ -734,7 +732,7 @@ class Checker(Values):
         need = t.size if not isinstance(t, T.StringType) else 1
         if isinstance(t, T.ErrorType) or need == 0:
             return
-        if total != need and not (total == 1 and _is_numeric(t) and False):
+        if total != need:
             self.err("X3017", f"initializer list has {total} component{'s' if total != 1 else ''}, "
                               f"'{t.name()}' needs {need}", il.span)
 
@@ -1118,8 +1116,6 @@ class Checker(Values):
                 elif sym.storage in ("global", "cbuffer") and self.func is not None:
                     self.err("X3025", f"global variables are implicitly constant; '{sym.name}' cannot be assigned "
                                       "(declare it 'static' to make it writable)", e.span)
-                elif sym.storage == "param" and "in" in sym.modifiers and False:
-                    pass
                 return
         if isinstance(base, A.Expr) and base.type is not None and isinstance(base.type, T.ErrorType):
             return
@@ -1185,7 +1181,7 @@ class Checker(Values):
                 self.err("X3017", f"cannot convert from '{at.name()}' to '{dst.name()}'", a.span)
                 return T.ERROR
             total += at.size
-        if isinstance(dst, T.Scalar) or (len(args) == 1 and _is_scalarish(args[0]) and False):
+        if isinstance(dst, T.Scalar):
             if len(args) != 1:
                 self.err("X3014", f"incorrect number of arguments to numeric-type constructor", e.span)
                 return T.ERROR

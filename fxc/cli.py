@@ -59,8 +59,7 @@ def cmd_check(args) -> int:
         _emit(r.diagnostics, not args.no_caret)
         if r.diagnostics.has_errors:
             status = 1
-    n_err = status
-    return n_err
+    return status
 
 
 def cmd_info(args) -> int:

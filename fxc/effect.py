@@ -379,10 +379,7 @@ class EffectBuilder:
         def s(name):
             a = anns.get(name.lower())
             return a.value.value if a is not None and isinstance(a.value, A.StringLiteral) else None
-        script = []
-        a = anns.get("script")
-        if a is not None and isinstance(a.value, A.StringLiteral):
-            script = self.script(a.value, "global")
+        script = self.script_annotation(decl.annotations if isinstance(decl, A.Declarator) else [], "global")
         cls, order, out = s("ScriptClass"), s("ScriptOrder"), s("ScriptOutput")
         for label, value, allowed in (("ScriptClass", cls, ("object", "scene", "sceneorobject")),
                                       ("ScriptOrder", order, ("standard", "preprocess", "postprocess")),
@@ -391,6 +388,14 @@ class EffectBuilder:
                 self.d.error("FX2002", f"STANDARDSGLOBAL {label} '{value}' is not one of: {', '.join(allowed)}",
                              anns[label.lower()].value.span)
         return StandardsGlobal(sym.name, cls, order, out, script)
+
+    def script_annotation(self, anns: list[A.Annotation], where: str) -> list[sas.ScriptCommand]:
+        """The commands of the (last) `string Script` annotation, or []."""
+        script = []
+        for a in anns:
+            if a.name.lower() == "script" and isinstance(a.value, A.StringLiteral):
+                script = self.script(a.value, where)
+        return script
 
     def script(self, lit: A.StringLiteral, where: str) -> list[sas.ScriptCommand]:
         parts = lit.parts or [(lit.value, lit.span)]
@@ -417,10 +422,7 @@ class EffectBuilder:
                 continue
             seen[name] = t.span
             anns = self.annotations(t.annotations)
-            script = []
-            for a in t.annotations:
-                if a.name.lower() == "script" and isinstance(a.value, A.StringLiteral):
-                    script = self.script(a.value, "technique")
+            script = self.script_annotation(t.annotations, "technique")
             passes, pseen = [], {}
             for j, ps in enumerate(t.passes):
                 pname = ps.name or f"p{j}"
@@ -435,10 +437,7 @@ class EffectBuilder:
 
     def pass_(self, ps: A.Pass, name: str, tech: A.Technique) -> PassModel:
         anns = self.annotations(ps.annotations)
-        script = []
-        for a in ps.annotations:
-            if a.name.lower() == "script" and isinstance(a.value, A.StringLiteral):
-                script = self.script(a.value, "pass")
+        script = self.script_annotation(ps.annotations, "pass")
         states, shaders = [], {}
         for st in ps.states:
             if isinstance(st, A.StateCall):
@@ -455,8 +454,6 @@ class EffectBuilder:
                 self.d.error("FX1004", f"unknown render state '{st.name}'", st.span)
                 continue
             states.append(self.state_value(st, info, "render"))
-        if tech.keyword == "technique" and shaders and "vertex" in shaders and "pixel" not in shaders:
-            pass  # D3D9 fixed-function pixel stage: allowed
         return PassModel(name, anns, script, states, shaders)
 
     def state_call(self, st: A.StateCall, states: list, shaders: dict):

@@ -16,7 +16,7 @@ def _v(value) -> str:
 def _script(cmds) -> str:
     out = []
     for c in cmds:
-        idx = "" if c.index is None or c.name in ("RenderColorTarget",) and False else (str(c.index) if c.index is not None else "")
+        idx = "" if c.index is None else str(c.index)
         out.append(f"{c.name}{idx}={c.value};" + (" (ignored)" if c.ignored else ""))
     return " ".join(out)
 

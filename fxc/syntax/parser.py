@@ -1227,38 +1227,29 @@ class _Builder(Transformer):
         return A.StateObjectDecl(t.name, name.value, states, dims, anns,
                                  span=_span(t.span[0], c[-1].end_pos))
 
+    @staticmethod
+    def _name_anns(c):
+        """`technique`/`pass` heads: an optional name and annotation list after the keyword;
+        returns (name, annotations, index of the body)."""
+        name, anns, i = None, [], 1
+        while True:
+            x = c[i]
+            if type(x) is _Anns:
+                anns = list(x)
+            elif x.type == "IDENT":
+                name = x.value
+            else:
+                return name, anns, i + 1
+            i += 1
+
     def technique(self, c):
         kw = c[0]
-        name = None
-        anns = []
-        i = 1
-        while True:
-            x = c[i]
-            if type(x) is _Anns:
-                anns = list(x)
-            elif x.type == "IDENT":
-                name = x.value
-            else:
-                break
-            i += 1
-        passes = c[i + 1]
-        return A.Technique(kw.value, name, anns, passes, span=_span(kw.start_pos, c[-1].end_pos))
+        name, anns, body = self._name_anns(c)
+        return A.Technique(kw.value, name, anns, c[body], span=_span(kw.start_pos, c[-1].end_pos))
 
     def pass_(self, c):
-        name = None
-        anns = []
-        i = 1
-        while True:
-            x = c[i]
-            if type(x) is _Anns:
-                anns = list(x)
-            elif x.type == "IDENT":
-                name = x.value
-            else:
-                break
-            i += 1
-        states = c[i + 1]
-        return A.Pass(name, anns, states, span=_span(c[0].start_pos, c[-1].end_pos))
+        name, anns, body = self._name_anns(c)
+        return A.Pass(name, anns, c[body], span=_span(c[0].start_pos, c[-1].end_pos))
 
 
 # `pass` is a Python keyword: the grammar rule `pass` is served by `pass_`.
