@@ -1,0 +1,407 @@
+"""D3D constant-register packing of an effect's parameters (reflection for host code).
+
+Takes: an `Effect` (fxc.effect) and its checked `Program` (fxc.check).  Gives: a list of
+`RegisterSlot`s saying where D3D would put each numeric parameter (and each array element and
+struct member, named "a[2]", "s.field", "arr[1].m") and each sampler, so host code written
+against D3D constant registers (`SetVertexShaderConstantF(4, ...)`, a `$Globals` buffer layout)
+can find them.  Nothing here changes what the GLSL backend emits.
+
+Two models (DESIGN.md §3 "Uniform packing"):
+
+* ``"d3d9"`` — fx_2_0 / SM2-3 constant tables, what FX Composer effects use.  Every numeric
+  parameter starts a new register; scalars and vectors take one; arrays one register per
+  element; matrices one register per column (`column_major`, the default) or per row
+  (`row_major`); struct members one after another, each starting a register.  float / half /
+  double parameters (and every struct) live in `c` registers (float4 each), bool parameters in
+  `b` registers (one bool each, so a bool3 takes b0..b2), int/uint parameters in `i` registers
+  (int4 each).  Explicit `: register(xN)` assignments are honoured (the letter picks the file);
+  the rest are allocated first-fit around them in declaration order.  Samplers get `sN` (one per
+  array element); textures, strings, shaders and state objects get nothing.  Only parameters
+  some pass uses are allocated unless ``include_unused=True``.
+* ``"cbuffer"`` — D3D10 `$Globals` / `cbuffer` layout.  Scalars and vectors pack into the rest
+  of the current 16-byte register when they fit without straddling it; arrays start a register
+  and every element but the last fills whole registers; matrices start a register, one per
+  column (column_major) or row (row_major), and the last column/row is not padded; structs start
+  a register and force the next variable onto a new one.  `: packoffset(c1.y)` (and
+  `: register(cN)` on a `$Globals` variable) is honoured; the others follow in declaration order
+  around them.  Every variable is laid out (a buffer's layout cannot depend on use), each buffer
+  from offset 0.  Samplers get `sN` as in the D3D9 model.
+
+`RegisterSlot.offset_bytes` is the byte offset in the register file / constant buffer: 16 bytes
+per `c` or `i` register; 4 per `b` register (D3D9 `SetPixelShaderConstantB` takes BOOLs); for
+samplers the sampler index.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from . import types as T
+
+GLOBALS_BUFFER = "$Globals"
+MODELS = ("d3d9", "cbuffer")
+
+
+@dataclass(frozen=True)
+class RegisterSlot:
+    name: str          # "p", "a[2]", "s.field", "arr[1].m"
+    register: str      # "c4", "c4.y" (first component), "b0", "i0", "s0"
+    components: int    # scalar components
+    rows: int          # registers spanned
+    offset_bytes: int  # byte offset in the register file / constant buffer
+    buffer: str = GLOBALS_BUFFER  # cbuffer name (cbuffer model); "$Globals" otherwise
+
+
+_REG = re.compile(r"^\s*([a-zA-Z])\s*(\d+)\s*(?:\[\s*(\d+)\s*\])?\s*(?:\.\s*([xyzwrgba]))?\s*$")
+_COMP = {"x": 0, "y": 1, "z": 2, "w": 3, "r": 0, "g": 1, "b": 2, "a": 3}
+
+
+def parse_register(text: str | None) -> tuple[str, int, int] | None:
+    """`"c4"`, `"ps, c4"`, `"c0[2]"`, `"c1.y"` → (file letter, register index, component)."""
+    if not text:
+        return None
+    slot = text.split(",")[-1]
+    m = _REG.match(slot)
+    if not m:
+        return None
+    index = int(m.group(2)) + (int(m.group(3)) if m.group(3) else 0)
+    return m.group(1).lower(), index, _COMP[m.group(4).lower()] if m.group(4) else 0
+
+
+def _reg_name(letter: str, index: int, comp: int = 0) -> str:
+    return f"{letter}{index}" + ("" if comp == 0 else "." + "xyzw"[comp])
+
+
+# ----------------------------------------------------------------------------- matrix majors
+class _Majors:
+    """Which packing a matrix gets: the variable's (Program.matrix_packing) at top level; for
+    struct members the member's own modifier, else the `#pragma pack_matrix` in force where the
+    struct was declared."""
+
+    def __init__(self, effect, program):
+        self.program = program
+        self.pragmas = sorted(getattr(getattr(effect, "unit", None), "pragmas", None) or (),
+                              key=lambda p: p.offset)
+        self._structs: dict[int, str] = {}
+
+    def of_global(self, name: str) -> str:
+        return self.program.matrix_packing.get(name, "column_major") if self.program else "column_major"
+
+    def of_field(self, st: T.StructType, f: T.Field) -> str:
+        for m in f.interpolation:
+            if m in ("row_major", "column_major"):
+                return m
+        key = id(st)
+        if key not in self._structs:
+            self._structs[key] = self._at(self._struct_offset(st))
+        return self._structs[key]
+
+    def _struct_offset(self, st) -> int | None:
+        tu = getattr(self.program, "tu", None)
+        for d in getattr(tu, "decls", ()) or ():
+            if getattr(d, "resolved", None) is st and getattr(d, "span", None) is not None:
+                return d.span.start
+        return None
+
+    def _at(self, offset: int | None) -> str:
+        mode = "column_major"
+        if offset is None:
+            return mode
+        for p in self.pragmas:
+            if p.offset > offset:
+                break
+            m = re.match(r"pack_matrix\s*\(\s*(row_major|column_major)\s*\)", p.text)
+            if m:
+                mode = m.group(1)
+        return mode
+
+
+def _matrix_shape(t: T.Matrix, major: str) -> tuple[int, int]:
+    """(registers, components per register)."""
+    return (t.rows, t.cols) if major == "row_major" else (t.cols, t.rows)
+
+
+def _is_numeric_tree(t: T.Type) -> bool:
+    if isinstance(t, T.Array):
+        return _is_numeric_tree(t.elem)
+    if isinstance(t, T.StructType):
+        return bool(t.fields) and all(_is_numeric_tree(f.type) for f in t.fields)
+    return t.is_numeric
+
+
+def _base(t: T.Type) -> T.Type:
+    while isinstance(t, T.Array):
+        t = t.elem
+    return t
+
+
+def _length(t: T.Array) -> int:
+    return t.length or 0
+
+
+# ----------------------------------------------------------------------------- D3D9 model
+def _d3d9_file(t: T.Type) -> str:
+    b = _base(t)
+    if isinstance(b, (T.Scalar, T.Vector, T.Matrix)):
+        if b.kind == T.BOOL:
+            return "b"
+        if b.kind in (T.INT, T.UINT):
+            return "i"
+    return "c"
+
+
+def _d3d9_count(t: T.Type, letter: str, major: str, majors: _Majors) -> int:
+    """Registers a value of type `t` takes in register file `letter`."""
+    if isinstance(t, T.Array):
+        return _length(t) * _d3d9_count(t.elem, letter, major, majors)
+    if isinstance(t, T.StructType):
+        return sum(_d3d9_count(f.type, letter, majors.of_field(t, f), majors) for f in t.fields)
+    if letter == "b":
+        return t.size  # one bool per register
+    if isinstance(t, T.Matrix):
+        return _matrix_shape(t, major)[0]
+    return 1
+
+
+def _d3d9_slots(name, t, letter, start, major, majors, out):
+    """Append the slot of `name` (a value of type `t` at register `start`) and its children."""
+    count = _d3d9_count(t, letter, major, majors)
+    step = 4 if letter == "b" else 16
+    out.append(RegisterSlot(name, _reg_name(letter, start), t.size, count, start * step))
+    if isinstance(t, T.Array):
+        per = _d3d9_count(t.elem, letter, major, majors)
+        for i in range(_length(t)):
+            _d3d9_slots(f"{name}[{i}]", t.elem, letter, start + i * per, major, majors, out)
+    elif isinstance(t, T.StructType):
+        r = start
+        for f in t.fields:
+            fm = majors.of_field(t, f)
+            _d3d9_slots(f"{name}.{f.name}", f.type, letter, r, fm, majors, out)
+            r += _d3d9_count(f.type, letter, fm, majors)
+
+
+class _Files:
+    """Occupied register ranges per file, for first-fit allocation."""
+
+    def __init__(self):
+        self.used: dict[str, list[tuple[int, int]]] = {}
+
+    def take(self, letter: str, start: int, count: int):
+        self.used.setdefault(letter, []).append((start, start + count))
+
+    def first_fit(self, letter: str, count: int) -> int:
+        ranges = sorted(self.used.get(letter, ()))
+        start = 0
+        for a, b in ranges:
+            if start + count <= a:
+                break
+            start = max(start, b)
+        self.take(letter, start, count)
+        return start
+
+
+def _pack_d3d9(effect, program, include_unused: bool) -> list[RegisterSlot]:
+    majors = _Majors(effect, program)
+    plans = []  # (param, letter, count, explicit start or None, major)
+    for p in effect.parameters:
+        t = p.type_obj
+        if t is None or (not include_unused and not p.used_by):
+            continue
+        base = _base(t)
+        if isinstance(base, T.SamplerType):
+            letter, count, major = "s", (_length(t) if isinstance(t, T.Array) else 1), "column_major"
+        elif _is_numeric_tree(t):
+            letter, major = _d3d9_file(t), majors.of_global(p.name)
+            count = _d3d9_count(t, letter, major, majors)
+        else:
+            continue  # textures, strings, shaders, state objects
+        if count <= 0:
+            continue
+        explicit = parse_register(p.register)
+        start = None
+        if explicit is not None:
+            letter, start = explicit[0], explicit[1]
+        plans.append([p, letter, count, start, major])
+    files = _Files()
+    for plan in plans:
+        if plan[3] is not None:
+            files.take(plan[1], plan[3], plan[2])
+    for plan in plans:
+        if plan[3] is None:
+            plan[3] = files.first_fit(plan[1], plan[2])
+    out: list[RegisterSlot] = []
+    for p, letter, count, start, major in plans:
+        t = p.type_obj
+        if letter == "s":
+            _sampler_slots(p.name, t, start, out)
+        else:
+            _d3d9_slots(p.name, t, letter, start, major, majors, out)
+    return out
+
+
+def _sampler_slots(name, t, start, out, buffer=GLOBALS_BUFFER):
+    n = _length(t) if isinstance(t, T.Array) else 1
+    out.append(RegisterSlot(name, f"s{start}", 0, n, start, buffer))
+    if isinstance(t, T.Array):
+        for i in range(n):
+            out.append(RegisterSlot(f"{name}[{i}]", f"s{start + i}", 0, 1, start + i, buffer))
+
+
+# ----------------------------------------------------------------------------- cbuffer model
+def _scalar_bytes(kind: str | None) -> int:
+    return 8 if kind == T.DOUBLE else 4
+
+
+class _Layout:
+    """Sizes in the D3D10 constant-buffer layout."""
+
+    def __init__(self, majors: _Majors):
+        self.majors = majors
+
+    def size(self, t: T.Type, major: str) -> int:
+        """Bytes from the value's (register-aligned where required) start to its last byte."""
+        if isinstance(t, (T.Scalar, T.Vector)):
+            return t.size * _scalar_bytes(t.kind)
+        if isinstance(t, T.Matrix):
+            regs, per = _matrix_shape(t, major)
+            return (regs - 1) * 16 + per * _scalar_bytes(t.kind)
+        if isinstance(t, T.Array):
+            n = _length(t)
+            return 0 if n == 0 else (n - 1) * self.stride(t.elem, major) + self.size(t.elem, major)
+        if isinstance(t, T.StructType):
+            return _round16(self._struct_end(t))
+        return 0
+
+    def stride(self, t: T.Type, major: str) -> int:
+        """Distance between array elements: whole registers."""
+        return _round16(self.size(t, major))
+
+    def starts_register(self, t: T.Type) -> bool:
+        return isinstance(t, (T.Array, T.Matrix, T.StructType))
+
+    def place(self, t: T.Type, major: str, cursor: int) -> int:
+        """Where a value of type `t` goes when the next free byte is `cursor`."""
+        if self.starts_register(t):
+            return _round16(cursor)
+        size = self.size(t, major)
+        if cursor % 16 and cursor % 16 + size > 16:
+            return _round16(cursor)
+        return cursor
+
+    def members(self, st: T.StructType):
+        """(field, major, offset from the struct start)."""
+        cursor = 0
+        for f in st.fields:
+            fm = self.majors.of_field(st, f)
+            off = self.place(f.type, fm, cursor)
+            yield f, fm, off
+            cursor = off + self.size(f.type, fm)
+
+    def _struct_end(self, st) -> int:
+        end = 0
+        for f, fm, off in self.members(st):
+            end = off + self.size(f.type, fm)
+        return end
+
+
+def _round16(n: int) -> int:
+    return (n + 15) // 16 * 16
+
+
+def _cb_slots(layout: _Layout, name, t, off, major, buffer, out):
+    size = layout.size(t, major)
+    rows = 0 if size == 0 else (off + size - 1) // 16 - off // 16 + 1
+    out.append(RegisterSlot(name, _reg_name("c", off // 16, off % 16 // 4), t.size, rows, off, buffer))
+    if isinstance(t, T.Array):
+        stride = layout.stride(t.elem, major)
+        for i in range(_length(t)):
+            _cb_slots(layout, f"{name}[{i}]", t.elem, off + i * stride, major, buffer, out)
+    elif isinstance(t, T.StructType):
+        for f, fm, foff in layout.members(t):
+            _cb_slots(layout, f"{name}.{f.name}", f.type, off + foff, fm, buffer, out)
+
+
+def _pack_cbuffer(effect, program) -> list[RegisterSlot]:
+    majors = _Majors(effect, program)
+    layout = _Layout(majors)
+    buffers: dict[str, list] = {}  # buffer -> [(param, type, major, explicit offset or None)]
+    samplers = []
+    for p in effect.parameters:
+        t = p.type_obj
+        if t is None:
+            continue
+        sym = program.globals.get(p.name) if program is not None else None
+        if isinstance(_base(t), T.SamplerType):
+            samplers.append(p)
+            continue
+        if not _is_numeric_tree(t) or layout.size(t, majors.of_global(p.name)) == 0:
+            continue  # not numeric, or an unsized array (nothing to lay out)
+        buffer = getattr(sym, "buffer", None) or GLOBALS_BUFFER
+        explicit = None
+        po = getattr(getattr(sym, "declarator", None), "packoffset", None)
+        reg = parse_register(po) if po else parse_register(p.register)
+        if reg is not None and reg[0] == "c":
+            explicit = reg[1] * 16 + reg[2] * 4
+        buffers.setdefault(buffer, []).append((p, t, majors.of_global(p.name), explicit))
+    out: list[RegisterSlot] = []
+    for buffer, members in buffers.items():
+        taken = sorted((off, off + max(layout.size(t, m), 1)) for _, t, m, off in members if off is not None)
+        placed = {}
+        cursor = 0
+        for p, t, major, explicit in members:
+            if explicit is not None:
+                placed[p.name] = explicit
+                continue
+            size = max(layout.size(t, major), 1)
+            off = layout.place(t, major, cursor)
+            moved = True
+            while moved:
+                moved = False
+                for a, b in taken:
+                    if off < b and a < off + size:
+                        off = layout.place(t, major, b)
+                        moved = True
+            placed[p.name] = off
+            cursor = off + layout.size(t, major)
+            if isinstance(t, T.StructType) or (isinstance(t, T.Array) and isinstance(_base(t), T.StructType)):
+                cursor = _round16(cursor)  # a struct forces the next variable onto a new register
+        for p, t, major, _ in members:
+            _cb_slots(layout, p.name, t, placed[p.name], major, buffer, out)
+    # samplers: explicit first, then first fit in declaration order
+    files = _Files()
+    plans = []
+    for p in samplers:
+        n = _length(p.type_obj) if isinstance(p.type_obj, T.Array) else 1
+        reg = parse_register(p.register)
+        start = reg[1] if reg is not None and reg[0] == "s" else None
+        if start is not None:
+            files.take("s", start, n)
+        plans.append([p, n, start])
+    for plan in plans:
+        if plan[2] is None:
+            plan[2] = files.first_fit("s", plan[1])
+    for p, n, start in plans:
+        _sampler_slots(p.name, p.type_obj, start, out)
+    return out
+
+
+# ----------------------------------------------------------------------------- entry point
+def pack_parameters(effect, program=None, model: str = "d3d9", include_unused: bool = False
+                    ) -> list[RegisterSlot]:
+    """The register slots of `effect`'s parameters under `model` ("d3d9" or "cbuffer").
+
+    Each parameter gives one slot for the whole value, followed (arrays, structs) by one per
+    element / member, recursively.  `include_unused` matters only for "d3d9" (fxc allocates
+    only the constants some pass uses); the cbuffer layout always holds every variable."""
+    if program is None:
+        program = getattr(effect, "program", None)
+    if model == "d3d9":
+        return _pack_d3d9(effect, program, include_unused)
+    if model == "cbuffer":
+        return _pack_cbuffer(effect, program)
+    raise ValueError(f"unknown packing model {model!r} (expected one of {', '.join(MODELS)})")
+
+
+def slot_map(slots: list[RegisterSlot]) -> dict[str, RegisterSlot]:
+    """Slots by name ("$Globals" members and cbuffer members share one namespace in HLSL)."""
+    return {s.name: s for s in slots}
