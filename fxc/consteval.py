@@ -70,8 +70,12 @@ def convert_scalar(v, kind: str):
     return float(v)
 
 
-def convert(c: Const, dst: T.Type) -> Const:
-    """Implicit or explicit conversion of a numeric constant (splat, truncation, kind)."""
+def convert(c: Const | None, dst: T.Type) -> Const | None:
+    """Implicit or explicit conversion of a numeric constant (splat, truncation, kind).
+    None when there is nothing numeric to convert (a string, or no constant at all): the
+    checker has already reported such a mismatch."""
+    if c is None or any(isinstance(v, str) for v in c.values):
+        return c if c is not None and isinstance(dst, T.StringType) else None
     kind = dst.kind
     vals = c.values
     if isinstance(dst, (T.Scalar, T.Vector, T.Matrix)) and isinstance(c.type, (T.Scalar, T.Vector, T.Matrix)):

@@ -206,3 +206,10 @@ def test_errors_do_not_cascade_through_error_type():
 
 def test_local_uniform_is_an_error():
     assert codes("void f() { uniform float a = 1; }") == ["X3039"]
+
+
+def test_string_where_a_number_is_expected_is_a_diagnostic_not_a_crash():
+    # found by mutation fuzzing: a string default folded into a float parameter crashed
+    got = codes('float f(float a = "x") { return a; }\nfloat4 PS2(uniform float k) : COLOR { return k; }\n'
+                'technique T2 { pass P { PixelShader = compile ps_2_0 PS2("s"); } }')
+    assert got == ["X3017", "FX1003"]
