@@ -5,6 +5,7 @@ stdout/stderr; never a Python traceback for bad input.
 
     fxc check FILE... [-D NAME[=V]] [-I DIR]
     fxc info FILE [--json] [-D ..] [-I ..]
+    fxc compile FILE [-t glsl330|glsl450] [--technique T] [-o DIR] [--report] [-D ..] [-I ..]
 """
 from __future__ import annotations
 
@@ -22,10 +23,14 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def _normalise_fxc_spellings(argv: list[str]) -> list[str]:
-    """Accept fxc.exe spellings: `/D X=1`, `/I dir`, `/DX=1`."""
+    """Accept fxc.exe spellings: `/D X=1`, `/I dir`, `/DX=1`, `/T fx_2_0`, `/Fo out`."""
     out = []
     for a in argv:
-        if len(a) >= 2 and a[0] == "/" and a[1] in "DI" and not a.startswith("/tmp"):
+        if a in ("/T", "/Fo"):
+            out.append({"/T": "-t", "/Fo": "-o"}[a])
+        elif a.startswith("/Fo") and len(a) > 3:
+            out += ["-o", a[3:]]
+        elif len(a) >= 2 and a[0] == "/" and a[1] in "DI" and not a.startswith("/tmp"):
             out.append("-" + a[1:])
         else:
             out.append(a)
@@ -42,6 +47,14 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("file", metavar="FILE")
     i.add_argument("--json", action="store_true", help="machine-readable JSON")
     _common(i)
+    k = sub.add_parser("compile", help="compile every pass to GLSL (DIR/<technique>/<pass>.vert|.frag, manifest.json)")
+    k.add_argument("file", metavar="FILE")
+    k.add_argument("-t", "--target", default="glsl330", metavar="TARGET",
+                   help="glsl330 (default) or glsl450; fxc profiles like fx_2_0 mean the default")
+    k.add_argument("--technique", default=None, help="only this technique")
+    k.add_argument("-o", "--out", default=None, metavar="DIR", help="output folder (default: FILE's name + .glsl)")
+    k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
+    _common(k)
     return ap
 
 
@@ -76,6 +89,37 @@ def cmd_info(args) -> int:
     return 1 if r.diagnostics.has_errors else 0
 
 
+def cmd_compile(args) -> int:
+    import os
+    from .compile import DEFAULT_TARGET, TARGETS, compile_effect, format_report, write_outputs
+    from .frontend import run_frontend
+    target = args.target.lower()
+    if target.startswith("fx_"):
+        target = DEFAULT_TARGET
+    if target not in TARGETS:
+        print(f"fxc compile: unknown target '{args.target}' (use {', '.join(TARGETS)})", file=sys.stderr)
+        return 2
+    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs)
+    if r.effect is None or r.diagnostics.has_errors:
+        _emit(r.diagnostics, not args.no_caret)
+        return 1
+    try:
+        progs = compile_effect(r.effect, target, args.technique, diagnostics=r.diagnostics)
+    except Exception as exc:  # noqa: BLE001 - never a traceback
+        if os.environ.get("FXC_DEBUG"):
+            raise
+        r.diagnostics.error("FX9999", f"internal compiler error: {type(exc).__name__}: {exc}", None)
+        progs = {}
+    _emit(r.diagnostics, not args.no_caret)
+    if r.diagnostics.has_errors:
+        return 1
+    out = args.out or os.path.splitext(args.file)[0] + ".glsl"
+    write_outputs(r.effect, progs, target, out)
+    if args.report:
+        print(format_report(progs))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = _normalise_fxc_spellings(list(sys.argv[1:] if argv is None else argv))
     ap = build_parser()
@@ -84,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
         ap.print_help()
         return 2
     try:
-        return {"check": cmd_check, "info": cmd_info}[args.command](args)
+        return {"check": cmd_check, "info": cmd_info, "compile": cmd_compile}[args.command](args)
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:

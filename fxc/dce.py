@@ -1,0 +1,182 @@
+"""Dead-code elimination per pass: what a pass's shaders reach.
+
+Takes: the checked `Program` and the entry points of one pass.  Gives: a `Reach` record with
+the functions, globals (uniforms, statics, samplers, textures) and struct fields the pass's
+shaders use, per stage and for the pass as a whole, plus `left_out()` listing everything the
+backend does not emit.
+
+Rules: a function is reached from an entry point through calls (`FunctionSymbol.calls`); a
+global is reached when a reached function names it, when a compile-time `uniform` argument of
+the entry point names it, or when the initializer of a reached `static` global names it (to a
+fixed point).  A struct field is used when some reached code accesses it by name (`s.field`);
+fields nothing accesses are dropped from the emitted struct (a struct keeps its first field
+when none is accessed, GLSL has no empty structs).
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from . import types as T
+from .check import FunctionSymbol, VarSymbol
+from .syntax import ast as A
+
+
+@dataclass
+class Reach:
+    functions: dict = field(default_factory=dict)  # stage -> set[FunctionSymbol]
+    globals: dict = field(default_factory=dict)  # stage -> set[VarSymbol]
+    fields: set = field(default_factory=set)  # (id(StructType), field name)
+    stage_fields: dict = field(default_factory=dict)  # stage -> set of (id(StructType), field name)
+
+    def all_functions(self) -> set:
+        out = set()
+        for s in self.functions.values():
+            out |= s
+        return out
+
+    def all_globals(self) -> set:
+        out = set()
+        for s in self.globals.values():
+            out |= s
+        return out
+
+    def field_used(self, st: T.StructType, name: str) -> bool:
+        return (id(st), name) in self.fields
+
+    def kept_fields(self, st: T.StructType) -> list:
+        kept = [f for f in st.fields if (id(st), f.name) in self.fields]
+        return kept or list(st.fields[:1])
+
+
+_CHILD_FIELDS: dict = {}
+
+
+def walk(node):
+    """Every AST node below `node` (itself included), following each compared field --
+    unlike `ast.walk`, this includes assignment targets (`Assign.target`)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, A.Node):
+            yield n
+            names = _CHILD_FIELDS.get(type(n))
+            if names is None:
+                names = _CHILD_FIELDS[type(n)] = tuple(
+                    f.name for f in dataclasses.fields(n) if f.compare and f.name != "span")
+            stack.extend(reversed([getattr(n, k) for k in names]))
+        elif isinstance(n, (list, tuple)):
+            stack.extend(reversed(n))
+
+
+def _names_in(expr) -> set:
+    return {n.symbol for n in walk(expr) if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol)}
+
+
+def _static_init(sym: VarSymbol):
+    d = sym.declarator
+    return getattr(d, "init", None) if isinstance(d, A.Declarator) else None
+
+
+def reach_entry(entry) -> tuple[set, set]:
+    fn: FunctionSymbol = entry.symbol
+    funcs, globs = fn.reachable()
+    globs = set(globs)
+    for ba in entry.bound_args:
+        v = ba.value
+        if ba.expr is not None:
+            globs |= {s for s in _names_in(ba.expr) if s.storage in ("global", "static", "cbuffer")}
+        elif isinstance(v, dict):
+            for key in ("sampler", "param", "static", "texture"):
+                if key in v:
+                    globs.add(("name", v[key]))  # resolved through the program in compute()
+    return funcs, globs
+
+
+def compute(program, entries: dict) -> Reach:
+    """entries: stage -> EntryPoint (None allowed)."""
+    r = Reach()
+    for stage, ep in entries.items():
+        if ep is None or ep.symbol is None:
+            continue
+        funcs, globs = reach_entry(ep)
+        resolved = set()
+        for g in globs:
+            if isinstance(g, tuple):
+                sym = program.globals.get(g[1])
+                if sym is not None:
+                    resolved.add(sym)
+            else:
+                resolved.add(g)
+        # statics' initializers reach further globals (and functions, for calls in them)
+        todo = list(resolved)
+        while todo:
+            g = todo.pop()
+            init = _static_init(g) if g.storage == "static" else None
+            if init is None:
+                continue
+            for n in walk(init):
+                if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol) and \
+                        n.symbol.storage in ("global", "static", "cbuffer") and n.symbol not in resolved:
+                    resolved.add(n.symbol)
+                    todo.append(n.symbol)
+                if isinstance(n, A.Call) and isinstance(n.target, FunctionSymbol):
+                    f2, g2 = n.target.reachable()
+                    funcs |= f2
+                    for s in g2 - resolved:
+                        resolved.add(s)
+                        todo.append(s)
+        r.functions[stage] = funcs
+        r.globals[stage] = resolved
+        sf = r.stage_fields[stage] = set()
+        for f in funcs:
+            if f.decl is not None and f.decl.body is not None:
+                _collect_fields(f.decl, sf)
+        for g in resolved:
+            init = _static_init(g)
+            if init is not None and g.storage == "static":
+                _collect_fields(init, sf)
+        for ba in ep.bound_args:
+            if ba.expr is not None:
+                _collect_fields(ba.expr, sf)
+        r.fields |= sf
+    return r
+
+
+def _collect_fields(node, out: set) -> None:
+    for n in walk(node):
+        if isinstance(n, A.Member) and n.swizzle is None:
+            ot = n.object.type
+            if isinstance(ot, T.StructType):
+                out.add((id(ot), n.name))
+
+
+def left_out(program, reach: Reach, structs_emitted: list) -> dict:
+    """What the pass does not use: function signatures, uniforms, statics, samplers, struct
+    fields (of the structs the pass emits)."""
+    funcs = reach.all_functions()
+    globs = reach.all_globals()
+    fn_out = []
+    for name, overloads in program.functions.items():
+        for f in overloads:
+            if f.defined and f not in funcs:
+                fn_out.append(f.signature())
+    uniforms, statics, samplers = [], [], []
+    for name, sym in program.globals.items():
+        if sym in globs:
+            continue
+        base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+        if isinstance(base, T.SamplerType):
+            samplers.append(name)
+        elif isinstance(base, (T.TextureType, T.StringType, T.ShaderType, T.StateObjectType)):
+            continue
+        elif sym.storage == "static":
+            statics.append(name)
+        else:
+            uniforms.append(name)
+    fields = []
+    for st in structs_emitted:
+        kept = {f.name for f in reach.kept_fields(st)}
+        fields += [f"{st.sname}.{f.name}" for f in st.fields if f.name not in kept]
+    return {"functions": sorted(fn_out), "uniforms": sorted(uniforms), "statics": sorted(statics),
+            "samplers": sorted(samplers), "struct_fields": sorted(fields)}

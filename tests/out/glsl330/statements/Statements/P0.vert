@@ -1,0 +1,21 @@
+#version 330 core
+
+uniform mat4 WorldViewProj;
+uniform vec2 _fxc_half_pixel;
+
+layout(location = 0) in vec4 _fxc_a_POSITION0;
+
+vec4 StatementsVS(vec4 Position)
+{
+    return (WorldViewProj * Position);
+}
+
+void main()
+{
+    vec4 _fxc_p0;
+    _fxc_p0 = _fxc_a_POSITION0;
+    vec4 _fxc_r = StatementsVS(_fxc_p0);
+    gl_Position = _fxc_r;
+    gl_Position.y = -gl_Position.y;
+    gl_Position.xy += _fxc_half_pixel * gl_Position.w;
+}

@@ -1,0 +1,32 @@
+#version 330 core
+
+struct PixelIn
+{
+    vec2 UV;
+    vec4 ProjUV;
+};
+
+uniform sampler2D DiffuseSampler;
+uniform sampler2D DetailSampler;
+uniform sampler2D StateSampler;
+
+in vec2 _fxc_v_TEXCOORD0;
+in vec4 _fxc_v_TEXCOORD2;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 SimplePS(PixelIn IN)
+{
+    vec4 c = texture(DiffuseSampler, IN.UV);
+    c.xyz *= textureProj(StateSampler, IN.ProjUV).xyz;
+    return (c * texture(DetailSampler, vec4(IN.UV, 0, 0.5).xy, vec4(IN.UV, 0, 0.5).w));
+}
+
+void main()
+{
+    PixelIn _fxc_p0;
+    _fxc_p0 = PixelIn(vec2(0.0, 0.0), vec4(0.0, 0.0, 0.0, 0.0));
+    _fxc_p0.UV = _fxc_v_TEXCOORD0;
+    _fxc_p0.ProjUV = _fxc_v_TEXCOORD2;
+    vec4 _fxc_r = SimplePS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}
