@@ -14,7 +14,6 @@ when none is accessed, GLSL has no empty structs).
 """
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 from . import types as T
@@ -49,24 +48,7 @@ class Reach:
         return kept or list(st.fields[:1])
 
 
-_CHILD_FIELDS: dict = {}
-
-
-def walk(node):
-    """Every AST node below `node` (itself included), following each compared field --
-    unlike `ast.walk`, this includes assignment targets (`Assign.target`)."""
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        if isinstance(n, A.Node):
-            yield n
-            names = _CHILD_FIELDS.get(type(n))
-            if names is None:
-                names = _CHILD_FIELDS[type(n)] = tuple(
-                    f.name for f in dataclasses.fields(n) if f.compare and f.name != "span")
-            stack.extend(reversed([getattr(n, k) for k in names]))
-        elif isinstance(n, (list, tuple)):
-            stack.extend(reversed(n))
+walk = A.walk  # every syntax node below a node, assignment targets included
 
 
 def _names_in(expr) -> set:

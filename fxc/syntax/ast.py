@@ -10,7 +10,7 @@ Syntactic types are `TypeRef`s (names as written); the checker resolves them to
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any, Optional, Union
 
 from ..source import Span
@@ -453,6 +453,19 @@ class TranslationUnit(Node):
     decls: list[TopLevel]
 
 
+def _child_fields(cls) -> tuple[str, ...]:
+    """The fields of a node class that hold syntax: those compared for equality (spans and
+    checker annotations are `compare=False`)."""
+    names = _CHILD_FIELDS.get(cls)
+    if names is None:
+        names = tuple(f.name for f in fields(cls) if f.compare)
+        _CHILD_FIELDS[cls] = names
+    return names
+
+
+_CHILD_FIELDS: dict = {}
+
+
 def walk(node):
     """Yield `node` and every Node below it (depth first, source order)."""
     stack = [node]
@@ -460,11 +473,6 @@ def walk(node):
         n = stack.pop()
         if isinstance(n, Node):
             yield n
-            children = []
-            for name in n.__dataclass_fields__:
-                if name in ("span", "type", "resolved", "symbol", "target", "swizzle", "parts"):
-                    continue
-                children.append(getattr(n, name))
-            stack.extend(reversed(children))
+            stack.extend(reversed([getattr(n, name) for name in _child_fields(type(n))]))
         elif isinstance(n, (list, tuple)):
             stack.extend(reversed(n))
