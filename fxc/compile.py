@@ -2,7 +2,8 @@
 
 Takes: an `Effect`, a target ("glsl330" | "glsl450"), optionally one technique.  Gives:
 `DIR/<technique>/<pass>.vert|.frag` and `DIR/manifest.json` (per pass: file names and the
-reflection the runtime binds by, and what dead-code elimination left out).
+reflection the runtime binds by, and what dead-code elimination left out; for the whole effect:
+the D3D register packing of its parameters, `fxc.packing`).
 """
 from __future__ import annotations
 
@@ -25,7 +26,20 @@ def manifest(effect, programs: dict, target: str) -> dict:
         d = f"{_safe(tech)}/{_safe(ps)}"
         passes.append({"technique": tech, "pass": ps, "vertex": d + ".vert", "fragment": d + ".frag",
                        "reflection": pp.reflection, "left_out": pp.report})
-    return {"effect": effect.path, "target": target, "passes": passes}
+    return {"effect": effect.path, "target": target, "passes": passes,
+            "d3d_registers": d3d_registers(effect)}
+
+
+def d3d_registers(effect) -> dict:
+    """Where each parameter lives in D3D constant registers, so host code written against
+    D3D9 registers (`c4`, `s0`) or D3D10 `$Globals` offsets can find it."""
+    from .packing import pack_parameters
+
+    def rows(model):
+        return [{"name": s.name, "register": s.register, "components": s.components, "rows": s.rows,
+                 "offset_bytes": s.offset_bytes, "buffer": s.buffer}
+                for s in pack_parameters(effect, effect.program, model=model)]
+    return {"d3d9": rows("d3d9"), "cbuffer": rows("cbuffer")}
 
 
 def write_outputs(effect, programs: dict, target: str, out_dir: str) -> str:
