@@ -3,7 +3,6 @@ matches its snapshot; dead-code elimination; HLSL semantics checked by rendering
 from __future__ import annotations
 
 import glob
-import os
 import subprocess
 from pathlib import Path
 
@@ -13,8 +12,9 @@ import pytest
 from conftest import ROOT, compare_snapshot, require_tool
 from fxc.backends.glsl import compile_effect, compile_pass
 from fxc.frontend import run_frontend
+from glharness import H, W, gl, render  # noqa: F401 - gl is a fixture
 
-TARGETS = ("glsl330", "glsl450")
+TARGETS = ("glsl330", "glsl450", "essl300")
 FILES = sorted(glob.glob(str(ROOT / "tests/in/*.fx"))) + sorted(glob.glob(str(ROOT / "effects/*.fx")))
 D3D10 = {"DIRECT3D_VERSION": "0xa00"}
 
@@ -41,19 +41,6 @@ def _compiled(path, defines, target):
         assert not r.diagnostics.has_errors, r.diagnostics.render(caret=False)
         _CACHE[key] = progs
     return _CACHE[key]
-
-
-@pytest.fixture(scope="module")
-def gl():
-    try:
-        import moderngl
-        ctx = moderngl.create_standalone_context(backend="egl")
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
-    yield ctx
-    ctx.release()
 
 
 @pytest.mark.parametrize("target", TARGETS)
@@ -141,16 +128,24 @@ def test_dead_code_left_out():
     assert {u["name"] for u in pp.reflection["uniforms"]} == {"WVP", "UsedUniform"}
 
 
-def test_unwritten_input_is_error_in_sm4():
-    src = """
-    float4 VS(float4 p : POSITION) : SV_Position { return p; }
-    float4 PS(float4 p : SV_Position, float2 uv : TEXCOORD1) : SV_Target { return float4(uv, 0, 1); }
-    technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }
+@pytest.mark.parametrize("prof", [("vs_4_0", "ps_4_0", "SV_Position", "SV_Target"), ("vs_2_0", "ps_2_0", "POSITION", "COLOR0"),
+                                  ("vs_3_0", "ps_3_0", "POSITION", "COLOR0")])
+@pytest.mark.parametrize("target", TARGETS)
+def test_unwritten_input_is_error_for_every_profile(prof, target):
+    vsp, psp, pos, col = prof
+    src = f"""
+    float4 VS(float4 p : POSITION) : {pos} {{ return p; }}
+    float4 PS(float2 uv : TEXCOORD1) : {col} {{ return float4(uv, 0, 1); }}
+    technique T {{ pass P {{ VertexShader = compile {vsp} VS(); PixelShader = compile {psp} PS(); }} }}
     """
     r = run_frontend(text=src)
     assert not r.diagnostics.has_errors, r.diagnostics.render()
-    compile_pass(r.effect, "T", "P", "glsl330", r.diagnostics)
-    assert any(d.code == "FX3002" and d.severity == "error" for d in r.diagnostics.items)
+    compile_pass(r.effect, "T", "P", target, r.diagnostics)
+    errs = [d for d in r.diagnostics.items if d.code == "FX3002"]
+    assert len(errs) == 1 and errs[0].severity == "error", r.diagnostics.render(caret=False)
+    text = r.diagnostics.render(caret=False)
+    assert "(3,15): error FX3002: pixel shader 'PS' reads TEXCOORD1, which vertex shader 'VS' does not write" in text, text
+    assert "(2,12): note: vertex shader 'VS'" in text, text  # both locations
 
 
 def test_cli_compile(tmp_path):
@@ -164,57 +159,6 @@ def test_cli_compile(tmp_path):
 
 
 # ----------------------------------------------------------------------------- rendering
-W, H = 4, 3
-VS_SM3 = """
-struct VO { float4 Pos : POSITION; float2 UV : TEXCOORD0; };
-VO QuadVS(float4 p : POSITION, float2 uv : TEXCOORD0) { VO o; o.Pos = p; o.UV = uv; return o; }
-"""
-
-
-def render(body: str, sm: int = 3, uniforms=None, texture=None, size=(W, H), gl=None):
-    """Draw a full-screen quad with pixel shader `body` (a function PS(float2 UV : TEXCOORD0 ...))
-    into an RGBA32F target; returns the (H, W, 4) float array, row 0 at the top."""
-    prof = ("vs_3_0", "ps_3_0") if sm == 3 else ("vs_4_0", "ps_4_0")
-    src = VS_SM3 + body + f"\ntechnique T {{ pass P {{ VertexShader = compile {prof[0]} QuadVS(); " \
-                          f"PixelShader = compile {prof[1]} PS(); }} }}\n"
-    r = run_frontend(text=src)
-    assert not r.diagnostics.has_errors, r.diagnostics.render()
-    pp = compile_pass(r.effect, "T", "P", "glsl450", r.diagnostics)
-    assert pp is not None, r.diagnostics.render()
-    w, h = size
-    prog = gl.program(vertex_shader=pp.vertex, fragment_shader=pp.fragment)
-    if "_fxc_half_pixel" in prog:
-        prog["_fxc_half_pixel"].value = (1.0 / w, 1.0 / h)
-    for name, v in (uniforms or {}).items():
-        arr = np.asarray(v)
-        prog[name].write(arr.astype("i4" if arr.dtype.kind == "i" else "f4").tobytes())
-    pos = np.array([[-1, 1, 0, 1], [1, 1, 0, 1], [-1, -1, 0, 1], [1, -1, 0, 1]], "f4")
-    uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], "f4")
-    content = []
-    if "_fxc_a_POSITION0" in prog:
-        content.append((gl.buffer(pos.tobytes()), "4f", "_fxc_a_POSITION0"))
-    if "_fxc_a_TEXCOORD0" in prog:
-        content.append((gl.buffer(uv.tobytes()), "2f", "_fxc_a_TEXCOORD0"))
-    vao = gl.vertex_array(prog, content)
-    tex = None
-    if texture is not None:
-        img = np.asarray(texture, "f4")
-        tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
-        tex.filter = (gl.NEAREST, gl.NEAREST)
-        tex.use(0)
-        for s in pp.reflection["samplers"]:
-            prog[s["glsl_name"]].value = 0
-    target = gl.texture((w, h), 4, dtype="f4")
-    fbo = gl.framebuffer([target])
-    fbo.use()
-    fbo.clear(0, 0, 0, 0)
-    import moderngl
-    vao.render(moderngl.TRIANGLE_STRIP)
-    out = np.frombuffer(fbo.read(components=4, dtype="f4"), "f4").reshape(h, w, 4)
-    for o in (vao, prog, fbo, target) + ((tex,) if tex else ()):
-        o.release()
-    return out.astype(np.float64)
-
 
 def test_render_fmod_and_int_mod(gl):
     out = render("""
@@ -301,3 +245,46 @@ def test_render_vector_ternary_and_saturate(gl):
     }
     """, sm=4, gl=gl)
     assert np.allclose(out[0, 0], [-0.2, 0.7, -0.4, 0.9], atol=1e-5)
+
+
+# ----------------------------------------------------------------------------- reflection
+REFL = """
+struct L { float3 dir; float4 colour; };
+float4x4 WVP; float Gain[3]; L Light; float2 Offset;
+texture TA; texture TB;
+sampler2D SB = sampler_state { Texture = <TB>; }; sampler2D SA = sampler_state { Texture = <TA>; };
+struct VO { float4 Pos : POSITION; float2 UV : TEXCOORD0; };
+VO VS(float4 p : POSITION, float2 uv : TEXCOORD0) { VO o; o.Pos = mul(p, WVP); o.UV = uv + Offset; return o; }
+float4 PS(float2 uv : TEXCOORD0) : COLOR0
+{ return tex2D(SA, uv) * Gain[2] + tex2D(SB, uv) * float4(Light.dir, 1) + Light.colour + Offset.x; }
+technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }
+"""
+
+
+def test_reflection_locations_450(gl):
+    r = run_frontend(text=REFL)
+    pp = compile_pass(r.effect, "T", "P", "glsl450", r.diagnostics)
+    assert pp.ok, r.diagnostics.render()
+    locs = {u["name"]: u["location"] for u in pp.reflection["uniforms"]}
+    # by GLSL name: Gain (3 locations), Light (2 members), Offset, WVP, then _fxc_half_pixel
+    assert locs == {"Gain": 0, "Light": 3, "Offset": 5, "WVP": 6}
+    assert pp.reflection["half_pixel"]["location"] == 7
+    assert [(s["glsl_name"], s["unit"], s["binding"]) for s in pp.reflection["samplers"]] == [("SA", 0, 0), ("SB", 1, 1)]
+    assert "layout(location = 5) uniform vec2 Offset;" in pp.vertex and "layout(location = 5) uniform vec2 Offset;" in pp.fragment
+    assert "layout(binding = 1) uniform sampler2D SB;" in pp.fragment
+    prog = gl.program(vertex_shader=pp.vertex, fragment_shader=pp.fragment)
+    try:  # the driver agrees with the reflection
+        for u in pp.reflection["uniforms"]:
+            if u["name"] != "Light":
+                assert prog[u["glsl_name"]].location == u["location"], u
+    finally:
+        prog.release()
+
+
+def test_reflection_locations_330_are_null():
+    r = run_frontend(text=REFL)
+    pp = compile_pass(r.effect, "T", "P", "glsl330", r.diagnostics)
+    assert all(u["location"] is None for u in pp.reflection["uniforms"])
+    assert all(s["binding"] is None for s in pp.reflection["samplers"])
+    assert pp.reflection["half_pixel"]["location"] is None
+    assert "layout(location" not in pp.fragment.replace("layout(location = 0) out", "")

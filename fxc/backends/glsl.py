@@ -1,7 +1,7 @@
 """GLSL 330 core / 450 core generation for one pass of an effect.
 
 Takes: an `Effect` (with its checked `Program`), a technique and pass name, a target
-("glsl330" | "glsl450").  Gives: a `PassProgram` with the vertex and fragment source, the
+("glsl330" | "glsl450" | "essl300").  Gives: a `PassProgram` with the vertex and fragment source, the
 reflection dict the runtime binds by, and the dead-code report.  Problems the backend cannot
 express become diagnostics (FX3xxx), never exceptions.
 
@@ -11,6 +11,10 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
   `_mRC` = `G[R][C]`.  Matrices with one row or column (and 1x1) become vectors (scalars).
 - half and double are emitted as float; int/bool matrices as float matrices.
 - Every implicit HLSL conversion is written out (splat, truncation, kind constructors).
+- 1D textures are W x 1 `sampler2D`s (ModernGL and ES have no 1D textures).  HLSL `static`
+  locals become module-scope variables (they keep their value across calls).
+- glsl450: uniforms get `layout(location)` (by GLSL name, both stages alike) and samplers
+  `layout(binding)` (= the reflection's `unit`); glsl330 / essl300 leave both to the runtime.
 - Vertex shaders end with `gl_Position.y = -gl_Position.y` ("render upside down"); SM1-3
   vertex shaders then add `gl_Position.xy += _fxc_half_pixel * gl_Position.w`, the runtime
   setting `_fxc_half_pixel = (+1/W, +1/H)` for a W x H target (D3D9 pixel centres).
@@ -28,7 +32,7 @@ from ..diagnostics import Diagnostics
 from ..intrinsics import Resolution
 from ..syntax import ast as A
 
-TARGETS = ("glsl330", "glsl450")
+TARGETS = ("glsl330", "glsl450", "essl300")
 
 # Fixed vertex attribute locations by semantic (the runtime uploads meshes by this table).
 ATTRIBUTE_LOCATIONS = {("POSITION", 0): 0, ("NORMAL", 0): 1, **{("TEXCOORD", i): 2 + i for i in range(8)},
@@ -51,7 +55,11 @@ samplerCubeArrayShadow isamplerCubeArray usamplerCubeArray image1D image2D image
 common partition active asm class union enum typedef template this resource goto inline noinline public
 static extern external interface long short half fixed unsigned superp input output hvec2 hvec3 hvec4
 fvec2 fvec3 fvec4 sampler3DRect filter sizeof cast namespace using buffer shared coherent volatile restrict
-readonly writeonly atomic_uint main
+readonly writeonly atomic_uint main packed row_major iimage1D iimage2D iimage3D iimageCube uimage1D uimage2D
+uimage3D uimageCube image1DArray image2DArray iimage1DArray iimage2DArray uimage1DArray uimage2DArray
+image2DRect iimage2DRect uimage2DRect imageBuffer iimageBuffer uimageBuffer image2DMS iimage2DMS uimage2DMS
+image2DMSArray iimage2DMSArray uimage2DMSArray imageCubeArray iimageCubeArray uimageCubeArray
+samplerExternalOES sampler2DMSArray isampler2DMSArray usampler2DMSArray dvec2 dvec3 dvec4
 radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2 log2 sqrt
 inversesqrt abs sign floor trunc round roundEven ceil fract mod min max clamp mix step smoothstep isnan
 isinf floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat fma frexp ldexp length distance dot
@@ -66,9 +74,11 @@ bitfieldExtract bitfieldInsert packHalf2x16 unpackHalf2x16 EmitVertex EndPrimiti
 
 
 def ident(name: str) -> str:
-    """A GLSL-safe spelling of an HLSL identifier (reserved words get a `_h` suffix)."""
+    """A GLSL-safe spelling of an HLSL identifier: reserved words get a `_h` suffix, and so do
+    names that already end in `_h` (which keeps the mapping one-to-one: `input` -> `input_h`,
+    `input_h` -> `input_h_h`)."""
     n = name
-    if n in _KEYWORDS or n.startswith("gl_") or n.startswith("_fxc"):
+    if n in _KEYWORDS or n.startswith("gl_") or n.startswith("_fxc") or n.endswith("_h"):
         n = n + "_h"
     if "__" in n:
         n = re.sub(r"_{2,}", lambda m: "_" + "x" * (len(m.group(0)) - 1) + "_", n)
@@ -134,8 +144,10 @@ _VEC_PREFIX = {T.FLOAT: "vec", T.INT: "ivec", T.UINT: "uvec", T.BOOL: "bvec"}
 
 
 def _sampler_glsl(dim: str) -> str:
-    return {"1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube",
-            "2DArray": "sampler2DArray", "1DArray": "sampler1DArray", "CUBEArray": "samplerCubeArray",
+    # 1D textures are emulated with W x 1 2D textures (ModernGL and GLSL ES have no 1D
+    # textures): coordinates become (u, 0.5), texel coordinates (x, 0).
+    return {"1D": "sampler2D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube",
+            "2DArray": "sampler2DArray", "1DArray": "sampler2DArray", "CUBEArray": "samplerCubeArray",
             "2DMS": "sampler2DMS"}.get(dim or "2D", "sampler2D")
 
 
@@ -155,6 +167,9 @@ class StageGen:
         self.sampler_dims: dict[str, str] = {}
         self.local_map: dict = {}  # VarSymbol -> glsl text (bound entry parameters)
         self.fn_names: dict = {}
+        self.level_uniforms: dict = {}  # combined sampler -> uniform holding its mip level count
+        self.static_locals: list = []  # (global declaration, initialisation statement for main or None)
+        self.cur_fn = None
         self.indent = 1
 
     # -- types ----------------------------------------------------------------------------
@@ -664,21 +679,31 @@ class StageGen:
         if not m:
             raise BackendError("FX3001", f"intrinsic '{name}' is not supported", e.span)
         dim, kind = m.groups()
-        n = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}[dim]
-        sw = "xyzw"[:n] if n > 1 else "x"
         if len(args) == 4 and kind == "":
             kind = "grad"
-        if kind == "":
-            return f"texture({s}, {args[1]})"
-        if kind == "grad":
-            return f"textureGrad({s}, {args[1]}, {args[2]}, {args[3]})"
-        if kind == "bias":
-            return f"texture({s}, {args[1]}.{sw}, {args[1]}.w)"
-        if kind == "lod":
-            return f"textureLod({s}, {args[1]}.{sw}, {args[1]}.w)"
-        if dim == "CUBE":
-            return f"texture({s}, {args[1]}.xyz)"
-        return f"textureProj({s}, {args[1]})"
+        st = _sampler_glsl(dim)
+        if dim == "1D":  # emulated: a W x 1 sampler2D read at v = 0.5
+            if kind == "":
+                return f"texture({s}, vec2({args[1]}, 0.5))"
+            if kind == "grad":
+                return f"textureGrad({s}, vec2({args[1]}, 0.5), vec2({args[2]}, 0.0), vec2({args[3]}, 0.0))"
+            body = {"bias": "texture(s, vec2(c.x, 0.5), c.w)", "lod": "textureLod(s, vec2(c.x, 0.5), c.w)",
+                    "proj": "texture(s, vec2(c.x / c.w, 0.5))"}[kind]
+        else:
+            n = {"2D": 2, "3D": 3, "CUBE": 3}[dim]
+            sw = "xyzw"[:n]
+            if kind == "":
+                return f"texture({s}, {args[1]})"
+            if kind == "grad":
+                return f"textureGrad({s}, {args[1]}, {args[2]}, {args[3]})"
+            if kind == "proj" and dim != "2D":
+                body = f"texture(s, c.{sw} / c.w)" if dim == "3D" else "texture(s, c.xyz)"
+            else:
+                body = {"bias": f"texture(s, c.{sw}, c.w)", "lod": f"textureLod(s, c.{sw}, c.w)",
+                        "proj": "textureProj(s, c)"}[kind]
+        fn = f"_fxc_tex{dim}{kind}"
+        self.helper(fn, f"vec4 {fn}({st} s, vec4 c) {{ return {body}; }}")
+        return f"{fn}({s}, {args[1]})"
 
     def method(self, e, r: Resolution) -> str:
         obj = e.object
@@ -700,6 +725,17 @@ class StageGen:
             raise BackendError("FX3001", f"texture method '{m}' is not supported by the GLSL backend yet", e.span)
         cs = self.pg.combined_sampler(tex, samp if m.startswith("Sample") else None, self)
         args = [self.expr(a) if p.out else self.cexpr(a, p.type) for a, p in rest]
+        dim = tex.type.dim or "2D"
+        if dim in ("1D", "1DArray") and m.startswith("Sample"):  # emulated with 2D textures
+            c = f"vec2({args[0]}, 0.5)" if dim == "1D" else f"_fxc_c1da({args[0]})"
+            if dim == "1DArray":
+                self.helper("_fxc_c1da", "vec3 _fxc_c1da(vec2 c) { return vec3(c.x, 0.5, c.y); }")
+            args[0] = c
+            if m == "SampleGrad":
+                args[1], args[2] = f"vec2({args[1]}, 0.0)", f"vec2({args[2]}, 0.0)"
+            off = {"Sample": 1, "SampleLevel": 2, "SampleBias": 2, "SampleGrad": 3}.get(m)
+            if off is not None and len(args) > off:
+                args[off] = f"ivec2({args[off]}, 0)"
         if m == "Sample":
             if len(args) >= 2:
                 return f"textureOffset({cs}, {args[0]}, {args[1]})"
@@ -716,30 +752,37 @@ class StageGen:
             if len(args) == 4:
                 return f"textureGradOffset({cs}, {args[0]}, {args[1]}, {args[2]}, {args[3]})"
             return f"textureGrad({cs}, {args[0]}, {args[1]}, {args[2]})"
-        dim = tex.type.dim or "2D"
         if m == "Load":
             n = {"1D": 1, "2D": 2, "3D": 3, "1DArray": 2, "2DArray": 3}.get(dim, 2)
-            loc = args[0]
-            coord = f"{loc}.x" if n == 1 else f"{loc}.{'xyzw'[:n]}"
-            lod = f"{loc}.{'xyzw'[n]}"
-            if len(args) == 2:
-                return f"texelFetchOffset({cs}, {coord}, {lod}, {args[1]})"
-            return f"texelFetch({cs}, {coord}, {lod})"
+            st = _sampler_glsl(dim)
+            coord = {"1D": "ivec2(l.x, 0)", "1DArray": "ivec3(l.x, 0, l.y)"}.get(dim, f"l.{'xyzw'[:n]}")
+            lod = f"l.{'xyzw'[n]}"
+            if len(args) == 2:  # the offset must stay a constant expression: inline
+                lc = coord.replace("l.", f"{args[0]}.") if dim in ("1D", "1DArray") else f"{args[0]}.{'xyzw'[:n]}"
+                ofs = f"ivec2({args[1]}, 0)" if dim in ("1D", "1DArray") else args[1]
+                return f"texelFetchOffset({cs}, {lc}, {args[0]}.{'xyzw'[n]}, {ofs})"
+            fn = self.helper(f"_fxc_load{dim}", f"vec4 _fxc_load{dim}({st} s, ivec{n + 1} l) "
+                                                f"{{ return texelFetch(s, {coord}, {lod}); }}")
+            return f"{fn}({cs}, {args[0]})"
         if m == "GetDimensions":
             outs = [(a, p) for a, p in rest if p.out]
             ins = [x for (a, p), x in zip(rest, args) if not p.out]
             mip = f"int({ins[0]})" if ins else "0"
             size = f"textureSize({cs}, {mip})"
             parts = []
-            comps = "xyzw"
+            comps = "xzw" if dim == "1DArray" else "xyzw"
             for i, (a, p) in enumerate(outs):
                 if p.name == "numberOfLevels":
-                    v = f"textureQueryLevels({cs})" if self.target == "glsl450" else "1"
+                    if self.target == "glsl450":
+                        v = f"textureQueryLevels({cs})"
+                    else:  # no textureQueryLevels before GLSL 4.30 / in ES 3.00: the runtime sets it
+                        v = f"_fxc_levels{cs[4:]}"
+                        self.level_uniforms[cs] = v
                     parts.append(f"{self.expr(a)} = {self.conv(v, T.INT_T, a.type)}")
                 elif p.name == "samples":
                     parts.append(f"{self.expr(a)} = {self.conv('1', T.INT_T, a.type)}")
                 else:
-                    v = size if dim in ("1D",) else f"{size}.{comps[i]}"
+                    v = f"{size}.{comps[i]}"
                     parts.append(f"{self.expr(a)} = {self.conv(v, T.INT_T, a.type)}")
             return ", ".join(parts)
         raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
@@ -856,12 +899,44 @@ class StageGen:
             return self.intrinsic(e, e.target)
         return self.expr(e)
 
+    def static_local(self, dcl, sym):
+        """HLSL `static` locals keep their value across calls (within one invocation): they
+        become module-scope variables initialised once (a constant initialiser in the
+        declaration, anything else at the start of main)."""
+        base = f"_fxc_s_{self.func_name(self.cur_fn) if self.cur_fn else 'main'}_{ident(dcl.name)}"
+        name, k = base, 1
+        taken = {n for n in self.local_map.values()}
+        while name in taken:
+            k += 1
+            name = f"{base}_{k}"
+        self.local_map[sym] = name
+        t = sym.type
+        text = self.decl(t, name)
+        if dcl.init is None:
+            self.static_locals.append((f"{text} = {self.zero(t)};", None))
+            return
+        from ..check import Values
+        c = Values().fold_init(dcl.init, t)
+        if c is not None and _is_num(t) or c is not None and isinstance(t, T.Array) and _is_num(t.elem):
+            self.static_locals.append((f"{text} = {self.const_value(t, c.values)};", None))
+            return
+        for n in dce.walk(dcl.init):
+            if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol) and n.symbol.storage in ("local", "param") \
+                    and n.symbol not in self.local_map:
+                raise BackendError("FX3001", f"the initializer of static local '{dcl.name}' reads local "
+                                             f"'{n.symbol.name}'", dcl.span)
+        v = self.init_list(dcl.init, t) if isinstance(dcl.init, A.InitList) else self.cexpr(dcl.init, t)
+        self.static_locals.append((f"{text};", f"    {name} = {v};"))
+
     def local_decls(self, d: A.VarDecl) -> list[str]:
         out = []
         for dcl in d.declarators:
             sym = dcl.symbol
             t = sym.type
             name = ident(dcl.name)
+            if "static" in sym.modifiers and sym.storage == "local":
+                self.static_local(dcl, sym)
+                continue
             const = "const " if sym.const and sym.value is not None and _is_num(t) else ""
             if isinstance(t, (T.SamplerType, T.TextureType)):
                 raise BackendError("FX3001", "local sampler/texture variables are not supported", dcl.span)
@@ -894,6 +969,7 @@ class StageGen:
         out.append("{")
         self.indent = 1
         self.cur_ret = f.ret
+        self.cur_fn = f
         if entry is not None:
             for ba in entry.bound_args:
                 p = next(pp for pp in f.params if pp.name == ba.param)
@@ -994,6 +1070,7 @@ class IOLeaf:
     type: object
     path: list  # access path from the parameter / return value: field names and [i]
     interp: tuple = ()
+    span: object = None  # the parameter (or entry point) that declares it
 
     @property
     def key(self) -> str:
@@ -1078,6 +1155,8 @@ class PassGen:
             if "out" not in mods:
                 lv = []
                 self.leaves(p.type, p.semantic, interp, [], lv, True, stage)
+                for leaf in lv:
+                    leaf.span = f.decl.params[i].span
                 ins.append((i, lv))
         if not isinstance(f.ret, T.VoidType):
             lv = []
@@ -1109,22 +1188,24 @@ class PassGen:
             read["COLOR0"] = written["COLOR0"]
         missing = sorted(set(read) - set(written))
         for k in missing:
-            # D3D9 links by semantic and lets an unwritten input read as 0 (warning, zero-filled);
-            # D3D10+ requires the pixel inputs to be vertex outputs (error)
-            report = self.d.warning if _sm3(self.fs.profile) else self.d.error
-            report("FX3002", f"pixel shader '{self.fs.function}' reads {k}, which vertex shader "
-                             f"'{self.vs.function}' does not write" + (" (it reads as 0)" if _sm3(self.fs.profile) else ""),
-                         self.fs.symbol.decl.name_span or self.fs.symbol.decl.span,
-                         [self.d.note(f"vertex shader '{self.vs.function}' is here",
+            # an input nobody writes is an error for every profile (D3D9 would read an
+            # undefined value, D3D10+ refuses to link): reported at the pixel shader with a
+            # note at the vertex shader
+            self.d.error("FX3002", f"pixel shader '{self.fs.function}' reads {k}, which vertex shader "
+                                   f"'{self.vs.function}' does not write",
+                         read[k].span or self.fs.symbol.decl.name_span or self.fs.symbol.decl.span,
+                         [self.d.note(f"vertex shader '{self.vs.function}' (the pass's other stage) is here",
                                       self.vs.symbol.decl.name_span or self.vs.symbol.decl.span)])
         keys = sorted(set(read) & set(written), key=_sem_sort)
         self.varyings = {k: (i, written[k]) for i, k in enumerate(keys)}
         self.dropped_varyings = sorted(set(written) - set(read), key=_sem_sort)
+        self.assign_locations()
         vsrc, vrefl = self.stage_source("vertex", self.vs, vin, vout)
         if self.fs is not None:
             fsrc, frefl = self.stage_source("pixel", self.fs, fin, fout)
         else:
             fsrc, frefl = self.null_fragment(), {"outputs": [{"semantic": "COLOR0", "location": 0}]}
+        vsrc, fsrc = self.fill_bindings([vsrc, fsrc], [s["glsl_name"] for s in vrefl["samplers"] + frefl.get("samplers", [])])
         return vsrc, fsrc, vrefl, frefl
 
     def null_fragment(self):
@@ -1142,6 +1223,9 @@ class PassGen:
         return g.conv(f"_fxc_v_{leaf.key}", leaf.type, T.Vector(T.FLOAT, 4))
 
     def version(self):
+        if self.target == "essl300":  # GLSL ES 3.00: highp everywhere (D3D computes in fp32)
+            return ("#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
+                    "precision highp sampler3D;\nprecision highp samplerCube;\nprecision highp sampler2DArray;")
         return "#version 330 core" if self.target == "glsl330" else "#version 450 core"
 
     def varying_decl(self, direction, leaf, loc) -> str:
@@ -1150,7 +1234,7 @@ class PassGen:
         q = []
         if t.kind in (T.INT, T.UINT, T.BOOL) or "nointerpolation" in leaf.interp:
             q.append("flat")
-        elif "noperspective" in leaf.interp:
+        elif "noperspective" in leaf.interp and self.target != "essl300":  # ES has no noperspective
             q.append("noperspective")
         if "centroid" in leaf.interp and "flat" not in q:
             q.append("centroid")
@@ -1201,12 +1285,16 @@ class PassGen:
             lines.append("};")
             lines.append("")
         for sym in uni:
-            lines.append(f"uniform {g.decl(sym.type, self.global_name(sym))};")
+            lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(sym.type, self.global_name(sym))};")
         for sym in samplers:
-            lines.append(f"uniform {self.sampler_type(sym)} {self.global_name(sym)};")
+            name = self.global_name(sym)
+            lines.append(f"{self.binding_layout(name)}uniform {self.sampler_type(sym)} {name};")
         for key in sorted(g.combined, key=_ckey):
             tex = self.prog.globals[key[0]]
-            lines.append(f"uniform {_sampler_glsl(tex.type.dim)} {g.combined[key]};")
+            name = g.combined[key]
+            lines.append(f"{self.binding_layout(name)}uniform {_sampler_glsl(tex.type.dim)} {name};")
+        for cs in sorted(g.level_uniforms):
+            lines.append(f"uniform int {g.level_uniforms[cs]};")
         static_init = []
         for sym in statics:
             init = sym.declarator.init if isinstance(sym.declarator, A.Declarator) else None
@@ -1222,9 +1310,13 @@ class PassGen:
                 else:
                     v = g.cexpr(init, sym.type)
                 static_init.append(f"    {self.global_name(sym)} = {v};")
+        for decl, init in g.static_locals:
+            lines.append(decl)
+            if init is not None:
+                static_init.append(init)
         if stage == "vertex" and _sm3(ep.profile):
-            lines.append("uniform vec2 _fxc_half_pixel;")
-        if uni or samplers or g.combined or statics:
+            lines.append(f"{self.uniform_layout(None)}uniform vec2 _fxc_half_pixel;")
+        if uni or samplers or g.combined or statics or g.static_locals:
             lines.append("")
         lines += io_decls
         if io_decls:
@@ -1240,6 +1332,10 @@ class PassGen:
         refl["uniforms"] = [self.uniform_refl(g, s) for s in uni]
         refl["samplers"] = [self.sampler_refl(s) for s in samplers] + [
             self.combined_refl(k, g.combined[k]) for k in sorted(g.combined, key=_ckey)]
+        for sr in refl["samplers"]:
+            # glsl330 / essl300 GetDimensions(..., numberOfLevels): an int uniform the runtime
+            # sets to the bound texture's mip level count
+            sr["levels_uniform"] = g.level_uniforms.get(sr["glsl_name"])
         refl["structs"] = structs
         return "\n".join(lines), refl
 
@@ -1296,12 +1392,55 @@ class PassGen:
                         return t.dim
         return "2D"
 
+    # -- explicit locations (glsl450) --------------------------------------------------------
+    def assign_locations(self):
+        """glsl450: every non-opaque uniform the pass uses gets `layout(location = N)`, in
+        order of GLSL name, the same in both stages (a scalar, vector or matrix takes one
+        location, an array one per element, a struct one per emitted member); the runtime's
+        `_fxc_half_pixel` comes last.  Samplers get `layout(binding = N)` in order of GLSL name
+        (the reflection's `unit`), filled in once both stages are generated."""
+        self.uniform_locs = {}
+        used = set()
+        for stage in ("vertex", "pixel"):
+            used |= self.reach.globals.get(stage, set())
+        syms = []
+        for sym in self.prog.globals.values():
+            base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+            if sym in used and sym.storage != "static" and _is_num(base) or \
+                    sym in used and sym.storage != "static" and isinstance(base, T.StructType):
+                syms.append(sym)
+        nxt = 0
+        for sym in sorted(syms, key=self.global_name):
+            self.uniform_locs[sym.name] = nxt
+            nxt += self.loc_count(sym.type)
+        self.uniform_locs[None] = nxt
+
+    def loc_count(self, t) -> int:
+        if isinstance(t, T.Array):
+            return t.length * self.loc_count(t.elem)
+        if isinstance(t, T.StructType):
+            return sum(self.loc_count(f.type) for f in self.kept_fields(t))
+        return 1
+
+    def uniform_layout(self, sym) -> str:
+        if self.target != "glsl450":
+            return ""
+        return f"layout(location = {self.uniform_locs[sym.name if sym is not None else None]}) "
+
+    def binding_layout(self, glsl_name) -> str:
+        return f"layout(binding = \x00{glsl_name}\x00) " if self.target == "glsl450" else ""
+
+    def fill_bindings(self, srcs, names):
+        units = {n: i for i, n in enumerate(sorted(set(names)))}
+        return [re.sub("\x00([^\x00]*)\x00", lambda m: str(units[m.group(1)]), src) for src in srcs]
+
     def uniform_refl(self, g, s):
         t = s.type
         return {"name": s.name, "glsl_name": self.global_name(s), "type": t.name(),
                 "glsl_type": g.tname(t.elem if isinstance(t, T.Array) else t),
                 "semantic": s.semantic, "array_size": t.length if isinstance(t, T.Array) else None,
-                "packing": self.prog.matrix_packing.get(s.name)}
+                "packing": self.prog.matrix_packing.get(s.name),
+                "location": self.uniform_locs.get(s.name) if self.target == "glsl450" else None}
 
     def sampler_refl(self, s):
         es = next((x for x in self.effect.samplers if x.name == s.name), None)
@@ -1522,9 +1661,12 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         if s["glsl_name"] not in seen:
             seen.add(s["glsl_name"])
             samplers.append(s)
+        elif s.get("levels_uniform"):
+            next(x for x in samplers if x["glsl_name"] == s["glsl_name"])["levels_uniform"] = s["levels_uniform"]
     samplers.sort(key=lambda s: s["glsl_name"])
     for unit, s in enumerate(samplers):
         s["unit"] = unit
+        s["binding"] = unit if target == "glsl450" else None  # 330: the runtime sets the uniform to `unit`
     uniforms.sort(key=lambda u: u["glsl_name"])
     half_pixel = _sm3(pg.vs.profile)
     refl = {
@@ -1535,7 +1677,8 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         "attributes": vrefl["attributes"], "outputs": frefl["outputs"],
         "varyings": [{"semantic": k, "location": loc, "glsl_name": f"_fxc_v_{k}"}
                      for k, (loc, _) in sorted(pg.varyings.items(), key=lambda kv: kv[1][0])],
-        "half_pixel": {"uniform": "_fxc_half_pixel", "value": "(+1/width, +1/height)"} if half_pixel else None,
+        "half_pixel": {"uniform": "_fxc_half_pixel", "value": "(+1/width, +1/height)",
+                       "location": pg.uniform_locs[None] if target == "glsl450" else None} if half_pixel else None,
         "flip_y": True,
     }
     report = dce.left_out(pg.prog, pg.reach, structs)

@@ -46,8 +46,9 @@ float Pick(int which)
     return r;
 }
 
-float4 StatementsVS(float4 Position : POSITION) : POSITION
+float4 StatementsVS(float4 Position : POSITION, float2 InUV : TEXCOORD0, out float2 UV : TEXCOORD0) : POSITION
 {
+    UV = InUV;
     return mul(Position, WorldViewProj);
 }
 

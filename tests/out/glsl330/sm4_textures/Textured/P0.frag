@@ -12,10 +12,13 @@ uniform sampler2D _fxc_DetailMap_PointClamp;
 uniform sampler2D _fxc_DiffuseMap;
 uniform sampler2D _fxc_DiffuseMap_LinearWrap;
 uniform samplerCube _fxc_EnvMap_LinearWrap;
+uniform int _fxc_levels_DiffuseMap;
 
 in vec3 _fxc_v_NORMAL0;
 in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_SV_TARGET0;
+
+vec4 _fxc_load2D(sampler2D s, ivec3 l) { return texelFetch(s, l.xy, l.z); }
 
 vec4 PS(PS_IN i)
 {
@@ -27,9 +30,9 @@ vec4 PS(PS_IN i)
     uint width;
     uint height;
     uint levels;
-    width = uint(textureSize(_fxc_DiffuseMap, int(uint(0))).x), height = uint(textureSize(_fxc_DiffuseMap, int(uint(0))).y), levels = uint(1);
+    width = uint(textureSize(_fxc_DiffuseMap, int(uint(0))).x), height = uint(textureSize(_fxc_DiffuseMap, int(uint(0))).y), levels = uint(_fxc_levels_DiffuseMap);
     ivec3 texel = ivec3(i.Pos.xy, 0);
-    vec4 exact = texelFetch(_fxc_DiffuseMap, texel.xy, texel.z);
+    vec4 exact = _fxc_load2D(_fxc_DiffuseMap, texel);
     vec4 left = texelFetchOffset(_fxc_DiffuseMap, texel.xy, texel.z, ivec2((-1), 0));
     float texelArea = (1.0 / (float(width) * float(height)));
     vec3 rgb = (((c.xyz * d.xyz) + (e * 0.25)) + ((exact.xyz - left.xyz) * texelArea));

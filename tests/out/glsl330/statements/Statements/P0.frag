@@ -2,7 +2,9 @@
 
 uniform float Cutoff;
 uniform int Steps;
+float _fxc_s_StatementsPS_bias = 0.01;
 
+in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_COLOR0;
 
 int _fxc_imod(int a, int b) { return a - b * (a / b); }
@@ -74,10 +76,9 @@ vec4 StatementsPS(vec2 UV)
     int i;
     int j = 0;
     const float half_ = 0.5;
-    float bias = 0.01;
     d = (a * b);
     {
-        float inner = (d + bias);
+        float inner = (d + _fxc_s_StatementsPS_bias);
         {
             d = inner;
         }
@@ -131,7 +132,7 @@ vec4 StatementsPS(vec2 UV)
 void main()
 {
     vec2 _fxc_p0;
-    _fxc_p0 = vec2(0.0, 0.0);
+    _fxc_p0 = _fxc_v_TEXCOORD0;
     vec4 _fxc_r = StatementsPS(_fxc_p0);
     _fxc_o_COLOR0 = _fxc_r;
 }

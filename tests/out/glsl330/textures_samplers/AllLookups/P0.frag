@@ -8,7 +8,7 @@ struct PixelIn
 };
 
 uniform sampler2D DiffuseSampler;
-uniform sampler1D RampSampler;
+uniform sampler2D RampSampler;
 uniform sampler2D DetailSampler;
 uniform sampler3D NoiseSampler;
 uniform samplerCube EnvSampler;
@@ -20,18 +20,26 @@ in vec3 _fxc_v_TEXCOORD1;
 in vec4 _fxc_v_TEXCOORD2;
 layout(location = 0) out vec4 _fxc_o_COLOR0;
 
+vec4 _fxc_tex1Dlod(sampler2D s, vec4 c) { return textureLod(s, vec2(c.x, 0.5), c.w); }
+vec4 _fxc_tex2Dbias(sampler2D s, vec4 c) { return texture(s, c.xy, c.w); }
+vec4 _fxc_tex2Dlod(sampler2D s, vec4 c) { return textureLod(s, c.xy, c.w); }
+vec4 _fxc_tex2Dproj(sampler2D s, vec4 c) { return textureProj(s, c); }
+vec4 _fxc_tex3Dbias(sampler3D s, vec4 c) { return texture(s, c.xyz, c.w); }
+vec4 _fxc_texCUBEbias(samplerCube s, vec4 c) { return texture(s, c.xyz, c.w); }
+vec4 _fxc_texCUBElod(samplerCube s, vec4 c) { return textureLod(s, c.xyz, c.w); }
+
 vec4 AllLookupsPS(PixelIn IN)
 {
     vec4 base = texture(DiffuseSampler, IN.UV);
-    vec4 ramp = texture(RampSampler, base.y);
+    vec4 ramp = texture(RampSampler, vec2(base.y, 0.5));
     vec4 detail = textureGrad(DetailSampler, (IN.UV * 8.0), dFdx((IN.UV * 8.0)), dFdy((IN.UV * 8.0)));
     vec4 noise = texture(NoiseSampler, vec3(IN.UV, 0.5));
     vec4 env = texture(EnvSampler, normalize(IN.Normal));
-    vec4 lod = textureLod(BorderSampler, vec4(IN.UV, 0, 2).xy, vec4(IN.UV, 0, 2).w);
-    vec4 bias = texture(DiffuseSampler, vec4(IN.UV, 0, (-1)).xy, vec4(IN.UV, 0, (-1)).w);
-    vec4 proj = textureProj(StateSampler, IN.ProjUV);
+    vec4 lod = _fxc_tex2Dlod(BorderSampler, vec4(IN.UV, 0, 2));
+    vec4 bias = _fxc_tex2Dbias(DiffuseSampler, vec4(IN.UV, 0, (-1)));
+    vec4 proj = _fxc_tex2Dproj(StateSampler, IN.ProjUV);
     vec4 grad = textureGrad(DetailSampler, IN.UV, dFdx(IN.UV), dFdy(IN.UV));
-    vec4 more = ((((textureLod(RampSampler, vec4(base.x, 0, 0, 0).x, vec4(base.x, 0, 0, 0).w) + texture(NoiseSampler, vec4(IN.UV, 0.25, 1).xyz, vec4(IN.UV, 0.25, 1).w)) + textureLod(EnvSampler, vec4(IN.Normal, 1).xyz, vec4(IN.Normal, 1).w)) + texture(EnvSampler, vec4(IN.Normal, 0.5).xyz, vec4(IN.Normal, 0.5).w)) + textureGrad(BorderSampler, IN.UV, vec2(0, 0), vec2(0, 0)));
+    vec4 more = ((((_fxc_tex1Dlod(RampSampler, vec4(base.x, 0, 0, 0)) + _fxc_tex3Dbias(NoiseSampler, vec4(IN.UV, 0.25, 1))) + _fxc_texCUBElod(EnvSampler, vec4(IN.Normal, 1))) + _fxc_texCUBEbias(EnvSampler, vec4(IN.Normal, 0.5))) + textureGrad(BorderSampler, IN.UV, vec2(0, 0), vec2(0, 0)));
     vec4 c = ((((base * ramp) * detail) + (noise * 0.1)) + (env * 0.2));
     return (c + (((((lod + bias) + proj) + grad) + more) * 0.05));
 }

@@ -14,11 +14,14 @@ in vec2 _fxc_v_TEXCOORD0;
 in vec4 _fxc_v_TEXCOORD2;
 layout(location = 0) out vec4 _fxc_o_COLOR0;
 
+vec4 _fxc_tex2Dbias(sampler2D s, vec4 c) { return texture(s, c.xy, c.w); }
+vec4 _fxc_tex2Dproj(sampler2D s, vec4 c) { return textureProj(s, c); }
+
 vec4 SimplePS(PixelIn IN)
 {
     vec4 c = texture(DiffuseSampler, IN.UV);
-    c.xyz *= textureProj(StateSampler, IN.ProjUV).xyz;
-    return (c * texture(DetailSampler, vec4(IN.UV, 0, 0.5).xy, vec4(IN.UV, 0, 0.5).w));
+    c.xyz *= _fxc_tex2Dproj(StateSampler, IN.ProjUV).xyz;
+    return (c * _fxc_tex2Dbias(DetailSampler, vec4(IN.UV, 0, 0.5)));
 }
 
 void main()

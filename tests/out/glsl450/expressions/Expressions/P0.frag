@@ -13,13 +13,13 @@ struct Pair
     float b;
 };
 
-uniform mat4 Transform;
-uniform mat3 Rotation;
-uniform int Bits;
-uniform uint Mask;
-uniform float Weights[4];
-uniform sampler2D _fxc_Tex;
-uniform sampler2D _fxc_Tex_Samp;
+layout(location = 3) uniform mat4 Transform;
+layout(location = 2) uniform mat3 Rotation;
+layout(location = 0) uniform int Bits;
+layout(location = 1) uniform uint Mask;
+layout(location = 4) uniform float Weights[4];
+layout(binding = 0) uniform sampler2D _fxc_Tex;
+layout(binding = 1) uniform sampler2D _fxc_Tex_Samp;
 
 layout(location = 0) in vec4 _fxc_v_COLOR0;
 layout(location = 1) in vec2 _fxc_v_TEXCOORD0;

@@ -7,7 +7,7 @@ struct PS_IN
     vec2 UV;
 };
 
-uniform mat4 Transform;
+layout(location = 3) uniform mat4 Transform;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 12) in vec4 _fxc_a_COLOR0;

@@ -1,8 +1,8 @@
 #version 450 core
 
-uniform vec3 LightDir;
-uniform float Threshold;
-uniform sampler2D DiffuseSampler;
+layout(location = 0) uniform vec3 LightDir;
+layout(location = 1) uniform float Threshold;
+layout(binding = 0) uniform sampler2D DiffuseSampler;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 1) in vec3 _fxc_v_TEXCOORD1;

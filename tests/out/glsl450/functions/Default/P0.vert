@@ -1,7 +1,7 @@
 #version 450 core
 
-uniform mat4 WorldViewProj;
-uniform vec2 _fxc_half_pixel;
+layout(location = 2) uniform mat4 WorldViewProj;
+layout(location = 3) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 1) in vec3 _fxc_a_NORMAL0;

@@ -6,9 +6,9 @@ struct QuadVertexOutput
     vec2 UV;
 };
 
-uniform vec2 ViewportPixelSize;
+layout(location = 1) uniform vec2 ViewportPixelSize;
 vec2 HalfTexelOffsets;
-uniform vec2 _fxc_half_pixel;
+layout(location = 2) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 2) in vec2 _fxc_a_TEXCOORD0;

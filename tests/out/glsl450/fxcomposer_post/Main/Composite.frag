@@ -1,8 +1,8 @@
 #version 450 core
 
-uniform float GlowStrength;
-uniform sampler2D SceneSampler;
-uniform sampler2D HalfSampler;
+layout(location = 0) uniform float GlowStrength;
+layout(binding = 1) uniform sampler2D SceneSampler;
+layout(binding = 0) uniform sampler2D HalfSampler;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_COLOR0;

@@ -1,8 +1,8 @@
 #version 450 core
 
-uniform vec2 ViewportPixelSize;
-uniform float BlurWidth;
-uniform sampler2D SceneSampler;
+layout(location = 1) uniform vec2 ViewportPixelSize;
+layout(location = 0) uniform float BlurWidth;
+layout(binding = 0) uniform sampler2D SceneSampler;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_COLOR0;

@@ -6,7 +6,7 @@ struct QuadVertexOutput
     vec2 UV;
 };
 
-uniform vec2 ViewportPixelSize;
+layout(location = 1) uniform vec2 ViewportPixelSize;
 vec2 QuadTexelOffsets;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;

@@ -1,24 +1,24 @@
 #version 450 core
 
-uniform float Time;
-uniform float Gain;
-uniform float SharedScale;
-uniform float ConstBias;
-uniform bool UseTint;
-uniform int Mode;
-uniform float OneComponent;
-uniform ivec3 Steps;
-uniform vec3 Tint;
-uniform vec4 Weights4;
-uniform float M11;
-uniform mat2x3 M23;
-uniform mat3 M33;
-uniform vec4 GenericVec;
-uniform float Kernel[5];
-uniform vec4 Palette[3];
-uniform vec4 FogColor;
-uniform float FogStart;
-uniform float FogEnd;
+layout(location = 22) uniform float Time;
+layout(location = 4) uniform float Gain;
+layout(location = 20) uniform float SharedScale;
+layout(location = 0) uniform float ConstBias;
+layout(location = 24) uniform bool UseTint;
+layout(location = 15) uniform int Mode;
+layout(location = 16) uniform float OneComponent;
+layout(location = 21) uniform ivec3 Steps;
+layout(location = 23) uniform vec3 Tint;
+layout(location = 26) uniform vec4 Weights4;
+layout(location = 11) uniform float M11;
+layout(location = 13) uniform mat2x3 M23;
+layout(location = 14) uniform mat3 M33;
+layout(location = 5) uniform vec4 GenericVec;
+layout(location = 6) uniform float Kernel[5];
+layout(location = 17) uniform vec4 Palette[3];
+layout(location = 1) uniform vec4 FogColor;
+layout(location = 3) uniform float FogStart;
+layout(location = 2) uniform float FogEnd;
 const float PI = 3.14159265;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;

@@ -1,11 +1,11 @@
 #version 450 core
 
-uniform mat4 WorldViewProj;
-uniform mat4 WorldRM;
-uniform mat4x3 ViewCM;
-uniform mat2 M22;
+layout(location = 28) uniform mat4 WorldViewProj;
+layout(location = 27) uniform mat4 WorldRM;
+layout(location = 25) uniform mat4x3 ViewCM;
+layout(location = 12) uniform mat2 M22;
 vec2 HalfPixel;
-uniform vec2 _fxc_half_pixel;
+layout(location = 29) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 2) in vec2 _fxc_a_TEXCOORD0;

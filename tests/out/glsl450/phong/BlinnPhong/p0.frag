@@ -8,12 +8,12 @@ struct v2f
     vec3 eyeVec;
 };
 
-uniform vec3 ambientLightColor;
-uniform vec3 lightColor;
-uniform vec3 materialColor;
-uniform float materialKd;
-uniform float materialKs;
-uniform float materialShininess;
+layout(location = 0) uniform vec3 ambientLightColor;
+layout(location = 1) uniform vec3 lightColor;
+layout(location = 8) uniform vec3 materialColor;
+layout(location = 9) uniform float materialKd;
+layout(location = 10) uniform float materialKs;
+layout(location = 11) uniform float materialShininess;
 
 layout(location = 0) in vec3 _fxc_v_TEXCOORD1;
 layout(location = 1) in vec3 _fxc_v_TEXCOORD2;

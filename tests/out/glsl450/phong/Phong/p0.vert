@@ -14,13 +14,13 @@ struct a2v
     vec4 normal;
 };
 
-uniform mat4 matW;
-uniform mat4 matV;
-uniform mat4 matVI;
-uniform mat4 matWV;
-uniform mat4 matWVP;
-uniform vec3 lightPosition;
-uniform vec2 _fxc_half_pixel;
+layout(location = 5) uniform mat4 matW;
+layout(location = 3) uniform mat4 matV;
+layout(location = 4) uniform mat4 matVI;
+layout(location = 6) uniform mat4 matWV;
+layout(location = 7) uniform mat4 matWVP;
+layout(location = 2) uniform vec3 lightPosition;
+layout(location = 12) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 1) in vec4 _fxc_a_NORMAL0;

@@ -1,9 +1,9 @@
 #version 450 core
 
-uniform vec3 gTint;
-uniform float gExposure;
-uniform float gContrast;
-uniform sampler2D SceneSampler;
+layout(location = 4) uniform vec3 gTint;
+layout(location = 3) uniform float gExposure;
+layout(location = 2) uniform float gContrast;
+layout(binding = 0) uniform sampler2D SceneSampler;
 const float TempScale = 3.0;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;

@@ -6,9 +6,9 @@ struct CommonVertex
     vec2 UV;
 };
 
-uniform mat4 WorldViewProj;
-uniform mat4 RowMajorByPragma;
-uniform vec2 _fxc_half_pixel;
+layout(location = 1) uniform mat4 WorldViewProj;
+layout(location = 0) uniform mat4 RowMajorByPragma;
+layout(location = 5) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 2) in vec2 _fxc_a_TEXCOORD0;

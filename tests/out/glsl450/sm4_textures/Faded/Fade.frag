@@ -7,8 +7,8 @@ struct PS_IN
     vec2 UV;
 };
 
-uniform float Opacity;
-uniform sampler2D _fxc_DiffuseMap_LinearWrap;
+layout(location = 0) uniform float Opacity;
+layout(binding = 0) uniform sampler2D _fxc_DiffuseMap_LinearWrap;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_SV_TARGET0;

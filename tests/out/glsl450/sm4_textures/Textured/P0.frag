@@ -7,15 +7,17 @@ struct PS_IN
     vec2 UV;
 };
 
-uniform sampler2D _fxc_DetailMap_LinearWrap;
-uniform sampler2D _fxc_DetailMap_PointClamp;
-uniform sampler2D _fxc_DiffuseMap;
-uniform sampler2D _fxc_DiffuseMap_LinearWrap;
-uniform samplerCube _fxc_EnvMap_LinearWrap;
+layout(binding = 0) uniform sampler2D _fxc_DetailMap_LinearWrap;
+layout(binding = 1) uniform sampler2D _fxc_DetailMap_PointClamp;
+layout(binding = 2) uniform sampler2D _fxc_DiffuseMap;
+layout(binding = 3) uniform sampler2D _fxc_DiffuseMap_LinearWrap;
+layout(binding = 4) uniform samplerCube _fxc_EnvMap_LinearWrap;
 
 layout(location = 0) in vec3 _fxc_v_NORMAL0;
 layout(location = 1) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_SV_TARGET0;
+
+vec4 _fxc_load2D(sampler2D s, ivec3 l) { return texelFetch(s, l.xy, l.z); }
 
 vec4 PS(PS_IN i)
 {
@@ -29,7 +31,7 @@ vec4 PS(PS_IN i)
     uint levels;
     width = uint(textureSize(_fxc_DiffuseMap, int(uint(0))).x), height = uint(textureSize(_fxc_DiffuseMap, int(uint(0))).y), levels = uint(textureQueryLevels(_fxc_DiffuseMap));
     ivec3 texel = ivec3(i.Pos.xy, 0);
-    vec4 exact = texelFetch(_fxc_DiffuseMap, texel.xy, texel.z);
+    vec4 exact = _fxc_load2D(_fxc_DiffuseMap, texel);
     vec4 left = texelFetchOffset(_fxc_DiffuseMap, texel.xy, texel.z, ivec2((-1), 0));
     float texelArea = (1.0 / (float(width) * float(height)));
     vec3 rgb = (((c.xyz * d.xyz) + (e * 0.25)) + ((exact.xyz - left.xyz) * texelArea));

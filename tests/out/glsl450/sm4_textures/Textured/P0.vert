@@ -14,7 +14,7 @@ struct VS_IN
     vec2 UV;
 };
 
-uniform mat4 WorldViewProj;
+layout(location = 0) uniform mat4 WorldViewProj;
 
 layout(location = 0) in vec3 _fxc_a_POSITION0;
 layout(location = 1) in vec3 _fxc_a_NORMAL0;

@@ -28,9 +28,9 @@ struct Surface
     Light Lights[2];
 };
 
-uniform Light SceneLights[2];
-uniform Material ObjectMaterial;
-uniform Light DefaultLight;
+layout(location = 101) uniform Light SceneLights[2];
+layout(location = 100) uniform Material ObjectMaterial;
+layout(location = 96) uniform Light DefaultLight;
 const float TapWeights[4] = float[4](0.1, 0.2, 0.3, 0.4);
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;

@@ -18,10 +18,10 @@ struct VSInput
     uint Bone;
 };
 
-uniform mat4 WorldViewProj;
-uniform mat4 World;
-uniform uint LightCount;
-uniform vec4 BoneRows[96];
+layout(location = 108) uniform mat4 WorldViewProj;
+layout(location = 107) uniform mat4 World;
+layout(location = 99) uniform uint LightCount;
+layout(location = 0) uniform vec4 BoneRows[96];
 
 layout(location = 0) in vec3 _fxc_a_POSITION0;
 layout(location = 1) in vec3 _fxc_a_NORMAL0;

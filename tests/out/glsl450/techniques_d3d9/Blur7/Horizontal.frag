@@ -1,7 +1,7 @@
 #version 450 core
 
-uniform vec2 ViewportSize;
-uniform sampler2D gSceneSampler;
+layout(location = 1) uniform vec2 ViewportSize;
+layout(binding = 0) uniform sampler2D gSceneSampler;
 
 layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) out vec4 _fxc_o_COLOR0;

@@ -7,9 +7,9 @@ struct VertexOut
     vec4 Color;
 };
 
-uniform mat4 WorldViewProj;
-uniform vec4 TintColor;
-uniform vec2 _fxc_half_pixel;
+layout(location = 1) uniform mat4 WorldViewProj;
+layout(location = 0) uniform vec4 TintColor;
+layout(location = 2) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 2) in vec2 _fxc_a_TEXCOORD0;

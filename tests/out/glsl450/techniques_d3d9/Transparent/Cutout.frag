@@ -1,6 +1,6 @@
 #version 450 core
 
-uniform sampler2D gSceneSampler;
+layout(binding = 0) uniform sampler2D gSceneSampler;
 
 layout(location = 1) in vec2 _fxc_v_TEXCOORD0;
 layout(location = 0) in vec4 _fxc_v_COLOR0;

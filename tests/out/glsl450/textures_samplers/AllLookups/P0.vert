@@ -15,8 +15,8 @@ struct VertexIn
     vec2 UV;
 };
 
-uniform mat4 WorldViewProj;
-uniform vec2 _fxc_half_pixel;
+layout(location = 0) uniform mat4 WorldViewProj;
+layout(location = 1) uniform vec2 _fxc_half_pixel;
 
 layout(location = 0) in vec4 _fxc_a_POSITION0;
 layout(location = 1) in vec3 _fxc_a_NORMAL0;

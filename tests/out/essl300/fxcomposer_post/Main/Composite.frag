@@ -1,0 +1,29 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DArray;
+
+uniform float GlowStrength;
+uniform sampler2D SceneSampler;
+uniform sampler2D HalfSampler;
+
+in vec2 _fxc_v_TEXCOORD0;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 CompositePS(vec2 UV)
+{
+    vec4 scene = texture(SceneSampler, UV);
+    vec3 glow = texture(HalfSampler, UV).xyz;
+    return vec4((scene.xyz + (glow * GlowStrength)), scene.w);
+}
+
+void main()
+{
+    vec2 _fxc_p0;
+    _fxc_p0 = _fxc_v_TEXCOORD0;
+    vec4 _fxc_r = CompositePS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

@@ -1,0 +1,50 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DArray;
+
+struct v2f
+{
+    vec4 hposition;
+    vec3 normal;
+    vec3 lightVec;
+    vec3 eyeVec;
+};
+
+uniform vec3 ambientLightColor;
+uniform vec3 lightColor;
+uniform vec3 materialColor;
+uniform float materialKd;
+uniform float materialKs;
+uniform float materialShininess;
+
+in vec3 _fxc_v_TEXCOORD1;
+in vec3 _fxc_v_TEXCOORD2;
+in vec3 _fxc_v_TEXCOORD3;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 LightingPS(v2f IN)
+{
+    vec3 N = normalize(IN.normal);
+    vec3 L = normalize(IN.lightVec);
+    vec3 V = normalize(IN.eyeVec);
+    vec3 R = reflect((-L), N);
+    float diff = clamp(dot(N, L), 0.0, 1.0);
+    float spec = pow(clamp(dot(V, R), 0.0, 1.0), materialShininess);
+    vec3 rgb = (((spec * materialKs) * lightColor) + (materialColor * (ambientLightColor + ((diff * materialKd) * lightColor))));
+    return vec4(rgb, 1.0);
+}
+
+void main()
+{
+    v2f _fxc_p0;
+    _fxc_p0 = v2f(vec4(0.0, 0.0, 0.0, 0.0), vec3(0.0, 0.0, 0.0), vec3(0.0, 0.0, 0.0), vec3(0.0, 0.0, 0.0));
+    _fxc_p0.normal = _fxc_v_TEXCOORD1;
+    _fxc_p0.lightVec = _fxc_v_TEXCOORD2;
+    _fxc_p0.eyeVec = _fxc_v_TEXCOORD3;
+    vec4 _fxc_r = LightingPS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

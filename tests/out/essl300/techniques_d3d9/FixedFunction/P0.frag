@@ -1,0 +1,15 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DArray;
+
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+in vec4 _fxc_v_COLOR0;
+
+void main()
+{
+    _fxc_o_COLOR0 = _fxc_v_COLOR0;
+}

@@ -1,0 +1,28 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DArray;
+
+uniform sampler2D gSceneSampler;
+
+in vec2 _fxc_v_TEXCOORD0;
+in vec4 _fxc_v_COLOR0;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 TintPS(vec2 UV, vec4 Color)
+{
+    return (texture(gSceneSampler, UV) * Color);
+}
+
+void main()
+{
+    vec2 _fxc_p0;
+    vec4 _fxc_p1;
+    _fxc_p0 = _fxc_v_TEXCOORD0;
+    _fxc_p1 = _fxc_v_COLOR0;
+    vec4 _fxc_r = TintPS(_fxc_p0, _fxc_p1);
+    _fxc_o_COLOR0 = _fxc_r;
+}
