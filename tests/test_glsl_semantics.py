@@ -525,3 +525,13 @@ def _mip_grid(gl):
         tex.write(np.tile(np.asarray(MIP_COLOURS[lvl], "f4"), (n, n, 1)).tobytes(), level=lvl)
     tex.filter = (gl.NEAREST_MIPMAP_NEAREST, gl.NEAREST)
     return tex
+
+
+def test_vector_logical_ops_are_componentwise_on_nonzero(gl, target):
+    # HLSL: each component is true when non-zero (0.5 is true); a float->uint truncation would
+    # make it false. Found in review: the first lowering went through uvec4(float4).
+    X = [[0.5, 0.0, -0.25, 2.0], [0.0, 0.0, 1.0, 0.75]]
+    out = per_input(gl, target, "float4(x && float4(1, 1, 1, 0)) + 2 * float4(x || float4(0, 0, 0, 0))", X)
+    X = np.asarray(X)
+    ref = (X != 0) * np.array([1, 1, 1, 0]) + 2.0 * (X != 0)
+    close(out, ref, **EXACT)

@@ -365,9 +365,11 @@ class StageGen:
         if op in ("&&", "||"):
             if isinstance(norm(t), T.Scalar):
                 return f"({self.cexpr(e.left, T.BOOL_T)} {op} {self.cexpr(e.right, T.BOOL_T)})"
-            u = T.with_kind(t, T.UINT)
+            # component-wise on vectors: each side to bool first (x != 0, as HLSL), then as
+            # 0/1 bits, since GLSL's && and || take scalars only
+            u, b = self.tname(T.with_kind(t, T.UINT)), T.with_kind(t, T.BOOL)
             bop = "&" if op == "&&" else "|"
-            return f"{self.tname(t)}({self.cexpr(e.left, u)} {bop} {self.cexpr(e.right, u)})"
+            return f"{self.tname(t)}({u}({self.cexpr(e.left, b)}) {bop} {u}({self.cexpr(e.right, b)}))"
         kind = _kind(t.kind)
         if op in ("<<", ">>"):
             return f"({self.cexpr(e.left, t)} {op} {self._operand(e.right, t, _kind(rt.kind) if rt.kind in (T.INT, T.UINT) else T.INT)})"
