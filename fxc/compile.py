@@ -1,6 +1,6 @@
 """`fxc compile`: every pass of an effect to GLSL files plus a manifest.
 
-Takes: an `Effect`, a target ("glsl330" | "glsl450"), optionally one technique.  Gives:
+Takes: an `Effect`, a target ("glsl330" | "glsl450" | "essl300"), optionally one technique.  Gives:
 `DIR/<technique>/<pass>.vert|.frag` and `DIR/manifest.json` (per pass: file names and the
 reflection the runtime binds by, and what dead-code elimination left out; for the whole effect:
 the D3D register packing of its parameters, `fxc.packing`).
