@@ -18,12 +18,14 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     site = tmp_path / "site"
     with zipfile.ZipFile(whl) as z:
         assert z.read("fxc/grammar/fx.lark") == (ROOT / "grammar" / "fx.lark").read_bytes()
+        assert z.read("fxc/syntax/fx_lark.tables") == (ROOT / "fxc" / "syntax" / "fx_lark.tables").read_bytes()
         z.extractall(site)
     # run from elsewhere with only the unpacked wheel on the path: the checkout's grammar/ is
     # not reachable, so the package data must be what loads
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     env["PYTHONPATH"] = str(site)
     code = ("import fxc.syntax.parser as p, pathlib; assert 'site' in p.__file__; "
-            "tu, d = p.parse_text('float4 f() : COLOR { return 1; }'); assert not d.has_errors; print('ok')")
+            "tu, d = p.parse_text('float4 f() : COLOR { return 1; }'); assert not d.has_errors; "
+            "assert p._load_tables(None) is not None; print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, env=env)
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr[-3000:]

@@ -1806,6 +1806,51 @@ def _install_fast_driver(lark: Lark) -> bool:
         return False
 
 
+# ============================================================================ prebuilt tables
+# Building the LALR tables costs ~0.4 s per process; the package ships them prebuilt
+# (`fx_lark.tables`, made by `python tools/build_parser_tables.py`), keyed by the grammar's and
+# Lark's versions. They are only ever read here: nothing is written at run time. A missing,
+# stale or unreadable file just means building the tables as before.
+TABLES_PATH = Path(__file__).with_name("fx_lark.tables")
+_TABLES_MAGIC = b"fxc-lark-tables-1\n"
+
+
+def tables_key(grammar: str) -> bytes:
+    import hashlib
+
+    import lark
+    h = hashlib.sha256()
+    h.update(grammar.encode("utf-8"))
+    h.update(lark.__version__.encode())
+    return h.hexdigest().encode() + b"\n"
+
+
+def build_tables() -> bytes:
+    """The bytes of `fx_lark.tables` for the current grammar (used by the build tool)."""
+    import io
+    lk = Lark(grammar_text(), lexer=_FxLexer, parser="lalr", start="start", keep_all_tokens=True,
+              maybe_placeholders=False, propagate_positions=False)
+    buf = io.BytesIO()
+    lk.save(buf)
+    return _TABLES_MAGIC + tables_key(grammar_text()) + buf.getvalue()
+
+
+def _load_tables(transformer):
+    import io
+    import pickle
+    try:
+        data = TABLES_PATH.read_bytes()
+    except OSError:
+        return None
+    head = _TABLES_MAGIC + tables_key(grammar_text())
+    if not data.startswith(head):
+        return None
+    try:
+        return Lark.__new__(Lark)._load(io.BytesIO(data[len(head):]), transformer=transformer)
+    except (pickle.UnpicklingError, EOFError, AttributeError, KeyError, TypeError, ValueError, ImportError):
+        return None
+
+
 # ============================================================================ the parser object
 class _Parser:
     """The Lark parser and the tables derived from it, built once per process.
@@ -1829,7 +1874,7 @@ class _Parser:
             lexer = getattr(lexer, "lexer", lexer)  # PostLexConnector -> ContextualLexer
             self.root_lexer = lexer.root_lexer
         else:
-            self.lark = Lark(grammar_text(), lexer=_FxLexer, **common)
+            self.lark = _load_tables(self.builder) or Lark(grammar_text(), lexer=_FxLexer, **common)
             self.fxlexer = self.lark.parser.lexer
         self.fast_driver = _install_fast_driver(self.lark)
         self.scanner = self.fxlexer or _FxLexer(self.lark.lexer_conf)
