@@ -404,14 +404,7 @@ class Checker(Values):
         self.scope = self.scope.parent
 
     def pack_matrix_at(self, offset: int) -> str:
-        mode = "column_major"
-        for p in self.pragmas:
-            if p.offset > offset:
-                break
-            m = re.match(r"pack_matrix\s*\(\s*(row_major|column_major)\s*\)", p.text)
-            if m:
-                mode = m.group(1)
-        return mode
+        return pack_matrix_at(self.pragmas, offset)
 
     # -- types ----------------------------------------------------------------------------
     def resolve_type(self, tr: A.TypeRef) -> T.Type:
@@ -1417,6 +1410,21 @@ def _matrix_swizzle(name: str, rows: int, cols: int):
                 return " (matrix component out of range)"
             return idx
     return " (matrix swizzles are _m00.._m33 or _11.._44, not mixed)"
+
+
+_PACK_MATRIX = re.compile(r"pack_matrix\s*\(\s*(row_major|column_major)\s*\)")
+
+
+def pack_matrix_at(pragmas, offset: int) -> str:
+    """The matrix packing `#pragma pack_matrix` sets at `offset` (pragmas sorted by offset)."""
+    mode = "column_major"
+    for p in pragmas:
+        if p.offset > offset:
+            break
+        m = _PACK_MATRIX.match(p.text)
+        if m:
+            mode = m.group(1)
+    return mode
 
 
 def check(tu: A.TranslationUnit, diagnostics: Diagnostics, pragmas=()) -> Program:

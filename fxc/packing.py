@@ -37,6 +37,7 @@ import re
 from dataclasses import dataclass
 
 from . import types as T
+from .check import pack_matrix_at
 
 GLOBALS_BUFFER = "$Globals"
 MODELS = ("d3d9", "cbuffer")
@@ -104,16 +105,7 @@ class _Majors:
         return None
 
     def _at(self, offset: int | None) -> str:
-        mode = "column_major"
-        if offset is None:
-            return mode
-        for p in self.pragmas:
-            if p.offset > offset:
-                break
-            m = re.match(r"pack_matrix\s*\(\s*(row_major|column_major)\s*\)", p.text)
-            if m:
-                mode = m.group(1)
-        return mode
+        return "column_major" if offset is None else pack_matrix_at(self.pragmas, offset)
 
 
 def _matrix_shape(t: T.Matrix, major: str) -> tuple[int, int]:
