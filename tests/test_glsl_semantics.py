@@ -535,3 +535,46 @@ def test_vector_logical_ops_are_componentwise_on_nonzero(gl, target):
     X = np.asarray(X)
     ref = (X != 0) * np.array([1, 1, 1, 0]) + 2.0 * (X != 0)
     close(out, ref, **EXACT)
+
+
+# ----------------------------------------------------------------------------- Gather
+GATHER_IMG = np.array([[[10 * j + i, 100 + 10 * j + i, 200 + 10 * j + i, 300 + 10 * j + i]
+                        for i in range(4)] for j in range(4)], "f4")  # row j = v, asymmetric in u and v
+
+
+def _gather_tex(gl):
+    t = gl.texture((4, 4), 4, GATHER_IMG.tobytes(), dtype="f4")
+    t.filter = (gl.NEAREST, gl.NEAREST)
+    t.repeat_x = t.repeat_y = False  # clamp to edge: what the glsl330 / essl300 emulation does
+    return t
+
+
+def _gather_ref(u, v, comp, off=(0, 0)):
+    i0, j0 = int(np.floor(u * 4 - 0.5)) + off[0], int(np.floor(v * 4 - 0.5)) + off[1]
+    c = lambda k: min(max(k, 0), 3)  # noqa: E731
+    i1, j1, i0, j0 = c(i0 + 1), c(j0 + 1), c(i0), c(j0)
+    return [GATHER_IMG[j1, i0, comp], GATHER_IMG[j1, i1, comp], GATHER_IMG[j0, i1, comp], GATHER_IMG[j0, i0, comp]]
+
+
+def test_gather(gl, target):
+    # D3D order x = (i0, j1), y = (i1, j1), z = (i1, j0), w = (i0, j0); uv a quarter texel past
+    # each pixel centre (never on a texel boundary); the last column / row gathers across the edge
+    out = render("""
+    Texture2D Tex;
+    SamplerState Smp { Filter = MIN_MAG_MIP_POINT; AddressU = Clamp; AddressV = Clamp; };
+    float4 PS(float2 UV : TEXCOORD0, float4 P : SV_Position) : SV_Target
+    {
+        float2 uv = (floor(P.xy) + 0.75) / 4.0;
+        int k = (int)P.y;
+        if (k == 0) return Tex.Gather(Smp, uv);
+        if (k == 1) return Tex.GatherGreen(Smp, uv);
+        if (k == 2) return Tex.GatherAlpha(Smp, uv);
+        return Tex.GatherRed(Smp, uv, int2(1, -1));
+    }
+    """, sm=4, size=(4, 4), gl=gl, target=target, textures={"Tex": _gather_tex})
+    for i in range(4):
+        u = (i + 0.75) / 4
+        close(out[0, i], _gather_ref(u, 0.75 / 4, 0), **EXACT)
+        close(out[1, i], _gather_ref(u, 1.75 / 4, 1), **EXACT)
+        close(out[2, i], _gather_ref(u, 2.75 / 4, 3), **EXACT)
+        close(out[3, i], _gather_ref(u, 3.75 / 4, 0, (1, -1)), **EXACT)

@@ -18,6 +18,9 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 - Vertex shaders end with `gl_Position.y = -gl_Position.y` ("render upside down"); SM1-3
   vertex shaders then add `gl_Position.xy += _fxc_half_pixel * gl_Position.w`, the runtime
   setting `_fxc_half_pixel = (+1/W, +1/H)` for a W x H target (D3D9 pixel centres).
+- `Gather*` (2D): glsl450 `textureGather[Offset]`; glsl330 / essl300 (no textureGather) four
+  `texelFetch`es of level 0 clamped to the edge whatever the sampler's address mode.
+  `SampleCmp*` / `GatherCmp` are still FX3001.
 """
 from __future__ import annotations
 
@@ -723,11 +726,13 @@ class StageGen:
                 raise BackendError("FX3001", "the sampler argument must name a SamplerState", sa.span)
             samp = sa.symbol.name
             rest = rest[1:]
-        if m.startswith("SampleCmp") or m.startswith("Gather") or m.startswith("CalculateLevelOfDetail"):
+        if m.startswith("SampleCmp") or m.startswith("GatherCmp") or m.startswith("CalculateLevelOfDetail"):
             raise BackendError("FX3001", f"texture method '{m}' is not supported by the GLSL backend yet", e.span)
+        dim = tex.type.dim or "2D"
+        if m.startswith("Gather"):
+            return self.gather(e, tex, samp, m, dim, rest)
         cs = self.pg.combined_sampler(tex, samp if m.startswith("Sample") else None, self)
         args = [self.expr(a) if p.out else self.cexpr(a, p.type) for a, p in rest]
-        dim = tex.type.dim or "2D"
         if dim in ("1D", "1DArray") and m.startswith("Sample"):  # emulated with 2D textures
             c = f"vec2({args[0]}, 0.5)" if dim == "1D" else f"_fxc_c1da({args[0]})"
             if dim == "1DArray":
@@ -788,6 +793,37 @@ class StageGen:
                     parts.append(f"{self.expr(a)} = {self.conv(v, T.INT_T, a.type)}")
             return ", ".join(parts)
         raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
+
+    def gather(self, e, tex, samp, m, dim, rest) -> str:
+        """Gather / GatherRed / GatherGreen / GatherBlue / GatherAlpha.  D3D and GL return the
+        same texel order: x = (i0, j1), y = (i1, j1), z = (i1, j0), w = (i0, j0), with
+        i0 = floor(u * W - 0.5), j0 = floor(v * H - 0.5), i1 = i0 + 1, j1 = j0 + 1; images are
+        uploaded first row first, so GL's j axis is D3D's v axis.  glsl450: `textureGather`
+        (which honours the sampler's address mode).  glsl330 / essl300 have no textureGather:
+        four `texelFetch`es of level 0, the quad clamped to the edge whatever the address mode."""
+        comp = {"Gather": 0, "GatherRed": 0, "GatherGreen": 1, "GatherBlue": 2, "GatherAlpha": 3}.get(m)
+        if comp is None:
+            raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
+        args = [self.cexpr(a, p.type) for a, p in rest]
+        if self.target == "glsl450":
+            if dim not in ("2D", "2DArray", "CUBE", "CUBEArray"):
+                raise BackendError("FX3001", f"'{m}' on a {dim} texture is not supported", e.span)
+            cs = self.pg.combined_sampler(tex, samp, self)
+            if len(args) >= 2:
+                return f"textureGatherOffset({cs}, {args[0]}, {args[1]}, {comp})"
+            return f"textureGather({cs}, {args[0]}, {comp})"
+        if dim != "2D":
+            raise BackendError("FX3001", f"'{m}' on a {dim} texture needs textureGather (glsl450)", e.span)
+        cs = self.pg.combined_sampler(tex, None, self)
+        fn = self.helper("_fxc_gather2D",
+                         "vec4 _fxc_gather2D(sampler2D s, vec2 uv, ivec2 o, int c)\n{\n"
+                         "    ivec2 hi = textureSize(s, 0) - 1;\n"
+                         "    ivec2 p0 = ivec2(floor(uv * vec2(hi + 1) - 0.5)) + o;\n"
+                         "    ivec2 a = clamp(p0, ivec2(0), hi), b = clamp(p0 + 1, ivec2(0), hi);\n"
+                         "    return vec4(texelFetch(s, ivec2(a.x, b.y), 0)[c], texelFetch(s, b, 0)[c],\n"
+                         "                texelFetch(s, ivec2(b.x, a.y), 0)[c], texelFetch(s, a, 0)[c]);\n}")
+        off = args[1] if len(args) >= 2 else "ivec2(0)"
+        return f"{fn}({cs}, {args[0]}, {off}, {comp})"
 
     # -- statements -----------------------------------------------------------------------
     def line(self, out: list, text: str):
