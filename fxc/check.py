@@ -568,8 +568,9 @@ class Checker(Values):
                 self.err("FX1004", f"unknown {so.kind} state '{st.name}'", st.span)
             self.state_value(st, info)
         sym = StateObjectSymbol(so.name, so.kind, so)
-        if so.kind == "SamplerState":
-            vs = VarSymbol(so.name, T.SamplerType("State"), "global", so.span, decl=so)
+        if so.kind in ("SamplerState", "SamplerComparisonState"):
+            dim = "State" if so.kind == "SamplerState" else "CmpState"
+            vs = VarSymbol(so.name, T.SamplerType(dim), "global", so.span, decl=so)
             self.declare(so.name, vs, so.span)
             self.prog.globals[so.name] = vs
         else:

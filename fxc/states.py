@@ -155,6 +155,7 @@ STATE_OBJECT_STATES: dict[str, dict[str, StateInfo]] = {
         "DepthBias", "DepthBiasClamp", "SlopeScaledDepthBias", ("DepthClipEnable", _BOOL),
         ("ScissorEnable", _BOOL), ("MultisampleEnable", _BOOL), ("AntialiasedLineEnable", _BOOL)]),
     "samplerstate": SAMPLER_STATES,
+    "samplercomparisonstate": SAMPLER_STATES,
 }
 
 # Identifiers that are values, not variables, on the right of a state assignment.

@@ -213,3 +213,11 @@ def test_string_where_a_number_is_expected_is_a_diagnostic_not_a_crash():
     got = codes('float f(float a = "x") { return a; }\nfloat4 PS2(uniform float k) : COLOR { return k; }\n'
                 'technique T2 { pass P { PixelShader = compile ps_2_0 PS2("s"); } }')
     assert got == ["X3017", "FX1003"]
+
+
+def test_sampler_comparison_state_and_sample_cmp():
+    assert codes("Texture2D<float> D; SamplerComparisonState C { Filter = COMPARISON_MIN_MAG_MIP_POINT;"
+                 " ComparisonFunc = LESS_EQUAL; };\nvoid f(float2 uv) { float a = D.SampleCmp(C, uv, 0.5);"
+                 " float b = D.SampleCmpLevelZero(C, uv, 0.5); }") == []
+    assert codes("Texture2D<float> D; SamplerState S;\nvoid f(float2 uv) { float a = D.SampleCmp(S, uv, 0.5); }") \
+        == ["X3013"]

@@ -578,3 +578,29 @@ def test_gather(gl, target):
         close(out[1, i], _gather_ref(u, 1.75 / 4, 1), **EXACT)
         close(out[2, i], _gather_ref(u, 2.75 / 4, 3), **EXACT)
         close(out[3, i], _gather_ref(u, 3.75 / 4, 0, (1, -1)), **EXACT)
+
+
+def test_sample_cmp(gl, target):
+    # D3D SampleCmp: 1 where `ref <ComparisonFunc> texel` holds (point filter: no PCF blend);
+    # the runtime maps ComparisonFunc onto GL_TEXTURE_COMPARE_FUNC, here LESS_EQUAL -> '<='.
+    depth = np.array([0.25, 0.5, 0.75, 1.0], "f4")
+
+    def make(g):
+        t = g.depth_texture((4, 1), data=depth.tobytes())
+        t.filter = (g.NEAREST, g.NEAREST)
+        t.compare_func = "<="
+        return t
+
+    body = """
+    Texture2D<float> Depth;
+    SamplerComparisonState Cmp { Filter = COMPARISON_MIN_MAG_MIP_POINT; ComparisonFunc = LESS_EQUAL; };
+    float4 PS(float2 UV : TEXCOORD0, float4 P : SV_Position) : SV_Target
+    {
+        float2 uv = float2(P.x / 4.0, 0.5);
+        return float4(Depth.SampleCmp(Cmp, uv, 0.5), Depth.SampleCmpLevelZero(Cmp, uv, 0.6),
+                      Depth.SampleCmp(Cmp, uv, 1.0), Depth.SampleCmpLevelZero(Cmp, uv, 0.0));
+    }
+    """
+    out = render(body, sm=4, textures={"Depth": make}, size=(4, 1), gl=gl, target=target)[0]
+    ref = np.stack([0.5 <= depth, 0.6 <= depth, 1.0 <= depth, 0.0 <= depth], 1).astype(np.float64)
+    close(out, ref, **EXACT)

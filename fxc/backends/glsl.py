@@ -20,7 +20,7 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
   setting `_fxc_half_pixel = (+1/W, +1/H)` for a W x H target (D3D9 pixel centres).
 - `Gather*` (2D): glsl450 `textureGather[Offset]`; glsl330 / essl300 (no textureGather) four
   `texelFetch`es of level 0 clamped to the edge whatever the sampler's address mode.
-  `SampleCmp*` / `GatherCmp` are still FX3001.
+  `GatherCmp*` / `CalculateLevelOfDetail*` are still FX3001.
 """
 from __future__ import annotations
 
@@ -152,6 +152,12 @@ def _sampler_glsl(dim: str) -> str:
     return {"1D": "sampler2D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube",
             "2DArray": "sampler2DArray", "1DArray": "sampler2DArray", "CUBEArray": "samplerCubeArray",
             "2DMS": "sampler2DMS"}.get(dim or "2D", "sampler2D")
+
+
+def _shadow_glsl(dim: str) -> str:
+    """The GLSL type of a texture sampled through a SamplerComparisonState (SampleCmp*)."""
+    return {"2D": "sampler2DShadow", "CUBE": "samplerCubeShadow",
+            "2DArray": "sampler2DArrayShadow"}.get(dim or "2D", "sampler2DShadow")
 
 
 # ----------------------------------------------------------------------------- the generator
@@ -726,9 +732,11 @@ class StageGen:
                 raise BackendError("FX3001", "the sampler argument must name a SamplerState", sa.span)
             samp = sa.symbol.name
             rest = rest[1:]
-        if m.startswith("SampleCmp") or m.startswith("GatherCmp") or m.startswith("CalculateLevelOfDetail"):
+        if m.startswith("GatherCmp") or m.startswith("CalculateLevelOfDetail"):
             raise BackendError("FX3001", f"texture method '{m}' is not supported by the GLSL backend yet", e.span)
         dim = tex.type.dim or "2D"
+        if m.startswith("SampleCmp"):
+            return self.sample_cmp(e, tex, samp, m, dim, rest)
         if m.startswith("Gather"):
             return self.gather(e, tex, samp, m, dim, rest)
         cs = self.pg.combined_sampler(tex, samp if m.startswith("Sample") else None, self)
@@ -793,6 +801,26 @@ class StageGen:
                     parts.append(f"{self.expr(a)} = {self.conv(v, T.INT_T, a.type)}")
             return ", ".join(parts)
         raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
+
+    def sample_cmp(self, e, tex, samp, m, dim, rest) -> str:
+        """SampleCmp / SampleCmpLevelZero through a shadow sampler: the reference value goes in
+        the coordinate's last component and GL compares `ref <func> texel`, as D3D compares the
+        reference against the texel (the runtime sets GL_TEXTURE_COMPARE_FUNC from the
+        SamplerComparisonState's ComparisonFunc, reflected as `compare`)."""
+        if dim not in ("2D", "CUBE", "2DArray"):
+            raise BackendError("FX3001", f"'{m}' on a {tex.type.name()} is not supported", e.span)
+        cs = self.pg.combined_sampler(tex, samp, self)
+        args = [self.cexpr(a, p.type) for a, p in rest]
+        n = {"2D": 2, "CUBE": 3, "2DArray": 3}[dim]
+        coord = f"vec{n + 1}({args[0]}, {args[1]})"
+        offset = args[2] if len(args) > 2 else None
+        if m == "SampleCmp":
+            return f"textureOffset({cs}, {coord}, {offset})" if offset else f"texture({cs}, {coord})"
+        # SampleCmpLevelZero: mip 0 (textureLod has no cube/array shadow form: zero gradients)
+        if dim == "2D":
+            return f"textureLodOffset({cs}, {coord}, 0.0, {offset})" if offset else f"textureLod({cs}, {coord}, 0.0)"
+        z = f"vec{n}(0.0)" if dim == "CUBE" else "vec2(0.0)"
+        return f"textureGrad({cs}, {coord}, {z}, {z})"
 
     def gather(self, e, tex, samp, m, dim, rest) -> str:
         """Gather / GatherRed / GatherGreen / GatherBlue / GatherAlpha.  D3D and GL return the
@@ -1263,7 +1291,9 @@ class PassGen:
     def version(self):
         if self.target == "essl300":  # GLSL ES 3.00: highp everywhere (D3D computes in fp32)
             return ("#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
-                    "precision highp sampler3D;\nprecision highp samplerCube;\nprecision highp sampler2DArray;")
+                    "precision highp sampler3D;\nprecision highp samplerCube;\nprecision highp sampler2DArray;\n"
+                    "precision highp sampler2DShadow;\nprecision highp samplerCubeShadow;\n"
+                    "precision highp sampler2DArrayShadow;")
         return "#version 330 core" if self.target == "glsl330" else "#version 450 core"
 
     def varying_decl(self, direction, leaf, loc) -> str:
@@ -1330,7 +1360,7 @@ class PassGen:
         for key in sorted(g.combined, key=_ckey):
             tex = self.prog.globals[key[0]]
             name = g.combined[key]
-            lines.append(f"{self.binding_layout(name)}uniform {_sampler_glsl(tex.type.dim)} {name};")
+            lines.append(f"{self.binding_layout(name)}uniform {self.combined_type(key)} {name};")
         for cs in sorted(g.level_uniforms):
             lines.append(f"uniform int {g.level_uniforms[cs]};")
         static_init = []
@@ -1486,12 +1516,23 @@ class PassGen:
                 "texture": es.texture if es else None,
                 "states": [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]}
 
+    def is_comparison(self, samp) -> bool:
+        sym = self.prog.globals.get(samp) if samp else None
+        return sym is not None and sym.type == T.SamplerType("CmpState")
+
+    def combined_type(self, key) -> str:
+        dim = self.prog.globals[key[0]].type.dim
+        return _shadow_glsl(dim) if self.is_comparison(key[1]) else _sampler_glsl(dim)
+
     def combined_refl(self, key, name):
         tex, samp = key
         es = next((x for x in self.effect.samplers if x.name == samp), None) if samp else None
-        t = self.prog.globals[tex].type
-        return {"glsl_name": name, "glsl_type": _sampler_glsl(t.dim), "sampler": samp, "texture": tex,
-                "states": [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]}
+        out = {"glsl_name": name, "glsl_type": self.combined_type(key), "sampler": samp, "texture": tex,
+               "states": [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]}
+        if self.is_comparison(samp):
+            func = next((v.value for v in (es.states if es else []) if v.name.lower() == "comparisonfunc"), "less_equal")
+            out["compare"] = func
+        return out
 
     # -- main wrapper ---------------------------------------------------------------------
     def main(self, g: StageGen, stage, ep, ins, outs):

@@ -5,6 +5,9 @@ precision highp sampler2D;
 precision highp sampler3D;
 precision highp samplerCube;
 precision highp sampler2DArray;
+precision highp sampler2DShadow;
+precision highp samplerCubeShadow;
+precision highp sampler2DArrayShadow;
 
 uniform vec2 ViewportPixelSize;
 uniform float BlurWidth;

@@ -5,6 +5,9 @@ precision highp sampler2D;
 precision highp sampler3D;
 precision highp samplerCube;
 precision highp sampler2DArray;
+precision highp sampler2DShadow;
+precision highp samplerCubeShadow;
+precision highp sampler2DArrayShadow;
 
 layout(location = 0) out vec4 _fxc_o_COLOR0;
 in vec4 _fxc_v_COLOR0;
