@@ -51,6 +51,17 @@ class Reach:
 walk = A.walk  # every syntax node below a node, assignment targets included
 
 
+def global_kind(sym: VarSymbol) -> str | None:
+    """How a global is emitted: "sampler", "static", "uniform", or None (textures, strings,
+    shader variables and state objects have no GLSL variable of their own)."""
+    base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+    if isinstance(base, T.SamplerType):
+        return "sampler"
+    if isinstance(base, (T.TextureType, T.StringType, T.ShaderType, T.StateObjectType)):
+        return None
+    return "static" if sym.storage == "static" else "uniform"
+
+
 def _names_in(expr) -> set:
     return {n.symbol for n in walk(expr) if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol)}
 
@@ -144,18 +155,11 @@ def left_out(program, reach: Reach, structs_emitted: list) -> dict:
             if f.defined and f not in funcs:
                 fn_out.append(f.signature())
     uniforms, statics, samplers = [], [], []
+    lists = {"uniform": uniforms, "static": statics, "sampler": samplers}
     for name, sym in program.globals.items():
-        if sym in globs:
-            continue
-        base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-        if isinstance(base, T.SamplerType):
-            samplers.append(name)
-        elif isinstance(base, (T.TextureType, T.StringType, T.ShaderType, T.StateObjectType)):
-            continue
-        elif sym.storage == "static":
-            statics.append(name)
-        else:
-            uniforms.append(name)
+        kind = global_kind(sym)
+        if sym not in globs and kind in lists:
+            lists[kind].append(name)
     fields = []
     for st in structs_emitted:
         kept = {f.name for f in reach.kept_fields(st)}

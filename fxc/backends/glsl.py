@@ -1328,21 +1328,15 @@ class PassGen:
         # globals
         globs = self.reach.globals[stage]
         uni, statics, samplers = [], [], []
+        lists = {"uniform": uni, "static": statics, "sampler": samplers}
         for name, sym in self.prog.globals.items():
-            if sym not in globs:
+            kind = dce.global_kind(sym)
+            if sym not in globs or kind not in lists:
                 continue
-            t = sym.type
-            base = t.elem if isinstance(t, T.Array) else t
-            if isinstance(base, T.SamplerType):
-                if base.dim in ("State", "CmpState"):
-                    continue
-                samplers.append(sym)
-            elif isinstance(base, (T.TextureType, T.StringType, T.ShaderType, T.StateObjectType)):
-                continue
-            elif sym.storage == "static":
-                statics.append(sym)
-            else:
-                uni.append(sym)
+            base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+            if kind == "sampler" and base.dim in ("State", "CmpState"):
+                continue  # SM4 sampler states live on in the combined samplers
+            lists[kind].append(sym)
         lines = [self.version(), ""]
         structs = self.structs_for(stage, ep, uni + statics)
         for st in structs:

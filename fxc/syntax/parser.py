@@ -539,16 +539,7 @@ class _Builder(Transformer):
         return A.Name("<error>", span=sp)
 
     def _expr(self, node, *kids):
-        d = 1
-        for k in kids:
-            kd = k.__dict__.get("_d", 1)
-            if kd > d:
-                d = kd
-        d += 1
-        if d > MAX_EXPR_DEPTH:
-            return self._too_deep(node)
-        node._d = d
-        return node
+        return self._exprs(node, kids)
 
     def _exprs(self, node, kids):
         d = 1
