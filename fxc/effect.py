@@ -412,26 +412,26 @@ class EffectBuilder:
         return sas.parse_script(lit.value, where, self.d, locate)
 
     # -- techniques ---------------------------------------------------------------------
-    def techniques(self) -> list[TechniqueModel]:
-        out, seen = [], {}
-        for i, t in enumerate(self.p.techniques):
-            name = t.name or f"technique{i}"
+    def unique(self, nodes, default: str, what: str, where: str = ""):
+        """(name, node) for each node whose name (or `default` + index) is not taken yet;
+        FX1005 for a repeated one, pointing at the first."""
+        seen = {}
+        for i, n in enumerate(nodes):
+            name = n.name or f"{default}{i}"
             if name in seen:
-                self.d.error("FX1005", f"duplicate technique '{name}'", t.span,
+                self.d.error("FX1005", f"duplicate {what} '{name}'{where}", n.span,
                              [self.d.note("first defined here", seen[name])])
                 continue
-            seen[name] = t.span
+            seen[name] = n.span
+            yield name, n
+
+    def techniques(self) -> list[TechniqueModel]:
+        out = []
+        for name, t in self.unique(self.p.techniques, "technique", "technique"):
             anns = self.annotations(t.annotations)
             script = self.script_annotation(t.annotations, "technique")
-            passes, pseen = [], {}
-            for j, ps in enumerate(t.passes):
-                pname = ps.name or f"p{j}"
-                if pname in pseen:
-                    self.d.error("FX1005", f"duplicate pass '{pname}' in technique '{name}'", ps.span,
-                                 [self.d.note("first defined here", pseen[pname])])
-                    continue
-                pseen[pname] = ps.span
-                passes.append(self.pass_(ps, pname, t))
+            passes = [self.pass_(ps, pname, t)
+                      for pname, ps in self.unique(t.passes, "p", "pass", f" in technique '{name}'")]
             out.append(TechniqueModel(name, t.keyword, anns, script, passes))
         return out
 
