@@ -403,9 +403,8 @@ class EffectBuilder:
         def locate(offset: int):
             acc = 0
             for text, span in parts:
-                if offset <= acc + len(text):
-                    return self.d._loc(type(span)(span.start + 1 + (offset - acc), span.start + 2 + (offset - acc)))[0] \
-                        if self.unit is not None else None
+                if offset <= acc + len(text):  # +1: past the opening quote
+                    return self.unit.locate(span.start + 1 + offset - acc) if self.unit is not None else None
                 acc += len(text)
             return None
 
