@@ -71,6 +71,17 @@ CODES = {
     "FX2002": "bad SAS Script value",
     "FX2003": "SAS Script refers to something missing",
     "FX2004": "SAS Script command accepted and ignored",
+    # runtime (fxc's own)
+    "FX4001": "OpenGL context or driver problem",
+    "FX4002": "texture file missing or unreadable (a checker placeholder is used)",
+    "FX4003": "singular matrix asked for its inverse (a pseudo-inverse is used)",
+    "FX4004": "feature accepted and not executed",
+    "FX4005": "bad render target (format, size or limit)",
+    "FX4006": "bad parameter value from the API or command line",
+    "FX4007": "no such technique, pass, mesh or parameter",
+    "FX4008": "bad SAS Script at run time (loop count, target)",
+    "FX4009": "generated GLSL failed to compile or link",
+    "FX4010": "bad mesh or image input",
     "FX9000": "input is not text",
     "FX9999": "internal compiler error",
 }
