@@ -1,6 +1,28 @@
 """fxc: HLSL effect files (.fx) to GLSL / SPIR-V, and a ModernGL runtime.
 
 The compile path imports only the standard library and lark; numpy and moderngl are imported
-lazily by the stages that need them.
+lazily by the stages that need them (`fxc.Runtime`, `fxc.Scene` ... load on first use).
+
+    effect = fxc.load("effects/phong.fx")
+    with fxc.Runtime(size=(512, 512)) as rt:
+        rt.render(effect, "Phong").save("phong.png")
 """
 __version__ = "0.1.0"
+
+_RUNTIME_NAMES = {"Runtime": "runtime", "Frame": "runtime", "Scene": "scene", "Camera": "scene",
+                  "Light": "scene", "Mesh": "meshes"}
+
+
+def load(path, defines=None, include_dirs=(), text=None):
+    """The effect model of an .fx file (parameters by name and semantic, annotations, defaults,
+    techniques and passes), or `fxc.diagnostics.FxError` carrying every diagnostic."""
+    from .frontend import load_effect
+    return load_effect(path, text, defines=defines, include_dirs=include_dirs)
+
+
+def __getattr__(name):
+    mod = _RUNTIME_NAMES.get(name)
+    if mod is None:
+        raise AttributeError(f"module 'fxc' has no attribute {name!r}")
+    import importlib
+    return getattr(importlib.import_module(f"fxc.runtime.{mod}"), name)

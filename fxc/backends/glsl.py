@@ -1144,7 +1144,8 @@ class IOLeaf:
 
 
 class PassGen:
-    def __init__(self, effect, tech, ps, target: str, diags: Diagnostics):
+    def __init__(self, effect, tech, ps, target: str, diags: Diagnostics, alpha_test: str | None = None):
+        self.alpha_test = alpha_test
         self.effect = effect
         self.prog = effect.program
         self.tech, self.ps = tech, ps
@@ -1156,6 +1157,15 @@ class PassGen:
         self._gnames: dict = {}
         self._fnames: dict = {}
         self.sampler_dims: dict = {}
+
+    _ALPHA_OPS = {"never": "never", "less": "<", "equal": "==", "lessequal": "<=", "greater": ">",
+                  "notequal": "!=", "greaterequal": ">="}
+
+    def alpha_test_op(self) -> str | None:
+        """The GLSL comparison of the emulated D3D9 alpha test, None when off or `always`."""
+        if self.alpha_test is None or self.fs is None:
+            return None
+        return self._ALPHA_OPS.get(self.alpha_test.lower().replace("_", ""))
 
     def kept_fields(self, st):
         return self.reach.kept_fields(st)
@@ -1378,6 +1388,9 @@ class PassGen:
                 static_init.append(init)
         if stage == "vertex" and _sm3(ep.profile):
             lines.append(f"{self.uniform_layout(None)}uniform vec2 _fxc_half_pixel;")
+        if stage == "pixel" and self.alpha_test_op() is not None:
+            loc = f"layout(location = {self.uniform_locs[None] + 1}) " if self.target == "glsl450" else ""
+            lines.append(f"{loc}uniform float _fxc_alpha_ref;")
         if uni or samplers or g.combined or statics or g.static_locals:
             lines.append("")
         lines += io_decls
@@ -1632,6 +1645,12 @@ class PassGen:
                     else:
                         self.d.warning("FX3004", f"pixel shader output semantic '{leaf.key}' is ignored",
                                        f.decl.name_span or f.decl.span)
+        op = self.alpha_test_op() if stage == "pixel" else None
+        if op is not None and "COLOR0" in frag_out:
+            # D3D9 AlphaTestEnable: the fragment survives when `alpha AlphaFunc AlphaRef/255`
+            # (alpha as the target stores it: clamped to [0, 1])
+            body.append("    discard;" if op == "never" else
+                        f"    if (!(clamp(_fxc_o_COLOR0.a, 0.0, 1.0) {op} _fxc_alpha_ref)) discard;")
         if stage == "vertex":
             body.append("    gl_Position.y = -gl_Position.y;")
             if _sm3(ep.profile):
@@ -1689,9 +1708,13 @@ def _ps_builtin_in(leaf, profile):
 
 # ----------------------------------------------------------------------------- API
 def compile_pass(effect, technique_name: str, pass_name: str, target: str = "glsl330",
-                 diagnostics: Diagnostics | None = None) -> PassProgram | None:
+                 diagnostics: Diagnostics | None = None, alpha_test: str | None = None) -> PassProgram | None:
     """GLSL for one pass, or None when it cannot be generated (the reason is a diagnostic in
-    `diagnostics`, and in the returned PassProgram's `diagnostics` when there is one)."""
+    `diagnostics`, and in the returned PassProgram's `diagnostics` when there is one).
+
+    `alpha_test`: a D3D9 AlphaFunc name ("greater", ...) to emulate the fixed-function alpha
+    test with `discard` against the uniform `_fxc_alpha_ref` (AlphaRef / 255); the runtime
+    asks for this variant when the pass runs with AlphaTestEnable."""
     if target not in TARGETS:
         raise ValueError(f"unknown target {target!r} (expected one of {', '.join(TARGETS)})")
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
@@ -1705,7 +1728,7 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         return None
     before = len(d.items) if hasattr(d, "items") else 0
     try:
-        pg = PassGen(effect, tech, ps, target, d)
+        pg = PassGen(effect, tech, ps, target, d, alpha_test)
         vsrc, fsrc, vrefl, frefl = pg.generate()
     except BackendError as exc:
         d.error(exc.code, exc.message, exc.span)
@@ -1753,6 +1776,9 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         "half_pixel": {"uniform": "_fxc_half_pixel", "value": "(+1/width, +1/height)",
                        "location": pg.uniform_locs[None] if target == "glsl450" else None} if half_pixel else None,
         "flip_y": True,
+        "alpha_test": {"func": alpha_test, "uniform": "_fxc_alpha_ref",
+                       "location": pg.uniform_locs[None] + 1 if target == "glsl450" else None}
+        if pg.alpha_test_op() is not None else None,
     }
     report = dce.left_out(pg.prog, pg.reach, structs)
     report["varyings"] = pg.dropped_varyings

@@ -1,0 +1,206 @@
+"""The few raw OpenGL calls ModernGL does not expose, through ctypes.
+
+Takes: a current GL context (ModernGL's, or a window's).  Gives: `GL`, a small object with the
+entry points the runtime needs beyond ModernGL: stencil state, clip control (D3D's [0, 1] depth
+range), sampler wrap modes (mirror, border), polygon mode, blend colour, raw clears of colour /
+depth / stencil, and framebuffers with a packed depth-stencil attachment.
+
+Entry points are looked up in libOpenGL (glvnd), then libGL, then through eglGetProcAddress;
+a missing one is None and the caller degrades (and says so) instead of crashing.
+"""
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+
+# enums (OpenGL 4.5 core)
+DEPTH_BUFFER_BIT, STENCIL_BUFFER_BIT, COLOR_BUFFER_BIT = 0x0100, 0x0400, 0x4000
+STENCIL_TEST = 0x0B90
+FRONT, BACK, FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+POINT, LINE, FILL = 0x1B00, 0x1B01, 0x1B02
+NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(0x0200, 0x0208)
+KEEP, ZERO, REPLACE, INCR, DECR, INVERT, INCR_WRAP, DECR_WRAP = 0x1E00, 0, 0x1E01, 0x1E02, 0x1E03, 0x150A, 0x8507, 0x8508
+LOWER_LEFT, ZERO_TO_ONE = 0x8CA1, 0x935F
+TEXTURE_2D, TEXTURE_CUBE_MAP, TEXTURE_3D = 0x0DE1, 0x8513, 0x806F
+TEXTURE_WRAP_S, TEXTURE_WRAP_T, TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
+TEXTURE_MIN_FILTER, TEXTURE_MAG_FILTER, TEXTURE_BORDER_COLOR = 0x2801, 0x2800, 0x1004
+TEXTURE_LOD_BIAS, TEXTURE_MAX_ANISOTROPY, TEXTURE_MAX_LEVEL, TEXTURE_BASE_LEVEL = 0x8501, 0x84FE, 0x813D, 0x813C
+TEXTURE_MIN_LOD, TEXTURE_MAX_LOD = 0x813A, 0x813B
+TEXTURE_COMPARE_MODE, TEXTURE_COMPARE_FUNC, COMPARE_REF_TO_TEXTURE = 0x884C, 0x884D, 0x884E
+REPEAT, CLAMP_TO_EDGE, CLAMP_TO_BORDER, MIRRORED_REPEAT, MIRROR_CLAMP_TO_EDGE = 0x2901, 0x812F, 0x812D, 0x8370, 0x8743
+NEAREST, LINEAR = 0x2600, 0x2601
+NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR = 0x2700, 0x2701, 0x2702, 0x2703
+FRAMEBUFFER, DRAW_FRAMEBUFFER, READ_FRAMEBUFFER = 0x8D40, 0x8CA9, 0x8CA8
+FRAMEBUFFER_BINDING = 0x8CA6
+COLOR_ATTACHMENT0, DEPTH_ATTACHMENT, DEPTH_STENCIL_ATTACHMENT = 0x8CE0, 0x8D00, 0x821A
+FRAMEBUFFER_COMPLETE = 0x8CD5
+DEPTH24_STENCIL8, DEPTH32F_STENCIL8 = 0x88F0, 0x8CAD
+DEPTH_STENCIL, UNSIGNED_INT_24_8, FLOAT_32_UNSIGNED_INT_24_8_REV = 0x84F9, 0x84FA, 0x8DAD
+NONE = 0
+
+_c = ctypes
+_SIGS = {
+    "glEnable": (None, [_c.c_uint]),
+    "glDisable": (None, [_c.c_uint]),
+    "glGetError": (_c.c_uint, []),
+    "glGetIntegerv": (None, [_c.c_uint, _c.POINTER(_c.c_int)]),
+    "glStencilFuncSeparate": (None, [_c.c_uint, _c.c_uint, _c.c_int, _c.c_uint]),
+    "glStencilOpSeparate": (None, [_c.c_uint, _c.c_uint, _c.c_uint, _c.c_uint]),
+    "glStencilMask": (None, [_c.c_uint]),
+    "glClipControl": (None, [_c.c_uint, _c.c_uint]),
+    "glPolygonMode": (None, [_c.c_uint, _c.c_uint]),
+    "glBlendColor": (None, [_c.c_float] * 4),
+    "glColorMaski": (None, [_c.c_uint, _c.c_ubyte, _c.c_ubyte, _c.c_ubyte, _c.c_ubyte]),
+    "glColorMask": (None, [_c.c_ubyte] * 4),
+    "glDepthMask": (None, [_c.c_ubyte]),
+    "glClearBufferfv": (None, [_c.c_uint, _c.c_int, _c.POINTER(_c.c_float)]),
+    "glClearBufferiv": (None, [_c.c_uint, _c.c_int, _c.POINTER(_c.c_int)]),
+    "glClearBufferfi": (None, [_c.c_uint, _c.c_int, _c.c_float, _c.c_int]),
+    "glSamplerParameteri": (None, [_c.c_uint, _c.c_uint, _c.c_int]),
+    "glSamplerParameterf": (None, [_c.c_uint, _c.c_uint, _c.c_float]),
+    "glSamplerParameterfv": (None, [_c.c_uint, _c.c_uint, _c.POINTER(_c.c_float)]),
+    "glGenTextures": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
+    "glDeleteTextures": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
+    "glBindTexture": (None, [_c.c_uint, _c.c_uint]),
+    "glTexImage2D": (None, [_c.c_uint, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_uint, _c.c_uint,
+                            _c.c_void_p]),
+    "glTexParameteri": (None, [_c.c_uint, _c.c_uint, _c.c_int]),
+    "glGenFramebuffers": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
+    "glDeleteFramebuffers": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
+    "glBindFramebuffer": (None, [_c.c_uint, _c.c_uint]),
+    "glFramebufferTexture2D": (None, [_c.c_uint, _c.c_uint, _c.c_uint, _c.c_uint, _c.c_int]),
+    "glCheckFramebufferStatus": (_c.c_uint, [_c.c_uint]),
+    "glDrawBuffers": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
+    "glReadBuffer": (None, [_c.c_uint]),
+}
+
+
+def _libraries():
+    for name in ("libOpenGL.so.0", "libGL.so.1", ctypes.util.find_library("GL"), "opengl32"):
+        if not name:
+            continue
+        try:
+            yield ctypes.CDLL(name)
+        except OSError:
+            continue
+
+
+def _egl_lookup():
+    for name in ("libEGL.so.1", ctypes.util.find_library("EGL")):
+        if not name:
+            continue
+        try:
+            lib = ctypes.CDLL(name)
+        except OSError:
+            continue
+        f = lib.eglGetProcAddress
+        f.restype, f.argtypes = ctypes.c_void_p, [ctypes.c_char_p]
+        return f
+    return None
+
+
+class GL:
+    """Raw entry points, resolved once per process (they dispatch to the current context)."""
+
+    _shared: "GL | None" = None
+
+    def __init__(self):
+        libs = list(_libraries())
+        egl = _egl_lookup()
+        self.missing: list[str] = []
+        for name, (res, args) in _SIGS.items():
+            fn = None
+            for lib in libs:
+                fn = getattr(lib, name, None)
+                if fn is not None:
+                    break
+            if fn is None and egl is not None:
+                addr = egl(name.encode())
+                if addr:
+                    fn = ctypes.CFUNCTYPE(res, *args)(addr)
+            if fn is None:
+                self.missing.append(name)
+                setattr(self, name, None)
+                continue
+            fn.restype, fn.argtypes = res, args
+            setattr(self, name, fn)
+
+    @classmethod
+    def get(cls) -> "GL":
+        if cls._shared is None:
+            cls._shared = GL()
+        return cls._shared
+
+    # -- helpers ---------------------------------------------------------------------------
+    def integer(self, pname: int) -> int:
+        v = ctypes.c_int(0)
+        self.glGetIntegerv(pname, ctypes.byref(v))
+        return v.value
+
+    def error(self) -> int:
+        return self.glGetError() if self.glGetError else 0
+
+    def clear_color(self, draw_buffer: int, rgba) -> None:
+        arr = (ctypes.c_float * 4)(*[float(x) for x in rgba])
+        self.glClearBufferfv(0x1800, draw_buffer, arr)  # GL_COLOR
+
+    def clear_depth_stencil(self, depth: float | None, stencil: int | None) -> None:
+        if depth is not None and stencil is not None:
+            self.glClearBufferfi(0x84F9, 0, float(depth), int(stencil))  # GL_DEPTH_STENCIL
+        elif depth is not None:
+            arr = (ctypes.c_float * 1)(float(depth))
+            self.glClearBufferfv(0x1801, 0, arr)  # GL_DEPTH
+        elif stencil is not None:
+            arr = (ctypes.c_int * 1)(int(stencil))
+            self.glClearBufferiv(0x1802, 0, arr)  # GL_STENCIL
+
+    def sampler_f4(self, sampler: int, pname: int, rgba) -> None:
+        arr = (ctypes.c_float * 4)(*[float(x) for x in rgba])
+        self.glSamplerParameterfv(sampler, pname, arr)
+
+    def gen_texture(self) -> int:
+        v = ctypes.c_uint(0)
+        self.glGenTextures(1, ctypes.byref(v))
+        return v.value
+
+    def delete_texture(self, tex: int) -> None:
+        v = ctypes.c_uint(tex)
+        self.glDeleteTextures(1, ctypes.byref(v))
+
+    def depth_stencil_texture(self, width: int, height: int, float_depth: bool = False) -> int:
+        """A packed depth-stencil texture (GL_DEPTH24_STENCIL8 or GL_DEPTH32F_STENCIL8)."""
+        tex = self.gen_texture()
+        self.glBindTexture(TEXTURE_2D, tex)
+        if float_depth:
+            self.glTexImage2D(TEXTURE_2D, 0, DEPTH32F_STENCIL8, width, height, 0, DEPTH_STENCIL,
+                              FLOAT_32_UNSIGNED_INT_24_8_REV, None)
+        else:
+            self.glTexImage2D(TEXTURE_2D, 0, DEPTH24_STENCIL8, width, height, 0, DEPTH_STENCIL, UNSIGNED_INT_24_8, None)
+        for p, v in ((TEXTURE_MIN_FILTER, NEAREST), (TEXTURE_MAG_FILTER, NEAREST), (TEXTURE_MAX_LEVEL, 0),
+                     (TEXTURE_WRAP_S, CLAMP_TO_EDGE), (TEXTURE_WRAP_T, CLAMP_TO_EDGE)):
+            self.glTexParameteri(TEXTURE_2D, p, v)
+        self.glBindTexture(TEXTURE_2D, 0)
+        return tex
+
+    def framebuffer(self, colors: list[int], depth_stencil: int | None) -> tuple[int, int]:
+        """An FBO with the given colour textures (GL names, level 0) and packed depth-stencil
+        texture; returns (fbo, status).  Leaves the previous binding in place."""
+        prev = self.integer(FRAMEBUFFER_BINDING)
+        v = ctypes.c_uint(0)
+        self.glGenFramebuffers(1, ctypes.byref(v))
+        fbo = v.value
+        self.glBindFramebuffer(FRAMEBUFFER, fbo)
+        for i, tex in enumerate(colors):
+            self.glFramebufferTexture2D(FRAMEBUFFER, COLOR_ATTACHMENT0 + i, TEXTURE_2D, tex, 0)
+        if depth_stencil:
+            self.glFramebufferTexture2D(FRAMEBUFFER, DEPTH_STENCIL_ATTACHMENT, TEXTURE_2D, depth_stencil, 0)
+        bufs = (ctypes.c_uint * max(1, len(colors)))(*([COLOR_ATTACHMENT0 + i for i in range(len(colors))] or [NONE]))
+        self.glDrawBuffers(max(1, len(colors)), bufs)
+        self.glReadBuffer(COLOR_ATTACHMENT0 if colors else NONE)
+        status = self.glCheckFramebufferStatus(FRAMEBUFFER)
+        self.glBindFramebuffer(FRAMEBUFFER, prev)
+        return fbo, status
+
+    def delete_framebuffer(self, fbo: int) -> None:
+        v = ctypes.c_uint(fbo)
+        self.glDeleteFramebuffers(1, ctypes.byref(v))

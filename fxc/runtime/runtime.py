@@ -1,0 +1,1135 @@
+"""`Runtime`: executes an effect's techniques and FX Composer SAS Scripts on ModernGL.
+
+Takes: an `Effect` (fxc.load), a technique name (or the one STANDARDSGLOBAL's Script picks),
+parameter values, a scene (camera, lights, object transform), a mesh, textures, and for
+post-process effects an input (an image, a `Frame`, or another effect rendered at
+`ScriptExternal=color`).  Gives: a `Frame`, a float32 (h, w, 4) RGBA array, row 0 at the top
+(D3D orientation), with the frame times, the runtime's diagnostics and (on request) every
+intermediate render target.
+
+Execution model (D3D9 effect semantics, README "Runtime"):
+- A render starts with the default target (the runtime's back buffer: colour in the chosen
+  format + D24S8) cleared to `background`, depth 1, stencil 0; render states at D3D9's
+  defaults.  State a pass sets persists into the next pass of the same technique execution, as
+  on a D3D device (`state_scope="pass"` resets to the defaults before each pass instead).
+- A technique with a Script runs its commands; one without runs its passes in order.  A pass
+  with a Script runs it (drawing only on `Draw=`); one without draws the geometry (object
+  effects) or a full-screen quad (ScriptClass scene / ScriptOrder postprocess).
+- Render targets are allocated when first touched (bound by a Script or sampled by a pass),
+  sized from Dimensions / Width+Height / ViewportRatio (floor, at least 1) of the output
+  size, re-sized when it changes, and kept until `release()`.
+- Programs (one per pass and alpha-test variant), samplers, framebuffers, meshes (one buffer
+  per attribute actually read) and textures are cached across renders.
+"""
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+
+from ..diagnostics import Diagnostic, Diagnostics, FxError
+from . import formats as F
+from . import gl as G
+from . import renderstate as RS
+from . import samplerstate as SS
+
+TARGET = "glsl330"  # what the runtime compiles to (core 3.3 runs on every desktop GL context)
+MAX_LOOP_ITERATIONS = 4096  # per LoopByCount; larger counts from parameters are refused (FX4008)
+MAX_TARGET_BYTES = 4 << 30  # refuse render-target sets beyond this (FX4005)
+D3D10_SAMPLER_TYPES = {"SamplerState", "SamplerComparisonState"}
+
+
+# ----------------------------------------------------------------------------- the result
+class Frame(np.ndarray):
+    """A rendered image: float32 (h, w, 4) RGBA, row 0 at the top.
+
+    `technique`, `times` (seconds per frame), `targets` (name -> array, when asked for),
+    `diagnostics` (what the runtime reported while rendering it)."""
+
+    def __new__(cls, arr, technique=None, times=(), targets=None, diagnostics=()):
+        obj = np.ascontiguousarray(arr, dtype=np.float32).view(cls)
+        obj.technique = technique
+        obj.times = list(times)
+        obj.targets = dict(targets or {})
+        obj.diagnostics = list(diagnostics)
+        return obj
+
+    def __array_finalize__(self, obj):
+        if obj is None:
+            return
+        self.technique = getattr(obj, "technique", None)
+        self.times = getattr(obj, "times", [])
+        self.targets = getattr(obj, "targets", {})
+        self.diagnostics = getattr(obj, "diagnostics", [])
+
+    @property
+    def median_time(self) -> float:
+        return float(np.median(self.times)) if self.times else 0.0
+
+    def save(self, path: str) -> None:
+        """PNG (RGBA8, D3D UNORM rounding), .npy (the float32 array), or any Pillow format."""
+        from .images import save_image
+        save_image(path, np.asarray(self))
+
+
+# ----------------------------------------------------------------------------- records
+class _Texture:
+    """A GL texture the runtime owns: a render target, a loaded file, an input or a placeholder."""
+
+    def __init__(self, name, tex, size, fmt=None, kind="file", mips=False, depth_glo=0):
+        self.name, self.tex, self.size, self.fmt, self.kind = name, tex, tuple(size), fmt, kind
+        self.mips = mips          # has a full mip chain
+        self.dirty = False        # rendered to since its mips were built
+        self.depth_glo = depth_glo  # raw GL name of a packed depth-stencil texture
+
+    @property
+    def glo(self) -> int:
+        return self.depth_glo or self.tex.glo
+
+    def release(self, gl) -> None:
+        if self.tex is not None:
+            self.tex.release()
+        if self.depth_glo:
+            gl.delete_texture(self.depth_glo)
+        self.tex, self.depth_glo = None, 0
+
+
+class _Program:
+    def __init__(self, prog, pp):
+        self.prog, self.pp = prog, pp
+        refl = pp.reflection
+        self.uniforms = [(u, prog[u["glsl_name"]]) for u in refl["uniforms"] if u["glsl_name"] in prog]
+        self.samplers = refl["samplers"]
+        self.attributes = [a for a in refl["attributes"] if a["glsl_name"] in prog]
+        self.half_pixel = prog["_fxc_half_pixel"] if "_fxc_half_pixel" in prog else None
+        self.alpha_ref = prog["_fxc_alpha_ref"] if "_fxc_alpha_ref" in prog else None
+        self.vaos: dict = {}
+        self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
+
+    def release(self):
+        for vao in self.vaos.values():
+            vao.release()
+        self.prog.release()
+
+
+class _EffectState:
+    """What the runtime keeps per effect: diagnostics, programs, targets, textures, values."""
+
+    def __init__(self, effect):
+        self.effect = effect
+        self.diags = Diagnostics(getattr(effect, "unit", None))
+        self.programs: dict = {}
+        self.failed: dict = {}  # (tech, pass) -> reason, for techniques that cannot run
+        self.textures: dict[str, _Texture] = {}
+        self.defaults: dict[str, np.ndarray] = {}
+        self.noted: set = set()
+        self.dir = os.path.dirname(os.path.abspath(effect.path)) if getattr(effect, "path", None) else os.getcwd()
+        for p in effect.parameters:
+            v = _numeric_default(p)
+            if v is not None:
+                self.defaults[p.name] = v
+
+    def span(self, name):
+        prog = getattr(self.effect, "program", None)
+        sym = prog.globals.get(name) if prog is not None and name else None
+        return getattr(sym, "span", None)
+
+    def warn(self, code, message, name=None):
+        self.diags.warning(code, message, self.span(name))
+
+    def note_once(self, key, code, message, name=None):
+        if key not in self.noted:
+            self.noted.add(key)
+            self.warn(code, message, name)
+
+
+def _numeric_default(p) -> np.ndarray | None:
+    """A numeric parameter's default as a flat float64 array (zeros where none is given), or
+    None for textures, samplers, strings and structs."""
+    from .. import types as T
+    t = p.type_obj
+    base = t.elem if isinstance(t, T.Array) else t
+    if base is None or not base.is_numeric or (isinstance(t, T.Array) and not t.length):
+        return None
+    count = t.size
+    vals = []
+    _flatten(p.default, vals)
+    arr = np.zeros(count, np.float64)
+    n = min(count, len(vals))
+    if n:
+        arr[:n] = [float(v) if not isinstance(v, str) else _float_str(v) for v in vals[:n]]
+    return arr
+
+
+def _float_str(s: str) -> float:
+    try:
+        return float(s)
+    except ValueError:
+        return 0.0
+
+
+def _flatten(v, out):
+    if v is None:
+        return
+    if isinstance(v, (list, tuple)):
+        for x in v:
+            _flatten(x, out)
+    elif isinstance(v, dict):
+        return
+    elif isinstance(v, bool):
+        out.append(1.0 if v else 0.0)
+    else:
+        out.append(v)
+
+
+# ----------------------------------------------------------------------------- the runtime
+class Runtime:
+    """Owns (or wraps) a ModernGL context and every GL object made for the effects it runs.
+
+    `Runtime(size=(w, h))` creates a headless EGL context (Mesa llvmpipe where there is no
+    GPU); `Runtime(ctx=window_ctx)` wraps an existing one.  `format` is the back buffer's:
+    "rgba8" (D3D's A8R8G8B8 default), "rgba16f" or "rgba32f".  Call `release()` (or use it as
+    a context manager) to free everything."""
+
+    def __init__(self, size=(512, 512), ctx=None, format: str = "rgba8", state_scope: str = "technique",
+                 background=(0.0, 0.0, 0.0, 1.0)):
+        import moderngl
+        self._own = ctx is None
+        if ctx is None:
+            try:
+                ctx = moderngl.create_standalone_context(backend="egl")
+            except Exception as exc:  # noqa: BLE001 - becomes a diagnostic
+                raise _error("FX4001", f"cannot create a headless OpenGL context through EGL: {exc} "
+                                       "(Debian: apt install libegl1 libgl1-mesa-dri libegl-mesa0)") from None
+        self.ctx = ctx
+        self.gl = G.GL.get()
+        if self.gl.glClipControl is not None:
+            # D3D's clip-space depth range [0, w]: the same depth values, no remapping
+            self.gl.glClipControl(G.LOWER_LEFT, G.ZERO_TO_ONE)
+        if format not in F.OUTPUT_FORMATS:
+            raise _error("FX4006", f"unknown output format '{format}' (expected rgba8, rgba16f or rgba32f)")
+        if state_scope not in ("technique", "pass"):
+            raise ValueError("state_scope must be 'technique' or 'pass'")
+        self.format = format
+        self.state_scope = state_scope
+        self.background = tuple(float(x) for x in background)
+        self.max_texture_size = int(ctx.info.get("GL_MAX_TEXTURE_SIZE", 8192))
+        self.max_anisotropy = float(getattr(ctx, "max_anisotropy", 16.0) or 1.0)
+        self._size = self._check_size(size)
+        self._effects: dict[int, _EffectState] = {}
+        self._meshes: dict = {}      # key -> [Mesh, {semantic: Buffer}, index Buffer]
+        self._samplers: dict = {}    # (SamplerDesc, has_mips) -> moderngl Sampler
+        self._fbos: dict = {}        # (color glos, depth glo) -> (moderngl Framebuffer, raw fbo)
+        self._back: list[_Texture] | None = None
+        self._blit = None
+        self._inputs: dict = {}      # id(array) -> _Texture (inputs blitted at ScriptExternal)
+        self._placeholders: dict = {}
+
+    # -- sizes ---------------------------------------------------------------------------
+    def _check_size(self, size) -> tuple[int, int]:
+        try:
+            w, h = (int(size[0]), int(size[1]))
+        except (TypeError, ValueError, IndexError):
+            raise _error("FX4006", f"bad output size {size!r} (expected (width, height))") from None
+        if w < 1 or h < 1:
+            raise _error("FX4005", f"output size {w}x{h} must be at least 1x1")
+        if w > self.max_texture_size or h > self.max_texture_size:
+            raise _error("FX4005", f"output size {w}x{h} is over this GL's GL_MAX_TEXTURE_SIZE "
+                                   f"({self.max_texture_size})")
+        return w, h
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self._size
+
+    @size.setter
+    def size(self, size) -> None:
+        size = self._check_size(size)
+        if size != self._size:
+            self._size = size
+            self._release_back()
+            for es in self._effects.values():  # ratio-sized targets follow the output size
+                for name in [n for n, t in es.textures.items() if t.kind in ("color", "depth")]:
+                    self._drop_fbos(es.textures[name].glo)
+                    es.textures.pop(name).release(self.gl)
+
+    # -- public API ------------------------------------------------------------------------
+    def render(self, effect, technique: str | None = None, *, params: dict | None = None, scene=None,
+               mesh="sphere", input=None, textures: dict | None = None, frames: int = 1,
+               keep_targets: bool = False, size=None) -> Frame:
+        """Render `technique` (default: what STANDARDSGLOBAL's Script selects, else the first
+        valid technique) and return the default target as a `Frame`.
+
+        `params`: parameter name -> value (numbers, sequences, numpy arrays; a texture
+        parameter takes an image array or a file path).  `scene`: a `fxc.runtime.scene.Scene`
+        (camera, lights, world matrix, time).  `mesh`: a built-in mesh name, an .obj path or a
+        `Mesh`.  `input`: for post-process effects, what `ScriptExternal=color` draws: an image
+        (array (h, w, 3|4), a path, a Frame), or another Effect (or `(effect, technique)`)
+        rendered with the same scene and mesh.  `textures`: name -> image / path overrides.
+        `keep_targets`: also read every colour render target into `frame.targets`."""
+        from .scene import Scene
+        if size is not None:
+            self.size = size
+        es = self._state(effect)
+        before = len(es.diags.items)
+        scene = scene if scene is not None else Scene()
+        run = _Execution(self, es, params or {}, scene, mesh, input, textures or {})
+        tech = run.pick_technique(technique)
+        frames = max(1, int(frames))
+        times = []
+        for i in range(frames):
+            t0 = time.perf_counter()
+            run.frame(tech)
+            self.ctx.finish()
+            times.append(time.perf_counter() - t0)
+        self._raise_errors(es, before)
+        back = self._backbuffer()[0]
+        img = _read_texture(back, self.size)
+        targets = {}
+        if keep_targets:
+            for name, t in es.textures.items():
+                if t.kind == "color":
+                    targets[name] = _read_texture(t, t.size)
+        return Frame(img, tech.name, times, targets, es.diags.items[before:])
+
+    def diagnostics(self, effect) -> list[Diagnostic]:
+        """Everything the runtime reported for `effect` so far."""
+        return list(self._state(effect).diags.items)
+
+    def allocated_targets(self, effect) -> dict[str, tuple[int, int]]:
+        """Render targets of `effect` that exist now, with their sizes."""
+        es = self._state(effect)
+        return {n: t.size for n, t in es.textures.items() if t.kind in ("color", "depth")}
+
+    def read_target(self, effect, name: str) -> np.ndarray:
+        es = self._state(effect)
+        t = es.textures.get(name)
+        if t is None or t.kind != "color":
+            raise _error("FX4007", f"no allocated colour render target '{name}'")
+        return _read_texture(t, t.size)
+
+    def release_effect(self, effect) -> None:
+        es = self._effects.pop(id(effect), None)
+        if es is None:
+            return
+        for p in es.programs.values():
+            if p is not None:
+                p.release()
+        for t in es.textures.values():
+            self._drop_fbos(t.glo)
+            t.release(self.gl)
+
+    def release(self) -> None:
+        for es in list(self._effects.values()):
+            self.release_effect(es.effect)
+        for fb, raw in self._fbos.values():
+            fb.release()
+            self.gl.delete_framebuffer(raw)
+        self._fbos.clear()
+        for s in self._samplers.values():
+            s.release()
+        self._samplers.clear()
+        for m in self._meshes.values():
+            for b in m[1].values():
+                if b is not None:
+                    b[0].release()
+            m[2].release()
+        self._meshes.clear()
+        for t in list(self._inputs.values()) + list(self._placeholders.values()):
+            t.release(self.gl)
+        self._inputs.clear()
+        self._placeholders.clear()
+        self._release_back()
+        if self._blit is not None:
+            self._blit[0].release()
+            self._blit[1].release()
+            self._blit = None
+        if self._own and self.ctx is not None:
+            self.ctx.release()
+        self.ctx = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.release()
+
+    # -- internals -------------------------------------------------------------------------
+    def _state(self, effect) -> _EffectState:
+        es = self._effects.get(id(effect))
+        if es is None or es.effect is not effect:
+            es = self._effects[id(effect)] = _EffectState(effect)
+        return es
+
+    def _raise_errors(self, es, before):
+        errs = [d for d in es.diags.items[before:] if d.severity == "error"]
+        if errs:
+            raise FxError(errs)
+
+    def _backbuffer(self) -> list[_Texture]:
+        if self._back is None:
+            fmt = F.OUTPUT_FORMATS[self.format]
+            color = self._make_color(self.size, fmt, "(default)")
+            depth = self._make_depth(self.size, F.FORMATS["D24S8"], "(default depth)")
+            self._back = [color, depth]
+        return self._back
+
+    def _release_back(self):
+        if self._back is not None:
+            for t in self._back:
+                self._drop_fbos(t.glo)
+                t.release(self.gl)
+        self._back = None
+
+    def _make_color(self, size, fmt, name, mips=False) -> _Texture:
+        w, h = size
+        zeros = np.zeros((h, w, fmt.components), {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16,
+                                                  "f4": np.float32}[fmt.dtype])
+        tex = self.ctx.texture((w, h), fmt.components, zeros.tobytes(), dtype=fmt.dtype)
+        if fmt.swizzle != "RGBA":
+            tex.swizzle = fmt.swizzle
+        tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+        return _Texture(name, tex, size, fmt, "color", mips)
+
+    def _make_depth(self, size, fmt, name) -> _Texture:
+        glo = self.gl.depth_stencil_texture(size[0], size[1], fmt.float_depth)
+        tex = self.ctx.external_texture(glo, size, 1, 0, "f4")
+        return _Texture(name, tex, size, fmt, "depth", False, depth_glo=glo)
+
+    def _framebuffer(self, colors: list[_Texture], depth: _Texture | None):
+        key = (tuple(c.glo for c in colors), depth.glo if depth else 0)
+        hit = self._fbos.get(key)
+        if hit is None:
+            raw, status = self.gl.framebuffer([c.tex.glo for c in colors], depth.depth_glo if depth else None)
+            if status != G.FRAMEBUFFER_COMPLETE:
+                self.gl.delete_framebuffer(raw)
+                raise _error("FX4005", f"render targets {[c.name for c in colors]} + "
+                                       f"{depth.name if depth else 'no depth'} do not make a complete "
+                                       f"framebuffer (GL status 0x{status:x})")
+            hit = self._fbos[key] = (self.ctx.detect_framebuffer(raw), raw)
+        return hit[0]
+
+    def _drop_fbos(self, glo: int) -> None:
+        for key in [k for k in self._fbos if glo in k[0] or k[1] == glo]:
+            fb, raw = self._fbos.pop(key)
+            fb.release()
+            self.gl.delete_framebuffer(raw)
+
+    def _sampler(self, desc: SS.SamplerDesc, has_mips: bool):
+        key = (desc, has_mips)
+        s = self._samplers.get(key)
+        if s is None:
+            s = self._samplers[key] = self.ctx.sampler()
+            SS.configure(self.gl, getattr(s, "glo", None) or s._glo, desc, has_mips, self.max_anisotropy)
+        return s
+
+    def _mesh(self, spec, base_dir):
+        from .meshes import Mesh, MeshError, get_mesh
+        if isinstance(spec, Mesh):
+            key = ("obj", id(spec))
+            mesh = spec
+        else:
+            key = ("spec", str(spec), base_dir if str(spec).lower().endswith(".obj") else None)
+            mesh = None
+        entry = self._meshes.get(key)
+        if entry is None:
+            if mesh is None:
+                try:
+                    mesh = get_mesh(str(spec), base_dir)
+                except MeshError as exc:
+                    raise _error("FX4010", str(exc)) from None
+            ibo = self.ctx.buffer(np.ascontiguousarray(mesh.indices, np.uint32).tobytes())
+            entry = self._meshes[key] = [mesh, {}, ibo]
+        return key, entry
+
+    def _attribute_buffer(self, entry, semantic):
+        """The buffer of one vertex attribute, uploaded the first time a program reads it."""
+        buf = entry[1].get(semantic)
+        if buf is None and semantic not in entry[1]:
+            data = entry[0].attribute(semantic)
+            if data is None:
+                entry[1][semantic] = None
+                return None
+            data = np.ascontiguousarray(data, np.float32)
+            buf = entry[1][semantic] = (self.ctx.buffer(data.tobytes()), data.shape[1] if data.ndim > 1 else 1)
+        return buf
+
+    def _blitter(self):
+        if self._blit is None:
+            prog = self.ctx.program(vertex_shader=_BLIT_VS, fragment_shader=_BLIT_FS)
+            vao = self.ctx.vertex_array(prog, [])
+            self._blit = (prog, vao)
+        return self._blit
+
+    def blit(self, src: _Texture, linear: bool) -> None:
+        """Draw `src` over the bound framebuffer's viewport (no depth, no blend)."""
+        prog, vao = self._blitter()
+        self.ctx.enable_only(0)
+        src.tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR) if linear else (self.ctx.NEAREST, self.ctx.NEAREST)
+        self.ctx.clear_samplers(0, 1)
+        src.tex.use(0)
+        prog["src"].value = 0
+        vao.render(mode=self.ctx.TRIANGLE_STRIP, vertices=4)
+
+    def placeholder(self, kind: str) -> _Texture:
+        t = self._placeholders.get(kind)
+        if t is None:
+            from .images import checker
+            img = checker(64, 64, 8)
+            data = np.ascontiguousarray(np.clip(img * 255 + 0.5, 0, 255).astype(np.uint8))
+            if kind == "samplerCube":
+                tex = self.ctx.texture_cube((64, 64), 4, data.tobytes() * 6)
+            elif kind == "sampler3D":
+                tex = self.ctx.texture3d((64, 64, 1), 4, data.tobytes())
+            else:
+                tex = self.ctx.texture((64, 64), 4, data.tobytes())
+            t = self._placeholders[kind] = _Texture("(placeholder)", tex, (64, 64), F.FORMATS["A8R8G8B8"],
+                                                    "placeholder", False)
+        return t
+
+    def upload_image(self, img: np.ndarray, name: str, mips: bool, kind: str = "sampler2D") -> _Texture:
+        img = np.asarray(img)
+        if img.ndim == 2:
+            img = img[:, :, None]
+        h, w, c = img.shape
+        if c in (1, 2):  # grey (+alpha) as D3D's L8 / A8L8 read
+            rgb = np.repeat(img[:, :, :1], 3, axis=2)
+            a = img[:, :, 1:2] if c == 2 else np.ones((h, w, 1), img.dtype)
+            img = np.concatenate([rgb, a], axis=2)
+        elif c == 3:
+            img = np.concatenate([img, np.ones((h, w, 1), img.dtype)], axis=2)
+        if w > self.max_texture_size or h > self.max_texture_size:
+            raise _error("FX4005", f"texture '{name}' is {w}x{h}, over GL_MAX_TEXTURE_SIZE {self.max_texture_size}")
+        f = img.astype(np.float32)
+        as8 = np.rint(f.astype(np.float64) * 255.0)
+        if np.all(np.isfinite(f)) and np.all((as8 >= 0) & (as8 <= 255)) and \
+                np.all(np.abs(as8 / 255.0 - f) <= 1e-6):
+            data, dtype = as8.astype(np.uint8), "f1"  # an 8-bit image stays 8-bit, as D3D stores it
+        else:
+            data, dtype = f, "f4"
+        data = np.ascontiguousarray(data)
+        if kind == "samplerCube":
+            faces = _cube_faces(data)
+            fw = faces[0].shape[1]
+            tex = self.ctx.texture_cube((fw, fw), 4, b"".join(np.ascontiguousarray(x).tobytes() for x in faces),
+                                        dtype=dtype)
+            size = (fw, fw)
+        else:
+            tex = self.ctx.texture((w, h), 4, data.tobytes(), dtype=dtype)
+            size = (w, h)
+        if mips:
+            tex.build_mipmaps()
+        return _Texture(name, tex, size, F.FORMATS["A8R8G8B8"] if dtype == "f1" else F.FORMATS["A32B32G32R32F"],
+                        "file", mips)
+
+
+def _cube_faces(data: np.ndarray) -> list:
+    """Six faces from a horizontal (6:1) or vertical (1:6) strip in +X -X +Y -Y +Z -Z order;
+    any other image is used for every face."""
+    h, w = data.shape[:2]
+    if w == 6 * h:
+        return [data[:, i * h:(i + 1) * h] for i in range(6)]
+    if h == 6 * w:
+        return [data[i * w:(i + 1) * w] for i in range(6)]
+    s = min(w, h)
+    return [data[:s, :s]] * 6
+
+
+def _read_texture(t: _Texture, size) -> np.ndarray:
+    w, h = size
+    raw = t.tex.read(dtype="f4") if t.fmt is None or t.fmt.dtype != "f1" else None
+    if raw is not None:
+        comps = t.fmt.components if t.fmt else 4
+        arr = np.frombuffer(raw, np.float32).reshape(h, w, comps)
+    else:
+        arr = np.frombuffer(t.tex.read(), np.uint8).reshape(h, w, t.fmt.components).astype(np.float32) / 255.0
+        comps = t.fmt.components
+    if comps < 4:  # what a sampler would read (the format's swizzle)
+        out = np.zeros((h, w, 4), np.float32)
+        sw = t.fmt.swizzle if t.fmt else "RGBA"
+        for i, ch in enumerate(sw):
+            out[:, :, i] = {"R": arr[:, :, 0], "G": arr[:, :, 1] if comps > 1 else 0.0, "B": 0.0, "A": 0.0,
+                            "0": 0.0, "1": 1.0}.get(ch, 0.0)
+        arr = out
+    return np.array(arr, np.float32)
+
+
+def _error(code, message) -> FxError:
+    return FxError([Diagnostic("error", code, message, None)])
+
+
+_BLIT_VS = """#version 330 core
+out vec2 uv;
+void main() {
+    // D3D full-screen triangle strip; uv (0,0) at the top-left; rendered upside down like every pass
+    vec2 p = vec2(gl_VertexID % 2 == 0 ? -1.0 : 1.0, gl_VertexID < 2 ? 1.0 : -1.0);
+    uv = vec2(p.x * 0.5 + 0.5, 0.5 - p.y * 0.5);
+    gl_Position = vec4(p.x, -p.y, 0.0, 1.0);
+}
+"""
+_BLIT_FS = """#version 330 core
+uniform sampler2D src;
+in vec2 uv;
+layout(location = 0) out vec4 color;
+void main() { color = texture(src, uv); }
+"""
+
+
+# ----------------------------------------------------------------------------- execution
+class _Execution:
+    """One `render()` call: parameter values, the scene, and the Script interpreter."""
+
+    def __init__(self, rt: Runtime, es: _EffectState, params, scene, mesh, input_, textures, parent=None):
+        self.rt, self.es, self.effect = rt, es, es.effect
+        self.scene, self.mesh_spec, self.input = scene, mesh, input_
+        self.parent = parent
+        self.values: dict[str, np.ndarray] = dict(es.defaults)
+        self.overrides = {}
+        self.user = set()
+        for name, v in textures.items():
+            self._texture_override(name, v)
+        for name, v in params.items():
+            self.set_param(name, v)
+        self.bind_scene()
+        sg = self.effect.standards_global
+        cls = (sg.script_class or "").lower() if sg else ""
+        order = (sg.script_order or "").lower() if sg else ""
+        self.postprocess = cls == "scene" or order == "postprocess"
+
+    # -- parameters ------------------------------------------------------------------------
+    def _texture_override(self, name, v):
+        if not any(t.name == name for t in self.effect.textures):
+            raise _error("FX4007", f"effect has no texture parameter '{name}' "
+                                   f"(textures: {', '.join(t.name for t in self.effect.textures) or 'none'})")
+        self.overrides[name] = v
+
+    def set_param(self, name, v):
+        p = self.effect.parameter(name)
+        if p is None:
+            raise _error("FX4007", f"effect has no parameter '{name}'")
+        if any(t.name == name for t in self.effect.textures):
+            self._texture_override(name, v)
+            return
+        if name not in self.es.defaults:
+            raise _error("FX4006", f"parameter '{name}' ({p.type}) cannot be set from a value")
+        want = self.es.defaults[name].size
+        try:
+            arr = np.asarray(v, np.float64).ravel()
+        except (TypeError, ValueError):
+            raise _error("FX4006", f"parameter '{name}' ({p.type}) takes numbers, not {v!r}") from None
+        if arr.size == 1 and want > 1:
+            arr = np.full(want, arr[0])  # a scalar splats, as in HLSL
+        if arr.size != want:
+            raise _error("FX4006", f"parameter '{name}' is {p.type} ({want} values); got {arr.size}")
+        if not np.all(np.isfinite(arr)):
+            self.es.warn("FX4006", f"parameter '{name}' is given a non-finite value {arr.tolist()}", name)
+        self.values[name] = arr
+        self.user.add(name)
+
+    def bind_scene(self):
+        from .scene import Bindings, bind_parameter, is_scene_bound
+        b = Bindings(self.scene, self.rt.size, lambda code, msg: self.es.warn(code, msg))
+        for p in self.effect.parameters:
+            if p.name in self.user or p.name not in self.es.defaults or not is_scene_bound(p):
+                continue
+            v = bind_parameter(p, b)
+            if v is not None:
+                self.values[p.name] = np.asarray(v, np.float64).ravel()
+
+    def value_of(self, v):
+        """A state value with `{"param": name}` resolved to the parameter's current value."""
+        if isinstance(v, dict) and "param" in v:
+            arr = self.values.get(v["param"])
+            if arr is None:
+                return 0
+            return float(arr[0]) if arr.size == 1 else arr.tolist()
+        if isinstance(v, list):
+            return [self.value_of(x) for x in v]
+        return v
+
+    def param_scalar(self, name, what) -> float:
+        arr = self.values.get(name)
+        if arr is None:
+            try:
+                return float(int(name))
+            except ValueError:
+                raise _error("FX4008", f"{what}: no numeric parameter '{name}'") from None
+        return float(arr[0])
+
+    # -- technique choice ------------------------------------------------------------------
+    def pick_technique(self, name):
+        eff = self.effect
+        if name is not None:
+            t = eff.technique(name)
+            if t is None:
+                raise _error("FX4007", f"no technique '{name}' (techniques: "
+                                       f"{', '.join(x.name for x in eff.techniques) or 'none'})")
+            self.check_runnable(t, raise_=True)
+            return t
+        sg = eff.standards_global
+        cmd = next((c for c in (sg.script if sg else []) if c.name == "Technique"), None)
+        candidates = []
+        if cmd is not None:
+            if cmd.is_conditional and cmd.selector and cmd.selector.lower() != "technique":
+                sel = self.values.get(cmd.selector)
+                i = int(sel[0]) if sel is not None else 0
+                choices = list(cmd.choices)
+                candidates = [choices[max(0, min(i, len(choices) - 1))]]
+            else:
+                candidates = list(cmd.choices)
+        candidates += [t.name for t in eff.techniques]
+        first_error = None
+        for c in candidates:
+            t = eff.technique(c)
+            if t is None:
+                continue
+            try:
+                self.check_runnable(t, raise_=True)
+                return t
+            except FxError as exc:
+                first_error = first_error or exc
+        if first_error is not None:
+            raise first_error
+        raise _error("FX4007", "the effect has no technique to render")
+
+    def check_runnable(self, tech, raise_=False) -> bool:
+        for p in tech.passes:
+            self.rt_program(tech, p, None)
+        return True
+
+    # -- programs ----------------------------------------------------------------------------
+    def rt_program(self, tech, ps, alpha) -> _Program:
+        key = (tech.name, ps.name, alpha)
+        es = self.es
+        if key in es.programs:
+            prog = es.programs[key]
+            if prog is None:
+                raise FxError(es.failed[key])
+            return prog
+        from ..backends.glsl import compile_pass
+        d = Diagnostics(getattr(self.effect, "unit", None))
+        pp = compile_pass(self.effect, tech.name, ps.name, TARGET, d, alpha_test=alpha)
+        if pp is None or not pp.ok:
+            es.programs[key] = None
+            es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass "
+                                                     f"'{tech.name}/{ps.name}'", None)]
+            raise FxError(es.failed[key])
+        try:
+            prog = self.rt.ctx.program(vertex_shader=pp.vertex, fragment_shader=pp.fragment)
+        except Exception as exc:  # noqa: BLE001 - the driver's log becomes a diagnostic
+            es.programs[key] = None
+            msg = str(exc).strip().replace("\n", " ")[:2000]
+            es.failed[key] = [Diagnostic("error", "FX4009", f"generated GLSL for '{tech.name}/{ps.name}' of "
+                                         f"{os.path.basename(self.effect.path or '<input>')} does not compile or "
+                                         f"link on this GL: {msg}", None)]
+            raise FxError(es.failed[key]) from None
+        es.programs[key] = _Program(prog, pp)
+        return es.programs[key]
+
+    # -- a frame -----------------------------------------------------------------------------
+    def frame(self, tech):
+        rt = self.rt
+        back = rt._backbuffer()
+        fb = rt._framebuffer([back[0]], back[1])
+        fb.use()
+        RS.unmask_for_clear(rt.gl, 1)
+        rt.gl.clear_color(0, rt.background)
+        rt.gl.clear_depth_stencil(1.0, 0)
+        self.run_technique(tech, [back[0]], back[1])
+
+    def run_technique(self, tech, default_colors, default_depth):
+        self.tech = tech
+        self.default_colors, self.default_depth = list(default_colors), default_depth
+        self.colors: list = list(default_colors) + [None] * (4 - len(default_colors))
+        self.depth = default_depth
+        self.clear_color, self.clear_depth, self.clear_stencil = (0.0, 0.0, 0.0, 0.0), 1.0, 0
+        self.state = RS.RenderState()
+        if tech.script:
+            self.run_script(tech.script, "technique")
+        else:
+            for p in tech.passes:
+                self.run_pass(p)
+        self.note_ignored()
+
+    def run_script(self, commands, where, ps=None):
+        i, n = 0, len(commands)
+        loops = []  # (index of the first command in the loop, count, iteration, param for index)
+        while i < n:
+            c = commands[i]
+            name = c.name
+            if c.ignored:
+                self.es.note_once(("ignored", name), "FX4004", f"Script command '{name}' is accepted and not executed")
+            elif name == "RenderColorTarget":
+                self.set_color_target(c.index or 0, self.choose(c))
+            elif name == "RenderDepthStencilTarget":
+                self.set_depth_target(self.choose(c))
+            elif name == "ClearSetColor":
+                v = self.values.get(c.value)
+                if v is not None:
+                    self.clear_color = tuple((list(v) + [0.0, 0.0, 0.0, 1.0])[:4]) if v.size < 4 else tuple(v[:4])
+            elif name == "ClearSetDepth":
+                v = self.values.get(c.value)
+                if v is not None:
+                    self.clear_depth = float(v[0])
+            elif name == "ClearSetStencil":
+                v = self.values.get(c.value)
+                if v is not None:
+                    self.clear_stencil = int(v[0])
+            elif name == "Clear":
+                self.clear(c.options or tuple(x.strip() for x in c.value.split("|")))
+            elif name == "ScriptExternal":
+                self.external()
+            elif name == "Pass":
+                p = next((x for x in self.tech.passes if x.name == self.choose(c)), None)
+                if p is None:
+                    raise _error("FX4008", f"Script of technique '{self.tech.name}' runs pass '{c.value}', "
+                                           "which does not exist")
+                self.run_pass(p)
+            elif name == "Draw":
+                self.draw(ps, c.value.lower())
+            elif name == "LoopByCount":
+                count = self.param_scalar(c.value, "LoopByCount")
+                if not np.isfinite(count) or count > MAX_LOOP_ITERATIONS:
+                    raise _error("FX4008", f"LoopByCount={c.value} asks for {count} iterations "
+                                           f"(at most {MAX_LOOP_ITERATIONS})")
+                count = max(0, int(count))
+                if count == 0:  # skip to the matching LoopEnd
+                    depth = 1
+                    while depth and i + 1 < n:
+                        i += 1
+                        depth += {"LoopByCount": 1, "LoopEnd": -1}.get(commands[i].name, 0)
+                else:
+                    loops.append([i + 1, count, 0, None])
+            elif name == "LoopGetIndex":
+                if loops:
+                    loops[-1][3] = c.value
+                    self.set_loop_value(c.value, loops[-1][2])
+            elif name == "LoopGetCount":
+                if loops:
+                    self.set_loop_value(c.value, loops[-1][1])
+            elif name == "LoopEnd":
+                if loops:
+                    lp = loops[-1]
+                    lp[2] += 1
+                    if lp[2] < lp[1]:
+                        if lp[3] is not None:
+                            self.set_loop_value(lp[3], lp[2])
+                        i = lp[0]
+                        continue
+                    loops.pop()
+            i += 1
+
+    def choose(self, c) -> str:
+        """The value of a name-valued command (a conditional `sel?a:b` picks by parameter)."""
+        if not c.is_conditional:
+            return c.value
+        sel = self.values.get(c.selector)
+        choices = list(c.choices)
+        k = int(sel[0]) if sel is not None else 0
+        return choices[max(0, min(k, len(choices) - 1))]
+
+    def set_loop_value(self, name, v):
+        if name in self.values:
+            self.values[name] = np.full(self.values[name].size, float(v))
+
+    # -- targets -----------------------------------------------------------------------------
+    def set_color_target(self, index, name):
+        if not name:
+            self.colors[index] = self.default_colors[index] if index < len(self.default_colors) else None
+            return
+        t = self.target(name, "color")
+        self.colors[index] = t
+
+    def set_depth_target(self, name):
+        self.depth = self.default_depth if not name else self.target(name, "depth")
+
+    def target(self, name, kind) -> _Texture:
+        es, rt = self.es, self.rt
+        t = es.textures.get(name)
+        if t is not None:
+            return t
+        tx = next((x for x in self.effect.textures if x.name == name), None)
+        if tx is None or not tx.render_target:
+            raise _error("FX4008", f"'{name}' is not a render target (textures with semantic "
+                                   "RENDERCOLORTARGET / RENDERDEPTHSTENCILTARGET are)")
+        fmt = F.lookup(tx.format)
+        if fmt is None:
+            es.note_once(("format", name), "FX4005", f"unknown format '{tx.format}' for render target '{name}'; "
+                                                     "A8R8G8B8 is used", name)
+            fmt = F.FORMATS["D24S8" if tx.render_target == "depth" else "A8R8G8B8"]
+        if fmt.depth != (tx.render_target == "depth"):
+            es.note_once(("fmtkind", name), "FX4005", f"render target '{name}' has {tx.render_target} semantic "
+                                                      f"but format {tx.format}; a default format is used", name)
+            fmt = F.FORMATS["D24S8" if tx.render_target == "depth" else "A8R8G8B8"]
+        size = target_size(tx, rt.size)
+        if size[0] > rt.max_texture_size or size[1] > rt.max_texture_size:
+            raise _error("FX4005", f"render target '{name}' would be {size[0]}x{size[1]}, over "
+                                   f"GL_MAX_TEXTURE_SIZE ({rt.max_texture_size})")
+        have = sum(x.size[0] * x.size[1] * 16 for x in es.textures.values())
+        if have + size[0] * size[1] * 16 > MAX_TARGET_BYTES:
+            raise _error("FX4005", f"render target '{name}' ({size[0]}x{size[1]}) would take the effect's "
+                                   f"targets over {MAX_TARGET_BYTES >> 30} GiB")
+        if fmt.depth:
+            t = rt._make_depth(size, fmt, name)
+        else:
+            mips = tx.mip_levels is not None and (tx.mip_levels == 0 or tx.mip_levels > 1)
+            t = rt._make_color(size, fmt, name, mips)
+        es.textures[name] = t
+        return t
+
+    def bound(self):
+        colors = [c for c in self.colors if c is not None]
+        return colors, self.depth
+
+    def use_targets(self):
+        colors, depth = self.bound()
+        fb = self.rt._framebuffer(colors, depth)
+        fb.use()
+        first = colors[0] if colors else depth
+        w, h = first.size
+        if depth is not None and colors and (depth.size[0] < w or depth.size[1] < h):
+            self.es.note_once(("depthsize", depth.name, colors[0].name), "FX4005",
+                              f"depth target '{depth.name}' {depth.size} is smaller than colour target "
+                              f"'{colors[0].name}' {colors[0].size}; only their overlap is drawn")
+        self.rt.ctx.viewport = (0, 0, w, h)  # D3D: setting a render target resets the viewport
+        return colors, depth, (w, h)
+
+    def clear(self, flags):
+        flags = {f.lower() for f in flags if f}
+        colors, depth, _ = self.use_targets()
+        gl = self.rt.gl
+        RS.unmask_for_clear(gl, len(colors))
+        if "color" in flags:
+            for i, c in enumerate(colors):
+                gl.clear_color(i, self.clear_color)
+                c.dirty = True
+        if depth is not None and ({"depth", "stencil"} & flags):
+            gl.clear_depth_stencil(self.clear_depth if "depth" in flags else None,
+                                   self.clear_stencil if "stencil" in flags else None)
+
+    # -- ScriptExternal ----------------------------------------------------------------------
+    def external(self):
+        from ..effect import Effect
+        src = self.input
+        if isinstance(src, tuple) and src and isinstance(src[0], Effect):
+            self.nested(src[0], src[1] if len(src) > 1 else None)
+            return
+        if isinstance(src, Effect):
+            self.nested(src, None)
+            return
+        if src is None:
+            self.es.note_once("testpattern", "FX4004", "no input image or scene given: a test pattern is drawn at "
+                                                      "ScriptExternal=color")
+            img = test_pattern(*self.rt.size)
+        elif isinstance(src, (str, os.PathLike)):
+            from .images import ImageError, load_image
+            try:
+                img = load_image(os.fspath(src))
+            except ImageError as exc:
+                raise _error("FX4010", str(exc)) from None
+        else:
+            img = np.asarray(src, np.float32)
+        key = ("input", id(src) if src is not None else None, img.shape)
+        t = self.rt._inputs.get(key)
+        if t is None:
+            t = self.rt._inputs[key] = self.rt.upload_image(img, "(input)", False)
+        colors, _, size = self.use_targets()
+        for c in colors:
+            c.dirty = True
+        self.rt.blit(t, linear=tuple(t.size) != tuple(size))
+
+    def nested(self, effect, technique):
+        es = self.rt._state(effect)
+        run = _Execution(self.rt, es, {}, self.scene, self.mesh_spec, None, {}, parent=self)
+        tech = run.pick_technique(technique)
+        colors, depth = self.bound()
+        run.run_technique(tech, colors or [None], depth)
+        self.rt._raise_errors(es, 0)
+        for d in es.diags.items:
+            if d not in self.es.diags.items:
+                self.es.diags.items.append(d)
+
+    # -- drawing -------------------------------------------------------------------------------
+    def run_pass(self, p):
+        if self.rt.state_scope == "pass":
+            self.state = RS.RenderState()
+        RS.apply_pass_states(self.state, p.states, self.effect.state_objects, self.value_of)
+        if p.script:
+            self.run_script(p.script, "pass", p)
+        else:
+            self.draw(p, "buffer" if self.postprocess else "geometry")
+
+    def draw(self, p, what):
+        if p is None:
+            return
+        rt, ctx = self.rt, self.rt.ctx
+        if what == "scene":
+            self.external()
+            return
+        prog = self.rt_program(self.tech, p, self.state.alpha_variant)
+        colors, depth, (w, h) = self.use_targets()
+        RS.apply_gl(ctx, rt.gl, self.state, len(colors))
+        self.upload(prog, w, h)
+        self.bind_textures(prog, colors, depth)
+        if what == "buffer":
+            key, entry = rt._mesh("quad", None)
+        else:
+            key, entry = rt._mesh(self.mesh_spec, self.es.dir)
+        vao = prog.vaos.get(key)
+        if vao is None:
+            content = []
+            for a in prog.attributes:
+                buf = rt._attribute_buffer(entry, a["semantic"])
+                if buf is None:
+                    self.es.note_once(("attr", key, a["semantic"]), "FX4004",
+                                      f"mesh '{entry[0].name}' has no {a['semantic']}; pass '{p.name}' reads "
+                                      "(0, 0, 0, 1) there")
+                    continue
+                content.append((buf[0], f"{buf[1]}f", a["glsl_name"]))
+            vao = prog.vaos[key] = ctx.vertex_array(prog.prog, content, index_buffer=entry[2], index_element_size=4)
+        vao.render(ctx.TRIANGLES)
+        for c in colors:
+            c.dirty = True
+
+    def upload(self, prog: _Program, w, h):
+        for u, uni in prog.uniforms:
+            v = self.values.get(u["name"])
+            if v is None:
+                self.es.note_once(("nouniform", u["name"]), "FX4004",
+                                  f"uniform '{u['name']}' ({u['type']}) has no numeric value; it stays 0", u["name"])
+                continue
+            gt = u["glsl_type"]
+            dt = np.int32 if gt[0] in "ib" else np.uint32 if gt[0] == "u" else np.float32
+            want = uni.dimension * max(1, uni.array_length)
+            flat = v if v.size == want else np.resize(v, want)
+            data = np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes() \
+                if dt is not np.float32 else flat.astype(np.float32).tobytes()
+            if prog.last.get(u["glsl_name"]) != data:
+                uni.write(data)
+                prog.last[u["glsl_name"]] = data
+        if prog.half_pixel is not None:
+            hp = (1.0 / w, 1.0 / h)
+            if prog.last.get("_fxc_half_pixel") != hp:
+                prog.half_pixel.value = hp
+                prog.last["_fxc_half_pixel"] = hp
+        if prog.alpha_ref is not None:
+            prog.alpha_ref.value = self.state.alpha_ref / 255.0
+
+    def bind_textures(self, prog: _Program, colors, depth):
+        rt = self.rt
+        for s in prog.samplers:
+            unit = s["unit"]
+            kind = s["glsl_type"].replace("Shadow", "")
+            t = self.texture(s.get("texture"), kind)
+            if t in colors or (depth is not None and t is depth):
+                self.es.note_once(("feedback", t.name), "FX4008", f"texture '{t.name}' is sampled while it is "
+                                                                 "bound as a render target (undefined in D3D too)",
+                                  t.name)
+            samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
+            d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
+            desc = SS.describe(s["states"], d3d10)
+            if s.get("compare"):
+                desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
+            has_mips = t.mips and desc.uses_mips
+            if has_mips and t.dirty and t.kind == "color":
+                t.tex.build_mipmaps()
+                t.dirty = False
+            rt._sampler(desc, bool(has_mips)).use(unit)
+            t.tex.use(unit)
+            name = s["glsl_name"]
+            if name in prog.prog and prog.last.get(name) != unit:
+                prog.prog[name].value = unit
+                prog.last[name] = unit
+            lv = s.get("levels_uniform")
+            if lv and lv in prog.prog:
+                prog.prog[lv].value = int(np.floor(np.log2(max(t.size)))) + 1 if t.mips else 1
+
+    def texture(self, name, kind) -> _Texture:
+        es, rt = self.es, self.rt
+        if name is None:
+            return rt.placeholder(kind)
+        t = es.textures.get(name)
+        if t is not None and t.kind != "file":
+            return t
+        tx = next((x for x in self.effect.textures if x.name == name), None)
+        if tx is not None and tx.render_target:
+            return self.target(name, tx.render_target)
+        over = self.overrides.get(name)
+        key = ("override", name, id(over)) if over is not None else None
+        if t is not None and getattr(t, "key", None) == key:
+            return t
+        if t is not None:
+            t.release(rt.gl)
+            es.textures.pop(name)
+        mips = tx is None or tx.mip_levels is None or tx.mip_levels != 1
+        img = None
+        if over is not None:
+            img = self._load(over, name)
+        elif tx is not None and tx.resource_name:
+            from .images import resolve_resource
+            path = resolve_resource(str(tx.resource_name), es.dir)
+            if path is None:
+                es.note_once(("missing", name), "FX4002", f"texture '{name}': file '{tx.resource_name}' not found "
+                                                          f"(looked in {es.dir}); a checker placeholder is used", name)
+            else:
+                img = self._load(path, name)
+            if tx.resource_type and str(tx.resource_type).lower() in ("3d", "volume"):
+                es.note_once(("3d", name), "FX4004", f"texture '{name}': volume textures are not loaded from files; "
+                                                     "a placeholder is used", name)
+                img = None
+        else:
+            es.note_once(("nofile", name), "FX4002", f"texture '{name}' has no ResourceName and no value was "
+                                                     "given; a checker placeholder is used", name)
+        if img is None:
+            return rt.placeholder(kind)
+        if kind == "sampler3D":
+            return rt.placeholder(kind)
+        t = rt.upload_image(img, name, mips, kind)
+        t.key = key
+        es.textures[name] = t
+        return t
+
+    def _load(self, v, name):
+        if isinstance(v, (str, os.PathLike)):
+            from .images import ImageError, load_image
+            try:
+                return load_image(os.fspath(v))
+            except ImageError as exc:
+                self.es.note_once(("bad", name), "FX4002", f"texture '{name}': {exc}; a checker placeholder is used",
+                                  name)
+                return None
+        return np.asarray(v, np.float32)
+
+    def note_ignored(self):
+        for n in sorted(self.state.ignored):
+            self.es.note_once(("state", n.lower()), "FX4004", f"render state '{n}' is accepted and not executed")
+
+
+def target_size(tx, out_size) -> tuple[int, int]:
+    """A render target's size: Dimensions / Width+Height, else ViewportRatio x the output size
+    (rounded down, at least 1 pixel)."""
+    if tx.dimensions:
+        d = list(tx.dimensions) + [tx.dimensions[0]]
+        return max(1, int(d[0])), max(1, int(d[1]))
+    rx, ry = (list(tx.viewport_ratio or [1.0, 1.0]) + [1.0])[:2]
+    return max(1, int(np.floor(out_size[0] * float(rx) + 1e-9))), max(1, int(np.floor(out_size[1] * float(ry) + 1e-9)))
+
+
+def test_pattern(w: int, h: int) -> np.ndarray:
+    """The stand-in scene for post-process effects rendered without an input: colour ramps,
+    a white disc and a checker band, so blurs, tints and edges all show."""
+    y, x = np.mgrid[0:h, 0:w].astype(np.float64)
+    u, v = (x + 0.5) / w, (y + 0.5) / h
+    img = np.zeros((h, w, 4), np.float32)
+    img[..., 0] = u
+    img[..., 1] = v
+    img[..., 2] = 1.0 - u
+    img[..., 3] = 1.0
+    disc = (u - 0.5) ** 2 + ((v - 0.5) * h / w) ** 2 < 0.04
+    img[disc, :3] = 1.0
+    band = (v > 0.8) & (v < 0.9)
+    chk = ((np.floor(u * 16) + np.floor(v * 40)) % 2).astype(bool)
+    img[band & chk, :3] = 0.0
+    img[band & ~chk, :3] = 1.0
+    return img

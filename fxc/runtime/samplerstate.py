@@ -1,0 +1,154 @@
+"""Sampler states (D3D9 `sampler_state` and D3D10 `SamplerState`) -> GL sampler objects.
+
+Takes: the `states` of a sampler as the GLSL reflection lists them (name, index, value), and
+whether the sampler is a D3D10 object (whose defaults differ).  Gives: `SamplerDesc`, a hashable
+description the runtime caches GL sampler objects by, and `configure`, which sets a GL sampler
+object's parameters for a texture with or without mip levels.
+
+Defaults: D3D9 sampler registers start at AddressU/V/W = Wrap, Min/Mag = Point, MipFilter =
+None; D3D10 sampler objects at MIN_MAG_MIP_LINEAR and Clamp.  Anisotropic is linear with GL's
+max anisotropy (`MaxAnisotropy`, default 1 in D3D9 / 16 in D3D10).  MipFilter on a texture
+without mips samples level 0 (GL would call the texture incomplete and return black).
+`MaxMipLevel` (D3D9: the most detailed level used) maps to GL's minimum LOD.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from . import gl as G
+
+ADDRESS = {"wrap": G.REPEAT, "mirror": G.MIRRORED_REPEAT, "clamp": G.CLAMP_TO_EDGE, "border": G.CLAMP_TO_BORDER,
+           "mirroronce": G.MIRROR_CLAMP_TO_EDGE, "mirror_once": G.MIRROR_CLAMP_TO_EDGE}
+COMPARE = {"never": G.NEVER, "less": G.LESS, "equal": G.EQUAL, "less_equal": G.LEQUAL, "lessequal": G.LEQUAL,
+           "greater": G.GREATER, "not_equal": G.NOTEQUAL, "notequal": G.NOTEQUAL, "greater_equal": G.GEQUAL,
+           "greaterequal": G.GEQUAL, "always": G.ALWAYS}
+
+
+@dataclass(frozen=True)
+class SamplerDesc:
+    min_filter: str = "point"   # point | linear | anisotropic
+    mag_filter: str = "point"
+    mip_filter: str = "none"    # none | point | linear
+    address: tuple = ("wrap", "wrap", "wrap")
+    border: tuple = (0.0, 0.0, 0.0, 0.0)
+    max_anisotropy: float = 1.0
+    lod_bias: float = 0.0
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
+    compare: str | None = None
+
+    @property
+    def uses_mips(self) -> bool:
+        return self.mip_filter != "none"
+
+    @property
+    def linear(self) -> bool:
+        return "linear" in (self.min_filter, self.mag_filter) or "anisotropic" in (self.min_filter, self.mag_filter)
+
+
+def _num(v, default=0.0) -> float:
+    try:
+        if isinstance(v, (list, tuple)):
+            v = v[0]
+        return float(int(v, 0)) if isinstance(v, str) else float(v)
+    except (TypeError, ValueError):
+        return default
+
+
+def _border(v) -> tuple:
+    if isinstance(v, (list, tuple)):
+        c = [_num(x) for x in v] + [0.0] * 4
+        return tuple(c[:4])
+    n = int(_num(v)) & 0xFFFFFFFF  # D3DCOLOR 0xAARRGGBB
+    return ((n >> 16 & 255) / 255.0, (n >> 8 & 255) / 255.0, (n & 255) / 255.0, (n >> 24 & 255) / 255.0)
+
+
+def _d3d10_filter(name: str) -> tuple[str, str, str]:
+    n = name.lower().replace("comparison_", "")
+    if "anisotropic" in n:
+        return "anisotropic", "anisotropic", "linear"
+    parts = {"min": "point", "mag": "point", "mip": "point"}
+    # MIN_MAG_MIP_LINEAR, MIN_POINT_MAG_LINEAR_MIP_POINT, MIN_LINEAR_MAG_MIP_POINT ...
+    tokens = n.split("_")
+    pending = []
+    for t in tokens:
+        if t in ("min", "mag", "mip"):
+            pending.append(t)
+        elif t in ("point", "linear"):
+            for p in pending:
+                parts[p] = t
+            pending = []
+    return parts["min"], parts["mag"], parts["mip"]
+
+
+def describe(states, d3d10: bool = False) -> SamplerDesc:
+    if d3d10:
+        mn, mg, mp = "linear", "linear", "linear"
+        addr = ["clamp", "clamp", "clamp"]
+        aniso = 16.0
+    else:
+        mn, mg, mp = "point", "point", "none"
+        addr = ["wrap", "wrap", "wrap"]
+        aniso = 1.0
+    border, bias, min_lod, max_lod, cmp = (0.0, 0.0, 0.0, 0.0), 0.0, -1000.0, 1000.0, None
+    explicit_aniso = False
+    for st in states:
+        name = st["name"].lower() if isinstance(st, dict) else st.name.lower()
+        v = st["value"] if isinstance(st, dict) else st.value
+        e = str(v).lower() if isinstance(v, str) else v
+        if name == "minfilter":
+            mn = e
+        elif name == "magfilter":
+            mg = e
+        elif name == "mipfilter":
+            mp = e
+        elif name == "filter" and isinstance(e, str):
+            mn, mg, mp = _d3d10_filter(e)
+        elif name in ("addressu", "addressv", "addressw"):
+            addr["uvw".index(name[-1])] = e if isinstance(e, str) else "wrap"
+        elif name == "bordercolor":
+            border = _border(v)
+        elif name == "maxanisotropy":
+            aniso, explicit_aniso = max(1.0, _num(v, 1.0)), True
+        elif name in ("mipmaplodbias", "miplodbias"):
+            bias = _num(v)
+        elif name == "maxmiplevel":
+            min_lod = max(min_lod, _num(v))
+        elif name == "minlod":
+            min_lod = _num(v, -1000.0)
+        elif name == "maxlod":
+            max_lod = _num(v, 1000.0)
+        elif name == "comparisonfunc" and isinstance(e, str):
+            cmp = e
+    norm = {"none": "point", "gaussianquad": "linear", "pyramidalquad": "linear", "convolutionmono": "linear"}
+    mn, mg = norm.get(mn, mn), norm.get(mg, mg)
+    if mp not in ("none", "point", "linear"):
+        mp = "linear"
+    if "anisotropic" not in (mn, mg) and not explicit_aniso:
+        aniso = 1.0
+    return SamplerDesc(mn, mg, mp, tuple(addr), border, aniso, bias, min_lod, max_lod, cmp)
+
+
+def configure(gl: "G.GL", sampler_glo: int, desc: SamplerDesc, has_mips: bool, max_aniso: float = 16.0) -> None:
+    lin_min = desc.min_filter in ("linear", "anisotropic")
+    lin_mag = desc.mag_filter in ("linear", "anisotropic")
+    if has_mips and desc.uses_mips:
+        min_f = {(False, "point"): G.NEAREST_MIPMAP_NEAREST, (True, "point"): G.LINEAR_MIPMAP_NEAREST,
+                 (False, "linear"): G.NEAREST_MIPMAP_LINEAR, (True, "linear"): G.LINEAR_MIPMAP_LINEAR}[
+            (lin_min, desc.mip_filter)]
+    else:
+        min_f = G.LINEAR if lin_min else G.NEAREST
+    p = gl.glSamplerParameteri
+    p(sampler_glo, G.TEXTURE_MIN_FILTER, min_f)
+    p(sampler_glo, G.TEXTURE_MAG_FILTER, G.LINEAR if lin_mag else G.NEAREST)
+    for pname, a in zip((G.TEXTURE_WRAP_S, G.TEXTURE_WRAP_T, G.TEXTURE_WRAP_R), desc.address):
+        p(sampler_glo, pname, ADDRESS.get(a, G.REPEAT))
+    gl.sampler_f4(sampler_glo, G.TEXTURE_BORDER_COLOR, desc.border)
+    f = gl.glSamplerParameterf
+    f(sampler_glo, G.TEXTURE_LOD_BIAS, float(desc.lod_bias))
+    f(sampler_glo, G.TEXTURE_MIN_LOD, float(desc.min_lod))
+    f(sampler_glo, G.TEXTURE_MAX_LOD, float(desc.max_lod if has_mips else 0.0))
+    f(sampler_glo, G.TEXTURE_MAX_ANISOTROPY, float(min(desc.max_anisotropy, max_aniso)))
+    if desc.compare:
+        p(sampler_glo, G.TEXTURE_COMPARE_MODE, G.COMPARE_REF_TO_TEXTURE)
+        p(sampler_glo, G.TEXTURE_COMPARE_FUNC, COMPARE.get(desc.compare, G.LEQUAL))
