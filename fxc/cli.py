@@ -6,6 +6,9 @@ stdout/stderr; never a Python traceback for bad input.
     fxc check FILE... [-D NAME[=V]] [-I DIR]
     fxc info FILE [--json] [-D ..] [-I ..]
     fxc compile FILE [-t glsl330|glsl450] [--technique T] [-o DIR] [--report] [-D ..] [-I ..]
+    fxc render FILE [--technique T] [--size WxH] [--mesh NAME|PATH.obj] [--input IMAGE]
+               [--scene OTHER.fx] [--set NAME=V[,V...]]... [--texture NAME=PATH]...
+               [--format rgba8|rgba16f|rgba32f] [-o OUT.png] [--raw OUT.npy] [--frames N]
 """
 from __future__ import annotations
 
@@ -55,6 +58,27 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("-o", "--out", default=None, metavar="DIR", help="output folder (default: FILE's name + .glsl)")
     k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
     _common(k)
+    r = sub.add_parser("render", help="render a technique on ModernGL (headless EGL) into an image")
+    r.add_argument("file", metavar="FILE")
+    r.add_argument("--technique", default=None, help="technique (default: what STANDARDSGLOBAL selects)")
+    r.add_argument("--size", default="512x512", metavar="WxH", help="output size (default 512x512)")
+    r.add_argument("--mesh", default="sphere", metavar="NAME|PATH.obj",
+                   help="sphere (default), torus, plane, cube, quad, teapot, or an .obj file")
+    r.add_argument("--input", default=None, metavar="IMAGE", help="image drawn at ScriptExternal=color")
+    r.add_argument("--scene", default=None, metavar="OTHER.fx",
+                   help="effect rendered at ScriptExternal=color (on --mesh); OTHER.fx:TECHNIQUE picks one")
+    r.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=V[,V...]",
+                   help="set a parameter (repeatable)")
+    r.add_argument("--texture", dest="textures", action="append", default=[], metavar="NAME=PATH",
+                   help="use an image file for a texture parameter (repeatable)")
+    r.add_argument("--format", default="rgba8", choices=["rgba8", "rgba16f", "rgba32f"],
+                   help="format of the default target (default rgba8)")
+    r.add_argument("--rotate", default=None, metavar="YAW[,PITCH]", help="turn the object (degrees)")
+    r.add_argument("--time", type=float, default=0.0, help="the Time semantic, seconds (default 0)")
+    r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
+    r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
+    r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
+    _common(r)
     return ap
 
 
@@ -120,6 +144,90 @@ def cmd_compile(args) -> int:
     return 0
 
 
+def _parse_size(text: str) -> tuple[int, int] | None:
+    parts = text.lower().replace("*", "x").split("x")
+    if len(parts) != 2 or not all(p.strip().isdigit() for p in parts):
+        return None
+    return int(parts[0]), int(parts[1])
+
+
+def cmd_render(args) -> int:
+    import os
+    from .diagnostics import FxError
+    size = _parse_size(args.size)
+    if size is None:
+        print(f"fxc render: bad --size '{args.size}' (expected WxH, e.g. 640x480)", file=sys.stderr)
+        return 2
+    params, textures = {}, {}
+    for item in args.sets:
+        name, eq, value = item.partition("=")
+        if not eq or not name.strip():
+            print(f"fxc render: bad --set '{item}' (expected NAME=V[,V...])", file=sys.stderr)
+            return 2
+        try:
+            params[name.strip()] = [float(v) for v in value.split(",")] if value.strip() else []
+        except ValueError:
+            print(f"fxc render: --set {name}: '{value}' is not a number list", file=sys.stderr)
+            return 2
+    for item in args.textures:
+        name, eq, path = item.partition("=")
+        if not eq:
+            print(f"fxc render: bad --texture '{item}' (expected NAME=PATH)", file=sys.stderr)
+            return 2
+        textures[name.strip()] = path
+    from .frontend import run_frontend
+    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs)
+    if r.effect is None or r.diagnostics.has_errors:
+        _emit(r.diagnostics, not args.no_caret)
+        return 1
+    _emit(r.diagnostics, not args.no_caret)
+    try:
+        from .runtime.runtime import Runtime
+        from .runtime.scene import Scene
+        import math
+        scene = Scene()
+        if args.rotate:
+            try:
+                ang = [math.radians(float(v)) for v in args.rotate.split(",")]
+            except ValueError:
+                print(f"fxc render: bad --rotate '{args.rotate}'", file=sys.stderr)
+                return 2
+            scene.rotate(*ang[:3])
+        scene.time = args.time
+        inp = args.input
+        with Runtime(size=size, format=args.format) as rt:
+            if args.scene:
+                spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
+                sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs)
+                _emit(sr.diagnostics, not args.no_caret)
+                if sr.effect is None or sr.diagnostics.has_errors:
+                    return 1
+                inp = (sr.effect, stech or None)
+            frame = rt.render(r.effect, args.technique, params=params, textures=textures, scene=scene,
+                              mesh=args.mesh, input=inp, frames=args.frames)
+            for d in frame.diagnostics:
+                print(d.render(caret=not args.no_caret), file=sys.stderr)
+            if args.out:
+                frame.save(args.out)
+            if args.raw:
+                import numpy as np
+                np.save(args.raw, np.asarray(frame, np.float32))
+            written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
+            print(f"{os.path.basename(args.file)}: technique {frame.technique}, {size[0]}x{size[1]} {args.format}, "
+                  f"median frame {frame.median_time * 1000:.2f} ms over {len(frame.times)} frame(s); {written}")
+    except FxError as exc:
+        for d in exc.diagnostics:
+            print(d.render(caret=not args.no_caret), file=sys.stderr)
+        return 1
+    except Exception as exc:  # noqa: BLE001 - never a traceback
+        if os.environ.get("FXC_DEBUG"):
+            raise
+        print(f"fxc: error FX9999: internal error in the runtime: {type(exc).__name__}: {exc} "
+              "(FXC_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return 1
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = _normalise_fxc_spellings(list(sys.argv[1:] if argv is None else argv))
     ap = build_parser()
@@ -128,7 +236,8 @@ def main(argv: list[str] | None = None) -> int:
         ap.print_help()
         return 2
     try:
-        return {"check": cmd_check, "info": cmd_info, "compile": cmd_compile}[args.command](args)
+        return {"check": cmd_check, "info": cmd_info, "compile": cmd_compile,
+                "render": cmd_render}[args.command](args)
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:
