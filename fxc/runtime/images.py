@@ -1,0 +1,750 @@
+"""Image files for the runtime: texture loading, the missing-texture placeholder, output images.
+
+Takes file paths (an effect's `ResourceName` annotations, output paths) and numpy arrays;
+gives numpy arrays and files.  numpy and Pillow only.
+
+Conventions (every function here):
+
+* An image in memory is a numpy ``float32`` array of shape ``(h, w, 4)``, RGBA, C-contiguous.
+  Row 0 is the TOP row of the picture (D3D orientation: texture coordinate (0, 0) is the
+  top-left texel), so ``img[y, x]`` is the texel at ``u = (x + 0.5) / w, v = (y + 0.5) / h``.
+  Formats stored bottom-up (BMP, most TGA) come out top row first (Pillow flips them).
+* Values: 8-bit channels are ``k / 255`` (computed in float32, so exactly
+  ``np.float32(k) / np.float32(255)``); 16-bit channels ``k / 65535``; float files (Pillow mode
+  ``"F"``: float TIFF, PFM) are kept as they are, NaN and out-of-range included.  No colour
+  management: ICC profiles, PNG gAMA/sRGB chunks and DDS *_SRGB formats are ignored, the
+  stored numbers are the texel values (sRGB decoding is a sampler state, the runtime's job).
+  EXIF orientation is not applied either (texture loaders take the stored rows).
+* Channels follow D3D's sampling rules: a grey (L8/L16) file samples as ``(L, L, L, 1)``;
+  grey + alpha as ``(L, L, L, A)``; RGB as ``(R, G, B, 1)``; palette and colour-key
+  transparency are expanded (transparent -> alpha 0); BC4 DDS as ``(R, 0, 0, 1)`` and BC5 as
+  ``(R, G, 0, 1)`` (the D3D10 rules), signed BC5 with its SNORM values in [-1, 1].
+* Integer output (`to_rgba8`, PNG writing) uses D3D's FLOAT -> UNORM conversion: NaN -> 0,
+  clamp to [0, 1] (so -inf -> 0, +inf -> max), then ``floor(x * (2**n - 1) + 0.5)``.  The
+  product is formed in float64, where it is exact for float32 input.
+* Bad files raise `ImageError` ("path: reason") and nothing else; bad arguments (wrong array
+  shape, unknown `bits`) raise ValueError / TypeError as usual.
+
+Reading goes through Pillow, restricted to raster formats (`_READ_FORMATS`: no EPS/PDF, which
+would run external programs).  Two things Pillow cannot do are done here: 16-bit colour PNGs
+(Pillow reduces RGB/RGBA/LA at 16 bits to 8; a small PNG decoder keeps all 16 bits) and
+16-bit RGBA PNG writing (a small PNG encoder).  Pillow's decompression-bomb guard stays on:
+`load_image` sets ``Image.MAX_IMAGE_PIXELS`` to ``max_size ** 2`` only while it opens and
+decodes a file (under a lock) and restores it afterwards.
+"""
+from __future__ import annotations
+
+import functools
+import math
+import os
+import struct
+import threading
+import warnings
+import zlib
+from contextlib import contextmanager
+
+import numpy as np
+from PIL import Image, ImageDraw, ImageFont
+
+__all__ = [
+    "ImageError", "load_image", "resolve_resource", "checker", "to_rgba8", "save_png",
+    "save_image", "contact_sheet",
+]
+
+
+class ImageError(Exception):
+    """A texture or output file that cannot be read or written; str() is "path: reason"."""
+
+    def __init__(self, path, reason: str):
+        self.path = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
+        self.reason = reason
+        super().__init__(f"{self.path}: {reason}")
+
+
+# --------------------------------------------------------------------------------------------
+# Reading
+# --------------------------------------------------------------------------------------------
+
+# Raster formats load_image lets Pillow try (names as in PIL.Image.OPEN).  MPO: Pillow opens
+# many camera JPEGs as MPO.  PPM also reads PGM/PBM and the float PFM.
+_READ_FORMATS = ("PNG", "JPEG", "MPO", "BMP", "DIB", "TGA", "DDS", "GIF", "TIFF", "PPM",
+                 "WEBP", "PCX", "SGI", "PSD", "ICO", "JPEG2000", "QOI", "AVIF")
+
+_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+_PIL_GUARD = threading.Lock()
+
+
+@contextmanager
+def _pixel_guard(max_size: int):
+    """Pillow's bomb guard at max_size**2 pixels for the duration, its warning made an error.
+
+    Pillow reads the module global at each check (on open, and on load for some formats), so
+    it is set around open + decode and restored; the lock keeps concurrent loads consistent.
+    """
+    with _PIL_GUARD:
+        old = Image.MAX_IMAGE_PIXELS
+        Image.MAX_IMAGE_PIXELS = max(1, max_size * max_size)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", Image.DecompressionBombWarning)
+                yield
+        finally:
+            Image.MAX_IMAGE_PIXELS = old
+
+
+def _check_size(path, width: int, height: int, max_size: int) -> None:
+    if width <= 0 or height <= 0:
+        raise ImageError(path, f"image has zero size ({width}x{height})")
+    if width > max_size or height > max_size:
+        raise ImageError(path, f"image is {width}x{height}, over the limit of {max_size} "
+                               "texels a side")
+
+
+def load_image(path, max_size: int = 16384) -> np.ndarray:
+    """Read a texture file -> (h, w, 4) float32 RGBA, row 0 the top row (module conventions).
+
+    Formats: whatever Pillow reads among PNG, JPEG, BMP, TGA, DDS (DXT1/3/5 = BC1-3, BC4, BC5,
+    BC6H, BC7, uncompressed RGB(A)/L/LA/P8; the top mip level; of a cube map or volume only the
+    first face/slice), GIF (first frame), TIFF, PPM/PGM/PFM, WebP, PCX, SGI, PSD, ICO, QOI,
+    JPEG 2000 (if built in).  16-bit PNGs keep 16 bits in every colour type.
+
+    `max_size` also bounds memory: Pillow allocates the whole image before decoding, so a
+    small file claiming ``max_size`` x ``max_size`` texels costs that much before its missing
+    data is noticed (4 bytes a texel), and the result takes 16 bytes a texel.
+
+    Any problem with the file -- missing, a directory, unreadable, not an image, an unsupported
+    variant, truncated or corrupt, zero width/height, wider or taller than `max_size`, a
+    decompression bomb -- raises `ImageError`, never another exception type.
+    """
+    spath = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
+    if max_size < 1:
+        raise ValueError(f"max_size must be positive, got {max_size}")
+    if not os.path.exists(spath):
+        raise ImageError(spath, "no such file")
+    if os.path.isdir(spath):
+        raise ImageError(spath, "is a directory, not an image file")
+    try:
+        with open(spath, "rb") as f:
+            head = f.read(33)
+            if _is_png16(head):
+                f.seek(0)
+                return _decode_png16(f.read(), spath, max_size)
+            f.seek(0)
+            with _pixel_guard(max_size):
+                im = Image.open(f, formats=_available_formats())
+                _check_size(spath, im.width, im.height, max_size)
+                im.load()
+            return _pil_to_float(im)
+    except ImageError:
+        raise
+    except Image.UnidentifiedImageError:
+        raise ImageError(spath, "not an image file in a format that can be read") from None
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning) as e:
+        raise ImageError(spath, f"image too large (over the limit of {max_size} texels a side;"
+                                f" {e})") from None
+    except MemoryError:
+        raise ImageError(spath, "out of memory decoding the image") from None
+    except Exception as e:  # noqa: BLE001 -- Pillow's decoders raise many types for bad data
+        reason = str(e) or type(e).__name__
+        raise ImageError(spath, f"cannot decode image: {reason}") from e
+
+
+def _available_formats() -> tuple[str, ...]:
+    Image.init()
+    return tuple(f for f in _READ_FORMATS if f in Image.OPEN)
+
+
+def _grey(v: np.ndarray, alpha: np.ndarray | None = None) -> np.ndarray:
+    """(h, w) float32 -> (h, w, 4): (v, v, v, alpha or 1)."""
+    out = np.empty(v.shape + (4,), np.float32)
+    out[..., 0] = v
+    out[..., 1] = v
+    out[..., 2] = v
+    out[..., 3] = 1.0 if alpha is None else alpha
+    return out
+
+
+def _rgb(rgb: np.ndarray, alpha: np.ndarray | None = None) -> np.ndarray:
+    out = np.empty(rgb.shape[:2] + (4,), np.float32)
+    out[..., :3] = rgb
+    out[..., 3] = 1.0 if alpha is None else alpha
+    return out
+
+
+_F255 = np.float32(255.0)
+_F65535 = np.float32(65535.0)
+
+
+def _u8(a) -> np.ndarray:
+    return np.asarray(a, dtype=np.uint8).astype(np.float32) / _F255
+
+
+def _colour_key_alpha(im: Image.Image, raw: np.ndarray) -> np.ndarray | None:
+    """Alpha from a colour key (PNG tRNS on grey / RGB images): 0 where the texel equals it."""
+    key = im.info.get("transparency")
+    if key is None or isinstance(key, (bytes, bytearray)):
+        return None
+    if raw.ndim == 2:
+        if not isinstance(key, (int, np.integer)):
+            return None
+        hit = raw == key
+    else:
+        if not isinstance(key, tuple) or len(key) != raw.shape[2]:
+            return None
+        hit = np.all(raw == np.asarray(key, dtype=raw.dtype), axis=2)
+    return np.where(hit, np.float32(0.0), np.float32(1.0))
+
+
+def _pil_to_float(im: Image.Image) -> np.ndarray:
+    mode = im.mode
+    pixel_format = getattr(im, "pixel_format", None) if im.format == "DDS" else None
+    if mode == "F":
+        return _grey(np.asarray(im, dtype=np.float32))
+    if mode.startswith("I;16"):
+        raw = np.asarray(im)
+        return _grey(raw.astype(np.float32) / _F65535, _colour_key_alpha(im, raw))
+    if mode == "I":
+        # 32-bit integer: what Pillow (older versions) gives for 16-bit grey PNG/PGM; the
+        # 16-bit scale applies, larger values come out above 1.
+        raw = np.asarray(im, dtype=np.int32)
+        return _grey((raw.astype(np.float64) / 65535.0).astype(np.float32),
+                     _colour_key_alpha(im, raw))
+    if mode == "1":
+        return _grey(_u8(im.convert("L")))
+    if mode == "L":
+        raw = np.asarray(im, dtype=np.uint8)
+        if pixel_format == "BC4":                       # D3D10: BC4 samples as (R, 0, 0, 1)
+            out = np.zeros(raw.shape + (4,), np.float32)
+            out[..., 0] = raw.astype(np.float32) / _F255
+            out[..., 3] = 1.0
+            return out
+        return _grey(raw.astype(np.float32) / _F255, _colour_key_alpha(im, raw))
+    if mode == "LA":
+        raw = np.asarray(im, dtype=np.uint8).astype(np.float32) / _F255
+        return _grey(raw[..., 0], raw[..., 1])
+    if mode == "RGB":
+        raw = np.asarray(im, dtype=np.uint8)
+        if pixel_format == "BC5S":
+            # Pillow stores the signed texels biased (byte = v + 128); D3D samples SNORM as
+            # (max(v / 127, -1), ..., 0, 1).
+            v = raw[..., :2].astype(np.float32) - np.float32(128)
+            out = np.zeros(raw.shape[:2] + (4,), np.float32)
+            out[..., :2] = np.maximum(v / np.float32(127), np.float32(-1))
+            out[..., 3] = 1.0
+            return out
+        return _rgb(raw.astype(np.float32) / _F255, _colour_key_alpha(im, raw))
+    if mode == "RGBA":
+        return np.ascontiguousarray(_u8(im))
+    if mode == "RGBX":
+        return _rgb(_u8(im)[..., :3])
+    if mode in ("P", "PA", "RGBa", "La"):
+        # Palette (with tRNS / GIF transparency) and premultiplied modes: Pillow expands.
+        src = im.convert("LA") if mode == "La" else im
+        if src.mode == "LA":
+            return _pil_to_float(src)
+        return np.ascontiguousarray(_u8(src.convert("RGBA")))
+    # CMYK, YCbCr, LAB, HSV, ...: Pillow's conversion to RGB.
+    return _rgb(_u8(im.convert("RGB")))
+
+
+# ---- 16-bit PNG (Pillow keeps 16 bits only for grey without alpha) ---------------------------
+
+_PNG_CHANNELS = {0: 1, 2: 3, 4: 2, 6: 4}          # colour type -> samples per pixel
+_ADAM7 = ((0, 0, 8, 8), (4, 0, 8, 8), (0, 4, 4, 8), (2, 0, 4, 4), (0, 2, 2, 4), (1, 0, 2, 2),
+          (0, 1, 1, 2))                           # (x0, y0, dx, dy) of the 7 passes
+
+
+def _is_png16(head: bytes) -> bool:
+    """A PNG whose IHDR says 16 bits per sample in colour type 0, 2, 4 or 6."""
+    return (len(head) >= 29 and head[:8] == _PNG_SIGNATURE and head[12:16] == b"IHDR"
+            and head[24] == 16 and head[25] in _PNG_CHANNELS)
+
+
+def _png_chunks(data: bytes, path):
+    pos = 8
+    n = len(data)
+    while True:
+        if pos + 8 > n:
+            raise ImageError(path, "truncated PNG (no IEND chunk)")
+        length, ctype = struct.unpack(">I4s", data[pos:pos + 8])
+        end = pos + 12 + length
+        if length > 0x7FFFFFFF or end > n:
+            raise ImageError(path, f"truncated PNG (chunk {ctype!r} runs past the end)")
+        body = data[pos + 8:pos + 8 + length]
+        (crc,) = struct.unpack(">I", data[end - 4:end])
+        if zlib.crc32(ctype + body) & 0xFFFFFFFF != crc:
+            raise ImageError(path, f"corrupt PNG (bad CRC in chunk {ctype!r})")
+        yield ctype, body
+        if ctype == b"IEND":
+            return
+        pos = end
+
+
+def _paeth(a, b, c):
+    p = a + b - c
+    pa, pb, pc = np.abs(p - a), np.abs(p - b), np.abs(p - c)
+    return np.where((pa <= pb) & (pa <= pc), a, np.where(pb <= pc, b, c))
+
+
+def _unfilter(rows: np.ndarray, ftypes: np.ndarray, bpp: int) -> np.ndarray:
+    """Undo PNG scanline filters: rows (h, n) uint8 without the filter bytes -> (h, n) uint8."""
+    h, n = rows.shape
+    npx = n // bpp
+    x = rows.reshape(h, npx, bpp).astype(np.int16)
+    out = np.zeros((h + 1, npx + 1, bpp), np.int16)   # zero row above, zero column left
+    if np.all(ftypes <= 2):
+        # None / Sub / Up only: each row is one vector operation.
+        for r in range(h):
+            t = ftypes[r]
+            if t == 0:
+                out[r + 1, 1:] = x[r]
+            elif t == 1:
+                out[r + 1, 1:] = np.cumsum(x[r], axis=0) & 255
+            else:
+                out[r + 1, 1:] = (x[r] + out[r, 1:]) & 255
+    else:
+        # Average / Paeth depend on the left and upper neighbours: sweep anti-diagonals of
+        # pixels (each depends only on the two previous diagonals), all filter types at once.
+        ft = ftypes.astype(np.int16)
+        for k in range(h + npx - 1):
+            r = np.arange(max(0, k - npx + 1), min(h - 1, k) + 1)
+            c = k - r
+            a = out[r + 1, c]
+            b = out[r, c + 1]
+            cc = out[r, c]
+            t = ft[r][:, None]
+            pred = np.select([t == 0, t == 1, t == 2, t == 3],
+                             [np.zeros_like(a), a, b, (a + b) >> 1], _paeth(a, b, cc))
+            out[r + 1, c + 1] = (x[r, c] + pred) & 255
+    return out[1:, 1:].astype(np.uint8).reshape(h, n)
+
+
+def _decode_png16(data: bytes, path, max_size: int) -> np.ndarray:
+    ihdr = None
+    idat = []
+    trns = None
+    for ctype, body in _png_chunks(data, path):
+        if ihdr is None:
+            if ctype != b"IHDR" or len(body) != 13:
+                raise ImageError(path, "corrupt PNG (IHDR is not the first chunk)")
+            ihdr = struct.unpack(">IIBBBBB", body)
+        elif ctype == b"IDAT":
+            idat.append(body)
+        elif ctype == b"tRNS":
+            trns = body
+    width, height, depth, ctype_, comp, filt, interlace = ihdr
+    _check_size(path, width, height, max_size)
+    if comp != 0 or filt != 0 or interlace not in (0, 1):
+        raise ImageError(path, "unsupported PNG compression, filter or interlace method")
+    if not idat:
+        raise ImageError(path, "truncated PNG (no image data)")
+    channels = _PNG_CHANNELS[ctype_]
+    bpp = 2 * channels
+    passes = _ADAM7 if interlace else ((0, 0, 1, 1),)
+    sizes = []
+    for x0, y0, dx, dy in passes:
+        pw, ph = (width - x0 + dx - 1) // dx, (height - y0 + dy - 1) // dy
+        sizes.append((pw, ph) if pw > 0 and ph > 0 else (0, 0))
+    expected = sum(ph * (1 + pw * bpp) for pw, ph in sizes)
+    dec = zlib.decompressobj()
+    try:
+        raw = dec.decompress(b"".join(idat), expected)
+    except zlib.error as e:
+        raise ImageError(path, f"corrupt PNG image data ({e})") from None
+    if len(raw) < expected:
+        raise ImageError(path, "truncated PNG (image data too short)")
+    buf = np.frombuffer(raw, np.uint8)
+    samples = np.empty((height, width, channels), np.uint16)
+    pos = 0
+    for (x0, y0, dx, dy), (pw, ph) in zip(passes, sizes):
+        if not pw:
+            continue
+        block = buf[pos:pos + ph * (1 + pw * bpp)].reshape(ph, 1 + pw * bpp)
+        pos += block.size
+        ftypes = block[:, 0]
+        if np.any(ftypes > 4):
+            raise ImageError(path, "corrupt PNG (unknown scanline filter type)")
+        rows = _unfilter(np.ascontiguousarray(block[:, 1:]), ftypes, bpp)
+        samples[y0::dy, x0::dx] = rows.view(">u2").reshape(ph, pw, channels)
+    v = samples.astype(np.float32) / _F65535
+    key_alpha = None
+    if trns is not None and ctype_ in (0, 2) and len(trns) == 2 * channels:
+        key = np.frombuffer(trns, ">u2")
+        key_alpha = np.where(np.all(samples == key, axis=2), np.float32(0), np.float32(1))
+    if ctype_ == 0:
+        return _grey(v[..., 0], key_alpha)
+    if ctype_ == 4:
+        return _grey(v[..., 0], v[..., 1])
+    if ctype_ == 2:
+        return _rgb(v, key_alpha)
+    return np.ascontiguousarray(v)
+
+
+# --------------------------------------------------------------------------------------------
+# Resource names
+# --------------------------------------------------------------------------------------------
+
+def _split_name(name: str) -> tuple[bool, list[str]]:
+    """-> (absolute, components).  Backslashes and slashes both separate; drive letters and
+    UNC prefixes make the name absolute (a path from another machine)."""
+    s = name.replace("\\", "/")
+    absolute = False
+    if len(s) >= 2 and s[1] == ":" and s[0].isalpha():        # C:/... or C:...
+        s = s[2:]
+        absolute = True
+    if s.startswith("/"):
+        absolute = True
+    return absolute, [p for p in s.split("/") if p not in ("", ".")]
+
+
+def _walk(base: str, parts: list[str]) -> str | None:
+    """base joined with parts, each component matched exactly or else case-insensitively
+    (trying every case-insensitive match, sorted, when several exist); an existing file."""
+    if not parts:
+        return base if os.path.isfile(base) else None
+    head, rest = parts[0], parts[1:]
+    if head == "..":
+        return _walk(os.path.join(base, os.pardir), rest)
+    exact = os.path.join(base, head)
+    if os.path.exists(exact):
+        found = _walk(exact, rest)
+        if found:
+            return found
+    try:
+        entries = sorted(os.listdir(base or "."))
+    except OSError:
+        return None
+    folded = head.casefold()
+    for entry in entries:
+        if entry != head and entry.casefold() == folded:
+            found = _walk(os.path.join(base, entry), rest)
+            if found:
+                return found
+    return None
+
+
+def _tidy(found: str) -> str:
+    norm = os.path.normpath(found)
+    return norm if os.path.isfile(norm) else found
+
+
+def resolve_resource(name: str, effect_dir, search_dirs=()) -> str | None:
+    """An FX ``ResourceName`` -> the path of an existing file, or None.
+
+    The name may use backslashes or slashes, be relative (to `effect_dir`, then to each of
+    `search_dirs` in order) or absolute, and differ in letter case from the files on disk:
+    each candidate is tried exactly, then with a case-insensitive match per path component.
+    An absolute name that does not exist (typically a Windows path from the effect author's
+    machine, ``C:\\...\\MEDIA\\textures\\foo.dds``) is then looked up by its tails, longest
+    first (``MEDIA/textures/foo.dds``, ``textures/foo.dds``, ``foo.dds``) in the same folders.
+    UNC names (``\\\\server\\share\\...``) are never opened as such, only by their tails.
+    Reads directory listings only; writes nothing, no network access of its own.
+    """
+    if not isinstance(name, str):
+        return None
+    name = name.strip().strip('"').strip()
+    if not name:
+        return None
+    if isinstance(search_dirs, (str, os.PathLike)):
+        search_dirs = (search_dirs,)
+    bases = []
+    for d in (effect_dir, *search_dirs):
+        if d is None:
+            continue
+        d = os.fspath(d)
+        if d == "":
+            d = "."
+        if os.path.isdir(d) and d not in bases:
+            bases.append(d)
+    unc = name.startswith(("\\\\", "//"))
+    absolute, parts = _split_name(name)
+    if not parts:
+        return None
+    if absolute:
+        drive = name[:2] if name[1:2] == ":" else ""
+        root = None
+        if not unc and os.name == "nt":
+            root = drive + "\\"
+        elif not unc and not drive:
+            root = "/"                          # a POSIX absolute path
+        if root is not None:
+            found = _walk(root, parts)
+            if found:
+                return _tidy(found)
+        tails = [parts[i:] for i in range(len(parts)) if ".." not in parts[i:]]
+        for tail in tails:
+            for base in bases:
+                found = _walk(base, tail)
+                if found:
+                    return _tidy(found)
+        return None
+    for base in bases:
+        found = _walk(base, parts)
+        if found:
+            return _tidy(found)
+    return None
+
+
+# --------------------------------------------------------------------------------------------
+# Placeholder
+# --------------------------------------------------------------------------------------------
+
+def _colour4(c) -> np.ndarray:
+    v = [float(x) for x in c]
+    if len(v) == 3:
+        v.append(1.0)
+    if len(v) != 4:
+        raise ValueError(f"a colour has 3 or 4 components, got {c!r}")
+    return np.asarray(v, np.float32)
+
+
+def checker(width: int = 64, height: int = 64, squares: int = 8,
+            colors=((1.0, 0.0, 1.0, 1.0), (0.0, 0.0, 0.0, 1.0))) -> np.ndarray:
+    """The placeholder for a missing texture: a (height, width, 4) float32 checkerboard.
+
+    Squares are ``max(1, min(width, height) // squares)`` texels a side (so `squares` of them
+    across the shorter side); the top-left square is ``colors[0]`` (magenta), its neighbours
+    ``colors[1]`` (black).  Colours are RGBA or RGB (alpha 1).
+    """
+    width, height, squares = int(width), int(height), int(squares)
+    if width < 1 or height < 1 or squares < 1:
+        raise ValueError(f"checker needs positive sizes, got {width}x{height}, {squares}")
+    c0, c1 = _colour4(colors[0]), _colour4(colors[1])
+    side = max(1, min(width, height) // squares)
+    ys = (np.arange(height) // side)[:, None]
+    xs = (np.arange(width) // side)[None, :]
+    odd = ((xs + ys) & 1).astype(bool)
+    return np.ascontiguousarray(np.where(odd[..., None], c1, c0).astype(np.float32))
+
+
+# --------------------------------------------------------------------------------------------
+# Writing
+# --------------------------------------------------------------------------------------------
+
+def _as_rgba(img) -> np.ndarray:
+    """(h, w), (h, w, 1), (h, w, 3) or (h, w, 4) float -> (h, w, 4) (grey replicated, alpha 1)."""
+    a = np.asarray(img)
+    if a.dtype.kind != "f":
+        raise TypeError(f"expected a float image array, got dtype {a.dtype}")
+    if a.ndim == 2:
+        a = a[..., None]
+    if a.ndim != 3 or a.shape[2] not in (1, 3, 4):
+        raise ValueError(f"expected an (h, w, 4) image array, got shape {a.shape}")
+    if a.shape[2] == 4:
+        return a
+    out = np.empty(a.shape[:2] + (4,), a.dtype)
+    out[..., :3] = a if a.shape[2] == 3 else a[..., :1]
+    out[..., 3] = 1.0
+    return out
+
+
+def _to_unorm(img, bits: int) -> np.ndarray:
+    a = np.asarray(img)
+    if a.dtype.kind != "f":
+        raise TypeError(f"expected a float array, got dtype {a.dtype}")
+    scale = float((1 << bits) - 1)
+    x = a.astype(np.float64)                          # exact product for float32 input
+    x = np.where(np.isnan(x), 0.0, np.clip(x, 0.0, 1.0))
+    return np.floor(x * scale + 0.5).astype(np.uint8 if bits == 8 else np.uint16)
+
+
+def to_rgba8(img: np.ndarray) -> np.ndarray:
+    """Float array (any shape, usually (h, w, 4)) -> uint8 of the same shape, by D3D's
+    FLOAT -> UNORM8 rule: NaN -> 0; clamp to [0, 1] (-inf -> 0, +inf -> 255); then
+    ``floor(x * 255 + 0.5)`` (round to nearest, halves up; the product is exact in float64)."""
+    return _to_unorm(img, 8)
+
+
+def _png_chunk(ctype: bytes, body: bytes) -> bytes:
+    return (struct.pack(">I", len(body)) + ctype + body
+            + struct.pack(">I", zlib.crc32(ctype + body) & 0xFFFFFFFF))
+
+
+def _filter_rows(rows: np.ndarray, prev: np.ndarray, bpp: int, only: int | None):
+    """PNG-filter a block of scanlines: rows (h, n) uint8 and the scanline above it (n,) ->
+    (h, 1 + n) uint8 with the filter byte first.  Filter per row by the usual heuristic
+    (smallest sum of |signed bytes|), or `only`."""
+    x = rows.astype(np.int16)
+    b = np.vstack([prev[None].astype(np.int16), x[:-1]])
+    a = np.zeros_like(x)
+    a[:, bpp:] = x[:, :-bpp]
+    c = np.zeros_like(b)
+    c[:, bpp:] = b[:, :-bpp]
+    cands = np.stack([x, x - a, x - b, x - ((a + b) >> 1), x - _paeth(a, b, c)]) & 255
+    if only is None:
+        cost = np.abs(cands.astype(np.uint8).view(np.int8).astype(np.int32)).sum(axis=2)
+        choice = np.argmin(cost, axis=0)
+    else:
+        choice = np.full(x.shape[0], only)
+    out = np.empty((x.shape[0], 1 + x.shape[1]), np.uint8)
+    out[:, 0] = choice
+    out[:, 1:] = cands[choice, np.arange(x.shape[0])]
+    return out
+
+
+def _encode_png16(samples: np.ndarray, filter_type: int | None = None) -> bytes:
+    """(h, w, C) uint16 (C = 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA) -> 16-bit PNG file bytes.
+    Non-interlaced; adaptive filters unless `filter_type` (0-4) fixes one (tests use it)."""
+    h, w, channels = samples.shape
+    ctype = {1: 0, 2: 4, 3: 2, 4: 6}[channels]
+    bpp = 2 * channels
+    rows = np.ascontiguousarray(samples.astype(">u2")).view(np.uint8).reshape(h, w * bpp)
+    comp = zlib.compressobj(6)
+    parts = []
+    block = max(1, (1 << 20) // max(1, w * bpp))       # ~1 MiB of scanlines at a time
+    prev = np.zeros(w * bpp, np.uint8)
+    for r0 in range(0, h, block):
+        chunk = rows[r0:r0 + block]
+        parts.append(comp.compress(_filter_rows(chunk, prev, bpp, filter_type).tobytes()))
+        prev = chunk[-1]
+    parts.append(comp.flush())
+    data = b"".join(parts)
+    out = [_PNG_SIGNATURE, _png_chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, ctype, 0, 0, 0))]
+    for i in range(0, len(data), 1 << 20):
+        out.append(_png_chunk(b"IDAT", data[i:i + (1 << 20)]))
+    out.append(_png_chunk(b"IEND", b""))
+    return b"".join(out)
+
+
+def _write_bytes(path: str, data: bytes) -> None:
+    try:
+        with open(path, "wb") as f:
+            f.write(data)
+    except OSError as e:
+        raise ImageError(path, f"cannot write: {e.strerror or e}") from None
+
+
+def save_png(path, img: np.ndarray, bits: int = 8) -> None:
+    """(h, w, 4) float image (row 0 top; (h, w), (h, w, 1), (h, w, 3) also taken) -> RGBA PNG.
+
+    bits=8: 8 bits per channel (through Pillow); bits=16: 16 bits per channel, written by a
+    small encoder here (Pillow has no 16-bit RGBA mode).  Values by `to_rgba8`'s rule at the
+    given depth, so ``k / 65535`` round-trips exactly at 16 bits and ``k / 255`` at 8.  The
+    folder must exist; a failed write raises `ImageError`.
+    """
+    spath = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
+    if bits not in (8, 16):
+        raise ValueError(f"bits must be 8 or 16, got {bits!r}")
+    rgba = _as_rgba(img)
+    h, w = rgba.shape[:2]
+    if h < 1 or w < 1:
+        raise ValueError(f"cannot write an empty image ({w}x{h})")
+    if bits == 16:
+        _write_bytes(spath, _encode_png16(_to_unorm(rgba, 16)))
+        return
+    try:
+        Image.fromarray(to_rgba8(rgba), "RGBA").save(spath, format="PNG")
+    except OSError as e:
+        raise ImageError(spath, f"cannot write: {e.strerror or e}") from None
+
+
+_PIL_WRITE = {".jpg": "JPEG", ".jpeg": "JPEG", ".bmp": "BMP", ".tga": "TGA", ".tif": "TIFF",
+              ".tiff": "TIFF", ".webp": "WEBP", ".gif": "GIF", ".ppm": "PPM"}
+
+
+def save_image(path, img: np.ndarray) -> None:
+    """Write an image by the path's extension: ``.png`` 8-bit RGBA (`save_png`); ``.npy`` the
+    float32 (h, w, 4) array itself (numpy.save, row 0 top); ``.jpg``/``.jpeg`` 8-bit RGB (alpha
+    dropped, quality 95), ``.tga``/``.tif``/``.webp`` 8-bit RGBA, ``.bmp``/``.gif``/``.ppm``
+    8-bit RGB (Pillow's 32-bit BMPs carry no alpha that readers honour), through Pillow.  Unknown extensions and failed writes raise `ImageError`."""
+    spath = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
+    ext = os.path.splitext(spath)[1].lower()
+    if ext == ".png":
+        save_png(spath, img)
+        return
+    rgba = _as_rgba(img)
+    if ext == ".npy":
+        try:
+            with open(spath, "wb") as f:
+                np.save(f, np.ascontiguousarray(rgba, dtype=np.float32))
+        except OSError as e:
+            raise ImageError(spath, f"cannot write: {e.strerror or e}") from None
+        return
+    fmt = _PIL_WRITE.get(ext)
+    if fmt is None:
+        raise ImageError(spath, f"unknown image extension {ext or '(none)'!r} (use .png, .npy, "
+                                + ", ".join(sorted(_PIL_WRITE)) + ")")
+    im = Image.fromarray(to_rgba8(rgba), "RGBA")
+    kwargs = {}
+    if fmt in ("JPEG", "BMP", "GIF", "PPM"):
+        im = im.convert("RGB")
+    if fmt == "JPEG":
+        kwargs["quality"] = 95
+    try:
+        im.save(spath, format=fmt, **kwargs)
+    except OSError as e:
+        raise ImageError(spath, f"cannot write: {e.strerror or e}") from None
+    except (KeyError, ValueError) as e:                 # encoder not built into this Pillow
+        raise ImageError(spath, f"cannot write {fmt}: {e}") from None
+
+
+# --------------------------------------------------------------------------------------------
+# Contact sheet
+# --------------------------------------------------------------------------------------------
+
+@functools.lru_cache(maxsize=1)
+def _font():
+    return ImageFont.load_default()
+
+
+def _fit_label(draw: ImageDraw.ImageDraw, font, text: str, width: int) -> str:
+    text = " ".join(str(text).split())                # newlines / tabs -> spaces
+    if not isinstance(font, ImageFont.FreeTypeFont):  # the bitmap font is Latin-1 only
+        text = text.encode("latin-1", "replace").decode("latin-1")
+    if draw.textlength(text, font=font) <= width:
+        return text
+    while text and draw.textlength(text + "...", font=font) > width:
+        text = text[:-1]
+    return text + "..." if text else ""
+
+
+def contact_sheet(images, labels, columns: int = 4, cell: int = 256,
+                  label_height: int = 20,
+                  background=(0.12, 0.12, 0.12, 1.0)) -> np.ndarray:
+    """Tile images into one (H, W, 4) float32 image for the gallery.
+
+    Each image is scaled to fit a `cell` x `cell` square keeping its aspect (Pillow LANCZOS
+    when shrinking, NEAREST when enlarging so texels stay visible) and centred in it; its label
+    is drawn under it, centred in a `label_height` strip, with ``ImageFont.load_default()``
+    (shortened with "..." to fit).  The cells show the colour channels opaque (alpha ignored:
+    render targets often carry meaningless alpha).  ``W = min(columns, n) * cell``,
+    ``H = rows * (cell + label_height)``; an empty list gives one empty cell.
+    """
+    images = list(images)
+    labels = list(labels)
+    if len(labels) != len(images):
+        raise ValueError(f"{len(images)} images but {len(labels)} labels")
+    columns, cell, label_height = int(columns), int(cell), int(label_height)
+    if columns < 1 or cell < 1 or label_height < 0:
+        raise ValueError("contact_sheet needs columns >= 1, cell >= 1, label_height >= 0")
+    n = len(images)
+    cols = max(1, min(columns, n))
+    rows = max(1, math.ceil(n / cols))
+    pitch = cell + label_height
+    bg = tuple(int(v) for v in to_rgba8(_colour4(background)))
+    sheet = Image.new("RGBA", (cols * cell, rows * pitch), bg)
+    font = _font()
+    for i, (img, label) in enumerate(zip(images, labels)):
+        x0, y0 = (i % cols) * cell, (i // cols) * pitch
+        rgba = _as_rgba(img)
+        h, w = rgba.shape[:2]
+        if h > 0 and w > 0:
+            rgb = Image.fromarray(np.ascontiguousarray(to_rgba8(rgba)[..., :3]), "RGB")
+            scale = min(cell / w, cell / h)
+            size = (max(1, min(cell, round(w * scale))), max(1, min(cell, round(h * scale))))
+            if size != (w, h):
+                rgb = rgb.resize(size, Image.Resampling.LANCZOS if scale < 1
+                                 else Image.Resampling.NEAREST)
+            sheet.paste(rgb, (x0 + (cell - size[0]) // 2, y0 + (cell - size[1]) // 2))
+        if label_height > 0 and label:
+            # Drawn on its own strip so that text never spills into a neighbouring cell.
+            strip = Image.new("RGBA", (cell, label_height), bg)
+            sdraw = ImageDraw.Draw(strip)
+            text = _fit_label(sdraw, font, label, cell - 4)
+            if text:
+                left, top, right, bottom = sdraw.textbbox((0, 0), text, font=font)
+                tx = (cell - (right - left)) // 2 - left
+                ty = (label_height - (bottom - top)) // 2 - top
+                sdraw.text((tx, ty), text, font=font, fill=(230, 230, 230, 255))
+            sheet.paste(strip, (x0, y0 + cell))
+    return np.asarray(sheet, dtype=np.uint8).astype(np.float32) / _F255
