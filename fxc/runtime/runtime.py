@@ -184,6 +184,20 @@ def _flatten(v, out):
 
 
 # ----------------------------------------------------------------------------- the runtime
+def _current(method):
+    """Run a Runtime method with its context current (several contexts may live in one
+    process: another Runtime, a window); the previous one is current again afterwards."""
+    import functools
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kw):
+        if self.ctx is None:
+            raise _error("FX4001", "this Runtime has been released")
+        with self.ctx:
+            return method(self, *args, **kw)
+    return wrapper
+
+
 class Runtime:
     """Owns (or wraps) a ModernGL context and every GL object made for the effects it runs.
 
@@ -204,9 +218,12 @@ class Runtime:
                                        "(Debian: apt install libegl1 libgl1-mesa-dri libegl-mesa0)") from None
         self.ctx = ctx
         self.gl = G.GL.get()
-        if self.gl.glClipControl is not None:
-            # D3D's clip-space depth range [0, w]: the same depth values, no remapping
-            self.gl.glClipControl(G.LOWER_LEFT, G.ZERO_TO_ONE)
+        with ctx:
+            if self.gl.glClipControl is not None:
+                # D3D's clip-space depth range [0, w]: the same depth values, no remapping
+                self.gl.glClipControl(G.LOWER_LEFT, G.ZERO_TO_ONE)
+            self.max_texture_size = int(ctx.info.get("GL_MAX_TEXTURE_SIZE", 8192))
+            self.max_anisotropy = float(getattr(ctx, "max_anisotropy", 16.0) or 1.0)
         if format not in F.OUTPUT_FORMATS:
             raise _error("FX4006", f"unknown output format '{format}' (expected rgba8, rgba16f or rgba32f)")
         if state_scope not in ("technique", "pass"):
@@ -214,8 +231,6 @@ class Runtime:
         self.format = format
         self.state_scope = state_scope
         self.background = tuple(float(x) for x in background)
-        self.max_texture_size = int(ctx.info.get("GL_MAX_TEXTURE_SIZE", 8192))
-        self.max_anisotropy = float(getattr(ctx, "max_anisotropy", 16.0) or 1.0)
         self._size = self._check_size(size)
         self._effects: dict[int, _EffectState] = {}
         self._meshes: dict = {}      # key -> [Mesh, {semantic: Buffer}, index Buffer]
@@ -244,6 +259,7 @@ class Runtime:
         return self._size
 
     @size.setter
+    @_current
     def size(self, size) -> None:
         size = self._check_size(size)
         if size != self._size:
@@ -255,6 +271,7 @@ class Runtime:
                     es.textures.pop(name).release(self.gl)
 
     # -- public API ------------------------------------------------------------------------
+    @_current
     def render(self, effect, technique: str | None = None, *, params: dict | None = None, scene=None,
                mesh="sphere", input=None, textures: dict | None = None, frames: int = 1,
                keep_targets: bool = False, size=None) -> Frame:
@@ -302,6 +319,14 @@ class Runtime:
         es = self._state(effect)
         return {n: t.size for n, t in es.textures.items() if t.kind in ("color", "depth")}
 
+    def uploaded_attributes(self, mesh="sphere") -> list[str]:
+        """The vertex attributes of `mesh` that have a GL buffer (only those a program read)."""
+        for key, entry in self._meshes.items():
+            if (key[0] == "spec" and key[1] == str(mesh)) or (key[0] == "obj" and entry[0] is mesh):
+                return sorted(k for k, v in entry[1].items() if v is not None)
+        return []
+
+    @_current
     def read_target(self, effect, name: str) -> np.ndarray:
         es = self._state(effect)
         t = es.textures.get(name)
@@ -309,6 +334,7 @@ class Runtime:
             raise _error("FX4007", f"no allocated colour render target '{name}'")
         return _read_texture(t, t.size)
 
+    @_current
     def release_effect(self, effect) -> None:
         es = self._effects.pop(id(effect), None)
         if es is None:
@@ -321,6 +347,16 @@ class Runtime:
             t.release(self.gl)
 
     def release(self) -> None:
+        """Free every GL object this Runtime made (and the context, when it made that too)."""
+        if self.ctx is None:
+            return
+        with self.ctx:
+            self._release_all()
+        if self._own:
+            self.ctx.release()
+        self.ctx = None
+
+    def _release_all(self) -> None:
         for es in list(self._effects.values()):
             self.release_effect(es.effect)
         for fb, raw in self._fbos.values():
@@ -345,9 +381,6 @@ class Runtime:
             self._blit[0].release()
             self._blit[1].release()
             self._blit = None
-        if self._own and self.ctx is not None:
-            self.ctx.release()
-        self.ctx = None
 
     def __enter__(self):
         return self
@@ -537,22 +570,25 @@ def _cube_faces(data: np.ndarray) -> list:
 
 
 def _read_texture(t: _Texture, size) -> np.ndarray:
+    """A colour texture's level 0 as float32 (h, w, 4): what a sampler reads (the format's
+    swizzle applied to missing channels)."""
     w, h = size
-    raw = t.tex.read(dtype="f4") if t.fmt is None or t.fmt.dtype != "f1" else None
-    if raw is not None:
-        comps = t.fmt.components if t.fmt else 4
-        arr = np.frombuffer(raw, np.float32).reshape(h, w, comps)
-    else:
-        arr = np.frombuffer(t.tex.read(), np.uint8).reshape(h, w, t.fmt.components).astype(np.float32) / 255.0
-        comps = t.fmt.components
-    if comps < 4:  # what a sampler would read (the format's swizzle)
-        out = np.zeros((h, w, 4), np.float32)
-        sw = t.fmt.swizzle if t.fmt else "RGBA"
-        for i, ch in enumerate(sw):
-            out[:, :, i] = {"R": arr[:, :, 0], "G": arr[:, :, 1] if comps > 1 else 0.0, "B": 0.0, "A": 0.0,
-                            "0": 0.0, "1": 1.0}.get(ch, 0.0)
-        arr = out
-    return np.array(arr, np.float32)
+    fmt = t.fmt or F.FORMATS["A32B32G32R32F"]
+    np_type = {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16, "f4": np.float32}[fmt.dtype]
+    arr = np.frombuffer(t.tex.read(), np_type).reshape(h, w, fmt.components).astype(np.float32)
+    if fmt.dtype == "f1":
+        arr /= np.float32(255)
+    elif fmt.dtype == "nu2":
+        arr /= np.float32(65535)
+    if fmt.components == 4 and fmt.swizzle == "RGBA":
+        return np.ascontiguousarray(arr)
+    out = np.zeros((h, w, 4), np.float32)
+    for i, ch in enumerate(fmt.swizzle):
+        if ch in "RGBA" and "RGBA".index(ch) < fmt.components:
+            out[:, :, i] = arr[:, :, "RGBA".index(ch)]
+        elif ch == "1":
+            out[:, :, i] = 1.0
+    return out
 
 
 def _error(code, message) -> FxError:
