@@ -207,8 +207,16 @@ def cmd_render(args) -> int:
                               mesh=args.mesh, input=inp, frames=args.frames)
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret), file=sys.stderr)
+            for path in (args.out, args.raw):  # the folder of an output path the user gave
+                if path and os.path.dirname(path):
+                    os.makedirs(os.path.dirname(path), exist_ok=True)
             if args.out:
-                frame.save(args.out)
+                from .runtime.images import ImageError
+                try:
+                    frame.save(args.out)
+                except ImageError as exc:
+                    print(f"fxc: error FX4010: cannot write {args.out}: {exc}", file=sys.stderr)
+                    return 1
             if args.raw:
                 import numpy as np
                 np.save(args.raw, np.asarray(frame, np.float32))

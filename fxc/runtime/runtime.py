@@ -105,6 +105,7 @@ class _Program:
         self.half_pixel = prog["_fxc_half_pixel"] if "_fxc_half_pixel" in prog else None
         self.alpha_ref = prog["_fxc_alpha_ref"] if "_fxc_alpha_ref" in prog else None
         self.vaos: dict = {}
+        self.descs: dict = {}  # texture unit -> SamplerDesc
         self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
 
     def release(self):
@@ -237,6 +238,8 @@ class Runtime:
         self._samplers: dict = {}    # (SamplerDesc, has_mips) -> moderngl Sampler
         self._fbos: dict = {}        # (color glos, depth glo) -> (moderngl Framebuffer, raw fbo)
         self._back: list[_Texture] | None = None
+        self._bound = None    # the framebuffer last bound by use()
+        self._applied = None  # the render state last applied to GL
         self._blit = None
         self._inputs: dict = {}      # id(array) -> _Texture (inputs blitted at ScriptExternal)
         self._placeholders: dict = {}
@@ -446,6 +449,8 @@ class Runtime:
     def _drop_fbos(self, glo: int) -> None:
         for key in [k for k in self._fbos if glo in k[0] or k[1] == glo]:
             fb, raw = self._fbos.pop(key)
+            if fb is self._bound:
+                self._bound = None
             fb.release()
             self.gl.delete_framebuffer(raw)
 
@@ -499,6 +504,7 @@ class Runtime:
         """Draw `src` over the bound framebuffer's viewport (no depth, no blend)."""
         prog, vao = self._blitter()
         self.ctx.enable_only(0)
+        self._applied = None
         src.tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR) if linear else (self.ctx.NEAREST, self.ctx.NEAREST)
         self.ctx.clear_samplers(0, 1)
         src.tex.use(0)
@@ -589,6 +595,13 @@ def _read_texture(t: _Texture, size) -> np.ndarray:
         elif ch == "1":
             out[:, :, i] = 1.0
     return out
+
+
+def _apply_masks(gl, rs, color_count):
+    for i in range(max(1, color_count)):
+        m = rs.color_write[i] if i < len(rs.color_write) else 15
+        gl.glColorMaski(i, m & 1, m >> 1 & 1, m >> 2 & 1, m >> 3 & 1)
+    gl.glDepthMask(1 if rs.z_write else 0)
 
 
 def _error(code, message) -> FxError:
@@ -769,6 +782,7 @@ class _Execution:
         back = rt._backbuffer()
         fb = rt._framebuffer([back[0]], back[1])
         fb.use()
+        rt._bound, rt._applied = fb, None  # whatever ran on this context before, start afresh
         RS.unmask_for_clear(rt.gl, 1)
         rt.gl.clear_color(0, rt.background)
         rt.gl.clear_depth_stencil(1.0, 0)
@@ -776,6 +790,7 @@ class _Execution:
 
     def run_technique(self, tech, default_colors, default_depth):
         self.tech = tech
+        self.passes = {p.name: p for p in tech.passes}
         self.default_colors, self.default_depth = list(default_colors), default_depth
         self.colors: list = list(default_colors) + [None] * (4 - len(default_colors))
         self.depth = default_depth
@@ -817,7 +832,7 @@ class _Execution:
             elif name == "ScriptExternal":
                 self.external()
             elif name == "Pass":
-                p = next((x for x in self.tech.passes if x.name == self.choose(c)), None)
+                p = self.passes.get(self.choose(c))
                 if p is None:
                     raise _error("FX4008", f"Script of technique '{self.tech.name}' runs pass '{c.value}', "
                                            "which does not exist")
@@ -921,7 +936,12 @@ class _Execution:
     def use_targets(self):
         colors, depth = self.bound()
         fb = self.rt._framebuffer(colors, depth)
-        fb.use()
+        if self.rt._bound is not fb:
+            fb.use()
+            self.rt._bound = fb
+            if self.rt._applied is not None:  # use() resets the write masks (only those)
+                _apply_masks(self.rt.gl, self.state, len(colors))
+                self.rt._applied = self.rt._applied[0], len(colors)
         first = colors[0] if colors else depth
         w, h = first.size
         if depth is not None and colors and (depth.size[0] < w or depth.size[1] < h):
@@ -936,6 +956,7 @@ class _Execution:
         colors, depth, _ = self.use_targets()
         gl = self.rt.gl
         RS.unmask_for_clear(gl, len(colors))
+        self.rt._applied = None
         if "color" in flags:
             for i, c in enumerate(colors):
                 gl.clear_color(i, self.clear_color)
@@ -1005,7 +1026,10 @@ class _Execution:
             return
         prog = self.rt_program(self.tech, p, self.state.alpha_variant)
         colors, depth, (w, h) = self.use_targets()
-        RS.apply_gl(ctx, rt.gl, self.state, len(colors))
+        sig = (tuple(self.state.__dict__.values()), len(colors))
+        if rt._applied != sig:  # no redundant state changes between draws
+            RS.apply_gl(ctx, rt.gl, self.state, len(colors))
+            rt._applied = sig
         self.upload(prog, w, h)
         self.bind_textures(prog, colors, depth)
         if what == "buffer":
@@ -1062,11 +1086,14 @@ class _Execution:
                 self.es.note_once(("feedback", t.name), "FX4008", f"texture '{t.name}' is sampled while it is "
                                                                  "bound as a render target (undefined in D3D too)",
                                   t.name)
-            samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
-            d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
-            desc = SS.describe(s["states"], d3d10)
-            if s.get("compare"):
-                desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
+            desc = prog.descs.get(unit)
+            if desc is None:  # sampler states are fixed per program: described once
+                samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
+                d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
+                desc = SS.describe(s["states"], d3d10)
+                if s.get("compare"):
+                    desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
+                prog.descs[unit] = desc
             has_mips = t.mips and desc.uses_mips
             if has_mips and t.dirty and t.kind == "color":
                 t.tex.build_mipmaps()
