@@ -27,7 +27,7 @@ BLEND_FACTORS = {
     "zero": 0, "one": 1, "srccolor": 0x0300, "invsrccolor": 0x0301, "srcalpha": 0x0302,
     "invsrcalpha": 0x0303, "destalpha": 0x0304, "invdestalpha": 0x0305, "destcolor": 0x0306,
     "invdestcolor": 0x0307, "srcalphasat": 0x0308, "blendfactor": 0x8001, "invblendfactor": 0x8002,
-    "srccolor2": 0x88F9, "invsrccolor2": 0x88FA,
+    "srccolor2": 0x88F9, "invsrccolor2": 0x88FA, "srcalpha2": 0x8589, "invsrcalpha2": 0x88FB,
 }
 BLEND_OPS = {"add": 0x8006, "subtract": 0x800A, "revsubtract": 0x800B, "min": 0x8007, "max": 0x8008}
 COMPARE = {"never": G.NEVER, "less": G.LESS, "equal": G.EQUAL, "lessequal": G.LEQUAL, "greater": G.GREATER,
@@ -61,6 +61,7 @@ class RenderState:
     z_write: bool = True
     z_func: str = "lessequal"
     cull: str = "ccw"            # none | cw | ccw: the winding that is culled (D3D9 meaning)
+    front_ccw: bool = False      # D3D10 FrontCounterClockwise: counter-clockwise faces are the front
     fill: str = "solid"
     blend: bool = False
     src_blend: str = "one"
@@ -125,6 +126,38 @@ def _enum(v) -> str:
     return str(v).strip().lower().replace("d3dblend_", "").replace("d3dcmp_", "")
 
 
+# D3D9 / D3D10 enumerations by number (1-based, as in d3d9types.h / d3d10.h): a state may be
+# written `CullMode = 2;` or take the value of an int parameter (`ZFunc = gZFunc;`).  D3D10's
+# blend, blend-op, comparison and stencil-op numbers are D3D9's; its fill modes are 2 and 3.
+_NUMERIC = {
+    "cull": ("none", "cw", "ccw"),
+    "fill": ("point", "wireframe", "solid"),
+    "blend": ("zero", "one", "srccolor", "invsrccolor", "srcalpha", "invsrcalpha", "destalpha", "invdestalpha",
+              "destcolor", "invdestcolor", "srcalphasat", "bothsrcalpha", "bothinvsrcalpha", "blendfactor",
+              "invblendfactor", "srccolor2", "invsrccolor2", "srcalpha2", "invsrcalpha2"),
+    "blendop": ("add", "subtract", "revsubtract", "min", "max"),
+    "cmp": ("never", "less", "equal", "lessequal", "greater", "notequal", "greaterequal", "always"),
+    "stencilop": ("keep", "zero", "replace", "incrsat", "decrsat", "invert", "incr", "decr"),
+    "cull10": ("none", "front", "back"),
+}
+
+
+def _named(v, table: str) -> str:
+    """An enumerant's name (lower case), also when given as its D3D number."""
+    if isinstance(v, (list, tuple)) and len(v) == 1:
+        v = v[0]
+    n = None
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        n = float(v)
+    elif isinstance(v, str) and v.strip().isdigit():
+        n = float(v.strip())
+    if n is not None and n.is_integer():
+        names = _NUMERIC[table]
+        if 1 <= int(n) <= len(names):
+            return names[int(n) - 1]
+    return _enum(v)
+
+
 def _color_mask(v) -> int:
     if isinstance(v, str) and not v.strip().lstrip("-").isdigit() and not v.strip().lower().startswith("0x"):
         bits = 0
@@ -151,27 +184,27 @@ def _set_d3d9(rs: RenderState, name: str, v) -> bool:
     elif n == "zwriteenable":
         rs.z_write = _bool(v)
     elif n == "zfunc":
-        rs.z_func = _enum(v)
+        rs.z_func = _named(v, "cmp")
     elif n == "cullmode":
-        rs.cull = _enum(v)
+        rs.cull = _named(v, "cull")
     elif n == "fillmode":
-        rs.fill = _enum(v)
+        rs.fill = _named(v, "fill")
     elif n == "alphablendenable":
         rs.blend = _bool(v)
     elif n == "srcblend":
-        rs.src_blend = _enum(v)
+        rs.src_blend = _named(v, "blend")
     elif n == "destblend":
-        rs.dest_blend = _enum(v)
+        rs.dest_blend = _named(v, "blend")
     elif n == "blendop":
-        rs.blend_op = _enum(v)
+        rs.blend_op = _named(v, "blendop")
     elif n == "separatealphablendenable":
         rs.separate_alpha = _bool(v)
     elif n == "srcblendalpha":
-        rs.src_blend_alpha = _enum(v)
+        rs.src_blend_alpha = _named(v, "blend")
     elif n == "destblendalpha":
-        rs.dest_blend_alpha = _enum(v)
+        rs.dest_blend_alpha = _named(v, "blend")
     elif n == "blendopalpha":
-        rs.blend_op_alpha = _enum(v)
+        rs.blend_op_alpha = _named(v, "blendop")
     elif n == "blendfactor":
         rs.blend_factor = _d3dcolor(v)
     elif n.startswith("colorwriteenable"):
@@ -182,13 +215,13 @@ def _set_d3d9(rs: RenderState, name: str, v) -> bool:
     elif n == "alphatestenable":
         rs.alpha_test = _bool(v)
     elif n == "alphafunc":
-        rs.alpha_func = _enum(v)
+        rs.alpha_func = _named(v, "cmp")
     elif n == "alpharef":
         rs.alpha_ref = max(0, min(255, _int(v)))
     elif n == "stencilenable":
         rs.stencil = _bool(v)
     elif n == "stencilfunc":
-        rs.stencil_func = _enum(v)
+        rs.stencil_func = _named(v, "cmp")
     elif n == "stencilref":
         rs.stencil_ref = _int(v)
     elif n == "stencilmask":
@@ -196,21 +229,21 @@ def _set_d3d9(rs: RenderState, name: str, v) -> bool:
     elif n == "stencilwritemask":
         rs.stencil_write_mask = _int(v) & 0xFFFFFFFF
     elif n == "stencilfail":
-        rs.stencil_fail = _enum(v)
+        rs.stencil_fail = _named(v, "stencilop")
     elif n == "stencilzfail":
-        rs.stencil_zfail = _enum(v)
+        rs.stencil_zfail = _named(v, "stencilop")
     elif n == "stencilpass":
-        rs.stencil_pass = _enum(v)
+        rs.stencil_pass = _named(v, "stencilop")
     elif n == "twosidedstencilmode":
         rs.two_sided = _bool(v)
     elif n == "ccw_stencilfunc":
-        rs.ccw_stencil_func = _enum(v)
+        rs.ccw_stencil_func = _named(v, "cmp")
     elif n == "ccw_stencilfail":
-        rs.ccw_stencil_fail = _enum(v)
+        rs.ccw_stencil_fail = _named(v, "stencilop")
     elif n == "ccw_stencilzfail":
-        rs.ccw_stencil_zfail = _enum(v)
+        rs.ccw_stencil_zfail = _named(v, "stencilop")
     elif n == "ccw_stencilpass":
-        rs.ccw_stencil_pass = _enum(v)
+        rs.ccw_stencil_pass = _named(v, "stencilop")
     else:
         return False
     return True
@@ -221,13 +254,14 @@ _D10_BLEND = {"zero": "zero", "one": "one", "src_color": "srccolor", "inv_src_co
               "src_alpha": "srcalpha", "inv_src_alpha": "invsrcalpha", "dest_alpha": "destalpha",
               "inv_dest_alpha": "invdestalpha", "dest_color": "destcolor", "inv_dest_color": "invdestcolor",
               "src_alpha_sat": "srcalphasat", "blend_factor": "blendfactor", "inv_blend_factor": "invblendfactor",
-              "src1_color": "srccolor2", "inv_src1_color": "invsrccolor2"}
+              "src1_color": "srccolor2", "inv_src1_color": "invsrccolor2",
+              "src1_alpha": "srcalpha2", "inv_src1_alpha": "invsrcalpha2"}
 _D10_CMP = {"less_equal": "lessequal", "not_equal": "notequal", "greater_equal": "greaterequal"}
 _D10_SOP = {"incr_sat": "incrsat", "decr_sat": "decrsat"}
 
 
-def _d10(v, table) -> str:
-    e = _enum(v)
+def _d10(v, table, numeric: str) -> str:
+    e = _named(v, numeric)
     return table.get(e, e)
 
 
@@ -238,7 +272,7 @@ def _set_d3d10(rs: RenderState, name: str, index, v, front_ccw: list) -> bool:
     elif n == "depthwritemask":
         rs.z_write = _enum(v) not in ("zero", "0", "false")
     elif n == "depthfunc":
-        rs.z_func = _d10(v, _D10_CMP)
+        rs.z_func = _d10(v, _D10_CMP, "cmp")
     elif n == "stencilenable":
         rs.stencil = _bool(v)
         rs.two_sided = rs.stencil  # D3D10 always has separate front/back stencil state
@@ -253,33 +287,33 @@ def _set_d3d10(rs: RenderState, name: str, index, v, front_ccw: list) -> bool:
                 "pass": "stencil_pass"}.get(what)
         if attr is None:
             return False
-        val = _d10(v, _D10_CMP) if what == "func" else _d10(v, _D10_SOP)
+        val = _d10(v, _D10_CMP, "cmp") if what == "func" else _d10(v, _D10_SOP, "stencilop")
         setattr(rs, attr if front else "ccw_" + attr, val)
     elif n == "cullmode":
-        e = _enum(v)
+        e = _named(v, "cull10")
         rs.cull = {"none": "none", "back": "ccw", "front": "cw"}.get(e, "ccw")
         front_ccw.append(("cull", rs.cull))
     elif n == "frontcounterclockwise":
         front_ccw.append(("fcc", _bool(v)))
     elif n == "fillmode":
-        rs.fill = _enum(v)
+        rs.fill = _named(v, "fill")
     elif n == "blendenable":
         if index in (None, 0):
             rs.blend = _bool(v)
     elif n == "srcblend":
-        rs.src_blend = _d10(v, _D10_BLEND)
+        rs.src_blend = _d10(v, _D10_BLEND, "blend")
     elif n == "destblend":
-        rs.dest_blend = _d10(v, _D10_BLEND)
+        rs.dest_blend = _d10(v, _D10_BLEND, "blend")
     elif n == "blendop":
-        rs.blend_op = _d10(v, {"rev_subtract": "revsubtract"})
+        rs.blend_op = _d10(v, {"rev_subtract": "revsubtract"}, "blendop")
     elif n == "srcblendalpha":
-        rs.src_blend_alpha = _d10(v, _D10_BLEND)
+        rs.src_blend_alpha = _d10(v, _D10_BLEND, "blend")
         rs.separate_alpha = True
     elif n == "destblendalpha":
-        rs.dest_blend_alpha = _d10(v, _D10_BLEND)
+        rs.dest_blend_alpha = _d10(v, _D10_BLEND, "blend")
         rs.separate_alpha = True
     elif n == "blendopalpha":
-        rs.blend_op_alpha = _d10(v, {"rev_subtract": "revsubtract"})
+        rs.blend_op_alpha = _d10(v, {"rev_subtract": "revsubtract"}, "blendop")
         rs.separate_alpha = True
     elif n == "rendertargetwritemask":
         cw = list(rs.color_write)
@@ -300,7 +334,7 @@ def _d3d10_object_defaults(rs: RenderState, kind: str) -> None:
             for op in ("fail", "zfail", "pass"):
                 setattr(rs, f"{p}stencil_{op}", "keep")
     elif kind == "rasterizerstate":
-        rs.cull, rs.fill = "ccw", "solid"
+        rs.cull, rs.fill, rs.front_ccw = "ccw", "solid", False
     elif kind == "blendstate":
         rs.blend, rs.separate_alpha = False, True
         rs.src_blend, rs.dest_blend, rs.blend_op = "one", "zero", "add"
@@ -328,6 +362,8 @@ def apply_pass_states(rs: RenderState, states, state_objects: dict, value_of) ->
                 fcc = dict(front_ccw).get("fcc")
                 if fcc:  # front faces counter-clockwise: the culled winding flips
                     rs.cull = {"cw": "ccw", "ccw": "cw"}.get(rs.cull, rs.cull)
+                if kind == "rasterizerstate":
+                    rs.front_ccw = bool(fcc)
                 if kind == "depthstencilstate" and len(args) > 1:
                     rs.stencil_ref = _int(value_of(args[1]))
                 if kind == "blendstate" and len(args) > 1 and isinstance(args[1], list):
@@ -355,9 +391,14 @@ def apply_gl(ctx, gl: "G.GL", rs: RenderState, color_count: int) -> None:
     ctx.enable_only(flags)
     if rs.z_enable:
         ctx.depth_func = MODERNGL_DEPTH_FUNC.get(rs.z_func, "<=")
+    # The image is rendered upside down, so D3D's clockwise is GL's counter-clockwise.  GL's
+    # front face is always D3D's (gl_FrontFacing = VFACE > 0 = SV_IsFrontFace, and two-sided
+    # stencil's front ops): clockwise, or counter-clockwise under D3D10 FrontCounterClockwise.
+    front_gl = "cw" if rs.front_ccw else "ccw"
+    ctx.front_face = front_gl
     if rs.cull in ("cw", "ccw"):
-        ctx.front_face = "ccw"
-        ctx.cull_face = "back" if rs.cull == "ccw" else "front"
+        culled_gl = "ccw" if rs.cull == "cw" else "cw"
+        ctx.cull_face = "front" if culled_gl == front_gl else "back"
     if rs.blend:
         src, dst = rs.src_blend, rs.dest_blend
         if src == "bothsrcalpha":

@@ -997,15 +997,17 @@ class _Execution:
         self.rt.blit(t, linear=tuple(t.size) != tuple(size))
 
     def nested(self, effect, technique):
+        """Render another effect (the scene of a post-process) into the bound targets."""
         es = self.rt._state(effect)
+        before = len(es.diags.items)
         run = _Execution(self.rt, es, {}, self.scene, self.mesh_spec, None, {}, parent=self)
         tech = run.pick_technique(technique)
         colors, depth = self.bound()
         run.run_technique(tech, colors or [None], depth)
-        self.rt._raise_errors(es, 0)
-        for d in es.diags.items:
-            if d not in self.es.diags.items:
-                self.es.diags.items.append(d)
+        self.rt._bound = self.rt._applied = None
+        new = es.diags.items[before:]
+        self.rt._raise_errors(es, before)
+        self.es.diags.items.extend(new)  # reported with the frame that drew them
 
     # -- drawing -------------------------------------------------------------------------------
     def run_pass(self, p):
