@@ -1,15 +1,16 @@
 """D3D9 / D3D10 pass states -> one GL state record, applied before each draw.
 
-Takes: a pass's `StateValue`s (fxc.effect; names canonical, enumerants lower-case, values maybe
-`{"param": name}`), the effect's D3D10 state objects, and a callback giving a parameter's
-current value.  Gives: `RenderState` (D3D9 device-state vocabulary, starting at D3D's defaults),
-`apply_pass_states` (set what a pass sets; the rest keeps its value, as on a D3D device), and
-`apply_gl` (make the GL context match before a draw).
+Takes: a pass's `StateValue`s (fxc.effect; names canonical, enumerants lower-case or as their
+D3D numbers, values maybe `{"param": name}`), the effect's D3D10 state objects, and a callback
+giving a parameter's current value.  Gives: `RenderState` (D3D9 device-state vocabulary,
+starting at D3D's defaults), `apply_pass_states` (set what a pass sets; the rest keeps its
+value, as on a D3D device), and `apply_gl` (make the GL context match before a draw).
 
 Winding: meshes are D3D-front-facing clockwise; the backend renders upside down (y negated),
 which mirrors the image, so D3D "clockwise" is GL's counter-clockwise: `CullMode = CCW` (the
 D3D default, cull counter-clockwise = back faces) is `glCullFace(GL_BACK)` with
-`glFrontFace(GL_CCW)`, and `gl_FrontFacing` is D3D's front face.
+`glFrontFace(GL_CCW)`, and `gl_FrontFacing` is D3D's front face (D3D10's
+`FrontCounterClockwise = TRUE` makes it `glFrontFace(GL_CW)`).
 
 Alpha test is emulated in the fragment shader (the runtime asks the backend for a variant);
 everything else maps to GL state.  Accepted and not executed (FX4004 once per effect): fog,
@@ -344,9 +345,13 @@ def _d3d10_object_defaults(rs: RenderState, kind: str) -> None:
 
 def apply_pass_states(rs: RenderState, states, state_objects: dict, value_of) -> RenderState:
     """`rs` updated with a pass's states (in order).  `value_of(v)` resolves `{"param": name}`
-    values to the parameter's current value."""
+    values to the parameter's current value.  A render state written `State = <name>;` (the
+    effect model reads the angle brackets as `{"texture": name}`) takes parameter `name`'s value."""
     for st in states:
-        v = value_of(st.value)
+        raw = st.value
+        if st.kind == "render" and isinstance(raw, dict) and set(raw) == {"texture"}:
+            raw = {"param": raw["texture"]}
+        v = value_of(raw)
         if st.kind == "d3d10":
             kind = st.name.lower()
             args = v if isinstance(v, list) else [v]

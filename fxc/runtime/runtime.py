@@ -194,8 +194,14 @@ def _current(method):
     def wrapper(self, *args, **kw):
         if self.ctx is None:
             raise _error("FX4001", "this Runtime has been released")
-        with self.ctx:
+        if self._entered:  # already current (a nested call): leaving must not un-current it
             return method(self, *args, **kw)
+        with self.ctx:
+            self._entered = True
+            try:
+                return method(self, *args, **kw)
+            finally:
+                self._entered = False
     return wrapper
 
 
@@ -211,6 +217,7 @@ class Runtime:
                  background=(0.0, 0.0, 0.0, 1.0)):
         import moderngl
         self._own = ctx is None
+        self._entered = False
         if ctx is None:
             try:
                 ctx = moderngl.create_standalone_context(backend="egl")
@@ -511,6 +518,21 @@ class Runtime:
         prog["src"].value = 0
         vao.render(mode=self.ctx.TRIANGLE_STRIP, vertices=4)
 
+    def input_texture(self, img: np.ndarray) -> _Texture:
+        """The ScriptExternal input, written into a texture kept per shape (no re-allocation
+        from frame to frame, no stale contents: the data is written on every render)."""
+        img = _rgba(np.asarray(img, np.float32))
+        h, w = img.shape[:2]
+        t = self._inputs.get((w, h))
+        if t is None:
+            tex = self.ctx.texture((w, h), 4, dtype="f4")
+            t = self._inputs[(w, h)] = _Texture("(input)", tex, (w, h), F.FORMATS["A32B32G32R32F"], "input")
+            if len(self._inputs) > 8:  # sizes come and go: keep the last few
+                old = next(iter(self._inputs))
+                self._inputs.pop(old).release(self.gl)
+        t.tex.write(np.ascontiguousarray(img, np.float32).tobytes())
+        return t
+
     def placeholder(self, kind: str) -> _Texture:
         t = self._placeholders.get(kind)
         if t is None:
@@ -528,16 +550,8 @@ class Runtime:
         return t
 
     def upload_image(self, img: np.ndarray, name: str, mips: bool, kind: str = "sampler2D") -> _Texture:
-        img = np.asarray(img)
-        if img.ndim == 2:
-            img = img[:, :, None]
-        h, w, c = img.shape
-        if c in (1, 2):  # grey (+alpha) as D3D's L8 / A8L8 read
-            rgb = np.repeat(img[:, :, :1], 3, axis=2)
-            a = img[:, :, 1:2] if c == 2 else np.ones((h, w, 1), img.dtype)
-            img = np.concatenate([rgb, a], axis=2)
-        elif c == 3:
-            img = np.concatenate([img, np.ones((h, w, 1), img.dtype)], axis=2)
+        img = _rgba(img)
+        h, w = img.shape[:2]
         if w > self.max_texture_size or h > self.max_texture_size:
             raise _error("FX4005", f"texture '{name}' is {w}x{h}, over GL_MAX_TEXTURE_SIZE {self.max_texture_size}")
         f = img.astype(np.float32)
@@ -561,6 +575,23 @@ class Runtime:
             tex.build_mipmaps()
         return _Texture(name, tex, size, F.FORMATS["A8R8G8B8"] if dtype == "f1" else F.FORMATS["A32B32G32R32F"],
                         "file", mips)
+
+
+def _rgba(img) -> np.ndarray:
+    """(h, w), (h, w, 1..4) -> (h, w, 4): grey (+alpha) as D3D's L8 / A8L8 read, alpha 1."""
+    img = np.asarray(img)
+    if img.ndim == 2:
+        img = img[:, :, None]
+    if img.ndim != 3 or img.shape[2] not in (1, 2, 3, 4) or img.shape[0] < 1 or img.shape[1] < 1:
+        raise _error("FX4010", f"an image must be (h, w), or (h, w, 1..4); got shape {img.shape}")
+    h, w, c = img.shape
+    if c in (1, 2):
+        rgb = np.repeat(img[:, :, :1], 3, axis=2)
+        a = img[:, :, 1:2] if c == 2 else np.ones((h, w, 1), img.dtype)
+        img = np.concatenate([rgb, a], axis=2)
+    elif c == 3:
+        img = np.concatenate([img, np.ones((h, w, 1), img.dtype)], axis=2)
+    return img
 
 
 def _cube_faces(data: np.ndarray) -> list:
@@ -632,6 +663,8 @@ class _Execution:
     def __init__(self, rt: Runtime, es: _EffectState, params, scene, mesh, input_, textures, parent=None):
         self.rt, self.es, self.effect = rt, es, es.effect
         self.scene, self.mesh_spec, self.input = scene, mesh, input_
+        self.input_tex = None
+        self.fresh: set = set()  # texture overrides uploaded during this render
         self.parent = parent
         self.values: dict[str, np.ndarray] = dict(es.defaults)
         self.overrides = {}
@@ -987,10 +1020,9 @@ class _Execution:
                 raise _error("FX4010", str(exc)) from None
         else:
             img = np.asarray(src, np.float32)
-        key = ("input", id(src) if src is not None else None, img.shape)
-        t = self.rt._inputs.get(key)
-        if t is None:
-            t = self.rt._inputs[key] = self.rt.upload_image(img, "(input)", False)
+        if self.input_tex is None:  # uploaded once per render: the caller may change the array
+            self.input_tex = self.rt.input_texture(img)
+        t = self.input_tex
         colors, _, size = self.use_targets()
         for c in colors:
             c.dirty = True
@@ -1089,13 +1121,17 @@ class _Execution:
                                                                  "bound as a render target (undefined in D3D too)",
                                   t.name)
             desc = prog.descs.get(unit)
-            if desc is None:  # sampler states are fixed per program: described once
+            if desc is None:  # constant sampler states are described once per program
                 samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
                 d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
-                desc = SS.describe(s["states"], d3d10)
+                dynamic = any(isinstance(st["value"], dict) and "param" in st["value"] for st in s["states"])
+                states = [{**st, "value": self.value_of(st["value"])} for st in s["states"]] if dynamic \
+                    else s["states"]
+                desc = SS.describe(states, d3d10)
                 if s.get("compare"):
                     desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
-                prog.descs[unit] = desc
+                if not dynamic:  # states from parameters follow the parameter's value
+                    prog.descs[unit] = desc
             has_mips = t.mips and desc.uses_mips
             if has_mips and t.dirty and t.kind == "color":
                 t.tex.build_mipmaps()
@@ -1121,9 +1157,9 @@ class _Execution:
         if tx is not None and tx.render_target:
             return self.target(name, tx.render_target)
         over = self.overrides.get(name)
-        key = ("override", name, id(over)) if over is not None else None
-        if t is not None and getattr(t, "key", None) == key:
-            return t
+        key = "override" if over is not None else "file"
+        if t is not None and getattr(t, "key", None) == key and (over is None or name in self.fresh):
+            return t  # a file stays; an override is uploaded again once per render
         if t is not None:
             t.release(rt.gl)
             es.textures.pop(name)
@@ -1153,6 +1189,8 @@ class _Execution:
         t = rt.upload_image(img, name, mips, kind)
         t.key = key
         es.textures[name] = t
+        if over is not None:
+            self.fresh.add(name)
         return t
 
     def _load(self, v, name):

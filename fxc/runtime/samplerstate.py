@@ -9,7 +9,9 @@ Defaults: D3D9 sampler registers start at AddressU/V/W = Wrap, Min/Mag = Point, 
 None; D3D10 sampler objects at MIN_MAG_MIP_LINEAR and Clamp.  Anisotropic is linear with GL's
 max anisotropy (`MaxAnisotropy`, default 1 in D3D9 / 16 in D3D10).  MipFilter on a texture
 without mips samples level 0 (GL would call the texture incomplete and return black).
-`MaxMipLevel` (D3D9: the most detailed level used) maps to GL's minimum LOD.
+`MaxMipLevel` (D3D9: the most detailed level used) maps to GL's minimum LOD.  Enumerants may
+be names or their D3D numbers (`MinFilter = 2;` is Linear); a value that is neither (a
+parameter reference such as `MagFilter = gFilter;`) leaves that state at its default.
 """
 from __future__ import annotations
 
@@ -63,6 +65,37 @@ def _border(v) -> tuple:
     return ((n >> 16 & 255) / 255.0, (n >> 8 & 255) / 255.0, (n & 255) / 255.0, (n >> 24 & 255) / 255.0)
 
 
+# D3D numbers of the enumerants (d3d9types.h D3DTEXTUREFILTERTYPE / D3DTEXTUREADDRESS,
+# d3d10.h D3D10_TEXTURE_ADDRESS_MODE / D3D10_COMPARISON_FUNC): `MinFilter = 2;` is Linear
+_FILTER_NUM = {0: "none", 1: "point", 2: "linear", 3: "anisotropic", 6: "pyramidalquad", 7: "gaussianquad",
+               8: "convolutionmono"}
+_ADDRESS_NUM = {1: "wrap", 2: "mirror", 3: "clamp", 4: "border", 5: "mirroronce"}
+_COMPARE_NUM = {1: "never", 2: "less", 3: "equal", 4: "less_equal", 5: "greater", 6: "not_equal",
+                7: "greater_equal", 8: "always"}
+
+
+def _enumerant(v, numbers: dict) -> str | None:
+    """A state's enumerant in lower case (from its name or its D3D number), None when the value
+    is none of these (a parameter reference, which keeps the state at its default)."""
+    if isinstance(v, (list, tuple)) and len(v) == 1:
+        v = v[0]
+    if isinstance(v, str):
+        t = v.strip().lower()
+        return numbers.get(int(t)) if t.isdigit() else t
+    if isinstance(v, (int, float)) and not isinstance(v, bool) and float(v).is_integer():
+        return numbers.get(int(v))
+    return None
+
+
+def _d3d10_filter_number(n: int) -> tuple[str, str, str]:
+    """D3D10_FILTER as a number: bit 0 mip linear, bit 2 mag linear, bit 4 min linear, 0x55
+    anisotropic, 0x80 comparison."""
+    if n & 0x40:
+        return "anisotropic", "anisotropic", "linear"
+    lin = lambda bit: "linear" if n & bit else "point"  # noqa: E731
+    return lin(0x10), lin(0x4), lin(0x1)
+
+
 def _d3d10_filter(name: str) -> tuple[str, str, str]:
     n = name.lower().replace("comparison_", "")
     if "anisotropic" in n:
@@ -95,17 +128,24 @@ def describe(states, d3d10: bool = False) -> SamplerDesc:
     for st in states:
         name = st["name"].lower() if isinstance(st, dict) else st.name.lower()
         v = st["value"] if isinstance(st, dict) else st.value
-        e = str(v).lower() if isinstance(v, str) else v
-        if name == "minfilter":
-            mn = e
-        elif name == "magfilter":
-            mg = e
-        elif name == "mipfilter":
-            mp = e
-        elif name == "filter" and isinstance(e, str):
-            mn, mg, mp = _d3d10_filter(e)
+        if name in ("minfilter", "magfilter", "mipfilter"):
+            e = _enumerant(v, _FILTER_NUM)
+            if e is not None:
+                if name == "minfilter":
+                    mn = e
+                elif name == "magfilter":
+                    mg = e
+                else:
+                    mp = e
+        elif name == "filter":
+            if isinstance(v, str) and not v.strip().isdigit():
+                mn, mg, mp = _d3d10_filter(v)
+            elif isinstance(v, (int, float, str)) and not isinstance(v, bool) and float(v).is_integer():
+                mn, mg, mp = _d3d10_filter_number(int(float(v)))
         elif name in ("addressu", "addressv", "addressw"):
-            addr["uvw".index(name[-1])] = e if isinstance(e, str) else "wrap"
+            e = _enumerant(v, _ADDRESS_NUM)
+            if e is not None:
+                addr["uvw".index(name[-1])] = e
         elif name == "bordercolor":
             border = _border(v)
         elif name == "maxanisotropy":
@@ -118,8 +158,8 @@ def describe(states, d3d10: bool = False) -> SamplerDesc:
             min_lod = _num(v, -1000.0)
         elif name == "maxlod":
             max_lod = _num(v, 1000.0)
-        elif name == "comparisonfunc" and isinstance(e, str):
-            cmp = e
+        elif name == "comparisonfunc":
+            cmp = _enumerant(v, _COMPARE_NUM) or cmp
     norm = {"none": "point", "gaussianquad": "linear", "pyramidalquad": "linear", "convolutionmono": "linear"}
     mn, mg = norm.get(mn, mn), norm.get(mg, mg)
     if mp not in ("none", "point", "linear"):
