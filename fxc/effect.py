@@ -632,9 +632,13 @@ class EffectBuilder:
             for p in t.passes:
                 where = f"{t.name}/{p.name}"
                 names = set(_script_refs(p.script))
-                for ep in p.shaders.values():
-                    _, globs = ep.symbol.reachable()
+                # the same reach as code generation: statics' initializers count (a parameter
+                # read only by `static float2 off = 0.5 / ViewportPixelSize;` is used)
+                from . import dce
+                reach = dce.compute(self.p, {st: ep for st, ep in p.shaders.items() if ep.symbol is not None})
+                for globs in reach.globals.values():
                     names |= {g.name for g in globs}
+                for ep in p.shaders.values():
                     for b in ep.bound_args:
                         if isinstance(b.value, dict):
                             names |= set(v for v in b.value.values() if isinstance(v, str))
