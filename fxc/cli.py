@@ -79,6 +79,17 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
     r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
     _common(r)
+    g = sub.add_parser("gallery", help="render every technique of every shipped effect into a folder "
+                                       "(PNGs, contact_sheet.png, index.html)")
+    g.add_argument("-o", "--out", default="gallery", metavar="DIR", help="output folder (default gallery/)")
+    g.add_argument("--size", default="256x256", metavar="WxH", help="image size (default 256x256)")
+    g.add_argument("--only", action="append", default=[], metavar="EFFECT[:TECHNIQUE]",
+                   help="only this effect (file name, .fx optional) or technique (repeatable)")
+    g.add_argument("--frames", type=int, default=3, metavar="N",
+                   help="frames per render; the median frame time is shown (default 3)")
+    g.add_argument("--effects", default=None, metavar="DIR",
+                   help="folder of .fx files (default: the shipped effects/)")
+    g.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
     return ap
 
 
@@ -236,6 +247,18 @@ def cmd_render(args) -> int:
     return 0
 
 
+def cmd_gallery(args) -> int:
+    size = _parse_size(args.size)
+    if size is None or min(size) < 1:
+        print(f"fxc gallery: bad --size '{args.size}' (expected WxH, e.g. 256x256)", file=sys.stderr)
+        return 2
+    if args.frames < 1:
+        print(f"fxc gallery: --frames must be at least 1 (got {args.frames})", file=sys.stderr)
+        return 2
+    from .gallery import run_gallery
+    return run_gallery(args.out, size, args.only, args.frames, args.effects, caret=not args.no_caret)
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = _normalise_fxc_spellings(list(sys.argv[1:] if argv is None else argv))
     ap = build_parser()
@@ -245,7 +268,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return {"check": cmd_check, "info": cmd_info, "compile": cmd_compile,
-                "render": cmd_render}[args.command](args)
+                "render": cmd_render, "gallery": cmd_gallery}[args.command](args)
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:

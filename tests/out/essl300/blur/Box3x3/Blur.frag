@@ -1,0 +1,39 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DArray;
+precision highp sampler2DShadow;
+precision highp samplerCubeShadow;
+precision highp sampler2DArrayShadow;
+
+uniform vec2 ViewportPixelSize;
+uniform sampler2D SceneSamplerPoint;
+vec2 Texel;
+
+in vec2 _fxc_v_TEXCOORD0;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 Box3x3PS(vec2 UV)
+{
+    vec4 sum = vec4(0);
+    for (int j = (-1); (j <= 1); j++)
+    {
+        for (int i = (-1); (i <= 1); i++)
+        {
+            sum += texture(SceneSamplerPoint, (UV + (Texel * vec2(i, j))));
+        }
+    }
+    return (sum / 9.0);
+}
+
+void main()
+{
+    Texel = (1.0 / ViewportPixelSize);
+    vec2 _fxc_p0;
+    _fxc_p0 = _fxc_v_TEXCOORD0;
+    vec4 _fxc_r = Box3x3PS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

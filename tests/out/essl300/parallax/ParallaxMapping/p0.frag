@@ -1,0 +1,73 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DArray;
+precision highp sampler2DShadow;
+precision highp samplerCubeShadow;
+precision highp sampler2DArrayShadow;
+
+struct v2f
+{
+    vec4 hposition;
+    vec2 uv;
+    vec3 eyeVec;
+    vec3 lightVec;
+};
+
+uniform vec3 ambientLightColor;
+uniform vec3 lightColor;
+uniform float materialKd;
+uniform float materialKs;
+uniform float materialShininess;
+uniform float HeightScale;
+uniform float HeightBias;
+uniform sampler2D colorMap;
+uniform sampler2D normalMap;
+uniform sampler2D heightMap;
+
+in vec2 _fxc_v_TEXCOORD0;
+in vec3 _fxc_v_TEXCOORD1;
+in vec3 _fxc_v_TEXCOORD2;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec3 phongShading(vec3 n, vec3 l, vec3 v, vec3 color);
+vec3 normalMapShading(vec2 uv, vec3 l, vec3 v);
+
+vec3 phongShading(vec3 n, vec3 l, vec3 v, vec3 color)
+{
+    vec3 r = reflect((-l), n);
+    float diff = clamp(dot(n, l), 0.0, 1.0);
+    float spec = pow(clamp(dot(v, r), 0.0, 1.0), materialShininess);
+    return (((spec * materialKs) * lightColor) + (color * (ambientLightColor + ((diff * materialKd) * lightColor))));
+}
+
+vec3 normalMapShading(vec2 uv, vec3 l, vec3 v)
+{
+    vec3 color = texture(colorMap, uv).xyz;
+    vec3 n = normalize(((texture(normalMap, uv).xyz * 2.0) - 1.0));
+    return phongShading(n, l, v, color);
+}
+
+vec4 ParallaxPS(v2f IN)
+{
+    vec3 V = (-normalize(IN.eyeVec));
+    vec3 l = normalize(IN.lightVec);
+    vec2 drift = (V.xy / max(V.z, 0.1));
+    float h = texture(heightMap, IN.uv).x;
+    vec2 uv = (IN.uv + (((h * HeightScale) + HeightBias) * drift));
+    return vec4(normalMapShading(uv, l, V), 1.0);
+}
+
+void main()
+{
+    v2f _fxc_p0;
+    _fxc_p0 = v2f(vec4(0.0, 0.0, 0.0, 0.0), vec2(0.0, 0.0), vec3(0.0, 0.0, 0.0), vec3(0.0, 0.0, 0.0));
+    _fxc_p0.uv = _fxc_v_TEXCOORD0;
+    _fxc_p0.eyeVec = _fxc_v_TEXCOORD1;
+    _fxc_p0.lightVec = _fxc_v_TEXCOORD2;
+    vec4 _fxc_r = ParallaxPS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

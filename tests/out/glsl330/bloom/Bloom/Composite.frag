@@ -1,0 +1,24 @@
+#version 330 core
+
+uniform float SceneWeight;
+uniform float BloomWeight;
+uniform sampler2D SceneSamplerPoint;
+uniform sampler2D BlurSampler;
+
+in vec2 _fxc_v_TEXCOORD0;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 CompositePS(vec2 UV)
+{
+    vec4 scene = texture(SceneSamplerPoint, UV);
+    vec3 bloom = texture(BlurSampler, UV).xyz;
+    return vec4(((SceneWeight * scene.xyz) + (BloomWeight * bloom)), scene.w);
+}
+
+void main()
+{
+    vec2 _fxc_p0;
+    _fxc_p0 = _fxc_v_TEXCOORD0;
+    vec4 _fxc_r = CompositePS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

@@ -1,0 +1,24 @@
+#version 450 core
+
+layout(location = 0) uniform vec2 ViewportPixelSize;
+layout(binding = 0) uniform sampler2D BlurSamplerPoint;
+vec2 Texel;
+
+layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec4 Blur3PS(vec2 UV)
+{
+    const vec2 Dir = vec2(1.0, 0.0);
+    vec2 d = (Dir * Texel);
+    return (((texture(BlurSamplerPoint, (UV - d)) + (2.0 * texture(BlurSamplerPoint, UV))) + texture(BlurSamplerPoint, (UV + d))) / 4.0);
+}
+
+void main()
+{
+    Texel = (1.0 / ViewportPixelSize);
+    vec2 _fxc_p0;
+    _fxc_p0 = _fxc_v_TEXCOORD0;
+    vec4 _fxc_r = Blur3PS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

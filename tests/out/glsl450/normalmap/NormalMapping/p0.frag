@@ -1,0 +1,53 @@
+#version 450 core
+
+struct v2f
+{
+    vec4 hposition;
+    vec2 uv;
+    vec3 eyeVec;
+    vec3 lightVec;
+};
+
+layout(location = 1) uniform vec3 ambientLightColor;
+layout(location = 2) uniform vec3 lightColor;
+layout(location = 7) uniform float materialKd;
+layout(location = 8) uniform float materialKs;
+layout(location = 9) uniform float materialShininess;
+layout(binding = 0) uniform sampler2D colorMap;
+layout(binding = 1) uniform sampler2D normalMap;
+
+layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
+layout(location = 1) in vec3 _fxc_v_TEXCOORD1;
+layout(location = 2) in vec3 _fxc_v_TEXCOORD2;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+vec3 phongShading(vec3 n, vec3 l, vec3 v, vec3 color);
+
+vec3 phongShading(vec3 n, vec3 l, vec3 v, vec3 color)
+{
+    vec3 r = reflect((-l), n);
+    float diff = clamp(dot(n, l), 0.0, 1.0);
+    float spec = pow(clamp(dot(v, r), 0.0, 1.0), materialShininess);
+    return (((spec * materialKs) * lightColor) + (color * (ambientLightColor + ((diff * materialKd) * lightColor))));
+}
+
+vec4 NormalMappingPS(v2f IN)
+{
+    vec3 v = normalize(IN.eyeVec);
+    vec3 l = normalize(IN.lightVec);
+    vec3 color = texture(colorMap, IN.uv).xyz;
+    vec3 n = ((texture(normalMap, IN.uv).xyz * 2.0) - 1.0);
+    n = normalize(n);
+    return vec4(phongShading(n, l, (-v), color), 1.0);
+}
+
+void main()
+{
+    v2f _fxc_p0;
+    _fxc_p0 = v2f(vec4(0.0, 0.0, 0.0, 0.0), vec2(0.0, 0.0), vec3(0.0, 0.0, 0.0), vec3(0.0, 0.0, 0.0));
+    _fxc_p0.uv = _fxc_v_TEXCOORD0;
+    _fxc_p0.eyeVec = _fxc_v_TEXCOORD1;
+    _fxc_p0.lightVec = _fxc_v_TEXCOORD2;
+    vec4 _fxc_r = NormalMappingPS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

@@ -1,0 +1,38 @@
+#version 450 core
+
+struct vertexOutput
+{
+    vec4 hposition;
+    vec2 UV;
+};
+
+layout(location = 0) uniform float freq;
+
+layout(location = 0) in vec2 _fxc_v_TEXCOORD0;
+layout(location = 0) out vec4 _fxc_o_COLOR0;
+
+float SquareWaveIntegral(float t);
+
+float SquareWaveIntegral(float t)
+{
+    return ((0.5 * floor(t)) + min(fract(t), 0.5));
+}
+
+vec4 SquareWaveFilteredPS(vertexOutput IN)
+{
+    float x = (IN.UV.x * freq);
+    float w = fwidth(x);
+    float c = fract(x);
+    float box = ((SquareWaveIntegral((c + (0.5 * w))) - SquareWaveIntegral((c - (0.5 * w)))) / max(w, 0.0001));
+    float r = ((w > 0.0001) ? box : step(c, 0.5));
+    return vec4(vec3(r), 1);
+}
+
+void main()
+{
+    vertexOutput _fxc_p0;
+    _fxc_p0 = vertexOutput(vec4(0.0, 0.0, 0.0, 0.0), vec2(0.0, 0.0));
+    _fxc_p0.UV = _fxc_v_TEXCOORD0;
+    vec4 _fxc_r = SquareWaveFilteredPS(_fxc_p0);
+    _fxc_o_COLOR0 = _fxc_r;
+}

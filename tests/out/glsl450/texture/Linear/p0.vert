@@ -1,0 +1,41 @@
+#version 450 core
+
+struct vertex2fragment
+{
+    vec4 hposition;
+    vec2 UV;
+};
+
+struct a2v
+{
+    vec4 position;
+    vec2 UV;
+};
+
+layout(location = 0) uniform mat4 matWVP;
+layout(location = 1) uniform vec2 _fxc_half_pixel;
+
+layout(location = 0) in vec4 _fxc_a_POSITION0;
+layout(location = 2) in vec2 _fxc_a_TEXCOORD0;
+layout(location = 0) out vec2 _fxc_v_TEXCOORD0;
+
+vertex2fragment TextureVS(a2v IN)
+{
+    vertex2fragment OUT;
+    OUT.hposition = (matWVP * IN.position);
+    OUT.UV = IN.UV;
+    return OUT;
+}
+
+void main()
+{
+    a2v _fxc_p0;
+    _fxc_p0 = a2v(vec4(0.0, 0.0, 0.0, 0.0), vec2(0.0, 0.0));
+    _fxc_p0.position = _fxc_a_POSITION0;
+    _fxc_p0.UV = _fxc_a_TEXCOORD0;
+    vertex2fragment _fxc_r = TextureVS(_fxc_p0);
+    gl_Position = _fxc_r.hposition;
+    _fxc_v_TEXCOORD0 = _fxc_r.UV;
+    gl_Position.y = -gl_Position.y;
+    gl_Position.xy += _fxc_half_pixel * gl_Position.w;
+}
