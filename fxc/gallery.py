@@ -112,9 +112,13 @@ def file_name(job: Job) -> str:
 
 
 def default_effects_dir() -> str:
-    """The repository's effects/ folder next to the package, else ./effects."""
-    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "effects")
-    return here if os.path.isdir(here) else os.path.join(os.getcwd(), "effects")
+    """The checkout's effects/ folder next to the package, else the copy installed inside the
+    package (`fxc/effects`, from the wheel), else ./effects."""
+    pkg = os.path.dirname(os.path.abspath(__file__))
+    for here in (os.path.join(os.path.dirname(pkg), "effects"), os.path.join(pkg, "effects")):
+        if os.path.isfile(os.path.join(here, "phong.fx")):
+            return here
+    return os.path.join(os.getcwd(), "effects")
 
 
 def is_post_process(effect) -> bool:

@@ -19,6 +19,11 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     with zipfile.ZipFile(whl) as z:
         assert z.read("fxc/grammar/fx.lark") == (ROOT / "grammar" / "fx.lark").read_bytes()
         assert z.read("fxc/syntax/fx_lark.tables") == (ROOT / "fxc" / "syntax" / "fx_lark.tables").read_bytes()
+        names = set(z.namelist())
+        # the shipped effects, their include and generated media travel too (fxc gallery's default)
+        for f in (ROOT / "effects").rglob("*"):
+            if f.is_file() and f.suffix in (".fx", ".fxh", ".png"):
+                assert "fxc/effects/" + f.relative_to(ROOT / "effects").as_posix() in names, f
         z.extractall(site)
     # run from elsewhere with only the unpacked wheel on the path: the checkout's grammar/ is
     # not reachable, so the package data must be what loads
@@ -26,6 +31,8 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     env["PYTHONPATH"] = str(site)
     code = ("import fxc.syntax.parser as p, pathlib; assert 'site' in p.__file__; "
             "tu, d = p.parse_text('float4 f() : COLOR { return 1; }'); assert not d.has_errors; "
-            "assert p._load_tables(None) is not None; print('ok')")
+            "assert p._load_tables(None) is not None; "
+            "import fxc.gallery as g; d = g.default_effects_dir(); assert 'site' in d, d; "
+            "import fxc; e = fxc.load(d + '/bump.fx'); print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, env=env)
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr[-3000:]
