@@ -125,6 +125,8 @@ class _EffectState:
         self.textures: dict[str, _Texture] = {}
         self.defaults: dict[str, np.ndarray] = {}
         self.noted: set = set()
+        self.dynamic_states: dict = {}  # id(pass) -> its states read parameters
+        self.state_cache: dict = {}     # (id(pass), state before) -> state after
         self.dir = os.path.dirname(os.path.abspath(effect.path)) if getattr(effect, "path", None) else os.getcwd()
         for p in effect.parameters:
             v = _numeric_default(p)
@@ -628,6 +630,37 @@ def _read_texture(t: _Texture, size) -> np.ndarray:
     return out
 
 
+def _state_key(rs) -> tuple:
+    return tuple(v for k, v in rs.__dict__.items() if k != "ignored")
+
+
+def _param_dependent(p, effect) -> bool:
+    """Whether a pass's states read a parameter (directly or through a D3D10 state object)."""
+    def refs(v):
+        if isinstance(v, dict):
+            return "param" in v or ("texture" in v and effect.parameter(v["texture"]) is not None
+                                    and not any(t.name == v["texture"] for t in effect.textures)) or \
+                any(refs(x) for x in v.values() if isinstance(x, (dict, list)))
+        if isinstance(v, list):
+            return any(refs(x) for x in v)
+        return False
+    for st in p.states:
+        if refs(st.value):
+            return True
+        for so in _state_objects_of(st.value):
+            if any(refs(sv.value) for sv in effect.state_objects.get(so, [])):
+                return True
+    return False
+
+
+def _state_objects_of(v):
+    if isinstance(v, dict) and "state_object" in v:
+        yield v["state_object"]
+    elif isinstance(v, list):
+        for x in v:
+            yield from _state_objects_of(x)
+
+
 def _apply_masks(gl, rs, color_count):
     for i in range(max(1, color_count)):
         m = rs.color_write[i] if i < len(rs.color_write) else 15
@@ -664,6 +697,7 @@ class _Execution:
         self.rt, self.es, self.effect = rt, es, es.effect
         self.scene, self.mesh_spec, self.input = scene, mesh, input_
         self.input_tex = None
+        self._quad = None
         self.fresh: set = set()  # texture overrides uploaded during this render
         self.parent = parent
         self.values: dict[str, np.ndarray] = dict(es.defaults)
@@ -1043,9 +1077,21 @@ class _Execution:
 
     # -- drawing -------------------------------------------------------------------------------
     def run_pass(self, p):
-        if self.rt.state_scope == "pass":
-            self.state = RS.RenderState()
-        RS.apply_pass_states(self.state, p.states, self.effect.state_objects, self.value_of)
+        base = RS.RenderState() if self.rt.state_scope == "pass" else self.state
+        # a pass's states applied to a given state give the same state every frame (unless a
+        # value comes from a parameter): cached, and states are never changed in place
+        dynamic = self.es.dynamic_states.get(id(p))
+        if dynamic is None:
+            dynamic = self.es.dynamic_states[id(p)] = _param_dependent(p, self.effect)
+        key = None if dynamic else (id(p), _state_key(base))
+        new = self.es.state_cache.get(key) if key is not None else None
+        if new is None:
+            new = RS.apply_pass_states(base.copy(), p.states, self.effect.state_objects, self.value_of)
+            if key is not None:
+                if len(self.es.state_cache) > 4096:
+                    self.es.state_cache.clear()
+                self.es.state_cache[key] = new
+        self.state = new
         if p.script:
             self.run_script(p.script, "pass", p)
         else:
@@ -1060,14 +1106,16 @@ class _Execution:
             return
         prog = self.rt_program(self.tech, p, self.state.alpha_variant)
         colors, depth, (w, h) = self.use_targets()
-        sig = (tuple(self.state.__dict__.values()), len(colors))
+        sig = (_state_key(self.state), len(colors))
         if rt._applied != sig:  # no redundant state changes between draws
             RS.apply_gl(ctx, rt.gl, self.state, len(colors))
             rt._applied = sig
         self.upload(prog, w, h)
         self.bind_textures(prog, colors, depth)
         if what == "buffer":
-            key, entry = rt._mesh("quad", None)
+            if self._quad is None:
+                self._quad = rt._mesh("quad", None)
+            key, entry = self._quad
         else:
             key, entry = rt._mesh(self.mesh_spec, self.es.dir)
         vao = prog.vaos.get(key)
