@@ -35,7 +35,8 @@ from ..diagnostics import Diagnostics
 from ..intrinsics import Resolution
 from ..syntax import ast as A
 
-TARGETS = ("glsl330", "glsl450", "essl300")
+TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")
+_T450 = ("glsl450", "glsl450vk")  # GLSL 4.50 features (textureGather, textureQueryLevels, explicit locations)
 
 # Fixed vertex attribute locations by semantic (the runtime uploads meshes by this table).
 ATTRIBUTE_LOCATIONS = {("POSITION", 0): 0, ("NORMAL", 0): 1, **{("TEXCOORD", i): 2 + i for i in range(8)},
@@ -578,7 +579,7 @@ class StageGen:
                   "reversebits": "bitfieldReverse"}
         if name in ("ddx_coarse", "ddy_coarse", "ddx_fine", "ddy_fine"):
             base = "dFdx" if name.startswith("ddx") else "dFdy"
-            if self.target == "glsl450":
+            if self.target in _T450:
                 base += "Coarse" if name.endswith("coarse") else "Fine"
             return f"{base}({a0})"
         if name in ("abs", "min", "max", "clamp") and ret.kind == T.BOOL:
@@ -788,7 +789,7 @@ class StageGen:
             comps = "xzw" if dim == "1DArray" else "xyzw"
             for i, (a, p) in enumerate(outs):
                 if p.name == "numberOfLevels":
-                    if self.target == "glsl450":
+                    if self.target in _T450:
                         v = f"textureQueryLevels({cs})"
                     else:  # no textureQueryLevels before GLSL 4.30 / in ES 3.00: the runtime sets it
                         v = f"_fxc_levels{cs[4:]}"
@@ -833,7 +834,7 @@ class StageGen:
         if comp is None:
             raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
         args = [self.cexpr(a, p.type) for a, p in rest]
-        if self.target == "glsl450":
+        if self.target in _T450:
             if dim not in ("2D", "2DArray", "CUBE", "CUBEArray"):
                 raise BackendError("FX3001", f"'{m}' on a {dim} texture is not supported", e.span)
             cs = self.pg.combined_sampler(tex, samp, self)
@@ -1318,7 +1319,7 @@ class PassGen:
             q.append("centroid")
         if t.kind == T.BOOL:
             t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
-        lay = f"layout(location = {loc}) " if self.target == "glsl450" else ""
+        lay = f"layout(location = {loc}) " if self.target in _T450 else ""
         return f"{lay}{' '.join(q + [direction])} {g.tname(t)} _fxc_v_{leaf.key};"
 
     def stage_source(self, stage, ep, ins, outs):
@@ -1348,7 +1349,8 @@ class PassGen:
                 continue  # SM4 sampler states live on in the combined samplers
             lists[kind].append(sym)
         lines = [self.version(), ""]
-        structs = self.structs_for(stage, ep, uni + statics)
+        vk = self.target == "glsl450vk"
+        structs = self.structs_for(stage, ep, uni + statics + (self.block_syms if vk else []))
         for st in structs:
             lines.append(f"struct {ident(st.sname)}")
             lines.append("{")
@@ -1356,8 +1358,22 @@ class PassGen:
                 lines.append(f"    {g.decl(f.type, ident(f.name))};")
             lines.append("};")
             lines.append("")
-        for sym in uni:
-            lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(sym.type, self.global_name(sym))};")
+        if vk:
+            # Vulkan has no free uniforms: every non-opaque uniform of the pass lives in one std140
+            # block at set 0, binding 0, declared alike in both stages (the same offsets)
+            members = [g.decl(sym.type, self.global_name(sym)) for sym in self.block_syms]
+            if _sm3(self.vs.profile):
+                members.append("vec2 _fxc_half_pixel")
+            if self.alpha_test_op() is not None:
+                members.append("float _fxc_alpha_ref")
+            if members:
+                lines.append("layout(std140, set = 0, binding = 0) uniform _fxc_Globals")
+                lines.append("{")
+                lines += [f"    {m};" for m in members]
+                lines.append("};")
+        else:
+            for sym in uni:
+                lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(sym.type, self.global_name(sym))};")
         for sym in samplers:
             name = self.global_name(sym)
             lines.append(f"{self.binding_layout(name)}uniform {self.sampler_type(sym)} {name};")
@@ -1386,9 +1402,9 @@ class PassGen:
             lines.append(decl)
             if init is not None:
                 static_init.append(init)
-        if stage == "vertex" and _sm3(ep.profile):
+        if stage == "vertex" and _sm3(ep.profile) and not vk:
             lines.append(f"{self.uniform_layout(None)}uniform vec2 _fxc_half_pixel;")
-        if stage == "pixel" and self.alpha_test_op() is not None:
+        if stage == "pixel" and self.alpha_test_op() is not None and not vk:
             loc = f"layout(location = {self.uniform_locs[None] + 1}) " if self.target == "glsl450" else ""
             lines.append(f"{loc}uniform float _fxc_alpha_ref;")
         if uni or samplers or g.combined or statics or g.static_locals:
@@ -1485,6 +1501,7 @@ class PassGen:
                     sym in used and sym.storage != "static" and isinstance(base, T.StructType):
                 syms.append(sym)
         nxt = 0
+        self.block_syms = sorted(syms, key=self.global_name)  # glsl450vk: the uniform block's members
         for sym in sorted(syms, key=self.global_name):
             self.uniform_locs[sym.name] = nxt
             nxt += self.loc_count(sym.type)
@@ -1503,10 +1520,13 @@ class PassGen:
         return f"layout(location = {self.uniform_locs[sym.name if sym is not None else None]}) "
 
     def binding_layout(self, glsl_name) -> str:
+        if self.target == "glsl450vk":
+            return f"layout(set = 0, binding = \x00{glsl_name}\x00) "
         return f"layout(binding = \x00{glsl_name}\x00) " if self.target == "glsl450" else ""
 
     def fill_bindings(self, srcs, names):
-        units = {n: i for i, n in enumerate(sorted(set(names)))}
+        first = 1 if self.target == "glsl450vk" else 0  # vk: binding 0 is the uniform block
+        units = {n: i + first for i, n in enumerate(sorted(set(names)))}
         return [re.sub("\x00([^\x00]*)\x00", lambda m: str(units[m.group(1)]), src) for src in srcs]
 
     def uniform_refl(self, g, s):
@@ -1566,6 +1586,9 @@ class PassGen:
                 dst = args[i] + _path(leaf.path)
                 if stage == "vertex":
                     src = _vs_builtin_in(leaf)
+                    if src is not None and self.target == "glsl450vk":  # Vulkan GLSL spellings
+                        src = ({"gl_VertexID": "gl_VertexIndex", "gl_InstanceID": "gl_InstanceIndex"}
+                               .get(src[0], src[0]), src[1])
                     if src is None:
                         key = (leaf.sem, leaf.index)
                         if key not in attr_seen:
@@ -1657,6 +1680,46 @@ class PassGen:
                 body.append("    gl_Position.xy += _fxc_half_pixel * gl_Position.w;")
         decls = sorted(set(decls), key=decls.index)
         return body, decls, refl
+
+
+def _std140(t, pg) -> tuple[int, int]:
+    """(size, alignment) in bytes of a GLSL-emitted HLSL type under std140."""
+    t = norm(t)
+    if isinstance(t, T.Array):
+        size, align = _std140(t.elem, pg)
+        stride = -(-size // 16) * 16
+        return stride * (t.length or 0), 16
+    if isinstance(t, T.StructType):
+        off, align = 0, 16
+        for f in pg.kept_fields(t):
+            fs, fa = _std140(f.type, pg)
+            off = -(-off // fa) * fa + fs
+            align = max(align, fa)
+        return -(-off // align) * align, align
+    if isinstance(t, T.Matrix):  # HLSL RxC is GLSL matRxC: R columns of vecC, 16-byte stride
+        r, _ = T.dims(t)
+        return 16 * r, 16
+    if isinstance(t, T.Vector):
+        n = t.size
+        return 4 * n, 8 if n == 2 else 16
+    return 4, 4
+
+
+def _block_layout(pg) -> dict:
+    """glsl450vk's uniform block: each member's std140 offset (what spirv-dis shows)."""
+    members, off = [], 0
+    entries = [(sym.name, pg.global_name(sym), sym.type) for sym in pg.block_syms]
+    if _sm3(pg.vs.profile):
+        entries.append((None, "_fxc_half_pixel", T.Vector(T.FLOAT, 2)))
+    if pg.alpha_test_op() is not None:
+        entries.append((None, "_fxc_alpha_ref", T.FLOAT_T))
+    for name, gname, t in entries:
+        size, align = _std140(t, pg)
+        off = -(-off // align) * align
+        members.append({"name": name, "glsl_name": gname, "offset": off, "size": size})
+        off += size
+    return {"name": "_fxc_Globals", "set": 0, "binding": 0, "layout": "std140",
+            "size": -(-off // 16) * 16, "members": members}
 
 
 def _ckey(k):
@@ -1762,7 +1825,8 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
     samplers.sort(key=lambda s: s["glsl_name"])
     for unit, s in enumerate(samplers):
         s["unit"] = unit
-        s["binding"] = unit if target == "glsl450" else None  # 330: the runtime sets the uniform to `unit`
+        s["binding"] = unit if target == "glsl450" else unit + 1 if target == "glsl450vk" else None
+        # 330 / ES: the runtime sets the sampler uniform to `unit`; vk: set 0, binding unit + 1
     uniforms.sort(key=lambda u: u["glsl_name"])
     half_pixel = _sm3(pg.vs.profile)
     refl = {
@@ -1780,6 +1844,8 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
                        "location": pg.uniform_locs[None] + 1 if target == "glsl450" else None}
         if pg.alpha_test_op() is not None else None,
     }
+    if target == "glsl450vk":
+        refl["block"] = _block_layout(pg)
     report = dce.left_out(pg.prog, pg.reach, structs)
     report["varyings"] = pg.dropped_varyings
     items = d.items[before:] if hasattr(d, "items") else []

@@ -108,6 +108,9 @@ class _Program:
         self.descs: dict = {}  # texture unit -> SamplerDesc
         self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
 
+    def vertex_array(self, ctx, content, ibo, count):
+        return ctx.vertex_array(self.prog, content, index_buffer=ibo, index_element_size=4)
+
     def release(self):
         for vao in self.vaos.values():
             vao.release()
@@ -216,7 +219,7 @@ class Runtime:
     a context manager) to free everything."""
 
     def __init__(self, size=(512, 512), ctx=None, format: str = "rgba8", state_scope: str = "technique",
-                 background=(0.0, 0.0, 0.0, 1.0)):
+                 background=(0.0, 0.0, 0.0, 1.0), backend: str = "glsl"):
         import moderngl
         self._own = ctx is None
         self._entered = False
@@ -236,6 +239,16 @@ class Runtime:
             self.max_anisotropy = float(getattr(ctx, "max_anisotropy", 16.0) or 1.0)
         if format not in F.OUTPUT_FORMATS:
             raise _error("FX4006", f"unknown output format '{format}' (expected rgba8, rgba16f or rgba32f)")
+        if backend not in ("glsl", "spirv"):
+            raise _error("FX4006", f"unknown backend '{backend}' (expected glsl or spirv)")
+        self.backend = backend
+        if backend == "spirv":
+            from .spirv_program import supported
+            with ctx:
+                ok = supported(ctx)
+            if not ok:
+                raise _error("FX4001", "the spirv backend needs OpenGL 4.6 or GL_ARB_gl_spirv, which this "
+                                       f"context ({ctx.info.get('GL_RENDERER', '?')}) lacks; use backend='glsl'")
         if state_scope not in ("technique", "pass"):
             raise ValueError("state_scope must be 'technique' or 'pass'")
         self.format = format
@@ -823,21 +836,41 @@ class _Execution:
             if prog is None:
                 raise FxError(es.failed[key])
             return prog
-        from ..backends.glsl import compile_pass
         d = Diagnostics(getattr(self.effect, "unit", None))
+        where = f"'{tech.name}/{ps.name}' of {os.path.basename(self.effect.path or '<input>')}"
+        if self.rt.backend == "spirv":
+            from ..backends.spirv import compile_pass_spirv
+            from .spirv_program import LinkError, SpirvProgram
+            sp = compile_pass_spirv(self.effect, tech.name, ps.name, "opengl", d, alpha_test=alpha)
+            if sp is None:
+                es.programs[key] = None
+                es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass {where} to SPIR-V",
+                                                         None)]
+                raise FxError(es.failed[key])
+            try:
+                prog = SpirvProgram(sp)
+            except LinkError as exc:
+                es.programs[key] = None
+                es.failed[key] = [Diagnostic("error", "FX4009", f"SPIR-V for {where} does not load on this GL: {exc}",
+                                             None)]
+                raise FxError(es.failed[key]) from None
+            for name in prog.skipped:
+                es.note_once(("spirv-skip", name), "FX4004", f"uniform '{name}' (a struct) is not set by the spirv "
+                                                            "backend; it stays 0", name)
+            es.programs[key] = prog
+            return prog
+        from ..backends.glsl import compile_pass
         pp = compile_pass(self.effect, tech.name, ps.name, TARGET, d, alpha_test=alpha)
         if pp is None or not pp.ok:
             es.programs[key] = None
-            es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass "
-                                                     f"'{tech.name}/{ps.name}'", None)]
+            es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass {where}", None)]
             raise FxError(es.failed[key])
         try:
             prog = self.rt.ctx.program(vertex_shader=pp.vertex, fragment_shader=pp.fragment)
         except Exception as exc:  # noqa: BLE001 - the driver's log becomes a diagnostic
             es.programs[key] = None
             msg = str(exc).strip().replace("\n", " ")[:2000]
-            es.failed[key] = [Diagnostic("error", "FX4009", f"generated GLSL for '{tech.name}/{ps.name}' of "
-                                         f"{os.path.basename(self.effect.path or '<input>')} does not compile or "
+            es.failed[key] = [Diagnostic("error", "FX4009", f"generated GLSL for {where} does not compile or "
                                          f"link on this GL: {msg}", None)]
             raise FxError(es.failed[key]) from None
         es.programs[key] = _Program(prog, pp)
@@ -1129,7 +1162,7 @@ class _Execution:
                                       "(0, 0, 0, 1) there")
                     continue
                 content.append((buf[0], f"{buf[1]}f", a["glsl_name"]))
-            vao = prog.vaos[key] = ctx.vertex_array(prog.prog, content, index_buffer=entry[2], index_element_size=4)
+            vao = prog.vaos[key] = prog.vertex_array(ctx, content, entry[2], int(entry[0].indices.size))
         vao.render(ctx.TRIANGLES)
         for c in colors:
             c.dirty = True
