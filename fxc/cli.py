@@ -5,7 +5,7 @@ stdout/stderr; never a Python traceback for bad input.
 
     fxc check FILE... [-D NAME[=V]] [-I DIR]
     fxc info FILE [--json] [-D ..] [-I ..]
-    fxc compile FILE [-t glsl330|glsl450] [--technique T] [-o DIR] [--report] [-D ..] [-I ..]
+    fxc compile FILE [-t glsl330|glsl450|spirv|spirv-vk] [--technique T] [-o DIR] [--report] [-D ..] [-I ..]
     fxc render FILE [--technique T] [--size WxH] [--mesh NAME|PATH.obj] [--input IMAGE]
                [--scene OTHER.fx] [--set NAME=V[,V...]]... [--texture NAME=PATH]...
                [--format rgba8|rgba16f|rgba32f] [-o OUT.png] [--raw OUT.npy] [--frames N]
@@ -50,12 +50,16 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("file", metavar="FILE")
     i.add_argument("--json", action="store_true", help="machine-readable JSON")
     _common(i)
-    k = sub.add_parser("compile", help="compile every pass to GLSL (DIR/<technique>/<pass>.vert|.frag, manifest.json)")
+    k = sub.add_parser("compile", help="compile every pass to GLSL (DIR/<technique>/<pass>.vert|.frag, manifest.json) "
+                                       "or SPIR-V (<pass>.vert.spv|.frag.spv + .spvasm)")
     k.add_argument("file", metavar="FILE")
     k.add_argument("-t", "--target", default="glsl330", metavar="TARGET",
-                   help="glsl330 (default) or glsl450; fxc profiles like fx_2_0 mean the default")
+                   help="glsl330 (default), glsl450, essl300, glsl450vk, spirv (OpenGL SPIR-V via glslang, "
+                        "validated with spirv-val) or spirv-vk (Vulkan SPIR-V); fxc profiles like fx_2_0 mean "
+                        "the default")
     k.add_argument("--technique", default=None, help="only this technique")
-    k.add_argument("-o", "--out", default=None, metavar="DIR", help="output folder (default: FILE's name + .glsl)")
+    k.add_argument("-o", "--out", default=None, metavar="DIR",
+                   help="output folder (default: FILE's name + .glsl, or + .spirv / .spirv-vk)")
     k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
     _common(k)
     r = sub.add_parser("render", help="render a technique on ModernGL (headless EGL) into an image")
@@ -74,6 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--format", default="rgba8", choices=["rgba8", "rgba16f", "rgba32f"],
                    help="format of the default target (default rgba8)")
     r.add_argument("--rotate", default=None, metavar="YAW[,PITCH]", help="turn the object (degrees)")
+    r.add_argument("--backend", default="glsl", choices=["glsl", "spirv"],
+                   help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv; needs glslang-tools)")
     r.add_argument("--time", type=float, default=0.0, help="the Time semantic, seconds (default 0)")
     r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
     r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
@@ -126,32 +132,52 @@ def cmd_info(args) -> int:
 
 def cmd_compile(args) -> int:
     import os
-    from .compile import DEFAULT_TARGET, TARGETS, compile_effect, format_report, write_outputs
+    from .compile import (DEFAULT_TARGET, SPIRV_TARGETS, TARGETS, compile_effect, format_report,
+                          write_outputs, write_spirv_outputs)
     from .frontend import run_frontend
     target = args.target.lower()
     if target.startswith("fx_"):
         target = DEFAULT_TARGET
-    if target not in TARGETS:
-        print(f"fxc compile: unknown target '{args.target}' (use {', '.join(TARGETS)})", file=sys.stderr)
+    if target not in TARGETS and target not in SPIRV_TARGETS:
+        print(f"fxc compile: unknown target '{args.target}' (use {', '.join((*TARGETS, *SPIRV_TARGETS))})",
+              file=sys.stderr)
         return 2
+    spirv = target in SPIRV_TARGETS
+    if spirv:  # before the front end: no glslang is the one thing to say
+        from .backends.spirv import MISSING_GLSLANG, glslang_path
+        if glslang_path() is None:
+            print(f"fxc: error FX3006: {MISSING_GLSLANG}", file=sys.stderr)
+            return 1
     r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs)
     if r.effect is None or r.diagnostics.has_errors:
         _emit(r.diagnostics, not args.no_caret)
         return 1
     try:
-        progs = compile_effect(r.effect, target, args.technique, diagnostics=r.diagnostics)
+        if spirv:
+            from .backends.spirv import compile_effect_spirv
+            progs = compile_effect_spirv(r.effect, SPIRV_TARGETS[target], args.technique, diagnostics=r.diagnostics)
+        else:
+            progs = compile_effect(r.effect, target, args.technique, diagnostics=r.diagnostics)
     except Exception as exc:  # noqa: BLE001 - never a traceback
         if os.environ.get("FXC_DEBUG"):
             raise
         r.diagnostics.error("FX9999", f"internal compiler error: {type(exc).__name__}: {exc}", None)
         progs = {}
+    if spirv and not r.diagnostics.has_errors:
+        from .backends.spirv import SpirvError
+        out = args.out or os.path.splitext(args.file)[0] + "." + target
+        try:
+            write_spirv_outputs(r.effect, progs, target, out)
+        except SpirvError as exc:  # spirv-dis missing or refusing a module: nothing written
+            r.diagnostics.error(exc.code, exc.message, None)
     _emit(r.diagnostics, not args.no_caret)
     if r.diagnostics.has_errors:
         return 1
-    out = args.out or os.path.splitext(args.file)[0] + ".glsl"
-    write_outputs(r.effect, progs, target, out)
+    if not spirv:
+        out = args.out or os.path.splitext(args.file)[0] + ".glsl"
+        write_outputs(r.effect, progs, target, out)
     if args.report:
-        print(format_report(progs))
+        print(format_report({k: getattr(p, "glsl", p) for k, p in progs.items()}))
     return 0
 
 
@@ -206,7 +232,7 @@ def cmd_render(args) -> int:
             scene.rotate(*ang[:3])
         scene.time = args.time
         inp = args.input
-        with Runtime(size=size, format=args.format) as rt:
+        with Runtime(size=size, format=args.format, backend=args.backend) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
                 sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs)
@@ -233,6 +259,7 @@ def cmd_render(args) -> int:
                 np.save(args.raw, np.asarray(frame, np.float32))
             written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
             print(f"{os.path.basename(args.file)}: technique {frame.technique}, {size[0]}x{size[1]} {args.format}, "
+                  f"{args.backend}, "
                   f"median frame {frame.median_time * 1000:.2f} ms over {len(frame.times)} frame(s); {written}")
     except FxError as exc:
         for d in exc.diagnostics:

@@ -1,9 +1,13 @@
-"""`fxc compile`: every pass of an effect to GLSL files plus a manifest.
+"""`fxc compile`: every pass of an effect to GLSL (or SPIR-V) files plus a manifest.
 
-Takes: an `Effect`, a target ("glsl330" | "glsl450" | "essl300"), optionally one technique.  Gives:
-`DIR/<technique>/<pass>.vert|.frag` and `DIR/manifest.json` (per pass: file names and the
-reflection the runtime binds by, and what dead-code elimination left out; for the whole effect:
-the D3D register packing of its parameters, `fxc.packing`).
+Takes: an `Effect`, a target ("glsl330" | "glsl450" | "essl300", or "spirv" | "spirv-vk"),
+optionally one technique.  Gives: `DIR/<technique>/<pass>.vert|.frag` and `DIR/manifest.json`
+(per pass: file names and the reflection the runtime binds by, and what dead-code elimination
+left out; for the whole effect: the D3D register packing of its parameters, `fxc.packing`).
+SPIR-V targets write `<pass>.vert.spv|.frag.spv` (validated modules) and their spirv-dis text
+`<pass>.vert.spvasm|.frag.spvasm`; their manifest's reflection (locations, bindings, for
+spirv-vk the std140 block layout) is the only way to find a uniform, since SPIR-V programs
+cannot be asked by name.
 """
 from __future__ import annotations
 
@@ -14,6 +18,7 @@ import re
 from .backends.glsl import TARGETS, compile_effect, compile_pass  # noqa: F401 - re-exported
 
 DEFAULT_TARGET = "glsl330"
+SPIRV_TARGETS = {"spirv": "opengl", "spirv-vk": "vulkan"}  # fxc compile -t NAME -> SPIR-V flavour
 
 
 def _safe(name: str) -> str:
@@ -67,3 +72,43 @@ def format_report(programs: dict) -> str:
             v = pp.report.get(k) or []
             lines.append(f"  {k}: {', '.join(v) if v else '-'}")
     return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------- SPIR-V
+def spirv_manifest(effect, passes: dict, target: str) -> dict:
+    from .backends.spirv import GLSL_TARGET, VAL_ENV
+    flavour = SPIRV_TARGETS[target]
+    out = []
+    for (tech, ps), sp in passes.items():
+        d = f"{_safe(tech)}/{_safe(ps)}"
+        out.append({"technique": tech, "pass": ps, "entry_point": "main",
+                    "vertex": d + ".vert.spv", "fragment": d + ".frag.spv",
+                    "vertex_asm": d + ".vert.spvasm", "fragment_asm": d + ".frag.spvasm",
+                    "reflection": sp.reflection, "left_out": sp.report})
+    return {"effect": effect.path, "target": target, "flavour": flavour, "glsl_target": GLSL_TARGET[flavour],
+            "validated_with": f"spirv-val --target-env {VAL_ENV[flavour]}", "passes": out,
+            "d3d_registers": d3d_registers(effect)}
+
+
+def write_spirv_outputs(effect, passes: dict, target: str, out_dir: str) -> str:
+    """Write `.spv` modules, their `.spvasm` disassembly and manifest.json; returns the
+    manifest path.  Everything is disassembled before anything is written, so a missing
+    spirv-dis (SpirvError FX3006) leaves no half-written folder."""
+    from .backends.spirv import disassemble
+    files = []
+    for (tech, ps), sp in passes.items():
+        d = os.path.join(out_dir, _safe(tech))
+        for ext, mod in (("vert", sp.vertex), ("frag", sp.fragment)):
+            base = os.path.join(d, f"{_safe(ps)}.{ext}")
+            files.append((base + ".spv", mod))
+            files.append((base + ".spvasm", disassemble(mod).encode("utf-8")))
+    man = json.dumps(spirv_manifest(effect, passes, target), indent=2, sort_keys=False, default=str) + "\n"
+    for path, data in files:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "wb") as f:
+            f.write(data)
+    os.makedirs(out_dir, exist_ok=True)
+    path = os.path.join(out_dir, "manifest.json")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(man)
+    return path

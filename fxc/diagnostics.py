@@ -71,6 +71,10 @@ CODES = {
     "FX2002": "bad SAS Script value",
     "FX2003": "SAS Script refers to something missing",
     "FX2004": "SAS Script command accepted and ignored",
+    # SPIR-V backend (our own)
+    "FX3006": "SPIR-V tool missing (glslangValidator: glslang-tools; spirv-val / spirv-dis: spirv-tools)",
+    "FX3007": "glslang rejected the generated GLSL",
+    "FX3008": "spirv-val rejected a SPIR-V module",
     # runtime (fxc's own)
     "FX4001": "OpenGL context or driver problem",
     "FX4002": "texture file missing or unreadable (a checker placeholder is used)",
