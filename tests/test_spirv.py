@@ -29,10 +29,9 @@ STAGES = (("vertex", "vert"), ("fragment", "frag"))
 
 # Modules the GLSL backend still gets wrong for a flavour: (variant name, flavour) -> why.
 # Strict: once the backend is fixed the XPASS fails, and the entry must go.
-KNOWN_INVALID = {
-    ("globals", "opengl"): "glsl450 declares `uniform bool` in the default block; OpenGL SPIR-V forbids "
-                           "OpTypeBool in UniformConstant storage (spirv-val), so bool uniforms need int there",
-}
+# (variant, flavour) pairs spirv-val is known to reject, with the reason (none now: bool uniforms,
+# which OpenGL SPIR-V forbids in UniformConstant storage, are int-backed in glsl450)
+KNOWN_INVALID: dict = {}
 
 
 def _variants(flavour_marks: bool = False):

@@ -1349,6 +1349,7 @@ class PassGen:
                 continue  # SM4 sampler states live on in the combined samplers
             lists[kind].append(sym)
         lines = [self.version(), ""]
+        bool_inits: list[str] = []
         vk = self.target == "glsl450vk"
         structs = self.structs_for(stage, ep, uni + statics + (self.block_syms if vk else []))
         for st in structs:
@@ -1373,7 +1374,15 @@ class PassGen:
                 lines.append("};")
         else:
             for sym in uni:
-                lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(sym.type, self.global_name(sym))};")
+                name = self.global_name(sym)
+                if self.int_backed(sym):
+                    # OpenGL SPIR-V has no bool in externally visible storage: the uniform is an int
+                    # (what D3D stores in a register, too) and main() makes the bool the code reads
+                    lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(_int_type(sym.type), '_fxc_b_' + name)};")
+                    lines.append(f"{g.decl(sym.type, name)};")
+                    bool_inits.append(f"    {name} = {_to_bool(sym.type, '_fxc_b_' + name, g)};")
+                else:
+                    lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(sym.type, name)};")
         for sym in samplers:
             name = self.global_name(sym)
             lines.append(f"{self.binding_layout(name)}uniform {self.sampler_type(sym)} {name};")
@@ -1383,7 +1392,7 @@ class PassGen:
             lines.append(f"{self.binding_layout(name)}uniform {self.combined_type(key)} {name};")
         for cs in sorted(g.level_uniforms):
             lines.append(f"uniform int {g.level_uniforms[cs]};")
-        static_init = []
+        static_init = list(bool_inits)
         for sym in statics:
             init = sym.declarator.init if isinstance(sym.declarator, A.Declarator) else None
             if sym.const and sym.value is not None and _is_num(sym.type) or (
@@ -1529,10 +1538,17 @@ class PassGen:
         units = {n: i + first for i, n in enumerate(sorted(set(names)))}
         return [re.sub("\x00([^\x00]*)\x00", lambda m: str(units[m.group(1)]), src) for src in srcs]
 
+    def int_backed(self, sym) -> bool:
+        """glsl450 bool / boolN uniforms are declared as int / ivecN (`_fxc_b_<name>`)."""
+        base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+        return self.target == "glsl450" and isinstance(base, (T.Scalar, T.Vector)) and base.kind == T.BOOL
+
     def uniform_refl(self, g, s):
         t = s.type
-        return {"name": s.name, "glsl_name": self.global_name(s), "type": t.name(),
-                "glsl_type": g.tname(t.elem if isinstance(t, T.Array) else t),
+        ib = self.int_backed(s)
+        base = t.elem if isinstance(t, T.Array) else t
+        return {"name": s.name, "glsl_name": ("_fxc_b_" if ib else "") + self.global_name(s), "type": t.name(),
+                "glsl_type": g.tname(_int_type(base) if ib else base),
                 "semantic": s.semantic, "array_size": t.length if isinstance(t, T.Array) else None,
                 "packing": self.prog.matrix_packing.get(s.name),
                 "location": self.uniform_locs.get(s.name) if self.target == "glsl450" else None}
@@ -1680,6 +1696,19 @@ class PassGen:
                 body.append("    gl_Position.xy += _fxc_half_pixel * gl_Position.w;")
         decls = sorted(set(decls), key=decls.index)
         return body, decls, refl
+
+
+def _int_type(t):
+    if isinstance(t, T.Array):
+        return T.Array(_int_type(t.elem), t.length)
+    return T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
+
+
+def _to_bool(t, src: str, g) -> str:
+    if isinstance(t, T.Array):
+        elems = ", ".join(_to_bool(t.elem, f"{src}[{i}]", g) for i in range(t.length or 0))
+        return f"{g.tname(t.elem)}[{t.length}]({elems})"
+    return f"{g.tname(t)}({src})"
 
 
 def _std140(t, pg) -> tuple[int, int]:

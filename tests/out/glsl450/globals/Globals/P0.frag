@@ -4,7 +4,8 @@ layout(location = 22) uniform float Time;
 layout(location = 4) uniform float Gain;
 layout(location = 20) uniform float SharedScale;
 layout(location = 0) uniform float ConstBias;
-layout(location = 24) uniform bool UseTint;
+layout(location = 24) uniform int _fxc_b_UseTint;
+bool UseTint;
 layout(location = 15) uniform int Mode;
 layout(location = 16) uniform float OneComponent;
 layout(location = 21) uniform ivec3 Steps;
@@ -46,6 +47,7 @@ vec4 GlobalsPS(vec2 UV)
 
 void main()
 {
+    UseTint = bool(_fxc_b_UseTint);
     vec2 _fxc_p0;
     _fxc_p0 = _fxc_v_TEXCOORD0;
     vec4 _fxc_r = GlobalsPS(_fxc_p0);
