@@ -12,8 +12,6 @@ stdout/stderr; never a Python traceback for bad input.
 """
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 
 
@@ -41,6 +39,7 @@ def _normalise_fxc_spellings(argv: list[str]) -> list[str]:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    import argparse
     ap = argparse.ArgumentParser(prog="fxc", description="HLSL effect (.fx) compiler: check, inspect, compile.")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
     c = sub.add_parser("check", help="preprocess, parse and type-check effect files")
@@ -61,6 +60,9 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("-o", "--out", default=None, metavar="DIR",
                    help="output folder (default: FILE's name + .glsl, or + .spirv / .spirv-vk)")
     k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
+    k.add_argument("--no-cache", action="store_true",
+                   help="neither read nor write the compile cache ($FXC_CACHE_DIR, else "
+                        "$XDG_CACHE_HOME/fxc, else ~/.cache/fxc; FXC_NO_CACHE=1 also turns it off)")
     _common(k)
     r = sub.add_parser("render", help="render a technique on ModernGL (headless EGL) into an image")
     r.add_argument("file", metavar="FILE")
@@ -124,25 +126,99 @@ def cmd_info(args) -> int:
     if r.effect is None:
         return 1
     if args.json:
+        import json
         print(json.dumps(r.effect.to_json(), indent=2, sort_keys=False))
     else:
         print(format_effect(r.effect))
     return 1 if r.diagnostics.has_errors else 0
 
 
+_GLSL_TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")  # = fxc.backends.glsl.TARGETS
+_SPIRV_TARGETS = ("spirv", "spirv-vk")
+
+
+def _which(name: str) -> str | None:
+    """shutil.which without importing shutil (the cache-hit path stays small)."""
+    import os
+    for d in os.environ.get("PATH", os.defpath).split(os.pathsep):
+        p = os.path.join(d or ".", name)
+        if os.path.isfile(p) and os.access(p, os.X_OK):
+            return p
+    return None
+
+
+def _tools_fingerprint() -> tuple:
+    """What the SPIR-V outputs also depend on: the glslang / spirv-val / spirv-dis found."""
+    import os
+    out = []
+    for name in ("glslangValidator", "glslang", "spirv-val", "spirv-dis"):
+        p = _which(name)
+        try:
+            st = os.stat(p) if p else None
+        except OSError:
+            st = None
+        out.append((name, p, st and st.st_size, st and st.st_mtime_ns))
+    return tuple(out)
+
+
+def _compile_cache_key(args, target: str) -> str:
+    from . import cache
+    opts = (target, args.technique, tuple(args.defines), tuple(args.include_dirs), bool(args.report),
+            bool(args.no_caret), _tools_fingerprint() if target in _SPIRV_TARGETS else None)
+    return cache.key(args.file, opts)
+
+
+def _compile_target(args) -> str:
+    target = args.target.lower()
+    return "glsl330" if target.startswith("fx_") else target
+
+
+def _compile_out(args, target: str) -> str:
+    import os
+    return args.out or os.path.splitext(args.file)[0] + ("." + target if target in _SPIRV_TARGETS else ".glsl")
+
+
+def _compile_from_cache(args):
+    """0 after replaying a cached identical compile (outputs written, messages printed), or
+    None when there is no usable entry (cache off, unwritable, miss, changed sources)."""
+    target = _compile_target(args)
+    if args.no_cache or (target not in _GLSL_TARGETS and target not in _SPIRV_TARGETS):
+        return None
+    from . import cache
+    cdir = cache.cache_dir()
+    if cdir is None:
+        return None
+    hit = cache.lookup(cdir, _compile_cache_key(args, target))
+    if hit is None:
+        return None
+    if hit["stderr"]:
+        print(hit["stderr"], file=sys.stderr)
+    cache.write_files(_compile_out(args, target), hit["outputs"])
+    if hit["stdout"] is not None:
+        print(hit["stdout"])
+    return 0
+
+
 def cmd_compile(args) -> int:
     import os
+    target = _compile_target(args)
+    spirv = target in _SPIRV_TARGETS
+    out = _compile_out(args, target)
+    cdir = ckey = None
+    if not args.no_cache and (target in _GLSL_TARGETS or spirv):
+        rc = _compile_from_cache(args)
+        if rc is not None:
+            return rc
+        from . import cache
+        cdir = cache.cache_dir()
+        ckey = _compile_cache_key(args, target) if cdir is not None else None
     from .compile import (DEFAULT_TARGET, SPIRV_TARGETS, TARGETS, compile_effect, format_report,
-                          write_outputs, write_spirv_outputs)
+                          render_outputs, render_spirv_outputs, write_files)
     from .frontend import run_frontend
-    target = args.target.lower()
-    if target.startswith("fx_"):
-        target = DEFAULT_TARGET
     if target not in TARGETS and target not in SPIRV_TARGETS:
         print(f"fxc compile: unknown target '{args.target}' (use {', '.join((*TARGETS, *SPIRV_TARGETS))})",
               file=sys.stderr)
         return 2
-    spirv = target in SPIRV_TARGETS
     if spirv:  # before the front end: no glslang is the one thing to say
         from .backends.spirv import MISSING_GLSLANG, glslang_path
         if glslang_path() is None:
@@ -163,21 +239,28 @@ def cmd_compile(args) -> int:
             raise
         r.diagnostics.error("FX9999", f"internal compiler error: {type(exc).__name__}: {exc}", None)
         progs = {}
-    if spirv and not r.diagnostics.has_errors:
-        from .backends.spirv import SpirvError
-        out = args.out or os.path.splitext(args.file)[0] + "." + target
-        try:
-            write_spirv_outputs(r.effect, progs, target, out)
-        except SpirvError as exc:  # spirv-dis missing or refusing a module: nothing written
-            r.diagnostics.error(exc.code, exc.message, None)
-    _emit(r.diagnostics, not args.no_caret)
+    files = None
+    if not r.diagnostics.has_errors:
+        if spirv:
+            from .backends.spirv import SpirvError
+            try:
+                files = render_spirv_outputs(r.effect, progs, target)
+            except SpirvError as exc:  # spirv-dis missing or refusing a module: nothing written
+                r.diagnostics.error(exc.code, exc.message, None)
+        else:
+            files = render_outputs(r.effect, progs, target)
+    err_text = r.diagnostics.render(caret=not args.no_caret)
+    if err_text:
+        print(err_text, file=sys.stderr)
     if r.diagnostics.has_errors:
         return 1
-    if not spirv:
-        out = args.out or os.path.splitext(args.file)[0] + ".glsl"
-        write_outputs(r.effect, progs, target, out)
-    if args.report:
-        print(format_report({k: getattr(p, "glsl", p) for k, p in progs.items()}))
+    write_files(out, files)
+    out_text = format_report({k: getattr(p, "glsl", p) for k, p in progs.items()}) if args.report else None
+    if out_text is not None:
+        print(out_text)
+    if ckey is not None:
+        from . import cache
+        cache.store(cdir, ckey, cache.dependencies(r.unit), files, out_text, err_text)
     return 0
 
 
@@ -286,8 +369,67 @@ def cmd_gallery(args) -> int:
     return run_gallery(args.out, size, args.only, args.frames, args.effects, caret=not args.no_caret)
 
 
+class _Args:
+    """What argparse would give for a plain `fxc compile` command line (`_quick_compile_args`)."""
+
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+
+def _quick_compile_args(argv: list[str]):
+    """`fxc compile` options parsed without argparse (importing and building it is ~15 ms of a
+    ~40 ms cache hit), for the cache lookup only: the spellings below, each meaning exactly
+    what argparse makes of it; anything else (abbreviations, `--`, `-h`, a value that starts
+    with `-`, two files) gives None and the ordinary parser decides."""
+    if not argv or argv[0] != "compile":
+        return None
+    a = _Args(command="compile", file=None, target="glsl330", technique=None, out=None, report=False,
+              no_cache=False, defines=[], include_dirs=[], no_caret=False)
+    valued = {"-t": "target", "--target": "target", "--technique": "technique", "-o": "out", "--out": "out",
+              "-D": "defines", "-I": "include_dirs"}
+    flags = {"--report": "report", "--no-cache": "no_cache", "--no-caret": "no_caret"}
+    i, n = 1, len(argv)
+    while i < n:
+        x = argv[i]
+        i += 1
+        if x in flags:
+            setattr(a, flags[x], True)
+            continue
+        name = value = None
+        if x in valued:
+            if i >= n:
+                return None
+            name, value = valued[x], argv[i]
+            i += 1
+        elif x.startswith("--") and "=" in x and x.split("=", 1)[0] in valued:
+            k, value = x.split("=", 1)
+            name = valued[k]
+        elif len(x) > 2 and x[:2] in ("-t", "-o", "-D", "-I") and x[2] != "=":
+            name, value = valued[x[:2]], x[2:]
+        elif x.startswith("-") or a.file is not None:
+            return None
+        else:
+            a.file = x
+            continue
+        if not value or value.startswith("-"):
+            return None
+        if name in ("defines", "include_dirs"):
+            getattr(a, name).append(value)
+        else:
+            setattr(a, name, value)
+    return a if a.file is not None else None
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = _normalise_fxc_spellings(list(sys.argv[1:] if argv is None else argv))
+    quick = _quick_compile_args(argv)
+    if quick is not None and not quick.no_cache:
+        try:
+            rc = _compile_from_cache(quick)
+        except (KeyboardInterrupt, BrokenPipeError):
+            rc = None
+        if rc is not None:
+            return rc
     ap = build_parser()
     args = ap.parse_args(argv)
     if args.command is None:

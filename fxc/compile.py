@@ -47,21 +47,32 @@ def d3d_registers(effect) -> dict:
     return {"d3d9": rows("d3d9"), "cbuffer": rows("cbuffer")}
 
 
+def render_outputs(effect, programs: dict, target: str) -> list[tuple[str, bytes]]:
+    """The files `write_outputs` writes: (path relative to the output folder, bytes)."""
+    files = []
+    for (tech, ps), pp in programs.items():
+        d = _safe(tech)
+        files.append((f"{d}/{_safe(ps)}.vert", pp.vertex.encode("utf-8")))
+        files.append((f"{d}/{_safe(ps)}.frag", pp.fragment.encode("utf-8")))
+    man = json.dumps(manifest(effect, programs, target), indent=2, sort_keys=False, default=str) + "\n"
+    files.append(("manifest.json", man.encode("utf-8")))
+    return files
+
+
+def write_files(out_dir: str, files: list[tuple[str, bytes]]) -> str:
+    """Write (relative path, bytes) pairs under `out_dir`; returns the manifest path."""
+    os.makedirs(out_dir, exist_ok=True)
+    for rel, data in files:
+        path = os.path.join(out_dir, rel)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "wb") as f:
+            f.write(data)
+    return os.path.join(out_dir, "manifest.json")
+
+
 def write_outputs(effect, programs: dict, target: str, out_dir: str) -> str:
     """Write the shader files and manifest.json; returns the manifest path."""
-    for (tech, ps), pp in programs.items():
-        d = os.path.join(out_dir, _safe(tech))
-        os.makedirs(d, exist_ok=True)
-        with open(os.path.join(d, _safe(ps) + ".vert"), "w", encoding="utf-8") as f:
-            f.write(pp.vertex)
-        with open(os.path.join(d, _safe(ps) + ".frag"), "w", encoding="utf-8") as f:
-            f.write(pp.fragment)
-    os.makedirs(out_dir, exist_ok=True)
-    path = os.path.join(out_dir, "manifest.json")
-    with open(path, "w", encoding="utf-8") as f:
-        json.dump(manifest(effect, programs, target), f, indent=2, sort_keys=False, default=str)
-        f.write("\n")
-    return path
+    return write_files(out_dir, render_outputs(effect, programs, target))
 
 
 def format_report(programs: dict) -> str:
@@ -90,25 +101,24 @@ def spirv_manifest(effect, passes: dict, target: str) -> dict:
             "d3d_registers": d3d_registers(effect)}
 
 
+def render_spirv_outputs(effect, passes: dict, target: str) -> list[tuple[str, bytes]]:
+    """The files `write_spirv_outputs` writes: (path relative to the output folder, bytes).
+    Everything is disassembled here, so a missing spirv-dis (SpirvError FX3006) raises before
+    anything is written."""
+    from .backends.spirv import disassemble
+    files = []
+    for (tech, ps), sp in passes.items():
+        for ext, mod in (("vert", sp.vertex), ("frag", sp.fragment)):
+            base = f"{_safe(tech)}/{_safe(ps)}.{ext}"
+            files.append((base + ".spv", bytes(mod)))
+            files.append((base + ".spvasm", disassemble(mod).encode("utf-8")))
+    man = json.dumps(spirv_manifest(effect, passes, target), indent=2, sort_keys=False, default=str) + "\n"
+    files.append(("manifest.json", man.encode("utf-8")))
+    return files
+
+
 def write_spirv_outputs(effect, passes: dict, target: str, out_dir: str) -> str:
     """Write `.spv` modules, their `.spvasm` disassembly and manifest.json; returns the
     manifest path.  Everything is disassembled before anything is written, so a missing
     spirv-dis (SpirvError FX3006) leaves no half-written folder."""
-    from .backends.spirv import disassemble
-    files = []
-    for (tech, ps), sp in passes.items():
-        d = os.path.join(out_dir, _safe(tech))
-        for ext, mod in (("vert", sp.vertex), ("frag", sp.fragment)):
-            base = os.path.join(d, f"{_safe(ps)}.{ext}")
-            files.append((base + ".spv", mod))
-            files.append((base + ".spvasm", disassemble(mod).encode("utf-8")))
-    man = json.dumps(spirv_manifest(effect, passes, target), indent=2, sort_keys=False, default=str) + "\n"
-    for path, data in files:
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, "wb") as f:
-            f.write(data)
-    os.makedirs(out_dir, exist_ok=True)
-    path = os.path.join(out_dir, "manifest.json")
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(man)
-    return path
+    return write_files(out_dir, render_spirv_outputs(effect, passes, target))

@@ -2,6 +2,7 @@
 
 * `--update-snapshots` rewrites the golden files (tests/out/**, tests/errors/*.expected)
   instead of comparing; review the diff before committing.
+* fxc's compile cache goes to a temporary folder (FXC_CACHE_DIR) for the whole run.
 * Under CI (CI=true) tests that need an external tool (GL context, glslang, spirv-val) must
   fail, not skip, when it is missing: use `require_tool()`.
 """
@@ -15,6 +16,11 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+# the compile cache of the tests' own fxc runs lives in a throwaway folder, never in ~/.cache
+# (subprocesses inherit it); tests of the cache itself set their own
+if "FXC_CACHE_DIR" not in os.environ:
+    import tempfile
+    os.environ["FXC_CACHE_DIR"] = tempfile.mkdtemp(prefix="fxc-test-cache-")
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 

@@ -6,6 +6,9 @@ plain HLSL (tools/bench_data/phong_ps.hlsl), as a ratio of paired runs.
 
     python tools/bench_compile.py [--runs 15]
 
+The process figure here is the cold one (FXC_NO_CACHE=1); `python tools/bench/run.py` also
+measures the compile-cache hit and writes tools/bench/RESULTS.md.
+
 Outputs go to a temporary folder that is removed afterwards.
 """
 from __future__ import annotations
@@ -60,10 +63,12 @@ def paired(runs: int):
         ours = [sys.executable, "-m", "fxc", "compile", str(ROOT / "effects" / "phong.fx"), "-o", str(tmp / "out")]
         theirs = [glslang, "-D", "-V", "-S", "frag", "-e", "main", "-o", str(tmp / "ps.spv"),
                   str(ROOT / "tools" / "bench_data" / "phong_ps.hlsl")] if glslang else None
+        import os
+        env = dict(os.environ, FXC_NO_CACHE="1")  # the cold figure: every stage runs (see tools/bench/run.py)
         a, b, ratios = [], [], []
         for _ in range(runs):
             t0 = time.perf_counter()
-            subprocess.run(ours, check=True, capture_output=True, cwd=ROOT)
+            subprocess.run(ours, check=True, capture_output=True, cwd=ROOT, env=env)
             ta = time.perf_counter() - t0
             a.append(ta)
             if theirs:

@@ -1,0 +1,197 @@
+#!/usr/bin/env python3
+"""Regenerate tools/bench/RESULTS.md with one command:
+
+    python tools/bench/run.py [--runs 15] [--quick] [--no-runtime] [--out tools/bench/RESULTS.md]
+
+Items (numbers follow the performance issue):
+  1. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
+     the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
+     (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).
+  2. In-process compile of every shipped effect (front end + both GLSL targets) and of the whole
+     effects/ folder in one process.
+  3. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
+     <= 11x per 10x of input).
+  4. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
+Each figure is a median with its spread (min..max) over N runs.  The fxc subprocesses run with
+bytecode caching allowed (PYTHONDONTWRITEBYTECODE unset), as an installed package would, and
+with a private temporary FXC_CACHE_DIR; everything temporary is removed afterwards.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tools"))
+
+
+def spread(xs, scale=1e3, fmt="{:.1f}"):
+    f = fmt.format
+    return f"{f(statistics.median(xs) * scale)} ({f(min(xs) * scale)}..{f(max(xs) * scale)})"
+
+
+def machine_line() -> str:
+    gl = "GL renderer: n/a"
+    code = ("import moderngl\nc = moderngl.create_standalone_context(backend='egl')\n"
+            "print(c.info.get('GL_RENDERER', '?'), '|', c.info.get('GL_VERSION', '?'))")
+    try:
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+        if p.returncode == 0 and p.stdout.strip():
+            gl = "GL renderer: " + p.stdout.strip().splitlines()[-1]
+    except (OSError, subprocess.TimeoutExpired):
+        pass
+    g = shutil.which("glslangValidator")
+    gv = "glslang: not found"
+    if g:
+        p = subprocess.run([g, "--version"], capture_output=True, text=True)
+        gv = "glslang: " + (p.stdout.splitlines()[0].strip() if p.stdout else "?")
+    return (f"{os.cpu_count()} CPUs ({platform.machine()}, {platform.processor() or platform.system()}), "
+            f"Python {platform.python_version()}, {gl}, {gv}")
+
+
+def _env(cache_dir: Path, cache: bool) -> dict:
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONDONTWRITEBYTECODE", "FXC_DEBUG", "FXC_NO_CACHE")}
+    env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+    env["FXC_CACHE_DIR"] = str(cache_dir)
+    if not cache:
+        env["FXC_NO_CACHE"] = "1"
+    return env
+
+
+def paired(runs: int) -> dict:
+    glslang = shutil.which("glslangValidator")
+    tmp = Path(tempfile.mkdtemp(prefix="fxc-bench-"))
+    try:
+        ours = [sys.executable, "-m", "fxc", "compile", "effects/phong.fx", "-o", str(tmp / "out")]
+        theirs = [glslang, "-D", "-V", "-S", "frag", "-e", "main", "-o", str(tmp / "ps.spv"),
+                  str(ROOT / "tools" / "bench_data" / "phong_ps.hlsl")] if glslang else None
+        cold_env, warm_env = _env(tmp / "cache", False), _env(tmp / "cache", True)
+        subprocess.run(ours, check=True, capture_output=True, cwd=ROOT, env=cold_env)  # writes .pyc
+        subprocess.run(ours, check=True, capture_output=True, cwd=ROOT, env=warm_env)  # fills the cache
+        res = {"cold": [], "warm": [], "glslang": [], "r_cold": [], "r_warm": []}
+
+        def once(cmd, env=None):
+            t0 = time.perf_counter()
+            subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT, env=env)
+            return time.perf_counter() - t0
+        for _ in range(runs):
+            tc = once(ours, cold_env)
+            tw = once(ours, warm_env)
+            res["cold"].append(tc)
+            res["warm"].append(tw)
+            if theirs:
+                tg = once(theirs)
+                res["glslang"].append(tg)
+                res["r_cold"].append(tc / tg)
+                res["r_warm"].append(tw / tg)
+        return res
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def in_process(repeat: int):
+    import bench_compile
+    shipped = sorted((ROOT / "effects").glob("*.fx"))
+    rows = bench_compile.in_process(shipped, repeat=repeat)
+    folder = [bench_compile.folder_once(shipped) for _ in range(max(3, repeat))]
+    return rows, folder, len(shipped)
+
+
+def scaling(sizes, repeat: int):
+    import bench_frontend
+    out = []
+    for n in sizes:
+        text = bench_frontend.generate(n)
+        totals = []
+        for _ in range(repeat if n < 100_000 else max(1, repeat // 2)):
+            totals.append(bench_frontend.time_stages(text, f"<generated-{n}>", 1)["total"])
+        out.append((n, text.count("\n"), totals))
+    return out
+
+
+def runtime_table(timeout: int) -> str:
+    try:
+        p = subprocess.run([sys.executable, str(ROOT / "tools" / "bench_runtime.py")], capture_output=True,
+                           text=True, cwd=ROOT, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return f"(tools/bench_runtime.py did not finish within {timeout} s)"
+    if p.returncode != 0:
+        return "(tools/bench_runtime.py failed: " + (p.stderr.strip().splitlines() or ["?"])[-1] + ")"
+    return p.stdout.strip()
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="regenerate tools/bench/RESULTS.md")
+    ap.add_argument("--runs", type=int, default=15, help="paired process runs (item 1)")
+    ap.add_argument("--repeat", type=int, default=5, help="in-process repeats (items 2, 3)")
+    ap.add_argument("--quick", action="store_true", help="fewer runs, no 100k-line input")
+    ap.add_argument("--no-runtime", action="store_true", help="skip item 4")
+    ap.add_argument("--out", default=str(ROOT / "tools" / "bench" / "RESULTS.md"))
+    args = ap.parse_args(argv)
+    runs, repeat = (5, 2) if args.quick else (args.runs, args.repeat)
+    sizes = (1000, 10_000) if args.quick else (1000, 10_000, 100_000)
+
+    lines = ["# fxc benchmark results", "",
+             f"Regenerated by `python tools/bench/run.py` on {time.strftime('%Y-%m-%d %H:%M')}.", "",
+             "Machine: " + machine_line(), "",
+             "Figures: median (min..max) over the runs stated; ms unless marked.", ""]
+
+    t_py = []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "pass"], check=True)
+        t_py.append(time.perf_counter() - t0)
+    r = paired(runs)
+    lines += ["## 1. `fxc compile effects/phong.fx` vs `glslangValidator -D -V -S frag`", "",
+              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn). Bare `python -c pass`: {spread(t_py)} ms.", "",
+              "| | wall ms | ratio to glslang |", "|---|---:|---:|"]
+    if r["glslang"]:
+        lines += [f"| fxc cold (`FXC_NO_CACHE=1`: every stage runs) | {spread(r['cold'])} | "
+                  f"{spread(r['r_cold'], 1, '{:.2f}')} |",
+                  f"| fxc warm (compile-cache hit) | {spread(r['warm'])} | {spread(r['r_warm'], 1, '{:.2f}')} |",
+                  f"| glslangValidator | {spread(r['glslang'])} | 1 |", ""]
+    else:
+        lines += [f"| fxc cold | {spread(r['cold'])} | n/a |", f"| fxc warm | {spread(r['warm'])} | n/a |",
+                  "", "glslangValidator not found: no ratio.", ""]
+
+    rows, folder, n = in_process(repeat)
+    lines += ["## 2. In-process compile, per shipped effect", "",
+              f"Best of {repeat} in one process (parser tables already loaded).", "",
+              "| effect | front end ms | glsl330 ms | glsl450 ms |", "|---|---:|---:|---:|"]
+    for name, fe, be in rows:
+        lines.append(f"| {name} | {fe * 1e3:.1f} | {be['glsl330'] * 1e3:.1f} | {be['glsl450'] * 1e3:.1f} |")
+    lines += ["", f"Whole `effects/` folder ({n} files, front end + both targets, one process): "
+                  f"{spread(folder)} ms over {len(folder)} runs.", ""]
+
+    sc = scaling(sizes, repeat)
+    lines += ["## 3. Scaling (front end: preprocess + parse + check + effect)", "",
+              "| input | lines | total ms | lines/s | growth vs previous (10x input) |", "|---|---:|---:|---:|---:|"]
+    prev = None
+    for size, nl, totals in sc:
+        med = statistics.median(totals)
+        g = f"{med / prev:.1f}x" if prev else "-"
+        lines.append(f"| generated {size // 1000}k | {nl} | {spread(totals)} | {nl / med:,.0f} | {g} |")
+        prev = med
+    lines += ["", "Linear means <= 11x per 10x of input.", ""]
+
+    lines += ["## 4. Runtime (tools/bench_runtime.py)", ""]
+    lines += (["(skipped: --no-runtime)"] if args.no_runtime else ["```", runtime_table(600), "```"]) + [""]
+
+    text = "\n".join(lines)
+    Path(args.out).write_text(text, encoding="utf-8")
+    print(text)
+    print(f"\nwrote {args.out}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
