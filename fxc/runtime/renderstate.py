@@ -382,9 +382,8 @@ def apply_pass_states(rs: RenderState, states, state_objects: dict, value_of) ->
 
 
 # -- GL ------------------------------------------------------------------------------------------
-def apply_gl(ctx, gl: "G.GL", rs: RenderState, color_count: int) -> None:
-    """Make GL match `rs` for the next draw into a framebuffer with `color_count` colour
-    targets (call after the framebuffer's `use()`, which resets ModernGL's masks)."""
+def enable_flags(rs: RenderState) -> int:
+    """The ModernGL `enable_only` flags of `rs`."""
     import moderngl
     flags = 0
     if rs.z_enable:
@@ -393,7 +392,13 @@ def apply_gl(ctx, gl: "G.GL", rs: RenderState, color_count: int) -> None:
         flags |= moderngl.CULL_FACE
     if rs.blend:
         flags |= moderngl.BLEND
-    ctx.enable_only(flags)
+    return flags
+
+
+def apply_gl(ctx, gl: "G.GL", rs: RenderState, color_count: int) -> None:
+    """Make GL match `rs` for the next draw into a framebuffer with `color_count` colour
+    targets (call after the framebuffer's `use()`, which resets ModernGL's masks)."""
+    ctx.enable_only(enable_flags(rs))
     if rs.z_enable:
         ctx.depth_func = MODERNGL_DEPTH_FUNC.get(rs.z_func, "<=")
     # The image is rendered upside down, so D3D's clockwise is GL's counter-clockwise.  GL's

@@ -38,6 +38,8 @@ TARGET = "glsl330"  # what the runtime compiles to (core 3.3 runs on every deskt
 MAX_LOOP_ITERATIONS = 4096  # per LoopByCount; larger counts from parameters are refused (FX4008)
 MAX_TARGET_BYTES = 4 << 30  # refuse render-target sets beyond this (FX4005)
 D3D10_SAMPLER_TYPES = {"SamplerState", "SamplerComparisonState"}
+TRIANGLES = 0x0004
+_NO_SAMPLER = "no sampler object"  # what Runtime._unit_samp holds for a unit cleared of samplers
 
 
 # ----------------------------------------------------------------------------- the result
@@ -80,6 +82,7 @@ class _Texture:
     def __init__(self, name, tex, size, fmt=None, kind="file", mips=False, depth_glo=0):
         self.name, self.tex, self.size, self.fmt, self.kind = name, tex, tuple(size), fmt, kind
         self.mips = mips          # has a full mip chain
+        self.linear = None        # the filter blit() last set (None: not set by it)
         self.dirty = False        # rendered to since its mips were built
         self.depth_glo = depth_glo  # raw GL name of a packed depth-stencil texture
 
@@ -107,6 +110,7 @@ class _Program:
         self.vaos: dict = {}
         self.descs: dict = {}  # texture unit -> SamplerDesc
         self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
+        _init_draw_caches(self)
 
     def vertex_array(self, ctx, content, ibo, count):
         return ctx.vertex_array(self.prog, content, index_buffer=ibo, index_element_size=4)
@@ -115,6 +119,44 @@ class _Program:
         for vao in self.vaos.values():
             vao.release()
         self.prog.release()
+
+
+def _init_draw_caches(prog) -> None:
+    """The per-program caches of `_Execution.upload` / `bind_textures` (both program kinds)."""
+    prog.upload_plan = None       # [(reflection, writer, dtype, value count)], built on first use
+    prog.uploaded = (None, -1)    # (values dict, its generation) the uniforms were last written from
+    prog.written_from: dict = {}  # glsl name -> the value array last written (same render only)
+    prog.bindings = (None, -1, [])  # (values dict, generation, [(unit, texture, sampler, mips)])
+
+
+class _Fbo:
+    """A framebuffer the runtime made.  ModernGL keeps write masks and a viewport per
+    framebuffer and sets them on `use()`: `masks` mirrors what this one's use() sets, so a
+    switch leaves GL with the masks the next draw needs and no extra calls."""
+
+    def __init__(self, fb, raw, n, size):
+        self.fb, self.raw, self.n, self.size = fb, raw, n, size
+        self.masks = ((15,) * n, True)  # ModernGL's defaults: everything written
+        fb.viewport = (0, 0, size[0], size[1])
+
+    def set_masks(self, masks) -> None:
+        colors, z = masks
+        bits = [(bool(m & 1), bool(m & 2), bool(m & 4), bool(m & 8)) for m in colors]
+        self.fb.color_mask = bits[0] if self.n == 1 else tuple(bits)
+        self.fb.depth_mask = z
+        self.masks = masks
+
+
+class _PassPlan:
+    """What the runtime works out once per pass: whether its states read parameters, its
+    Script compiled (None: it has none), and the states it leads to from each state before it
+    (`after`: id(before) -> (before, after); kept only when no parameter is read)."""
+
+    def __init__(self, p, es):
+        self.p = p
+        self.dynamic = _param_dependent(p, es.effect)
+        self.after: dict = {}
+        self.ops = es.script_ops(p.script) if p.script else None
 
 
 class _EffectState:
@@ -128,8 +170,14 @@ class _EffectState:
         self.textures: dict[str, _Texture] = {}
         self.defaults: dict[str, np.ndarray] = {}
         self.noted: set = set()
-        self.dynamic_states: dict = {}  # id(pass) -> its states read parameters
-        self.state_cache: dict = {}     # (id(pass), state before) -> state after
+        self.plans: dict = {}  # id(pass) -> _PassPlan
+        # Render states are never changed in place, so each value has one object (`states`)
+        # and a pass's effect on a state is cached by identity (_PassPlan.after): draws
+        # compare states with `is`.
+        self.default_state = RS.RenderState()
+        self.states: dict = {_state_key(self.default_state): self.default_state}
+        self.scripts: dict = {}  # id(Script command list) -> (the list, its compiled operations)
+        self.pass_maps: dict = {}  # id(technique) -> (technique, {pass name: pass})
         self.dir = os.path.dirname(os.path.abspath(effect.path)) if getattr(effect, "path", None) else os.getcwd()
         for p in effect.parameters:
             v = _numeric_default(p)
@@ -148,6 +196,46 @@ class _EffectState:
         if key not in self.noted:
             self.noted.add(key)
             self.warn(code, message, name)
+
+    def canonical(self, rs):
+        """The one state object with `rs`'s value."""
+        key = _state_key(rs)
+        have = self.states.get(key)
+        if have is None:
+            if len(self.states) > 4096:  # parameter-driven states come and go
+                self.states = {_state_key(self.default_state): self.default_state}
+                for plan in self.plans.values():
+                    plan.after.clear()
+            have = self.states[key] = rs
+        return have
+
+    def pass_plan(self, p) -> "_PassPlan":
+        plan = self.plans.get(id(p))
+        if plan is None or plan.p is not p:
+            plan = self.plans[id(p)] = _PassPlan(p, self)
+        return plan
+
+    def state_after(self, plan, base, run):
+        """The state after a pass's states are applied to `base` (see _PassPlan.after)."""
+        new = self.canonical(RS.apply_pass_states(base.copy(), plan.p.states, self.effect.state_objects,
+                                                  run.value_of))
+        if not plan.dynamic:  # the same every frame: cached
+            if len(plan.after) > 4096:
+                plan.after.clear()
+            plan.after[id(base)] = (base, new)  # holds `base`: its id stays its own
+        return new
+
+    def script_ops(self, commands) -> list:
+        hit = self.scripts.get(id(commands))
+        if hit is None or hit[0] is not commands:
+            hit = self.scripts[id(commands)] = (commands, [_compile_command(commands, k) for k in range(len(commands))])
+        return hit[1]
+
+    def passes_of(self, tech) -> dict:
+        hit = self.pass_maps.get(id(tech))
+        if hit is None or hit[0] is not tech:
+            hit = self.pass_maps[id(tech)] = (tech, {p.name: p for p in tech.passes})
+        return hit[1]
 
 
 def _numeric_default(p) -> np.ndarray | None:
@@ -258,10 +346,17 @@ class Runtime:
         self._effects: dict[int, _EffectState] = {}
         self._meshes: dict = {}      # key -> [Mesh, {semantic: Buffer}, index Buffer]
         self._samplers: dict = {}    # (SamplerDesc, has_mips) -> moderngl Sampler
-        self._fbos: dict = {}        # (color glos, depth glo) -> (moderngl Framebuffer, raw fbo)
+        self._fbos: dict = {}        # (color glos, depth glo) -> _Fbo
+        self._fb_gen = 0             # bumped when framebuffers are dropped (cached look-ups go stale)
         self._back: list[_Texture] | None = None
-        self._bound = None    # the framebuffer last bound by use()
-        self._applied = None  # the render state last applied to GL
+        self._bound = None    # the moderngl framebuffer last bound by use()
+        self._applied = None  # the render state last applied to GL by apply_gl (None: unknown)
+        self._applied_n = 0   # ... for that many colour targets
+        self._gl_masks = None  # the write masks GL has now: (colour masks, depth write); None: unknown
+        # what the runtime bound to each texture unit; forgotten whenever something else may
+        # have bound textures (ModernGL binds one to create, write or configure a texture)
+        self._unit_tex: dict = {}
+        self._unit_samp: dict = {}
         self._blit = None
         self._inputs: dict = {}      # id(array) -> _Texture (inputs blitted at ScriptExternal)
         self._placeholders: dict = {}
@@ -384,10 +479,12 @@ class Runtime:
     def _release_all(self) -> None:
         for es in list(self._effects.values()):
             self.release_effect(es.effect)
-        for fb, raw in self._fbos.values():
-            fb.release()
-            self.gl.delete_framebuffer(raw)
+        for f in self._fbos.values():
+            f.fb.release()
+            self.gl.delete_framebuffer(f.raw)
         self._fbos.clear()
+        self._fb_gen += 1
+        self._bound = None
         for s in self._samplers.values():
             s.release()
         self._samplers.clear()
@@ -441,6 +538,7 @@ class Runtime:
         self._back = None
 
     def _make_color(self, size, fmt, name, mips=False) -> _Texture:
+        self._forget_units()
         w, h = size
         zeros = np.zeros((h, w, fmt.components), {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16,
                                                   "f4": np.float32}[fmt.dtype])
@@ -451,11 +549,12 @@ class Runtime:
         return _Texture(name, tex, size, fmt, "color", mips)
 
     def _make_depth(self, size, fmt, name) -> _Texture:
+        self._forget_units()
         glo = self.gl.depth_stencil_texture(size[0], size[1], fmt.float_depth)
         tex = self.ctx.external_texture(glo, size, 1, 0, "f4")
         return _Texture(name, tex, size, fmt, "depth", False, depth_glo=glo)
 
-    def _framebuffer(self, colors: list[_Texture], depth: _Texture | None):
+    def _framebuffer(self, colors: list[_Texture], depth: _Texture | None) -> _Fbo:
         key = (tuple(c.glo for c in colors), depth.glo if depth else 0)
         hit = self._fbos.get(key)
         if hit is None:
@@ -465,16 +564,47 @@ class Runtime:
                 raise _error("FX4005", f"render targets {[c.name for c in colors]} + "
                                        f"{depth.name if depth else 'no depth'} do not make a complete "
                                        f"framebuffer (GL status 0x{status:x})")
-            hit = self._fbos[key] = (self.ctx.detect_framebuffer(raw), raw)
-        return hit[0]
+            first = colors[0] if colors else depth  # D3D: the viewport is the whole first target
+            hit = self._fbos[key] = _Fbo(self.ctx.detect_framebuffer(raw), raw, len(colors), first.size)
+        return hit
 
     def _drop_fbos(self, glo: int) -> None:
         for key in [k for k in self._fbos if glo in k[0] or k[1] == glo]:
-            fb, raw = self._fbos.pop(key)
-            if fb is self._bound:
+            f = self._fbos.pop(key)
+            if f.fb is self._bound:
                 self._bound = None
-            fb.release()
-            self.gl.delete_framebuffer(raw)
+            f.fb.release()
+            self.gl.delete_framebuffer(f.raw)
+            self._fb_gen += 1
+
+    def _switch(self, fbo: _Fbo, masks) -> None:
+        """Bind `fbo` (its viewport too) and leave GL with write masks `masks`."""
+        if fbo.n == 0:  # no colour attachment: ModernGL's use() sets no colour mask
+            fbo.fb.use()
+            _apply_masks(self.gl, masks)
+        else:
+            if fbo.masks != masks:
+                fbo.set_masks(masks)  # stored only (not bound yet); use() sets them
+            fbo.fb.use()
+        self._bound = fbo.fb
+        self._gl_masks = masks
+
+    def _set_masks(self, masks) -> None:
+        if self._gl_masks != masks:
+            _apply_masks(self.gl, masks)
+            self._gl_masks = masks
+
+    def _forget_units(self) -> None:
+        self._unit_tex.clear()
+        self._unit_samp.clear()
+
+    def _bind_unit(self, unit: int, sampler, tex) -> None:
+        if self._unit_samp.get(unit) is not sampler:
+            sampler.use(unit)
+            self._unit_samp[unit] = sampler
+        if self._unit_tex.get(unit) is not tex:
+            tex.use(unit)
+            self._unit_tex[unit] = tex
 
     def _sampler(self, desc: SS.SamplerDesc, has_mips: bool):
         key = (desc, has_mips)
@@ -518,6 +648,7 @@ class Runtime:
     def _blitter(self):
         if self._blit is None:
             prog = self.ctx.program(vertex_shader=_BLIT_VS, fragment_shader=_BLIT_FS)
+            prog["src"].value = 0
             vao = self.ctx.vertex_array(prog, [])
             self._blit = (prog, vao)
         return self._blit
@@ -525,13 +656,31 @@ class Runtime:
     def blit(self, src: _Texture, linear: bool) -> None:
         """Draw `src` over the bound framebuffer's viewport (no depth, no blend)."""
         prog, vao = self._blitter()
-        self.ctx.enable_only(0)
-        self._applied = None
-        src.tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR) if linear else (self.ctx.NEAREST, self.ctx.NEAREST)
-        self.ctx.clear_samplers(0, 1)
-        src.tex.use(0)
-        prog["src"].value = 0
+        if self._applied is None or RS.enable_flags(self._applied):  # else depth, cull and blend are off
+            self.ctx.enable_only(0)
+            self._applied = None
+        if src.linear is not linear:  # ModernGL binds the texture to set its filter
+            src.tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR) if linear else (self.ctx.NEAREST, self.ctx.NEAREST)
+            src.linear = linear
+            self._forget_units()
+        if self._unit_samp.get(0) is not _NO_SAMPLER:  # the texture's own filter, no sampler object
+            self.ctx.clear_samplers(0, 1)
+            self._unit_samp[0] = _NO_SAMPLER
+        if self._unit_tex.get(0) is not src.tex:
+            src.tex.use(0)
+            self._unit_tex[0] = src.tex
         vao.render(mode=self.ctx.TRIANGLE_STRIP, vertices=4)
+
+    def _unmask_for_clear(self, color_count) -> None:
+        """D3D's Clear ignores the write masks; GL's glClearBuffer honours them: all on (no
+        calls where they are; the stencil write mask is 0xFF under any applied state without
+        stencil)."""
+        masks = _all_on(color_count)
+        if self._gl_masks != masks or self._applied is None or self._applied.stencil:
+            RS.unmask_for_clear(self.gl, color_count)
+            self._gl_masks = masks
+            if self._applied is not None and self._applied.stencil:
+                self._applied = None  # its stencil write mask is gone
 
     def input_texture(self, img: np.ndarray) -> _Texture:
         """The ScriptExternal input, written into a texture kept per shape (no re-allocation
@@ -545,12 +694,14 @@ class Runtime:
             if len(self._inputs) > 8:  # sizes come and go: keep the last few
                 old = next(iter(self._inputs))
                 self._inputs.pop(old).release(self.gl)
+        self._forget_units()
         t.tex.write(np.ascontiguousarray(img, np.float32).tobytes())
         return t
 
     def placeholder(self, kind: str) -> _Texture:
         t = self._placeholders.get(kind)
         if t is None:
+            self._forget_units()
             from .images import checker
             img = checker(64, 64, 8)
             data = np.ascontiguousarray(np.clip(img * 255 + 0.5, 0, 255).astype(np.uint8))
@@ -565,6 +716,7 @@ class Runtime:
         return t
 
     def upload_image(self, img: np.ndarray, name: str, mips: bool, kind: str = "sampler2D") -> _Texture:
+        self._forget_units()
         img = _rgba(img)
         h, w = img.shape[:2]
         if w > self.max_texture_size or h > self.max_texture_size:
@@ -644,7 +796,8 @@ def _read_texture(t: _Texture, size) -> np.ndarray:
 
 
 def _state_key(rs) -> tuple:
-    return tuple(v for k, v in rs.__dict__.items() if k != "ignored")
+    """A render state's value, hashable (the names of states not executed included)."""
+    return tuple(v for k, v in rs.__dict__.items() if k != "ignored") + (frozenset(rs.ignored),)
 
 
 def _param_dependent(p, effect) -> bool:
@@ -674,11 +827,21 @@ def _state_objects_of(v):
             yield from _state_objects_of(x)
 
 
-def _apply_masks(gl, rs, color_count):
-    for i in range(max(1, color_count)):
-        m = rs.color_write[i] if i < len(rs.color_write) else 15
+def _masks(rs, color_count) -> tuple:
+    """The write masks a draw with state `rs` into `color_count` colour targets needs (what
+    apply_gl sets): (colour masks of the first max(1, color_count) targets, depth write)."""
+    return rs.color_write[:color_count or 1], rs.z_write
+
+
+def _all_on(color_count) -> tuple:
+    return (15,) * (color_count or 1), True
+
+
+def _apply_masks(gl, masks):
+    colors, z = masks
+    for i, m in enumerate(colors):
         gl.glColorMaski(i, m & 1, m >> 1 & 1, m >> 2 & 1, m >> 3 & 1)
-    gl.glDepthMask(1 if rs.z_write else 0)
+    gl.glDepthMask(1 if z else 0)
 
 
 def _error(code, message) -> FxError:
@@ -702,6 +865,120 @@ void main() { color = texture(src, uv); }
 """
 
 
+# ----------------------------------------------------------------------------- Script commands
+# A Script is compiled once per effect into one operation per command, called as
+# `op(run, ps, loops, i)` (the execution, the pass whose Script it is, the loop stack, the
+# command's index); it returns the index of the next command, or None for the one after.
+def _compile_command(commands, k):
+    c = commands[k]
+    name = c.name
+    if c.ignored:
+        def ignored(run, ps, loops, i):
+            run.es.note_once(("ignored", name), "FX4004", f"Script command '{name}' is accepted and not executed")
+        return ignored
+    value, fixed = c.value, not c.is_conditional  # a fixed name needs no choosing
+    if name == "RenderColorTarget":
+        index = c.index or 0
+
+        def color_target(run, ps, loops, i):
+            run.set_color_target(index, value if fixed else run.choose(c))
+        return color_target
+    if name == "RenderDepthStencilTarget":
+        def depth_target(run, ps, loops, i):
+            run.set_depth_target(value if fixed else run.choose(c))
+        return depth_target
+    if name == "Pass":
+        def run_pass(run, ps, loops, i):
+            p = run.passes.get(value if fixed else run.choose(c))
+            if p is None:
+                raise _error("FX4008", f"Script of technique '{run.tech.name}' runs pass '{value}', "
+                                       "which does not exist")
+            run.run_pass(p)
+        return run_pass
+    if name == "Draw":
+        what = value.lower()
+
+        def draw(run, ps, loops, i):
+            run.draw(ps, what)
+        return draw
+    if name == "ClearSetColor":
+        def clear_set_color(run, ps, loops, i):
+            v = run.values.get(value)
+            if v is not None:
+                run.clear_color = tuple((list(v) + [0.0, 0.0, 0.0, 1.0])[:4]) if v.size < 4 else tuple(v[:4])
+        return clear_set_color
+    if name == "ClearSetDepth":
+        def clear_set_depth(run, ps, loops, i):
+            v = run.values.get(value)
+            if v is not None:
+                run.clear_depth = float(v[0])
+        return clear_set_depth
+    if name == "ClearSetStencil":
+        def clear_set_stencil(run, ps, loops, i):
+            v = run.values.get(value)
+            if v is not None:
+                run.clear_stencil = int(v[0])
+        return clear_set_stencil
+    if name == "Clear":
+        flags = c.options or tuple(x.strip() for x in value.split("|"))
+
+        def clear(run, ps, loops, i):
+            run.clear(flags)
+        return clear
+    if name == "ScriptExternal":
+        def external(run, ps, loops, i):
+            run.external()
+        return external
+    if name == "LoopByCount":
+        skip = _after_loop_end(commands, k)
+
+        def loop_by_count(run, ps, loops, i):
+            count = run.param_scalar(value, "LoopByCount")
+            if not np.isfinite(count) or count > MAX_LOOP_ITERATIONS:
+                raise _error("FX4008", f"LoopByCount={value} asks for {count} iterations "
+                                       f"(at most {MAX_LOOP_ITERATIONS})")
+            count = max(0, int(count))
+            if count == 0:
+                return skip
+            loops.append([i + 1, count, 0, None])
+        return loop_by_count
+    if name == "LoopGetIndex":
+        def loop_get_index(run, ps, loops, i):
+            if loops:
+                loops[-1][3] = value
+                run.set_loop_value(value, loops[-1][2])
+        return loop_get_index
+    if name == "LoopGetCount":
+        def loop_get_count(run, ps, loops, i):
+            if loops:
+                run.set_loop_value(value, loops[-1][1])
+        return loop_get_count
+    if name == "LoopEnd":
+        def loop_end(run, ps, loops, i):
+            if loops:
+                lp = loops[-1]
+                lp[2] += 1
+                if lp[2] < lp[1]:
+                    if lp[3] is not None:
+                        run.set_loop_value(lp[3], lp[2])
+                    return lp[0]
+                loops.pop()
+        return loop_end
+
+    def unknown(run, ps, loops, i):  # nothing to do (the effect model reported it)
+        pass
+    return unknown
+
+
+def _after_loop_end(commands, k) -> int:
+    """The index after the LoopEnd matching the LoopByCount at `k` (the end if none)."""
+    depth, i, n = 1, k, len(commands)
+    while depth and i + 1 < n:
+        i += 1
+        depth += {"LoopByCount": 1, "LoopEnd": -1}.get(commands[i].name, 0)
+    return i + 1
+
+
 # ----------------------------------------------------------------------------- execution
 class _Execution:
     """One `render()` call: parameter values, the scene, and the Script interpreter."""
@@ -709,8 +986,20 @@ class _Execution:
     def __init__(self, rt: Runtime, es: _EffectState, params, scene, mesh, input_, textures, parent=None):
         self.rt, self.es, self.effect = rt, es, es.effect
         self.scene, self.mesh_spec, self.input = scene, mesh, input_
+        from ..effect import Effect
+        src = input_  # an effect (or (effect, technique)) is rendered at ScriptExternal
+        self.input_effect = (src[0], src[1] if len(src) > 1 else None) \
+            if isinstance(src, tuple) and src and isinstance(src[0], Effect) \
+            else (src, None) if isinstance(src, Effect) else None
         self.input_tex = None
-        self._quad = None
+        self._quad = self._geometry = None  # (key, mesh entry) of the full-screen quad / the mesh
+        self._targets = None  # _bound_targets() of the bound targets (None: they changed)
+        self._fb_cache: dict = {}  # (colours..., depth) -> _bound_targets() entry
+        self._fb_gen = rt._fb_gen
+        self.generation = 0  # bumped whenever a value changes during the render (loop indices)
+        self._back = None  # (back buffer textures, _Fbo)
+        self._draws: dict = {}  # id(pass) -> [state, what, program, vertex array (None: not made yet), pass]
+        self._first_frame = True
         self.fresh: set = set()  # texture overrides uploaded during this render
         self.parent = parent
         self.values: dict[str, np.ndarray] = dict(es.defaults)
@@ -831,11 +1120,11 @@ class _Execution:
     def rt_program(self, tech, ps, alpha) -> _Program:
         key = (tech.name, ps.name, alpha)
         es = self.es
-        if key in es.programs:
-            prog = es.programs[key]
-            if prog is None:
-                raise FxError(es.failed[key])
+        prog = es.programs.get(key)
+        if prog is not None:
             return prog
+        if key in es.programs:  # None: it failed
+            raise FxError(es.failed[key])
         d = Diagnostics(getattr(self.effect, "unit", None))
         where = f"'{tech.name}/{ps.name}' of {os.path.basename(self.effect.path or '<input>')}"
         if self.rt.backend == "spirv":
@@ -879,23 +1168,31 @@ class _Execution:
     # -- a frame -----------------------------------------------------------------------------
     def frame(self, tech):
         rt = self.rt
-        back = rt._backbuffer()
-        fb = rt._framebuffer([back[0]], back[1])
-        fb.use()
-        rt._bound, rt._applied = fb, None  # whatever ran on this context before, start afresh
-        RS.unmask_for_clear(rt.gl, 1)
+        if self._back is None or self._fb_gen != rt._fb_gen:
+            back = rt._backbuffer()
+            self._back = (back, rt._framebuffer([back[0]], back[1]))
+        back, fbo = self._back
+        if self._first_frame:  # whatever ran on this context before (other code), start afresh
+            self._first_frame = False
+            rt._bound = rt._applied = rt._gl_masks = None
+            rt._forget_units()
+        if rt._bound is not fbo.fb:
+            fbo.fb.use()
+            rt._bound, rt._gl_masks = fbo.fb, None
+        rt._unmask_for_clear(1)
         rt.gl.clear_color(0, rt.background)
         rt.gl.clear_depth_stencil(1.0, 0)
         self.run_technique(tech, [back[0]], back[1])
 
     def run_technique(self, tech, default_colors, default_depth):
         self.tech = tech
-        self.passes = {p.name: p for p in tech.passes}
+        self.passes = self.es.passes_of(tech)
         self.default_colors, self.default_depth = list(default_colors), default_depth
         self.colors: list = list(default_colors) + [None] * (4 - len(default_colors))
         self.depth = default_depth
+        self._targets = None
         self.clear_color, self.clear_depth, self.clear_stencil = (0.0, 0.0, 0.0, 0.0), 1.0, 0
-        self.state = RS.RenderState()
+        self.state = self.es.default_state
         if tech.script:
             self.run_script(tech.script, "technique")
         else:
@@ -904,72 +1201,16 @@ class _Execution:
         self.note_ignored()
 
     def run_script(self, commands, where, ps=None):
-        i, n = 0, len(commands)
-        loops = []  # (index of the first command in the loop, count, iteration, param for index)
+        self.run_ops(self.es.script_ops(commands), ps)
+
+    def run_ops(self, ops, ps):
+        """Run a Script compiled by `_compile_command`: each operation returns the index of
+        the next one (loops jump back) or None."""
+        i, n = 0, len(ops)
+        loops = []  # [index of the first command in the loop, count, iteration, param for index]
         while i < n:
-            c = commands[i]
-            name = c.name
-            if c.ignored:
-                self.es.note_once(("ignored", name), "FX4004", f"Script command '{name}' is accepted and not executed")
-            elif name == "RenderColorTarget":
-                self.set_color_target(c.index or 0, self.choose(c))
-            elif name == "RenderDepthStencilTarget":
-                self.set_depth_target(self.choose(c))
-            elif name == "ClearSetColor":
-                v = self.values.get(c.value)
-                if v is not None:
-                    self.clear_color = tuple((list(v) + [0.0, 0.0, 0.0, 1.0])[:4]) if v.size < 4 else tuple(v[:4])
-            elif name == "ClearSetDepth":
-                v = self.values.get(c.value)
-                if v is not None:
-                    self.clear_depth = float(v[0])
-            elif name == "ClearSetStencil":
-                v = self.values.get(c.value)
-                if v is not None:
-                    self.clear_stencil = int(v[0])
-            elif name == "Clear":
-                self.clear(c.options or tuple(x.strip() for x in c.value.split("|")))
-            elif name == "ScriptExternal":
-                self.external()
-            elif name == "Pass":
-                p = self.passes.get(self.choose(c))
-                if p is None:
-                    raise _error("FX4008", f"Script of technique '{self.tech.name}' runs pass '{c.value}', "
-                                           "which does not exist")
-                self.run_pass(p)
-            elif name == "Draw":
-                self.draw(ps, c.value.lower())
-            elif name == "LoopByCount":
-                count = self.param_scalar(c.value, "LoopByCount")
-                if not np.isfinite(count) or count > MAX_LOOP_ITERATIONS:
-                    raise _error("FX4008", f"LoopByCount={c.value} asks for {count} iterations "
-                                           f"(at most {MAX_LOOP_ITERATIONS})")
-                count = max(0, int(count))
-                if count == 0:  # skip to the matching LoopEnd
-                    depth = 1
-                    while depth and i + 1 < n:
-                        i += 1
-                        depth += {"LoopByCount": 1, "LoopEnd": -1}.get(commands[i].name, 0)
-                else:
-                    loops.append([i + 1, count, 0, None])
-            elif name == "LoopGetIndex":
-                if loops:
-                    loops[-1][3] = c.value
-                    self.set_loop_value(c.value, loops[-1][2])
-            elif name == "LoopGetCount":
-                if loops:
-                    self.set_loop_value(c.value, loops[-1][1])
-            elif name == "LoopEnd":
-                if loops:
-                    lp = loops[-1]
-                    lp[2] += 1
-                    if lp[2] < lp[1]:
-                        if lp[3] is not None:
-                            self.set_loop_value(lp[3], lp[2])
-                        i = lp[0]
-                        continue
-                    loops.pop()
-            i += 1
+            nxt = ops[i](self, ps, loops, i)
+            i = i + 1 if nxt is None else nxt
 
     def choose(self, c) -> str:
         """The value of a name-valued command (a conditional `sel?a:b` picks by parameter)."""
@@ -983,17 +1224,25 @@ class _Execution:
     def set_loop_value(self, name, v):
         if name in self.values:
             self.values[name] = np.full(self.values[name].size, float(v))
+            self.generation += 1
 
     # -- targets -----------------------------------------------------------------------------
     def set_color_target(self, index, name):
         if not name:
-            self.colors[index] = self.default_colors[index] if index < len(self.default_colors) else None
-            return
-        t = self.target(name, "color")
-        self.colors[index] = t
+            t = self.default_colors[index] if index < len(self.default_colors) else None
+        else:
+            t = self.es.textures.get(name)
+            if t is None:
+                t = self.target(name, "color")
+        if self.colors[index] is not t:
+            self.colors[index] = t
+            self._targets = None
 
     def set_depth_target(self, name):
-        self.depth = self.default_depth if not name else self.target(name, "depth")
+        t = self.default_depth if not name else self.target(name, "depth")
+        if self.depth is not t:
+            self.depth = t
+            self._targets = None
 
     def target(self, name, kind) -> _Texture:
         es, rt = self.es, self.rt
@@ -1033,30 +1282,49 @@ class _Execution:
         colors = [c for c in self.colors if c is not None]
         return colors, self.depth
 
-    def use_targets(self):
-        colors, depth = self.bound()
-        fb = self.rt._framebuffer(colors, depth)
-        if self.rt._bound is not fb:
-            fb.use()
-            self.rt._bound = fb
-            if self.rt._applied is not None:  # use() resets the write masks (only those)
-                _apply_masks(self.rt.gl, self.state, len(colors))
-                self.rt._applied = self.rt._applied[0], len(colors)
-        first = colors[0] if colors else depth
-        w, h = first.size
-        if depth is not None and colors and (depth.size[0] < w or depth.size[1] < h):
-            self.es.note_once(("depthsize", depth.name, colors[0].name), "FX4005",
-                              f"depth target '{depth.name}' {depth.size} is smaller than colour target "
-                              f"'{colors[0].name}' {colors[0].size}; only their overlap is drawn")
-        self.rt.ctx.viewport = (0, 0, w, h)  # D3D: setting a render target resets the viewport
-        return colors, depth, (w, h)
+    def _bound_targets(self):
+        """(framebuffer, colours, depth, size) of the bound targets, looked up once per set of
+        targets and render."""
+        rt = self.rt
+        if self._fb_gen != rt._fb_gen:
+            self._fb_cache.clear()
+            self._fb_gen = rt._fb_gen
+        key = (*self.colors, self.depth)
+        hit = self._fb_cache.get(key)
+        if hit is None:
+            colors, depth = self.bound()
+            fbo = rt._framebuffer(colors, depth)
+            # set again once per render: code outside a render may have changed it (ctx.viewport)
+            fbo.fb.viewport = (0, 0, fbo.size[0], fbo.size[1])
+            w, h = fbo.size
+            if depth is not None and colors and (depth.size[0] < w or depth.size[1] < h):
+                self.es.note_once(("depthsize", depth.name, colors[0].name), "FX4005",
+                                  f"depth target '{depth.name}' {depth.size} is smaller than colour target "
+                                  f"'{colors[0].name}' {colors[0].size}; only their overlap is drawn")
+            hit = self._fb_cache[key] = (fbo, colors, depth, fbo.size)
+        return hit
+
+    def use_targets(self, state=None):
+        """Bind the bound targets (D3D: setting a render target resets the viewport to all of
+        it).  For a draw with `state`, GL is left with that state's write masks; otherwise
+        (clears, ScriptExternal) a switch leaves the last applied state's masks, or all on."""
+        entry = self._targets
+        if entry is None or self._fb_gen != self.rt._fb_gen:
+            entry = self._targets = self._bound_targets()
+        fbo, colors, depth, size = entry
+        rt = self.rt
+        if rt._bound is not fbo.fb:
+            src = state if state is not None else self.state if rt._applied is not None else None
+            rt._switch(fbo, _masks(src, fbo.n) if src is not None else _all_on(fbo.n))
+        elif state is not None:
+            rt._set_masks(_masks(state, fbo.n))
+        return colors, depth, size
 
     def clear(self, flags):
         flags = {f.lower() for f in flags if f}
         colors, depth, _ = self.use_targets()
         gl = self.rt.gl
-        RS.unmask_for_clear(gl, len(colors))
-        self.rt._applied = None
+        self.rt._unmask_for_clear(len(colors))
         if "color" in flags:
             for i, c in enumerate(colors):
                 gl.clear_color(i, self.clear_color)
@@ -1067,33 +1335,30 @@ class _Execution:
 
     # -- ScriptExternal ----------------------------------------------------------------------
     def external(self):
-        from ..effect import Effect
+        if self.input_effect is not None:
+            self.nested(*self.input_effect)
+            return
         src = self.input
-        if isinstance(src, tuple) and src and isinstance(src[0], Effect):
-            self.nested(src[0], src[1] if len(src) > 1 else None)
-            return
-        if isinstance(src, Effect):
-            self.nested(src, None)
-            return
-        if src is None:
-            self.es.note_once("testpattern", "FX4004", "no input image or scene given: a test pattern is drawn at "
-                                                      "ScriptExternal=color")
-            img = test_pattern(*self.rt.size)
-        elif isinstance(src, (str, os.PathLike)):
-            from .images import ImageError, load_image
-            try:
-                img = load_image(os.fspath(src))
-            except ImageError as exc:
-                raise _error("FX4010", str(exc)) from None
-        else:
-            img = np.asarray(src, np.float32)
         if self.input_tex is None:  # uploaded once per render: the caller may change the array
-            self.input_tex = self.rt.input_texture(img)
+            self.input_tex = self.rt.input_texture(self._input_image(src))
         t = self.input_tex
         colors, _, size = self.use_targets()
         for c in colors:
             c.dirty = True
         self.rt.blit(t, linear=tuple(t.size) != tuple(size))
+
+    def _input_image(self, src) -> np.ndarray:
+        if src is None:
+            self.es.note_once("testpattern", "FX4004", "no input image or scene given: a test pattern is drawn at "
+                                                      "ScriptExternal=color")
+            return test_pattern(*self.rt.size)
+        if isinstance(src, (str, os.PathLike)):
+            from .images import ImageError, load_image
+            try:
+                return load_image(os.fspath(src))
+            except ImageError as exc:
+                raise _error("FX4010", str(exc)) from None
+        return np.asarray(src, np.float32)
 
     def nested(self, effect, technique):
         """Render another effect (the scene of a post-process) into the bound targets."""
@@ -1103,54 +1368,57 @@ class _Execution:
         tech = run.pick_technique(technique)
         colors, depth = self.bound()
         run.run_technique(tech, colors or [None], depth)
-        self.rt._bound = self.rt._applied = None
+        self.rt._bound = self.rt._applied = self.rt._gl_masks = None
         new = es.diags.items[before:]
         self.rt._raise_errors(es, before)
         self.es.diags.items.extend(new)  # reported with the frame that drew them
 
     # -- drawing -------------------------------------------------------------------------------
     def run_pass(self, p):
-        base = RS.RenderState() if self.rt.state_scope == "pass" else self.state
-        # a pass's states applied to a given state give the same state every frame (unless a
-        # value comes from a parameter): cached, and states are never changed in place
-        dynamic = self.es.dynamic_states.get(id(p))
-        if dynamic is None:
-            dynamic = self.es.dynamic_states[id(p)] = _param_dependent(p, self.effect)
-        key = None if dynamic else (id(p), _state_key(base))
-        new = self.es.state_cache.get(key) if key is not None else None
-        if new is None:
-            new = RS.apply_pass_states(base.copy(), p.states, self.effect.state_objects, self.value_of)
-            if key is not None:
-                if len(self.es.state_cache) > 4096:
-                    self.es.state_cache.clear()
-                self.es.state_cache[key] = new
-        self.state = new
-        if p.script:
-            self.run_script(p.script, "pass", p)
+        # state_scope "pass": each pass starts from D3D's defaults
+        base = self.es.default_state if self.rt.state_scope == "pass" else self.state
+        plan = self.es.pass_plan(p)
+        hit = plan.after.get(id(base))
+        self.state = hit[1] if hit is not None and hit[0] is base else self.es.state_after(plan, base, self)
+        if plan.ops is not None:
+            self.run_ops(plan.ops, p)
         else:
             self.draw(p, "buffer" if self.postprocess else "geometry")
 
     def draw(self, p, what):
         if p is None:
             return
-        rt, ctx = self.rt, self.rt.ctx
         if what == "scene":
             self.external()
             return
-        prog = self.rt_program(self.tech, p, self.state.alpha_variant)
-        colors, depth, (w, h) = self.use_targets()
-        sig = (_state_key(self.state), len(colors))
-        if rt._applied != sig:  # no redundant state changes between draws
-            RS.apply_gl(ctx, rt.gl, self.state, len(colors))
-            rt._applied = sig
+        rt, state = self.rt, self.state
+        hit = self._draws.get(id(p))  # the pass's program and vertex array, while its state stays
+        if hit is None or hit[0] is not state or hit[1] != what:
+            hit = self._draws[id(p)] = [state, what, self.rt_program(self.tech, p, state.alpha_variant), None, p]
+        prog = hit[2]
+        colors, depth, (w, h) = self.use_targets(state)
+        if rt._applied is not state or rt._applied_n != len(colors):  # no redundant state changes
+            RS.apply_gl(rt.ctx, rt.gl, state, len(colors))
+            rt._applied, rt._applied_n = state, len(colors)
+            rt._gl_masks = _masks(state, len(colors))
         self.upload(prog, w, h)
         self.bind_textures(prog, colors, depth)
+        if hit[3] is None:
+            hit[3] = self.vertex_array(prog, p, what)
+        hit[3].render(TRIANGLES)
+        for c in colors:
+            c.dirty = True
+
+    def vertex_array(self, prog, p, what):
+        rt = self.rt
         if what == "buffer":
             if self._quad is None:
                 self._quad = rt._mesh("quad", None)
             key, entry = self._quad
         else:
-            key, entry = rt._mesh(self.mesh_spec, self.es.dir)
+            if self._geometry is None:
+                self._geometry = rt._mesh(self.mesh_spec, self.es.dir)
+            key, entry = self._geometry
         vao = prog.vaos.get(key)
         if vao is None:
             content = []
@@ -1162,45 +1430,85 @@ class _Execution:
                                       "(0, 0, 0, 1) there")
                     continue
                 content.append((buf[0], f"{buf[1]}f", a["glsl_name"]))
-            vao = prog.vaos[key] = prog.vertex_array(ctx, content, entry[2], int(entry[0].indices.size))
-        vao.render(ctx.TRIANGLES)
-        for c in colors:
-            c.dirty = True
+            vao = prog.vaos[key] = prog.vertex_array(rt.ctx, content, entry[2], int(entry[0].indices.size))
+        return vao
 
     def upload(self, prog: _Program, w, h):
-        for u, uni in prog.uniforms:
-            v = self.values.get(u["name"])
-            if v is None:
-                self.es.note_once(("nouniform", u["name"]), "FX4004",
-                                  f"uniform '{u['name']}' ({u['type']}) has no numeric value; it stays 0", u["name"])
-                continue
-            gt = u["glsl_type"]
-            dt = np.int32 if gt[0] in "ib" else np.uint32 if gt[0] == "u" else np.float32
-            want = uni.dimension * max(1, uni.array_length)
-            flat = v if v.size == want else np.resize(v, want)
-            data = np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes() \
-                if dt is not np.float32 else flat.astype(np.float32).tobytes()
-            if prog.last.get(u["glsl_name"]) != data:
-                uni.write(data)
-                prog.last[u["glsl_name"]] = data
+        # the uniforms change only when the values do (a new render, a loop index): `generation`
+        if prog.uploaded[0] is not self.values or prog.uploaded[1] != self.generation:
+            self._write_uniforms(prog)
+            prog.uploaded = (self.values, self.generation)
         if prog.half_pixel is not None:
             hp = (1.0 / w, 1.0 / h)
             if prog.last.get("_fxc_half_pixel") != hp:
                 prog.half_pixel.value = hp
                 prog.last["_fxc_half_pixel"] = hp
         if prog.alpha_ref is not None:
-            prog.alpha_ref.value = self.state.alpha_ref / 255.0
+            ref = self.state.alpha_ref / 255.0
+            if prog.last.get("_fxc_alpha_ref") != ref:
+                prog.alpha_ref.value = ref
+                prog.last["_fxc_alpha_ref"] = ref
+
+    def _write_uniforms(self, prog: _Program):
+        if prog.upload_plan is None:
+            plan = []
+            for u, uni in prog.uniforms:
+                gt = u["glsl_type"]
+                dt = np.int32 if gt[0] in "ib" else np.uint32 if gt[0] == "u" else np.float32
+                plan.append((u, uni, dt, uni.dimension * max(1, uni.array_length)))
+            prog.upload_plan = plan
+        if prog.uploaded[0] is not self.values:  # a new render: its arrays are new objects
+            prog.written_from.clear()
+        written = prog.written_from
+        for u, uni, dt, want in prog.upload_plan:
+            v = self.values.get(u["name"])
+            if v is None:
+                self.es.note_once(("nouniform", u["name"]), "FX4004",
+                                  f"uniform '{u['name']}' ({u['type']}) has no numeric value; it stays 0", u["name"])
+                continue
+            glsl = u["glsl_name"]
+            if written.get(glsl) is v:  # value arrays are replaced, never changed in place
+                continue
+            flat = v if v.size == want else np.resize(v, want)
+            data = np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes() \
+                if dt is not np.float32 else flat.astype(np.float32).tobytes()
+            if prog.last.get(glsl) != data:
+                uni.write(data)
+                prog.last[glsl] = data
+            written[glsl] = v
 
     def bind_textures(self, prog: _Program, colors, depth):
+        """Bind each sampler's texture and sampler object to its unit (only where the unit
+        holds something else); the list is worked out once per render and values."""
+        values, gen, binds = prog.bindings
+        if values is not self.values or gen != self.generation:
+            binds = self._sampler_bindings(prog, colors, depth)
+            prog.bindings = (self.values, self.generation, binds)
         rt = self.rt
+        for unit, t, sampler, mips in binds:
+            if t in colors or t is depth:
+                self._note_feedback(t)
+            if mips and t.dirty:
+                t.tex.build_mipmaps()
+                t.dirty = False
+                rt._forget_units()
+            rt._bind_unit(unit, sampler, t.tex)
+
+    def _note_feedback(self, t):
+        self.es.note_once(("feedback", t.name), "FX4008", f"texture '{t.name}' is sampled while it is "
+                                                         "bound as a render target (undefined in D3D too)", t.name)
+
+    def _sampler_bindings(self, prog: _Program, colors, depth) -> list:
+        """[(unit, texture, sampler object, rebuild mips when dirty)] of a program's samplers;
+        also sets the programs' sampler-unit and mip-level-count uniforms."""
+        rt = self.rt
+        binds = []
         for s in prog.samplers:
             unit = s["unit"]
             kind = s["glsl_type"].replace("Shadow", "")
             t = self.texture(s.get("texture"), kind)
-            if t in colors or (depth is not None and t is depth):
-                self.es.note_once(("feedback", t.name), "FX4008", f"texture '{t.name}' is sampled while it is "
-                                                                 "bound as a render target (undefined in D3D too)",
-                                  t.name)
+            if t in colors or t is depth:  # noted here too: in the order the textures are looked up
+                self._note_feedback(t)
             desc = prog.descs.get(unit)
             if desc is None:  # constant sampler states are described once per program
                 samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
@@ -1213,12 +1521,8 @@ class _Execution:
                     desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
                 if not dynamic:  # states from parameters follow the parameter's value
                     prog.descs[unit] = desc
-            has_mips = t.mips and desc.uses_mips
-            if has_mips and t.dirty and t.kind == "color":
-                t.tex.build_mipmaps()
-                t.dirty = False
-            rt._sampler(desc, bool(has_mips)).use(unit)
-            t.tex.use(unit)
+            has_mips = bool(t.mips and desc.uses_mips)
+            binds.append((unit, t, rt._sampler(desc, has_mips), has_mips and t.kind == "color"))
             name = s["glsl_name"]
             if name in prog.prog and prog.last.get(name) != unit:
                 prog.prog[name].value = unit
@@ -1226,6 +1530,7 @@ class _Execution:
             lv = s.get("levels_uniform")
             if lv and lv in prog.prog:
                 prog.prog[lv].value = int(np.floor(np.log2(max(t.size)))) + 1 if t.mips else 1
+        return binds
 
     def texture(self, name, kind) -> _Texture:
         es, rt = self.es, self.rt

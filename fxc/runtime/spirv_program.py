@@ -234,6 +234,11 @@ class SpirvProgram:
         self.vaos: dict = {}
         self.descs: dict = {}
         self.last: dict = {}
+        # the runtime's draw caches (as fxc.runtime.runtime._init_draw_caches sets them)
+        self.upload_plan = None
+        self.uploaded = (None, -1)
+        self.written_from: dict = {}
+        self.bindings = (None, -1, [])
 
     def vertex_array(self, ctx, content, ibo, count):
         by_name = {a["glsl_name"]: a["location"] for a in self.attributes}
