@@ -1203,7 +1203,8 @@ class Checker(Values):
         c = self.fold(e.index)
         n = t.length if isinstance(t, T.Array) else t.n if isinstance(t, T.Vector) else t.rows if isinstance(t, T.Matrix) else None
         if c is not None and n is not None and isinstance(c.values[0], (int, float)):
-            i = int(c.values[0])
+            v = c.values[0]
+            i = int(v) if v == v and abs(v) != float("inf") else v  # NaN / inf are out of bounds too
             if not 0 <= i < n:
                 self.err("X3504", f"array index {i} out of bounds (size {n})", e.index.span)
         if isinstance(t, T.Array):

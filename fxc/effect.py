@@ -343,7 +343,10 @@ class EffectBuilder:
         idx = None
         if st.index is not None:
             c = self.p_fold(st.index)
-            idx = int(c.values[0]) if c is not None else None
+            v = c.values[0] if c is not None else None
+            idx = int(v) if isinstance(v, (int, float)) and v == v and abs(v) != float("inf") else None
+            if c is not None and idx is None:
+                self.d.error("FX1004", f"state index of '{name}' must be a finite number", st.index.span)
         return StateValue(name, idx, self.value_of(st.value), info.kind if info is not None else kind)
 
     def p_fold(self, e):

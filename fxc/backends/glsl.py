@@ -1823,7 +1823,12 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         pg = PassGen(effect, tech, ps, target, d, alpha_test)
         vsrc, fsrc, vrefl, frefl = pg.generate()
     except BackendError as exc:
-        d.error(exc.code, exc.message, exc.span)
+        span = exc.span
+        if span is None:  # no node at hand where it was raised: point at the pass's entry point
+            ep = ps.shaders.get("pixel") or ps.shaders.get("vertex")
+            decl = getattr(getattr(ep, "symbol", None), "decl", None)
+            span = getattr(decl, "name_span", None) or getattr(decl, "span", None)
+        d.error(exc.code, exc.message, span)
         return None
     except RecursionError:
         d.error("FX3001", "shader code nested too deeply to translate")

@@ -1113,8 +1113,13 @@ class _Builder(Transformer):
 
     def int_lit(self, c):
         t = c[0]
+        sp = _tnew(Span, (t.start_pos, t.end_pos))
+        if len(t.value) > 100:  # far past 64 bits (and Python's 4300-digit int() limit)
+            self.ctx.diags.error("X3000", f"syntax error: integer literal of {len(t.value)} digits is too large",
+                                 at=sp)
+            return A.IntLiteral(0, "", "0", span=sp)
         v, sfx = _int_value(t.value)
-        return A.IntLiteral(v, sfx, t.value, span=_tnew(Span, (t.start_pos, t.end_pos)))
+        return A.IntLiteral(v, sfx, t.value, span=sp)
 
     def float_lit(self, c):
         t = c[0]
