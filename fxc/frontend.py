@@ -29,7 +29,8 @@ class FrontEndResult:
 
 
 def run_frontend(path: str | None = None, text: str | bytes | None = None, *,
-                 defines=None, include_dirs=(), stop_after: str = "effect") -> FrontEndResult:
+                 defines=None, include_dirs=(), stop_after: str = "effect",
+                 allow_outside_includes: bool = False) -> FrontEndResult:
     """`stop_after`: "preprocess", "parse", "check" or "effect"."""
     # The front end allocates millions of small, long-lived objects (tokens, AST nodes) and
     # frees almost nothing: the cyclic GC's full collections over that growing heap made the
@@ -37,19 +38,20 @@ def run_frontend(path: str | None = None, text: str | bytes | None = None, *,
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return _run(path, text, defines, include_dirs, stop_after)
+        return _run(path, text, defines, include_dirs, stop_after, allow_outside_includes)
     finally:
         if was_enabled:
             gc.enable()
 
 
-def _run(path, text, defines, include_dirs, stop_after) -> FrontEndResult:
+def _run(path, text, defines, include_dirs, stop_after, allow_outside_includes=False) -> FrontEndResult:
     from .preprocess import preprocess
 
     diags = Diagnostics()
     unit = ast = prog = eff = None
     try:
-        unit = preprocess(path, text, defines=defines, include_dirs=list(include_dirs), diagnostics=diags)
+        unit = preprocess(path, text, defines=defines, include_dirs=list(include_dirs), diagnostics=diags,
+                          allow_outside_includes=allow_outside_includes)
         diags.unit = unit
         diags.stage = 1
         if stop_after == "preprocess":

@@ -53,9 +53,11 @@ unchanged text tend to stay put -- but the map is the authority.  In the map:
 Diagnostic codes: X1500 syntax, X1501 #error, X1503 redefinition (warning; the later definition
 wins), X1504 wrong argument count, X1505 include cycle, X1507 cannot open file, X1508 bad #if
 expression, X1509 unbalanced conditionals, X1510 #warning / case-mismatched include, X1519 too
-deep or too large (nested includes, nested expansions, output size; macro substitution may
-make at most max_output_chars/8 tokens, which stops exponential expansions early), FX9000 not
-text.  `#pragma once` is obeyed, not recorded in `Unit.pragmas`.
+deep or too large (by default more than 64 nested includes, 200 nested macro expansions or
+16 million characters of output; macro substitution may make at most 300k tokens plus 1 per
+source character read, and never more than max_output_chars/8, which stops exponential
+expansions within a second), FX9000 not text, FX1507 #include outside the allowed folders
+(see `preprocess`).  `#pragma once` is obeyed, not recorded in `Unit.pragmas`.
 
 Known simplifications: a splice inside a token (`ab\\<newline>c`) yields two tokens; a
 directive inside a macro call's arguments ends the call (X1500) instead of being executed;
@@ -491,6 +493,8 @@ class _Eval:
                 raise _ExprError(f"floating constant '{t.text}' in #if expression", t)
             raise _ExprError(f"invalid integer constant '{t.text}' in #if expression", t)
         digits, suffix = m.group(1), m.group(2) or ""
+        if len(digits) > 70:  # more than 64 bits in any base (and int() refuses > 4300 digits)
+            raise _ExprError(f"integer constant '{t.text[:40]}...' is too large", t)
         if digits[:2] in ("0x", "0X"):
             v = int(digits[2:], 16)
         elif digits[:2] in ("0b", "0B"):
@@ -535,6 +539,10 @@ class _Eval:
 # ---------------------------------------------------------------------------------------------
 # The preprocessor
 # ---------------------------------------------------------------------------------------------
+WORK_BASE = 300_000      # substitution tokens any input may make ...
+WORK_PER_CHAR = 1        # ... plus this many per character of source text read
+
+
 class _Abort(Exception):
     """A limit was hit that makes going on pointless (output too large)."""
 
@@ -544,13 +552,20 @@ _BUILTIN_FILE = SourceFile("<built-in>", "1")
 
 class _Preprocessor:
     def __init__(self, diagnostics: Diagnostics, include_dirs, max_include_depth,
-                 max_expansion_depth, max_output_chars):
+                 max_expansion_depth, max_output_chars, allow_outside_includes=False):
         self.diags = diagnostics
         self.include_dirs = [os.fspath(d) for d in include_dirs or ()]
+        self.allow_outside = bool(allow_outside_includes)
+        self.roots: list[str] = []      # realpaths #include may read under (set by run())
         self.max_inc = max_include_depth
         self.max_exp = max_expansion_depth
         self.max_out = max_output_chars
-        self.work_left = max(max_output_chars // 8, 10_000)  # tokens made by substitution
+        # Tokens macro substitution may make: a base allowance plus WORK_PER_CHAR per character
+        # of source read, at most max_output_chars/8 in all.  Real effects make a few tokens
+        # per source character; an exponential macro in a small file is stopped within a second.
+        self.work_cap = max(max_output_chars // 8, 10_000)
+        self.work_left = min(self.work_cap, WORK_BASE)
+        self.work_granted = self.work_left
         self.macros: dict[str, _Macro] = {}
         self.mnames: set[str] = set()   # == macros.keys(), as a set for isdisjoint()
         self.mver = 0                   # bumped whenever the macro set changes
@@ -617,6 +632,10 @@ class _Preprocessor:
             key = _file_key(path) if path is not None else "<input>"
         if main not in self.files:
             self.files.insert(0, main)
+        # include confinement: the main file's folder tree (the working directory for text
+        # without a path) and the -I folders, all with symlinks resolved
+        self.roots = [_real_dir(os.path.dirname(name) if path is not None else "")]
+        self.roots += [_real_dir(d) for d in self.include_dirs]
         self.map.add(Segment(0, main, 0))
         old_limit = sys.getrecursionlimit()
         want = 6 * self.max_inc + 4 * self.max_exp + 1000
@@ -693,6 +712,10 @@ class _Preprocessor:
             return sf
         sf = SourceFile(path, text)
         self.files.append(sf)
+        grant = min(WORK_PER_CHAR * len(text), self.work_cap - self.work_granted)
+        if grant > 0:
+            self.work_left += grant
+            self.work_granted += grant
         return sf
 
     def _process(self, sf: SourceFile, key: str, inc_loc: Location | None) -> None:
@@ -1618,6 +1641,9 @@ class _Preprocessor:
         if not toks or toks[0].kind != NUM or not toks[0].text.isdigit():
             self._err("X1500", "#line expects a line number", self._loc(toks[0] if toks else h))
             return
+        if len(toks[0].text) > 10 or int(toks[0].text) > 2147483647:
+            self._err("X1500", "#line number out of range (at most 2147483647)", self._loc(toks[0]))
+            return
         po = ctx.po
         if len(toks) > 1:
             if toks[1].kind != STR or len(toks) > 2:
@@ -1716,6 +1742,13 @@ class _Preprocessor:
         if found is None:
             self._err("X1507", f"failed to open source file: '{fname}'", at)
             return
+        if isinstance(found, tuple):  # only files outside the allowed folders match
+            self._err("FX1507", f"#include '{fname}' is outside the effect's folder and the "
+                      "include folders", at,
+                      [Note(f"it resolves to '{found[0]}'"),
+                       Note("allowed: " + ", ".join(f"'{r}'" for r in self.roots)),
+                       Note("pass allow_outside_includes=True to permit it")])
+            return
         key = _file_key(found)
         if key in self.once:
             return
@@ -1751,23 +1784,51 @@ class _Preprocessor:
         self.cache[key] = sf if sf.text else None
         return self.cache[key]
 
-    def _find(self, fname: str, cur_dir: str, at: Location) -> str | None:
+    def _find(self, fname: str, cur_dir: str, at: Location):
         """Search order for both forms: the including file's folder, then each include dir;
-        an exact match anywhere beats a case-insensitive one."""
+        an exact match anywhere beats a case-insensitive one.  A match outside the allowed
+        folders (`roots`) is passed over; when only such matches exist, the first is returned
+        as a 1-tuple `(realpath,)` so the caller can say why it is refused."""
         rel = _PATH_SEP.sub("/", fname.strip())
         dirs = [""] if os.path.isabs(rel) else [cur_dir, *self.include_dirs]
+        refused = None
         for d in dirs:
             cand = os.path.join(d, rel) if d else rel
-            if os.path.isfile(cand):
-                return cand
+            try:
+                isfile = os.path.isfile(cand)
+            except (OSError, ValueError):
+                isfile = False
+            if isfile:
+                if self._inside(cand):
+                    return cand
+                refused = refused or (os.path.realpath(cand),)
         for d in dirs:
             hit = self._find_ignoring_case(d, rel)
             if hit is not None:
                 path, spelled = hit
+                if not self._inside(path):
+                    refused = refused or (os.path.realpath(path),)
+                    continue
                 self._warn("X1510", f"include name '{fname}' matched file '{spelled}' only "
                            "ignoring case", at)
                 return path
-        return None
+        return refused
+
+    def _inside(self, cand: str) -> bool:
+        """Is the file `cand` (symlinks resolved) inside one of the allowed folders?"""
+        if self.allow_outside:
+            return True
+        try:
+            real = os.path.normcase(os.path.realpath(cand))
+        except (OSError, ValueError):
+            return False
+        for r in self.roots:
+            try:
+                if os.path.commonpath([real, r]) == r:
+                    return True
+            except ValueError:  # different drives (Windows) or mixed absolute/relative
+                continue
+        return False
 
     def _find_ignoring_case(self, base: str, rel: str):
         cur = base
@@ -1853,6 +1914,13 @@ def _looks_binary(text: str) -> bool:
     return bad >= 4 and bad * 20 > len(sample)
 
 
+def _real_dir(d: str) -> str:
+    try:
+        return os.path.normcase(os.path.realpath(d or "."))
+    except (OSError, ValueError):
+        return os.path.normcase(os.path.abspath(d or "."))
+
+
 def _file_key(path: str) -> str:
     try:
         return os.path.normcase(os.path.realpath(path))
@@ -1864,8 +1932,9 @@ def preprocess(path: str | None = None, text: str | bytes | None = None, *,
                defines: dict[str, str] | list[str] | None = None,
                include_dirs=(),
                diagnostics: Diagnostics,
-               max_include_depth: int = 64, max_expansion_depth: int = 256,
-               max_output_chars: int = 64_000_000) -> Unit:
+               max_include_depth: int = 64, max_expansion_depth: int = 200,
+               max_output_chars: int = 16_000_000,
+               allow_outside_includes: bool = False) -> Unit:
     """Preprocess one translation unit.
 
     `path` names the main file; it is read from disk when `text` is None, otherwise it is only
@@ -1873,7 +1942,11 @@ def preprocess(path: str | None = None, text: str | bytes | None = None, *,
     `defines` ({"NAME": "VALUE"} or ["NAME=VALUE", "NAME"], NAME alone meaning 1; "F(x)=..."
     defines a function-like macro) apply before the file.  Errors and warnings go to
     `diagnostics`; the returned `Unit` is always usable, if partial.
+
+    `#include` only reads files inside the main file's folder tree (the working directory when
+    `text` comes without a `path`) and the `include_dirs` trees, symlinks resolved: an absolute
+    path or a `..` leading elsewhere is error FX1507 unless `allow_outside_includes=True`.
     """
     pp = _Preprocessor(diagnostics, include_dirs, max_include_depth, max_expansion_depth,
-                       max_output_chars)
+                       max_output_chars, allow_outside_includes)
     return pp.run(path, text, defines)

@@ -1,0 +1,2 @@
+#include "cycle_b.fxh"
+float cyc_a;

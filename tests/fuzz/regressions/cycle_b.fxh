@@ -1,0 +1,2 @@
+#include "cycle_a.fxh"
+float cyc_b;

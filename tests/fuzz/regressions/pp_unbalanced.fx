@@ -1,0 +1,14 @@
+// expect: X1509
+#if 1
+#else
+#else
+#endif
+#endif
+#elif 1
+float4 g;
+float4 VS(float4 p : POSITION) : POSITION { return p; }
+float4 PS() : COLOR {
+return g;
+}
+technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }
+#ifdef X

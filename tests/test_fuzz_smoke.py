@@ -1,0 +1,109 @@
+"""Fuzz smoke test: the harness (tools/fuzz.py) for a fixed seed and a time budget -- 90 s under
+CI=true, 15 s otherwise, `FXC_FUZZ_SECONDS` overrides -- must find nothing but the known bugs
+listed in KNOWN_KINDS; and the saved
+regression inputs (tests/fuzz/regressions/*.fx, first line `// expect: CODE[|CODE...]`, `output`
+or `glsl:CODE` for a clean front end and a located GLSL backend error) each end in located
+diagnostics or in output.  tests/fuzz/known/*.fx are reproducers of crashes in code
+this suite does not own: strict xfails until they are fixed."""
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import fuzz  # noqa: E402
+
+from fxc.frontend import run_frontend  # noqa: E402
+
+REGRESSIONS = sorted((ROOT / "tests" / "fuzz" / "regressions").glob("*.fx"))
+KNOWN = sorted((ROOT / "tests" / "fuzz" / "known").glob("*.fx"))  # none at present
+SEED = 20240611
+# Failure kinds of known bugs in code this suite does not own, each with a strict-xfail
+# reproducer in tests/fuzz/known/: the campaign reports them but does not fail on them.
+# Remove an entry when its reproducer starts passing.
+# (The first campaign's five -- parser.py:_int_value, check.py:_e_Index, effect.py:state_value,
+# effect.py:_flags, glsl.py FX3001 without a location -- are fixed; their reproducers are now
+# regressions.)
+KNOWN_KINDS: dict[str, str] = {}
+
+
+def _seconds() -> float:
+    env = os.environ.get("FXC_FUZZ_SECONDS")
+    if env:
+        return float(env)
+    return 90.0 if os.environ.get("CI", "").lower() == "true" else 15.0
+
+
+def test_fuzz_campaign_finds_nothing():
+    secs = _seconds()
+    jobs = max(1, min(2, os.cpu_count() or 1))
+    s = fuzz.run(count=None, seed=SEED, stage="all", jobs=jobs, time_limit=secs, out=None)
+    report = s.text(SEED, "all", jobs)
+    print(report)
+    new = {k: v for k, v in s.examples.items() if k not in KNOWN_KINDS}
+    details = "\n".join(f"--- {k} (input {v[0]}, group {v[1]}) ---\n{str(v[3])[-2000:]}"
+                        for k, v in new.items())
+    assert not new, report + "\n" + details
+    assert s.count >= min(20, secs), report  # it really ran
+    assert s.outcomes.get("glsl-ok", 0) + s.outcomes.get("rendered", 0) > 0, report
+
+
+def test_known_kinds_have_reproducers():
+    for kind, name in KNOWN_KINDS.items():
+        assert (ROOT / "tests" / "fuzz" / "known" / name).is_file(), kind
+
+
+def test_inputs_are_a_function_of_seed_and_index():
+    c = fuzz.Corpus.load()
+    assert [fuzz.make_input(7, i, c) for i in range(30)] == [fuzz.make_input(7, i, c) for i in range(30)]
+    assert fuzz.make_input(7, 1, c) != fuzz.make_input(8, 1, c)
+
+
+def test_generated_programs_mostly_compile():
+    import random
+    ok = sum(run_frontend("gen.fx", fuzz.Gen(random.Random(i)).program()).ok for i in range(40))
+    assert ok >= 30
+
+
+def _expect(path: Path) -> list[str]:
+    first = path.read_bytes().split(b"\n", 1)[0].decode("latin-1")
+    assert first.startswith("// expect: "), f"{path.name}: first line must be '// expect: CODE'"
+    return first[len("// expect: "):].strip().split("|")
+
+
+@pytest.mark.parametrize("path", REGRESSIONS, ids=[p.name for p in REGRESSIONS])
+def test_regression_input(path):
+    expect = _expect(path)
+    data = path.read_bytes()
+    t0 = time.process_time()
+    res = fuzz.check_input(data, str(path), [], "glsl", False)
+    assert time.process_time() - t0 < 10
+    assert res["failure"] is None, res["failure"]
+    r = run_frontend(str(path))
+    errs = [d for d in r.diagnostics.items if d.severity == "error"]
+    if expect == ["output"]:
+        assert not errs and res["outcome"] == "glsl-ok", r.diagnostics.render()
+    elif expect[0].startswith("glsl:"):
+        from fxc.backends.glsl import compile_effect
+        from fxc.diagnostics import Diagnostics
+        assert not errs and r.effect is not None, r.diagnostics.render()
+        d = Diagnostics(r.effect.unit)
+        compile_effect(r.effect, "glsl330", diagnostics=d)
+        codes = [x.code for x in d.errors]
+        assert expect[0][5:] in codes and all(x.loc is not None for x in d.errors), d.render()
+    else:
+        assert errs and all(d.loc is not None for d in errs), r.diagnostics.render()
+        assert any(d.code in expect for d in errs), r.diagnostics.render()[:3000]
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(
+    strict=True, reason=p.read_text(errors="replace").split("\n", 1)[0][3:])) for p in KNOWN],
+    ids=[p.name for p in KNOWN])
+def test_known_crash(path):
+    res = fuzz.check_input(path.read_bytes(), str(path), [], "glsl", False)
+    assert res["failure"] is None, res["failure"]
