@@ -13,11 +13,14 @@ _RUNTIME_NAMES = {"Runtime": "runtime", "Frame": "runtime", "Scene": "scene", "C
                   "Light": "scene", "Mesh": "meshes"}
 
 
-def load(path, defines=None, include_dirs=(), text=None):
+def load(path, defines=None, include_dirs=(), text=None, allow_outside_includes=False):
     """The effect model of an .fx file (parameters by name and semantic, annotations, defaults,
-    techniques and passes), or `fxc.diagnostics.FxError` carrying every diagnostic."""
+    techniques and passes), or `fxc.diagnostics.FxError` carrying every diagnostic.  `#include`
+    opens only files in the effect's folder tree and `include_dirs` unless
+    `allow_outside_includes` (FX1507)."""
     from .frontend import load_effect
-    return load_effect(path, text, defines=defines, include_dirs=include_dirs)
+    return load_effect(path, text, defines=defines, include_dirs=include_dirs,
+                       allow_outside_includes=allow_outside_includes)
 
 
 def __getattr__(name):

@@ -21,6 +21,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR",
                    help="add a folder to the #include search path")
     p.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
+    p.add_argument("--allow-outside-includes", action="store_true",
+                   help="let #include open files outside the effect's folder tree and the -I folders (FX1507)")
 
 
 def _normalise_fxc_spellings(argv: list[str]) -> list[str]:
@@ -111,7 +113,8 @@ def cmd_check(args) -> int:
     from .frontend import run_frontend
     status = 0
     for f in args.files:
-        r = run_frontend(f, defines=args.defines, include_dirs=args.include_dirs)
+        r = run_frontend(f, defines=args.defines, include_dirs=args.include_dirs,
+                         allow_outside_includes=_outside(args))
         _emit(r.diagnostics, not args.no_caret)
         if r.diagnostics.has_errors:
             status = 1
@@ -121,7 +124,8 @@ def cmd_check(args) -> int:
 def cmd_info(args) -> int:
     from .frontend import run_frontend
     from .info import format_effect
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs)
+    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs,
+                         allow_outside_includes=_outside(args))
     _emit(r.diagnostics, not args.no_caret)
     if r.effect is None:
         return 1
@@ -161,10 +165,14 @@ def _tools_fingerprint() -> tuple:
     return tuple(out)
 
 
+def _outside(args) -> bool:
+    return bool(getattr(args, "allow_outside_includes", False))
+
+
 def _compile_cache_key(args, target: str) -> str:
     from . import cache
     opts = (target, args.technique, tuple(args.defines), tuple(args.include_dirs), bool(args.report),
-            bool(args.no_caret), _tools_fingerprint() if target in _SPIRV_TARGETS else None)
+            bool(args.no_caret), _tools_fingerprint() if target in _SPIRV_TARGETS else None, _outside(args))
     return cache.key(args.file, opts)
 
 
@@ -224,7 +232,8 @@ def cmd_compile(args) -> int:
         if glslang_path() is None:
             print(f"fxc: error FX3006: {MISSING_GLSLANG}", file=sys.stderr)
             return 1
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs)
+    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs,
+                         allow_outside_includes=_outside(args))
     if r.effect is None or r.diagnostics.has_errors:
         _emit(r.diagnostics, not args.no_caret)
         return 1
@@ -296,7 +305,8 @@ def cmd_render(args) -> int:
             return 2
         textures[name.strip()] = path
     from .frontend import run_frontend
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs)
+    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs,
+                         allow_outside_includes=_outside(args))
     if r.effect is None or r.diagnostics.has_errors:
         _emit(r.diagnostics, not args.no_caret)
         return 1
@@ -318,7 +328,8 @@ def cmd_render(args) -> int:
         with Runtime(size=size, format=args.format, backend=args.backend) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
-                sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs)
+                sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs,
+                         allow_outside_includes=_outside(args))
                 _emit(sr.diagnostics, not args.no_caret)
                 if sr.effect is None or sr.diagnostics.has_errors:
                     return 1

@@ -78,9 +78,11 @@ def _run(path, text, defines, include_dirs, stop_after, allow_outside_includes=F
     return FrontEndResult(unit, ast, prog, eff, diags)
 
 
-def load_effect(path: str | None = None, text=None, *, defines=None, include_dirs=()):
+def load_effect(path: str | None = None, text=None, *, defines=None, include_dirs=(),
+                allow_outside_includes: bool = False):
     """The effect model of a file, or `FxError` carrying every diagnostic."""
-    r = run_frontend(path, text, defines=defines, include_dirs=include_dirs)
+    r = run_frontend(path, text, defines=defines, include_dirs=include_dirs,
+                     allow_outside_includes=allow_outside_includes)
     if r.diagnostics.has_errors or r.effect is None:
         raise FxError(r.diagnostics.sorted())
     r.effect.diagnostics = r.diagnostics

@@ -186,3 +186,25 @@ def test_run_frontend_passes_the_option_through(tree):
     assert "FX1507" in [x.code for x in r.diagnostics.items]
     r = run_frontend(str(p), allow_outside_includes=True)
     assert r.ok, r.diagnostics.render()
+
+
+def test_cli_flag_allows_outside_includes(tmp_path):
+    import subprocess
+    import sys
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    (tmp_path / "b" / "inc.fxh").write_text("float4 k = 1;\n")
+    fx = tmp_path / "a" / "x.fx"
+    fx.write_text('#include "../b/inc.fxh"\nfloat4 PS() : COLOR0 { return k; }\n')
+    env = dict(os.environ, PYTHONPATH=root)
+    r = subprocess.run([sys.executable, "-m", "fxc", "check", str(fx)], capture_output=True, text=True, env=env)
+    assert r.returncode == 1 and "FX1507" in r.stderr and "x.fx(1," in r.stderr
+    r = subprocess.run([sys.executable, "-m", "fxc", "check", "--allow-outside-includes", str(fx)],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    import fxc
+    from fxc.diagnostics import FxError
+    with pytest.raises(FxError):
+        fxc.load(str(fx))
+    assert fxc.load(str(fx), allow_outside_includes=True).parameter("k") is not None
