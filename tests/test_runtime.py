@@ -460,3 +460,31 @@ def test_cli_render_errors_are_diagnostics_not_tracebacks(tmp_path):
     r = _fxc("render", phong, "--size", "100000x4")
     assert r.returncode == 1 and "FX4005" in r.stderr
     assert not list(tmp_path.iterdir())  # nothing written without -o / --raw
+
+
+def test_driver_errors_map_back_to_the_fx_line(monkeypatch):
+    """A GLSL line the driver rejects is reported at the HLSL statement that produced it (the
+    backend's statement markers), naming effect, technique and pass, with the GLSL as a note."""
+    import fxc.backends.glsl as B
+    real = B.compile_pass
+
+    def broken(*a, **kw):
+        pp = real(*a, **kw)
+        if pp is not None and not kw.get("mark_statements"):
+            # break one statement's GLSL, keeping the line count (as a driver bug would)
+            pp.fragment = pp.fragment.replace("float diff = ", "float diff = no_such_fn() + ", 1)
+        return pp
+    monkeypatch.setattr(B, "compile_pass", broken)
+    r = _runtime(size=(8, 8))
+    try:
+        e = fxc.load(os.path.join(ROOT, "effects", "phong.fx"))
+        with pytest.raises(FxError) as ei:
+            r.render(e, "Phong")
+        d = ei.value.diagnostics[0]
+        assert d.code == "FX4009" and "'Phong/p0' of phong.fx" in d.message and "no_such_fn" in d.message
+        src = open(os.path.join(ROOT, "effects", "phong.fx")).read().splitlines()
+        want = next(i for i, l in enumerate(src, 1) if "float diff = saturate(dot(N, L));" in l)
+        assert d.loc is not None and d.loc.line_col[0] == want, d.render()
+        assert any("fragment_shader line" in n.message and "no_such_fn" not in n.message for n in d.notes)
+    finally:
+        r.release()

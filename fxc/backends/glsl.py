@@ -100,6 +100,7 @@ class PassProgram:
     reflection: dict
     report: dict
     diagnostics: list = field(default_factory=list)
+    statement_spans: list | None = None
 
     @property
     def ok(self) -> bool:
@@ -863,6 +864,16 @@ class StageGen:
             self.stmt(s, out)
 
     def stmt(self, s, out):
+        start = len(out)
+        self._stmt(s, out)
+        spans = self.pg.statement_spans
+        if spans is not None and len(out) > start and getattr(s, "span", None) is not None:
+            # a marker comment on the statement's first GLSL line (same line count as unmarked
+            # output): a driver error at line N maps back to the HLSL statement
+            out[start] += f" /*@fxc:{len(spans)}*/"
+            spans.append(s.span)
+
+    def _stmt(self, s, out):
         if isinstance(s, A.Block):
             self.line(out, "{")
             self.indent += 1
@@ -1145,8 +1156,10 @@ class IOLeaf:
 
 
 class PassGen:
-    def __init__(self, effect, tech, ps, target: str, diags: Diagnostics, alpha_test: str | None = None):
+    def __init__(self, effect, tech, ps, target: str, diags: Diagnostics, alpha_test: str | None = None,
+                 mark_statements: bool = False):
         self.alpha_test = alpha_test
+        self.statement_spans = [] if mark_statements else None
         self.effect = effect
         self.prog = effect.program
         self.tech, self.ps = tech, ps
@@ -1800,7 +1813,8 @@ def _ps_builtin_in(leaf, profile):
 
 # ----------------------------------------------------------------------------- API
 def compile_pass(effect, technique_name: str, pass_name: str, target: str = "glsl330",
-                 diagnostics: Diagnostics | None = None, alpha_test: str | None = None) -> PassProgram | None:
+                 diagnostics: Diagnostics | None = None, alpha_test: str | None = None,
+                 mark_statements: bool = False) -> PassProgram | None:
     """GLSL for one pass, or None when it cannot be generated (the reason is a diagnostic in
     `diagnostics`, and in the returned PassProgram's `diagnostics` when there is one).
 
@@ -1820,7 +1834,7 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         return None
     before = len(d.items) if hasattr(d, "items") else 0
     try:
-        pg = PassGen(effect, tech, ps, target, d, alpha_test)
+        pg = PassGen(effect, tech, ps, target, d, alpha_test, mark_statements)
         vsrc, fsrc, vrefl, frefl = pg.generate()
     except BackendError as exc:
         span = exc.span
@@ -1883,7 +1897,9 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
     report = dce.left_out(pg.prog, pg.reach, structs)
     report["varyings"] = pg.dropped_varyings
     items = d.items[before:] if hasattr(d, "items") else []
-    return PassProgram(tech.name, ps.name, target, vsrc, fsrc, refl, report, list(items))
+    out = PassProgram(tech.name, ps.name, target, vsrc, fsrc, refl, report, list(items))
+    out.statement_spans = pg.statement_spans  # mark_statements: marker N -> the HLSL statement's span
+    return out
 
 
 def compile_effect(effect, target: str = "glsl330", technique: str | None = None,

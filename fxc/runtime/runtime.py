@@ -844,6 +844,45 @@ def _apply_masks(gl, masks):
     gl.glDepthMask(1 if z else 0)
 
 
+def _driver_errors(effect, tech, ps, alpha, log: str, where: str) -> list:
+    """FX4009 diagnostics from a GL compile/link log, each at the HLSL statement that produced
+    the GLSL line the driver names (found through the backend's statement markers), with the
+    driver's message and the GLSL line as notes; unmapped lines stay unlocated."""
+    import re
+    from ..backends.glsl import compile_pass
+    from ..diagnostics import Note
+    marked = compile_pass(effect, tech.name, ps.name, TARGET, Diagnostics(getattr(effect, "unit", None)),
+                          alpha_test=alpha, mark_statements=True)
+    unit = getattr(effect, "unit", None)
+    out, stage = [], None
+    for raw in log.splitlines():
+        line = raw.strip()
+        if line in ("vertex_shader", "fragment_shader"):
+            stage = line
+            continue
+        m = re.match(r"^\d+:(\d+)\((\d+)\):\s*(?:error|warning)?:?\s*(.*)$", line)
+        if not m:
+            continue
+        n, text = int(m.group(1)), m.group(3)
+        loc, glsl_line = None, ""
+        if marked is not None and stage is not None and unit is not None:
+            src = (marked.vertex if stage == "vertex_shader" else marked.fragment).split("\n")
+            glsl_line = src[n - 1].strip() if 0 < n <= len(src) else ""
+            for k in range(min(n, len(src)) - 1, -1, -1):  # the nearest statement at or above it
+                mm = re.search(r"/\*@fxc:(\d+)\*/", src[k])
+                if mm:
+                    loc = unit.locate(marked.statement_spans[int(mm.group(1))][0])
+                    break
+        notes = [Note(f"{stage or 'GLSL'} line {n}: {re.sub(r' */[*]@fxc:[0-9]+[*]/', '', glsl_line)}")] \
+            if glsl_line else []
+        out.append(Diagnostic("error", "FX4009", f"the GL driver rejects the GLSL generated for {where}: {text}",
+                              loc, 1, notes))
+    if not out:
+        out.append(Diagnostic("error", "FX4009", f"generated GLSL for {where} does not compile or link on this "
+                                                 f"GL: {log.strip()[:2000]}", None))
+    return out
+
+
 def _error(code, message) -> FxError:
     return FxError([Diagnostic("error", code, message, None)])
 
@@ -1158,9 +1197,8 @@ class _Execution:
             prog = self.rt.ctx.program(vertex_shader=pp.vertex, fragment_shader=pp.fragment)
         except Exception as exc:  # noqa: BLE001 - the driver's log becomes a diagnostic
             es.programs[key] = None
-            msg = str(exc).strip().replace("\n", " ")[:2000]
-            es.failed[key] = [Diagnostic("error", "FX4009", f"generated GLSL for {where} does not compile or "
-                                         f"link on this GL: {msg}", None)]
+            es.programs[key] = None
+            es.failed[key] = _driver_errors(self.effect, tech, ps, alpha, str(exc), where)
             raise FxError(es.failed[key]) from None
         es.programs[key] = _Program(prog, pp)
         return es.programs[key]
