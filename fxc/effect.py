@@ -430,10 +430,13 @@ class EffectBuilder:
     def techniques(self) -> list[TechniqueModel]:
         out = []
         for name, t in self.unique(self.p.techniques, "technique", "technique"):
+            if len(t.passes) > MAX_PASSES:
+                self.d.error("FX1005", f"technique '{name}' has {len(t.passes)} passes (at most {MAX_PASSES})",
+                             getattr(t, "name_span", None) or t.span)
             anns = self.annotations(t.annotations)
             script = self.script_annotation(t.annotations, "technique")
             passes = [self.pass_(ps, pname, t)
-                      for pname, ps in self.unique(t.passes, "p", "pass", f" in technique '{name}'")]
+                      for pname, ps in self.unique(t.passes[:MAX_PASSES], "p", "pass", f" in technique '{name}'")]
             out.append(TechniqueModel(name, t.keyword, anns, script, passes))
         return out
 
@@ -668,6 +671,7 @@ class EffectBuilder:
 
 
 _VALUES = Values()
+MAX_PASSES = 1024  # per technique: more is an error (robustness limit), the first 1024 are kept
 
 
 def _fold_annotation(prog, v, t):

@@ -249,3 +249,11 @@ def test_state_index_infinity():
     errs = errors(r)
     assert errs and all(d.code != "FX9999" and d.loc is not None for d in errs), \
         [str(d) for d in errs]
+
+
+def test_too_many_passes_is_a_located_error():
+    body = " ".join(f"pass P{i} {{ PixelShader = compile ps_3_0 PS(); }}" for i in range(1100))
+    r = run_frontend(text="float4 PS() : COLOR0 { return 1; }\ntechnique T { " + body + " }\n")
+    errs = [d for d in r.diagnostics.items if d.severity == "error"]
+    assert [d.code for d in errs] == ["FX1005"] and errs[0].loc is not None and "1100 passes" in errs[0].message
+    assert len(r.effect.techniques[0].passes) == 1024
