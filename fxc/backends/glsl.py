@@ -1531,6 +1531,8 @@ class PassGen:
 
     def loc_count(self, t) -> int:
         if isinstance(t, T.Array):
+            if t.length is None:  # e.g. `float4 rows[];` in a tbuffer, never given a size
+                raise BackendError("FX3001", f"an unsized array ('{t.name()}') cannot be a uniform")
             return t.length * self.loc_count(t.elem)
         if isinstance(t, T.StructType):
             return sum(self.loc_count(f.type) for f in self.kept_fields(t))

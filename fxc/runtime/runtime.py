@@ -1302,11 +1302,11 @@ class _Execution:
             fmt = F.FORMATS["D24S8" if tx.render_target == "depth" else "A8R8G8B8"]
         size = target_size(tx, rt.size)
         if size[0] > rt.max_texture_size or size[1] > rt.max_texture_size:
-            raise _error("FX4005", f"render target '{name}' would be {size[0]}x{size[1]}, over "
+            raise self._located("FX4005", name, f"render target '{name}' would be {size[0]}x{size[1]}, over "
                                    f"GL_MAX_TEXTURE_SIZE ({rt.max_texture_size})")
         have = sum(x.size[0] * x.size[1] * 16 for x in es.textures.values())
         if have + size[0] * size[1] * 16 > MAX_TARGET_BYTES:
-            raise _error("FX4005", f"render target '{name}' ({size[0]}x{size[1]}) would take the effect's "
+            raise self._located("FX4005", name, f"render target '{name}' ({size[0]}x{size[1]}) would take the effect's "
                                    f"targets over {MAX_TARGET_BYTES >> 30} GiB")
         if fmt.depth:
             t = rt._make_depth(size, fmt, name)
@@ -1315,6 +1315,13 @@ class _Execution:
             t = rt._make_color(size, fmt, name, mips)
         es.textures[name] = t
         return t
+
+    def _located(self, code, name, message) -> FxError:
+        """An error at the declaration of effect parameter `name` (a texture, a target ...)."""
+        span = self.es.span(name)
+        unit = getattr(self.effect, "unit", None)
+        loc = unit.locate(span[0]) if span is not None and unit is not None else None
+        return FxError([Diagnostic("error", code, message, loc)])
 
     def bound(self):
         colors = [c for c in self.colors if c is not None]
