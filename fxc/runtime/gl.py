@@ -99,31 +99,38 @@ def _egl_lookup():
     return None
 
 
+def resolve(obj, sigs: dict) -> list[str]:
+    """Set each entry point of `sigs` (name -> (restype, argtypes)) as an attribute of `obj`,
+    looked up in libOpenGL / libGL, then through eglGetProcAddress; a missing one is None.
+    Returns the names not found."""
+    libs = list(_libraries())
+    egl = _egl_lookup()
+    missing = []
+    for name, (res, args) in sigs.items():
+        fn = None
+        for lib in libs:
+            fn = getattr(lib, name, None)
+            if fn is not None:
+                break
+        if fn is None and egl is not None:
+            addr = egl(name.encode())
+            if addr:
+                fn = ctypes.CFUNCTYPE(res, *args)(addr)
+        if fn is None:
+            missing.append(name)
+        else:
+            fn.restype, fn.argtypes = res, args
+        setattr(obj, name, fn)
+    return missing
+
+
 class GL:
     """Raw entry points, resolved once per process (they dispatch to the current context)."""
 
     _shared: "GL | None" = None
 
     def __init__(self):
-        libs = list(_libraries())
-        egl = _egl_lookup()
-        self.missing: list[str] = []
-        for name, (res, args) in _SIGS.items():
-            fn = None
-            for lib in libs:
-                fn = getattr(lib, name, None)
-                if fn is not None:
-                    break
-            if fn is None and egl is not None:
-                addr = egl(name.encode())
-                if addr:
-                    fn = ctypes.CFUNCTYPE(res, *args)(addr)
-            if fn is None:
-                self.missing.append(name)
-                setattr(self, name, None)
-                continue
-            fn.restype, fn.argtypes = res, args
-            setattr(self, name, fn)
+        self.missing = resolve(self, _SIGS)
 
     @classmethod
     def get(cls) -> "GL":

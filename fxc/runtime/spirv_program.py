@@ -60,20 +60,7 @@ class _Raw:
     _shared = None
 
     def __init__(self):
-        libs = list(G._libraries())
-        egl = G._egl_lookup()
-        for name, (res, args) in _SIGS.items():
-            fn = None
-            for lib in libs:
-                fn = getattr(lib, name, None)
-                if fn is not None:
-                    break
-            if fn is None and egl is not None:
-                addr = egl(name.encode())
-                fn = ctypes.CFUNCTYPE(res, *args)(addr) if addr else None
-            if fn is not None:
-                fn.restype, fn.argtypes = res, args
-            setattr(self, name, fn)
+        G.resolve(self, _SIGS)
         self.specialize = self.glSpecializeShader or self.glSpecializeShaderARB
 
     @classmethod
