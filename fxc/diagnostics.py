@@ -139,14 +139,44 @@ class Diagnostic:
         return self.headline()
 
 
+CARET_WIDTH = 160   # a longer source line is shown as a window around the column
+NAME_WIDTH = 60     # a longer quoted name in a message is shortened
+
+
 def _caret_lines(loc: Location, length: int) -> list[str]:
     line, col = loc.file.line_col(loc.offset)
-    text = loc.file.line_text(line)
+    text = loc.file.line_text(line).rstrip()
     if not text.strip():
         return []
-    prefix = "".join(c if c == "\t" else " " for c in text[: col - 1])
-    width = max(1, min(length, len(text) - (col - 1)))
-    return ["    " + text.rstrip(), "    " + prefix + "^" + "~" * (width - 1)]
+    start = 0
+    head = tail = ""
+    if len(text) > CARET_WIDTH:  # a window around the column, marked by "..." where cut
+        start = max(0, min(col - 1 - CARET_WIDTH // 2, len(text) - CARET_WIDTH))
+        if start:
+            head = "..."
+        if start + CARET_WIDTH < len(text):
+            tail = "..."
+        text = text[start:start + CARET_WIDTH]
+    c = col - 1 - start
+    prefix = " " * len(head) + "".join(ch if ch == "\t" else " " for ch in text[:c])
+    width = max(1, min(length, len(text) - c))
+    return ["    " + head + text + tail, "    " + prefix + "^" + "~" * (width - 1)]
+
+
+_LONG_QUOTED = None
+
+
+def _shorten_names(message: str) -> str:
+    """'a 100k-character identifier' -> 'its first and last characters ... (N characters)'."""
+    global _LONG_QUOTED
+    if len(message) <= 2 * NAME_WIDTH:
+        return message
+    if _LONG_QUOTED is None:
+        import re
+        _LONG_QUOTED = re.compile("'([^'\\n]{%d,})'" % (NAME_WIDTH + 1))
+    k = NAME_WIDTH // 2 - 2
+    return _LONG_QUOTED.sub(lambda m: f"'{m[1][:k]}...{m[1][-k:]}' ({len(m[1])} characters)",
+                            message)
 
 
 class Diagnostics:
@@ -182,6 +212,7 @@ class Diagnostics:
     def add(self, severity: str, code: str, message: str, at=None,
             notes: Iterable[Note] = (), length: int | None = None) -> Diagnostic | None:
         loc, ln = self._loc(at)
+        message = _shorten_names(message)
         key = (severity, code, message, loc.file.path if loc else None, loc.offset if loc else None)
         if key in self._seen:  # the same complaint at the same place once
             return None

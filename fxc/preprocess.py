@@ -55,8 +55,8 @@ wins), X1504 wrong argument count, X1505 include cycle, X1507 cannot open file, 
 expression, X1509 unbalanced conditionals, X1510 #warning / case-mismatched include, X1519 too
 deep or too large (by default more than 64 nested includes, 200 nested macro expansions or
 16 million characters of output; macro substitution may make at most 300k tokens plus 1 per
-source character read, and never more than max_output_chars/8, which stops exponential
-expansions within a second), FX9000 not text, FX1507 #include outside the allowed folders
+source character read, and never more than max_output_chars/8, each invocation counting as
+one more token, which stops exponential expansions within a second), FX9000 not text, FX1507 #include outside the allowed folders
 (see `preprocess`).  `#pragma once` is obeyed, not recorded in `Unit.pragmas`.
 
 Known simplifications: a splice inside a token (`ab\\<newline>c`) yields two tokens; a
@@ -1303,7 +1303,7 @@ class _Preprocessor:
                             if x.kind == ID and x.text in names:
                                 blocks = False
                                 break
-            self.work_left -= len(out)
+            self.work_left -= len(out) + 1  # an invocation is work even when it makes little
             if self.work_left < 0:
                 self._too_much(o)
             return out
@@ -1377,7 +1377,7 @@ class _Preprocessor:
             i += 1
         if pm:
             out = [x for x in out if x.kind != PM]
-        self.work_left -= len(out)
+        self.work_left -= len(out) + 1
         if self.work_left < 0:
             self._too_much(o)
         return out

@@ -1,6 +1,8 @@
-"""Fuzz smoke test: the harness (tools/fuzz.py) for a fixed seed and a time budget -- 90 s under
-CI=true, 15 s otherwise, `FXC_FUZZ_SECONDS` overrides -- must find nothing but the known bugs
-listed in KNOWN_KINDS; and the saved
+"""Fuzz smoke test: the harness (tools/fuzz.py) for a fixed seed and a fixed number of inputs --
+6000 under CI=true (about 70 s on 2 cores), 1000 otherwise, `FXC_FUZZ_COUNT` overrides; a count,
+not a time budget, so every run checks the same inputs -- must find nothing but the known bugs
+listed in KNOWN_KINDS; the render regressions (tests/fuzz/render/*.fx, `// expect: CODE` or
+`rendered`) end so when rendered with effects/ as include folder; and the saved
 regression inputs (tests/fuzz/regressions/*.fx, first line `// expect: CODE[|CODE...]`, `output`
 or `glsl:CODE` for a clean front end and a located GLSL backend error) each end in located
 diagnostics or in output.  tests/fuzz/known/*.fx are reproducers of crashes in code
@@ -12,6 +14,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -21,6 +24,7 @@ import fuzz  # noqa: E402
 from fxc.frontend import run_frontend  # noqa: E402
 
 REGRESSIONS = sorted((ROOT / "tests" / "fuzz" / "regressions").glob("*.fx"))
+RENDER = sorted((ROOT / "tests" / "fuzz" / "render").glob("*.fx"))
 KNOWN = sorted((ROOT / "tests" / "fuzz" / "known").glob("*.fx"))  # none at present
 SEED = 20240611
 # Failure kinds of known bugs in code this suite does not own, each with a strict-xfail
@@ -32,24 +36,24 @@ SEED = 20240611
 KNOWN_KINDS: dict[str, str] = {}
 
 
-def _seconds() -> float:
-    env = os.environ.get("FXC_FUZZ_SECONDS")
+def _count() -> int:
+    env = os.environ.get("FXC_FUZZ_COUNT")
     if env:
-        return float(env)
-    return 90.0 if os.environ.get("CI", "").lower() == "true" else 15.0
+        return int(env)
+    return 6000 if os.environ.get("CI", "").lower() == "true" else 1000
 
 
 def test_fuzz_campaign_finds_nothing():
-    secs = _seconds()
+    count = _count()
     jobs = max(1, min(2, os.cpu_count() or 1))
-    s = fuzz.run(count=None, seed=SEED, stage="all", jobs=jobs, time_limit=secs, out=None)
+    s = fuzz.run(count=count, seed=SEED, stage="all", jobs=jobs, time_limit=None, out=None)
     report = s.text(SEED, "all", jobs)
     print(report)
     new = {k: v for k, v in s.examples.items() if k not in KNOWN_KINDS}
     details = "\n".join(f"--- {k} (input {v[0]}, group {v[1]}) ---\n{str(v[3])[-2000:]}"
                         for k, v in new.items())
     assert not new, report + "\n" + details
-    assert s.count >= min(20, secs), report  # it really ran
+    assert s.count == count, report  # it really ran, all of it
     assert s.outcomes.get("glsl-ok", 0) + s.outcomes.get("rendered", 0) > 0, report
 
 
@@ -107,3 +111,57 @@ def test_regression_input(path):
 def test_known_crash(path):
     res = fuzz.check_input(path.read_bytes(), str(path), [], "glsl", False)
     assert res["failure"] is None, res["failure"]
+
+
+@pytest.mark.parametrize("path", RENDER, ids=[p.name for p in RENDER])
+def test_render_regression(path):
+    """Rendered at 8x8 through the runtime: the located runtime diagnostic it must give, or
+    `rendered`, without hanging."""
+    import fxc
+    from fxc.diagnostics import FxError
+    expect = _expect(path)[0].split()[0]
+    try:
+        rt = fxc.Runtime(size=(8, 8))
+    except Exception as exc:  # noqa: BLE001
+        if os.environ.get("CI", "").lower() == "true":
+            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
+        pytest.skip(f"no EGL OpenGL context: {exc}")
+    try:
+        e = fxc.load(str(path), include_dirs=[str(ROOT / "effects")])
+        t0 = time.process_time()
+        try:
+            frame = rt.render(e)
+            got = "rendered"
+            assert not np.isnan(np.asarray(frame)).any()
+        except FxError as x:
+            errs = [d for d in x.diagnostics if d.severity == "error"]
+            assert errs and all(d.loc is not None for d in errs), "\n".join(d.render() for d in x.diagnostics)
+            got = errs[0].code
+        cpu = time.process_time() - t0
+    finally:
+        rt.release()
+    assert got == expect
+    assert cpu < 10, cpu
+
+
+def test_placeholder_textures_have_mips():
+    """Missing textures get a checker with a full mip chain (as D3DX loads one): anisotropic
+    reads of a mip-less minified texture cost llvmpipe 3.4 s per 8x8 frame (seed 7 input 18802)."""
+    import fxc
+    try:
+        rt = fxc.Runtime(size=(8, 8))
+    except Exception as exc:  # noqa: BLE001
+        if os.environ.get("CI", "").lower() == "true":
+            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
+        pytest.skip(f"no EGL OpenGL context: {exc}")
+    try:
+        with rt.ctx:
+            for kind in ("sampler2D", "sampler3D", "samplerCube"):
+                t = rt.placeholder(kind)
+                assert t.mips, kind
+            # the chain really exists: level 1 of the 64x64 checker (8-texel squares) is 32x32,
+            # still magenta and black squares
+            lvl1 = np.frombuffer(rt.placeholder("sampler2D").tex.read(level=1), np.uint8).reshape(32, 32, 4)
+            assert tuple(lvl1[0, 0]) == (255, 0, 255, 255) and tuple(lvl1[0, 4]) == (0, 0, 0, 255)
+    finally:
+        rt.release()

@@ -86,6 +86,27 @@ def test_exponential_macros_stop_fast_with_a_located_error(src):
     assert x.loc.line_col[0] == src.count("\n")
 
 
+def test_macro_invocations_count_as_work_in_a_big_file(monkeypatch):
+    """A big file earns a bigger substitution budget (1 token per source character); a macro
+    bomb in it must still stop after at most budget/2 invocations, each costing its tokens plus
+    one (fuzz seed 20240611 input 7440: 600 KB, 600k invocations, 2 s)."""
+    from fxc import preprocess as P
+    calls = [0]
+    real = P._Preprocessor._subst
+
+    def counting(self, *a):
+        calls[0] += 1
+        return real(self, *a)
+
+    monkeypatch.setattr(P._Preprocessor, "_subst", counting)
+    src = ("// " + "struct" * 16_667 + "\n") * 6 + \
+        "#define E0 x\n" + "".join(f"#define E{i} E{i - 1} E{i - 1}\n" for i in range(1, 40)) + "E39\n"
+    u, d = pp(src)
+    assert_located(d.items, "X1519", "too large")
+    budget = P.WORK_BASE + P.WORK_PER_CHAR * len(src)
+    assert calls[0] <= budget // 2 + 1, (calls[0], budget)
+
+
 def test_output_size_default():
     u, d = pp("float x;\n" * 2_100_000)  # 18.9 million characters
     x = assert_located(d.items, "X1519", "output too large")

@@ -711,8 +711,12 @@ class Runtime:
                 tex = self.ctx.texture3d((64, 64, 1), 4, data.tobytes())
             else:
                 tex = self.ctx.texture((64, 64), 4, data.tobytes())
+            # A full mip chain, as D3DX gives a loaded texture: mip-filtered and anisotropic
+            # reads then pick a small level (llvmpipe's anisotropic filter over level 0 of a
+            # minified texture costs seconds per frame).
+            tex.build_mipmaps()
             t = self._placeholders[kind] = _Texture("(placeholder)", tex, (64, 64), F.FORMATS["A8R8G8B8"],
-                                                    "placeholder", False)
+                                                    "placeholder", True)
         return t
 
     def upload_image(self, img: np.ndarray, name: str, mips: bool, kind: str = "sampler2D") -> _Texture:

@@ -1,3 +1,4 @@
+// expect: FX4005   (fuzz seed 7 input 63582: ViewportRatio 1e38 on a render target)
 #include <include\\Quad.fxh>.8;
 float2 ViewportPixelSize< string UIN= "ze"; string U= "None"; >;
 float Threshold < string UI = "d"; string U= "sr"; float UI= 0.00; float UI = 0.01; > = 0.25;

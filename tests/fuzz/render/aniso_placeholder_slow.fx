@@ -1,4 +1,5 @@
-﻿// textures_samplers.fx -- D3D9 textures and samplers (fx_2_0).
+// expect: rendered   (fuzz seed 7 input 18802: anisotropic reads of missing textures took 3.4 s per 8x8 frame on llvmpipe; placeholders now have mips)
+// textures_samplers.fx -- D3D9 textures and samplers (fx_2_0).
 // Covers: texture, texture1D/2D/3D/CUBE with ResourceName / ResourceType annotations, a
 // typed Texture2D<float4> declaration, sampler / sampler1D / sampler2D / sampler3D /
 // samplerCUBE objects, sampler_state blocks (Texture = <t> and Texture = (t), filters,
