@@ -23,6 +23,8 @@
 // BlurTempTexture and BlurTexture (quarter size, BLOOM_TARGET_FORMAT: A16B16G16R16F unless
 // defined otherwise, e.g. -D BLOOM_TARGET_FORMAT=A32B32G32R32F). The quarter size is the
 // viewport size / 4 rounded down; the glow lines up exactly when the size divides by 4.
+// -D BLOOM_DOWNSAMPLE=2 or 8 makes the bloom targets 1/2 or 1/8 of the size instead (a quality
+// knob of `fxc report`): Bright then averages the 2x2 or 8x8 block with 1 or 16 bilinear taps.
 
 #include "include/Quad.fxh"
 
@@ -30,8 +32,21 @@
 #define BLOOM_TARGET_FORMAT A16B16G16R16F
 #endif
 
+#ifndef BLOOM_DOWNSAMPLE
+#define BLOOM_DOWNSAMPLE 4
+#endif
+#if BLOOM_DOWNSAMPLE == 2
+#define BLOOM_RATIO 0.5
+#elif BLOOM_DOWNSAMPLE == 4
+#define BLOOM_RATIO 0.25
+#elif BLOOM_DOWNSAMPLE == 8
+#define BLOOM_RATIO 0.125
+#else
+#error BLOOM_DOWNSAMPLE must be 2, 4 or 8
+#endif
+
 // one more level of expansion, so that the format macro is replaced before Quad.fxh's #PixFmt
-#define DECLARE_BLOOM_TEX(TexName, SampName, PixFmt) DECLARE_SIZED_QUAD_TEX(TexName, SampName, PixFmt, 0.25)
+#define DECLARE_BLOOM_TEX(TexName, SampName, PixFmt) DECLARE_SIZED_QUAD_TEX(TexName, SampName, PixFmt, BLOOM_RATIO)
 
 float Script : STANDARDSGLOBAL <
     string UIWidget = "none";
@@ -75,7 +90,7 @@ DECLARE_BLOOM_TEX(BlurTempTexture, BlurTempSampler, BLOOM_TARGET_FORMAT)
 DECLARE_BLOOM_TEX(BlurTexture, BlurSampler, BLOOM_TARGET_FORMAT)
 
 static float2 FullTexel = 1.0 / ViewportPixelSize;
-static float2 QuarterTexel = 1.0 / floor(ViewportPixelSize * 0.25);
+static float2 QuarterTexel = 1.0 / max(floor(ViewportPixelSize * BLOOM_RATIO), 1.0);  // the target is at least 1x1
 static float2 FullOffsets = QUAD_TEXEL_OFFSET * FullTexel;
 static float2 QuarterOffsets = QUAD_TEXEL_OFFSET * QuarterTexel;
 
@@ -86,11 +101,21 @@ static const float Binomial5[5] = { 1.0, 4.0, 6.0, 4.0, 1.0 };  // sum 16
 // tap averages four texels
 float4 BrightPS(float2 UV : TEXCOORD0) : COLOR0
 {
+#if BLOOM_DOWNSAMPLE == 4
     float4 c = tex2D(SceneSampler, UV + FullTexel * float2(-1, -1));
     c += tex2D(SceneSampler, UV + FullTexel * float2(1, -1));
     c += tex2D(SceneSampler, UV + FullTexel * float2(-1, 1));
     c += tex2D(SceneSampler, UV + FullTexel * float2(1, 1));
     return float4(max(c.rgb * 0.25 - BloomThreshold, 0.0), 1.0);
+#else
+    // the corners shared by 2x2 texels of the block: offsets -n/2+1, -n/2+3, ... n/2-1
+    const int m = BLOOM_DOWNSAMPLE / 2;
+    float4 c = 0;
+    for (int j = 0; j < m; j++)
+        for (int i = 0; i < m; i++)
+            c += tex2D(SceneSampler, UV + FullTexel * float2(2 * i - m + 1, 2 * j - m + 1));
+    return float4(max(c.rgb / (m * m) - BloomThreshold, 0.0), 1.0);
+#endif
 }
 
 float4 CopyPS(float2 UV : TEXCOORD0, uniform sampler2D Src) : COLOR0

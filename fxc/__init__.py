@@ -1,7 +1,8 @@
 """fxc: HLSL effect files (.fx) to GLSL / SPIR-V, and a ModernGL runtime.
 
-The compile path imports only the standard library and lark; numpy and moderngl are imported
-lazily by the stages that need them (`fxc.Runtime`, `fxc.Scene` ... load on first use).
+The compile path imports only the standard library (the parser's tables are prebuilt:
+fxc/syntax/fx_tables.py; Lark only rebuilds them); numpy and moderngl are imported lazily by
+the stages that need them (`fxc.Runtime`, `fxc.Scene` ... load on first use).
 
     effect = fxc.load("effects/phong.fx")
     with fxc.Runtime(size=(512, 512)) as rt:

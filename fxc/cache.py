@@ -31,10 +31,17 @@ import marshal
 import os
 import sys
 
-try:
-    from _blake2 import blake2b  # the C module itself: no OpenSSL load (hashlib costs ~5 ms)
-except ImportError:  # pragma: no cover - exotic builds
-    from hashlib import blake2b
+
+def blake2b(*args, **kwargs):
+    """The hash, loaded on first use (a compile with the cache off never needs it)."""
+    global blake2b
+    try:
+        from _blake2 import blake2b as b  # the C module itself: no OpenSSL load (hashlib ~5 ms)
+    except ImportError:  # pragma: no cover - exotic builds
+        from hashlib import blake2b as b
+    blake2b = b
+    return b(*args, **kwargs)
+
 
 FORMAT = b"fxc-cache-1\n"
 _MAGIC = b"FXCC1\n"

@@ -18,13 +18,11 @@ HLSL rules implemented here (the ones translators get wrong are noted):
 """
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass, field
-from typing import Any
-
 from . import consteval as CE
 from . import intrinsics
 from . import types as T
+from ._dataclasses import dataclass, field
+from ._lazy import lazy_compile
 from .consteval import Const
 from .diagnostics import Diagnostics
 from .syntax import ast as A
@@ -151,8 +149,8 @@ class Scope:
 
 _SWZ_XYZW = {c: i for i, c in enumerate("xyzw")}
 _SWZ_RGBA = {c: i for i, c in enumerate("rgba")}
-_MAT_SWZ_0 = re.compile(r"(?:_m([0-3])([0-3]))")
-_MAT_SWZ_1 = re.compile(r"(?:_([1-4])([1-4]))")
+_MAT_SWZ_0 = lazy_compile(r"(?:_m([0-3])([0-3]))")
+_MAT_SWZ_1 = lazy_compile(r"(?:_([1-4])([1-4]))")
 _COMPARE = ("<", ">", "<=", ">=", "==", "!=")
 _BITWISE = ("<<", ">>", "&", "|", "^")
 _OUT_MODS = ("out", "inout")
@@ -1414,7 +1412,7 @@ def _matrix_swizzle(name: str, rows: int, cols: int):
     return " (matrix swizzles are _m00.._m33 or _11.._44, not mixed)"
 
 
-_PACK_MATRIX = re.compile(r"pack_matrix\s*\(\s*(row_major|column_major)\s*\)")
+_PACK_MATRIX = lazy_compile(r"pack_matrix\s*\(\s*(row_major|column_major)\s*\)")
 
 
 def pack_matrix_at(pragmas, offset: int) -> str:

@@ -5,10 +5,10 @@ stdout/stderr; never a Python traceback for bad input.
 
     fxc check FILE... [-D NAME[=V]] [-I DIR]
     fxc info FILE [--json] [-D ..] [-I ..]
-    fxc compile FILE [-t glsl330|glsl450|spirv|spirv-vk] [--technique T] [-o DIR] [--report] [-D ..] [-I ..]
+    fxc compile FILE [-t glsl330|glsl450|spirv|spirv-vk] [--technique T] [-o DIR] [--report] [--safe-math] [-D ..] [-I ..]
     fxc render FILE [--technique T] [--size WxH] [--mesh NAME|PATH.obj] [--input IMAGE]
                [--scene OTHER.fx] [--set NAME=V[,V...]]... [--texture NAME=PATH]...
-               [--format rgba8|rgba16f|rgba32f] [-o OUT.png] [--raw OUT.npy] [--frames N]
+               [--format rgba8|rgba16f|rgba32f] [-o OUT.png] [--raw OUT.npy] [--frames N] [--reference] [--safe-math]
 """
 from __future__ import annotations
 
@@ -62,6 +62,9 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("-o", "--out", default=None, metavar="DIR",
                    help="output folder (default: FILE's name + .glsl, or + .spirv / .spirv-vk)")
     k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
+    k.add_argument("--safe-math", action="store_true",
+                   help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
+                        "frac stays below 1, fmod of a quotient past 2^23 gives 0 (defined results unchanged)")
     k.add_argument("--no-cache", action="store_true",
                    help="neither read nor write the compile cache ($FXC_CACHE_DIR, else "
                         "$XDG_CACHE_HOME/fxc, else ~/.cache/fxc; FXC_NO_CACHE=1 also turns it off)")
@@ -88,6 +91,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
     r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
     r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
+    r.add_argument("--safe-math", action="store_true",
+                   help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
+                        "frac stays below 1, fmod of a quotient past 2^23 gives 0 (defined results unchanged)")
+    r.add_argument("--reference", action="store_true",
+                   help="also run the frame on the float64 reference backend and print, per target, max abs "
+                        "error, RMS error and PSNR of the GL render, and the time of each")
     _common(r)
     g = sub.add_parser("gallery", help="render every technique of every shipped effect into a folder "
                                        "(PNGs, contact_sheet.png, index.html)")
@@ -100,6 +109,17 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--effects", default=None, metavar="DIR",
                    help="folder of .fx files (default: the shipped effects/)")
     g.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
+    q = sub.add_parser("report", help="numerical error against run time of every shipped technique and quality "
+                                      "knob (accuracy.md, accuracy.csv, error_vs_time.png)")
+    q.add_argument("-o", "--out", default="accuracy", metavar="DIR", help="output folder (default accuracy/)")
+    q.add_argument("--sizes", default="256x256,512x512,1920x1080", metavar="WxH[,WxH...]",
+                   help="sizes of the per-technique rows (default 256x256,512x512,1920x1080)")
+    q.add_argument("--knob-size", default="512x512", metavar="WxH", help="size of the knob rows (default 512x512)")
+    q.add_argument("--only", action="append", default=[], metavar="EFFECT[:TECHNIQUE]",
+                   help="only this effect or technique (repeatable)")
+    q.add_argument("--no-knobs", action="store_true", help="only the per-technique rows")
+    q.add_argument("--frames", type=int, default=5, metavar="N", help="timed GL frames per row (default 5)")
+    q.add_argument("--effects", default=None, metavar="DIR", help="folder of .fx files (default: the shipped effects/)")
     return ap
 
 
@@ -173,6 +193,8 @@ def _compile_cache_key(args, target: str) -> str:
     from . import cache
     opts = (target, args.technique, tuple(args.defines), tuple(args.include_dirs), bool(args.report),
             bool(args.no_caret), _tools_fingerprint() if target in _SPIRV_TARGETS else None, _outside(args))
+    if getattr(args, "safe_math", False):  # appended only when on: the default keys stay as they were
+        opts += ("safe_math",)
     return cache.key(args.file, opts)
 
 
@@ -240,9 +262,11 @@ def cmd_compile(args) -> int:
     try:
         if spirv:
             from .backends.spirv import compile_effect_spirv
-            progs = compile_effect_spirv(r.effect, SPIRV_TARGETS[target], args.technique, diagnostics=r.diagnostics)
+            progs = compile_effect_spirv(r.effect, SPIRV_TARGETS[target], args.technique, diagnostics=r.diagnostics,
+                                         safe_math=args.safe_math)
         else:
-            progs = compile_effect(r.effect, target, args.technique, diagnostics=r.diagnostics)
+            progs = compile_effect(r.effect, target, args.technique, diagnostics=r.diagnostics,
+                                   safe_math=args.safe_math)
     except Exception as exc:  # noqa: BLE001 - never a traceback
         if os.environ.get("FXC_DEBUG"):
             raise
@@ -325,7 +349,7 @@ def cmd_render(args) -> int:
             scene.rotate(*ang[:3])
         scene.time = args.time
         inp = args.input
-        with Runtime(size=size, format=args.format, backend=args.backend) as rt:
+        with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
                 sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs,
@@ -335,7 +359,7 @@ def cmd_render(args) -> int:
                     return 1
                 inp = (sr.effect, stech or None)
             frame = rt.render(r.effect, args.technique, params=params, textures=textures, scene=scene,
-                              mesh=args.mesh, input=inp, frames=args.frames)
+                              mesh=args.mesh, input=inp, frames=args.frames, reference=args.reference)
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret), file=sys.stderr)
             for path in (args.out, args.raw):  # the folder of an output path the user gave
@@ -351,6 +375,8 @@ def cmd_render(args) -> int:
             if args.raw:
                 import numpy as np
                 np.save(args.raw, np.asarray(frame, np.float32))
+            if frame.reference is not None:
+                print(frame.reference.table())
             written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
             print(f"{os.path.basename(args.file)}: technique {frame.technique}, {size[0]}x{size[1]} {args.format}, "
                   f"{args.backend}, "
@@ -380,6 +406,21 @@ def cmd_gallery(args) -> int:
     return run_gallery(args.out, size, args.only, args.frames, args.effects, caret=not args.no_caret)
 
 
+def cmd_report(args) -> int:
+    sizes = [_parse_size(x) for x in args.sizes.split(",") if x.strip()]
+    ks = _parse_size(args.knob_size)
+    if not sizes or any(x is None or min(x) < 1 for x in sizes) or ks is None or min(ks) < 1:
+        print(f"fxc report: bad --sizes '{args.sizes}' / --knob-size '{args.knob_size}' (expected WxH)",
+              file=sys.stderr)
+        return 2
+    if args.frames < 1:
+        print(f"fxc report: --frames must be at least 1 (got {args.frames})", file=sys.stderr)
+        return 2
+    from .accuracy import main as report_main
+    cmd = "fxc report" + (f" -o {args.out}" if args.out != "accuracy" else "")
+    return report_main(args.out, args.effects, sizes, ks, args.only, not args.no_knobs, args.frames, command=cmd)
+
+
 class _Args:
     """What argparse would give for a plain `fxc compile` command line (`_quick_compile_args`)."""
 
@@ -395,10 +436,10 @@ def _quick_compile_args(argv: list[str]):
     if not argv or argv[0] != "compile":
         return None
     a = _Args(command="compile", file=None, target="glsl330", technique=None, out=None, report=False,
-              no_cache=False, defines=[], include_dirs=[], no_caret=False)
+              no_cache=False, defines=[], include_dirs=[], no_caret=False, safe_math=False)
     valued = {"-t": "target", "--target": "target", "--technique": "technique", "-o": "out", "--out": "out",
               "-D": "defines", "-I": "include_dirs"}
-    flags = {"--report": "report", "--no-cache": "no_cache", "--no-caret": "no_caret"}
+    flags = {"--report": "report", "--no-cache": "no_cache", "--no-caret": "no_caret", "--safe-math": "safe_math"}
     i, n = 1, len(argv)
     while i < n:
         x = argv[i]
@@ -441,6 +482,13 @@ def main(argv: list[str] | None = None) -> int:
             rc = None
         if rc is not None:
             return rc
+    if quick is not None:  # a plain `fxc compile`: argparse (~10 ms to import and build) would say the same
+        try:
+            return cmd_compile(quick)
+        except KeyboardInterrupt:
+            return 130
+        except BrokenPipeError:
+            return 0
     ap = build_parser()
     args = ap.parse_args(argv)
     if args.command is None:
@@ -448,7 +496,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return {"check": cmd_check, "info": cmd_info, "compile": cmd_compile,
-                "render": cmd_render, "gallery": cmd_gallery}[args.command](args)
+                "render": cmd_render, "gallery": cmd_gallery, "report": cmd_report}[args.command](args)
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:

@@ -11,18 +11,24 @@ cannot be asked by name.
 """
 from __future__ import annotations
 
-import json
 import os
-import re
 
+from ._json import dumps as _json_dumps  # json.dumps(..., indent=2, default=str), without importing json
 from .backends.glsl import TARGETS, compile_effect, compile_pass  # noqa: F401 - re-exported
 
 DEFAULT_TARGET = "glsl330"
 SPIRV_TARGETS = {"spirv": "opengl", "spirv-vk": "vulkan"}  # fxc compile -t NAME -> SPIR-V flavour
 
 
+_SAFE = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-")
+
+
 def _safe(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]", "_", name or "unnamed") or "unnamed"
+    """`re.sub(r"[^A-Za-z0-9_.-]", "_", name or "unnamed") or "unnamed"`."""
+    name = name or "unnamed"
+    if not _SAFE.issuperset(name):
+        name = "".join(c if c in _SAFE else "_" for c in name)
+    return name
 
 
 def manifest(effect, programs: dict, target: str) -> dict:
@@ -54,7 +60,7 @@ def render_outputs(effect, programs: dict, target: str) -> list[tuple[str, bytes
         d = _safe(tech)
         files.append((f"{d}/{_safe(ps)}.vert", pp.vertex.encode("utf-8")))
         files.append((f"{d}/{_safe(ps)}.frag", pp.fragment.encode("utf-8")))
-    man = json.dumps(manifest(effect, programs, target), indent=2, sort_keys=False, default=str) + "\n"
+    man = _json_dumps(manifest(effect, programs, target)) + "\n"
     files.append(("manifest.json", man.encode("utf-8")))
     return files
 
@@ -112,7 +118,7 @@ def render_spirv_outputs(effect, passes: dict, target: str) -> list[tuple[str, b
             base = f"{_safe(tech)}/{_safe(ps)}.{ext}"
             files.append((base + ".spv", bytes(mod)))
             files.append((base + ".spvasm", disassemble(mod).encode("utf-8")))
-    man = json.dumps(spirv_manifest(effect, passes, target), indent=2, sort_keys=False, default=str) + "\n"
+    man = _json_dumps(spirv_manifest(effect, passes, target)) + "\n"
     files.append(("manifest.json", man.encode("utf-8")))
     return files
 

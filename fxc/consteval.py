@@ -9,9 +9,9 @@ The checker drives folding (it knows the symbols); this module only computes.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from . import types as T
+from ._dataclasses import dataclass
 
 
 @dataclass(frozen=True)

@@ -14,9 +14,8 @@ when none is accessed, GLSL has no empty structs).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from . import types as T
+from ._dataclasses import dataclass, field
 from .check import FunctionSymbol, VarSymbol
 from .syntax import ast as A
 

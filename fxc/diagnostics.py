@@ -13,9 +13,7 @@ stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnn
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Iterable
-
+from ._dataclasses import dataclass, field
 from .source import Location, Span, Unit
 
 # -- the code catalogue (one place; README lists it) ------------------------------------------
@@ -87,6 +85,8 @@ CODES = {
     "FX4008": "bad SAS Script at run time (loop count, target)",
     "FX4009": "generated GLSL failed to compile or link",
     "FX4010": "bad mesh or image input",
+    "FX5000": "reference backend: construct not supported",
+    "FX5001": "reference backend: loop iteration cap reached",
     "FX9000": "input is not text",
     "FX9999": "internal compiler error",
 }

@@ -13,12 +13,12 @@ Everything is JSON-able through `Effect.to_json()` (the `fxc info --json` output
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
-from typing import Any
 
 from . import sas
 from . import states as S
 from . import types as T
+from ._dataclasses import dataclass, field
+from ._lazy import lazy_compile
 from .check import FunctionSymbol, Program, StateObjectSymbol, Values, VarSymbol
 from .consteval import Const
 from .diagnostics import Diagnostics
@@ -29,9 +29,45 @@ def print_expr(e) -> str:
     from .syntax.printer import print_expr as pe
     return pe(e)
 
-PROFILE = re.compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
-                     r"(?:_level_9_[1-3])?$", re.IGNORECASE)
+PROFILE = lazy_compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
+                      r"(?:_level_9_[1-3])?$", re.IGNORECASE)
 STAGES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
+_PROFILE_VERSIONS = frozenset("1_1 1_2 1_3 1_4 2_0 2_a 2_b 2_sw 3_0 3_sw 4_0 4_1 5_0 5_1".split())
+
+
+def _digits_after(s: str, prefix: str) -> bool:
+    """`re.fullmatch(prefix + r"\\d*", s)`."""
+    return s.startswith(prefix) and (len(s) == len(prefix) or s[len(prefix):].isdecimal())
+
+
+def _is_position(o: str) -> bool:
+    """`re.fullmatch(r"(SV_)?POSITION\\d*", o)`."""
+    return _digits_after(o[3:] if o.startswith("SV_") else o, "POSITION")
+
+
+def _is_pixel_output(o: str) -> bool:
+    """`re.fullmatch(r"COLOR\\d*|SV_TARGET\\d*|DEPTH\\d*|SV_DEPTH", o)`."""
+    return (o == "SV_DEPTH" or _digits_after(o, "COLOR") or _digits_after(o, "SV_TARGET")
+            or _digits_after(o, "DEPTH"))
+
+
+def profile_stage(profile: str) -> str | None:
+    """The stage prefix ("vs", "ps", ...) of a compile target PROFILE matches, else None
+    (the same answer as `PROFILE.match(profile).group("stage").lower()`, without compiling it)."""
+    p = profile.lower() if profile.isascii() else None
+    if p is None:  # non-ASCII case folding: leave it to the regex
+        m = PROFILE.match(profile)
+        return m.group("stage").lower() if m else None
+    if p.endswith("\n"):  # `$` also matches before a final newline
+        p = p[:-1]
+    stage, sep, ver = p.partition("_")
+    if not sep or stage not in STAGES:
+        return None
+    if ver in _PROFILE_VERSIONS:
+        return stage
+    if len(ver) > 10 and ver[-10:-1] == "_level_9_" and ver[-1] in "123" and ver[:-10] in _PROFILE_VERSIONS:
+        return stage
+    return None
 STAGE_STATE = {"vertexshader": "vertex", "pixelshader": "pixel", "geometryshader": "geometry",
                "hullshader": "hull", "domainshader": "domain", "computeshader": "compute"}
 
@@ -498,11 +534,11 @@ class EffectBuilder:
         return None
 
     def compile_(self, c: A.Compile, stage: str) -> EntryPoint | None:
-        m = PROFILE.match(c.profile)
-        if not m:
+        pst = profile_stage(c.profile)
+        if pst is None:
             self.d.error("FX1001", f"unknown compile target '{c.profile}'", c.span)
             return None
-        pstage = STAGES[m.group("stage").lower()]
+        pstage = STAGES[pst]
         if pstage != stage:
             self.d.error("FX1001", f"a {stage} shader state cannot take a '{c.profile}' ({pstage}) shader", c.span)
             return None
@@ -602,12 +638,12 @@ class EffectBuilder:
                 outs += _semantics(p.type, p.semantic)
         outs = [o.upper() for o in outs]
         if stage == "vertex":
-            if not any(re.fullmatch(r"(SV_)?POSITION\d*", o) for o in outs):
+            if not any(_is_position(o) for o in outs):
                 self.d.error("FX1002", f"'{fn.name}' cannot be a vertex shader: it outputs no POSITION "
                                        "(or SV_Position)", c.span,
                              [self.d.note(f"declared here: {fn.signature()}", decl.name_span or decl.span)])
         elif stage == "pixel":
-            if not any(re.fullmatch(r"COLOR\d*|SV_TARGET\d*|DEPTH\d*|SV_DEPTH", o) for o in outs):
+            if not any(_is_pixel_output(o) for o in outs):
                 self.d.error("FX1002", f"'{fn.name}' cannot be a pixel shader: it outputs no COLOR, SV_Target "
                                        "or DEPTH", c.span,
                              [self.d.note(f"declared here: {fn.signature()}", decl.name_span or decl.span)])

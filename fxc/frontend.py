@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import gc
 import os
-from dataclasses import dataclass
 
+from ._dataclasses import dataclass
 from .diagnostics import Diagnostics, FxError
 from .source import Unit
 

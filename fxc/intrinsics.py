@@ -49,11 +49,10 @@ untyped DX9/`Texture` dimension ("") is treated as 2D.
 """
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import NamedTuple, Sequence
 
+from ._dataclasses import dataclass, field, named_tuple
+from ._lazy import lazy_compile
 from .types import (
     BOOL, DOUBLE, FLOAT, HALF, INT, KIND_RANK, SCALAR_KINDS, UINT, VOID, Array, ErrorType, Matrix,
     SamplerType, Scalar, TextureType, Type, Vector, builtin_type, is_float_kind, is_int_kind,
@@ -89,7 +88,8 @@ _LITERAL_INT_COST = {INT: 0, FLOAT: 1, UINT: 2, HALF: 2, DOUBLE: 2, BOOL: 3}
 _LITERAL_FLOAT_COST = {FLOAT: 0, HALF: 1, DOUBLE: 1, INT: 3, UINT: 3, BOOL: 3}
 
 
-class Cost(NamedTuple):
+@named_tuple
+class Cost:
     """Cost of one implicit conversion.  Compares as a tuple: the shape rank dominates, then the
     kind rank (so a splat with an exact kind is worse than an int -> float conversion of the
     same shape, as in DXC's ranking).  `truncation` is True exactly when shape == SHAPE_TRUNCATE
@@ -613,15 +613,52 @@ float4 texCUBElod(samplerCUBE, float4)
 float4 texCUBEproj(samplerCUBE, float4)
 """.strip().splitlines()
 
-_LINE = re.compile(r"^\s*(\S+)\s+(\w+)\s*\((.*)\)\s*$")
-_TOKEN = re.compile(r"^(?:(out)\s+)?(?:(\w+)<(\w+)>|(\w+))(?:\s+(\w+))?$")
+_LINE = lazy_compile(r"^\s*(\S+)\s+(\w+)\s*\((.*)\)\s*$")
+_TOKEN = lazy_compile(r"^(?:(out)\s+)?(?:(\w+)<(\w+)>|(\w+))(?:\s+(\w+))?$")
+
+
+def _word(w: str) -> bool:
+    return w.isascii() and w.replace("_", "a").isalnum()
+
+
+def _token_groups(tok: str):
+    """`_TOKEN.match(tok).groups()` for the simple spellings the specs use (plain string
+    tests: compiling the two spec regexes cost ~0.4 ms of every start), else the regex's."""
+    parts = tok.split()
+    out = None
+    if len(parts) >= 2 and parts[0] == "out":
+        out = "out"
+        parts = parts[1:]
+    if 1 <= len(parts) <= 2 and tok.isascii() and (len(parts) == 1 or _word(parts[1])):
+        t = parts[0]
+        pname = parts[1] if len(parts) == 2 else None
+        if _word(t):
+            return out, None, None, t, pname
+        if t.endswith(">") and t.count("<") == 1:
+            op, var = t[:-1].split("<")
+            if _word(op) and _word(var):
+                return out, op, var, None, pname
+    m = _TOKEN.match(tok)
+    return m.groups() if m else None
+
+
+def _line_groups(line: str):
+    """`_LINE.match(line).groups()`, by plain string tests where the line is simple."""
+    s = line.strip()
+    i = s.find("(")
+    if i > 0 and s.endswith(")") and s.isascii():
+        head = s[:i].split()
+        if len(head) == 2 and _word(head[1]):
+            return head[0], head[1], s[i + 1:-1]
+    m = _LINE.match(line)
+    return m.groups() if m else None
 
 
 def _parse_type(tok: str) -> _PSpec:
-    m = _TOKEN.match(tok.strip())
-    if not m:
+    g = _token_groups(tok.strip())
+    if g is None:
         raise ValueError(f"bad signature token {tok!r}")
-    out, op, var, plain, pname = m.groups()
+    out, op, var, plain, pname = g
     out = bool(out)
     if op:
         if var not in _FAMILIES or not (op in SCALAR_KINDS or op in ("scalar", "transpose")):
@@ -636,10 +673,10 @@ def _parse_type(tok: str) -> _PSpec:
 
 
 def _parse(line: str) -> _Overload:
-    m = _LINE.match(line)
-    if not m:
+    g = _line_groups(line)
+    if g is None:
         raise ValueError(f"bad signature {line!r}")
-    ret, name, params = m.groups()
+    ret, name, params = g
     ps = [_parse_type(p) for p in params.split(",")] if params.strip() else []
     return _Overload(name, _parse_type(ret), ps)
 
@@ -653,7 +690,42 @@ def _build() -> dict[str, tuple[_Overload, ...]]:
     return {k: tuple(v) for k, v in table.items()}
 
 
-_INTRINSICS = _build()
+class _Table:
+    """What `_build()` returns (name -> overloads), each name's signatures parsed on first use:
+    parsing all of them at import cost ~1 ms of every `fxc` start."""
+
+    def __init__(self):
+        lines: dict[str, list[str]] = {}
+        for line in _SPECS:
+            lines.setdefault(line[:line.index("(")].split()[-1], []).append(line)
+        lines["mul"] = []
+        self._lines = lines
+        self._done: dict[str, tuple[_Overload, ...]] = {}
+
+    def get(self, name: str, default=None):
+        r = self._done.get(name)
+        if r is None:
+            lines = self._lines.get(name)
+            if lines is None:
+                return default
+            if name == "mul":
+                r = tuple(_MulOverload((a, b)) for a in "svm" for b in "svm")
+            else:
+                r = tuple(_parse(line) for line in lines)
+            self._done[name] = r
+        return r
+
+    def __contains__(self, name) -> bool:
+        return name in self._lines
+
+    def __iter__(self):
+        return iter(self._lines)
+
+    def __len__(self) -> int:
+        return len(self._lines)
+
+
+_INTRINSICS = _Table()
 
 # =============================================================================================
 # Texture methods

@@ -33,10 +33,9 @@ samplers the sampler index.
 """
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass
-
 from . import types as T
+from ._dataclasses import dataclass
+from ._lazy import lazy_compile
 from .check import pack_matrix_at
 
 GLOBALS_BUFFER = "$Globals"
@@ -53,7 +52,7 @@ class RegisterSlot:
     buffer: str = GLOBALS_BUFFER  # cbuffer name (cbuffer model); "$Globals" otherwise
 
 
-_REG = re.compile(r"^\s*([a-zA-Z])\s*(\d+)\s*(?:\[\s*(\d+)\s*\])?\s*(?:\.\s*([xyzwrgba]))?\s*$")
+_REG = lazy_compile(r"^\s*([a-zA-Z])\s*(\d+)\s*(?:\[\s*(\d+)\s*\])?\s*(?:\.\s*([xyzwrgba]))?\s*$")
 _COMP = {"x": 0, "y": 1, "z": 2, "w": 3, "r": 0, "g": 1, "b": 2, "a": 3}
 
 

@@ -72,6 +72,7 @@ import re
 import sys
 
 from .diagnostics import Diagnostics, Note
+from ._lazy import lazy_compile
 from .source import Expansion, Location, Pragma, Segment, SourceFile, SourceMap, Unit
 
 __all__ = ["preprocess"]
@@ -82,7 +83,7 @@ __all__ = ["preprocess"]
 # One regex does the whole tokeniser: groups 1-2 are the whitespace before the token (1: plain
 # blanks, 2: anything after them -- comments, splices -- so "only blanks" is a cheap test), then
 # exactly one of the groups below matches; its number is the token kind.
-_TOKEN = re.compile(r"""
+_TOKEN = lazy_compile(r"""
     ([ \t]*)((?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/|//(?:\\\r?\n|[^\n])*)*)
     (?:(\n)
       |([A-Za-z_][A-Za-z0-9_]*)
@@ -94,7 +95,7 @@ _TOKEN = re.compile(r"""
         |[-+*/%&|^!~=<>?:;,.(){}\[\]\#])
       |(.)
       |(\Z))
-""", re.S | re.X)
+""", re.S | re.X, bind=(globals(), "_TOKEN"))  # (a file without directives or macro uses never lexes)
 NL, ID, NUM, STR, CHR, UNTERM, PUNCT, OTHER, EOF = 3, 4, 5, 6, 7, 8, 9, 10, 11
 PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescanning
 # Several macro-body tokens as one piece of text (see _Macro.ops); made only where rescanning
@@ -107,11 +108,11 @@ _SPECIAL = re.compile(r'[#"\'\\]|/[/*]')
 # take the slow path).
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # Whitespace and comments that may precede an `#include` file name on the same line.
-_INLINE_WS = re.compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", re.S)
-_SPLICE = re.compile(r"\\\r?\n")
-_PATH_SEP = re.compile(r"[\\/]+")
+_INLINE_WS = lazy_compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", re.S, bind=(globals(), "_INLINE_WS"))
+_SPLICE = lazy_compile(r"\\\r?\n", bind=(globals(), "_SPLICE"))
+_PATH_SEP = lazy_compile(r"[\\/]+", bind=(globals(), "_PATH_SEP"))
 _CTRL = re.compile(r"[\x01-\x08\x0e-\x19\x1b-\x1f\x7f]")  # not \t \n \v \f \r, not DOS ^Z
-_LEADING_GUARD = re.compile(  # `#ifndef G` / `#if !defined(G)` opening a file
+_LEADING_GUARD = lazy_compile(  # `#ifndef G` / `#if !defined(G)` opening a file
     r"(?:\s|//[^\n]*|/\*.*?\*/)*\#[ \t]*"
     r"(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))", re.S)
 
@@ -315,9 +316,9 @@ def _spell(toks: list[Tok]) -> str:
 _MASK = (1 << 64) - 1
 _BINOPS = {"*": 10, "/": 10, "%": 10, "+": 9, "-": 9, "<<": 8, ">>": 8, "<": 7, ">": 7,
            "<=": 7, ">=": 7, "==": 6, "!=": 6, "&": 5, "^": 4, "|": 3, "&&": 2, "||": 1}
-_INT_LIT = re.compile(r"(0[xX][0-9a-fA-F]+|0[bB][01]+|0[0-7]*|[1-9][0-9]*)"
+_INT_LIT = lazy_compile(r"(0[xX][0-9a-fA-F]+|0[bB][01]+|0[0-7]*|[1-9][0-9]*)"
                       r"([uU](?:ll|LL|l|L)?|(?:ll|LL|l|L)[uU]?)?")
-_FLOAT_LIT = re.compile(r"(?:[0-9]*\.[0-9]*(?:[eE][+-]?[0-9]+)?|[0-9]+[eE][+-]?[0-9]+)[fFhHlL]?"
+_FLOAT_LIT = lazy_compile(r"(?:[0-9]*\.[0-9]*(?:[eE][+-]?[0-9]+)?|[0-9]+[eE][+-]?[0-9]+)[fFhHlL]?"
                         r"|[0-9]+[fFhH]")
 _ESCAPES = {"n": 10, "t": 9, "r": 13, "0": 0, "a": 7, "b": 8, "f": 12, "v": 11,
             "\\": 92, "'": 39, '"': 34, "?": 63}

@@ -8,8 +8,8 @@ preprocessor's record of where every byte of its output came from.
 from __future__ import annotations
 
 import bisect
-from dataclasses import dataclass, field
-from typing import NamedTuple
+
+from ._dataclasses import dataclass, field, named_tuple
 
 
 class SourceFile:
@@ -51,7 +51,8 @@ class SourceFile:
         return f"SourceFile({self.path!r})"
 
 
-class Span(NamedTuple):
+@named_tuple
+class Span:
     """Half-open range of offsets in a unit's preprocessed text."""
 
     start: int

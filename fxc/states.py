@@ -7,7 +7,7 @@ Names are matched case-insensitively, as D3D's effect compiler does.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ._dataclasses import dataclass
 
 
 @dataclass(frozen=True)

@@ -10,8 +10,9 @@ matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both 
 from __future__ import annotations
 
 import functools
-import re
-from dataclasses import dataclass
+
+from ._dataclasses import dataclass
+from ._lazy import lazy_compile
 
 BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"
 SCALAR_KINDS = (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)
@@ -227,7 +228,25 @@ STRING = StringType()
 ERROR = ErrorType()
 BOOL_T, INT_T, UINT_T, HALF_T, FLOAT_T, DOUBLE_T = (Scalar(k) for k in SCALAR_KINDS)
 
-_NUMERIC_NAME = re.compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|min16uint)([1-4])?(?:x([1-4]))?$")
+_NUMERIC_NAME = lazy_compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|min16uint)([1-4])?(?:x([1-4]))?$")
+_NUMERIC_KINDS = frozenset("bool int uint dword half float double min16float min10float min16int min12int "
+                           "min16uint".split())
+
+
+def _numeric_name(name: str):
+    """What `_NUMERIC_NAME.match(name)` captures, (kind name, rows text, cols text), or None;
+    plain string tests (compiling the regex cost ~0.3 ms of every start)."""
+    s = name[:-1] if name.endswith("\n") else name  # `$` also matches before a final newline
+    cols = rows = None
+    if len(s) > 2 and s[-2] == "x" and s[-1] in "1234":
+        cols = s[-1]
+        s = s[:-2]
+    if len(s) > 1 and s[-1] in "1234" and s[:-1] in _NUMERIC_KINDS:
+        rows = s[-1]
+        s = s[:-1]
+    if s in _NUMERIC_KINDS:
+        return s, rows, cols
+    return None
 _SAMPLER_NAMES = {"sampler": "", "sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D",
                   "samplerCUBE": "CUBE", "sampler_state": "", "SamplerState": "State",
                   "SamplerComparisonState": "CmpState"}
@@ -252,11 +271,11 @@ def numeric(kind: str, rows: int = 0, cols: int = 0) -> Type:
 @functools.lru_cache(maxsize=1024)
 def builtin_type(name: str) -> Type | None:
     """The type a built-in type name spells, or None."""
-    m = _NUMERIC_NAME.match(name)
+    m = _numeric_name(name)
     if m:
-        kind = KIND_ALIASES[m.group(1)]
-        r = int(m.group(2)) if m.group(2) else 0
-        c = int(m.group(3)) if m.group(3) else 0
+        kind = KIND_ALIASES[m[0]]
+        r = int(m[1]) if m[1] else 0
+        c = int(m[2]) if m[2] else 0
         if c and not r:
             return None
         return numeric(kind, r, c)

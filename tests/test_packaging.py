@@ -18,7 +18,7 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     site = tmp_path / "site"
     with zipfile.ZipFile(whl) as z:
         assert z.read("fxc/grammar/fx.lark") == (ROOT / "grammar" / "fx.lark").read_bytes()
-        assert z.read("fxc/syntax/fx_lark.tables") == (ROOT / "fxc" / "syntax" / "fx_lark.tables").read_bytes()
+        assert z.read("fxc/syntax/fx_tables.py") == (ROOT / "fxc" / "syntax" / "fx_tables.py").read_bytes()
         names = set(z.namelist())
         # the shipped effects, their include and generated media travel too (fxc gallery's default)
         for f in (ROOT / "effects").rglob("*"):
@@ -31,7 +31,7 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     env["PYTHONPATH"] = str(site)
     code = ("import fxc.syntax.parser as p, pathlib; assert 'site' in p.__file__; "
             "tu, d = p.parse_text('float4 f() : COLOR { return 1; }'); assert not d.has_errors; "
-            "assert p._load_tables(None) is not None; "
+            "assert p._shipped_tables() is not None; import sys; assert 'lark' not in sys.modules; "
             "import fxc.gallery as g; d = g.default_effects_dir(); assert 'site' in d, d; "
             "import fxc; e = fxc.load(d + '/bump.fx'); print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, env=env)

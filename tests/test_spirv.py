@@ -244,8 +244,8 @@ def test_glslang_error_is_located(monkeypatch):
     """A GLSL line glslang rejects is reported at the HLSL function it came from, with the line."""
     _tools()
 
-    def broken(effect, tech, ps, target, d, alpha=None):
-        pp = glsl_compile_pass(effect, tech, ps, target, d, alpha)
+    def broken(effect, tech, ps, target, d, alpha=None, **kw):
+        pp = glsl_compile_pass(effect, tech, ps, target, d, alpha, **kw)
         pp.fragment = pp.fragment.replace("return vec4(rgb, 1.0);", "return vec4(rgb, undeclared_thing);")
         return pp
 

@@ -5,7 +5,7 @@ for the largest shipped effect and for generated effects of 10k and 100k lines.
     python tools/bench_frontend.py [--sizes 10000,100000] [--repeat 3]
 
 Generated files are built in memory and never written to disk.  Each figure is the best of
-`--repeat` runs in one process (the Lark parser is built once before timing and reported
+`--repeat` runs in one process (the parser is set up once before timing and reported
 separately).
 """
 from __future__ import annotations
@@ -108,7 +108,7 @@ def main() -> int:
     P.get_parser() if hasattr(P, "get_parser") else P.parse_text("float x;")
     build = time.perf_counter() - t0
     print(f"# fxc front-end benchmark (python {sys.version.split()[0]})")
-    print(f"parser construction (import + Lark LALR build): {build * 1000:.0f} ms\n")
+    print(f"parser construction (import + tables): {build * 1000:.0f} ms\n")
 
     cases = []
     shipped = sorted((ROOT / "effects").glob("*.fx"), key=lambda p: p.stat().st_size)

@@ -1,19 +1,28 @@
 #!/usr/bin/env python3
-"""Rebuild fxc/syntax/fx_lark.tables, the prebuilt LALR tables of grammar/fx.lark.
+"""Rebuild fxc/syntax/fx_tables.py, the LALR tables of grammar/fx.lark (computed by Lark).
 
-    python tools/build_parser_tables.py
+    python tools/build_parser_tables.py          # rewrite the module
+    python tools/build_parser_tables.py --check  # exit 1 if it is stale (nothing written)
 
-Run it after changing the grammar (tests/test_parser_tables.py fails while the file is stale).
-Without the file, or with a stale one, fxc still works: it builds the tables at start-up
-(~0.4 s per process instead of ~20 ms).
+Run it after changing the grammar (tests/test_parser_tables.py fails while the module is
+stale).  fxc parses with these tables and needs no Lark at run time; with a stale module it
+still works, computing the tables with Lark at start-up (~0.5 s per process).
 """
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from fxc.syntax.parser import TABLES_PATH, build_tables  # noqa: E402
+from fxc.syntax._lark import build_tables, tables_source  # noqa: E402
 
-data = build_tables()
-TABLES_PATH.write_bytes(data)
-print(f"wrote {TABLES_PATH} ({len(data)} bytes)")
+path = Path(__file__).resolve().parents[1] / "fxc" / "syntax" / "fx_tables.py"
+text = tables_source(build_tables())
+if "--check" in sys.argv[1:]:
+    current = path.read_text(encoding="utf-8") if path.is_file() else ""
+    if current != text:
+        print(f"{path} is stale: run python tools/build_parser_tables.py", file=sys.stderr)
+        sys.exit(1)
+    print(f"{path} is current")
+    sys.exit(0)
+path.write_text(text, encoding="utf-8")
+print(f"wrote {path} ({len(text)} bytes)")

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from .._dataclasses import dataclass, field  # the stdlib module costs ~10 ms to import (fxc/_dataclasses.py)
 
 from .. import dce
 from .. import types as T
@@ -399,6 +399,17 @@ class StageGen:
     def _fmod(self) -> str:
         for n in (1, 2, 3, 4):
             ty = "float" if n == 1 else f"vec{n}"
+            if self.pg.safe_math:  # see _math_helper: 0 where a finite a over a non-zero b has |q| >= 2^23
+                if n == 1:
+                    zero = "abs(q) >= 8388608.0 && abs(a) <= 3.40282347e38 && b != 0.0"
+                    pick = f"({zero}) ? 0.0 : a - b * trunc(q)"
+                else:
+                    zero = (f"bvec{n}({ty}(greaterThanEqual(abs(q), {ty}(8388608.0))) * "
+                            f"{ty}(lessThanEqual(abs(a), {ty}(3.40282347e38))) * {ty}(notEqual(b, {ty}(0.0))))")
+                    pick = f"mix(a - b * trunc(q), {ty}(0.0), {zero})"
+                self.helpers.setdefault(f"_fxc_fmod{n}", f"{ty} _fxc_fmod({ty} a, {ty} b) {{ {ty} q = a / b; "
+                                                         f"return {pick}; }}")
+                continue
             self.helpers.setdefault(f"_fxc_fmod{n}",
                                     f"{ty} _fxc_fmod({ty} a, {ty} b) {{ return a - b * trunc(a / b); }}")
         return "_fxc_fmod"
@@ -408,6 +419,60 @@ class StageGen:
         ty = "int" if n == 1 else f"ivec{n}"
         self.helpers.setdefault(f"_fxc_imod{n}", f"{ty} _fxc_imod({ty} a, {ty} b) {{ return a - b * (a / b); }}")
         return "_fxc_imod"
+
+    def _math_helper(self, name: str, ret, args) -> str | None:
+        """`smoothstep`, and with `safe_math` `normalize`, `pow` and `frac`, as helper calls
+        (None: the plain GLSL built-in; `fmod`'s safe variant is in `_fmod`).  Float scalars
+        and vectors only.
+
+        smoothstep(a, b, x) is HLSL's formula t = saturate((x - a) / (b - a)), t*t*(3 - 2t),
+        with equal edges selected explicitly (HLSL: 0 below, 1 above; at x == a 0, what the
+        formula's saturate(0/0) gives on D3D10+): GLSL leaves a >= b undefined and Mesa folds
+        b - a of one value to 0 and returns values outside [0, 1] (2.0 on llvmpipe).
+
+        safe_math guards only what HLSL leaves undefined, and keeps the driver's built-in for
+        every other argument (same bits): normalize(v) with dot(v, v) == 0 (a zero vector,
+        or one so short that its squared length flushes to 0) is the zero vector (D3D9's
+        `nrm` reference gives 0; D3D10+ hardware NaN; GLSL undefined), and pow(x, y) with
+        x == 0 and y == 0 is 1 (HLSL: "0, 1 or NaN depending on the GPU"; llvmpipe gives 0;
+        1 is the limit of x^0 and IEEE 754's pow).  Everything HLSL defines is left alone:
+        pow of x < 0 (NaN), rsqrt(0) (+inf), x / 0 (+-inf) and 0 / 0 (NaN, IEEE as D3D10
+        requires).
+
+        safe_math also keeps two results inside the range HLSL documents for them where
+        float32 rounding takes the plain formula out of it: frac(x) is below 1 (x - floor(x)
+        rounds to 1.0 for a tiny negative x; 1 - 2^-24 instead), and fmod(a, b) = a - b *
+        trunc(a / b) is 0 where |a / b| >= 2^23 (the quotient has no fraction bits left, as
+        D3D's own y * frac(x / y) expansion gives; plain: up to one ulp of a, or +-inf when
+        the quotient overflows); b == 0 and a non-finite a stay NaN (`_fmod`)."""
+        if not isinstance(ret, (T.Scalar, T.Vector)) or ret.kind != T.FLOAT:
+            return None
+        n = 1 if isinstance(ret, T.Scalar) else ret.n
+        ty = "float" if n == 1 else f"vec{n}"
+        safe = self.pg.safe_math
+        if name == "smoothstep":
+            sel = "(a == b) ? float(x > a) : t * t * (3.0 - 2.0 * t)" if n == 1 else \
+                f"mix(t * t * (3.0 - 2.0 * t), {ty}(greaterThan(x, a)), equal(a, b))"
+            self.helper(f"_fxc_smoothstep{n}", f"{ty} _fxc_smoothstep({ty} a, {ty} b, {ty} x) {{ "
+                                               f"{ty} t = clamp((x - a) / (b - a), 0.0, 1.0); return {sel}; }}")
+            return f"_fxc_smoothstep({', '.join(args)})"
+        if not safe:
+            return None
+        if name == "normalize":
+            zero = "0.0" if n == 1 else f"{ty}(0.0)"
+            self.helper(f"_fxc_safe_normalize{n}", f"{ty} _fxc_safe_normalize({ty} v) {{ "
+                                                   f"return dot(v, v) == 0.0 ? {zero} : normalize(v); }}")
+            return f"_fxc_safe_normalize({args[0]})"
+        if name == "frac":
+            body = "f == 1.0 ? 0.99999994 : f" if n == 1 else f"mix(f, {ty}(0.99999994), equal(f, {ty}(1.0)))"
+            self.helper(f"_fxc_safe_frac{n}", f"{ty} _fxc_safe_frac({ty} x) {{ {ty} f = fract(x); return {body}; }}")
+            return f"_fxc_safe_frac({args[0]})"
+        if name == "pow":
+            body = "(x == 0.0 && y == 0.0) ? 1.0 : pow(x, y)" if n == 1 else \
+                f"mix(pow(x, y), {ty}(1.0), equal(abs(x) + abs(y), {ty}(0.0)))"
+            self.helper(f"_fxc_safe_pow{n}", f"{ty} _fxc_safe_pow({ty} x, {ty} y) {{ return {body}; }}")
+            return f"_fxc_safe_pow({args[0]}, {args[1]})"
+        return None
 
     def _x_Assign(self, e):
         tt = e.target.type
@@ -585,6 +650,10 @@ class StageGen:
             return f"{base}({a0})"
         if name in ("abs", "min", "max", "clamp") and ret.kind == T.BOOL:
             raise BackendError("FX3001", f"'{name}' on bool values is not supported", e.span)
+        if name in ("smoothstep", "normalize", "pow", "frac"):
+            guarded = self._math_helper(name, ret, args)
+            if guarded is not None:
+                return guarded
         if name in simple:
             return f"{simple[name]}(" + ", ".join(args) + ")"
         if name == "saturate":
@@ -1157,8 +1226,9 @@ class IOLeaf:
 
 class PassGen:
     def __init__(self, effect, tech, ps, target: str, diags: Diagnostics, alpha_test: str | None = None,
-                 mark_statements: bool = False):
+                 mark_statements: bool = False, safe_math: bool = False):
         self.alpha_test = alpha_test
+        self.safe_math = bool(safe_math)  # StageGen._math_helper / _fmod: normalize, pow, frac, fmod guards
         self.statement_spans = [] if mark_statements else None
         self.effect = effect
         self.prog = effect.program
@@ -1816,9 +1886,15 @@ def _ps_builtin_in(leaf, profile):
 # ----------------------------------------------------------------------------- API
 def compile_pass(effect, technique_name: str, pass_name: str, target: str = "glsl330",
                  diagnostics: Diagnostics | None = None, alpha_test: str | None = None,
-                 mark_statements: bool = False) -> PassProgram | None:
+                 mark_statements: bool = False, safe_math: bool = False) -> PassProgram | None:
     """GLSL for one pass, or None when it cannot be generated (the reason is a diagnostic in
     `diagnostics`, and in the returned PassProgram's `diagnostics` when there is one).
+
+    `safe_math`: guard what HLSL leaves undefined (`normalize` of a zero vector -> 0,
+    `pow(0, 0)` -> 1) and keep `frac` below 1 and `fmod` of a quotient past 2^23 at 0, as HLSL
+    documents them (`StageGen._math_helper`, `StageGen._fmod`); every defined result stays as
+    it is.  Off, the output is unchanged by this option; on, the reflection says
+    `"safe_math": true`.
 
     `alpha_test`: a D3D9 AlphaFunc name ("greater", ...) to emulate the fixed-function alpha
     test with `discard` against the uniform `_fxc_alpha_ref` (AlphaRef / 255); the runtime
@@ -1836,7 +1912,7 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         return None
     before = len(d.items) if hasattr(d, "items") else 0
     try:
-        pg = PassGen(effect, tech, ps, target, d, alpha_test, mark_statements)
+        pg = PassGen(effect, tech, ps, target, d, alpha_test, mark_statements, safe_math)
         vsrc, fsrc, vrefl, frefl = pg.generate()
     except BackendError as exc:
         span = exc.span
@@ -1896,6 +1972,8 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
     }
     if target == "glsl450vk":
         refl["block"] = _block_layout(pg)
+    if safe_math:
+        refl["safe_math"] = True
     report = dce.left_out(pg.prog, pg.reach, structs)
     report["varyings"] = pg.dropped_varyings
     items = d.items[before:] if hasattr(d, "items") else []
@@ -1905,8 +1983,9 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
 
 
 def compile_effect(effect, target: str = "glsl330", technique: str | None = None,
-                   diagnostics: Diagnostics | None = None) -> dict:
-    """{(technique, pass): PassProgram} for every pass (of one technique when given)."""
+                   diagnostics: Diagnostics | None = None, safe_math: bool = False) -> dict:
+    """{(technique, pass): PassProgram} for every pass (of one technique when given);
+    `safe_math` as in `compile_pass`."""
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     out = {}
     techs = effect.techniques if technique is None else [t for t in effect.techniques if t.name == technique]
@@ -1914,7 +1993,7 @@ def compile_effect(effect, target: str = "glsl330", technique: str | None = None
         d.error("FX3005", f"no technique '{technique}'")
     for t in techs:
         for p in t.passes:
-            pp = compile_pass(effect, t.name, p.name, target, d)
+            pp = compile_pass(effect, t.name, p.name, target, d, safe_math=safe_math)
             if pp is not None:
                 out[(t.name, p.name)] = pp
     return out

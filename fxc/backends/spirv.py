@@ -259,12 +259,13 @@ def _run_jobs(jobs: list) -> list:
 
 def compile_pass_spirv(effect, technique: str, pass_name: str, flavour: str = "opengl",
                        diagnostics: Diagnostics | None = None, alpha_test: str | None = None,
-                       check: bool = True) -> SpirvPass | None:
+                       check: bool = True, safe_math: bool = False) -> SpirvPass | None:
     """Both stages of one pass as SPIR-V, or None (the reason is a diagnostic: the GLSL
-    backend's own, or FX3006 / FX3007 / FX3008).  `check=False` skips spirv-val."""
+    backend's own, or FX3006 / FX3007 / FX3008).  `check=False` skips spirv-val; `safe_math`
+    as in `fxc.backends.glsl.compile_pass`."""
     _check_flavour(flavour)
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
-    pp = compile_pass(effect, technique, pass_name, GLSL_TARGET[flavour], d, alpha_test)
+    pp = compile_pass(effect, technique, pass_name, GLSL_TARGET[flavour], d, alpha_test, safe_math=safe_math)
     if pp is None or not pp.ok:
         return None
     vert, frag = _run_jobs([(pp.vertex, "vertex", flavour, check), (pp.fragment, "pixel", flavour, check)])
@@ -272,7 +273,7 @@ def compile_pass_spirv(effect, technique: str, pass_name: str, flavour: str = "o
 
 
 def compile_effect_spirv(effect, flavour: str = "opengl", technique: str | None = None,
-                         diagnostics: Diagnostics | None = None, check: bool = True) -> dict:
+                         diagnostics: Diagnostics | None = None, check: bool = True, safe_math: bool = False) -> dict:
     """{(technique, pass): SpirvPass} for every pass (of one technique when given) that
     compiled; the others are diagnostics (added in pass order, whatever order the tools
     finish in)."""
@@ -284,7 +285,7 @@ def compile_effect_spirv(effect, flavour: str = "opengl", technique: str | None 
     glsl = []
     for t in techs:
         for p in t.passes:
-            pp = compile_pass(effect, t.name, p.name, GLSL_TARGET[flavour], d)
+            pp = compile_pass(effect, t.name, p.name, GLSL_TARGET[flavour], d, safe_math=safe_math)
             if pp is not None and pp.ok:
                 glsl.append(pp)
     results = _run_jobs([job for pp in glsl for job in ((pp.vertex, "vertex", flavour, check),

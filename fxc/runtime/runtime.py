@@ -47,7 +47,8 @@ class Frame(np.ndarray):
     """A rendered image: float32 (h, w, 4) RGBA, row 0 at the top.
 
     `technique`, `times` (seconds per frame), `targets` (name -> array, when asked for),
-    `diagnostics` (what the runtime reported while rendering it)."""
+    `diagnostics` (what the runtime reported while rendering it), `reference` (a
+    `fxc.runtime.reference_run.ReferenceReport` when rendered with `reference=True`)."""
 
     def __new__(cls, arr, technique=None, times=(), targets=None, diagnostics=()):
         obj = np.ascontiguousarray(arr, dtype=np.float32).view(cls)
@@ -55,6 +56,7 @@ class Frame(np.ndarray):
         obj.times = list(times)
         obj.targets = dict(targets or {})
         obj.diagnostics = list(diagnostics)
+        obj.reference = None
         return obj
 
     def __array_finalize__(self, obj):
@@ -64,6 +66,7 @@ class Frame(np.ndarray):
         self.times = getattr(obj, "times", [])
         self.targets = getattr(obj, "targets", {})
         self.diagnostics = getattr(obj, "diagnostics", [])
+        self.reference = getattr(obj, "reference", None)
 
     @property
     def median_time(self) -> float:
@@ -85,6 +88,7 @@ class _Texture:
         self.linear = None        # the filter blit() last set (None: not set by it)
         self.dirty = False        # rendered to since its mips were built
         self.depth_glo = depth_glo  # raw GL name of a packed depth-stencil texture
+        self.source = None        # float64 image of a placeholder / cube map, for the reference
 
     @property
     def glo(self) -> int:
@@ -304,10 +308,12 @@ class Runtime:
     `Runtime(size=(w, h))` creates a headless EGL context (Mesa llvmpipe where there is no
     GPU); `Runtime(ctx=window_ctx)` wraps an existing one.  `format` is the back buffer's:
     "rgba8" (D3D's A8R8G8B8 default), "rgba16f" or "rgba32f".  Call `release()` (or use it as
-    a context manager) to free everything."""
+    a context manager) to free everything.  `safe_math=True` compiles every pass with the GLSL
+    backend's guards for what HLSL leaves undefined (normalize of a zero vector -> 0,
+    pow(0, 0) -> 1; frac below 1, fmod of a huge quotient 0; `fxc.backends.glsl.compile_pass`)."""
 
     def __init__(self, size=(512, 512), ctx=None, format: str = "rgba8", state_scope: str = "technique",
-                 background=(0.0, 0.0, 0.0, 1.0), backend: str = "glsl"):
+                 background=(0.0, 0.0, 0.0, 1.0), backend: str = "glsl", safe_math: bool = False):
         import moderngl
         self._own = ctx is None
         self._entered = False
@@ -330,6 +336,9 @@ class Runtime:
         if backend not in ("glsl", "spirv"):
             raise _error("FX4006", f"unknown backend '{backend}' (expected glsl or spirv)")
         self.backend = backend
+        # compile every pass with the GLSL backend's safe_math guards (normalize(0) -> 0,
+        # pow(0, 0) -> 1, ...); part of the program cache key, so it may be switched between renders
+        self.safe_math = bool(safe_math)
         if backend == "spirv":
             from .spirv_program import supported
             with ctx:
@@ -394,7 +403,7 @@ class Runtime:
     @_current
     def render(self, effect, technique: str | None = None, *, params: dict | None = None, scene=None,
                mesh="sphere", input=None, textures: dict | None = None, frames: int = 1,
-               keep_targets: bool = False, size=None) -> Frame:
+               keep_targets: bool = False, size=None, reference: bool = False) -> Frame:
         """Render `technique` (default: what STANDARDSGLOBAL's Script selects, else the first
         valid technique) and return the default target as a `Frame`.
 
@@ -404,7 +413,9 @@ class Runtime:
         `Mesh`.  `input`: for post-process effects, what `ScriptExternal=color` draws: an image
         (array (h, w, 3|4), a path, a Frame), or another Effect (or `(effect, technique)`)
         rendered with the same scene and mesh.  `textures`: name -> image / path overrides.
-        `keep_targets`: also read every colour render target into `frame.targets`."""
+        `keep_targets`: also read every colour render target into `frame.targets`.
+        `reference`: also run the last frame on the float64 reference backend and put the
+        errors of every target into `frame.reference` (fxc/runtime/reference_run.py)."""
         from .scene import Scene
         if size is not None:
             self.size = size
@@ -416,6 +427,9 @@ class Runtime:
         frames = max(1, int(frames))
         times = []
         for i in range(frames):
+            if reference and i == frames - 1:
+                from .reference_run import Shadow
+                run.shadow = Shadow(run)
             t0 = time.perf_counter()
             run.frame(tech)
             self.ctx.finish()
@@ -423,12 +437,18 @@ class Runtime:
         self._raise_errors(es, before)
         back = self._backbuffer()[0]
         img = _read_texture(back, self.size)
+        report = None
+        if reference:
+            gl_time = float(np.median(times[:-1] if len(times) > 1 else times))
+            report = run.shadow.report(tech, back, img, gl_time, es)
         targets = {}
         if keep_targets:
             for name, t in es.textures.items():
                 if t.kind == "color":
                     targets[name] = _read_texture(t, t.size)
-        return Frame(img, tech.name, times, targets, es.diags.items[before:])
+        frame = Frame(img, tech.name, times, targets, es.diags.items[before:])
+        frame.reference = report
+        return frame
 
     def diagnostics(self, effect) -> list[Diagnostic]:
         """Everything the runtime reported for `effect` so far."""
@@ -717,6 +737,7 @@ class Runtime:
             tex.build_mipmaps()
             t = self._placeholders[kind] = _Texture("(placeholder)", tex, (64, 64), F.FORMATS["A8R8G8B8"],
                                                     "placeholder", True)
+            t.source = data.astype(np.float64) / 255.0
         return t
 
     def upload_image(self, img: np.ndarray, name: str, mips: bool, kind: str = "sampler2D") -> _Texture:
@@ -744,8 +765,11 @@ class Runtime:
             size = (w, h)
         if mips:
             tex.build_mipmaps()
-        return _Texture(name, tex, size, F.FORMATS["A8R8G8B8"] if dtype == "f1" else F.FORMATS["A32B32G32R32F"],
-                        "file", mips)
+        t = _Texture(name, tex, size, F.FORMATS["A8R8G8B8"] if dtype == "f1" else F.FORMATS["A32B32G32R32F"],
+                     "file", mips)
+        if kind == "samplerCube":  # the reference samples the faces (2D textures: read back from GL)
+            t.source = np.stack(faces).astype(np.float64) / (255.0 if dtype == "f1" else 1.0)
+        return t
 
 
 def _rgba(img) -> np.ndarray:
@@ -1035,6 +1059,7 @@ class _Execution:
             if isinstance(src, tuple) and src and isinstance(src[0], Effect) \
             else (src, None) if isinstance(src, Effect) else None
         self.input_tex = None
+        self.input_img = None
         self._quad = self._geometry = None  # (key, mesh entry) of the full-screen quad / the mesh
         self._targets = None  # _bound_targets() of the bound targets (None: they changed)
         self._fb_cache: dict = {}  # (colours..., depth) -> _bound_targets() entry
@@ -1046,6 +1071,7 @@ class _Execution:
         self.fresh: set = set()  # texture overrides uploaded during this render
         self.parent = parent
         self.values: dict[str, np.ndarray] = dict(es.defaults)
+        self.shadow = None  # a reference_run.Shadow while a reference frame runs
         self.overrides = {}
         self.user = set()
         for name, v in textures.items():
@@ -1161,7 +1187,7 @@ class _Execution:
 
     # -- programs ----------------------------------------------------------------------------
     def rt_program(self, tech, ps, alpha) -> _Program:
-        key = (tech.name, ps.name, alpha)
+        key = (tech.name, ps.name, alpha, self.rt.safe_math)
         es = self.es
         prog = es.programs.get(key)
         if prog is not None:
@@ -1173,7 +1199,8 @@ class _Execution:
         if self.rt.backend == "spirv":
             from ..backends.spirv import compile_pass_spirv
             from .spirv_program import LinkError, SpirvProgram
-            sp = compile_pass_spirv(self.effect, tech.name, ps.name, "opengl", d, alpha_test=alpha)
+            sp = compile_pass_spirv(self.effect, tech.name, ps.name, "opengl", d, alpha_test=alpha,
+                                    safe_math=self.rt.safe_math)
             if sp is None:
                 es.programs[key] = None
                 es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass {where} to SPIR-V",
@@ -1192,7 +1219,7 @@ class _Execution:
             es.programs[key] = prog
             return prog
         from ..backends.glsl import compile_pass
-        pp = compile_pass(self.effect, tech.name, ps.name, TARGET, d, alpha_test=alpha)
+        pp = compile_pass(self.effect, tech.name, ps.name, TARGET, d, alpha_test=alpha, safe_math=self.rt.safe_math)
         if pp is None or not pp.ok:
             es.programs[key] = None
             es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass {where}", None)]
@@ -1224,6 +1251,8 @@ class _Execution:
         rt._unmask_for_clear(1)
         rt.gl.clear_color(0, rt.background)
         rt.gl.clear_depth_stencil(1.0, 0)
+        if self.shadow is not None:
+            self.shadow.start_frame(back[0], back[1], rt.background)
         self.run_technique(tech, [back[0]], back[1])
 
     def run_technique(self, tech, default_colors, default_depth):
@@ -1381,20 +1410,27 @@ class _Execution:
         if depth is not None and ({"depth", "stencil"} & flags):
             gl.clear_depth_stencil(self.clear_depth if "depth" in flags else None,
                                    self.clear_stencil if "stencil" in flags else None)
+        if self.shadow is not None:
+            self.shadow.clear(colors, depth, flags, self.clear_color, self.clear_depth)
 
     # -- ScriptExternal ----------------------------------------------------------------------
     def external(self):
         if self.input_effect is not None:
             self.nested(*self.input_effect)
+            if self.shadow is not None:
+                self.shadow.external(self.bound()[0], None, nested=True)
             return
         src = self.input
         if self.input_tex is None:  # uploaded once per render: the caller may change the array
-            self.input_tex = self.rt.input_texture(self._input_image(src))
+            self.input_img = self._input_image(src)
+            self.input_tex = self.rt.input_texture(self.input_img)
         t = self.input_tex
         colors, _, size = self.use_targets()
         for c in colors:
             c.dirty = True
         self.rt.blit(t, linear=tuple(t.size) != tuple(size))
+        if self.shadow is not None:
+            self.shadow.external(colors, self.input_img)
 
     def _input_image(self, src) -> np.ndarray:
         if src is None:
@@ -1457,6 +1493,8 @@ class _Execution:
         hit[3].render(TRIANGLES)
         for c in colors:
             c.dirty = True
+        if self.shadow is not None:
+            self.shadow.draw(p, what, colors, depth, (w, h), state)
 
     def vertex_array(self, prog, p, what):
         rt = self.rt

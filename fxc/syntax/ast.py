@@ -10,9 +10,9 @@ Syntactic types are `TypeRef`s (names as written); the checker resolves them to
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
-from typing import Any, Optional, Union
+from operator import attrgetter
 
+from .._dataclasses import dataclass, field, fields
 from ..source import Span
 
 NO_SPAN = Span(0, 0)
@@ -445,7 +445,8 @@ class Discard(Stmt):
 
 
 # ----------------------------------------------------------------------------- the file
-TopLevel = Union[VarDecl, StructDecl, Typedef, BufferDecl, FunctionDecl, StateObjectDecl, Technique]
+# (annotations only: `from __future__ import annotations` keeps them unevaluated, so no typing import)
+TopLevel = "VarDecl | StructDecl | Typedef | BufferDecl | FunctionDecl | StateObjectDecl | Technique"
 
 
 @dataclass
@@ -469,10 +470,45 @@ _CHILD_FIELDS: dict = {}
 def walk(node):
     """Yield `node` and every Node below it (depth first, source order)."""
     stack = [node]
+    pop = stack.pop
+    push = stack.extend
+    how = _WALK
     while stack:
-        n = stack.pop()
-        if isinstance(n, Node):
-            yield n
-            stack.extend(reversed([getattr(n, name) for name in _child_fields(type(n))]))
-        elif isinstance(n, (list, tuple)):
-            stack.extend(reversed(n))
+        n = pop()
+        h = how.get(n.__class__)
+        if h is None:
+            h = _walk_how(n.__class__)
+        if h is _LEAF:
+            continue
+        if h is _SEQ:
+            push(reversed(n))
+            continue
+        yield n
+        push(reversed(h(n)))
+
+
+_LEAF, _SEQ = object(), object()
+_WALK: dict = {}  # class -> _LEAF, _SEQ or a getter of its child fields (a tuple)
+
+
+def _walk_how(cls):
+    """How `walk` treats an instance of `cls`: a Node (a getter of its child fields, in order),
+    a list/tuple (its items) or a leaf."""
+    if issubclass(cls, Node):
+        names = _child_fields(cls)
+        if len(names) >= 2:
+            h = attrgetter(*names)
+        elif names:
+            one = attrgetter(names[0])
+
+            def h(n):
+                return (one(n),)
+        else:
+            def h(n):
+                return ()
+    elif issubclass(cls, (list, tuple)):
+        h = _SEQ
+    else:
+        h = _LEAF
+    _WALK[cls] = h
+    return h

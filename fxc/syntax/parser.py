@@ -6,32 +6,40 @@ for bad input.
 
 How it works
 ------------
-* `grammar/fx.lark` is an LALR(1) grammar run by Lark.  It is loaded once (lazily) from the
-  checkout (`<repo>/grammar/fx.lark`) or, in an installed wheel, from the `fxc.grammar`
-  package data.  The only LALR conflict is the dangling `else` (shift).
-* The AST is built *while parsing*: `_Builder` is Lark's inline transformer, so each reduction
-  directly returns an AST node (no parse tree is built).  All tokens are kept
-  (`keep_all_tokens=True`), so callbacks see their punctuation and keywords and compute exact
-  spans from token offsets.  Binary operators arrive as a flat chain and are grouped by C
-  precedence here (`_Builder.binary`).
+* `grammar/fx.lark` is an LALR(1) grammar.  Lark computes its tables once, at development time
+  (`python tools/build_parser_tables.py` writes `fxc/syntax/fx_tables.py`, see
+  `fxc.syntax._lark`); at run time this module parses with its own LALR driver over those
+  tables and never imports Lark.  The tables record the grammar text they were made from: if
+  grammar/fx.lark (from the checkout, or the `fxc.grammar` package data of a wheel) differs,
+  they are ignored and Lark computes fresh ones at start-up (slow, but never wrong).  The only
+  LALR conflict is the dangling `else` (shift).
+* The AST is built *while parsing*: each reduction calls `_Builder`'s method for the rule (its
+  name or `-> alias`), which directly returns an AST node (no parse tree is built).  All tokens
+  are kept (as Lark's `keep_all_tokens=True` would), so callbacks see their punctuation and
+  keywords and compute exact spans from token offsets.  Rules Lark generates for `x+` / `x*`
+  are spliced into their users' children and `?rule`s with one child pass it through, exactly
+  as Lark's tree builder does (`_callback`).  Binary operators arrive as a flat chain and are
+  grouped by C precedence here (`_Builder.binary`).
 * Type names.  An IDENT becomes TYPE_NAME when it spells a built-in type
   (`fxc.types.builtin_type`, plus the SM4/SM5 object types in `_EXTRA_TYPE_NAMES`) or a name
-  declared earlier by `struct NAME` / `typedef ... NAME` (scoped by braces).  Lark pulls tokens
-  lazily, so a struct declared on line 10 is a type name on line 11.  This makes `(T)x` a cast
-  and `(x)` a parenthesised expression without guessing.  An identifier right after `.` stays
+  declared earlier by `struct NAME` / `typedef ... NAME` (scoped by braces).  The driver pulls
+  tokens lazily, so a struct declared on line 10 is a type name on line 11.  This makes `(T)x`
+  a cast and `(x)` a parenthesised expression without guessing.  An identifier right after `.` stays
   an IDENT (`v.x`, `t.Sample`).  Hard keywords are keywords wherever they appear (`float
   return;` is an error); soft keywords (`linear`, `sample`, `point`, ...) are keywords only
   where the parser state accepts them, identifiers elsewhere.  The logic lives in `_Names`.
 * Two lexer set-ups run the same grammar and give the same result (tested):
-  - default: `_FxLexer`, a Lark custom lexer: one regex built from the grammar's own terminal
-    patterns, made contextual by consulting the LALR state the way Lark's contextual lexer
+  - default: `_FxLexer`: one regex built from the grammar's own terminal patterns (recorded in
+    the tables), made contextual by consulting the LALR state the way Lark's contextual lexer
     does (soft keywords, `>>` / `>=` split where only `>` fits, `asm {...}` blocks), with the
     `_Names` classification inlined.  Lark's own lexers cost ~8us a token, which alone capped
     the parser near 12k lines/s;
-  - `lark_lexer=True`: Lark's `lexer="contextual"` with `_PostLex` as its post-lexer.
-  Likewise `_FastDriver` replaces Lark's LALR loop (same parse table and callbacks, fewer
-  Python-level calls per token); it stays compatible with Lark's `on_error` / InteractiveParser.
-* Error recovery (`_Context.on_error`, Lark's `on_error` hook): a readable message from the
+  - `lark_lexer=True` (the reference, `fxc.syntax._lark`): Lark's `lexer="contextual"` with a
+    post-lexer doing the `_Names` classification, feeding the same driver.
+* The driver (`_Driver`, `_State`) keeps the shape of Lark's LALR machinery that error
+  recovery works with (parser state, interactive parser, `UnexpectedToken`, the `on_error`
+  loop), so recovery and messages are what they were when Lark ran the parse.
+* Error recovery (`_Context.on_error`, the `on_error` hook): a readable message from the
   tokens the parser would have accepted; then a one-token repair (insert a missing `;`, `)`,
   `]` or `>` when that lets the offending token through) or panic mode: pop the parser stack
   to the nearest declaration/statement/state list, shift the ERR terminal there, and skip
@@ -47,18 +55,13 @@ How it works
 from __future__ import annotations
 
 import gc
+import os
 import re
 import sys
-import threading
-from copy import copy
-from pathlib import Path
-
-from lark import Lark, Token, Transformer
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
-from lark.lark import PostLex
-from lark.lexer import Lexer
+from _thread import RLock
 
 from ..diagnostics import Diagnostics
+from .._lazy import lazy_compile
 from ..source import SourceFile, SourceMap, Span, Unit
 from ..types import builtin_type
 from . import ast as A
@@ -102,9 +105,12 @@ def _end(x) -> int:
 # ============================================================================ grammar loading
 def grammar_text() -> str:
     """The text of fx.lark: from the checkout if there is one, else from the installed package."""
-    here = Path(__file__).resolve().parent.parent.parent / "grammar" / "fx.lark"
-    if here.is_file():
-        return here.read_text(encoding="utf-8")
+    pkg = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # .../fxc
+    for here in (os.path.join(os.path.dirname(pkg), "grammar", "fx.lark"),  # a checkout
+                 os.path.join(pkg, "grammar", "fx.lark")):  # an installed wheel
+        if os.path.isfile(here):
+            with open(here, encoding="utf-8") as f:
+                return f.read()
     from importlib.resources import files
 
     return (files("fxc.grammar") / "fx.lark").read_text(encoding="utf-8")
@@ -220,62 +226,64 @@ class _Names:
         return tok
 
 
-class _PostLex(PostLex):
-    always_accept = ("IDENT",)
+class Token(str):
+    """A token: its text (the str value), `type` (terminal name) and offsets.  Lark's Token
+    interface as far as this module uses it (`Token(type, value, start_pos, ..., end_pos)`,
+    `new_borrow_pos`); spans never need line/column, so those are always None."""
 
-    def __init__(self):
-        self.names: _Names | None = None
-
-    def process(self, stream):
-        classify = self.names.classify
-        for tok in stream:
-            yield classify(tok)
-
-
-class _Tok(Token):
-    """A Lark token made cheaply (offsets only: spans never need line/column)."""
-
-    __slots__ = ()
+    __slots__ = ("type", "value", "start_pos", "end_pos")
     line = column = end_line = end_column = None
 
-    def __new__(cls, type_, value, start, end):
+    def __new__(cls, type, value, start_pos=None, line=None, column=None, end_line=None,
+                end_column=None, end_pos=None):
         self = str.__new__(cls, value)
-        self.type = type_
+        self.type = type
         self.value = value
-        self.start_pos = start
-        self.end_pos = end
+        self.start_pos = start_pos
+        self.end_pos = end_pos
         return self
 
+    @classmethod
+    def new_borrow_pos(cls, type_, value, borrow_t):
+        return cls(type_, value, borrow_t.start_pos, None, None, None, None, borrow_t.end_pos)
 
-class _FxLexer(Lexer):
+    def __reduce__(self):
+        return (Token, (self.type, self.value, self.start_pos, None, None, None, None, self.end_pos))
+
+    def __deepcopy__(self, memo):
+        return Token(self.type, self.value, self.start_pos, None, None, None, None, self.end_pos)
+
+    def __repr__(self):
+        return f"Token({self.type!r}, {self.value!r})"
+
+
+class _FxLexer:
     """The default lexer: one compiled regex over the grammar's own terminal patterns, made
     contextual by consulting the LALR parser state, exactly like Lark's contextual lexer does:
     a soft keyword is a keyword only where the state accepts it, a multi-character operator
     the state does not accept is split (`>>` -> `>` `>`, `>=` -> `>` `=` after `<...`), and
     `asm {...}` is one ASM_BLOCK token only where one is accepted.  Classification of
-    identifiers (TYPE_NAME, hard keywords) is shared with `_PostLex` (`_Names.classify`).
+    identifiers (TYPE_NAME, hard keywords) is shared with the reference path's post-lexer
+    (`_Names.classify`).
+
+    Built from the terminal definitions recorded in the parser tables (`fx_tables.py`):
+    `str_terminals` ((name, text) of every string terminal, in grammar order), `regexps`
+    (name -> regex of the pattern terminals) and `ignore` (the %ignore'd terminal names).
 
     About 5x faster than Lark's lexers, which alone would cap the parser near 12k lines/s."""
 
-    __future_interface__ = 2
-
-    def __init__(self, conf):
-        by_name = {t.name: t for t in conf.terminals}
+    def __init__(self, str_terminals, regexps, ignore):
         self.punct: dict[str, str] = {}
         self.soft: dict[str, str] = {}
-        for t in conf.terminals:
-            if t.pattern.type == "str":
-                v = t.pattern.value
-                if v[:1].isalpha() or v[:1] == "_":
-                    if v in _SOFT_KEYWORDS:
-                        self.soft[v] = t.name
-                else:
-                    self.punct[v] = t.name
+        for name, v in str_terminals:
+            if v[:1].isalpha() or v[:1] == "_":
+                if v in _SOFT_KEYWORDS:
+                    self.soft[v] = name
+            else:
+                self.punct[v] = name
 
-        def rx(name):
-            return by_name[name].pattern.to_regexp()
-
-        ignore = "|".join(rx(n) for n in conf.ignore)
+        rx = regexps.__getitem__
+        ignore = "|".join(rx(n) for n in ignore)
         puncts = "|".join(re.escape(p) for p in sorted(self.punct, key=len, reverse=True))
         # Skip whitespace and comments *atomically*: a backtracking `(?:\s+|...)*` can split a
         # long run of blanks in exponentially many ways when no token follows (end of file).
@@ -306,7 +314,7 @@ class _FxLexer(Lexer):
         states = parser_state.parse_conf.states
         punct = self.punct
         soft_get = self.soft.get
-        Tok = _Tok
+        Tok = Token
         new = str.__new__
         prev_dot = False
         while True:
@@ -420,7 +428,7 @@ class _FxLexer(Lexer):
                 continue
             lc.char_pos = end
             ty = {"I": "IDENT", "F": "FLOAT", "N": "INT", "S": "STRING"}.get(g) or self.punct[v]
-            return self.names.classify(_Tok(ty, v, start, end))
+            return self.names.classify(Token(ty, v, start, None, None, None, None, end))
 
 
 # ============================================================================ AST builder
@@ -519,11 +527,12 @@ def _float_value(text: str) -> tuple[float, str]:
     return float(text), ""
 
 
-class _Builder(Transformer):
-    """Inline transformer: one method per grammar rule/alias, each returns an AST node."""
+class _Builder:
+    """The parser's callbacks: one method per grammar rule/alias (the rule names and `-> alias`
+    names of fx.lark), each gets the children (tokens and earlier results) and returns an AST
+    node."""
 
     def __init__(self):
-        super().__init__(visit_tokens=False)
         self.ctx: _Context | None = None
 
     # ----------------------------------------------------------------- depth limiting
@@ -1269,14 +1278,14 @@ _CONTEXT_PHRASES = {
     "function_def": "function declaration",
 }
 
-_PREV_IDENT_RX = re.compile(r"(?:([;{}])|^)\s*([A-Za-z_][A-Za-z0-9_]*)\s*$")
+_PREV_IDENT_RX = lazy_compile(r"(?:([;{}])|^)\s*([A-Za-z_][A-Za-z0-9_]*)\s*$")
 
 _TOKEN_WORDS = {"IDENT": "identifier", "TYPE_NAME": "type name", "INT": "number",
                 "FLOAT": "number", "STRING": "string", "$END": "end of file"}
 
 
 class _Context:
-    """Everything one parse needs besides the (shared, stateless) Lark machinery."""
+    """Everything one parse needs besides the (shared, stateless) parser tables and driver."""
 
     def __init__(self, text: str, diags: Diagnostics, P: "_Parser"):
         self.text = text
@@ -1291,8 +1300,8 @@ class _Context:
 
     # ------------------------------------------------------------------ helpers
     def _nocb(self, ps):
-        st = ps.copy(deepcopy_values=False) if hasattr(ps, "copy") else copy(ps)
-        conf = copy(ps.parse_conf)
+        st = ps.copy(deepcopy_values=False)
+        conf = ps.parse_conf.copy()
         conf.callbacks = {}
         st.parse_conf = conf
         return st
@@ -1434,7 +1443,7 @@ class _Context:
         self.recoveries += 1
         if self.recoveries > _MAX_RECOVERIES:
             return False
-        if isinstance(e, UnexpectedCharacters):
+        if isinstance(e, self.P.char_errors):
             return self._bad_character(e)
         if not isinstance(e, UnexpectedToken):
             return False
@@ -1451,8 +1460,7 @@ class _Context:
             ok = self._finish_at_eof(ps)
         else:
             ok = self._insert(ps, tok) or self._panic(ps, ip, tok)
-        lexer_thread = getattr(ip, "lexer_thread", None) or getattr(ip, "lexer_state")
-        self.resume_pos = lexer_thread.state.line_ctr.char_pos
+        self.resume_pos = ip.lexer_thread.state.line_ctr.char_pos
         return ok
 
     def bad_character(self, pos: int) -> int:
@@ -1477,7 +1485,7 @@ class _Context:
     def _bad_character(self, e) -> bool:  # Lark's lexers
         pos = e.pos_in_stream
         ip = e.interactive_parser
-        lexer_thread = getattr(ip, "lexer_thread", None) or getattr(ip, "lexer_state")
+        lexer_thread = ip.lexer_thread
         new = self.bad_character(pos)
         lexer_thread.state.line_ctr.feed(self.text[pos:new])
         if self.text[pos:pos + 1] == '"':  # an unterminated string: a STRING to end of line
@@ -1520,7 +1528,7 @@ class _Context:
             return False
         paren = max(paren, 0)
         brace = max(brace, 0)
-        lexer_thread = getattr(ip, "lexer_thread", None) or getattr(ip, "lexer_state")
+        lexer_thread = ip.lexer_thread
         pending = None
         t = tok
         while t is not None:
@@ -1542,8 +1550,7 @@ class _Context:
             elif ty == "SEMICOLON" and brace == 0 and paren == 0:
                 break
             t = self._next_raw(lexer_thread)
-        err = Token.new_borrow_pos("ERR", "", tok) if hasattr(Token, "new_borrow_pos") \
-            else Token("ERR", "")
+        err = Token.new_borrow_pos("ERR", "", tok)
         ps.feed_token(err)
         if pending is not None and self._feeds(ps, [pending.type]):
             ps.feed_token(pending)
@@ -1562,12 +1569,12 @@ class _Context:
                 t = root.next_token(state)
             except EOFError:
                 return None
-            except UnexpectedCharacters as ue:
+            except self.P.char_errors as ue:
                 pos = ue.pos_in_stream
                 new = self.bad_character(pos)
                 state.line_ctr.feed(self.text[pos:new])
                 continue
-            return self.names.classify(t)
+            return self.names.classify(self.P.convert(t))
 
     def _closer(self, ps, semis: int = 0):
         """A closing token to supply at end of file: one the parser accepts now and after
@@ -1639,54 +1646,103 @@ class _Context:
 
 
 # ============================================================================ LALR driver
-# Lark's LALR driver (`ParserState.feed_token`) hashes and compares Rule objects and looks up
-# goto entries by Token-typed names on every reduction; those are Python-level calls.  The
-# driver below runs the very same parse table and callbacks, precomputed into plain tuples.
-# It is installed on this module's own Lark instance only (`_install_fast_driver`), and
-# InteractiveParser / on_error keep working since it is a ParserState subclass.
-try:
-    from lark.parsers.lalr_parser_state import ParseConf, ParserState
-except ImportError:  # lark < 1.2
-    from lark.parsers.lalr_parser import ParseConf, ParserState  # type: ignore
-from lark.parsers.lalr_parser import _Parser as _LarkLALRDriver
-from lark.parse_tree_builder import ExpandSingleChild
-try:
-    from lark.parsers.lalr_interactive_parser import InteractiveParser
-except ImportError:  # pragma: no cover
-    from lark.parsers.lalr_puppet import ParserPuppet as InteractiveParser  # type: ignore
+# A plain-Python LALR(1) driver over the tables of `fx_tables.py` (computed by Lark from
+# grammar/fx.lark, see tools/build_parser_tables.py): no Lark at run time.  It keeps the shape
+# of Lark's machinery that error recovery (`_Context`) works with -- a parser state with
+# `state_stack` / `value_stack` / `parse_conf` / `feed_token` / `copy`, an interactive parser
+# with `resume_parse`, `UnexpectedToken` carrying both -- and Lark's `on_error` protocol, so
+# recovery, messages and the AST are exactly what the Lark-driven parser gave.
+#
+# The table: state -> {symbol: action}, an action being the target state of a shift (>= 0)
+# or `~i` for a reduction by rule i.  A rule is (size, callback, goto symbol, key, unit):
+# `unit` marks a `?rule: x` passing its only child through (just a change of state).
+class UnexpectedToken(Exception):
+    """The parser met a token its state does not accept (Lark's exception of that name)."""
+
+    def __init__(self, token, expected, state=None, interactive_parser=None):
+        self.token = token
+        self.expected = expected
+        self.state = state
+        self.interactive_parser = interactive_parser
+        self.pos_in_stream = token.start_pos
+        super().__init__(f"Unexpected token {token!r}")
 
 
-class _FastStateBase(ParserState):
-    """A ParserState over `table`: state -> {symbol: action} where an action is an int, the
-    target state of a shift (>= 0) or `~i` for a reduction by `rules[i]` = (size, callback,
-    goto symbol, Lark rule, pass-through?)."""
+class _Conf:
+    """What a parse runs on: the table, the rules and the callbacks table in use (the real
+    builder callbacks, `{}` for none -- values are then the children lists -- or a recorder)."""
 
-    __slots__ = ()
-    table: dict = {}
-    rules: list = []
-    real_callbacks: dict = {}
+    __slots__ = ("states", "rules", "callbacks", "real_callbacks", "start_state", "end_state")
+
+    def __init__(self, states, rules, callbacks, start_state, end_state):
+        self.states = states
+        self.rules = rules
+        self.callbacks = self.real_callbacks = callbacks
+        self.start_state = start_state
+        self.end_state = end_state
+
+    def __copy__(self):
+        c = _Conf(self.states, self.rules, self.real_callbacks, self.start_state, self.end_state)
+        c.callbacks = self.callbacks
+        return c
+
+    copy = __copy__
+
+
+class _State:
+    """A parser state (Lark's ParserState interface)."""
+
+    __slots__ = ("parse_conf", "lexer", "state_stack", "value_stack")
+
+    def __init__(self, parse_conf, lexer, state_stack=None, value_stack=None):
+        self.parse_conf = parse_conf
+        self.lexer = lexer
+        self.state_stack = state_stack or [parse_conf.start_state]
+        self.value_stack = value_stack or []
+
+    @property
+    def position(self):
+        return self.state_stack[-1]
+
+    def __eq__(self, other):
+        if not isinstance(other, _State):
+            return NotImplemented
+        return len(self.state_stack) == len(other.state_stack) and self.position == other.position
+
+    __hash__ = None
+
+    def __copy__(self):
+        return self.copy()
+
+    def copy(self, deepcopy_values=True):
+        if deepcopy_values:
+            from copy import deepcopy
+            values = deepcopy(self.value_stack)
+        else:
+            values = list(self.value_stack)
+        return type(self)(self.parse_conf, self.lexer, list(self.state_stack), values)
 
     def feed_token(self, token, is_end=False):
         state_stack = self.state_stack
         value_stack = self.value_stack
-        table = self.table
-        rules = self.rules
         conf = self.parse_conf
+        table = conf.states
+        rules = conf.rules
         end_state = conf.end_state
         cbs = conf.callbacks
-        real = cbs is self.real_callbacks
+        real = cbs is conf.real_callbacks
         ttype = token.type
         while True:
             try:
                 act = table[state_stack[-1]][ttype]
             except KeyError:
                 expected = {t for t in table[state_stack[-1]] if t.isupper()}
-                raise UnexpectedToken(token, expected, state=self, interactive_parser=None)
+                raise UnexpectedToken(token, expected, state=self, interactive_parser=None) from None
             if act >= 0:  # shift
                 state_stack.append(act)
                 value_stack.append(token)
                 return None
-            size, cb, goto, rule, unit = rules[~act]
+            size, cb, goto, key, unit = rules[~act]
             if unit:  # `?rule: x` passing its only child through: just change state
                 state_stack[-1] = table[state_stack[-2]][goto]
             else:
@@ -1699,7 +1755,7 @@ class _FastStateBase(ParserState):
                 if real:
                     value = cb(s)
                 elif cbs:
-                    value = cbs[rule](s)
+                    value = cbs[key](s)
                 else:
                     value = s
                 state_stack.append(table[state_stack[-1]][goto])
@@ -1708,185 +1764,324 @@ class _FastStateBase(ParserState):
                 return value_stack[-1]
 
 
-class _FastDriver(_LarkLALRDriver):
-    state_class = _FastStateBase
+class _Interactive:
+    """The parser stopped at an error (Lark's InteractiveParser interface)."""
+
+    def __init__(self, driver, parser_state, lexer_thread):
+        self.parser = driver
+        self.parser_state = parser_state
+        self.lexer_thread = lexer_thread
+
+    def resume_parse(self):
+        return self.parser.parse_from_state(self.parser_state,
+                                            last_token=self.lexer_thread.state.last_token)
+
+    def __eq__(self, other):
+        if not isinstance(other, _Interactive):
+            return False
+        return self.parser_state == other.parser_state and self.lexer_thread == other.lexer_thread
+
+    __hash__ = None
+
+
+class _LineCounter:
+    __slots__ = ("char_pos",)
+
+    def __init__(self):
+        self.char_pos = 0
+
+
+class _LexerState:
+    __slots__ = ("text", "line_ctr", "last_token")
+
+    def __init__(self, text):
+        self.text = text
+        self.line_ctr = _LineCounter()
+        self.last_token = None
+
+
+class _LexerThread:
+    __slots__ = ("lexer", "state")
+
+    def __init__(self, lexer, state):
+        self.lexer = lexer
+        self.state = state
+
+    def lex(self, parser_state):
+        return self.lexer.lex(self.state, parser_state)
+
+
+class _Driver:
+    """The LALR loop and Lark's `on_error` protocol.  `char_errors`: the exception classes of
+    a lexer that raises on bad characters (the Lark reference lexer; ours reports them itself),
+    `foreign`: `(token exception class, token converter)` of such a lexer, or None."""
+
+    def __init__(self, char_errors=(), foreign=None):
+        self.char_errors = char_errors
+        self.foreign = foreign
+
+    def parse(self, conf, lexer_thread, on_error):
+        state = _State(conf, lexer_thread)
+        char_errors = self.char_errors
+        try:
+            return self.parse_from_state(state)
+        except (UnexpectedToken, *char_errors) as e0:
+            e = e0
+        while True:
+            if isinstance(e, char_errors):
+                s = e.interactive_parser.lexer_thread.state
+                p = s.line_ctr.char_pos
+            if not on_error(e):
+                raise e
+            if isinstance(e, char_errors):
+                if p == s.line_ctr.char_pos:  # the handler did not move on: skip the character
+                    s.line_ctr.feed(s.text.text[p:p + 1])
+            try:
+                return e.interactive_parser.resume_parse()
+            except UnexpectedToken as e2:
+                if (isinstance(e, UnexpectedToken) and e.token.type == e2.token.type == "$END"
+                        and e.interactive_parser == e2.interactive_parser):
+                    raise e2  # no progress at the end of the input: give up
+                e = e2
+            except char_errors as e2:
+                e = e2
 
     def parse_from_state(self, state, last_token=None):
-        """Lark's main loop with `feed_token` inlined for the common case (the real callbacks);
-        errors are raised by the ordinary `feed_token`, so on_error sees what Lark would."""
-        if not isinstance(state, _FastStateBase) or state.parse_conf.callbacks is not \
-                state.real_callbacks:
-            return super().parse_from_state(state, last_token)
+        """The main loop (`feed_token` inlined for the real callbacks)."""
         try:
             token = last_token
-            state_stack = state.state_stack
-            value_stack = state.value_stack
-            table = state.table
-            rules = state.rules
-            push_state = state_stack.append
-            push_value = value_stack.append
-            for token in state.lexer.lex(state):
-                ttype = token.type
-                while True:
-                    try:
-                        act = table[state_stack[-1]][ttype]
-                    except KeyError:
-                        state.feed_token(token)  # raises UnexpectedToken
-                        raise
-                    if act >= 0:  # shift
-                        push_state(act)
-                        push_value(token)
-                        break
-                    size, cb, goto, _, unit = rules[~act]
-                    if unit:  # pass-through `?rule`
-                        state_stack[-1] = table[state_stack[-2]][goto]
-                        continue
-                    if size:
-                        s = value_stack[-size:]
-                        del state_stack[-size:]
-                        del value_stack[-size:]
-                    else:
-                        s = []
-                    push_state(table[state_stack[-1]][goto])
-                    push_value(cb(s))
+            conf = state.parse_conf
+            if conf.callbacks is not conf.real_callbacks:
+                for token in state.lexer.lex(state):
+                    state.feed_token(token)
+            else:
+                state_stack = state.state_stack
+                value_stack = state.value_stack
+                table = conf.states
+                rules = conf.rules
+                push_state = state_stack.append
+                push_value = value_stack.append
+                for token in state.lexer.lex(state):
+                    ttype = token.type
+                    while True:
+                        try:
+                            act = table[state_stack[-1]][ttype]
+                        except KeyError:
+                            state.feed_token(token)  # raises UnexpectedToken
+                            raise
+                        if act >= 0:  # shift
+                            push_state(act)
+                            push_value(token)
+                            break
+                        size, cb, goto, _, unit = rules[~act]
+                        if unit:  # pass-through `?rule`
+                            state_stack[-1] = table[state_stack[-2]][goto]
+                            continue
+                        if size:
+                            s = value_stack[-size:]
+                            del state_stack[-size:]
+                            del value_stack[-size:]
+                        else:
+                            s = []
+                        push_state(table[state_stack[-1]][goto])
+                        push_value(cb(s))
             end_token = Token.new_borrow_pos("$END", "", token) if token else \
                 Token("$END", "", 0, 1, 1)
             return state.feed_token(end_token, True)
-        except UnexpectedInput as e:
-            try:
-                e.interactive_parser = InteractiveParser(self, state, state.lexer)
-            except NameError:  # pragma: no cover
-                pass
-            raise e
+        except UnexpectedToken as e:
+            e.interactive_parser = _Interactive(self, state, state.lexer)
+            raise
+        except self.char_errors as e:
+            e.interactive_parser = _Interactive(self, state, state.lexer)
+            raise
+        except Exception as e:
+            # the reference lexer's own "unexpected token" (a character valid somewhere, not here)
+            if self.foreign is None or not isinstance(e, self.foreign[0]):
+                raise
+            raise UnexpectedToken(self.foreign[1](e.token), e.expected, state=state,
+                                  interactive_parser=_Interactive(self, state, state.lexer)) from None
 
-    def parse(self, lexer, start, value_stack=None, state_stack=None, start_interactive=False):
-        conf = ParseConf(self.parse_table, self.callbacks, start)
-        state = self.state_class(conf, lexer, state_stack, value_stack)
-        if start_interactive:
-            return InteractiveParser(self, state, state.lexer)
-        return self.parse_from_state(state)
+
+class _Tree:
+    """The value of a grammar-generated helper rule (`x+`, `x*`): its children, which the
+    rule using it splices into its own (Lark's Tree, as far as the parse goes)."""
+
+    __slots__ = ("data", "children")
+
+    def __init__(self, data, children):
+        self.data = data
+        self.children = children
+
+    def __repr__(self):
+        return f"Tree({self.data!r}, {self.children!r})"
 
 
-def _install_fast_driver(lark: Lark) -> bool:
-    try:
-        lalr = lark.parser.parser
-        old = lalr.parser
-        callbacks = old.callbacks
-        table: dict = {}
-        rules: list = []
-        rule_index: dict = {}
-        for st, actions in old.parse_table.states.items():
-            row = {}
-            for key, (action, arg) in actions.items():
-                if action.name == "Shift":
-                    if not isinstance(arg, int) or arg < 0:
-                        return False
-                    row[str(key)] = arg
+def _callback(spec, builder):
+    """The callback of a rule from its recorded spec (what Lark's parse-tree builder made):
+    ("M", name) the builder's method; ("T", name) a helper tree; ("E", inner) a `?rule` of
+    several symbols (a lone child passes through); ("F", to_include, inner) children filtered
+    and helper rules' children spliced in (Lark's ChildFilterLALR_NoPlaceholders)."""
+    kind = spec[0]
+    if kind == "M":
+        return getattr(builder, spec[1])
+    if kind == "T":
+        name = spec[1]
+        return lambda children: _Tree(name, children)
+    if kind in ("E", "U"):
+        inner = _callback(spec[1], builder)
+        return lambda children: children[0] if len(children) == 1 else inner(children)
+    if kind == "F":
+        to_include = spec[1]
+        inner = _callback(spec[2], builder)
+
+        def child_filter(children):
+            filtered = []
+            for i, to_expand in to_include:
+                if to_expand:
+                    if filtered:
+                        filtered += children[i].children
+                    else:  # left recursion: reuse the list
+                        filtered = children[i].children
                 else:
-                    i = rule_index.get(arg)
-                    if i is None:
-                        cb = callbacks[arg]
-                        unit = (isinstance(cb, ExpandSingleChild) and len(arg.expansion) == 1
-                                and not arg.expansion[0].name.startswith("_"))
-                        i = rule_index[arg] = len(rules)
-                        rules.append((len(arg.expansion), cb, str(arg.origin.name), arg, unit))
-                    row[str(key)] = ~i
-            table[st] = row
-        cls = type("_FastState", (_FastStateBase,), {"__slots__": (), "table": table,
-                                                     "rules": rules, "real_callbacks": callbacks})
-        new = _FastDriver(old.parse_table, callbacks, getattr(old, "debug", False))
-        new.state_class = cls
-        lalr.parser = new
-        return True
-    except Exception:  # an incompatible Lark: keep its own driver
-        return False
+                    filtered.append(children[i])
+            return inner(filtered)
+        return child_filter
+    raise ValueError(f"unknown rule callback kind {kind!r}")
 
 
-# ============================================================================ prebuilt tables
-# Building the LALR tables costs ~0.4 s per process; the package ships them prebuilt
-# (`fx_lark.tables`, made by `python tools/build_parser_tables.py`), keyed by the grammar's and
-# Lark's versions. They are only ever read here: nothing is written at run time. A missing,
-# stale or unreadable file just means building the tables as before.
-TABLES_PATH = Path(__file__).with_name("fx_lark.tables")
-_TABLES_MAGIC = b"fxc-lark-tables-1\n"
+# ============================================================================ the tables
+# `fx_tables.py` is generated from grammar/fx.lark by `python tools/build_parser_tables.py`
+# (the LALR tables Lark computes, renumbered canonically, plus the terminal definitions);
+# tests/test_parser_tables.py fails while it is stale.  A stale module (the grammar edited, the
+# tables not rebuilt) is never used: the tables are then computed with Lark at start-up, as
+# the build tool would (slow, ~0.5 s per process, but correct).
+TABLES_FORMAT = 2
 
 
-def tables_key(grammar: str) -> bytes:
-    import hashlib
-
-    import lark
-    h = hashlib.sha256()
-    h.update(grammar.encode("utf-8"))
-    h.update(lark.__version__.encode())
-    return h.hexdigest().encode() + b"\n"
-
-
-def build_tables() -> bytes:
-    """The bytes of `fx_lark.tables` for the current grammar (used by the build tool)."""
-    import io
-    lk = Lark(grammar_text(), lexer=_FxLexer, parser="lalr", start="start", keep_all_tokens=True,
-              maybe_placeholders=False, propagate_positions=False)
-    buf = io.BytesIO()
-    lk.save(buf)
-    return _TABLES_MAGIC + tables_key(grammar_text()) + buf.getvalue()
-
-
-def _load_tables(transformer):
-    import io
-    import pickle
+def _shipped_tables():
+    """The `fx_tables` module, or None when it is missing, unreadable or stale (built from
+    another grammar text than grammar/fx.lark's, which it records whole)."""
     try:
-        data = TABLES_PATH.read_bytes()
+        from . import fx_tables as T
+    except Exception:  # noqa: BLE001 - a broken tables module is as good as none
+        return None
+    try:
+        grammar = grammar_text()
     except OSError:
+        grammar = None
+    if getattr(T, "FORMAT", None) != TABLES_FORMAT or (
+            grammar is not None and getattr(T, "GRAMMAR", None) != grammar):
         return None
-    head = _TABLES_MAGIC + tables_key(grammar_text())
-    if not data.startswith(head):
-        return None
-    try:
-        return Lark.__new__(Lark)._load(io.BytesIO(data[len(head):]), transformer=transformer)
-    except (pickle.UnpicklingError, EOFError, AttributeError, KeyError, TypeError, ValueError, ImportError):
-        return None
+    return T
+
+
+def _load_tables():
+    """The tables to parse with: the shipped module if current, else built now with Lark."""
+    T = _shipped_tables()
+    if T is not None:
+        return T
+    from . import _lark
+    return _lark.tables_namespace(_lark.build_tables(grammar_text()))
+
+
+class _LazyRow(dict):
+    """A state's row not built yet (a parse visits ~1/4 of the 800 states; building all the
+    dicts cost ~1 ms of every start).  Any use builds the real row, puts that plain dict in
+    the table instead, and answers from it."""
+
+    __slots__ = ("table", "index", "keys_", "actions")
+
+    def __init__(self, table, index, keys, actions):
+        self.table = table
+        self.index = index
+        self.keys_ = keys
+        self.actions = actions
+
+    def _real(self) -> dict:
+        row = self.table[self.index]
+        if row is self:
+            row = self.table[self.index] = dict(zip(self.keys_, self.actions))
+        return row
+
+    def __missing__(self, key):
+        return self._real()[key]
+
+    def __contains__(self, key):
+        return key in self._real()
+
+    def __iter__(self):
+        return iter(self._real())
+
+    def __len__(self):
+        return len(self._real())
+
+    def get(self, key, default=None):
+        return self._real().get(key, default)
+
+    def keys(self):
+        return self._real().keys()
+
+    def values(self):
+        return self._real().values()
+
+    def items(self):
+        return self._real().items()
+
+    def __repr__(self):
+        return repr(self._real())
+
+
+def _states(T) -> list:
+    """The table (state -> row) of a tables namespace: rows built on first use from ROWS, or
+    the STATES dicts of tables computed in this process."""
+    rows = getattr(T, "ROWS", None)
+    if rows is None:
+        return list(T.STATES)
+    keys = T.ROW_KEYS
+    table: list = [None] * len(rows)
+    for i, (k, actions) in enumerate(rows):
+        table[i] = _LazyRow(table, i, keys[k], actions)
+    return table
 
 
 # ============================================================================ the parser object
 class _Parser:
-    """The Lark parser and the tables derived from it, built once per process.
+    """The tables, the builder and the lexer, set up once per process (`_get_parser`).
 
-    `lark_lexer=False` (the default): the grammar runs with `_FxLexer`.  `lark_lexer=True`:
-    the same grammar with Lark's own contextual lexer and `_PostLex` (slower; kept as the
-    reference the fast lexer is tested against, see tests/test_parser.py)."""
+    `tables`: a tables namespace (`fx_tables` or one built by `fxc.syntax._lark`).  The
+    reference path (`lark_lexer=True`: Lark's contextual lexer, see `fxc.syntax._lark`)
+    subclasses this and swaps the lexer."""
 
-    def __init__(self, lark_lexer: bool = False):
+    postlex = None  # the reference path's post-lexer
+    root_lexer = None  # the reference path's context-free lexer (skipping after errors)
+    char_errors: tuple = ()  # the reference lexer's bad-character exception
+    convert = staticmethod(lambda t: t)  # the reference lexer's tokens -> Token
+
+    def __init__(self, tables=None, *, lexer: bool = True):
+        T = tables if tables is not None else _load_tables()
+        self.tables = T
         self.builder = _Builder()
-        common = dict(parser="lalr", start="start", keep_all_tokens=True,
-                      maybe_placeholders=False, propagate_positions=False,
-                      transformer=self.builder)
-        self.postlex = None
-        self.fxlexer = None
-        self.root_lexer = None
-        if lark_lexer:
-            self.postlex = _PostLex()
-            self.lark = Lark(grammar_text(), lexer="contextual", postlex=self.postlex, **common)
-            lexer = self.lark.parser.lexer
-            lexer = getattr(lexer, "lexer", lexer)  # PostLexConnector -> ContextualLexer
-            self.root_lexer = lexer.root_lexer
-        else:
-            self.lark = _load_tables(self.builder) or Lark(grammar_text(), lexer=_FxLexer, **common)
-            self.fxlexer = self.lark.parser.lexer
-        self.fast_driver = _install_fast_driver(self.lark)
-        self.scanner = self.fxlexer or _FxLexer(self.lark.lexer_conf)
+        rules = []
+        self.rule_names = []
+        for i, (size, goto, spec, name) in enumerate(T.RULES):
+            unit = spec[0] == "U"
+            rules.append((size, _callback(spec, self.builder), goto, i, unit))
+            self.rule_names.append(name)
+        self.callbacks = {"<builder>": True}  # identity marks the real callbacks (see _Conf)
+        self.conf = _Conf(_states(T), rules, self.callbacks, T.START_STATE, T.END_STATE)
+        self.driver = _Driver()
+        self.fxlexer = _FxLexer(T.STR_TERMINALS, T.REGEXPS, T.IGNORE) if lexer else None
+        self.scanner = self.fxlexer
         self.keywords: dict[str, str] = {}
         self.punct: dict[str, str] = {}
         self.term_text: dict[str, str] = dict(_TOKEN_WORDS)
-        for t in self.lark.terminals:
-            if t.pattern.type != "str":
-                continue
-            v = t.pattern.value
-            self.term_text[t.name] = v
+        for name, v in T.STR_TERMINALS:
+            self.term_text[name] = v
             if v[:1].isalpha() or v[:1] == "_":
                 if v not in _SOFT_KEYWORDS:
-                    self.keywords[v] = t.name
+                    self.keywords[v] = name
             else:
-                self.punct[v] = t.name
+                self.punct[v] = name
         self.keyword_types = frozenset(self.keywords.values())
         self.type_starters = frozenset({"TYPE_NAME", self.keywords.get("unsigned", "UNSIGNED")})
         self._recorders: dict | None = None
@@ -1895,7 +2090,6 @@ class _Parser:
     def recorder(self, target: list) -> dict:
         """A callbacks table that records the names of the rules reduced (for messages)."""
         if self._recorders is None:
-            rules = self.lark.parser.parser.parser.callbacks.keys()
             rec = {}
             outer = self
 
@@ -1905,8 +2099,8 @@ class _Parser:
                     return None
                 return f
 
-            for r in rules:
-                rec[r] = make(r.alias or r.origin.name)
+            for key, name in enumerate(self.rule_names):
+                rec[key] = make(name)
             self._recorders = rec
         self._record_target = target
         return self._recorders
@@ -1920,20 +2114,27 @@ class _Parser:
             if gc_was_enabled:
                 gc.enable()
 
+    # the lexer hooks (the reference path overrides them)
+    def _lexer_thread(self, text: str):
+        return _LexerThread(self.fxlexer, _LexerState(text))
+
+    def _attach(self, ctx) -> None:
+        self.fxlexer.names = ctx.names
+        self.fxlexer.ctx = ctx
+
+    def _detach(self) -> None:
+        self.fxlexer.names = self.fxlexer.ctx = None
+
     def _parse(self, unit: Unit, diagnostics: Diagnostics) -> A.TranslationUnit:
         text = unit.text
         ctx = _Context(text, diagnostics, self)
         self.builder.ctx = ctx
-        if self.fxlexer is not None:
-            self.fxlexer.names = ctx.names
-            self.fxlexer.ctx = ctx
-        else:
-            self.postlex.names = ctx.names
+        self._attach(ctx)
         try:
-            tu = self.lark.parse(text, on_error=ctx.on_error)
+            tu = self.driver.parse(self.conf, self._lexer_thread(text), ctx.on_error)
             if not isinstance(tu, A.TranslationUnit):
                 tu = A.TranslationUnit(ctx.decls, span=_span(0, len(text)))
-        except UnexpectedInput as e:
+        except (UnexpectedToken, *self.char_errors) as e:
             if not diagnostics.has_errors:
                 pos = getattr(e, "pos_in_stream", None) or 0
                 diagnostics.error("X3000", "syntax error", at=_span(pos, pos + 1))
@@ -1944,15 +2145,12 @@ class _Parser:
             tu = A.TranslationUnit(ctx.decls, span=_span(0, len(text)))
         finally:
             self.builder.ctx = None
-            if self.fxlexer is not None:
-                self.fxlexer.names = self.fxlexer.ctx = None
-            else:
-                self.postlex.names = None
+            self._detach()
         return tu
 
 
 _PARSERS: dict[bool, _Parser] = {}
-_LOCK = threading.RLock()
+_LOCK = RLock()
 
 
 def _get_parser(lark_lexer: bool = False) -> _Parser:
@@ -1961,7 +2159,12 @@ def _get_parser(lark_lexer: bool = False) -> _Parser:
         with _LOCK:
             p = _PARSERS.get(lark_lexer)
             if p is None:
-                p = _PARSERS[lark_lexer] = _Parser(lark_lexer)
+                if lark_lexer:
+                    from ._lark import LarkLexerParser
+                    p = LarkLexerParser()
+                else:
+                    p = _Parser()
+                _PARSERS[lark_lexer] = p
     return p
 
 

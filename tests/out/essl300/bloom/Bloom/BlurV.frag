@@ -31,7 +31,7 @@ vec4 Blur5PS(vec2 UV)
 
 void main()
 {
-    QuarterTexel = (1.0 / floor((ViewportPixelSize * 0.25)));
+    QuarterTexel = (1.0 / max(floor((ViewportPixelSize * 0.25)), vec2(1.0)));
     vec2 _fxc_p0;
     _fxc_p0 = _fxc_v_TEXCOORD0;
     vec4 _fxc_r = Blur5PS(_fxc_p0);

@@ -35,7 +35,7 @@ QuadVertexOutput ScreenQuadVS2(vec4 Position, vec2 UV)
 
 void main()
 {
-    QuarterTexel = (1.0 / floor((ViewportPixelSize * 0.25)));
+    QuarterTexel = (1.0 / max(floor((ViewportPixelSize * 0.25)), vec2(1.0)));
     QuarterOffsets = (0.5 * QuarterTexel);
     vec4 _fxc_p0;
     vec2 _fxc_p1;

@@ -1,0 +1,639 @@
+"""Shadow execution of a render on the float64 reference backend (`fxc render --reference`).
+
+Takes: a running `_Execution` of the GL runtime (fxc/runtime/runtime.py), which calls this
+module's `Shadow` at every frame start, clear, `ScriptExternal` and draw, so the Script's own
+semantics (targets, loops, selections) are executed once, by the runtime.  Gives: for the
+final image and for every colour render target the technique touched, the float64 reference
+image, the GL image, and their max abs error, RMS error and PSNR, plus the time of each side
+(`ReferenceReport`).
+
+How each draw is computed in float64 (fxc/backends/reference.py evaluates the checked IR):
+* full-screen quads (`Draw=Buffer`, post-process passes): the vertex shader runs on the quad's
+  vertices, and the triangles are rasterised here at D3D's sample positions -- integer pixel
+  coordinates for SM1-3 vertex profiles (D3D9), pixel centres (x + 0.5) for SM4+ -- with
+  perspective-correct barycentric interpolation, so the uv a pixel gets is D3D's, not GL's;
+* geometry (`Draw=Geometry`): the interpolated varyings (and window depth) come from a float32
+  *capture* render of the same vertex shader by GL (a generated fragment shader writes every
+  varying to a 32F target), so only the shading math differs (the issue's rule).  Derivatives at
+  silhouette pixels see the captured neighbours only (GL's helper invocations are not
+  captured): expect differences there in effects that use ddx/ddy/fwidth;
+* textures: files as loaded (float64 of the decoded 8/16-bit values), render targets from their
+  shadow arrays, the missing-texture checker, the input image; sampled by the reference's own
+  filter and address rules (fxc/backends/reference_intrinsics.py);
+* stores: UNORM targets clamp to [0, 1] and float targets keep the value (both D3D-defined);
+  channels a format lacks read as the format's constants; no quantisation -- the reference is
+  the exact result the target format would hold with infinite precision;
+* depth test (ZEnable/ZFunc/ZWriteEnable) per pixel in float64; blending with the D3D9 factors
+  ZERO/ONE/SRCALPHA/INVSRCALPHA/SRCCOLOR/INVSRCCOLOR/DESTALPHA/INVDESTALPHA/DESTCOLOR/
+  INVDESTCOLOR/BLENDFACTOR/INVBLENDFACTOR and ops ADD/SUBTRACT/REVSUBTRACT/MIN/MAX; colour
+  write masks.  Not modelled (the target then takes GL's image, and the report says so):
+  stencil, alpha test variants other than discard, another effect as ScriptExternal (its
+  image is GL's), passes the reference backend cannot evaluate (FX5000).
+"""
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import samplerstate as SS
+
+
+@dataclass
+class TargetError:
+    name: str
+    size: tuple
+    max_abs: float
+    rms: float
+    psnr: float          # dB, peak 1.0; inf when identical
+    nan_gl: int          # NaN/Inf pixels in the GL image
+    nan_ref: int         # ... in the reference
+    source: str = "reference"  # "reference" | "gl" (not modelled: took GL's image)
+
+
+@dataclass
+class ReferenceReport:
+    technique: str
+    image: np.ndarray                  # float64 (h, w, 4), row 0 top
+    targets: dict                      # name -> float64 (h, w, 4)
+    errors: list                       # [TargetError]: "(final)" first, then targets by name
+    gl_time: float                     # median GL frame time, s
+    ref_time: float                    # reference time for one frame, s
+    notes: list = field(default_factory=list)
+
+    def table(self) -> str:
+        """The per-target error table `fxc render --reference` prints."""
+        rows = [f"{'target':<24} {'size':>11} {'max abs':>10} {'RMS':>10} {'PSNR dB':>8}  source"]
+        for e in self.errors:
+            ps = "inf" if e.psnr == float("inf") else f"{e.psnr:.1f}"
+            extra = f"  non-finite gl {e.nan_gl} ref {e.nan_ref}" if (e.nan_gl or e.nan_ref) else ""
+            rows.append(f"{e.name:<24} {e.size[0]:>5}x{e.size[1]:<5} {e.max_abs:>10.3g} {e.rms:>10.3g} "
+                        f"{ps:>8}  {e.source}{extra}")
+        rows.append(f"GL frame {self.gl_time * 1e3:.2f} ms; reference {self.ref_time * 1e3:.1f} ms")
+        rows.extend(f"note: {n}" for n in self.notes)
+        return "\n".join(rows)
+
+
+def compare(name, gl: np.ndarray, ref: np.ndarray, source="reference") -> TargetError:
+    """Errors of a GL image against the reference.  Non-finite pixels: a NaN or Inf in both at
+    the same place counts as agreement; anywhere else the pixel's error is infinite (so NaN
+    never passes a tolerance)."""
+    gl = np.asarray(gl, np.float64)
+    ref = np.asarray(ref, np.float64)
+    h, w = ref.shape[:2]
+    fin_g, fin_r = np.isfinite(gl), np.isfinite(ref)
+    same = (~fin_g & ~fin_r) & ((np.isnan(gl) & np.isnan(ref)) | (gl == ref))
+    diff = np.where(fin_g & fin_r, np.abs(gl - ref), np.where(same, 0.0, np.inf))
+    mx = float(diff.max()) if diff.size else 0.0
+    rms = float(np.sqrt(np.mean(diff ** 2))) if diff.size else 0.0
+    psnr = float("inf") if rms == 0 else (20 * np.log10(1.0 / rms) if np.isfinite(rms) else float("-inf"))
+    return TargetError(name, (w, h), mx, rms, psnr, int((~fin_g).any(axis=-1).sum()),
+                       int((~fin_r).any(axis=-1).sum()), source)
+
+
+# ----------------------------------------------------------------------------- formats
+def store(fmt, value: np.ndarray) -> np.ndarray:
+    """What a target of `fmt` holds for a written float64 RGBA value, read back as a sampler
+    reads it (missing channels as the format's constants), with infinite precision."""
+    v = np.array(value, np.float64, copy=True)
+    if fmt is None:
+        return v
+    if fmt.dtype in ("f1", "nu1", "nu2"):
+        v = np.clip(np.nan_to_num(v, nan=0.0), 0.0, 1.0)  # UNORM: D3D clamps, NaN -> 0
+    elif fmt.dtype == "f2":
+        big = np.abs(v) > 65504.0  # half overflow is +-Inf in D3D10+ and on GL (round to nearest)
+        v = np.where(big & np.isfinite(v), np.copysign(np.inf, v), v)
+    if fmt.components == 4 and fmt.swizzle == "RGBA":
+        return v
+    out = np.zeros_like(v)
+    for i, ch in enumerate(fmt.swizzle):
+        if ch in "RGBA" and "RGBA".index(ch) < fmt.components:
+            out[..., i] = v[..., "RGBA".index(ch)]
+        elif ch == "1":
+            out[..., i] = 1.0
+    return out
+
+
+# ----------------------------------------------------------------------------- rasteriser
+def rasterize(clip: np.ndarray, tris: np.ndarray, attrs: dict, size, d3d9: bool):
+    """Triangles (clip-space positions `clip` (N, 4), index triples `tris` (T, 3)) over a
+    W x H grid at D3D sample positions: (x, y) for D3D9, (x + .5, y + .5) for D3D10+, y down.
+    Returns (varyings dict of (H, W, k), covered (H, W) bool, window depth (H, W), 1/w (H, W)).
+    Perspective-correct interpolation; the first triangle covering a sample wins (the quad's
+    two triangles agree on their shared edge)."""
+    w, h = size
+    off = 0.0 if d3d9 else 0.5
+    xs = (np.arange(w) + off) * (2.0 / w) - 1.0
+    ys = 1.0 - (np.arange(h) + off) * (2.0 / h)
+    X, Y = np.meshgrid(xs, ys)
+    covered = np.zeros((h, w), bool)
+    bary = np.zeros((h, w, 3))
+    tri_of = np.full((h, w), -1)
+    cw = clip[:, 3]
+    safe_w = np.where(np.abs(cw) < 1e-300, 1e-300, cw)
+    nx, ny = clip[:, 0] / safe_w, clip[:, 1] / safe_w
+    for t, (a, b, c) in enumerate(tris):
+        ax, ay, bx, by, cx, cy = nx[a], ny[a], nx[b], ny[b], nx[c], ny[c]
+        area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+        if area == 0 or min(cw[a], cw[b], cw[c]) <= 0:
+            continue  # degenerate or crossing the eye plane (not needed for quads)
+        l0 = ((bx - X) * (cy - Y) - (by - Y) * (cx - X)) / area
+        l1 = ((cx - X) * (ay - Y) - (cy - Y) * (ax - X)) / area
+        l2 = 1.0 - l0 - l1
+        eps = -1e-12
+        inside = (l0 >= eps) & (l1 >= eps) & (l2 >= eps) & ~covered
+        if not inside.any():
+            continue
+        covered |= inside
+        tri_of[inside] = t
+        bary[inside] = np.stack([l0[inside], l1[inside], l2[inside]], axis=-1)
+    # perspective correction: weights l_i / w_i, normalised
+    out = {}
+    ids = np.where(covered, tri_of, 0)
+    idx = tris[ids]  # (H, W, 3) vertex indices
+    inv_w = bary / safe_w[idx]
+    s = inv_w.sum(axis=-1, keepdims=True)
+    s = np.where(s == 0, 1.0, s)
+    pw = inv_w / s
+    for key, v in attrs.items():
+        v = np.asarray(v, np.float64)
+        v = v.reshape(v.shape[0], -1)
+        out[key] = np.einsum("hwk,hwkc->hwc", pw, v[idx])
+    z = np.einsum("hwk,hwk->hw", bary, (clip[:, 2] / safe_w)[idx])  # window z: linear in screen space
+    rw = np.einsum("hwk,hwk->hw", bary, (1.0 / safe_w)[idx])
+    return out, covered, z, rw
+
+
+# ----------------------------------------------------------------------------- capture
+_IN_DECL = re.compile(r"^\s*((?:(?:flat|smooth|noperspective|centroid|sample)\s+)*)in\s+(\w+)\s+(\w+)\s*;", re.M)
+_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3, "ivec4": 4,
+          "uint": 1, "uvec2": 2, "uvec3": 3, "uvec4": 4}
+
+
+def capture_outputs(pp) -> list:
+    """What a capture of pass program `pp` writes: [(kind, semantic, glsl name, GLSL type)],
+    kind "coord" (gl_FragCoord xyz and 1/w), "value", "ddx" or "ddy" of each varying."""
+    by_name = {v["glsl_name"]: v["semantic"] for v in pp.reflection.get("varyings", [])}
+    decls = [(m.group(1), m.group(2), m.group(3)) for m in _IN_DECL.finditer(pp.fragment)
+             if m.group(3) in by_name and m.group(2) in _WIDTH]
+    outs = [("coord", "(coord)", "gl_FragCoord", "vec4")]
+    for q, t, n in decls:
+        outs.append(("value", by_name[n], n, t))
+        if "flat" not in q and t.startswith(("float", "vec")):
+            outs += [("ddx", by_name[n], n, t), ("ddy", by_name[n], n, t)]
+    return outs
+
+
+def capture_fragment(pp, outs) -> str:
+    """A fragment shader for pass program `pp` writing `outs` (a chunk of at most 8 of
+    `capture_outputs(pp)`), each padded to vec4, to outputs 0..n-1."""
+    decls = {m.group(3): (m.group(1), m.group(2)) for m in _IN_DECL.finditer(pp.fragment)}
+    lines = [pp.fragment.split("\n", 1)[0], ""]
+    lines += [f"{decls[n][0]}in {decls[n][1]} {n};" for n in dict.fromkeys(o[2] for o in outs if o[0] != "coord")]
+    lines += [f"layout(location = {i}) out vec4 _fxc_cap{i};" for i in range(len(outs))]
+    lines.append("void main()\n{")
+    for i, (kind, _, n, t) in enumerate(outs):
+        if kind == "coord":
+            lines.append(f"    _fxc_cap{i} = vec4(gl_FragCoord.xyz, 1.0 / gl_FragCoord.w);")
+            continue
+        e = n if kind == "value" else f"{'dFdx' if kind == 'ddx' else 'dFdy'}({n})"
+        k = _WIDTH[t]
+        pad = {1: f"vec4(float({e}), 0.0, 0.0, 0.0)", 2: f"vec4(vec2({e}), 0.0, 0.0)",
+               3: f"vec4(vec3({e}), 0.0)", 4: f"vec4({e})"}[k]
+        lines.append(f"    _fxc_cap{i} = {pad};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def fill_helpers(value: np.ndarray, dx: np.ndarray, dy: np.ndarray, covered: np.ndarray) -> np.ndarray:
+    """Give the uncovered pixels of partly covered 2x2 quads the values GL's helper invocations
+    see: the covered neighbour's value extrapolated with its captured derivatives (exact for
+    the affine interpolation within a triangle).  (H, W, k) arrays; other pixels unchanged."""
+    h, w = covered.shape
+    out = value.copy()
+    todo = ~covered
+    for ox, oy in ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (-1, 1), (1, -1), (-1, -1)):
+        if not todo.any():
+            break
+        ys, xs = np.nonzero(todo)
+        px, py = xs + ox, ys + oy
+        ok = (px >= 0) & (px < w) & (py >= 0) & (py < h)
+        ok[ok] &= ((px[ok] >> 1) == (xs[ok] >> 1)) & ((py[ok] >> 1) == (ys[ok] >> 1))  # same quad
+        ok[ok] &= covered[py[ok], px[ok]]
+        ys, xs, px, py = ys[ok], xs[ok], px[ok], py[ok]
+        out[ys, xs] = value[py, px] - ox * dx[py, px] - oy * dy[py, px]
+        todo[ys, xs] = False
+    return out
+
+
+# ----------------------------------------------------------------------------- the shadow
+_FACTORS = {"zero", "one", "srcalpha", "invsrcalpha", "srccolor", "invsrccolor", "destalpha",
+            "invdestalpha", "destcolor", "invdestcolor", "blendfactor", "invblendfactor"}
+
+
+def _factor(name, src, dst, bf):
+    a_s, a_d = src[..., 3:4], dst[..., 3:4]
+    return {"zero": 0.0, "one": 1.0, "srcalpha": a_s, "invsrcalpha": 1 - a_s, "srccolor": src,
+            "invsrccolor": 1 - src, "destalpha": a_d, "invdestalpha": 1 - a_d, "destcolor": dst,
+            "invdestcolor": 1 - dst, "blendfactor": bf, "invblendfactor": 1 - bf}[name]
+
+
+def _blend_op(op, a, b):
+    return {"add": a + b, "subtract": a - b, "revsubtract": b - a, "min": np.minimum(a, b),
+            "max": np.maximum(a, b)}[op]
+
+
+_ZF = {"never": lambda a, b: np.zeros_like(a, bool), "less": np.less, "equal": np.equal,
+       "lessequal": np.less_equal, "greater": np.greater, "notequal": np.not_equal,
+       "greaterequal": np.greater_equal, "always": lambda a, b: np.ones_like(a, bool)}
+
+
+class Shadow:
+    """The float64 side of one render (see the module docstring)."""
+
+    def __init__(self, ex):
+        self.ex = ex
+        self.arrays: dict = {}     # id(_Texture) -> float64 (h, w, 4) colour or (h, w) depth
+        self.textures: dict = {}   # id(_Texture) -> _Texture (to name them in the report)
+        self.gl_source: set = set()  # ids of targets whose content came from GL (not modelled)
+        self.passes: dict = {}     # (technique, pass) -> ReferencePass | None
+        self.captures: dict = {}   # (technique, pass, alpha) -> (_Program, outs)
+        self.sampled: dict = {}    # cache of SampledTexture per (id(_Texture), desc, version)
+        self.version: dict = {}    # id(_Texture) -> bumped whenever its shadow array changes
+        self.notes: list = []
+        self.time = 0.0
+
+    def note(self, msg):
+        if msg not in self.notes:
+            self.notes.append(msg)
+
+    # -- arrays ------------------------------------------------------------------------------
+    def color(self, t) -> np.ndarray:
+        a = self.arrays.get(id(t))
+        if a is None:  # never cleared or drawn in this render: what GL holds
+            from .runtime import _read_texture
+            a = _read_texture(t, t.size).astype(np.float64)
+            self.set(t, a)
+        return a
+
+    def depth(self, t) -> np.ndarray:
+        a = self.arrays.get(id(t))
+        if a is None:
+            a = np.ones((t.size[1], t.size[0]))
+            self.arrays[id(t)] = a
+            self.textures[id(t)] = t
+        return a
+
+    def set(self, t, a, source="reference"):
+        self.arrays[id(t)] = a
+        self.textures[id(t)] = t
+        self.version[id(t)] = self.version.get(id(t), 0) + 1
+        if source == "gl":
+            self.gl_source.add(id(t))
+
+    def from_gl(self, colors, why):
+        """Targets a step the reference does not model wrote: take GL's image."""
+        from .runtime import _read_texture
+        for c in colors:
+            self.set(c, _read_texture(c, c.size).astype(np.float64), "gl")
+        self.note(why)
+
+    # -- the Script's steps -------------------------------------------------------------------
+    def start_frame(self, back, back_depth, background):
+        t0 = time.perf_counter()
+        w, h = back.size
+        self.set(back, store(back.fmt, np.broadcast_to(np.asarray(background, np.float64), (h, w, 4))))
+        self.arrays[id(back_depth)] = np.ones((back_depth.size[1], back_depth.size[0]))
+        self.textures[id(back_depth)] = back_depth
+        self.time += time.perf_counter() - t0
+
+    def clear(self, colors, depth, flags, color, z):
+        t0 = time.perf_counter()
+        if "color" in flags:
+            for c in colors:
+                w, h = c.size
+                self.set(c, store(c.fmt, np.broadcast_to(np.asarray(color, np.float64), (h, w, 4))))
+        if depth is not None and "depth" in flags:
+            self.arrays[id(depth)] = np.full((depth.size[1], depth.size[0]), float(z))
+            self.textures[id(depth)] = depth
+        self.time += time.perf_counter() - t0
+
+    def external(self, colors, image, nested=False):
+        t0 = time.perf_counter()
+        if nested or image is None:
+            self.from_gl(colors, "the scene drawn by another effect (ScriptExternal) is GL's image")
+            return
+        from ..backends.reference_intrinsics import SampledTexture
+        img = np.asarray(image, np.float64)
+        if img.ndim == 2:
+            img = img[:, :, None]
+        if img.shape[2] < 4:
+            pad = np.zeros(img.shape[:2] + (4,))
+            pad[..., :img.shape[2]] = img
+            if img.shape[2] == 1:
+                pad[..., 1] = pad[..., 2] = img[..., 0]
+            pad[..., 3] = 1.0 if img.shape[2] != 2 else img[..., 1]
+            img = pad
+        for c in colors:
+            w, h = c.size
+            if img.shape[1] == w and img.shape[0] == h:
+                v = img
+            else:  # GL blits with LINEAR filtering at pixel centres
+                desc = SS.describe([{"name": "MinFilter", "index": None, "value": "linear"},
+                                    {"name": "MagFilter", "index": None, "value": "linear"},
+                                    {"name": "AddressU", "index": None, "value": "clamp"},
+                                    {"name": "AddressV", "index": None, "value": "clamp"}], False)
+                st = SampledTexture.from_image(img, desc, "2D", mips=False)
+                u = (np.arange(w) + 0.5) / w
+                vv = (np.arange(h) + 0.5) / h
+                U, V = np.meshgrid(u, vv)
+                v = st.sample(np.stack([U.ravel(), V.ravel()], -1)).reshape(h, w, 4)
+            self.set(c, store(c.fmt, v))
+        self.time += time.perf_counter() - t0
+
+    # -- draws ----------------------------------------------------------------------------------
+    def reference_pass(self, tech, p):
+        key = (tech.name, p.name)
+        if key not in self.passes:
+            from ..backends.reference import compile_pass_reference
+            from ..diagnostics import Diagnostics
+            d = Diagnostics(getattr(self.ex.effect, "unit", None))
+            rp = compile_pass_reference(self.ex.effect, tech.name, p.name, d)
+            if rp is None:
+                msg = "; ".join(x.message for x in d.errors) or "not supported"
+                self.note(f"pass '{tech.name}/{p.name}': {msg}; its targets take GL's image")
+            self.passes[key] = rp
+        return self.passes[key]
+
+    def draw(self, p, what, colors, depth, size, state):
+        t0 = time.perf_counter()
+        try:
+            self._draw(p, what, colors, depth, size, state)
+        finally:
+            self.time += time.perf_counter() - t0
+
+    def _draw(self, p, what, colors, depth, size, state):
+        ex = self.ex
+        tech = ex.tech
+        rp = self.reference_pass(tech, p)
+        if rp is None:
+            self.from_gl(colors, f"pass '{tech.name}/{p.name}' is not evaluated")
+            return
+        if state.stencil:
+            self.from_gl(colors, f"pass '{tech.name}/{p.name}': stencil is not modelled; GL's image is used")
+            return
+        if state.blend and not ({state.src_blend, state.dest_blend, state.src_blend_alpha,
+                                 state.dest_blend_alpha} <= _FACTORS):
+            self.from_gl(colors, f"pass '{tech.name}/{p.name}': blend factors not modelled; GL's image is used")
+            return
+        w, h = size
+        values = ex.values
+        if what == "buffer":
+            vary, covered, z, rw = self._quad_varyings(rp, p, values, size)
+        else:
+            vary, covered, z, rw = self._capture(tech, p, state, size)
+        # pixel positions for VPOS / SV_Position: D3D10 style (x + .5, y + .5, z, w)
+        X, Y = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
+        frag = np.stack([X, Y, z, np.where(rw == 0, 0.0, 1.0 / np.where(rw == 0, 1.0, rw))], -1)
+        textures = self._textures(rp, p)
+        res = rp.run_pixel(vary, values, textures, grid=(h, w), frag_coord=frag)
+        if what != "buffer":
+            self._own_quads(rp, vary, values, textures, frag, res, covered)
+        write = covered & ~np.asarray(res.discarded, bool)
+        if state.alpha_test and state.alpha_variant:
+            a = res.outputs.get(("COLOR", 0))
+            if a is not None:
+                ref = state.alpha_ref / 255.0
+                write &= _ZF[state.alpha_func](a[..., 3], np.full_like(a[..., 3], ref))
+        frag_z = res.depth if res.depth is not None else z
+        if depth is not None and state.z_enable:
+            dz = self.depth(depth)
+            if dz.shape == frag_z.shape:
+                write &= _ZF[state.z_func](frag_z, dz)
+                if state.z_write:
+                    dz = np.where(write, np.clip(frag_z, 0.0, 1.0), dz)
+                    self.arrays[id(depth)] = dz
+        for i, c in enumerate(colors):
+            out = res.outputs.get(("COLOR", i))
+            if out is None:
+                continue
+            dst = self.color(c)
+            if dst.shape[:2] != out.shape[:2]:
+                continue  # MRT of different sizes: GL draws the overlap; not modelled
+            src = np.asarray(out, np.float64)
+            if state.blend:
+                bf = np.asarray(state.blend_factor, np.float64)
+
+                def f(name):
+                    return np.broadcast_to(_factor(name, src, dst, bf), src.shape)
+                sep = state.separate_alpha
+                rgb = _blend_op(state.blend_op, src[..., :3] * f(state.src_blend)[..., :3],
+                                dst[..., :3] * f(state.dest_blend)[..., :3])
+                alpha = _blend_op(state.blend_op_alpha if sep else state.blend_op,
+                                  src[..., 3] * f(state.src_blend_alpha if sep else state.src_blend)[..., 3],
+                                  dst[..., 3] * f(state.dest_blend_alpha if sep else state.dest_blend)[..., 3])
+                src = np.concatenate([rgb, alpha[..., None]], -1)
+            new = store(c.fmt, src)
+            mask = state.color_write[i] if i < len(state.color_write) else 15
+            chans = np.array([(mask >> k) & 1 for k in range(4)], bool)
+            sel = write[..., None] & chans
+            self.set(c, np.where(sel, new, dst))
+
+    def _quad_varyings(self, rp, p, values, size):
+        from .meshes import get_mesh
+        mesh = get_mesh("quad")
+        attrs = {}
+        for sem, idx, k in rp.vertex_inputs:
+            a = mesh.attribute(f"{sem}{idx}") if hasattr(mesh, "attribute") else None
+            if a is None:
+                continue
+            a = np.asarray(a, np.float64)
+            if sem == "POSITION" and a.shape[1] < 4:
+                a = np.concatenate([a, np.zeros((a.shape[0], 3 - a.shape[1])), np.ones((a.shape[0], 1))], 1)[:, :4]
+            attrs[(sem, idx)] = a[:, :k] if a.shape[1] >= k else np.pad(a, ((0, 0), (0, k - a.shape[1])))
+        outs = rp.run_vertex(attrs, values)
+        pos = outs.get(("POSITION", 0))
+        if pos is None:
+            pos = outs.get(("SV_POSITION", 0))
+        pos = np.asarray(pos, np.float64).reshape(-1, 4)
+        tris = np.asarray(mesh.indices).reshape(-1, 3)
+        prof = (p.vertex.profile if p.vertex is not None else "vs_3_0").lower()
+        d3d9 = prof[3] in "123"
+        vary = {k: v for k, v in outs.items() if k not in (("POSITION", 0), ("SV_POSITION", 0))}
+        return rasterize(pos, tris, vary, size, d3d9)
+
+    def _capture(self, tech, p, state, size):
+        ex, rt = self.ex, self.ex.rt
+        import moderngl
+        from . import renderstate as RS
+        from .runtime import _Program
+        key = (tech.name, p.name, state.alpha_variant)
+        cap = self.captures.get(key)
+        if cap is None:
+            prog = ex.rt_program(tech, p, state.alpha_variant)
+            outs = capture_outputs(prog.pp)
+            chunks = [outs[i:i + 8] for i in range(0, len(outs), 8)]
+            progs = [_Program(rt.ctx.program(vertex_shader=prog.pp.vertex,
+                                             fragment_shader=capture_fragment(prog.pp, c)), prog.pp)
+                     for c in chunks]
+            cap = self.captures[key] = list(zip(progs, chunks))
+        w, h = size
+        got = {}
+        for cprog, outs in cap:
+            texs = [rt.ctx.texture((w, h), 4, dtype="f4") for _ in outs]
+            dtex = rt.ctx.depth_texture((w, h))
+            fbo = rt.ctx.framebuffer(color_attachments=texs, depth_attachment=dtex)
+            try:
+                fbo.use()
+                fbo.viewport = (0, 0, w, h)
+                fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+                RS.apply_gl(rt.ctx, rt.gl, state, len(texs))
+                rt.ctx.disable(moderngl.BLEND)
+                ex.upload(cprog, w, h)
+                vao = ex.vertex_array(cprog, p, "geometry")
+                vao.render(moderngl.TRIANGLES)
+                rt.ctx.finish()
+                for o, t in zip(outs, texs):
+                    got[o[:2]] = np.frombuffer(t.read(), np.float32).reshape(h, w, 4).astype(np.float64)
+            finally:
+                fbo.release()
+                for t in texs:
+                    t.release()
+                dtex.release()
+                rt._bound = rt._applied = rt._gl_masks = None
+                rt._forget_units()
+                ex._targets = None
+        from ..backends.glsl import split_semantic
+        coord = got[("coord", "(coord)")]
+        covered = coord[..., 3] > 0
+        vary = {}
+        k_of = {o[1]: _WIDTH[o[3]] for _, outs in cap for o in outs if o[0] == "value"}
+        derivs = {}
+        for sem, k in k_of.items():
+            v = got[("value", sem)]
+            key2 = split_semantic(sem)
+            if ("ddx", sem) in got:
+                dx, dy = got[("ddx", sem)][..., :k], got[("ddy", sem)][..., :k]
+                derivs[key2] = (dx, dy)
+                v = fill_helpers(v[..., :k], dx, dy, covered)
+            vary[key2] = v[..., :k]
+        z = coord[..., 2]
+        rw = np.where(covered, 1.0 / np.where(coord[..., 3] == 0, 1.0, coord[..., 3]), 0.0)
+        self._derivs = (derivs, covered)
+        return vary, covered, z, rw
+
+    def _own_quads(self, rp, vary, values, textures, frag, res, covered):
+        """Pixels whose 2x2 quad GL shades with other values than the grid holds -- the quad is
+        partly uncovered, or a neighbour lies on another primitive across a discontinuity
+        (a UV seam) -- are shaded again, each in a quad of its own built the way GL's helper
+        invocations see it: the pixel's varyings extrapolated with the derivatives GL captured
+        there.  Their derivatives are then GL's (fine, per row / column of the quad)."""
+        derivs, _ = self._derivs
+        if not derivs:
+            return
+        h, w = covered.shape
+        ys, xs = np.mgrid[0:h, 0:w]
+        flag = np.zeros((h, w), bool)
+        for ox, oy in ((1, 0), (0, 1)):
+            qx, qy = xs ^ ox, ys ^ oy
+            inside = (qx < w) & (qy < h)
+            qxc, qyc = np.minimum(qx, w - 1), np.minimum(qy, h - 1)
+            flag |= covered & (~inside | ~covered[qyc, qxc])
+            for key, (dx, dy) in derivs.items():
+                v = vary[key]
+                d = dx if ox else dy
+                sign = np.where((xs & 1 if ox else ys & 1) == 0, 1.0, -1.0)[..., None]
+                pred = v + sign * d
+                actual = v[qyc, qxc]
+                tol = 1e-2 * np.abs(d) + 1e-6 * (1 + np.abs(v))
+                flag |= covered & inside & np.any(np.abs(actual - pred) > tol, axis=-1)
+        if not flag.any():
+            return
+        py, px = np.nonzero(flag)
+        k = len(py)
+        cy, cx = np.mgrid[0:2, 0:2 * k]
+        blk = cx >> 1
+        oy = cy - (py[blk] & 1)
+        ox = (cx & 1) - (px[blk] & 1)
+        vary2 = {}
+        for key, v in vary.items():
+            base = v[py[blk], px[blk]]
+            if key in derivs:
+                dx, dy = derivs[key]
+                base = base + ox[..., None] * dx[py[blk], px[blk]] + oy[..., None] * dy[py[blk], px[blk]]
+            vary2[key] = base
+        f2 = frag[py[blk], px[blk]].copy()
+        f2[..., 0] += ox
+        f2[..., 1] += oy
+        r2 = rp.run_pixel(vary2, values, textures, grid=(2, 2 * k), frag_coord=f2)
+        sel = (py & 1, 2 * np.arange(k) + (px & 1))
+        for key, out in r2.outputs.items():
+            if key in res.outputs:
+                res.outputs[key][py, px] = out[sel]
+        res.discarded[py, px] = np.asarray(r2.discarded)[sel]
+        if res.depth is not None and r2.depth is not None:
+            res.depth[py, px] = r2.depth[sel]
+        self.requads = getattr(self, "requads", 0) + k
+
+    def _textures(self, rp, p):
+        """SampledTexture per sampler (and texture) name the pass reads."""
+        from ..backends.reference_intrinsics import SampledTexture
+        from .runtime import D3D10_SAMPLER_TYPES
+        ex = self.ex
+        eff = ex.effect
+        out = {}
+        for name in rp.samplers:
+            samp = next((s for s in eff.samplers if s.name == name), None)
+            tex_name = samp.texture if samp is not None else name
+            tx = next((t for t in eff.textures if t.name == tex_name), None)
+            kind = {"1d": "sampler1D", "3d": "sampler3D", "cube": "samplerCube"}.get(
+                (samp.type.lower().replace("sampler", "") if samp is not None else "2d"), "sampler2D")
+            if tx is not None and tx.render_target:
+                t = ex.target(tex_name, tx.render_target)
+            else:
+                t = ex.texture(tex_name, kind)
+            if samp is not None:
+                states = [{"name": s.name, "index": s.index, "value": ex.value_of(s.value)} for s in samp.states]
+                desc = SS.describe(states, samp.type in D3D10_SAMPLER_TYPES)
+            else:
+                desc = SS.describe([], True)
+            img = self._image_of(t)
+            k = (id(t), desc, self.version.get(id(t), 0), kind)
+            st = self.sampled.get(k)
+            if st is None:
+                rkind = {"sampler1D": "1D", "sampler3D": "3D", "samplerCube": "CUBE"}.get(kind, "2D")
+                if rkind == "3D" and img.ndim == 3:
+                    img = img[None]
+                if rkind == "CUBE" and img.ndim == 3:
+                    img = np.stack([img] * 6)
+                st = self.sampled[k] = SampledTexture.from_image(img, desc, rkind, mips=bool(t.mips))
+            out[name] = st
+            if tex_name not in out:
+                out[tex_name] = st
+        return out
+
+    def _image_of(self, t) -> np.ndarray:
+        if id(t) in self.arrays and self.arrays[id(t)].ndim == 3:
+            return self.arrays[id(t)]
+        src = getattr(t, "source", None)
+        if src is not None:
+            return src
+        from .runtime import _read_texture
+        return _read_texture(t, t.size).astype(np.float64)
+
+    # -- the report -------------------------------------------------------------------------
+    def report(self, tech, back, gl_image, gl_time, es) -> ReferenceReport:
+        from .runtime import _read_texture
+        ref_img = self.color(back)
+        errors = [compare("(final)", gl_image, ref_img, "gl" if id(back) in self.gl_source else "reference")]
+        targets = {}
+        for name, t in sorted(es.textures.items()):
+            if t.kind != "color" or id(t) not in self.arrays:
+                continue
+            ref = self.arrays[id(t)]
+            targets[name] = ref
+            errors.append(compare(name, _read_texture(t, t.size), ref,
+                                  "gl" if id(t) in self.gl_source else "reference"))
+        return ReferenceReport(tech.name, ref_img, targets, errors, gl_time, self.time, list(self.notes))
