@@ -321,13 +321,16 @@ def _template(frozen: bool, n_std: int, n_kw: int, body: tuple):
 _GLOBALS = {"__builtins__": __builtins__, "__dc_HDF": _HAS_DEFAULT_FACTORY, "__dc_osa": object.__setattr__}
 
 
+_PARAMS = tuple(_PARAM % i for i in range(64))
+
+
 def _make_init(cls, flds, std, kws, frozen):
     order = std + kws
     names = [f.name for f in order]
-    index = {n: i for i, n in enumerate(names)}
+    index = dict(zip(names, range(len(names))))
     body = tuple([(index[f.name], f.default_factory is not MISSING) for f in flds])
     code = _template(frozen, len(std), len(kws), body).__code__
-    rename = {_PARAM % i: n for i, n in enumerate(names)}
+    rename = dict(zip(_PARAMS if len(names) <= 64 else [_PARAM % i for i in range(len(names))], names))
     get = rename.get
     qualname = cls.__qualname__ + ".__init__"
     code = code.replace(co_varnames=tuple(map(get, code.co_varnames, code.co_varnames)),

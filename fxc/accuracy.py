@@ -265,7 +265,7 @@ def write_plot(rows: list[Row], path: str) -> str | None:
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("GL frame time (ms, llvmpipe)")
-    ax.set_ylabel("RMS error vs float64 reference")
+    ax.set_ylabel("RMS error vs float64 reference (exact rows at 1e-9)")
     ax.axhline(1 / 255, color="grey", lw=0.8, ls="--")
     ax.text(ax.get_xlim()[0], 1 / 255, " 1/255", va="bottom", color="grey")
     ax.legend(fontsize=8)

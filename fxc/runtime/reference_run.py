@@ -174,7 +174,8 @@ _WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "iv
 
 def capture_outputs(pp) -> list:
     """What a capture of pass program `pp` writes: [(kind, semantic, glsl name, GLSL type)],
-    kind "coord" (gl_FragCoord xyz and 1/w), "value", "ddx" or "ddy" of each varying."""
+    kind "coord" (gl_FragCoord xyz and 1/w), "value", "ddx", "ddy" or "ddxy" (the mixed
+    difference dFdx(dFdy(v)) across the quad) of each varying."""
     by_name = {v["glsl_name"]: v["semantic"] for v in pp.reflection.get("varyings", [])}
     decls = [(m.group(1), m.group(2), m.group(3)) for m in _IN_DECL.finditer(pp.fragment)
              if m.group(3) in by_name and m.group(2) in _WIDTH]
@@ -182,7 +183,7 @@ def capture_outputs(pp) -> list:
     for q, t, n in decls:
         outs.append(("value", by_name[n], n, t))
         if "flat" not in q and t.startswith(("float", "vec")):
-            outs += [("ddx", by_name[n], n, t), ("ddy", by_name[n], n, t)]
+            outs += [("ddx", by_name[n], n, t), ("ddy", by_name[n], n, t), ("ddxy", by_name[n], n, t)]
     return outs
 
 
@@ -198,7 +199,7 @@ def capture_fragment(pp, outs) -> str:
         if kind == "coord":
             lines.append(f"    _fxc_cap{i} = vec4(gl_FragCoord.xyz, 1.0 / gl_FragCoord.w);")
             continue
-        e = n if kind == "value" else f"{'dFdx' if kind == 'ddx' else 'dFdy'}({n})"
+        e = {"value": n, "ddx": f"dFdx({n})", "ddy": f"dFdy({n})", "ddxy": f"dFdx(dFdy({n}))"}[kind]
         k = _WIDTH[t]
         pad = {1: f"vec4(float({e}), 0.0, 0.0, 0.0)", 2: f"vec4(vec2({e}), 0.0, 0.0)",
                3: f"vec4(vec3({e}), 0.0)", 4: f"vec4({e})"}[k]
@@ -516,7 +517,7 @@ class Shadow:
             key2 = split_semantic(sem)
             if ("ddx", sem) in got:
                 dx, dy = got[("ddx", sem)][..., :k], got[("ddy", sem)][..., :k]
-                derivs[key2] = (dx, dy)
+                derivs[key2] = (dx, dy, got[("ddxy", sem)][..., :k])
                 v = fill_helpers(v[..., :k], dx, dy, covered)
             vary[key2] = v[..., :k]
         z = coord[..., 2]
@@ -528,8 +529,8 @@ class Shadow:
         """Pixels whose 2x2 quad GL shades with other values than the grid holds -- the quad is
         partly uncovered, or a neighbour lies on another primitive across a discontinuity
         (a UV seam) -- are shaded again, each in a quad of its own built the way GL's helper
-        invocations see it: the pixel's varyings extrapolated with the derivatives GL captured
-        there.  Their derivatives are then GL's (fine, per row / column of the quad)."""
+        invocations see it: the pixel's varyings plus the differences GL's fine derivatives
+        captured there (dFdx, dFdy, and dFdx(dFdy) for the diagonal lane).  Their derivatives are then GL's (fine, per row / column of the quad)."""
         derivs, _ = self._derivs
         if not derivs:
             return
@@ -541,7 +542,7 @@ class Shadow:
             inside = (qx < w) & (qy < h)
             qxc, qyc = np.minimum(qx, w - 1), np.minimum(qy, h - 1)
             flag |= covered & (~inside | ~covered[qyc, qxc])
-            for key, (dx, dy) in derivs.items():
+            for key, (dx, dy, _) in derivs.items():
                 v = vary[key]
                 d = dx if ox else dy
                 sign = np.where((xs & 1 if ox else ys & 1) == 0, 1.0, -1.0)[..., None]
@@ -560,9 +561,10 @@ class Shadow:
         vary2 = {}
         for key, v in vary.items():
             base = v[py[blk], px[blk]]
-            if key in derivs:
-                dx, dy = derivs[key]
-                base = base + ox[..., None] * dx[py[blk], px[blk]] + oy[..., None] * dy[py[blk], px[blk]]
+            if key in derivs:  # the quad's lanes as GL's fine derivatives see them (diagonal: + the mixed term)
+                dx, dy, dxy = derivs[key]
+                at = (py[blk], px[blk])
+                base = base + ox[..., None] * dx[at] + oy[..., None] * dy[at] + (ox * oy)[..., None] * dxy[at]
             vary2[key] = base
         f2 = frag[py[blk], px[blk]].copy()
         f2[..., 0] += ox
