@@ -604,3 +604,25 @@ def test_sample_cmp(gl, target):
     out = render(body, sm=4, textures={"Depth": make}, size=(4, 1), gl=gl, target=target)[0]
     ref = np.stack([0.5 <= depth, 0.6 <= depth, 1.0 <= depth, 0.0 <= depth], 1).astype(np.float64)
     close(out, ref, **EXACT)
+
+
+def test_compound_assignment_to_int_computes_in_float(gl, target):
+    """`i *= 1.5` is `i = i * 1.5` in float, then truncated (C's rule, which HLSL follows): 4,
+    not 3 (converting 1.5 to int first)."""
+    X = [[3.0, 7.0, 5.0, 0.7], [-3.0, -7.0, 9.0, 2.5]]
+    decls = ""
+    expr = "f(x)"
+    decls = """
+    float4 f(float4 x)
+    {
+        int i = (int)x.x; i *= 1.5;
+        int j = (int)x.y; j /= 2.0;
+        int2 v = int2((int)x.z, -(int)x.z); v *= 0.5;
+        int w = 4; w += x.w;
+        return float4(i, j, v.x + 10 * v.y, w);
+    }"""
+    out = per_input(gl, target, expr, X, decls=decls)
+    X = np.asarray(X)
+    ref = np.stack([np.trunc(X[:, 0] * 1.5), np.trunc(X[:, 1] / 2.0),
+                    np.trunc(X[:, 2] * 0.5) + 10 * np.trunc(-X[:, 2] * 0.5), np.trunc(4 + X[:, 3])], 1)
+    close(out, ref, **EXACT)

@@ -489,6 +489,13 @@ class StageGen:
             return f"{target} = matrixCompMult({target}, {self.cexpr(e.value, tt)})"
         if op in ("<<", ">>"):
             return f"{target} {e.op} {self._operand(e.value, tt, _kind(e.value.type.kind) if e.value.type.kind in (T.INT, T.UINT) else T.INT)}"
+        vt = norm(e.value.type) if e.value.type is not None else None
+        if op in "+-*/" and kind in (T.INT, T.UINT) and isinstance(vt, (T.Scalar, T.Vector, T.Matrix)) \
+                and _kind(vt.kind) == T.FLOAT and not isinstance(nt, T.Matrix):
+            # HLSL (as C): `i *= 1.5` is `i = i * 1.5` computed in float, then truncated
+            wt = T.with_kind(tt, T.FLOAT)
+            return (f"{target} = {self.tname(nt)}({self.tname(norm(wt))}({target}) {op} "
+                    f"{self._operand(e.value, wt, T.FLOAT)})")
         return f"{target} {e.op} {self._operand(e.value, tt, kind)}"
 
     def _x_Conditional(self, e):
