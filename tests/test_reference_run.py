@@ -223,3 +223,22 @@ def test_report_writes_its_files(tmp_path):
     assert len(rows) >= 3 and rows[0].startswith("group,effect")
     assert sorted(p.name for p in (tmp_path / "acc").iterdir()) in (
         ["accuracy.csv", "accuracy.md", "error_vs_time.png"], ["accuracy.csv", "accuracy.md"])
+
+
+def test_minified_mipless_texture_uses_the_min_filter(rt32):
+    """D3D picks MinFilter when a texture is minified, mips or not; GL decides from the lod after
+    clamping to TEXTURE_MAX_LOD, so the runtime must not clamp it to 0 for mip-less textures
+    (it did: MagFilter=Linear was used, max abs error 0.63 against the reference)."""
+    src = """
+    texture T; sampler2D S = sampler_state { Texture = <T>; MinFilter = Point; MagFilter = Linear;
+        MipFilter = None; AddressU = Clamp; AddressV = Clamp; };
+    float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(S, uv); }
+    float4 VS(float4 p : POSITION, float2 uv : TEXCOORD0, out float2 o : TEXCOORD0) : POSITION { o = uv; return p; }
+    technique Tq { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS();
+        ZEnable = false; CullMode = None; } }
+    """
+    img = np.random.default_rng(1).random((256, 256, 4)).astype(np.float32)
+    e = fxc.load("minify.fx", text=src)
+    fr = rt32.render(e, mesh="quad", textures={"T": img}, reference=True)
+    rt32.release_effect(e)
+    assert fr.reference.errors[0].max_abs < 1e-6, fr.reference.table()

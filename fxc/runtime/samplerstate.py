@@ -187,7 +187,9 @@ def configure(gl: "G.GL", sampler_glo: int, desc: SamplerDesc, has_mips: bool, m
     f = gl.glSamplerParameterf
     f(sampler_glo, G.TEXTURE_LOD_BIAS, float(desc.lod_bias))
     f(sampler_glo, G.TEXTURE_MIN_LOD, float(desc.min_lod))
-    f(sampler_glo, G.TEXTURE_MAX_LOD, float(desc.max_lod if has_mips else 0.0))
+    # not 0 without mips: GL picks min vs mag filter from the clamped lod, D3D from the
+    # unclamped one (a non-mipmap min filter reads level 0 anyway)
+    f(sampler_glo, G.TEXTURE_MAX_LOD, float(desc.max_lod))
     f(sampler_glo, G.TEXTURE_MAX_ANISOTROPY, float(min(desc.max_anisotropy, max_aniso)))
     if desc.compare:
         p(sampler_glo, G.TEXTURE_COMPARE_MODE, G.COMPARE_REF_TO_TEXTURE)
