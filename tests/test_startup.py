@@ -22,11 +22,14 @@ def _env(tmp_path):
 
 
 def test_compile_path_imports(tmp_path):
+    """Modules the interpreter had before fxc (site, an editable install's finder, which imports
+    pathlib) are not fxc's cost."""
     code = ("import sys\n"
+            "before = set(sys.modules)\n"
             f"sys.argv = ['fxc', 'compile', {str(ROOT / 'effects' / 'phong.fx')!r}, '-o', {str(tmp_path / 'o')!r}]\n"
             "from fxc.cli import main\n"
             "assert main() == 0\n"
-            f"heavy = [m for m in {HEAVY!r} if m in sys.modules]\n"
+            f"heavy = [m for m in {HEAVY!r} if m in sys.modules and m not in before]\n"
             "assert not heavy, heavy\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=_env(tmp_path))
     assert r.returncode == 0, r.stderr[-3000:]
