@@ -21,6 +21,10 @@ Groups:
 * bloom downsample -- bloom.fx with BLOOM_DOWNSAMPLE 2, 4, 8 (targets 1/2, 1/4, 1/8 of the size).
 * bloom repeats -- bloom.fx BloomRepeats 1, 4, 16.
 * procedural filtering -- procedural.fx SquareWave vs SquareWaveFiltered at freq 15 and 30.
+  Against the reference of the same shader the unfiltered wave is exact (its aliasing is not a
+  numerical error), so these rows also give the error against the *ideal* image: the exact
+  unfiltered wave supersampled 4x4 per pixel (the box filter the filtered technique
+  approximates), columns `vs ideal`.
 Knob rows render at 512x512 (`--knob-size`).
 
 Frame times are the median of `frames` GL frames after a warm-up; the reference time is one
@@ -63,6 +67,8 @@ class Row:
     psnr: float = float("nan")
     worst: str = ""                    # the intermediate target with the largest max abs error
     worst_max: float = float("nan")
+    ideal_max: float = float("nan")    # procedural filtering: against the supersampled ideal
+    ideal_rms: float = float("nan")
     notes: str = ""
     error: str = ""
 
@@ -175,6 +181,17 @@ def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5) -> R
         row.worst, row.worst_max = w.name, w.max_abs
     row.notes = "; ".join(rep.notes)
     rt.release_effect(r.effect)
+    if case.group == "procedural filtering":
+        import numpy as np
+        ss = 4
+        w, h = case.size
+        rt.size = (w * ss, h * ss)
+        big = rt.render(r.effect, "SquareWave", params=case.params, scene=scene, reference=True)
+        rt.release_effect(r.effect)
+        rt.size = case.size
+        ideal = big.reference.image.reshape(h, ss, w, ss, 4).mean(axis=(1, 3))
+        d = np.abs(np.asarray(fr, np.float64) - ideal)
+        row.ideal_max, row.ideal_rms = float(d.max()), float(np.sqrt(np.mean(d ** 2)))
     return row
 
 
@@ -211,6 +228,16 @@ def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> No
     for r in rows:
         groups.setdefault(r.case.group, []).append(r)
     for g, rs in groups.items():
+        if g == "procedural filtering":
+            lines += [f"## {g}", "",
+                      "| technique | knob | size | max abs | RMS | vs ideal: max abs | vs ideal: RMS | GL ms |",
+                      "|---|---|---|---:|---:|---:|---:|---:|"]
+            for r in rs:
+                c = r.case
+                lines.append(f"| {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {_fmt(r.max_abs)} | {_fmt(r.rms)} "
+                             f"| {_fmt(r.ideal_max)} | {_fmt(r.ideal_rms)} | {_fmt(r.gl_ms, '.2f')} |")
+            lines += ["", "`vs ideal`: against the exact unfiltered wave supersampled 4x4 per pixel.", ""]
+            continue
         lines += [f"## {g}", "",
                   "| effect | technique | knob | size | format | max abs | RMS | PSNR dB | GL ms | reference s "
                   "| worst target (max abs) |",
@@ -237,12 +264,13 @@ def write_csv(rows: list[Row], path: str) -> None:
     with open(path, "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(["group", "effect", "technique", "knob", "width", "height", "format", "max_abs", "rms", "psnr",
-                    "gl_ms", "reference_s", "worst_target", "worst_max_abs", "error"])
+                    "gl_ms", "reference_s", "worst_target", "worst_max_abs", "ideal_max_abs", "ideal_rms", "error"])
         for r in rows:
             c = r.case
             w.writerow([c.group, c.effect_file, c.technique, c.knob, c.size[0], c.size[1], c.format,
                         _fmt(r.max_abs, ".6g"), _fmt(r.rms, ".6g"), _fmt(r.psnr, ".3f"), _fmt(r.gl_ms, ".4f"),
-                        _fmt(r.ref_s, ".4f"), r.worst, _fmt(r.worst_max, ".6g"), r.error[:200]])
+                        _fmt(r.ref_s, ".4f"), r.worst, _fmt(r.worst_max, ".6g"), _fmt(r.ideal_max, ".6g"),
+                        _fmt(r.ideal_rms, ".6g"), r.error[:200]])
 
 
 def write_plot(rows: list[Row], path: str) -> str | None:

@@ -242,3 +242,18 @@ def test_minified_mipless_texture_uses_the_min_filter(rt32):
     fr = rt32.render(e, mesh="quad", textures={"T": img}, reference=True)
     rt32.release_effect(e)
     assert fr.reference.errors[0].max_abs < 1e-6, fr.reference.table()
+
+
+def test_report_procedural_rows_measure_aliasing(tmp_path):
+    """The procedural-filtering knob also compares with the ideal image (the exact unfiltered
+    wave, 4x4 supersampled): there the band-limited wave must beat the plain one."""
+    from fxc import accuracy
+    rc = accuracy.main(str(tmp_path / "acc"), None, [(16, 16)], (96, 96), ["procedural.fx"], knobs=True,
+                       frames=2, log=open(os.devnull, "w"))
+    assert rc == 0
+    import csv
+    rows = [r for r in csv.DictReader(open(tmp_path / "acc" / "accuracy.csv")) if r["group"] == "procedural filtering"]
+    by = {(r["technique"], r["knob"].split()[-1]): float(r["ideal_rms"]) for r in rows}
+    for fq in ("freq=15", "freq=30"):
+        assert 0 < by[("SquareWaveFiltered", fq)] < by[("SquareWave", fq)], by
+    assert "vs ideal: RMS" in (tmp_path / "acc" / "accuracy.md").read_text()
