@@ -42,15 +42,29 @@ def in_root(monkeypatch):
     return ROOT
 
 
+def missing_tool(msg: str, ci_msg: str):
+    """Something a test needs is missing: skip locally, fail under CI (a skip there would hide
+    a broken install)."""
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"{msg} - {ci_msg}")
+    pytest.skip(msg)
+
+
 def require_tool(name: str) -> str:
     """Path of an external program; skip locally, fail under CI, when it is missing."""
     path = shutil.which(name)
     if path is None:
-        msg = f"{name} not found (Debian package: glslang-tools / spirv-tools)"
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(msg + " — CI must install it")
-        pytest.skip(msg)
+        missing_tool(f"{name} not found (Debian package: glslang-tools / spirv-tools)", "CI must install it")
     return path
+
+
+def gl_runtime(**kw):
+    """An `fxc.Runtime(**kw)` on a headless EGL context; skip locally, fail under CI, without one."""
+    import fxc
+    try:
+        return fxc.Runtime(**kw)
+    except Exception as exc:  # noqa: BLE001
+        missing_tool(f"no EGL OpenGL context ({exc})", "CI must provide Mesa EGL")
 
 
 def compare_snapshot(path: Path, actual: str, update: bool) -> None:

@@ -14,20 +14,14 @@ from __future__ import annotations
 import os
 
 import numpy as np
-import pytest
+
+from conftest import gl_runtime
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EFFECTS = os.path.join(ROOT, "effects")
 
 
-def runtime(**kw):
-    import fxc
-    try:
-        return fxc.Runtime(**kw)
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+runtime = gl_runtime
 
 
 def load(name: str):

@@ -8,6 +8,7 @@ import os
 import numpy as np
 import pytest
 
+from conftest import missing_tool
 from fxc.backends.glsl import compile_pass
 from fxc.frontend import run_frontend
 
@@ -24,9 +25,7 @@ def gl():
         import moderngl
         ctx = moderngl.create_standalone_context(backend="egl")
     except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+        missing_tool(f"no EGL OpenGL context ({exc})", "CI must provide Mesa EGL")
     yield ctx
     ctx.release()
 

@@ -21,6 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 import fuzz  # noqa: E402
 
+from conftest import gl_runtime  # noqa: E402
 from fxc.frontend import run_frontend  # noqa: E402
 
 REGRESSIONS = sorted((ROOT / "tests" / "fuzz" / "regressions").glob("*.fx"))
@@ -120,12 +121,7 @@ def test_render_regression(path):
     import fxc
     from fxc.diagnostics import FxError
     expect = _expect(path)[0].split()[0]
-    try:
-        rt = fxc.Runtime(size=(8, 8))
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+    rt = gl_runtime(size=(8, 8))
     try:
         e = fxc.load(str(path), include_dirs=[str(ROOT / "effects")])
         t0 = time.process_time()
@@ -147,13 +143,7 @@ def test_render_regression(path):
 def test_placeholder_textures_have_mips():
     """Missing textures get a checker with a full mip chain (as D3DX loads one): anisotropic
     reads of a mip-less minified texture cost llvmpipe 3.4 s per 8x8 frame (seed 7 input 18802)."""
-    import fxc
-    try:
-        rt = fxc.Runtime(size=(8, 8))
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+    rt = gl_runtime(size=(8, 8))
     try:
         with rt.ctx:
             for kind in ("sampler2D", "sampler3D", "samplerCube"):

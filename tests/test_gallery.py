@@ -12,8 +12,8 @@ import subprocess
 import sys
 
 import numpy as np
-import pytest
 
+from conftest import missing_tool
 from effects_util import EFFECTS, ROOT, assert_close
 
 PROGRESS = re.compile(r"^\[\s*(\d+)/(\d+)\] (\S+\.fx) (\S+) (\S+)((?: \S+=\S+)*) \.\.\. "
@@ -29,9 +29,7 @@ def gallery(*args, cwd):
 
 def egl_or_skip(proc):
     if "FX4001" in proc.stderr:
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail("no EGL OpenGL context - CI must provide Mesa EGL")
-        pytest.skip("no EGL OpenGL context")
+        missing_tool("no EGL OpenGL context", "CI must provide Mesa EGL")
 
 
 class Checker(html.parser.HTMLParser):

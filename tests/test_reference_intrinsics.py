@@ -15,6 +15,8 @@ import os
 import numpy as np
 import pytest
 
+from conftest import gl_runtime
+
 from fxc.backends import reference_intrinsics as RI
 from fxc.backends.reference_intrinsics import INTRINSICS, METHODS, SampledTexture, build_mips, ddx, ddy
 from fxc.intrinsics import intrinsic_names, method_names, resolve_intrinsic, resolve_method
@@ -692,14 +694,7 @@ technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, Full())); SetPixe
 UV9 = "(vpos + 0.5) * Map.xy + Map.zw"          # ps_3_0 VPOS is the integer pixel position
 
 
-def _runtime(**kw):
-    import fxc
-    try:
-        return fxc.Runtime(**kw)
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+_runtime = gl_runtime
 
 
 @pytest.fixture(scope="module")

@@ -19,6 +19,8 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import gl_runtime
+
 import fxc
 from fxc.runtime import reference_run as RR
 
@@ -50,13 +52,7 @@ def _tol(f, tech, fmt):
     return TOL_32F + EXTRA.get(key, 0.0) + extra, TOL_RMS + EXTRA.get(key, 0.0) / 2 + extra
 
 
-def _runtime(**kw):
-    try:
-        return fxc.Runtime(**kw)
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+_runtime = gl_runtime
 
 
 def _techniques():

@@ -13,6 +13,8 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import gl_runtime
+
 import fxc
 from fxc.diagnostics import FxError
 from fxc.runtime import scene as S
@@ -21,13 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IN = os.path.join(ROOT, "tests", "in")
 
 
-def _runtime(**kw):
-    try:
-        return fxc.Runtime(**kw)
-    except Exception as exc:  # noqa: BLE001
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"no EGL OpenGL context ({exc}) - CI must provide Mesa EGL")
-        pytest.skip(f"no EGL OpenGL context: {exc}")
+_runtime = gl_runtime
 
 
 @pytest.fixture(scope="module")
