@@ -168,8 +168,6 @@ def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5) -> R
     except FxError as exc:
         row.error = "; ".join(d.render(caret=False) for d in exc.diagnostics)
         return row
-    finally:
-        pass
     rep = fr.reference
     final = rep.errors[0]
     row.gl_ms = rep.gl_time * 1e3
@@ -205,14 +203,9 @@ def _fmt(v, spec=".3g"):
     return str(v)
 
 
-def machine_line() -> str:
-    try:
-        import moderngl
-        ctx = moderngl.create_standalone_context(backend="egl")
-        renderer = ctx.info.get("GL_RENDERER", "?")
-        ctx.release()
-    except Exception:  # noqa: BLE001
-        renderer = "?"
+def machine_line(ctx=None) -> str:
+    """CPU, Python and the GL renderer of `ctx` (a moderngl context the report rendered with)."""
+    renderer = ctx.info.get("GL_RENDERER", "?") if ctx is not None else "?"
     return (f"{platform.machine()}, {os.cpu_count()} CPUs, Python {platform.python_version()}, "
             f"GL renderer {renderer}")
 
@@ -325,10 +318,11 @@ def main(out_dir: str, effects_dir: str | None = None, sizes=SIZES, knob_size=KN
                 f"max {_fmt(row.max_abs)} rms {_fmt(row.rms)} GL {_fmt(row.gl_ms, '.2f')} ms ref {_fmt(row.ref_s, '.2f')} s"
             print(f"[{i}/{len(cases)}] {c.group}: {c.effect_file} {c.technique} {c.knob} "
                   f"{c.size[0]}x{c.size[1]} {c.format}: {what}", file=log, flush=True)
+        machine = machine_line(next(iter(cache.values())).ctx if cache else None)
     finally:
         for rt in cache.values():
             rt.release()
-    write_markdown(rows, os.path.join(out_dir, "accuracy.md"), machine_line(), command)
+    write_markdown(rows, os.path.join(out_dir, "accuracy.md"), machine, command)
     write_csv(rows, os.path.join(out_dir, "accuracy.csv"))
     note = write_plot(rows, os.path.join(out_dir, "error_vs_time.png"))
     if note:

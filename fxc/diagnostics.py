@@ -14,6 +14,7 @@ stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnn
 from __future__ import annotations
 
 from ._dataclasses import dataclass, field
+from ._lazy import lazy_compile
 from .source import Location, Span, Unit
 
 # -- the code catalogue (one place; README lists it) ------------------------------------------
@@ -163,17 +164,13 @@ def _caret_lines(loc: Location, length: int) -> list[str]:
     return ["    " + head + text + tail, "    " + prefix + "^" + "~" * (width - 1)]
 
 
-_LONG_QUOTED = None
+_LONG_QUOTED = lazy_compile("'([^'\\n]{%d,})'" % (NAME_WIDTH + 1))
 
 
 def _shorten_names(message: str) -> str:
     """'a 100k-character identifier' -> 'its first and last characters ... (N characters)'."""
-    global _LONG_QUOTED
     if len(message) <= 2 * NAME_WIDTH:
         return message
-    if _LONG_QUOTED is None:
-        import re
-        _LONG_QUOTED = re.compile("'([^'\\n]{%d,})'" % (NAME_WIDTH + 1))
     k = NAME_WIDTH // 2 - 2
     return _LONG_QUOTED.sub(lambda m: f"'{m[1][:k]}...{m[1][-k:]}' ({len(m[1])} characters)",
                             message)

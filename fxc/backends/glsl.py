@@ -1891,6 +1891,20 @@ def _ps_builtin_in(leaf, profile):
 
 
 # ----------------------------------------------------------------------------- API
+def find_pass(effect, technique_name: str, pass_name: str, d: Diagnostics):
+    """(technique, pass) of an effect by name, or None after an FX3005 in `d` (shared by the
+    backends)."""
+    tech = effect.technique(technique_name)
+    if tech is None:
+        d.error("FX3005", f"no technique '{technique_name}'")
+        return None
+    ps = next((p for p in tech.passes if p.name == pass_name), None)
+    if ps is None:
+        d.error("FX3005", f"technique '{technique_name}' has no pass '{pass_name}'")
+        return None
+    return tech, ps
+
+
 def compile_pass(effect, technique_name: str, pass_name: str, target: str = "glsl330",
                  diagnostics: Diagnostics | None = None, alpha_test: str | None = None,
                  mark_statements: bool = False, safe_math: bool = False) -> PassProgram | None:
@@ -1909,14 +1923,10 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
     if target not in TARGETS:
         raise ValueError(f"unknown target {target!r} (expected one of {', '.join(TARGETS)})")
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
-    tech = effect.technique(technique_name)
-    if tech is None:
-        d.error("FX3005", f"no technique '{technique_name}'")
+    found = find_pass(effect, technique_name, pass_name, d)
+    if found is None:
         return None
-    ps = next((p for p in tech.passes if p.name == pass_name), None)
-    if ps is None:
-        d.error("FX3005", f"technique '{technique_name}' has no pass '{pass_name}'")
-        return None
+    tech, ps = found
     before = len(d.items) if hasattr(d, "items") else 0
     try:
         pg = PassGen(effect, tech, ps, target, d, alpha_test, mark_statements, safe_math)

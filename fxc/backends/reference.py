@@ -114,7 +114,7 @@ from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics
 from ..intrinsics import Resolution
 from ..syntax import ast as A
-from .glsl import IOLeaf, PassGen, _ps_builtin_in, _sm3, split_semantic
+from .glsl import IOLeaf, PassGen, _ps_builtin_in, _sm3, find_pass, split_semantic
 
 LOOP_LIMIT = 65536
 
@@ -1601,14 +1601,10 @@ def compile_pass_reference(effect, technique_name: str, pass_name: str,
     """A `ReferencePass` for one pass, or None with a located FX5000 diagnostic in
     `diagnostics` (FX3005 for an unknown technique or pass)."""
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
-    tech = effect.technique(technique_name)
-    if tech is None:
-        d.error("FX3005", f"no technique '{technique_name}'")
+    found = find_pass(effect, technique_name, pass_name, d)
+    if found is None:
         return None
-    ps = next((p for p in tech.passes if p.name == pass_name), None)
-    if ps is None:
-        d.error("FX3005", f"technique '{technique_name}' has no pass '{pass_name}'")
-        return None
+    tech, ps = found
 
     def where(ep):
         decl = getattr(getattr(ep, "symbol", None), "decl", None)

@@ -398,7 +398,7 @@ class Shadow:
         # pixel positions for VPOS / SV_Position: D3D10 style (x + .5, y + .5, z, w)
         X, Y = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
         frag = np.stack([X, Y, z, np.where(rw == 0, 0.0, 1.0 / np.where(rw == 0, 1.0, rw))], -1)
-        textures = self._textures(rp, p)
+        textures = self._textures(p, state)
         res = rp.run_pixel(vary, values, textures, grid=(h, w), frag_coord=frag)
         if what != "buffer":
             self._own_quads(rp, vary, values, textures, frag, res, covered)
@@ -443,25 +443,21 @@ class Shadow:
             self.set(c, np.where(sel, new, dst))
 
     def _quad_varyings(self, rp, p, values, size):
+        from ..backends.glsl import _sm3
         from .meshes import get_mesh
         mesh = get_mesh("quad")
         attrs = {}
-        for sem, idx, k in rp.vertex_inputs:
-            a = mesh.attribute(f"{sem}{idx}") if hasattr(mesh, "attribute") else None
-            if a is None:
-                continue
-            a = np.asarray(a, np.float64)
-            if sem == "POSITION" and a.shape[1] < 4:
-                a = np.concatenate([a, np.zeros((a.shape[0], 3 - a.shape[1])), np.ones((a.shape[0], 1))], 1)[:, :4]
-            attrs[(sem, idx)] = a[:, :k] if a.shape[1] >= k else np.pad(a, ((0, 0), (0, k - a.shape[1])))
+        for sem, idx, _ in rp.vertex_inputs:  # the evaluator pads (POSITION's w = 1) and truncates
+            a = mesh.attribute(f"{sem}{idx}")
+            if a is not None:
+                attrs[(sem, idx)] = np.asarray(a, np.float64)
         outs = rp.run_vertex(attrs, values)
         pos = outs.get(("POSITION", 0))
         if pos is None:
             pos = outs.get(("SV_POSITION", 0))
         pos = np.asarray(pos, np.float64).reshape(-1, 4)
         tris = np.asarray(mesh.indices).reshape(-1, 3)
-        prof = (p.vertex.profile if p.vertex is not None else "vs_3_0").lower()
-        d3d9 = prof[3] in "123"
+        d3d9 = _sm3(p.vertex.profile if p.vertex is not None else "vs_3_0")
         vary = {k: v for k, v in outs.items() if k not in (("POSITION", 0), ("SV_POSITION", 0))}
         return rasterize(pos, tris, vary, size, d3d9)
 
@@ -579,41 +575,33 @@ class Shadow:
             res.depth[py, px] = r2.depth[sel]
         self.requads = getattr(self, "requads", 0) + k
 
-    def _textures(self, rp, p):
-        """SampledTexture per sampler (and texture) name the pass reads."""
+    def _textures(self, p, state):
+        """SampledTexture per sampler (and texture) name the pass reads: the textures and
+        sampler states GL binds for it (`_Execution.texture` / `sampler_desc`)."""
         from ..backends.reference_intrinsics import SampledTexture
-        from .runtime import D3D10_SAMPLER_TYPES
         ex = self.ex
-        eff = ex.effect
+        prog = ex.rt_program(ex.tech, p, state.alpha_variant)
         out = {}
-        for name in rp.samplers:
-            samp = next((s for s in eff.samplers if s.name == name), None)
-            tex_name = samp.texture if samp is not None else name
-            tx = next((t for t in eff.textures if t.name == tex_name), None)
-            kind = {"1d": "sampler1D", "3d": "sampler3D", "cube": "samplerCube"}.get(
-                (samp.type.lower().replace("sampler", "") if samp is not None else "2d"), "sampler2D")
-            if tx is not None and tx.render_target:
-                t = ex.target(tex_name, tx.render_target)
-            else:
-                t = ex.texture(tex_name, kind)
-            if samp is not None:
-                states = [{"name": s.name, "index": s.index, "value": ex.value_of(s.value)} for s in samp.states]
-                desc = SS.describe(states, samp.type in D3D10_SAMPLER_TYPES)
-            else:
-                desc = SS.describe([], True)
-            img = self._image_of(t)
-            k = (id(t), desc, self.version.get(id(t), 0), kind)
+        for s in prog.samplers:
+            kind = s["glsl_type"].replace("Shadow", "")
+            t = ex.texture(s.get("texture"), kind)
+            desc = ex.sampler_desc(prog, s)
+            samp = next((x for x in ex.effect.samplers if x.name == s.get("sampler")), None)
+            rkind = {"sampler3D": "3D", "samplerCube": "CUBE"}.get(kind, "2D")
+            if rkind == "2D" and samp is not None and samp.type.lower() == "sampler1d":
+                rkind = "1D"  # a W x 1 sampler2D in GLSL
+            k = (id(t), desc, self.version.get(id(t), 0), rkind)
             st = self.sampled.get(k)
             if st is None:
-                rkind = {"sampler1D": "1D", "sampler3D": "3D", "samplerCube": "CUBE"}.get(kind, "2D")
+                img = self._image_of(t)
                 if rkind == "3D" and img.ndim == 3:
                     img = img[None]
                 if rkind == "CUBE" and img.ndim == 3:
                     img = np.stack([img] * 6)
                 st = self.sampled[k] = SampledTexture.from_image(img, desc, rkind, mips=bool(t.mips))
-            out[name] = st
-            if tex_name not in out:
-                out[tex_name] = st
+            for name in (s.get("sampler"), s.get("texture")):
+                if name and name not in out:
+                    out[name] = st
         return out
 
     def _image_of(self, t) -> np.ndarray:

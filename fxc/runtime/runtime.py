@@ -1596,18 +1596,7 @@ class _Execution:
             t = self.texture(s.get("texture"), kind)
             if t in colors or t is depth:  # noted here too: in the order the textures are looked up
                 self._note_feedback(t)
-            desc = prog.descs.get(unit)
-            if desc is None:  # constant sampler states are described once per program
-                samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
-                d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
-                dynamic = any(isinstance(st["value"], dict) and "param" in st["value"] for st in s["states"])
-                states = [{**st, "value": self.value_of(st["value"])} for st in s["states"]] if dynamic \
-                    else s["states"]
-                desc = SS.describe(states, d3d10)
-                if s.get("compare"):
-                    desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
-                if not dynamic:  # states from parameters follow the parameter's value
-                    prog.descs[unit] = desc
+            desc = self.sampler_desc(prog, s)
             has_mips = bool(t.mips and desc.uses_mips)
             binds.append((unit, t, rt._sampler(desc, has_mips), has_mips and t.kind == "color"))
             name = s["glsl_name"]
@@ -1618,6 +1607,23 @@ class _Execution:
             if lv and lv in prog.prog:
                 prog.prog[lv].value = int(np.floor(np.log2(max(t.size)))) + 1 if t.mips else 1
         return binds
+
+    def sampler_desc(self, prog: _Program, s: dict) -> SS.SamplerDesc:
+        """The `SamplerDesc` of reflection sampler `s` of `prog`, with states taken from
+        parameters at their current values (the reference backend samples with the same)."""
+        desc = prog.descs.get(s["unit"])
+        if desc is None:  # constant sampler states are described once per program
+            samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
+            d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
+            dynamic = any(isinstance(st["value"], dict) and "param" in st["value"] for st in s["states"])
+            states = [{**st, "value": self.value_of(st["value"])} for st in s["states"]] if dynamic \
+                else s["states"]
+            desc = SS.describe(states, d3d10)
+            if s.get("compare"):
+                desc = SS.SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
+            if not dynamic:  # states from parameters follow the parameter's value
+                prog.descs[s["unit"]] = desc
+        return desc
 
     def texture(self, name, kind) -> _Texture:
         es, rt = self.es, self.rt
