@@ -27,8 +27,12 @@ from __future__ import annotations
 
 import sys
 from _thread import get_ident
-from operator import attrgetter
-from types import FunctionType
+try:  # the C modules themselves: operator.py and types.py are ~0.6 ms of imports
+    from _operator import attrgetter
+except ImportError:  # pragma: no cover - not CPython
+    from operator import attrgetter
+
+FunctionType = type(lambda: None)
 
 __all__ = ["dataclass", "field", "fields", "MISSING", "FrozenInstanceError"]
 
@@ -477,11 +481,87 @@ _NT_SPECIAL = frozenset(("__module__", "__name__", "__annotations__", "__dict__"
                          "__qualname__", "__doc__"))
 
 
+def _nt_new1(_cls, __nt0):
+    return _tuple_new(_cls, (__nt0,))
+
+
+def _nt_new2(_cls, __nt0, __nt1):
+    return _tuple_new(_cls, (__nt0, __nt1))
+
+
+def _nt_new3(_cls, __nt0, __nt1, __nt2):
+    return _tuple_new(_cls, (__nt0, __nt1, __nt2))
+
+
+def _nt_new4(_cls, __nt0, __nt1, __nt2, __nt3):
+    return _tuple_new(_cls, (__nt0, __nt1, __nt2, __nt3))
+
+
+_tuple_new = tuple.__new__
+_NT_NEW = {1: _nt_new1, 2: _nt_new2, 3: _nt_new3, 4: _nt_new4}
+
+
+def _namedtuple(typename, field_names, defaults, module):
+    """`collections.namedtuple(typename, field_names, defaults=defaults, module=module)` for up
+    to four valid, distinct field names, without importing collections (with keyword, operator,
+    reprlib: ~1.5 ms) or compiling source: `__new__` is a template with its parameters renamed,
+    the fields are `_collections._tuplegetter`s as in the stdlib."""
+    template = _NT_NEW.get(len(field_names))
+    if template is None or not all(n.isidentifier() and not n.startswith("_") for n in field_names) \
+            or len(set(field_names)) != len(field_names):
+        from collections import namedtuple
+        return namedtuple(typename, field_names, defaults=defaults, module=module)
+    from _collections import _tuplegetter
+    field_names = tuple(field_names)
+    n = len(field_names)
+    code = template.__code__
+    code = code.replace(co_varnames=("_cls",) + field_names + code.co_varnames[n + 1:], co_name="__new__",
+                        co_qualname=f"{typename}.__new__")
+    __new__ = FunctionType(code, {"_tuple_new": _tuple_new, "__builtins__": __builtins__}, "__new__",
+                           tuple(defaults) if defaults else None)
+    arg_list = ", ".join(field_names) + ("," if n == 1 else "")
+    __new__.__doc__ = f"Create new instance of {typename}({arg_list})"
+    repr_fmt = "(" + ", ".join(f"{name}=%r" for name in field_names) + ")"
+
+    @classmethod
+    def _make(cls, iterable):
+        result = _tuple_new(cls, iterable)
+        if len(result) != n:
+            raise TypeError(f"Expected {n} arguments, got {len(result)}")
+        return result
+
+    def _replace(self, /, **kwds):
+        result = self._make(map(kwds.pop, field_names, self))
+        if kwds:
+            raise ValueError(f"Got unexpected field names: {list(kwds)!r}")
+        return result
+
+    def __repr__(self):
+        return self.__class__.__name__ + repr_fmt % self
+
+    def _asdict(self):
+        return dict(zip(self._fields, self))
+
+    def __getnewargs__(self):
+        return tuple(self)
+
+    ns = {"__doc__": f"{typename}({arg_list})", "__slots__": (), "_fields": field_names,
+          "_field_defaults": dict(zip(field_names[n - len(defaults):], defaults)) if defaults else {},
+          "__new__": __new__, "_make": _make, "_replace": _replace, "__repr__": __repr__,
+          "_asdict": _asdict, "__getnewargs__": __getnewargs__, "__match_args__": field_names}
+    for i, name in enumerate(field_names):
+        ns[name] = _tuplegetter(i, f"Alias for field number {i}")
+    for method in (__new__, _make.__func__, _replace, __repr__, _asdict, __getnewargs__):
+        method.__qualname__ = f"{typename}.{method.__name__}"
+    result = type(typename, (tuple,), ns)
+    result.__module__ = module
+    return result
+
+
 def named_tuple(cls):
     """`@named_tuple class P: x: int; y: int = 0` is `class P(typing.NamedTuple): ...` (the same
     class: `collections.namedtuple` plus the body's methods; annotations are kept as written where
-    typing makes ForwardRefs of strings) without importing typing (~2.5 ms)."""
-    from collections import namedtuple
+    typing makes ForwardRefs of strings) without importing typing (~2.5 ms) or collections."""
     d = cls.__dict__
     ann = d.get("__annotations__", {})
     names = list(ann)
@@ -492,7 +572,7 @@ def named_tuple(cls):
         elif defaults:
             raise TypeError(f"Non-default namedtuple field {n} cannot follow default field"
                             f"{'s' if len(defaults) > 1 else ''} {', '.join(names[:len(defaults)])}")
-    nt = namedtuple(cls.__name__, names, defaults=defaults, module=cls.__module__)
+    nt = _namedtuple(cls.__name__, names, defaults, cls.__module__)
     nt.__annotations__ = dict(ann)
     if d.get("__doc__") is not None:
         nt.__doc__ = d["__doc__"]

@@ -49,7 +49,6 @@ untyped DX9/`Texture` dimension ("") is treated as 2D.
 """
 from __future__ import annotations
 
-from functools import lru_cache
 
 from ._dataclasses import dataclass, field, named_tuple
 from ._lazy import lazy_compile
@@ -749,8 +748,18 @@ def _fx(t: Type, name: str = "", out: bool = False) -> _PSpec:
     return _PSpec(fixed=t, name=name, out=out)
 
 
-@lru_cache(maxsize=None)
+_METHODS: dict = {}  # (dim, elem) -> _methods(dim, elem) (a few dozen keys at most)
+
+
 def _methods(dim: str, elem: Type | None) -> dict[str, tuple[_Overload, ...]]:
+    key = (dim, elem)
+    hit = _METHODS.get(key)
+    if hit is None:
+        hit = _METHODS[key] = _make_methods(dim, elem)
+    return hit
+
+
+def _make_methods(dim: str, elem: Type | None) -> dict[str, tuple[_Overload, ...]]:
     dim = dim or "2D"
     if dim not in _COORD:
         return {}

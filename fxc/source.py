@@ -7,7 +7,10 @@ preprocessor's record of where every byte of its output came from.
 """
 from __future__ import annotations
 
-import bisect
+try:  # the C module itself (bisect.py is one more import on the compile path)
+    from _bisect import bisect_right
+except ImportError:  # pragma: no cover - not CPython
+    from bisect import bisect_right
 
 from ._dataclasses import dataclass, field, named_tuple
 
@@ -36,7 +39,7 @@ class SourceFile:
     def line_col(self, offset: int) -> tuple[int, int]:
         """1-based (line, column) of a character offset."""
         starts = self._line_starts()
-        i = bisect.bisect_right(starts, offset) - 1
+        i = bisect_right(starts, offset) - 1
         return i + 1, offset - starts[i] + 1
 
     def line_text(self, line: int) -> str:
@@ -125,7 +128,7 @@ class SourceMap:
     def resolve(self, offset: int) -> Location | None:
         if not self.segments:
             return None
-        i = bisect.bisect_right(self._starts, offset) - 1
+        i = bisect_right(self._starts, offset) - 1
         if i < 0:
             i = 0
         seg = self.segments[i]

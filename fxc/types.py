@@ -9,7 +9,6 @@ matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both 
 """
 from __future__ import annotations
 
-import functools
 
 from ._dataclasses import dataclass
 from ._lazy import lazy_compile
@@ -268,9 +267,21 @@ def numeric(kind: str, rows: int = 0, cols: int = 0) -> Type:
     return Scalar(kind)
 
 
-@functools.lru_cache(maxsize=1024)
+_BUILTIN_TYPES: dict = {}  # name -> builtin_type(name); a dict, not functools.lru_cache: no
+_UNKNOWN = object()          # functools import (~1.5 ms with collections) on the compile path
+
+
 def builtin_type(name: str) -> Type | None:
     """The type a built-in type name spells, or None."""
+    t = _BUILTIN_TYPES.get(name, _UNKNOWN)
+    if t is _UNKNOWN:
+        t = _builtin_type(name)
+        if len(_BUILTIN_TYPES) < 4096:  # any name may be asked about: keep the memo bounded
+            _BUILTIN_TYPES[name] = t
+    return t
+
+
+def _builtin_type(name: str) -> Type | None:
     m = _numeric_name(name)
     if m:
         kind = KIND_ALIASES[m[0]]

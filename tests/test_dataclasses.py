@@ -213,3 +213,41 @@ def test_record_shapes_are_current():
     r = subprocess.run([sys.executable, str(ROOT / "tools" / "build_record_shapes.py"), "--check"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+def test_named_tuple_matches_collections_namedtuple():
+    """Without importing collections, the same class as `collections.namedtuple`: constructor
+    signature and defaults, keyword construction, errors, repr, _make/_replace/_asdict, pickling,
+    pattern matching; over four fields it is collections' own."""
+    import collections
+    import inspect
+    import pickle
+    for names, defaults in ((["a"], []), (["start", "end"], [0]), (["x", "y", "z"], [1, 2, 3]),
+                            (["p", "q", "r", "s"], []), (["a", "b", "c", "d", "e"], [5])):
+        ours = F._namedtuple("T", names, defaults, __name__)
+        std = collections.namedtuple("T", names, defaults=defaults, module=__name__)
+        assert ours._fields == std._fields and ours._field_defaults == std._field_defaults
+        assert str(inspect.signature(ours)) == str(inspect.signature(std))
+        assert ours.__doc__ == std.__doc__ and ours.__new__.__doc__ == std.__new__.__doc__
+        args = list(range(10, 10 + len(names)))
+        o, s = ours(*args), std(*args)
+        assert o == s and repr(o) == repr(s) and o._asdict() == s._asdict() and hash(o) == hash(s)
+        assert ours(**dict(zip(names, args))) == o and ours._make(args) == o
+        assert o._replace(**{names[0]: -1}) == s._replace(**{names[0]: -1})
+        assert [getattr(o, n) for n in names] == args and ours.__mro__[1:] == (tuple, object)
+        for bad in (lambda: ours(*args, 99), lambda: ours._make(args + [1]), lambda: o._replace(zz=1),
+                    lambda: setattr(o, names[0], 3), lambda: ours(**{"zz": 1})):
+            try:
+                bad()
+            except (TypeError, ValueError, AttributeError) as e:
+                err = type(e)
+            else:
+                err = None
+            assert err is not None
+        match o:
+            case ours(first):
+                assert first == args[0]
+    globals()["PickledNT"] = F._namedtuple("PickledNT", ["u", "v"], [], __name__)
+    PickledNT.__qualname__ = "PickledNT"
+    p = PickledNT(1, 2)
+    assert pickle.loads(pickle.dumps(p)) == p and type(pickle.loads(pickle.dumps(p))) is PickledNT

@@ -10,7 +10,10 @@ import sys
 from conftest import ROOT
 
 HEAVY = ("lark", "dataclasses", "typing", "argparse", "json", "pathlib", "inspect", "shutil", "locale",
-         "threading", "hashlib", "pickle")
+         "threading", "hashlib", "pickle",
+         # pure-Python stdlib modules fxc reaches only through their C halves (_sre, _operator,
+         # _bisect, _collections): re alone, with enum and functools, was ~5 ms of a cold compile
+         "re", "enum", "functools", "collections", "operator", "types", "bisect", "keyword", "reprlib")
 
 
 def _env(tmp_path):
@@ -33,6 +36,18 @@ def test_compile_path_imports(tmp_path):
             "assert not heavy, heavy\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=_env(tmp_path))
     assert r.returncode == 0, r.stderr[-3000:]
+
+
+def test_the_fxc_command_imports_no_re(tmp_path):
+    """The installed `fxc` is bin/fxc, not pip's entry-point wrapper (which imports re)."""
+    script = ROOT / "bin" / "fxc"
+    assert script.read_text().startswith("#!python\n")  # pip puts its interpreter there
+    r = subprocess.run([sys.executable, "-X", "importtime", str(script), "compile", str(ROOT / "effects" / "phong.fx"),
+                        "-o", str(tmp_path / "o")], capture_output=True, text=True, env=_env(tmp_path))
+    assert r.returncode == 0, r.stderr[-3000:]
+    imported = {line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines() if line.startswith("import time:")}
+    assert "fxc.backends.glsl" in imported and (tmp_path / "o" / "manifest.json").is_file()
+    assert not imported & {"re", "enum", "functools", "collections", "runpy"}, sorted(imported)
 
 
 def test_quick_exit_keeps_outputs_and_codes(tmp_path):

@@ -25,7 +25,6 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 from __future__ import annotations
 
 import math
-import re
 from .._dataclasses import dataclass, field  # the stdlib module costs ~10 ms to import (fxc/_dataclasses.py)
 
 from .. import dce
@@ -33,6 +32,7 @@ from .. import types as T
 from ..check import FunctionSymbol, VarSymbol
 from ..diagnostics import Diagnostics
 from ..intrinsics import Resolution
+from .._lazy import lazy_compile
 from ..syntax import ast as A
 
 TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")
@@ -77,6 +77,13 @@ bitfieldExtract bitfieldInsert packHalf2x16 unpackHalf2x16 EmitVertex EndPrimiti
 """.split())
 
 
+_UNDERSCORES = lazy_compile(r"_{2,}")
+_TEX_CALL = lazy_compile(r"tex(1D|2D|3D|CUBE)(|bias|grad|lod|proj)$")
+_TEX_DIM = lazy_compile(r"tex(1D|2D|3D|CUBE)")
+_BINDING_MARK = lazy_compile("\x00([^\x00]*)\x00")
+_PROFILE_MAJOR = lazy_compile(r"^[a-z]+_(\d)")
+
+
 def ident(name: str) -> str:
     """A GLSL-safe spelling of an HLSL identifier: reserved words get a `_h` suffix, and so do
     names that already end in `_h` (which keeps the mapping one-to-one: `input` -> `input_h`,
@@ -85,7 +92,7 @@ def ident(name: str) -> str:
     if n in _KEYWORDS or n.startswith("gl_") or n.startswith("_fxc") or n.endswith("_h"):
         n = n + "_h"
     if "__" in n:
-        n = re.sub(r"_{2,}", lambda m: "_" + "x" * (len(m.group(0)) - 1) + "_", n)
+        n = _UNDERSCORES.sub(lambda m: "_" + "x" * (len(m.group(0)) - 1) + "_", n)
     return n
 
 
@@ -115,10 +122,10 @@ class BackendError(Exception):
 
 def split_semantic(sem: str) -> tuple[str, int]:
     s = sem.upper()
-    m = re.match(r"^(.*?)(\d+)$", s)
-    if m:
-        return m.group(1), int(m.group(2))
-    return s, 0
+    i = len(s)
+    while i and s[i - 1] in "0123456789":  # `re.match(r"^(.*?)(\d+)$", s)` (semantics are ASCII)
+        i -= 1
+    return (s[:i], int(s[i:])) if i < len(s) else (s, 0)
 
 
 def _is_num(t) -> bool:
@@ -764,7 +771,7 @@ class StageGen:
 
     def tex(self, e, name, args) -> str:
         s = self.sampler_of(e.args[0])
-        m = re.match(r"tex(1D|2D|3D|CUBE)(|bias|grad|lod|proj)$", name)
+        m = _TEX_CALL.match(name)
         if not m:
             raise BackendError("FX3001", f"intrinsic '{name}' is not supported", e.span)
         dim, kind = m.groups()
@@ -1280,7 +1287,7 @@ class PassGen:
         n = self.combined.get(key)
         if n is None:
             n = f"_fxc_{ident(tex.name)}" + (f"_{ident(samp)}" if samp else "")
-            n = re.sub(r"_{2,}", "_", n) if not n.startswith("_fxc_") else "_fxc_" + re.sub(r"_{2,}", "_", n[5:])
+            n = _UNDERSCORES.sub("_", n) if not n.startswith("_fxc_") else "_fxc_" + _UNDERSCORES.sub("_", n[5:])
             self.combined[key] = n
         gen.combined[key] = n
         return n
@@ -1569,7 +1576,7 @@ class PassGen:
                 if isinstance(n, A.Call) and isinstance(n.target, Resolution) and n.callee.startswith("tex") and n.args:
                     a = n.args[0]
                     if isinstance(a, A.Name) and a.symbol is sym:
-                        m = re.match(r"tex(1D|2D|3D|CUBE)", n.callee)
+                        m = _TEX_DIM.match(n.callee)
                         if m:
                             return m.group(1)
         for ep in (self.vs, self.fs):
@@ -1628,7 +1635,7 @@ class PassGen:
     def fill_bindings(self, srcs, names):
         first = 1 if self.target == "glsl450vk" else 0  # vk: binding 0 is the uniform block
         units = {n: i + first for i, n in enumerate(sorted(set(names)))}
-        return [re.sub("\x00([^\x00]*)\x00", lambda m: str(units[m.group(1)]), src) for src in srcs]
+        return [_BINDING_MARK.sub(lambda m: str(units[m.group(1)]), src) for src in srcs]
 
     def int_backed(self, sym) -> bool:
         """glsl450 bool / boolN uniforms are declared as int / ivecN (`_fxc_b_<name>`)."""
@@ -1860,7 +1867,7 @@ def _sem_sort(k: str):
 
 
 def _sm3(profile: str) -> bool:
-    m = re.match(r"^[a-z]+_(\d)", profile.lower())
+    m = _PROFILE_MAJOR.match(profile.lower())
     return bool(m) and int(m.group(1)) < 4
 
 

@@ -6,7 +6,10 @@
 Items (numbers follow the performance issue):
   1. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
      the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
-     (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).
+     (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).  The
+     command is the installed `fxc` itself (bin/fxc run by this interpreter, which is what its
+     `#!` line names), and each run's CPU time (user + system, from wait4) is recorded beside
+     its wall time: on two shared cores the CPU figure is the steadier one.
   2. In-process compile of every shipped effect (front end + both GLSL targets) and of the whole
      effects/ folder in one process.
   3. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
@@ -67,32 +70,47 @@ def _env(cache_dir: Path, cache: bool) -> dict:
     return env
 
 
+def run_timed(cmd, env=None) -> tuple[float, float]:
+    """(wall seconds, CPU seconds: user + system of the child) of one run of `cmd`."""
+    t0 = time.perf_counter()
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=ROOT, env=env)
+    _, status, usage = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t0
+    err = p.stderr.read()
+    p.stderr.close()
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed ({p.returncode}): {err.decode(errors='replace')[-2000:]}")
+    return wall, usage.ru_utime + usage.ru_stime
+
+
 def paired(runs: int) -> dict:
     glslang = shutil.which("glslangValidator")
     tmp = Path(tempfile.mkdtemp(prefix="fxc-bench-"))
     try:
-        ours = [sys.executable, "-m", "fxc", "compile", "effects/phong.fx", "-o", str(tmp / "out")]
+        ours = [sys.executable, str(ROOT / "bin" / "fxc"), "compile", "effects/phong.fx", "-o", str(tmp / "out")]
         theirs = [glslang, "-D", "-V", "-S", "frag", "-e", "main", "-o", str(tmp / "ps.spv"),
                   str(ROOT / "tools" / "bench_data" / "phong_ps.hlsl")] if glslang else None
         cold_env, warm_env = _env(tmp / "cache", False), _env(tmp / "cache", True)
         subprocess.run(ours, check=True, capture_output=True, cwd=ROOT, env=cold_env)  # writes .pyc
         subprocess.run(ours, check=True, capture_output=True, cwd=ROOT, env=warm_env)  # fills the cache
-        res = {"cold": [], "warm": [], "glslang": [], "r_cold": [], "r_warm": []}
-
-        def once(cmd, env=None):
-            t0 = time.perf_counter()
-            subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT, env=env)
-            return time.perf_counter() - t0
+        res = {k: [] for k in ("cold", "warm", "glslang", "r_cold", "r_warm",
+                               "cpu_cold", "cpu_warm", "cpu_glslang", "rc_cold", "rc_warm")}
         for _ in range(runs):
-            tc = once(ours, cold_env)
-            tw = once(ours, warm_env)
+            tc, cc = run_timed(ours, cold_env)
+            tw, cw = run_timed(ours, warm_env)
             res["cold"].append(tc)
             res["warm"].append(tw)
+            res["cpu_cold"].append(cc)
+            res["cpu_warm"].append(cw)
             if theirs:
-                tg = once(theirs)
+                tg, cg = run_timed(theirs)
                 res["glslang"].append(tg)
+                res["cpu_glslang"].append(cg)
                 res["r_cold"].append(tc / tg)
                 res["r_warm"].append(tw / tg)
+                res["rc_cold"].append(cc / cg)
+                res["rc_warm"].append(cw / cg)
         return res
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -145,22 +163,23 @@ def main(argv=None) -> int:
              "Machine: " + machine_line(), "",
              "Figures: median (min..max) over the runs stated; ms unless marked.", ""]
 
-    t_py = []
-    for _ in range(5):
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "pass"], check=True)
-        t_py.append(time.perf_counter() - t0)
+    t_py = [run_timed([sys.executable, "-c", "pass"]) for _ in range(max(5, runs // 2))]
     r = paired(runs)
     lines += ["## 1. `fxc compile effects/phong.fx` vs `glslangValidator -D -V -S frag`", "",
-              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn). Bare `python -c pass`: {spread(t_py)} ms.", "",
-              "| | wall ms | ratio to glslang |", "|---|---:|---:|"]
+              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is `bin/fxc`, the installed "
+              f"command). Bare `python -c pass`: wall {spread([w for w, _ in t_py])} ms, "
+              f"CPU {spread([c for _, c in t_py])} ms.", "",
+              "| | wall ms | wall ratio to glslang | CPU ms (user+sys) | CPU ratio |", "|---|---:|---:|---:|---:|"]
+    f2 = "{:.2f}"
     if r["glslang"]:
         lines += [f"| fxc cold (`FXC_NO_CACHE=1`: every stage runs) | {spread(r['cold'])} | "
-                  f"{spread(r['r_cold'], 1, '{:.2f}')} |",
-                  f"| fxc warm (compile-cache hit) | {spread(r['warm'])} | {spread(r['r_warm'], 1, '{:.2f}')} |",
-                  f"| glslangValidator | {spread(r['glslang'])} | 1 |", ""]
+                  f"{spread(r['r_cold'], 1, f2)} | {spread(r['cpu_cold'])} | {spread(r['rc_cold'], 1, f2)} |",
+                  f"| fxc warm (compile-cache hit) | {spread(r['warm'])} | {spread(r['r_warm'], 1, f2)} | "
+                  f"{spread(r['cpu_warm'])} | {spread(r['rc_warm'], 1, f2)} |",
+                  f"| glslangValidator | {spread(r['glslang'])} | 1 | {spread(r['cpu_glslang'])} | 1 |", ""]
     else:
-        lines += [f"| fxc cold | {spread(r['cold'])} | n/a |", f"| fxc warm | {spread(r['warm'])} | n/a |",
+        lines += [f"| fxc cold | {spread(r['cold'])} | n/a | {spread(r['cpu_cold'])} | n/a |",
+                  f"| fxc warm | {spread(r['warm'])} | n/a | {spread(r['cpu_warm'])} | n/a |",
                   "", "glslangValidator not found: no ratio.", ""]
 
     rows, folder, n = in_process(repeat)
