@@ -89,6 +89,17 @@ def test_frame_is_float32_rgba_top_row_first(rt, tmp_path):
     assert np.array_equal(np.load(tmp_path / "o.npy"), img)
 
 
+def test_frame_times_and_thread_cpu_times(rt):
+    e = post("float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(SceneSamp, uv); }")
+    f = rt.render(e, input=np.ones((12, 16, 4), np.float32), frames=3)
+    assert len(f.times) == len(f.cpu_times) == 3
+    for wall, cpu in zip(f.times, f.cpu_times):
+        assert np.isfinite(wall) and np.isfinite(cpu) and wall > 0 and cpu >= 0
+        assert cpu <= wall + 1e-3  # one thread's CPU time over a span; 1 ms for clock granularity
+    view = f[:2]  # numpy views and copies keep them, as they keep times
+    assert view.cpu_times == f.cpu_times and view.times == f.times
+
+
 def test_uv_orientation_top_left(rt):
     e = post("float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return float4(uv, 0, 1); }", script="Pass=P;")
     f = np.asarray(rt.render(e), np.float64)

@@ -46,14 +46,19 @@ _NO_SAMPLER = "no sampler object"  # what Runtime._unit_samp holds for a unit cl
 class Frame(np.ndarray):
     """A rendered image: float32 (h, w, 4) RGBA, row 0 at the top.
 
-    `technique`, `times` (seconds per frame), `targets` (name -> array, when asked for),
-    `diagnostics` (what the runtime reported while rendering it), `reference` (a
-    `fxc.runtime.reference_run.ReferenceReport` when rendered with `reference=True`)."""
+    `technique`, `times` (wall-clock seconds per frame, `time.perf_counter`, up to and
+    including `ctx.finish()`), `cpu_times` (the CPU seconds the rendering thread spent over the
+    same span, `time.thread_time`: the Python and driver-submission cost of each frame; work a
+    driver does on threads of its own, such as llvmpipe's rasteriser, is not in it), `targets`
+    (name -> array, when asked for), `diagnostics` (what the runtime reported while rendering
+    it), `reference` (a `fxc.runtime.reference_run.ReferenceReport` when rendered with
+    `reference=True`)."""
 
-    def __new__(cls, arr, technique=None, times=(), targets=None, diagnostics=()):
+    def __new__(cls, arr, technique=None, times=(), targets=None, diagnostics=(), cpu_times=()):
         obj = np.ascontiguousarray(arr, dtype=np.float32).view(cls)
         obj.technique = technique
         obj.times = list(times)
+        obj.cpu_times = list(cpu_times)
         obj.targets = dict(targets or {})
         obj.diagnostics = list(diagnostics)
         obj.reference = None
@@ -64,6 +69,7 @@ class Frame(np.ndarray):
             return
         self.technique = getattr(obj, "technique", None)
         self.times = getattr(obj, "times", [])
+        self.cpu_times = getattr(obj, "cpu_times", [])
         self.targets = getattr(obj, "targets", {})
         self.diagnostics = getattr(obj, "diagnostics", [])
         self.reference = getattr(obj, "reference", None)
@@ -415,7 +421,11 @@ class Runtime:
         rendered with the same scene and mesh.  `textures`: name -> image / path overrides.
         `keep_targets`: also read every colour render target into `frame.targets`.
         `reference`: also run the last frame on the float64 reference backend and put the
-        errors of every target into `frame.reference` (fxc/runtime/reference_run.py)."""
+        errors of every target into `frame.reference` (fxc/runtime/reference_run.py).
+
+        `frames`: how many times to render it; each frame is timed from its start to the end of
+        `ctx.finish()`, its wall time (`time.perf_counter`) into `frame.times` and the calling
+        thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`."""
         from .scene import Scene
         if size is not None:
             self.size = size
@@ -425,15 +435,18 @@ class Runtime:
         run = _Execution(self, es, params or {}, scene, mesh, input, textures or {})
         tech = run.pick_technique(technique)
         frames = max(1, int(frames))
-        times = []
+        times, cpu_times = [], []
+        clock, cpu_clock = time.perf_counter, time.thread_time
         for i in range(frames):
             if reference and i == frames - 1:
                 from .reference_run import Shadow
                 run.shadow = Shadow(run)
-            t0 = time.perf_counter()
+            t0, c0 = clock(), cpu_clock()
             run.frame(tech)
             self.ctx.finish()
-            times.append(time.perf_counter() - t0)
+            c1, t1 = cpu_clock(), clock()
+            times.append(t1 - t0)
+            cpu_times.append(c1 - c0)
         self._raise_errors(es, before)
         back = self._backbuffer()[0]
         img = _read_texture(back, self.size)
@@ -446,7 +459,7 @@ class Runtime:
             for name, t in es.textures.items():
                 if t.kind == "color":
                     targets[name] = _read_texture(t, t.size)
-        frame = Frame(img, tech.name, times, targets, es.diags.items[before:])
+        frame = Frame(img, tech.name, times, targets, es.diags.items[before:], cpu_times)
         frame.reference = report
         return frame
 
