@@ -36,6 +36,10 @@ bound, not the Python cost.  Besides its Python, the runtime does one thing per 
 raw path does not: it clears its back buffer (colour and depth, about 1 ms of llvmpipe time at
 1080p), which is in the wall-clock ratio.
 
+Last for the sizes, `python_only`: both paths at 64x64 with the draw calls and `ctx.finish()`
+stubbed out (every other GL call still made), timed by thread CPU: the runtime's own per-pass
+Python cost without the driver's work and its cache pollution, the steadiest of the figures.
+
 Then (skip with --no-shipped; only it with --shipped) every technique of every shipped
 post-process effect (effects/*.fx whose STANDARDSGLOBAL has ScriptOrder = "postprocess") at
 --shipped-size with a random input image, through the runtime alone (there is no hand-written
@@ -256,6 +260,40 @@ def report(size, blocks) -> list[str]:
     ]
 
 
+def python_only(rt, size=(64, 64), frames=2000) -> str:
+    """Both paths with the draw calls and ctx.finish() replaced by no-ops (every other GL call
+    still runs): what is left is each path's own Python and its GL state calls, without the
+    driver's per-draw work or its cache pollution, so the difference is the runtime's per-pass
+    Python cost itself (deterministic, unlike the CPU figure of a real frame)."""
+    import moderngl
+
+    import fxc
+    rt.size = size
+    eff = fxc.load(None, text=effect_source())
+    img = test_image(size)
+    rt.render(eff, input=img, frames=2)
+    with rt.ctx:
+        raw = Raw(rt.ctx, size, img)
+    raw.timed(2)
+    saved = moderngl.VertexArray.render, moderngl.Context.finish
+    moderngl.VertexArray.render = lambda self, *a, **k: None
+    moderngl.Context.finish = lambda self: None
+    try:
+        a, b = [], []
+        for _ in range(5):
+            a.append(statistics.median(rt.render(eff, input=img, frames=frames).cpu_times))
+            b.append(statistics.median(raw.timed(frames)[1]))
+    finally:
+        moderngl.VertexArray.render, moderngl.Context.finish = saved
+        with rt.ctx:
+            raw.release()
+    ma, mb = statistics.median(a), statistics.median(b)
+    over = [(x - y) / (PASSES + 1) * 1e6 for x, y in zip(a, b)]
+    return (f"{size[0]}x{size[1]}, draws and finish stubbed (Python + GL state calls only), thread CPU per frame: "
+            f"runtime {ma * 1e6:.1f} us, raw moderngl {mb * 1e6:.1f} us; runtime Python overhead "
+            f"{(ma - mb) / (PASSES + 1) * 1e6:.1f} us/pass [{min(over):.1f}..{max(over):.1f}]")
+
+
 def shipped_effects():
     """(name, Effect) of every shipped post-process effect."""
     import fxc
@@ -339,6 +377,7 @@ def main(argv=None) -> int:
                 rounds = args.rounds or default_rounds(size)
                 for line in report(size, bench(rt, size, frames, rounds)):
                     print(line, flush=True)
+            print(python_only(rt), flush=True)
         if not args.no_shipped:
             for line in shipped(rt, parse_size(args.shipped_size), args.shipped_frames):
                 print(line, flush=True)
