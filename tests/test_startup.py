@@ -25,8 +25,8 @@ def _env(tmp_path):
 
 
 def test_compile_path_imports(tmp_path):
-    """Modules the interpreter had before fxc (site, an editable install's finder, which imports
-    pathlib) are not fxc's cost."""
+    """Run without `site` (-S; fxc comes from PYTHONPATH): an editable install's finder, which
+    site loads and which imports pathlib and re, would otherwise hide what fxc itself loads."""
     code = ("import sys\n"
             "before = set(sys.modules)\n"
             f"sys.argv = ['fxc', 'compile', {str(ROOT / 'effects' / 'phong.fx')!r}, '-o', {str(tmp_path / 'o')!r}]\n"
@@ -34,7 +34,7 @@ def test_compile_path_imports(tmp_path):
             "assert main() == 0\n"
             f"heavy = [m for m in {HEAVY!r} if m in sys.modules and m not in before]\n"
             "assert not heavy, heavy\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=_env(tmp_path))
+    r = subprocess.run([sys.executable, "-S", "-c", code], capture_output=True, text=True, env=_env(tmp_path))
     assert r.returncode == 0, r.stderr[-3000:]
 
 
@@ -42,10 +42,15 @@ def test_the_fxc_command_imports_no_re(tmp_path):
     """The installed `fxc` is bin/fxc, not pip's entry-point wrapper (which imports re)."""
     script = ROOT / "bin" / "fxc"
     assert script.read_text().startswith("#!python\n")  # pip puts its interpreter there
-    r = subprocess.run([sys.executable, "-X", "importtime", str(script), "compile", str(ROOT / "effects" / "phong.fx"),
-                        "-o", str(tmp_path / "o")], capture_output=True, text=True, env=_env(tmp_path))
-    assert r.returncode == 0, r.stderr[-3000:]
-    imported = {line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines() if line.startswith("import time:")}
+    def imports(*args):
+        r = subprocess.run([sys.executable, "-S", "-X", "importtime", *args], capture_output=True, text=True,
+                           env=_env(tmp_path))
+        assert r.returncode == 0, r.stderr[-3000:]
+        return {line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines() if line.startswith("import time:")}
+    # without site (-S: an editable install's finder imports pathlib and re) and less what the
+    # bare interpreter loads: what the command itself loads
+    imported = imports(str(script), "compile", str(ROOT / "effects" / "phong.fx"), "-o", str(tmp_path / "o")) \
+        - imports("-c", "pass")
     assert "fxc.backends.glsl" in imported and (tmp_path / "o" / "manifest.json").is_file()
     assert not imported & {"re", "enum", "functools", "collections", "runpy"}, sorted(imported)
 
