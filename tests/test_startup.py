@@ -52,7 +52,7 @@ def test_the_fxc_command_imports_no_re(tmp_path):
     imported = imports(str(script), "compile", str(ROOT / "effects" / "phong.fx"), "-o", str(tmp_path / "o")) \
         - imports("-c", "pass")
     assert "fxc.backends.glsl" in imported and (tmp_path / "o" / "manifest.json").is_file()
-    assert not imported & {"re", "enum", "functools", "collections", "runpy"}, sorted(imported)
+    assert not imported & {*HEAVY, "runpy"}, sorted(imported)
 
 
 def test_quick_exit_keeps_outputs_and_codes(tmp_path):

@@ -202,16 +202,23 @@ def test_image(size):
     return rng.random((size[1], size[0], 4)).astype(np.float32)
 
 
-def bench(rt, size, frames, rounds):
-    """Per path: [(wall times, cpu times)] per block, the warm-up frame of each block dropped."""
+def warmed_up(rt, size):
+    """(effect, input image, Raw) at `size`, both paths rendered twice: programs compiled and
+    JIT-ed, targets allocated.  The caller releases the Raw (inside `rt.ctx`)."""
     import fxc
     rt.size = size
     eff = fxc.load(None, text=effect_source())
     img = test_image(size)
-    rt.render(eff, input=img, frames=2)  # compile, JIT, allocate
+    rt.render(eff, input=img, frames=2)
     with rt.ctx:
         raw = Raw(rt.ctx, size, img)
     raw.timed(2)
+    return eff, img, raw
+
+
+def bench(rt, size, frames, rounds):
+    """Per path: [(wall times, cpu times)] per block, the warm-up frame of each block dropped."""
+    eff, img, raw = warmed_up(rt, size)
     blocks = {"rt": [], "raw": []}
 
     def run_rt():
@@ -266,15 +273,7 @@ def python_only(rt, size=(64, 64), frames=2000) -> str:
     driver's per-draw work or its cache pollution, so the difference is the runtime's per-pass
     Python cost itself (deterministic, unlike the CPU figure of a real frame)."""
     import moderngl
-
-    import fxc
-    rt.size = size
-    eff = fxc.load(None, text=effect_source())
-    img = test_image(size)
-    rt.render(eff, input=img, frames=2)
-    with rt.ctx:
-        raw = Raw(rt.ctx, size, img)
-    raw.timed(2)
+    eff, img, raw = warmed_up(rt, size)
     saved = moderngl.VertexArray.render, moderngl.Context.finish
     moderngl.VertexArray.render = lambda self, *a, **k: None
     moderngl.Context.finish = lambda self: None

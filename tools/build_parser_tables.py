@@ -14,15 +14,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fxc.syntax._lark import build_tables, tables_source  # noqa: E402
+from generated import write_or_check  # noqa: E402  (tools/generated.py)
 
 path = Path(__file__).resolve().parents[1] / "fxc" / "syntax" / "fx_tables.py"
 text = tables_source(build_tables())
-if "--check" in sys.argv[1:]:
-    current = path.read_text(encoding="utf-8") if path.is_file() else ""
-    if current != text:
-        print(f"{path} is stale: run python tools/build_parser_tables.py", file=sys.stderr)
-        sys.exit(1)
-    print(f"{path} is current")
-    sys.exit(0)
-path.write_text(text, encoding="utf-8")
-print(f"wrote {path} ({len(text)} bytes)")
+write_or_check(path, text, "python tools/build_parser_tables.py", f"{len(text)} bytes")

@@ -71,13 +71,6 @@ def source() -> str:
 
 
 if __name__ == "__main__":
+    from generated import write_or_check  # tools/generated.py
     text = source()
-    if "--check" in sys.argv[1:]:
-        current = OUT.read_text(encoding="utf-8") if OUT.is_file() else ""
-        if current != text:
-            print(f"{OUT} is stale: run python tools/build_regex_programs.py", file=sys.stderr)
-            sys.exit(1)
-        print(f"{OUT} is current")
-        sys.exit(0)
-    OUT.write_text(text, encoding="utf-8")
-    print(f"wrote {OUT} ({text.count('): (')} programs)")
+    write_or_check(OUT, text, "python tools/build_regex_programs.py", f"{text.count('): (')} programs")
