@@ -30,7 +30,9 @@ from lark.lark import PostLex
 from lark.lexer import Lexer, LexerThread
 from lark.parse_tree_builder import ChildFilterLALR_NoPlaceholders, ExpandSingleChild
 
-from . import parser as P
+from . import lalr
+from .builder import _Builder
+from .lexer import Token, _FxLexer, _Names
 
 _OPTIONS = dict(parser="lalr", start="start", keep_all_tokens=True, maybe_placeholders=False,
                 propagate_positions=False)
@@ -46,9 +48,9 @@ class _NoLexer(Lexer):
         raise NotImplementedError
 
 
-def convert(t) -> P.Token:
+def convert(t) -> Token:
     """fxc's Token for one of Lark's."""
-    return P.Token(str(t.type), str(t.value), t.start_pos, None, None, None, None, t.end_pos)
+    return Token(str(t.type), str(t.value), t.start_pos, None, None, None, None, t.end_pos)
 
 
 # ------------------------------------------------------------------------------ the tables
@@ -72,9 +74,9 @@ def _spec(f, rule, builder):
 
 def extract(lk: Lark, builder, grammar: str, canonical: bool = True) -> dict:
     """The tables of a Lark instance (made with `transformer=builder`) as plain data."""
-    lalr = lk.parser.parser.parser
-    table = lalr.parse_table
-    callbacks = lalr.callbacks
+    lark_lalr = lk.parser.parser.parser
+    table = lark_lalr.parse_table
+    callbacks = lark_lalr.callbacks
     rules, index = [], {}
     for r, cb in callbacks.items():
         if not isinstance(r, lark.grammar.Rule):
@@ -109,7 +111,7 @@ def extract(lk: Lark, builder, grammar: str, canonical: bool = True) -> dict:
     regexps = {t.name: t.pattern.to_regexp() for t in terms
                if t.pattern.type != "str" or t.name in lk.lexer_conf.ignore}
     return {
-        "FORMAT": P.TABLES_FORMAT,
+        "FORMAT": lalr.TABLES_FORMAT,
         "GRAMMAR": grammar,
         "LARK_VERSION": lark.__version__,
         "START_STATE": number[start],
@@ -124,8 +126,8 @@ def extract(lk: Lark, builder, grammar: str, canonical: bool = True) -> dict:
 
 def build_tables(grammar: str | None = None) -> dict:
     """The parser tables of `grammar` (default: grammar/fx.lark) as plain data."""
-    grammar = P.grammar_text() if grammar is None else grammar
-    builder = P._Builder()
+    grammar = lalr.grammar_text() if grammar is None else grammar
+    builder = _Builder()
     lk = Lark(grammar, lexer=_NoLexer, transformer=builder, **_OPTIONS)
     return extract(lk, builder, grammar)
 
@@ -184,7 +186,7 @@ class _PostLex(PostLex):
     always_accept = ("IDENT",)
 
     def __init__(self):
-        self.names: P._Names | None = None
+        self.names: _Names | None = None
 
     def process(self, stream):
         classify = self.names.classify
@@ -192,7 +194,7 @@ class _PostLex(PostLex):
             yield classify(convert(tok))
 
 
-class LarkLexerParser(P._Parser):
+class LarkLexerParser(lalr.Parser):
     """`parse(..., lark_lexer=True)`: Lark's contextual lexer + `_PostLex` instead of `_FxLexer`
     (slower; the reference the fast lexer is tested against).  Its tables come from a Lark
     instance built here (the contextual lexer is keyed by that instance's state numbers)."""
@@ -201,8 +203,8 @@ class LarkLexerParser(P._Parser):
     convert = staticmethod(convert)
 
     def __init__(self):
-        grammar = P.grammar_text()
-        probe = P._Builder()
+        grammar = lalr.grammar_text()
+        probe = _Builder()
         self.postlex = _PostLex()
         self.lark = Lark(grammar, lexer="contextual", postlex=self.postlex, transformer=probe, **_OPTIONS)
         data = extract(self.lark, probe, grammar, canonical=False)
@@ -210,8 +212,8 @@ class LarkLexerParser(P._Parser):
         self.lark_lexer = self.lark.parser.lexer  # PostLexConnector(ContextualLexer, _PostLex)
         ctx_lexer = getattr(self.lark_lexer, "lexer", self.lark_lexer)
         self.root_lexer = ctx_lexer.root_lexer
-        self.driver = P._Driver(self.char_errors, (LarkUnexpectedToken, convert))
-        self.scanner = P._FxLexer(data["STR_TERMINALS"], data["REGEXPS"], data["IGNORE"])
+        self.driver = lalr._Driver(self.char_errors, (LarkUnexpectedToken, convert))
+        self.scanner = _FxLexer(data["STR_TERMINALS"], data["REGEXPS"], data["IGNORE"])
 
     def _lexer_thread(self, text: str):
         return LexerThread.from_text(self.lark_lexer, text)

@@ -13,7 +13,7 @@ expression trees cannot exhaust Python's stack; statements recurse once per nest
 from __future__ import annotations
 
 from . import ast as A
-from .parser import _PREC, _float_value, _int_value
+from .builder import _PREC, _float_value, _int_value
 
 __all__ = ["print_fx", "print_expr", "print_type"]
 
