@@ -1,0 +1,17 @@
+// glslangValidator -D -V -S frag -e Gaussian3x3PS blur/Gaussian3x3PS.hlsl
+// The pixel shader Gaussian3x3PS() of effects/blur.fx (ps_3_0; Gaussian3x3/Blur) as plain HLSL,
+// written by tools/make_bench_hlsl.py.
+
+float2 ViewportPixelSize;
+sampler2D SceneSamplerPoint;
+static float2 Texel = 1.0 / ViewportPixelSize;
+static const float Binomial3[3] = {1.0, 2.0, 1.0};
+
+float4 Gaussian3x3PS(float2 UV : TEXCOORD0) : COLOR0
+{
+    float4 sum = 0;
+    for (int j = -1; j <= 1; j++)
+        for (int i = -1; i <= 1; i++)
+            sum += Binomial3[j + 1] * Binomial3[i + 1] * tex2D(SceneSamplerPoint, UV + Texel * float2(i, j));
+    return sum / 16.0;
+}
