@@ -37,7 +37,7 @@ from fxc.syntax.printer import print_fx  # noqa: E402
 OUT = ROOT / "tools" / "bench_data"
 GLSLANG_STAGE = {"vertex": "vert", "pixel": "frag"}
 _IDENT = re.compile(r"[A-Za-z_]\w*")
-HEADER = re.compile(r"^// glslangValidator (-D -V -S (\w+) -e (\w+))\s*$", re.M)
+HEADER = re.compile(r"// glslangValidator (-D -V -S (\w+) -e (\w+)) \S+\n")
 
 
 def stages_of(effect) -> list[tuple[str, object, list[str]]]:
