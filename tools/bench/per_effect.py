@@ -45,12 +45,42 @@ def fxc_command() -> list[str]:
     return [exe] if exe else [sys.executable, "-m", "fxc"]
 
 
-def fxc_env(tmp: Path) -> dict:
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONDONTWRITEBYTECODE", "FXC_DEBUG")}
-    env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+def fxc_env(tmp: Path, checkout: bool = True) -> dict:
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONDONTWRITEBYTECODE", "FXC_DEBUG", "PYTHONPATH")}
+    if checkout:
+        env["PYTHONPATH"] = str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")
     env["FXC_CACHE_DIR"] = str(tmp / "cache")
     env["FXC_NO_CACHE"] = "1"
     return env
+
+
+def wheel_install(tmp: Path) -> tuple[list[str] | None, str]:
+    """(the `fxc` command of a regular install of this checkout, or None; a note): the wheel,
+    built offline from a copy of the packaged folders, installed into a fresh venv without pip.
+    A development venv's `pip install -e .` adds a path finder that every interpreter start
+    imports (pathlib, re, urllib.parse: ~15 ms of CPU); a user's `pip install` does not."""
+    import venv
+    src = tmp / "src"
+    for name in ("pyproject.toml", "README.md", "bin", "fxc", "grammar", "effects"):
+        if (ROOT / name).is_dir():
+            shutil.copytree(ROOT / name, src / name, ignore=shutil.ignore_patterns("__pycache__"))
+        elif (ROOT / name).exists():
+            src.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, src / name)
+    pip = [sys.executable, "-m", "pip"]
+    p = subprocess.run(pip + ["wheel", "-q", "--no-deps", "--no-build-isolation", "--no-index", "-w",
+                              str(tmp / "wheel"), str(src)], capture_output=True, text=True)
+    wheels = list((tmp / "wheel").glob("fxc-*.whl"))
+    if p.returncode != 0 or not wheels:
+        return None, "wheel build failed: " + (p.stderr.strip().splitlines() or ["?"])[-1]
+    venv.create(tmp / "venv", with_pip=False)
+    py = tmp / "venv" / "bin" / "python"
+    p = subprocess.run(pip + ["--python", str(py), "install", "-q", "--no-deps", "--no-index", str(wheels[0])],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        return None, "wheel install failed: " + (p.stderr.strip().splitlines() or ["?"])[-1]
+    exe = shutil.which("fxc", path=str(py.parent))
+    return ([exe] if exe else [str(py), "-m", "fxc"]), f"`{'fxc' if exe else 'python -m fxc'}` of the wheel in a fresh venv"
 
 
 def timed(cmd: list[str], env=None) -> tuple[float, float]:
@@ -81,9 +111,10 @@ def spread(xs, scale=1e3, fmt="{:.1f}") -> str:
     return f"{f(statistics.median(xs) * scale)} ({f(min(xs) * scale)}..{f(max(xs) * scale)})"
 
 
-def measure(pairs: int, only=()) -> dict:
-    """{row: {"a": [(wall, cpu)], "b": [...], "stages": n}} with rows per effect, "total" and
-    "single" (phong.fx against phong_ps.hlsl alone)."""
+def measure(pairs: int, only=(), wheel: bool = True) -> dict:
+    """{"rows": {row: {"a": [(wall, cpu)], "w": [...], "b": [...], "stages": n}}, "notes": [...]}
+    with rows per effect, "total" and "single" (phong.fx against phong_ps.hlsl alone); "a" is
+    the checkout's command, "w" the wheel's (empty without `wheel`)."""
     glslang = shutil.which("glslangValidator")
     if glslang is None:
         raise SystemExit("glslangValidator not found (Debian package glslang-tools)")
@@ -99,46 +130,56 @@ def measure(pairs: int, only=()) -> dict:
         effects = [e for e in effects if e in only]
     tmp = Path(tempfile.mkdtemp(prefix="fxc-bench-"))
     try:
-        env = fxc_env(tmp)
+        env, wenv = fxc_env(tmp), fxc_env(tmp, checkout=False)
         fxc = fxc_command()
+        notes = [f"checkout: `{' '.join(fxc)}` (this interpreter's environment, the checkout first on PYTHONPATH)"]
+        wfxc = None
+        if wheel:
+            wfxc, note = wheel_install(tmp)
+            notes.append("regular install: " + note)
         ours = {e: fxc + ["compile", f"effects/{e}.fx", "-o", str(tmp / e)] for e in effects}
+        wours = {e: wfxc + ["compile", f"effects/{e}.fx", "-o", str(tmp / e)] for e in effects} if wfxc else {}
         theirs = {e: [[glslang, *args, "-o", str(tmp / "stage.spv"), str(f)] for f, args in stages[e]]
                   for e in effects}
         single = [[glslang, "-D", "-V", "-S", "frag", "-e", "main", "-o", str(tmp / "ps.spv"), str(SINGLE)]]
-        rows = {e: {"a": [], "b": [], "stages": len(stages[e])} for e in effects}
-        rows["single"] = {"a": [], "b": [], "stages": 1}
+        rows = {e: {"a": [], "w": [], "b": [], "stages": len(stages[e])} for e in effects}
+        rows["single"] = {"a": [], "w": [], "b": [], "stages": 1}
         for e in effects:  # warm-up: .pyc files, the page cache
             timed(ours[e], env)
+            if wours:
+                timed(wours[e], wenv)
             timed_all(theirs[e])
         for i in range(pairs):
             for e in effects:
-                if i % 2 == 0:
-                    a, b = timed(ours[e], env), timed_all(theirs[e])
-                else:
-                    b, a = timed_all(theirs[e]), timed(ours[e], env)
-                rows[e]["a"].append(a)
-                rows[e]["b"].append(b)
+                runs = [("a", lambda: timed(ours[e], env)), ("b", lambda: timed_all(theirs[e]))]
+                if wours:
+                    runs.insert(1, ("w", lambda: timed(wours[e], wenv)))
+                got = {k: f() for k, f in (runs if i % 2 == 0 else runs[::-1])}  # alternate the order
+                for k, v in got.items():
+                    rows[e][k].append(v)
                 if e == "phong":
-                    rows["single"]["a"].append(a)
+                    rows["single"]["a"].append(got["a"])
+                    if wours:
+                        rows["single"]["w"].append(got["w"])
                     rows["single"]["b"].append(timed_all(single))
-        rows["total"] = {"a": [tuple(map(sum, zip(*(rows[e]["a"][i] for e in effects)))) for i in range(pairs)],
-                         "b": [tuple(map(sum, zip(*(rows[e]["b"][i] for e in effects)))) for i in range(pairs)],
-                         "stages": sum(rows[e]["stages"] for e in effects)}
+        rows["total"] = {k: [tuple(map(sum, zip(*(rows[e][k][i] for e in effects)))) for i in range(pairs)]
+                         if rows[effects[0]][k] else [] for k in ("a", "w", "b")}
+        rows["total"]["stages"] = sum(rows[e]["stages"] for e in effects)
         if not rows["single"]["a"]:
             del rows["single"]
-        return rows
+        return {"rows": rows, "notes": notes}
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def table(rows: dict, pairs: int) -> list[str]:
-    """The Markdown lines of the results (a heading-less section body)."""
+def table(rows: dict, pairs: int, which: str = "a") -> list[str]:
+    """The Markdown table of one fxc command's pairs ("a": the checkout's, "w": the wheel's)."""
     f2 = "{:.2f}"
     out = ["| effect | stages | fxc wall ms | glslang wall ms | wall ratio | fxc CPU ms | glslang CPU ms | CPU ratio |",
            "|---|---:|---:|---:|---:|---:|---:|---:|"]
 
     def line(label, r):
-        aw, ac = zip(*r["a"])
+        aw, ac = zip(*r[which])
         bw, bc = zip(*r["b"])
         rw = [x / y for x, y in zip(aw, bw)]
         rc = [x / y for x, y in zip(ac, bc)]
@@ -149,14 +190,26 @@ def table(rows: dict, pairs: int) -> list[str]:
     out.append(line(f"**all {len(effects)} effects**", rows["total"]))
     if "single" in rows:
         out.append(line("phong.fx vs phong_ps.hlsl only (old single-stage row)", rows["single"]))
-    over = [e for e in effects + ["total"] if _median_ratio(rows[e]) > 0.5]
+    over = [e for e in effects + ["total"] if _median_ratio(rows[e], which) > 0.5]
     out += ["", f"{pairs} pairs; ratio = fxc / glslang of each pair, median (min..max); goal <= 0.5 "
-                f"(wall and CPU). Above it: {', '.join(over) if over else 'none'}."]
+                f"(wall and CPU). Above it (wall or CPU): {', '.join(over) if over else 'none'}."]
     return out
 
 
-def _median_ratio(r) -> float:
-    return max(statistics.median(a[k] / b[k] for a, b in zip(r["a"], r["b"])) for k in (0, 1))
+def _median_ratio(r, which: str) -> float:
+    return max(statistics.median(a[k] / b[k] for a, b in zip(r[which], r["b"])) for k in (0, 1))
+
+
+def report(res: dict, pairs: int) -> list[str]:
+    """Both tables (checkout command, regular install) with the commands they timed."""
+    rows, notes = res["rows"], res["notes"]
+    out = ["fxc: " + notes[0] + ".", ""] + table(rows, pairs, "a")
+    if rows["total"]["w"]:
+        out += ["", "The same pairs, fxc as a user's `pip install` runs it (" + notes[1].split(": ", 1)[1] + "):", ""]
+        out += table(rows, pairs, "w")
+    elif len(notes) > 1:
+        out += ["", notes[1] + "."]
+    return out
 
 
 def main(argv=None) -> int:
@@ -164,10 +217,10 @@ def main(argv=None) -> int:
     ap.add_argument("--pairs", type=int, default=None, help="paired runs (default 15, 5 with --quick)")
     ap.add_argument("--quick", action="store_true", help="5 pairs")
     ap.add_argument("--only", action="append", default=[], metavar="EFFECT", help="only this effect (file stem)")
+    ap.add_argument("--no-wheel", action="store_true", help="time only the checkout's command, not a wheel install")
     args = ap.parse_args(argv)
     pairs = args.pairs or (5 if args.quick else 15)
-    print(f"fxc command: {' '.join(fxc_command())}")
-    print("\n".join(table(measure(pairs, args.only), pairs)))
+    print("\n".join(report(measure(pairs, args.only, wheel=not args.no_wheel), pairs)))
     return 0
 
 

@@ -3,18 +3,21 @@
 
     python tools/bench/run.py [--runs 15] [--quick] [--no-runtime] [--out tools/bench/RESULTS.md]
 
-Items (numbers follow the performance issue):
-  1. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
+Items:
+  1. Per shipped effect: one cold `fxc compile effects/X.fx` process against glslangValidator run
+     once per distinct shader stage of X on plain HLSL (tools/bench_data/<effect>/*.hlsl), paired
+     runs, wall and CPU, for the checkout's `fxc` and for a wheel installed in a fresh venv
+     (tools/bench/per_effect.py); the old single-stage comparison is its last row.
+  2. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
      the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
      (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).  The
-     command is the installed `fxc` itself (bin/fxc run by this interpreter, which is what its
-     `#!` line names), and each run's CPU time (user + system, from wait4) is recorded beside
+     command is the installed `fxc` next to this interpreter (per_effect.fxc_command), and each run's CPU time (user + system, from wait4) is recorded beside
      its wall time: on two shared cores the CPU figure is the steadier one.
-  2. In-process compile of every shipped effect (front end + both GLSL targets) and of the whole
+  3. In-process compile of every shipped effect (front end + both GLSL targets) and of the whole
      effects/ folder in one process.
-  3. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
+  4. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
      <= 11x per 10x of input).
-  4. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
+  5. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
 Each figure is a median with its spread (min..max) over N runs.  The fxc subprocesses run with
 bytecode caching allowed (PYTHONDONTWRITEBYTECODE unset), as an installed package would, and
 with a private temporary FXC_CACHE_DIR; everything temporary is removed afterwards.
@@ -35,6 +38,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
+sys.path.insert(0, str(ROOT / "tools" / "bench"))
+
+import per_effect  # noqa: E402
 
 
 def spread(xs, scale=1e3, fmt="{:.1f}"):
@@ -88,7 +94,7 @@ def paired(runs: int) -> dict:
     glslang = shutil.which("glslangValidator")
     tmp = Path(tempfile.mkdtemp(prefix="fxc-bench-"))
     try:
-        ours = [sys.executable, str(ROOT / "bin" / "fxc"), "compile", "effects/phong.fx", "-o", str(tmp / "out")]
+        ours = per_effect.fxc_command() + ["compile", "effects/phong.fx", "-o", str(tmp / "out")]
         theirs = [glslang, "-D", "-V", "-S", "frag", "-e", "main", "-o", str(tmp / "ps.spv"),
                   str(ROOT / "tools" / "bench_data" / "phong_ps.hlsl")] if glslang else None
         cold_env, warm_env = _env(tmp / "cache", False), _env(tmp / "cache", True)
@@ -149,10 +155,10 @@ def runtime_table(timeout: int) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="regenerate tools/bench/RESULTS.md")
-    ap.add_argument("--runs", type=int, default=15, help="paired process runs (item 1)")
-    ap.add_argument("--repeat", type=int, default=5, help="in-process repeats (items 2, 3)")
+    ap.add_argument("--runs", type=int, default=15, help="paired process runs (items 1, 2)")
+    ap.add_argument("--repeat", type=int, default=5, help="in-process repeats (items 3, 4)")
     ap.add_argument("--quick", action="store_true", help="fewer runs, no 100k-line input")
-    ap.add_argument("--no-runtime", action="store_true", help="skip item 4")
+    ap.add_argument("--no-runtime", action="store_true", help="skip item 5")
     ap.add_argument("--out", default=str(ROOT / "tools" / "bench" / "RESULTS.md"))
     args = ap.parse_args(argv)
     runs, repeat = (5, 2) if args.quick else (args.runs, args.repeat)
@@ -163,11 +169,19 @@ def main(argv=None) -> int:
              "Machine: " + machine_line(), "",
              "Figures: median (min..max) over the runs stated; ms unless marked.", ""]
 
+    pe = per_effect.measure(runs)
+    lines += ["## 1. Per effect: cold `fxc compile` vs `glslangValidator -D -V` once per stage", "",
+              f"Each shipped effect's distinct stages as plain HLSL (tools/bench_data/<effect>/*.hlsl, "
+              f"tools/make_bench_hlsl.py); A = one `fxc compile effects/X.fx` process (`FXC_NO_CACHE=1`), "
+              f"B = one `glslangValidator -D -V -S vert|frag -e ENTRY` process per stage, in turn; "
+              f"{runs} pairs in alternating order, bytecode cached (tools/bench/per_effect.py).", ""]
+    lines += per_effect.report(pe, runs) + [""]
+
     t_py = [run_timed([sys.executable, "-c", "pass"]) for _ in range(max(5, runs // 2))]
     r = paired(runs)
-    lines += ["## 1. `fxc compile effects/phong.fx` vs `glslangValidator -D -V -S frag`", "",
-              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is `bin/fxc`, the installed "
-              f"command). Bare `python -c pass`: wall {spread([w for w, _ in t_py])} ms, "
+    lines += ["## 2. `fxc compile effects/phong.fx` vs `glslangValidator -D -V -S frag`", "",
+              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is `{' '.join(per_effect.fxc_command())}`, "
+              f"the installed command). Bare `python -c pass`: wall {spread([w for w, _ in t_py])} ms, "
               f"CPU {spread([c for _, c in t_py])} ms.", "",
               "| | wall ms | wall ratio to glslang | CPU ms (user+sys) | CPU ratio |", "|---|---:|---:|---:|---:|"]
     f2 = "{:.2f}"
@@ -183,7 +197,7 @@ def main(argv=None) -> int:
                   "", "glslangValidator not found: no ratio.", ""]
 
     rows, folder, n = in_process(repeat)
-    lines += ["## 2. In-process compile, per shipped effect", "",
+    lines += ["## 3. In-process compile, per shipped effect", "",
               f"Best of {repeat} in one process (parser tables already loaded).", "",
               "| effect | front end ms | glsl330 ms | glsl450 ms |", "|---|---:|---:|---:|"]
     for name, fe, be in rows:
@@ -192,7 +206,7 @@ def main(argv=None) -> int:
                   f"{spread(folder)} ms over {len(folder)} runs.", ""]
 
     sc = scaling(sizes, repeat)
-    lines += ["## 3. Scaling (front end: preprocess + parse + check + effect)", "",
+    lines += ["## 4. Scaling (front end: preprocess + parse + check + effect)", "",
               "| input | lines | total ms | lines/s | growth vs previous (10x input) |", "|---|---:|---:|---:|---:|"]
     prev = None
     for size, nl, totals in sc:
@@ -202,7 +216,7 @@ def main(argv=None) -> int:
         prev = med
     lines += ["", "Linear means <= 11x per 10x of input.", ""]
 
-    lines += ["## 4. Runtime (tools/bench_runtime.py)", ""]
+    lines += ["## 5. Runtime (tools/bench_runtime.py)", ""]
     lines += (["(skipped: --no-runtime)"] if args.no_runtime else ["```", runtime_table(600), "```"]) + [""]
 
     text = "\n".join(lines)
