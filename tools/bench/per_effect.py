@@ -80,7 +80,8 @@ def wheel_install(tmp: Path) -> tuple[list[str] | None, str]:
     if p.returncode != 0:
         return None, "wheel install failed: " + (p.stderr.strip().splitlines() or ["?"])[-1]
     exe = shutil.which("fxc", path=str(py.parent))
-    return ([exe] if exe else [str(py), "-m", "fxc"]), f"`{'fxc' if exe else 'python -m fxc'}` of the wheel in a fresh venv"
+    how = "fxc" if exe else "python -m fxc"
+    return ([exe] if exe else [str(py), "-m", "fxc"]), f"`{how}` of the wheel in a fresh venv"
 
 
 def timed(cmd: list[str], env=None) -> tuple[float, float]:

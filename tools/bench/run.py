@@ -11,8 +11,9 @@ Items:
   2. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
      the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
      (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).  The
-     command is the installed `fxc` next to this interpreter (per_effect.fxc_command), and each run's CPU time (user + system, from wait4) is recorded beside
-     its wall time: on two shared cores the CPU figure is the steadier one.
+     command is the installed `fxc` next to this interpreter (per_effect.fxc_command), and each
+     run's CPU time (user + system, from wait4) is recorded beside its wall time: on two shared
+     cores the CPU figure is the steadier one.
   3. In-process compile of every shipped effect (front end + both GLSL targets) and of the whole
      effects/ folder in one process.
   4. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
@@ -180,7 +181,8 @@ def main(argv=None) -> int:
     t_py = [run_timed([sys.executable, "-c", "pass"]) for _ in range(max(5, runs // 2))]
     r = paired(runs)
     lines += ["## 2. `fxc compile effects/phong.fx` vs `glslangValidator -D -V -S frag`", "",
-              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is `{' '.join(per_effect.fxc_command())}`, "
+              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is "
+              f"`{' '.join(per_effect.fxc_command())}`, "
               f"the installed command). Bare `python -c pass`: wall {spread([w for w, _ in t_py])} ms, "
               f"CPU {spread([c for _, c in t_py])} ms.", "",
               "| | wall ms | wall ratio to glslang | CPU ms (user+sys) | CPU ratio |", "|---|---:|---:|---:|---:|"]
