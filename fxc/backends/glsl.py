@@ -29,7 +29,7 @@ from __future__ import annotations
 import math
 from .._dataclasses import dataclass, field  # the stdlib module costs ~10 ms to import (fxc/_dataclasses.py)
 
-from .. import dce
+from ..ir import reach as dce
 from .. import types as T
 from ..check import FunctionSymbol, VarSymbol
 from ..diagnostics import Diagnostics

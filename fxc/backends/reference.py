@@ -112,7 +112,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import dce
+from ..ir import reach as dce
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics

@@ -1,4 +1,4 @@
-"""Dead-code elimination per pass: what a pass's shaders reach.
+"""Reachability per pass (dead-code elimination): what a pass's shaders reach.
 
 Takes: the checked `Program` and the entry points of one pass.  Gives: a `Reach` record with
 the functions, globals (uniforms, statics, samplers, textures) and struct fields the pass's
@@ -14,10 +14,10 @@ when none is accessed, GLSL has no empty structs).
 """
 from __future__ import annotations
 
-from . import types as T
-from ._dataclasses import dataclass, field
-from .check import FunctionSymbol, VarSymbol
-from .syntax import ast as A
+from .. import types as T
+from dataclasses import dataclass, field
+from ..check import FunctionSymbol, VarSymbol
+from ..syntax import ast as A
 
 
 @dataclass

@@ -1,0 +1,710 @@
+"""Lowering: one pass of a checked effect to a `PassModule` (fxc/ir/nodes.cfg).
+
+Takes: an `Effect` (with its checked `Program`), a technique and pass (by name, or the
+`find_pass` result) and a `Diagnostics`.  Gives: the pass's `PassModule`: per stage the entry
+point specialised with its bound `uniform` arguments, the functions it reaches (declaration
+order), hoisted statics, the written-parameter copies, the I/O leaves; for the pass the
+varyings that link the stages.  Every implicit conversion of HLSL is an explicit node here,
+inserted where HLSL applies it (the one home of that rule for the backends).
+
+Problems that no backend could translate (a sampler parameter bound to no sampler, a
+non-constant default argument, a pass without vertex shader, ...) raise `LowerError`; the
+varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+from .. import types as T
+from ..check import FunctionSymbol, Values, VarSymbol
+from ..diagnostics import Diagnostics
+from ..effect import is_d3d9_profile
+from ..intrinsics import Resolution
+from ..syntax import ast as A
+from . import nodes as N
+from . import reach as R
+
+
+class LowerError(Exception):
+    """Code that cannot be lowered: a located FX3xxx diagnostic for the caller to report."""
+
+    def __init__(self, code: str, message: str, span: Any = None) -> None:
+        super().__init__(message)
+        self.code, self.message, self.span = code, message, span
+
+
+# ----------------------------------------------------------------------------- types
+def _is_num(t: Any) -> bool:
+    return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
+
+
+def calc_kind(k: str | None) -> str:
+    """The kind arithmetic is computed in: half and double are float (D3D9, the GLSL targets)."""
+    return {T.HALF: T.FLOAT, T.DOUBLE: T.FLOAT, None: T.FLOAT}.get(k, k)  # type: ignore[arg-type]
+
+
+def is_scalar_like(t: Any) -> bool:
+    """One component: a scalar, float1, float1x1."""
+    return _is_num(t) and t.size == 1
+
+
+def is_line(t: Any) -> bool:
+    """A vector, or a matrix of one row or one column (a vector in the targets)."""
+    return isinstance(t, T.Vector) and t.n > 1 or isinstance(t, T.Matrix) and (t.rows == 1) != (t.cols == 1)
+
+
+def flat_size(t: Any) -> int:
+    if isinstance(t, T.Array):
+        return flat_size(t.elem) * (t.length or 0)
+    if isinstance(t, T.StructType):
+        return sum(flat_size(f.type) for f in t.fields)
+    return max(1, t.size)
+
+
+def coerce(x: N.Expr, dst: Any) -> N.Expr:
+    """`x` converted to `dst` by HLSL's implicit conversion rules, as a chain of Convert /
+    Splat / Truncate / Reshape / Pad nodes (none when the types are equal or not numeric)."""
+    src = x.type
+    if src is None or dst is None or isinstance(src, T.ErrorType) or isinstance(dst, T.ErrorType):
+        return x
+    if not (_is_num(src) and _is_num(dst)) or src == dst:
+        return x
+    span = x.span
+    if src.size == 1 and dst.size > 1:
+        if not isinstance(src, T.Scalar):
+            x = N.Reshape(x, type=T.Scalar(src.kind), span=span)
+        if src.kind != dst.kind:
+            x = N.Convert(x, type=T.Scalar(dst.kind), span=span)
+        return N.Splat(x, type=dst, span=span)
+    shaped = T.with_kind(dst, src.kind) if not isinstance(dst, T.Scalar) else T.Scalar(src.kind)
+    if dst.size < src.size:
+        x = N.Truncate(x, type=shaped, span=span)
+    elif dst.size > src.size:
+        x = N.Pad(x, type=shaped, span=span)
+    elif shaped != src:
+        x = N.Reshape(x, type=shaped, span=span)
+    if src.kind != dst.kind:
+        x = N.Convert(x, type=dst, span=span)
+    return x
+
+
+def conversion_source(e: N.Expr) -> N.Expr:
+    """The innermost operand of a chain of conversion nodes (e itself when it is none)."""
+    while isinstance(e, CONVERSIONS):
+        e = e.operand
+    return e
+
+
+CONVERSIONS = (N.Convert, N.Splat, N.Truncate, N.Reshape, N.Pad)
+
+
+# ----------------------------------------------------------------------------- I/O
+def split_semantic(sem: str) -> tuple[str, int]:
+    s = sem.upper()
+    i = len(s)
+    while i and s[i - 1] in "0123456789":  # `re.match(r"^(.*?)(\d+)$", s)` (semantics are ASCII)
+        i -= 1
+    return (s[:i], int(s[i:])) if i < len(s) else (s, 0)
+
+
+def sem_sort(k: str) -> tuple[str, int]:
+    return split_semantic(k)
+
+
+def vs_builtin_out(leaf: N.IOLeaf) -> bool:
+    """Vertex outputs that are no varying: the position and the point size."""
+    return (leaf.sem in ("POSITION", "SV_POSITION") and leaf.index == 0) or leaf.sem == "PSIZE"
+
+
+def ps_system_input(leaf: N.IOLeaf) -> bool:
+    """Pixel inputs the rasterizer provides (VPOS / POSITION0 / SV_POSITION, VFACE,
+    SV_ISFRONTFACE) rather than a vertex output."""
+    return leaf.sem in ("VPOS", "SV_POSITION", "VFACE", "SV_ISFRONTFACE") or (leaf.sem == "POSITION" and leaf.index == 0)
+
+
+_INTERP = ("linear", "centroid", "nointerpolation", "noperspective", "sample")
+
+
+def io_leaves(reach: R.Reach, t: Any, sem: str | None, interp: tuple, path: tuple, out: list, stage_in: bool,
+              stage: str | None, param: Any, span: Any) -> None:
+    """Semantic leaves of a signature value.  `stage_in`: an input of `stage` -- only the struct
+    fields that stage's code reads are inputs."""
+    if isinstance(t, T.StructType):
+        kept = reach.kept_fields(t)
+        sf = reach.stage_fields.get(stage, set())
+        for f in t.fields:
+            if f not in kept or (stage_in and (id(t), f.name) not in sf):
+                continue
+            io_leaves(reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param, span)
+        return
+    if sem is None:
+        return
+    base, idx = split_semantic(sem)
+    if isinstance(t, T.Array):
+        for i in range(t.length or 0):
+            io_leaves(reach, t.elem, f"{base}{idx + i}", interp, path + (i,), out, stage_in, stage, param, span)
+        return
+    out.append(N.IOLeaf(base, idx, f"{base}{idx}", t, path, tuple(interp), param, stage_in, span=span))
+
+
+def signature(reach: R.Reach, ep: Any, stage: str) -> tuple[list[N.IOLeaf], list[N.IOLeaf]]:
+    """(inputs, outputs) of an entry point: IOLeafs, in parameter order (the return value last)."""
+    f = ep.symbol
+    ins: list[N.IOLeaf] = []
+    outs: list[N.IOLeaf] = []
+    for i, p in enumerate(f.params):
+        if p.is_uniform:
+            continue
+        mods = p.modifiers
+        interp = tuple(m for m in mods if m in _INTERP)
+        if "out" in mods or "inout" in mods:
+            io_leaves(reach, p.type, p.semantic, interp, (), outs, False, None, i, None)
+        if "out" not in mods:
+            io_leaves(reach, p.type, p.semantic, interp, (), ins, True, stage, i, f.decl.params[i].span)
+    if not isinstance(f.ret, T.VoidType):
+        io_leaves(reach, f.ret, f.semantic, (), (), outs, False, None, "ret", None)
+    return ins, outs
+
+
+# ----------------------------------------------------------------------------- a stage
+class StageLowerer:
+    """Lowers the code one stage reaches."""
+
+    def __init__(self, program: Any, reach: R.Reach, stage: str, ep: Any, globals_: dict) -> None:
+        self.prog = program
+        self.reach = reach
+        self.stage = stage
+        self.ep = ep
+        self.globals = globals_  # VarSymbol -> Var, shared by the pass's stages
+        self.functions: dict[Any, N.Function] = {}
+        self.local_map: dict[Any, N.Var] = {}  # VarSymbol -> Var (parameters, locals, bound samplers, static locals)
+        self.copies: dict[Any, N.Var] = {}  # written effect parameter -> its per-invocation copy
+        self.static_locals: list[N.Global] = []
+        self.cur_fn: FunctionSymbol | None = None
+        self.cur_ret: Any = None
+
+    # -- variables --------------------------------------------------------------------------
+    def global_var(self, sym: VarSymbol) -> N.Var:
+        v = self.globals.get(sym)
+        if v is None:
+            base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+            storage = ("sampler" if isinstance(base, T.SamplerType) else "texture" if isinstance(base, T.TextureType)
+                       else "static" if sym.storage == "static" else "uniform")
+            v = self.globals[sym] = N.Var(sym.name, sym.type, storage, sym, None, None, span=sym.span)
+        return v
+
+    def var_of(self, sym: VarSymbol) -> N.Var:
+        v = self.local_map.get(sym)
+        if v is not None:
+            return v
+        if sym.storage in ("global", "static", "cbuffer"):
+            return self.copies.get(sym) or self.global_var(sym)
+        v = self.local_map[sym] = N.Var(sym.name, sym.type, "param" if sym.storage == "param" else "local", sym, None,
+                                        self.cur_fn, span=sym.span)
+        return v
+
+    # -- functions ----------------------------------------------------------------------------
+    def function(self, f: FunctionSymbol) -> N.Function:
+        fn = self.functions.get(f)
+        if fn is None:
+            entry = f is self.ep.symbol
+            ps = [p for p in f.params if not (entry and p.is_uniform)]
+            modes = tuple("inout" if "inout" in p.modifiers else "out" if "out" in p.modifiers else "in" for p in ps)
+            fn = self.functions[f] = N.Function(f.name, f, [], modes, f.ret, [], N.Block([]), entry,
+                                                span=f.decl.span)
+        return fn
+
+    def lower_function(self, f: FunctionSymbol) -> N.Function:
+        fn = self.function(f)
+        self.cur_fn, self.cur_ret = f, f.ret
+        entry = fn.entry
+        by_name = {pd.name: pd for pd in f.decl.params}
+        for p in f.params:
+            if entry and p.is_uniform:
+                continue
+            fn.params.append(self.var_of(by_name[p.name].symbol))
+        if entry:
+            fn.bindings = self.bindings(f)
+        fn.body = N.Block([self.stmt(s) for s in f.decl.body.stmts], span=f.decl.body.span)
+        return fn
+
+    def bindings(self, f: FunctionSymbol) -> list[N.Local]:
+        """The entry point's bound `uniform` arguments: Local declarations before the body (a
+        sampler parameter is the global sampler itself)."""
+        out = []
+        for ba in self.ep.bound_args:
+            p = next(pp for pp in f.params if pp.name == ba.param)
+            sym = next(pd.symbol for pd in f.decl.params if pd.name == ba.param)
+            v = ba.value
+            if isinstance(p.type, T.SamplerType):
+                if isinstance(v, dict) and "sampler" in v:
+                    self.local_map[sym] = self.global_var(self.prog.globals.get(v["sampler"]))
+                    continue
+                raise LowerError("FX3001", f"sampler parameter '{p.name}' is not bound to a sampler", f.decl.span)
+            var = self.var_of(sym)
+            var.storage = "local"  # a bound uniform parameter is a local of the specialised entry
+            if ba.expr is not None:  # a preshader: evaluated in the shader
+                out.append(N.Local(var, coerce(self.expr(ba.expr), p.type), False, span=ba.expr.span))
+            elif isinstance(v, dict) and ("param" in v or "static" in v):
+                gs = self.prog.globals.get(v.get("param") or v.get("static"))
+                ref = N.VarRef(self.global_var(gs), type=gs.type)
+                out.append(N.Local(var, coerce(ref, p.type), False))
+            elif v is None:
+                raise LowerError("FX3001", f"uniform parameter '{p.name}' has no value", f.decl.span)
+            else:
+                out.append(N.Local(var, N.Const(tuple(_flat_json(v)), type=p.type), True))
+        return out
+
+    # -- expressions --------------------------------------------------------------------------
+    def expr(self, e: A.Expr) -> N.Expr:
+        m = getattr(self, "_x_" + type(e).__name__, None)
+        if m is None:
+            raise LowerError("FX3001", f"{type(e).__name__} is not supported in shader code", e.span)
+        return m(e)  # type: ignore[no-any-return]
+
+    def cexpr(self, e: A.Expr, dst: Any) -> N.Expr:
+        return coerce(self.expr(e), dst)
+
+    def _x_IntLiteral(self, e: A.IntLiteral) -> N.Expr:
+        return N.Const((e.value,), type=e.type or T.INT_T, span=e.span)
+
+    def _x_FloatLiteral(self, e: A.FloatLiteral) -> N.Expr:
+        return N.Const((e.value,), type=e.type or T.FLOAT_T, span=e.span)
+
+    def _x_BoolLiteral(self, e: A.BoolLiteral) -> N.Expr:
+        return N.Const((bool(e.value),), type=T.BOOL_T, span=e.span)
+
+    def _x_Name(self, e: A.Name) -> N.Expr:
+        sym = e.symbol
+        if isinstance(sym, VarSymbol):
+            return N.VarRef(self.var_of(sym), type=sym.type if e.type is None else e.type, span=e.span)
+        raise LowerError("FX3001", f"'{e.name}' cannot be used in shader code", e.span)
+
+    def _x_Unary(self, e: A.Unary) -> N.Expr:
+        t = e.type
+        if e.op in ("++", "--"):
+            x = self.expr(e.operand)
+            return N.IncDec(e.op, True, x, type=x.type, span=e.span)
+        if e.op == "!" and is_scalar_like(t):
+            x = self.cexpr(e.operand, T.BOOL_T)
+            return N.Unary("!", x, type=T.BOOL_T, span=e.span)
+        x = self.cexpr(e.operand, t)
+        return N.Unary(e.op, x, type=t, span=e.span)
+
+    def _x_Postfix(self, e: A.Postfix) -> N.Expr:
+        x = self.expr(e.operand)
+        return N.IncDec(e.op, False, x, type=x.type, span=e.span)
+
+    def operand(self, x: A.Expr, shape: Any, kind: str) -> N.Expr:
+        """An operand of an arithmetic operation of type `shape` computed in `kind`."""
+        return self.cexpr(x, T.Scalar(kind) if isinstance(shape, T.Scalar) else T.with_kind(shape, kind))
+
+    def _x_Binary(self, e: A.Binary) -> N.Expr:
+        op, t = e.op, e.type
+        lt, rt = e.left.type, e.right.type
+        if op in ("<", ">", "<=", ">=", "==", "!="):
+            kind = calc_kind(T.wider_kind(lt.kind, rt.kind))
+            shape: Any = T.Scalar(kind) if is_scalar_like(t) else T.with_kind(t, kind)
+            rtype = T.BOOL_T if is_scalar_like(t) else t
+            return N.Binary(op, self.cexpr(e.left, shape), self.cexpr(e.right, shape), type=rtype, span=e.span)
+        if op in ("&&", "||"):
+            bt = T.BOOL_T if is_scalar_like(t) else T.with_kind(t, T.BOOL)
+            return N.Binary(op, self.cexpr(e.left, bt), self.cexpr(e.right, bt), type=bt, span=e.span)
+        kind = calc_kind(t.kind)
+        ct = T.Scalar(kind) if isinstance(t, T.Scalar) else T.with_kind(t, kind)
+        if op in ("<<", ">>"):
+            rk = calc_kind(rt.kind) if rt.kind in (T.INT, T.UINT) else T.INT
+            return N.Binary(op, self.cexpr(e.left, t), self.operand(e.right, t, rk), type=t, span=e.span)
+        return N.Binary(op, self.operand(e.left, t, kind), self.operand(e.right, t, kind), type=ct, span=e.span)
+
+    def _x_Assign(self, e: A.Assign) -> N.Expr:
+        tt = e.target.type
+        target = self.expr(e.target)
+        if e.op == "=":
+            return N.Assign("=", target, self.cexpr(e.value, tt), tt, type=tt, span=e.span)
+        op = e.op[:-1]
+        kind = calc_kind(tt.kind)
+        vt = e.value.type
+        if op in ("<<", ">>"):
+            rk = calc_kind(vt.kind) if vt.kind in (T.INT, T.UINT) else T.INT
+            return N.Assign(e.op, target, self.operand(e.value, tt, rk), tt, type=tt, span=e.span)
+        if op in "+-*/" and kind in (T.INT, T.UINT) and _is_num(vt) and calc_kind(vt.kind) == T.FLOAT \
+                and not isinstance(tt, T.Matrix):
+            # HLSL (as C): `i *= 1.5` is `i = i * 1.5` computed in float, then converted back
+            wt = T.with_kind(tt, T.FLOAT) if not isinstance(tt, T.Scalar) else T.FLOAT_T
+            return N.Assign(e.op, target, self.operand(e.value, wt, T.FLOAT), wt, type=tt, span=e.span)
+        if op == "%" and kind in (T.FLOAT, T.INT) or op == "*" and isinstance(tt, T.Matrix) and isinstance(vt, T.Matrix):
+            return N.Assign(e.op, target, self.cexpr(e.value, tt), tt, type=tt, span=e.span)
+        ct = T.Scalar(kind) if isinstance(tt, T.Scalar) else T.with_kind(tt, kind)
+        return N.Assign(e.op, target, self.operand(e.value, tt, kind), ct, type=tt, span=e.span)
+
+    def _x_Conditional(self, e: A.Conditional) -> N.Expr:
+        t = e.type
+        a, b = self.cexpr(e.then, t), self.cexpr(e.otherwise, t)
+        if is_scalar_like(e.cond.type) or not _is_num(t):
+            c = self.cexpr(e.cond, T.BOOL_T)
+        else:
+            c = self.cexpr(e.cond, T.with_kind(t, T.BOOL))
+        return N.Select(c, a, b, type=t, span=e.span)
+
+    def _x_Sequence(self, e: A.Sequence) -> N.Expr:
+        items = [self.expr(x) for x in e.items]
+        return N.Sequence(items, type=items[-1].type, span=e.span)
+
+    def _x_Cast(self, e: A.Cast) -> N.Expr:
+        t, ot = e.type, e.operand.type
+        if isinstance(t, T.StructType):
+            if ot == t:
+                return self.expr(e.operand)
+            c = Values().fold(e.operand)
+            if c is None:
+                raise LowerError("FX3001", f"cast of a non-constant scalar to struct '{t.name()}'", e.operand.span)
+            return N.Const((c.values[0],) * flat_size(t), type=t, span=e.span)
+        x = self.expr(e.operand)
+        if isinstance(t, T.Array) or isinstance(ot, T.Array):
+            if t == ot:
+                return x
+            # the same components (the checker allows equal counts), each converted
+            return N.Reshape(x, type=t, span=e.span)
+        return coerce(x, t)
+
+    def _x_Constructor(self, e: A.Constructor) -> N.Expr:
+        t = e.type
+        if isinstance(t, T.Scalar) or t.size == 1:
+            return self.cexpr(e.args[0], t)
+        if len(e.args) == 1 and is_scalar_like(e.args[0].type):
+            return self.cexpr(e.args[0], t)
+        return N.Constructor([self.expr(a) for a in e.args], type=t, span=e.span)
+
+    def _x_Member(self, e: A.Member) -> N.Expr:
+        ot = e.object.type
+        base = self.expr(e.object)
+        if isinstance(ot, T.StructType):
+            return N.Field(base, e.name, type=e.type, span=e.span)
+        if isinstance(ot, T.Matrix):
+            return N.MatrixSwizzle(base, tuple(tuple(rc) for rc in e.swizzle), type=e.type, span=e.span)
+        return N.Swizzle(base, tuple(e.swizzle), type=e.type, span=e.span)
+
+    def _x_Index(self, e: A.Index) -> N.Expr:
+        it = e.index.type
+        idx = self.expr(e.index) if it == T.UINT_T or it == T.Vector(T.UINT, 1) else self.cexpr(e.index, T.INT_T)
+        return N.Index(self.expr(e.object), idx, type=e.type, span=e.span)
+
+    def _x_InitList(self, e: A.InitList) -> N.Expr:
+        return self.init_list(e, e.type)
+
+    def init_list(self, il: A.InitList, t: Any) -> N.Expr:
+        """A brace initializer as typed components: HLSL flattens the items to scalar
+        components and rebuilds `t` from them (a whole item of the right size is kept whole)."""
+        leaves: list[A.Expr] = []
+        _leaves(il, leaves)
+        stream = _CompStream([self.expr(x) for x in leaves])
+        return self._build(t, stream, il.span)
+
+    def _build(self, t: Any, stream: "_CompStream", span: Any) -> N.Expr:
+        if isinstance(t, T.Array):
+            return N.Aggregate([self._build(t.elem, stream, span) for _ in range(t.length or 0)], type=t, span=span)
+        if isinstance(t, T.StructType):
+            return N.Aggregate([self._build(f.type, stream, span) for f in t.fields], type=t, span=span)
+        whole = stream.take_whole(t)
+        if whole is not None:
+            return whole
+        comps = [coerce(c, T.Scalar(t.kind)) for c in stream.take(t.size)]
+        if t.size == 1:
+            return coerce(comps[0], t)
+        return N.Constructor(comps, type=t, span=span)
+
+    def _x_Call(self, e: A.Call) -> N.Expr:
+        tgt = e.target
+        if isinstance(tgt, FunctionSymbol):
+            args = []
+            for a, p in zip(e.args, tgt.params):
+                args.append(self.expr(a) if p.is_out else self.cexpr(a, p.type))
+            for p in tgt.params[len(e.args):]:
+                if p.default is None:
+                    raise LowerError("FX3001", f"default argument of '{p.name}' is not a constant", e.span)
+                args.append(N.Const(tuple(p.default.values), type=p.type, span=e.span))
+            return N.Call(self.function(tgt), args, type=tgt.ret, span=e.span)
+        if isinstance(tgt, Resolution):
+            args = [self.expr(a) if p.out else self.cexpr(a, p.type) for a, p in zip(e.args, tgt.params)]
+            return N.IntrinsicCall(e.callee, tgt, args, type=e.type, span=e.span)
+        raise LowerError("FX3001", f"call of '{e.callee}' cannot be translated", e.span)
+
+    def _x_MethodCall(self, e: A.MethodCall) -> N.Expr:
+        obj, r = e.object, e.target
+        if not (isinstance(obj, A.Name) and isinstance(obj.symbol, VarSymbol) and obj.symbol.storage in ("global", "cbuffer")):
+            raise LowerError("FX3001", f"'{e.method}' needs a global texture object", e.span)
+        ps = r.params
+        rest = list(zip(e.args, ps))
+        samp = None
+        if ps and isinstance(ps[0].type, T.SamplerType):
+            sa = e.args[0]
+            if not (isinstance(sa, A.Name) and isinstance(sa.symbol, VarSymbol)):
+                raise LowerError("FX3001", "the sampler argument must name a SamplerState", sa.span)
+            samp = self.var_of(sa.symbol)
+            rest = rest[1:]
+        args = [self.expr(a) if p.out else self.cexpr(a, p.type) for a, p in rest]
+        return N.TextureCall(e.method, self.global_var(obj.symbol), samp, r, args, type=e.type, span=e.span)
+
+    # -- statements -----------------------------------------------------------------------------
+    def stmt(self, s: A.Stmt) -> N.Stmt:
+        sp = s.span
+        if isinstance(s, A.Block):
+            return N.Block([self.stmt(x) for x in s.stmts], span=sp)
+        if isinstance(s, A.DeclStmt):
+            d = s.decl
+            if isinstance(d, A.VarDecl):
+                return N.Declare(self.local_decls(d), span=sp)
+            if isinstance(d, A.StructDecl):
+                raise LowerError("FX3001", "struct declarations inside functions are not supported", d.span)
+            return N.Declare([], span=sp)  # a typedef
+        if isinstance(s, A.ExprStmt):
+            return N.ExprStmt(self.expr(s.expr) if s.expr is not None else None, span=sp)
+        if isinstance(s, A.If):
+            return N.If(self.cond(s.cond), self.stmt(s.then), self.stmt(s.otherwise) if s.otherwise is not None else None,
+                        span=sp)
+        if isinstance(s, A.For):
+            init = self.stmt(s.init) if s.init is not None else None
+            return N.For(init, self.cond(s.cond) if s.cond is not None else None,
+                         self.expr(s.step) if s.step is not None else None, self.stmt(s.body), span=sp)
+        if isinstance(s, A.While):
+            return N.While(self.cond(s.cond), self.stmt(s.body), span=sp)
+        if isinstance(s, A.DoWhile):
+            return N.DoWhile(self.stmt(s.body), self.cond(s.cond), span=sp)
+        if isinstance(s, A.Switch):
+            kind = T.UINT if s.expr.type.kind == T.UINT else T.INT
+            cases = []
+            for case in s.cases:
+                labels = []
+                for lab in case.labels:
+                    labels.append(None if lab is None else Values().fold(lab).values[0])
+                cases.append(N.Case(tuple(labels), [self.stmt(x) for x in case.body], span=case.span))
+            return N.Switch(self.cexpr(s.expr, T.Scalar(kind)), cases, span=sp)
+        if isinstance(s, A.Return):
+            return N.Return(self.cexpr(s.value, self.cur_ret) if s.value is not None else None, span=sp)
+        if isinstance(s, A.Break):
+            return N.Break(span=sp)
+        if isinstance(s, A.Continue):
+            return N.Continue(span=sp)
+        if isinstance(s, A.Discard):
+            return N.Discard(span=sp)
+        raise LowerError("FX3001", f"{type(s).__name__} is not supported in shader code", sp)
+
+    def cond(self, e: A.Expr) -> N.Expr:
+        return self.cexpr(e, T.BOOL_T)
+
+    def local_decls(self, d: A.VarDecl) -> list[N.Local]:
+        out = []
+        for dcl in d.declarators:
+            sym = dcl.symbol
+            t = sym.type
+            if "static" in sym.modifiers and sym.storage == "local":
+                self.static_local(dcl, sym)
+                continue
+            var = self.var_of(sym)
+            const = bool(sym.const and sym.value is not None and _is_num(t))
+            init: N.Expr | None = None
+            if dcl.init is not None:
+                if const:
+                    init = N.Const(tuple(sym.value.values), type=t, span=dcl.init.span)
+                elif isinstance(dcl.init, A.InitList):
+                    init = self.init_list(dcl.init, t)
+                else:
+                    init = self.cexpr(dcl.init, t)
+            out.append(N.Local(var, init, const, span=dcl.span))
+        return out
+
+    def static_local(self, dcl: A.Declarator, sym: VarSymbol) -> None:
+        """HLSL `static` locals keep their value across calls (within one invocation): hoisted to
+        module scope, initialised once (a constant initialiser at declaration, anything else at
+        the start of the invocation)."""
+        t = sym.type
+        var = N.Var(sym.name, t, "static_local", sym, None, self.cur_fn, span=dcl.span)
+        self.local_map[sym] = var
+        init: N.Expr | None = None
+        const = True
+        if dcl.init is not None:
+            c = Values().fold_init(dcl.init, t)
+            if c is not None and (_is_num(t) or isinstance(t, T.Array) and _is_num(t.elem)):
+                init = N.Const(tuple(c.values), type=t, span=dcl.init.span)
+            else:
+                const = False
+                init = self.init_list(dcl.init, t) if isinstance(dcl.init, A.InitList) else self.cexpr(dcl.init, t)
+        self.static_locals.append(N.Global(var, init, const, span=dcl.span))
+
+    def static_global(self, sym: VarSymbol) -> N.Global:
+        var = self.global_var(sym)
+        init = sym.declarator.init if isinstance(sym.declarator, A.Declarator) else None
+        if sym.const and sym.value is not None and (_is_num(sym.type) or isinstance(sym.type, T.Array)):
+            return N.Global(var, N.Const(tuple(sym.value.values), type=sym.type), True, span=sym.span)
+        if init is None:
+            return N.Global(var, None, False, span=sym.span)
+        self.cur_fn = None
+        v = self.init_list(init, sym.type) if isinstance(init, A.InitList) else self.cexpr(init, sym.type)
+        return N.Global(var, v, False, span=sym.span)
+
+
+def _flat_json(v: Any) -> list:
+    if isinstance(v, (list, tuple)):
+        out: list = []
+        for x in v:
+            out += _flat_json(x)
+        return out
+    return [v]
+
+
+def _leaves(il: A.InitList, out: list) -> None:
+    for it in il.items:
+        if isinstance(it, A.InitList):
+            _leaves(it, out)
+        else:
+            out.append(it)
+
+
+class _CompStream:
+    """Components of an initializer list's (lowered) leaves, consumed in order."""
+
+    def __init__(self, leaves: list[N.Expr]) -> None:
+        self.items = [[x, 0] for x in leaves]  # (leaf, components used)
+        self.i = 0
+
+    def take_whole(self, t: Any) -> N.Expr | None:
+        if self.i < len(self.items):
+            x, used = self.items[self.i]
+            ty = x.type
+            if used == 0 and _is_num(ty) and ty.size == t.size and (_same_shape(ty, t) or ty.size == 1):
+                self.i += 1
+                return coerce(x, t)
+        return None
+
+    def take(self, n: int) -> list[N.Expr]:
+        out: list[N.Expr] = []
+        while len(out) < n:
+            if self.i >= len(self.items):
+                raise LowerError("FX3001", "initializer list too short")
+            item = self.items[self.i]
+            x, used = item
+            ty = x.type
+            if isinstance(ty, T.Scalar):
+                out.append(x)
+            elif isinstance(ty, T.Vector):
+                out.append(N.Swizzle(x, (used,), type=T.Scalar(ty.k), span=x.span))
+            elif isinstance(ty, T.Matrix):
+                out.append(N.MatrixSwizzle(x, ((used // ty.cols, used % ty.cols),), type=T.Scalar(ty.k), span=x.span))
+            else:
+                raise LowerError("FX3001", "initializer lists of structs/arrays inside lists are not supported")
+            item[1] += 1
+            if item[1] >= flat_size(ty):
+                self.i += 1
+        return out
+
+
+def _same_shape(a: Any, b: Any) -> bool:
+    """Equal as the targets hold them (kind up to half/double = float; float1 = float; a
+    one-row / one-column matrix = a vector)."""
+    return _shape_key(a) == _shape_key(b)
+
+
+def _shape_key(t: Any) -> tuple:
+    k = calc_kind(t.kind)
+    if t.size == 1:
+        return (k, 1)
+    if isinstance(t, T.Vector) or is_line(t):
+        return (k, t.size)
+    return (k, t.rows, t.cols)
+
+
+# ----------------------------------------------------------------------------- a pass
+def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics) -> N.PassModule:
+    """The PassModule of one pass (`technique` / `pass_model`: the effect model's records, e.g.
+    from `fxc.backends.glsl.find_pass`).  Raises LowerError for code no backend can translate;
+    varying problems are diagnostics (FX3002 error, FX3009 warning)."""
+    prog = effect.program
+    vs, fs = pass_model.shaders.get("vertex"), pass_model.shaders.get("pixel")
+    reach = R.compute(prog, {"vertex": vs, "pixel": fs})
+    if vs is None:
+        raise LowerError("FX3003", f"pass '{technique.name}/{pass_model.name}' has no vertex shader: "
+                                   "fixed-function vertex processing is not supported")
+    mod = N.PassModule(technique.name, pass_model.name, [], [], [], reach, technique, pass_model)
+    vin, vout = signature(reach, vs, "vertex")
+    fin, fout = signature(reach, fs, "pixel") if fs is not None else ([], [])
+    link(mod, vs, fs, vout, fin, diagnostics)
+    globals_: dict = {}
+    for stage, ep, ins, outs in (("vertex", vs, vin, vout), ("pixel", fs, fin, fout)):
+        if ep is not None:
+            mod.stages.append(lower_stage(prog, reach, stage, ep, ins, outs, globals_))
+    return mod
+
+
+def link(mod: N.PassModule, vs: Any, fs: Any, vout: list, fin: list, d: Diagnostics) -> None:
+    """Varyings: pixel inputs (not system values) matched by semantic with vertex outputs; a
+    pixel input no vertex output writes is FX3002 (D3D10+ links by register and rejects the
+    draw) or, for an SM1-3 pixel shader, warning FX3009 (D3D9 links by semantic: it reads 0)."""
+    written: dict[str, N.IOLeaf] = {}
+    for leaf in vout:
+        if not vs_builtin_out(leaf):
+            written[leaf.key] = leaf
+    read: dict[str, N.IOLeaf] = {}
+    for leaf in fin:
+        if not ps_system_input(leaf):
+            read[leaf.key] = leaf
+    if fs is None and "COLOR0" in written:
+        read["COLOR0"] = written["COLOR0"]
+    for k in sorted(set(read) - set(written)):
+        d3d9 = is_d3d9_profile(fs.profile)
+        msg = f"pixel shader '{fs.function}' reads {k}, which vertex shader '{vs.function}' does not write"
+        (d.warning if d3d9 else d.error)(
+            "FX3009" if d3d9 else "FX3002", msg + ("; it reads 0 (D3D9)" if d3d9 else ""),
+            read[k].span or fs.symbol.decl.name_span or fs.symbol.decl.span,
+            [d.note(f"vertex shader '{vs.function}' (the pass's other stage) is here",
+                    vs.symbol.decl.name_span or vs.symbol.decl.span)])
+    keys = sorted(set(read) & set(written), key=sem_sort)
+    mod.varyings = [N.Varying(k, i, written[k]) for i, k in enumerate(keys)]
+    mod.dropped = sorted(set(written) - set(read), key=sem_sort)
+
+
+def lower_stage(prog: Any, reach: R.Reach, stage: str, ep: Any, ins: list, outs: list, globals_: dict) -> N.StageModule:
+    lw = StageLowerer(prog, reach, stage, ep, globals_)
+    written = R.written_parameters(reach, stage)
+    for sym in written:
+        lw.copies[sym] = N.Var(sym.name, sym.type, "copy", None, lw.global_var(sym), None, span=sym.span)
+    funcs = reach.functions[stage]
+    order = []
+    for d in prog.tu.decls:
+        if isinstance(d, A.FunctionDecl) and d.body is not None and d.symbol in funcs:
+            if d.symbol.decl is d and d.symbol not in order:
+                order.append(d.symbol)
+    lowered = [lw.lower_function(f) for f in order]
+    globs = reach.globals[stage]
+    uniforms, samplers, textures, statics = [], [], [], []
+    for sym in prog.globals.values():
+        if sym not in globs:
+            continue
+        kind = R.global_kind(sym)
+        if kind == "uniform":
+            uniforms.append(lw.global_var(sym))
+        elif kind == "sampler":
+            samplers.append(lw.global_var(sym))
+        elif kind == "static":
+            statics.append(lw.static_global(sym))
+        elif lw.global_var(sym).storage == "texture":
+            textures.append(lw.global_var(sym))
+    copies = [N.Global(lw.copies[s], N.VarRef(lw.global_var(s), type=s.type), False, span=s.span) for s in written]
+    entry_fn = lw.functions[ep.symbol]
+    return N.StageModule(stage, ep.profile, ep, entry_fn, lowered, uniforms, samplers, textures,
+                         statics + lw.static_locals, copies, [lw.global_var(s) for s in written], ins, outs,
+                         span=ep.symbol.decl.span)
+
+
+def stage_of(mod: N.PassModule, stage: str) -> N.StageModule | None:
+    """The StageModule of `stage` ("vertex" / "pixel"), None when the pass has none."""
+    return next((s for s in mod.stages if s.stage == stage), None)
+
+
+def walk(node: N.Node) -> Any:
+    """`node` and every node below it (depth first, field order)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        yield n
+        stack.extend(reversed(list(n.children())))
