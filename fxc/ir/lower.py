@@ -615,13 +615,15 @@ def _shape_key(t: Any) -> tuple:
 
 
 # ----------------------------------------------------------------------------- a pass
-def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics) -> N.PassModule:
+def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics,
+               reach: R.Reach | None = None) -> N.PassModule:
     """The PassModule of one pass (`technique` / `pass_model`: the effect model's records, e.g.
     from `fxc.backends.glsl.find_pass`).  Raises LowerError for code no backend can translate;
     varying problems are diagnostics (FX3002 error, FX3009 warning)."""
     prog = effect.program
     vs, fs = pass_model.shaders.get("vertex"), pass_model.shaders.get("pixel")
-    reach = R.compute(prog, {"vertex": vs, "pixel": fs})
+    if reach is None:
+        reach = R.compute(prog, {"vertex": vs, "pixel": fs})
     if vs is None:
         raise LowerError("FX3003", f"pass '{technique.name}/{pass_model.name}' has no vertex shader: "
                                    "fixed-function vertex processing is not supported")
