@@ -60,7 +60,10 @@ conditions (to bool), indices (to int unless uint), switch selectors):
            float4 <-> float2x2; an array cast `(float[4])v` / `(float4)arr`, which also
            converts each component's kind);
   Pad      a vector widened (0, ..., 0, 1): I/O only, never in code.
-A chain (Convert(Splat(x))) converts the innermost operand's type to the outermost type.
+One implicit conversion (`lower.coerce`) is, outermost first, Splat [Convert] [Reshape], or
+Convert [Truncate | Pad | Reshape], or one shape node: it converts its innermost operand's
+type to the outermost type; nodes past that belong to another conversion (`(float)(int)x` is
+Convert(Convert(x)): two conversions, the int truncation included).
 Arithmetic on half/double is typed float (the targets compute in fp32, as D3D9).
 Out / inout arguments are the lvalues as written (no conversion node: the callee's copy-out
 converts back, HLSL's rule, which a backend applies itself).
