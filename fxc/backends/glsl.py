@@ -26,6 +26,8 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 """
 from __future__ import annotations
 
+from typing import Any
+
 from .._dataclasses import dataclass, field  # the stdlib module costs ~10 ms to import (fxc/_dataclasses.py)
 
 from .. import types as T
@@ -91,7 +93,7 @@ class PassGen:
                  mark_statements: bool = False, safe_math: bool = False):
         self.alpha_test = alpha_test
         self.safe_math = bool(safe_math)  # StageGen._math_helper / _fmod: normalize, pow, frac, fmod guards
-        self.statement_spans = [] if mark_statements else None
+        self.statement_spans: list | None = [] if mark_statements else None
         self.effect = effect
         self.prog = effect.program
         self.tech, self.ps = tech, ps
@@ -447,7 +449,7 @@ class PassGen:
         ins, outs = _group(ep, sm.inputs, True), sm.outputs
         f = ep.symbol
         body, decls = [], []
-        refl = {"attributes": [], "outputs": []}
+        refl: dict = {"attributes": [], "outputs": []}
         extra_loc = EXTRA_ATTRIBUTE_BASE
         args = {}
         for i, p in enumerate(f.params):
@@ -619,7 +621,7 @@ def _group(ep, leaves, inputs: bool) -> list:
     """Leaves grouped by parameter: [(index | "ret", [IOLeaf])], every parameter that has the
     direction (inputs: in / inout, outputs: out / inout and the return value), leaves or not."""
     f = ep.symbol
-    groups = []
+    groups: list[tuple[Any, list]] = []
     for i, p in enumerate(f.params):
         if p.is_uniform:
             continue

@@ -253,7 +253,7 @@ class StageGen:
             return self.conv(v, T.Vector(T.FLOAT, s.rows * s.cols), d)
         return f"{dn}({text})"
 
-    def expr_of_chain(self, e: N.Expr) -> N.Expr:
+    def expr_of_chain(self, e: Any) -> N.Expr:
         """The operand one implicit conversion converts: `lower.coerce` builds, outermost first,
         Splat [Convert] [Reshape] or Convert [Truncate | Pad | Reshape] or one shape node; a
         node past that (a second cast: `(float)(int)x`) or an array cast starts another."""

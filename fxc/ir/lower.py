@@ -40,7 +40,7 @@ def _is_num(t: Any) -> bool:
 
 def calc_kind(k: str | None) -> str:
     """The kind arithmetic is computed in: half and double are float (D3D9, the GLSL targets)."""
-    return {T.HALF: T.FLOAT, T.DOUBLE: T.FLOAT, None: T.FLOAT}.get(k, k)  # type: ignore[arg-type]
+    return T.FLOAT if k in (T.HALF, T.DOUBLE, None) else str(k)
 
 
 def is_scalar_like(t: Any) -> bool:
@@ -477,7 +477,8 @@ class StageLowerer:
             for case in s.cases:
                 labels = []
                 for lab in case.labels:
-                    labels.append(None if lab is None else Values().fold(lab).values[0])
+                    c = Values().fold(lab) if lab is not None else None
+                    labels.append(None if c is None else c.values[0])
                 cases.append(N.Case(tuple(labels), [self.stmt(x) for x in case.body], span=case.span))
             return N.Switch(self.cexpr(s.expr, T.Scalar(kind)), cases, span=sp)
         if isinstance(s, A.Return):
@@ -565,7 +566,7 @@ class _CompStream:
     """Components of an initializer list's (lowered) leaves, consumed in order."""
 
     def __init__(self, leaves: list[N.Expr]) -> None:
-        self.items = [[x, 0] for x in leaves]  # (leaf, components used)
+        self.items: list[list[Any]] = [[x, 0] for x in leaves]  # (leaf, components used)
         self.i = 0
 
     def take_whole(self, t: Any) -> N.Expr | None:

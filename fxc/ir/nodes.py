@@ -5,15 +5,16 @@ See fxc/ir/nodes.cfg (one line per node) and fxc/ir/__init__.py (the contract).
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 
 
 class Node(object):
     __slots__ = ('span', )
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', )
-    span: object
+    span: Any
 
-    def __init__(self, span: object = None) -> None:
+    def __init__(self, span: Any = None) -> None:
         self.span = span
 
     def children(self) -> Iterator[Node]:
@@ -34,9 +35,9 @@ class Expr(Node):
     __slots__ = ('type', )
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', 'type', )
-    type: object
+    type: Any
 
-    def __init__(self, type: object, *, span: object = None) -> None:
+    def __init__(self, type: Any, *, span: Any = None) -> None:
         self.type = type
         self.span = span
 
@@ -46,7 +47,7 @@ class Stmt(Node):
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', )
 
-    def __init__(self, *, span: object = None) -> None:
+    def __init__(self, *, span: Any = None) -> None:
         self.span = span
 
 
@@ -55,13 +56,13 @@ class Var(Node):
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', 'name', 'type', 'storage', 'symbol', 'origin', 'function', )
     name: str
-    type: object
+    type: Any
     storage: str
-    symbol: object
-    origin: object
-    function: object
+    symbol: Any
+    origin: Any
+    function: Any
 
-    def __init__(self, name: str, type: object, storage: str, symbol: object, origin: object, function: object, *, span: object = None) -> None:
+    def __init__(self, name: str, type: Any, storage: str, symbol: Any, origin: Any, function: Any, *, span: Any = None) -> None:
         self.name = name
         self.type = type
         self.storage = storage
@@ -76,15 +77,15 @@ class Function(Node):
     child_fields: tuple[str, ...] = ('params', 'bindings', 'body', )
     attr_fields: tuple[str, ...] = ('span', 'name', 'symbol', 'modes', 'ret', 'entry', )
     name: str
-    symbol: object
+    symbol: Any
     params: list[Var]
     modes: tuple
-    ret: object
+    ret: Any
     bindings: list[Local]
     body: Block
     entry: bool
 
-    def __init__(self, name: str, symbol: object, params: list[Var], modes: tuple, ret: object, bindings: list[Local], body: Block, entry: bool, *, span: object = None) -> None:
+    def __init__(self, name: str, symbol: Any, params: list[Var], modes: tuple, ret: Any, bindings: list[Local], body: Block, entry: bool, *, span: Any = None) -> None:
         self.name = name
         self.symbol = symbol
         self.params = params
@@ -102,8 +103,8 @@ class StageModule(Node):
     attr_fields: tuple[str, ...] = ('span', 'stage', 'profile', 'entry', 'entry_function', 'uniforms', 'samplers', 'textures', 'written', )
     stage: str
     profile: str
-    entry: object
-    entry_function: object
+    entry: Any
+    entry_function: Any
     functions: list[Function]
     uniforms: list
     samplers: list
@@ -114,7 +115,7 @@ class StageModule(Node):
     inputs: list[IOLeaf]
     outputs: list[IOLeaf]
 
-    def __init__(self, stage: str, profile: str, entry: object, entry_function: object, functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global], copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *, span: object = None) -> None:
+    def __init__(self, stage: str, profile: str, entry: Any, entry_function: Any, functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global], copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *, span: Any = None) -> None:
         self.stage = stage
         self.profile = profile
         self.entry = entry
@@ -139,7 +140,7 @@ class Global(Node):
     init: Expr | None
     const: bool
 
-    def __init__(self, var: Var, init: Expr | None, const: bool, *, span: object = None) -> None:
+    def __init__(self, var: Var, init: Expr | None, const: bool, *, span: Any = None) -> None:
         self.var = var
         self.init = init
         self.const = const
@@ -153,13 +154,13 @@ class IOLeaf(Node):
     sem: str
     index: int
     key: str
-    type: object
+    type: Any
     path: tuple
     interp: tuple
-    param: object
+    param: Any
     stage_in: bool
 
-    def __init__(self, sem: str, index: int, key: str, type: object, path: tuple, interp: tuple, param: object, stage_in: bool, *, span: object = None) -> None:
+    def __init__(self, sem: str, index: int, key: str, type: Any, path: tuple, interp: tuple, param: Any, stage_in: bool, *, span: Any = None) -> None:
         self.sem = sem
         self.index = index
         self.key = key
@@ -177,9 +178,9 @@ class Varying(Node):
     attr_fields: tuple[str, ...] = ('span', 'key', 'location', 'leaf', )
     key: str
     location: int
-    leaf: object
+    leaf: Any
 
-    def __init__(self, key: str, location: int, leaf: object, *, span: object = None) -> None:
+    def __init__(self, key: str, location: int, leaf: Any, *, span: Any = None) -> None:
         self.key = key
         self.location = location
         self.leaf = leaf
@@ -195,11 +196,11 @@ class PassModule(Node):
     stages: list[StageModule]
     varyings: list[Varying]
     dropped: list
-    reach: object
-    tech: object
-    pass_model: object
+    reach: Any
+    tech: Any
+    pass_model: Any
 
-    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying], dropped: list, reach: object, tech: object, pass_model: object, *, span: object = None) -> None:
+    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying], dropped: list, reach: Any, tech: Any, pass_model: Any, *, span: Any = None) -> None:
         self.technique = technique
         self.pass_name = pass_name
         self.stages = stages
@@ -217,7 +218,7 @@ class Const(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', 'values', )
     values: tuple
 
-    def __init__(self, values: tuple, *, span: object = None, type: object = None) -> None:
+    def __init__(self, values: tuple, *, span: Any = None, type: Any = None) -> None:
         self.values = values
         self.span = span
         self.type = type
@@ -229,7 +230,7 @@ class VarRef(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', 'var', )
     var: Var
 
-    def __init__(self, var: Var, *, span: object = None, type: object = None) -> None:
+    def __init__(self, var: Var, *, span: Any = None, type: Any = None) -> None:
         self.var = var
         self.span = span
         self.type = type
@@ -242,7 +243,7 @@ class Unary(Expr):
     op: str
     operand: Expr
 
-    def __init__(self, op: str, operand: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, op: str, operand: Expr, *, span: Any = None, type: Any = None) -> None:
         self.op = op
         self.operand = operand
         self.span = span
@@ -257,7 +258,7 @@ class IncDec(Expr):
     prefix: bool
     target: Expr
 
-    def __init__(self, op: str, prefix: bool, target: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, op: str, prefix: bool, target: Expr, *, span: Any = None, type: Any = None) -> None:
         self.op = op
         self.prefix = prefix
         self.target = target
@@ -273,7 +274,7 @@ class Binary(Expr):
     left: Expr
     right: Expr
 
-    def __init__(self, op: str, left: Expr, right: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, op: str, left: Expr, right: Expr, *, span: Any = None, type: Any = None) -> None:
         self.op = op
         self.left = left
         self.right = right
@@ -288,9 +289,9 @@ class Assign(Expr):
     op: str
     target: Expr
     value: Expr
-    compute: object
+    compute: Any
 
-    def __init__(self, op: str, target: Expr, value: Expr, compute: object, *, span: object = None, type: object = None) -> None:
+    def __init__(self, op: str, target: Expr, value: Expr, compute: Any, *, span: Any = None, type: Any = None) -> None:
         self.op = op
         self.target = target
         self.value = value
@@ -307,7 +308,7 @@ class Select(Expr):
     then: Expr
     otherwise: Expr
 
-    def __init__(self, cond: Expr, then: Expr, otherwise: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, cond: Expr, then: Expr, otherwise: Expr, *, span: Any = None, type: Any = None) -> None:
         self.cond = cond
         self.then = then
         self.otherwise = otherwise
@@ -321,7 +322,7 @@ class Sequence(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     items: list[Expr]
 
-    def __init__(self, items: list[Expr], *, span: object = None, type: object = None) -> None:
+    def __init__(self, items: list[Expr], *, span: Any = None, type: Any = None) -> None:
         self.items = items
         self.span = span
         self.type = type
@@ -333,7 +334,7 @@ class Convert(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     operand: Expr
 
-    def __init__(self, operand: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
         self.operand = operand
         self.span = span
         self.type = type
@@ -345,7 +346,7 @@ class Splat(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     operand: Expr
 
-    def __init__(self, operand: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
         self.operand = operand
         self.span = span
         self.type = type
@@ -357,7 +358,7 @@ class Truncate(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     operand: Expr
 
-    def __init__(self, operand: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
         self.operand = operand
         self.span = span
         self.type = type
@@ -369,7 +370,7 @@ class Reshape(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     operand: Expr
 
-    def __init__(self, operand: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
         self.operand = operand
         self.span = span
         self.type = type
@@ -381,7 +382,7 @@ class Pad(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     operand: Expr
 
-    def __init__(self, operand: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
         self.operand = operand
         self.span = span
         self.type = type
@@ -393,7 +394,7 @@ class Constructor(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     args: list[Expr]
 
-    def __init__(self, args: list[Expr], *, span: object = None, type: object = None) -> None:
+    def __init__(self, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
         self.args = args
         self.span = span
         self.type = type
@@ -405,7 +406,7 @@ class Aggregate(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', )
     items: list[Expr]
 
-    def __init__(self, items: list[Expr], *, span: object = None, type: object = None) -> None:
+    def __init__(self, items: list[Expr], *, span: Any = None, type: Any = None) -> None:
         self.items = items
         self.span = span
         self.type = type
@@ -418,7 +419,7 @@ class Field(Expr):
     base: Expr
     name: str
 
-    def __init__(self, base: Expr, name: str, *, span: object = None, type: object = None) -> None:
+    def __init__(self, base: Expr, name: str, *, span: Any = None, type: Any = None) -> None:
         self.base = base
         self.name = name
         self.span = span
@@ -432,7 +433,7 @@ class Swizzle(Expr):
     base: Expr
     components: tuple
 
-    def __init__(self, base: Expr, components: tuple, *, span: object = None, type: object = None) -> None:
+    def __init__(self, base: Expr, components: tuple, *, span: Any = None, type: Any = None) -> None:
         self.base = base
         self.components = components
         self.span = span
@@ -446,7 +447,7 @@ class MatrixSwizzle(Expr):
     base: Expr
     elements: tuple
 
-    def __init__(self, base: Expr, elements: tuple, *, span: object = None, type: object = None) -> None:
+    def __init__(self, base: Expr, elements: tuple, *, span: Any = None, type: Any = None) -> None:
         self.base = base
         self.elements = elements
         self.span = span
@@ -460,7 +461,7 @@ class Index(Expr):
     base: Expr
     index: Expr
 
-    def __init__(self, base: Expr, index: Expr, *, span: object = None, type: object = None) -> None:
+    def __init__(self, base: Expr, index: Expr, *, span: Any = None, type: Any = None) -> None:
         self.base = base
         self.index = index
         self.span = span
@@ -474,7 +475,7 @@ class Call(Expr):
     callee: Function
     args: list[Expr]
 
-    def __init__(self, callee: Function, args: list[Expr], *, span: object = None, type: object = None) -> None:
+    def __init__(self, callee: Function, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
         self.callee = callee
         self.args = args
         self.span = span
@@ -486,10 +487,10 @@ class IntrinsicCall(Expr):
     child_fields: tuple[str, ...] = ('args', )
     attr_fields: tuple[str, ...] = ('span', 'type', 'name', 'resolution', )
     name: str
-    resolution: object
+    resolution: Any
     args: list[Expr]
 
-    def __init__(self, name: str, resolution: object, args: list[Expr], *, span: object = None, type: object = None) -> None:
+    def __init__(self, name: str, resolution: Any, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
         self.name = name
         self.resolution = resolution
         self.args = args
@@ -503,11 +504,11 @@ class TextureCall(Expr):
     attr_fields: tuple[str, ...] = ('span', 'type', 'method', 'texture', 'sampler', 'resolution', )
     method: str
     texture: Var
-    sampler: object
-    resolution: object
+    sampler: Any
+    resolution: Any
     args: list[Expr]
 
-    def __init__(self, method: str, texture: Var, sampler: object, resolution: object, args: list[Expr], *, span: object = None, type: object = None) -> None:
+    def __init__(self, method: str, texture: Var, sampler: Any, resolution: Any, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
         self.method = method
         self.texture = texture
         self.sampler = sampler
@@ -523,7 +524,7 @@ class Block(Stmt):
     attr_fields: tuple[str, ...] = ('span', )
     stmts: list[Stmt]
 
-    def __init__(self, stmts: list[Stmt], *, span: object = None) -> None:
+    def __init__(self, stmts: list[Stmt], *, span: Any = None) -> None:
         self.stmts = stmts
         self.span = span
 
@@ -534,7 +535,7 @@ class Declare(Stmt):
     attr_fields: tuple[str, ...] = ('span', )
     locals: list[Local]
 
-    def __init__(self, locals: list[Local], *, span: object = None) -> None:
+    def __init__(self, locals: list[Local], *, span: Any = None) -> None:
         self.locals = locals
         self.span = span
 
@@ -547,7 +548,7 @@ class Local(Node):
     init: Expr | None
     const: bool
 
-    def __init__(self, var: Var, init: Expr | None, const: bool, *, span: object = None) -> None:
+    def __init__(self, var: Var, init: Expr | None, const: bool, *, span: Any = None) -> None:
         self.var = var
         self.init = init
         self.const = const
@@ -560,7 +561,7 @@ class ExprStmt(Stmt):
     attr_fields: tuple[str, ...] = ('span', )
     expr: Expr | None
 
-    def __init__(self, expr: Expr | None, *, span: object = None) -> None:
+    def __init__(self, expr: Expr | None, *, span: Any = None) -> None:
         self.expr = expr
         self.span = span
 
@@ -573,7 +574,7 @@ class If(Stmt):
     then: Stmt
     otherwise: Stmt | None
 
-    def __init__(self, cond: Expr, then: Stmt, otherwise: Stmt | None, *, span: object = None) -> None:
+    def __init__(self, cond: Expr, then: Stmt, otherwise: Stmt | None, *, span: Any = None) -> None:
         self.cond = cond
         self.then = then
         self.otherwise = otherwise
@@ -589,7 +590,7 @@ class For(Stmt):
     step: Expr | None
     body: Stmt
 
-    def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt, *, span: object = None) -> None:
+    def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt, *, span: Any = None) -> None:
         self.init = init
         self.cond = cond
         self.step = step
@@ -604,7 +605,7 @@ class While(Stmt):
     cond: Expr
     body: Stmt
 
-    def __init__(self, cond: Expr, body: Stmt, *, span: object = None) -> None:
+    def __init__(self, cond: Expr, body: Stmt, *, span: Any = None) -> None:
         self.cond = cond
         self.body = body
         self.span = span
@@ -617,7 +618,7 @@ class DoWhile(Stmt):
     body: Stmt
     cond: Expr
 
-    def __init__(self, body: Stmt, cond: Expr, *, span: object = None) -> None:
+    def __init__(self, body: Stmt, cond: Expr, *, span: Any = None) -> None:
         self.body = body
         self.cond = cond
         self.span = span
@@ -630,7 +631,7 @@ class Switch(Stmt):
     selector: Expr
     cases: list[Case]
 
-    def __init__(self, selector: Expr, cases: list[Case], *, span: object = None) -> None:
+    def __init__(self, selector: Expr, cases: list[Case], *, span: Any = None) -> None:
         self.selector = selector
         self.cases = cases
         self.span = span
@@ -643,7 +644,7 @@ class Case(Node):
     labels: tuple
     body: list[Stmt]
 
-    def __init__(self, labels: tuple, body: list[Stmt], *, span: object = None) -> None:
+    def __init__(self, labels: tuple, body: list[Stmt], *, span: Any = None) -> None:
         self.labels = labels
         self.body = body
         self.span = span
@@ -655,7 +656,7 @@ class Return(Stmt):
     attr_fields: tuple[str, ...] = ('span', )
     value: Expr | None
 
-    def __init__(self, value: Expr | None, *, span: object = None) -> None:
+    def __init__(self, value: Expr | None, *, span: Any = None) -> None:
         self.value = value
         self.span = span
 
@@ -665,7 +666,7 @@ class Break(Stmt):
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', )
 
-    def __init__(self, *, span: object = None) -> None:
+    def __init__(self, *, span: Any = None) -> None:
         self.span = span
 
 
@@ -674,7 +675,7 @@ class Continue(Stmt):
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', )
 
-    def __init__(self, *, span: object = None) -> None:
+    def __init__(self, *, span: Any = None) -> None:
         self.span = span
 
 
@@ -683,7 +684,7 @@ class Discard(Stmt):
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', )
 
-    def __init__(self, *, span: object = None) -> None:
+    def __init__(self, *, span: Any = None) -> None:
         self.span = span
 
 

@@ -168,12 +168,15 @@ def left_out(program, reach: Reach, structs_emitted: list, texture_shader_functi
     are not dead: they are listed under "texture_shader_functions" (a key present only then)."""
     funcs = reach.all_functions()
     globs = reach.all_globals()
-    fn_out, cpu = [], []
+    fn_out: list = []
+    cpu: list = []
     for name, overloads in program.functions.items():
         for f in overloads:
             if f.defined and f not in funcs:
                 (cpu if f in texture_shader_functions else fn_out).append(f.signature())
-    uniforms, statics, samplers = [], [], []
+    uniforms: list = []
+    statics: list = []
+    samplers: list = []
     lists = {"uniform": uniforms, "static": statics, "sampler": samplers}
     for name, sym in program.globals.items():
         kind = global_kind(sym)
