@@ -15,17 +15,20 @@ when none is accessed, GLSL has no empty structs).
 from __future__ import annotations
 
 from .. import types as T
-from dataclasses import dataclass, field
 from ..check import FunctionSymbol, VarSymbol
 from ..syntax import ast as A
 
 
-@dataclass
 class Reach:
-    functions: dict = field(default_factory=dict)  # stage -> set[FunctionSymbol]
-    globals: dict = field(default_factory=dict)  # stage -> set[VarSymbol]
-    fields: set = field(default_factory=set)  # (id(StructType), field name)
-    stage_fields: dict = field(default_factory=dict)  # stage -> set of (id(StructType), field name)
+    """What one pass reaches (a plain class: `dataclasses` costs an import on the compile path)."""
+
+    __slots__ = ("functions", "globals", "fields", "stage_fields")
+
+    def __init__(self) -> None:
+        self.functions: dict = {}  # stage -> set[FunctionSymbol]
+        self.globals: dict = {}  # stage -> set[VarSymbol]
+        self.fields: set = set()  # (id(StructType), field name)
+        self.stage_fields: dict = {}  # stage -> set of (id(StructType), field name)
 
     def all_functions(self) -> set:
         out = set()
