@@ -1,4 +1,4 @@
-"""Dead-code elimination per pass: what a pass's shaders reach.
+"""Reachability per pass (dead-code elimination): what a pass's shaders reach.
 
 Takes: the checked `Program` and the entry points of one pass.  Gives: a `Reach` record with
 the functions, globals (uniforms, statics, samplers, textures) and struct fields the pass's
@@ -14,18 +14,21 @@ when none is accessed, GLSL has no empty structs).
 """
 from __future__ import annotations
 
-from . import types as T
-from ._dataclasses import dataclass, field
-from .check import FunctionSymbol, VarSymbol
-from .syntax import ast as A
+from .. import types as T
+from ..check import FunctionSymbol, VarSymbol
+from ..syntax import ast as A
 
 
-@dataclass
 class Reach:
-    functions: dict = field(default_factory=dict)  # stage -> set[FunctionSymbol]
-    globals: dict = field(default_factory=dict)  # stage -> set[VarSymbol]
-    fields: set = field(default_factory=set)  # (id(StructType), field name)
-    stage_fields: dict = field(default_factory=dict)  # stage -> set of (id(StructType), field name)
+    """What one pass reaches (a plain class: `dataclasses` costs an import on the compile path)."""
+
+    __slots__ = ("functions", "globals", "fields", "stage_fields")
+
+    def __init__(self) -> None:
+        self.functions: dict = {}  # stage -> set[FunctionSymbol]
+        self.globals: dict = {}  # stage -> set[VarSymbol]
+        self.fields: set = set()  # (id(StructType), field name)
+        self.stage_fields: dict = {}  # stage -> set of (id(StructType), field name)
 
     def all_functions(self) -> set:
         out = set()
@@ -168,12 +171,15 @@ def left_out(program, reach: Reach, structs_emitted: list, texture_shader_functi
     are not dead: they are listed under "texture_shader_functions" (a key present only then)."""
     funcs = reach.all_functions()
     globs = reach.all_globals()
-    fn_out, cpu = [], []
+    fn_out: list = []
+    cpu: list = []
     for name, overloads in program.functions.items():
         for f in overloads:
             if f.defined and f not in funcs:
                 (cpu if f in texture_shader_functions else fn_out).append(f.signature())
-    uniforms, statics, samplers = [], [], []
+    uniforms: list = []
+    statics: list = []
+    samplers: list = []
     lists = {"uniform": uniforms, "static": statics, "sampler": samplers}
     for name, sym in program.globals.items():
         kind = global_kind(sym)
