@@ -228,13 +228,6 @@ def N4_0_0_1_2_3(self, __dc_p0, __dc_p1, __dc_p2, __dc_p3):
     self.__dc_p3 = __dc_p3
 
 
-def N4_0_0f_1f_2f_3f(self, __dc_p0, __dc_p1, __dc_p2, __dc_p3):
-    self.__dc_p0 = __dc_f0() if __dc_p0 is __dc_HDF else __dc_p0
-    self.__dc_p1 = __dc_f1() if __dc_p1 is __dc_HDF else __dc_p1
-    self.__dc_p2 = __dc_f2() if __dc_p2 is __dc_HDF else __dc_p2
-    self.__dc_p3 = __dc_f3() if __dc_p3 is __dc_HDF else __dc_p3
-
-
 def N4_1_4_0_1_2_3(self, __dc_p0, __dc_p1, __dc_p2, __dc_p3, *, __dc_p4):
     self.__dc_p4 = __dc_p4
     self.__dc_p0 = __dc_p0

@@ -29,7 +29,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from fxc import dce  # noqa: E402
+from fxc.ir import reach  # noqa: E402
 from fxc.frontend import run_frontend  # noqa: E402
 from fxc.syntax import ast as A  # noqa: E402
 from fxc.syntax.printer import print_fx  # noqa: E402
@@ -99,9 +99,9 @@ def _entry_decl(fn: A.FunctionDecl, bound: set) -> A.FunctionDecl:
 
 
 def stage_hlsl(fe, stage: str, ep, used_by: list[str], rel: str) -> str:
-    reach = dce.compute(fe.program, {stage: ep})
-    funcs = {id(f.decl) for f in reach.functions[stage] if f.decl is not None}  # nodes compare by value
-    globs = reach.globals[stage]
+    reached = reach.compute(fe.program, {stage: ep})
+    funcs = {id(f.decl) for f in reached.functions[stage] if f.decl is not None}  # nodes compare by value
+    globs = reached.globals[stage]
     structs = {d.name: d for d in fe.ast.decls if isinstance(d, A.StructDecl)}
     bound = {b.param for b in ep.bound_args}
 
