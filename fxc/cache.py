@@ -33,13 +33,9 @@ import sys
 
 
 def blake2b(*args, **kwargs):
-    """The hash, loaded on first use (a compile with the cache off never needs it)."""
-    global blake2b
-    try:
-        from _blake2 import blake2b as b  # the C module itself: no OpenSSL load (hashlib ~5 ms)
-    except ImportError:  # pragma: no cover - exotic builds
-        from hashlib import blake2b as b
-    blake2b = b
+    """`hashlib.blake2b`, imported on first use (a compile with the cache off never needs it)."""
+    from hashlib import blake2b as b
+
     return b(*args, **kwargs)
 
 

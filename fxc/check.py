@@ -21,7 +21,7 @@ from __future__ import annotations
 from . import consteval as CE
 from . import intrinsics
 from . import types as T
-from ._dataclasses import dataclass, field
+from dataclasses import dataclass, field
 from ._lazy import lazy_compile
 from .consteval import Const
 from .diagnostics import Diagnostics

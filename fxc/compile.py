@@ -17,13 +17,18 @@ cannot be asked by name.
 """
 from __future__ import annotations
 
+import json
 import os
 
-from ._json import dumps as _json_dumps  # json.dumps(..., indent=2, default=str), without importing json
 from .backends.glsl import TARGETS, compile_effect, compile_pass  # noqa: F401 - re-exported
 
 DEFAULT_TARGET = "glsl330"
 SPIRV_TARGETS = {"spirv": "opengl", "spirv-vk": "vulkan"}  # fxc compile -t NAME -> SPIR-V flavour
+
+
+def _manifest_text(manifest: dict) -> str:
+    """manifest.json's text; a value JSON has no type for is written as its str()."""
+    return json.dumps(manifest, indent=2, default=str)
 
 
 _SAFE = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-")
@@ -111,7 +116,7 @@ def render_outputs(effect, programs: dict, target: str) -> list[tuple[str, bytes
             d = variant_base(effect, tech, ps, v.selection)
             files.append((f"{d}.vert", v.vertex.encode("utf-8")))
             files.append((f"{d}.frag", v.fragment.encode("utf-8")))
-    man = _json_dumps(manifest(effect, programs, target)) + "\n"
+    man = _manifest_text(manifest(effect, programs, target)) + "\n"
     files.append(("manifest.json", man.encode("utf-8")))
     return files
 
@@ -181,7 +186,7 @@ def render_spirv_outputs(effect, passes: dict, target: str) -> list[tuple[str, b
                 base = f"{variant_base(effect, tech, ps, sp.glsl.selection)}.{ext}"
                 files.append((base + ".spv", bytes(mod)))
                 files.append((base + ".spvasm", disassemble(mod).encode("utf-8")))
-    man = _json_dumps(spirv_manifest(effect, passes, target)) + "\n"
+    man = _manifest_text(spirv_manifest(effect, passes, target)) + "\n"
     files.append(("manifest.json", man.encode("utf-8")))
     return files
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from . import types as T
-from ._dataclasses import dataclass
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ when none is accessed, GLSL has no empty structs).
 from __future__ import annotations
 
 from . import types as T
-from ._dataclasses import dataclass, field
+from dataclasses import dataclass, field
 from .check import FunctionSymbol, VarSymbol
 from .syntax import ast as A
 

@@ -13,7 +13,7 @@ stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnn
 """
 from __future__ import annotations
 
-from ._dataclasses import dataclass, field
+from dataclasses import dataclass, field
 from ._lazy import lazy_compile
 from .source import Location, Span, Unit
 

@@ -21,12 +21,14 @@ Everything is JSON-able through `Effect.to_json()` (the `fxc info --json` output
 from __future__ import annotations
 
 
+import re
+from dataclasses import dataclass, field
+
 from . import sas
 from . import states as S
 from . import texture_shaders
 from . import types as T
-from ._dataclasses import dataclass, field
-from ._lazy import IGNORECASE, lazy_compile
+from ._lazy import lazy_compile
 from .check import FunctionSymbol, Program, StateObjectSymbol, Values, VarSymbol
 from .consteval import Const
 from .diagnostics import Diagnostics
@@ -38,7 +40,7 @@ def print_expr(e) -> str:
     return pe(e)
 
 PROFILE = lazy_compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
-                      r"(?:_level_9_[1-3])?$", IGNORECASE)
+                      r"(?:_level_9_[1-3])?$", re.IGNORECASE)
 STAGES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
 _PROFILE_VERSIONS = frozenset("1_1 1_2 1_3 1_4 2_0 2_a 2_b 2_sw 3_0 3_sw 4_0 4_1 5_0 5_1".split())
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import gc
 import os
 
-from ._dataclasses import dataclass
+from dataclasses import dataclass
 from .diagnostics import Diagnostics, FxError
 from .source import Unit
 

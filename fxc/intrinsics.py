@@ -50,7 +50,8 @@ untyped DX9/`Texture` dimension ("") is treated as 2D.
 from __future__ import annotations
 
 
-from ._dataclasses import dataclass, field, named_tuple
+from dataclasses import dataclass, field
+from typing import NamedTuple
 from ._lazy import lazy_compile
 from .types import (
     BOOL, DOUBLE, FLOAT, HALF, INT, KIND_RANK, SCALAR_KINDS, UINT, VOID, Array, ErrorType, Matrix,
@@ -87,8 +88,7 @@ _LITERAL_INT_COST = {INT: 0, FLOAT: 1, UINT: 2, HALF: 2, DOUBLE: 2, BOOL: 3}
 _LITERAL_FLOAT_COST = {FLOAT: 0, HALF: 1, DOUBLE: 1, INT: 3, UINT: 3, BOOL: 3}
 
 
-@named_tuple
-class Cost:
+class Cost(NamedTuple):
     """Cost of one implicit conversion.  Compares as a tuple: the shape rank dominates, then the
     kind rank (so a splat with an exact kind is worse than an int -> float conversion of the
     same shape, as in DXC's ranking).  `truncation` is True exactly when shape == SHAPE_TRUNCATE

@@ -34,7 +34,7 @@ samplers the sampler index.
 from __future__ import annotations
 
 from . import types as T
-from ._dataclasses import dataclass
+from dataclasses import dataclass
 from ._lazy import lazy_compile
 from .check import pack_matrix_at
 

@@ -75,10 +75,11 @@ limits (restored afterwards).
 from __future__ import annotations
 
 import os
+import re
 import sys
 
 from .diagnostics import Diagnostics, Note
-from ._lazy import DOTALL, VERBOSE, compile_regex, lazy_compile
+from ._lazy import lazy_compile
 from .source import (Expansion, Location, Pragma, Segment, SourceFile, SourceMap, Unit, decode_source,
                      inside_folders, real_folder)
 
@@ -102,7 +103,7 @@ _TOKEN = lazy_compile(r"""
         |[-+*/%&|^!~=<>?:;,.(){}\[\]\#])
       |(.)
       |(\Z))
-""", DOTALL | VERBOSE, bind=(globals(), "_TOKEN"))  # (a file without directives or macro uses never lexes)
+""", re.DOTALL | re.VERBOSE, bind=(globals(), "_TOKEN"))  # (a file without directives or macro uses never lexes)
 NL, ID, NUM, STR, CHR, UNTERM, PUNCT, OTHER, EOF = 3, 4, 5, 6, 7, 8, 9, 10, 11
 PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescanning
 # Several macro-body tokens as one piece of text (see _Macro.ops); made only where rescanning
@@ -110,18 +111,18 @@ PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescan
 BLOCK = 1
 
 # Fast path: a line can be copied unlexed if none of these occur outside strings ...
-_SPECIAL = compile_regex(r'[#"\'\\]|/[/*]')
+_SPECIAL = re.compile(r'[#"\'\\]|/[/*]')
 # ... and none of its identifiers is a macro (false positives, like the `f` of `1.0f`, just
 # take the slow path).
-_IDENT = compile_regex(r"[A-Za-z_][A-Za-z0-9_]*")
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # Whitespace and comments that may precede an `#include` file name on the same line.
-_INLINE_WS = lazy_compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", DOTALL, bind=(globals(), "_INLINE_WS"))
+_INLINE_WS = lazy_compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", re.DOTALL, bind=(globals(), "_INLINE_WS"))
 _SPLICE = lazy_compile(r"\\\r?\n", bind=(globals(), "_SPLICE"))
 _PATH_SEP = lazy_compile(r"[\\/]+", bind=(globals(), "_PATH_SEP"))
-_CTRL = compile_regex(r"[\x01-\x08\x0e-\x19\x1b-\x1f\x7f]")  # not \t \n \v \f \r, not DOS ^Z
+_CTRL = re.compile(r"[\x01-\x08\x0e-\x19\x1b-\x1f\x7f]")  # not \t \n \v \f \r, not DOS ^Z
 _LEADING_GUARD = lazy_compile(  # `#ifndef G` / `#if !defined(G)` opening a file
     r"(?:\s|//[^\n]*|/\*.*?\*/)*\#[ \t]*"
-    r"(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))", DOTALL)
+    r"(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))", re.DOTALL)
 
 _WORDISH = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.")
 _GLUE_PAIRS = frozenset("++ -- += -= *= /= %= &= |= ^= << >> <= >= == != && || -> ## // /* */ ::"

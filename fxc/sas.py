@@ -36,7 +36,7 @@ commands produce FX2001 and are returned with their name as written and `ignored
 """
 from __future__ import annotations
 
-from ._dataclasses import dataclass, field
+from dataclasses import dataclass, field
 from .source import Location
 
 __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",

@@ -8,12 +8,9 @@ byte of its output came from.
 """
 from __future__ import annotations
 
-try:  # the C module itself (bisect.py is one more import on the compile path)
-    from _bisect import bisect_right
-except ImportError:  # pragma: no cover - not CPython
-    from bisect import bisect_right
-
-from ._dataclasses import dataclass, field, named_tuple
+from bisect import bisect_right
+from dataclasses import dataclass, field
+from typing import NamedTuple
 
 
 # Encodings tried, in order, for a file that is not UTF-8.  Effect files come from Windows
@@ -119,8 +116,7 @@ class SourceFile:
         return f"SourceFile({self.path!r})"
 
 
-@named_tuple
-class Span:
+class Span(NamedTuple):
     """Half-open range of offsets in a unit's preprocessed text."""
 
     start: int

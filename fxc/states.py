@@ -9,7 +9,7 @@ Names are matched case-insensitively, as D3D's effect compiler does.
 """
 from __future__ import annotations
 
-from ._dataclasses import dataclass
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both 
 from __future__ import annotations
 
 
-from ._dataclasses import dataclass
+from dataclasses import dataclass
 from ._lazy import lazy_compile
 
 BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"

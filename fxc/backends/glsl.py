@@ -27,7 +27,7 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 from __future__ import annotations
 
 import math
-from .._dataclasses import dataclass, field  # the stdlib module costs ~10 ms to import (fxc/_dataclasses.py)
+from dataclasses import dataclass, field
 
 from .. import dce
 from .. import types as T

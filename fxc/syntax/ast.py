@@ -10,12 +10,8 @@ Syntactic types are `TypeRef`s (names as written); the checker resolves them to
 """
 from __future__ import annotations
 
-try:  # the C module: operator.py costs an import on the compile path
-    from _operator import attrgetter
-except ImportError:  # pragma: no cover - not CPython
-    from operator import attrgetter
-
-from .._dataclasses import dataclass, field, fields
+from operator import attrgetter
+from dataclasses import dataclass, field, fields
 from ..source import Span
 
 NO_SPAN = Span(0, 0)

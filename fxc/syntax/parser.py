@@ -56,11 +56,12 @@ from __future__ import annotations
 
 import gc
 import os
+import re
 import sys
-from _thread import RLock
+from threading import RLock
 
 from ..diagnostics import Diagnostics
-from .._lazy import compile_regex, escape as _rx_escape, lazy_compile
+from .._lazy import lazy_compile
 from ..source import SourceFile, SourceMap, Span, Unit
 from ..types import builtin_type
 from . import ast as A
@@ -287,22 +288,22 @@ class _FxLexer:
         self.ci: dict[str, str] = {}
         for name, pattern in regexps.items():
             if name.endswith("_CI"):
-                whole = compile_regex(pattern)
+                whole = re.compile(pattern)
                 for _, word in str_terminals:
                     if whole.fullmatch(word):
                         self.ci[word] = name
         ignore = "|".join(rx(n) for n in ignore)
-        puncts = "|".join(_rx_escape(p) for p in sorted(self.punct, key=len, reverse=True))
+        puncts = "|".join(re.escape(p) for p in sorted(self.punct, key=len, reverse=True))
         # Skip whitespace and comments *atomically*: a backtracking `(?:\s+|...)*` can split a
         # long run of blanks in exponentially many ways when no token follows (end of file).
         if sys.version_info >= (3, 11):
             skip = f"(?:{ignore})*+"
         else:  # the atomic-group idiom: a lookahead cannot be backtracked into
             skip = f"(?=((?:{ignore})*))\\1"
-        self.rx = compile_regex(
+        self.rx = re.compile(
             f"{skip}(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
             f"|(?P<S>{rx('STRING')})|(?P<P>{puncts})|(?P<B>[^ \\t\\f\\r\\n]))")
-        self.asm_rx = compile_regex(rx("ASM_BLOCK"))
+        self.asm_rx = re.compile(rx("ASM_BLOCK"))
         self.names: _Names | None = None
         self.ctx: _Context | None = None
 
