@@ -14,6 +14,7 @@ stdout/stderr; never a Python traceback for bad input.
 """
 from __future__ import annotations
 
+import argparse
 import sys
 
 
@@ -47,92 +48,99 @@ def _normalise_fxc_spellings(argv: list[str]) -> list[str]:
     return out
 
 
-def build_parser() -> argparse.ArgumentParser:
-    import argparse
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every subcommand; with `command`, only that subcommand's options are added
+    (the others still show in `fxc --help`): building all of them is ~9 ms of a short run."""
     ap = argparse.ArgumentParser(prog="fxc", description="HLSL effect (.fx) compiler: check, inspect, compile.")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
     c = sub.add_parser("check", help="preprocess, parse and type-check effect files")
-    c.add_argument("files", nargs="+", metavar="FILE")
-    _common(c)
+    if command in (None, "check"):
+        c.add_argument("files", nargs="+", metavar="FILE")
+        _common(c)
     i = sub.add_parser("info", help="print the effect model (techniques, passes, parameters, scripts)")
-    i.add_argument("file", metavar="FILE")
-    i.add_argument("--json", action="store_true", help="machine-readable JSON")
-    _common(i)
+    if command in (None, "info"):
+        i.add_argument("file", metavar="FILE")
+        i.add_argument("--json", action="store_true", help="machine-readable JSON")
+        _common(i)
     k = sub.add_parser("compile", help="compile every pass to GLSL (DIR/<technique>/<pass>.vert|.frag, manifest.json) "
                                        "or SPIR-V (<pass>.vert.spv|.frag.spv + .spvasm)")
-    k.add_argument("file", metavar="FILE")
-    k.add_argument("-t", "--target", default="glsl330", metavar="TARGET",
-                   help="glsl330 (default), glsl450, essl300, glsl450vk, spirv (OpenGL SPIR-V via glslang, "
-                        "validated with spirv-val) or spirv-vk (Vulkan SPIR-V); fxc profiles like fx_2_0 mean "
-                        "the default")
-    k.add_argument("--technique", default=None, help="only this technique")
-    k.add_argument("-o", "--out", default=None, metavar="DIR",
-                   help="output folder (default: FILE's name + .glsl, or + .spirv / .spirv-vk)")
-    k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
-    k.add_argument("--safe-math", action="store_true",
-                   help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
-                        "frac stays below 1, fmod of a quotient past 2^23 gives 0 (defined results unchanged)")
-    k.add_argument("--no-cache", action="store_true",
-                   help="neither read nor write the compile cache ($FXC_CACHE_DIR, else "
-                        "$XDG_CACHE_HOME/fxc, else ~/.cache/fxc; FXC_NO_CACHE=1 also turns it off)")
-    _common(k)
+    if command in (None, "compile"):
+        k.add_argument("file", metavar="FILE")
+        k.add_argument("-t", "--target", default="glsl330", metavar="TARGET",
+                       help="glsl330 (default), glsl450, essl300, glsl450vk, spirv (OpenGL SPIR-V via glslang, "
+                            "validated with spirv-val) or spirv-vk (Vulkan SPIR-V); fxc profiles like fx_2_0 mean "
+                            "the default")
+        k.add_argument("--technique", default=None, help="only this technique")
+        k.add_argument("-o", "--out", default=None, metavar="DIR",
+                       help="output folder (default: FILE's name + .glsl, or + .spirv / .spirv-vk)")
+        k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
+        k.add_argument("--safe-math", action="store_true",
+                       help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
+                            "frac stays below 1, fmod of a quotient past 2^23 gives 0 (defined results unchanged)")
+        k.add_argument("--no-cache", action="store_true",
+                       help="neither read nor write the compile cache ($FXC_CACHE_DIR, else "
+                            "$XDG_CACHE_HOME/fxc, else ~/.cache/fxc; FXC_NO_CACHE=1 also turns it off)")
+        _common(k)
     r = sub.add_parser("render", help="render a technique on ModernGL (headless EGL) into an image")
-    r.add_argument("file", metavar="FILE")
-    r.add_argument("--technique", default=None, help="technique (default: what STANDARDSGLOBAL selects)")
-    r.add_argument("--size", default="512x512", metavar="WxH", help="output size (default 512x512)")
-    r.add_argument("--mesh", default="sphere", metavar="NAME|PATH.obj",
-                   help="sphere (default), torus, plane, cube, quad, teapot, or an .obj file")
-    r.add_argument("--input", default=None, metavar="IMAGE", help="image drawn at ScriptExternal=color")
-    r.add_argument("--scene", default=None, metavar="OTHER.fx",
-                   help="effect rendered at ScriptExternal=color (on --mesh); OTHER.fx:TECHNIQUE picks one")
-    r.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=V[,V...]",
-                   help="set a parameter (repeatable)")
-    r.add_argument("--texture", dest="textures", action="append", default=[], metavar="NAME=PATH",
-                   help="use an image file for a texture parameter (repeatable)")
-    r.add_argument("--format", default="rgba8", choices=["rgba8", "rgba16f", "rgba32f"],
-                   help="format of the default target (default rgba8)")
-    r.add_argument("--rotate", default=None, metavar="YAW[,PITCH]", help="turn the object (degrees)")
-    r.add_argument("--backend", default="glsl", choices=["glsl", "spirv"],
-                   help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv; needs glslang-tools)")
-    r.add_argument("--time", type=float, default=0.0, help="the Time semantic, seconds (default 0)")
-    r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
-    r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
-    r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
-    r.add_argument("--safe-math", action="store_true",
-                   help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
-                        "frac stays below 1, fmod of a quotient past 2^23 gives 0 (defined results unchanged)")
-    r.add_argument("--strict", action="store_true",
-                   help="a texture that reads the checker placeholder (missing or unreadable file) is an error")
-    r.add_argument("--reference", action="store_true",
-                   help="also run the frame on the float64 reference backend and print, per target, max abs "
-                        "error, RMS error and PSNR of the GL render, and the time of each")
-    _common(r)
+    if command in (None, "render"):
+        r.add_argument("file", metavar="FILE")
+        r.add_argument("--technique", default=None, help="technique (default: what STANDARDSGLOBAL selects)")
+        r.add_argument("--size", default="512x512", metavar="WxH", help="output size (default 512x512)")
+        r.add_argument("--mesh", default="sphere", metavar="NAME|PATH.obj",
+                       help="sphere (default), torus, plane, cube, quad, teapot, or an .obj file")
+        r.add_argument("--input", default=None, metavar="IMAGE", help="image drawn at ScriptExternal=color")
+        r.add_argument("--scene", default=None, metavar="OTHER.fx",
+                       help="effect rendered at ScriptExternal=color (on --mesh); OTHER.fx:TECHNIQUE picks one")
+        r.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=V[,V...]",
+                       help="set a parameter (repeatable)")
+        r.add_argument("--texture", dest="textures", action="append", default=[], metavar="NAME=PATH",
+                       help="use an image file for a texture parameter (repeatable)")
+        r.add_argument("--format", default="rgba8", choices=["rgba8", "rgba16f", "rgba32f"],
+                       help="format of the default target (default rgba8)")
+        r.add_argument("--rotate", default=None, metavar="YAW[,PITCH]", help="turn the object (degrees)")
+        r.add_argument("--backend", default="glsl", choices=["glsl", "spirv"],
+                       help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv; needs glslang-tools)")
+        r.add_argument("--time", type=float, default=0.0, help="the Time semantic, seconds (default 0)")
+        r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
+        r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
+        r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
+        r.add_argument("--safe-math", action="store_true",
+                       help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
+                            "frac stays below 1, fmod of a quotient past 2^23 gives 0 (defined results unchanged)")
+        r.add_argument("--strict", action="store_true",
+                       help="a texture that reads the checker placeholder (missing or unreadable file) is an error")
+        r.add_argument("--reference", action="store_true",
+                       help="also run the frame on the float64 reference backend and print, per target, max abs "
+                            "error, RMS error and PSNR of the GL render, and the time of each")
+        _common(r)
     g = sub.add_parser("gallery", help="render every technique of every shipped effect into a folder "
                                        "(PNGs, contact_sheet.png, index.html)")
-    g.add_argument("-o", "--out", default="gallery", metavar="DIR", help="output folder (default gallery/)")
-    g.add_argument("--size", default="256x256", metavar="WxH", help="image size (default 256x256)")
-    g.add_argument("--only", action="append", default=[], metavar="EFFECT[:TECHNIQUE]",
-                   help="only this effect (file name, .fx optional) or technique (repeatable)")
-    g.add_argument("--frames", type=int, default=3, metavar="N",
-                   help="frames per render; the median frame time is shown (default 3)")
-    g.add_argument("--effects", default=None, metavar="DIR",
-                   help="folder of .fx files (default: the shipped effects/)")
-    g.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
-    _root_option(g)
-    g.add_argument("--strict", action="store_true",
-                   help="a render whose texture reads the checker placeholder fails (else it is labelled)")
+    if command in (None, "gallery"):
+        g.add_argument("-o", "--out", default="gallery", metavar="DIR", help="output folder (default gallery/)")
+        g.add_argument("--size", default="256x256", metavar="WxH", help="image size (default 256x256)")
+        g.add_argument("--only", action="append", default=[], metavar="EFFECT[:TECHNIQUE]",
+                       help="only this effect (file name, .fx optional) or technique (repeatable)")
+        g.add_argument("--frames", type=int, default=3, metavar="N",
+                       help="frames per render; the median frame time is shown (default 3)")
+        g.add_argument("--effects", default=None, metavar="DIR",
+                       help="folder of .fx files (default: the shipped effects/)")
+        g.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
+        _root_option(g)
+        g.add_argument("--strict", action="store_true",
+                       help="a render whose texture reads the checker placeholder fails (else it is labelled)")
     q = sub.add_parser("report", help="numerical error against run time of every shipped technique and quality "
                                       "knob (accuracy.md, accuracy.csv, error_vs_time.png)")
-    q.add_argument("-o", "--out", default="accuracy", metavar="DIR", help="output folder (default accuracy/)")
-    q.add_argument("--sizes", default="256x256,512x512,1920x1080", metavar="WxH[,WxH...]",
-                   help="sizes of the per-technique rows (default 256x256,512x512,1920x1080)")
-    q.add_argument("--knob-size", default="512x512", metavar="WxH", help="size of the knob rows (default 512x512)")
-    q.add_argument("--only", action="append", default=[], metavar="EFFECT[:TECHNIQUE]",
-                   help="only this effect or technique (repeatable)")
-    q.add_argument("--no-knobs", action="store_true", help="only the per-technique rows")
-    q.add_argument("--frames", type=int, default=5, metavar="N", help="timed GL frames per row (default 5)")
-    q.add_argument("--effects", default=None, metavar="DIR", help="folder of .fx files (default: the shipped effects/)")
-    _root_option(q)
+    if command in (None, "report"):
+        q.add_argument("-o", "--out", default="accuracy", metavar="DIR", help="output folder (default accuracy/)")
+        q.add_argument("--sizes", default="256x256,512x512,1920x1080", metavar="WxH[,WxH...]",
+                       help="sizes of the per-technique rows (default 256x256,512x512,1920x1080)")
+        q.add_argument("--knob-size", default="512x512", metavar="WxH", help="size of the knob rows (default 512x512)")
+        q.add_argument("--only", action="append", default=[], metavar="EFFECT[:TECHNIQUE]",
+                       help="only this effect or technique (repeatable)")
+        q.add_argument("--no-knobs", action="store_true", help="only the per-technique rows")
+        q.add_argument("--frames", type=int, default=5, metavar="N", help="timed GL frames per row (default 5)")
+        q.add_argument("--effects", default=None, metavar="DIR", help="folder of .fx files (default: the shipped effects/)")
+        _root_option(q)
     return ap
 
 
@@ -172,22 +180,13 @@ _GLSL_TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")  # = fxc.backends
 _SPIRV_TARGETS = ("spirv", "spirv-vk")
 
 
-def _which(name: str) -> str | None:
-    """shutil.which without importing shutil (the cache-hit path stays small)."""
-    import os
-    for d in os.environ.get("PATH", os.defpath).split(os.pathsep):
-        p = os.path.join(d or ".", name)
-        if os.path.isfile(p) and os.access(p, os.X_OK):
-            return p
-    return None
-
-
 def _tools_fingerprint() -> tuple:
     """What the SPIR-V outputs also depend on: the glslang / spirv-val / spirv-dis found."""
     import os
+    import shutil
     out = []
     for name in ("glslangValidator", "glslang", "spirv-val", "spirv-dis"):
-        p = _which(name)
+        p = shutil.which(name)
         try:
             st = os.stat(p) if p else None
         except OSError:
@@ -431,75 +430,9 @@ def cmd_report(args) -> int:
                        root=args.root)
 
 
-class _Args:
-    """What argparse would give for a plain `fxc compile` command line (`_quick_compile_args`)."""
-
-    def __init__(self, **kw):
-        self.__dict__.update(kw)
-
-
-def _quick_compile_args(argv: list[str]):
-    """`fxc compile` options parsed without argparse (importing and building it is ~15 ms of a
-    ~40 ms cache hit), for the cache lookup only: the spellings below, each meaning exactly
-    what argparse makes of it; anything else (abbreviations, `--`, `-h`, a value that starts
-    with `-`, two files) gives None and the ordinary parser decides."""
-    if not argv or argv[0] != "compile":
-        return None
-    a = _Args(command="compile", file=None, target="glsl330", technique=None, out=None, report=False,
-              no_cache=False, defines=[], include_dirs=[], no_caret=False, safe_math=False, root=None)
-    valued = {"-t": "target", "--target": "target", "--technique": "technique", "-o": "out", "--out": "out",
-              "-D": "defines", "-I": "include_dirs", "--root": "root"}
-    flags = {"--report": "report", "--no-cache": "no_cache", "--no-caret": "no_caret", "--safe-math": "safe_math"}
-    i, n = 1, len(argv)
-    while i < n:
-        x = argv[i]
-        i += 1
-        if x in flags:
-            setattr(a, flags[x], True)
-            continue
-        name = value = None
-        if x in valued:
-            if i >= n:
-                return None
-            name, value = valued[x], argv[i]
-            i += 1
-        elif x.startswith("--") and "=" in x and x.split("=", 1)[0] in valued:
-            k, value = x.split("=", 1)
-            name = valued[k]
-        elif len(x) > 2 and x[:2] in ("-t", "-o", "-D", "-I") and x[2] != "=":
-            name, value = valued[x[:2]], x[2:]
-        elif x.startswith("-") or a.file is not None:
-            return None
-        else:
-            a.file = x
-            continue
-        if not value or value.startswith("-"):
-            return None
-        if name in ("defines", "include_dirs"):
-            getattr(a, name).append(value)
-        else:
-            setattr(a, name, value)
-    return a if a.file is not None else None
-
-
 def main(argv: list[str] | None = None) -> int:
     argv = _normalise_fxc_spellings(list(sys.argv[1:] if argv is None else argv))
-    quick = _quick_compile_args(argv)
-    if quick is not None and not quick.no_cache:
-        try:
-            rc = _compile_from_cache(quick)
-        except (KeyboardInterrupt, BrokenPipeError):
-            rc = None
-        if rc is not None:
-            return rc
-    if quick is not None:  # a plain `fxc compile`: argparse (~10 ms to import and build) would say the same
-        try:
-            return cmd_compile(quick)
-        except KeyboardInterrupt:
-            return 130
-        except BrokenPipeError:
-            return 0
-    ap = build_parser()
+    ap = build_parser(argv[0] if argv and not argv[0].startswith("-") else None)
     args = ap.parse_args(argv)
     if args.command is None:
         ap.print_help()
@@ -513,5 +446,23 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
 
+def run() -> None:
+    """The `fxc` command (the console script and `python -m fxc`): `main()`, then exit with its code.
+
+    A one-shot `fxc compile` makes no garbage cycles worth collecting: it runs with the cyclic
+    GC off (the ~15 collections its imports and compile would trigger cost ~7 ms) and freezes
+    the heap before the exit, so the interpreter's teardown does not traverse it again (~15 ms;
+    refcounts still free everything and atexit handlers, profilers and tracers run as usual).
+    Other commands (render, gallery, report) keep the GC."""
+    import gc
+    compiling = sys.argv[1:2] == ["compile"]
+    if compiling:
+        gc.disable()
+    rc = main()
+    if compiling:
+        gc.freeze()
+    sys.exit(rc)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

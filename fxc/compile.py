@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 
 from .backends.glsl import TARGETS, compile_effect, compile_pass  # noqa: F401 - re-exported
 
@@ -31,15 +32,9 @@ def _manifest_text(manifest: dict) -> str:
     return json.dumps(manifest, indent=2, default=str)
 
 
-_SAFE = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-")
-
-
 def _safe(name: str) -> str:
-    """`re.sub(r"[^A-Za-z0-9_.-]", "_", name or "unnamed") or "unnamed"`."""
-    name = name or "unnamed"
-    if not _SAFE.issuperset(name):
-        name = "".join(c if c in _SAFE else "_" for c in name)
-    return name
+    """`name` as a file name: characters other than letters, digits, `_.-` become `_`."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", name or "unnamed") or "unnamed"
 
 
 def variant_base(effect, tech: str, ps: str, selection: dict) -> str:

@@ -42,23 +42,18 @@ def print_expr(e) -> str:
 PROFILE = lazy_compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
                       r"(?:_level_9_[1-3])?$", re.IGNORECASE)
 STAGES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
-_PROFILE_VERSIONS = frozenset("1_1 1_2 1_3 1_4 2_0 2_a 2_b 2_sw 3_0 3_sw 4_0 4_1 5_0 5_1".split())
 
 
-def _digits_after(s: str, prefix: str) -> bool:
-    """`re.fullmatch(prefix + r"\\d*", s)`."""
-    return s.startswith(prefix) and (len(s) == len(prefix) or s[len(prefix):].isdecimal())
+_POSITION = re.compile(r"(SV_)?POSITION\d*")
+_PIXEL_OUTPUT = re.compile(r"COLOR\d*|SV_TARGET\d*|DEPTH\d*|SV_DEPTH")
 
 
 def _is_position(o: str) -> bool:
-    """`re.fullmatch(r"(SV_)?POSITION\\d*", o)`."""
-    return _digits_after(o[3:] if o.startswith("SV_") else o, "POSITION")
+    return _POSITION.fullmatch(o) is not None
 
 
 def _is_pixel_output(o: str) -> bool:
-    """`re.fullmatch(r"COLOR\\d*|SV_TARGET\\d*|DEPTH\\d*|SV_DEPTH", o)`."""
-    return (o == "SV_DEPTH" or _digits_after(o, "COLOR") or _digits_after(o, "SV_TARGET")
-            or _digits_after(o, "DEPTH"))
+    return _PIXEL_OUTPUT.fullmatch(o) is not None
 
 
 def is_d3d9_profile(profile: str) -> bool:
@@ -68,22 +63,9 @@ def is_d3d9_profile(profile: str) -> bool:
 
 
 def profile_stage(profile: str) -> str | None:
-    """The stage prefix ("vs", "ps", ...) of a compile target PROFILE matches, else None
-    (the same answer as `PROFILE.match(profile).group("stage").lower()`, without compiling it)."""
-    p = profile.lower() if profile.isascii() else None
-    if p is None:  # non-ASCII case folding: leave it to the regex
-        m = PROFILE.match(profile)
-        return m.group("stage").lower() if m else None
-    if p.endswith("\n"):  # `$` also matches before a final newline
-        p = p[:-1]
-    stage, sep, ver = p.partition("_")
-    if not sep or stage not in STAGES:
-        return None
-    if ver in _PROFILE_VERSIONS:
-        return stage
-    if len(ver) > 10 and ver[-10:-1] == "_level_9_" and ver[-1] in "123" and ver[:-10] in _PROFILE_VERSIONS:
-        return stage
-    return None
+    """The stage prefix ("vs", "ps", ...) of a compile target PROFILE matches, else None."""
+    m = PROFILE.match(profile)
+    return m.group("stage").lower() if m else None
 STAGE_STATE = {"vertexshader": "vertex", "pixelshader": "pixel", "geometryshader": "geometry",
                "hullshader": "hull", "domainshader": "domain", "computeshader": "compute"}
 

@@ -616,39 +616,12 @@ _LINE = lazy_compile(r"^\s*(\S+)\s+(\w+)\s*\((.*)\)\s*$")
 _TOKEN = lazy_compile(r"^(?:(out)\s+)?(?:(\w+)<(\w+)>|(\w+))(?:\s+(\w+))?$")
 
 
-def _word(w: str) -> bool:
-    return w.isascii() and w.replace("_", "a").isalnum()
-
-
 def _token_groups(tok: str):
-    """`_TOKEN.match(tok).groups()` for the simple spellings the specs use (plain string
-    tests: compiling the two spec regexes cost ~0.4 ms of every start), else the regex's."""
-    parts = tok.split()
-    out = None
-    if len(parts) >= 2 and parts[0] == "out":
-        out = "out"
-        parts = parts[1:]
-    if 1 <= len(parts) <= 2 and tok.isascii() and (len(parts) == 1 or _word(parts[1])):
-        t = parts[0]
-        pname = parts[1] if len(parts) == 2 else None
-        if _word(t):
-            return out, None, None, t, pname
-        if t.endswith(">") and t.count("<") == 1:
-            op, var = t[:-1].split("<")
-            if _word(op) and _word(var):
-                return out, op, var, None, pname
     m = _TOKEN.match(tok)
     return m.groups() if m else None
 
 
 def _line_groups(line: str):
-    """`_LINE.match(line).groups()`, by plain string tests where the line is simple."""
-    s = line.strip()
-    i = s.find("(")
-    if i > 0 and s.endswith(")") and s.isascii():
-        head = s[:i].split()
-        if len(head) == 2 and _word(head[1]):
-            return head[0], head[1], s[i + 1:-1]
     m = _LINE.match(line)
     return m.groups() if m else None
 

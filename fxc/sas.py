@@ -36,7 +36,9 @@ commands produce FX2001 and are returned with their name as written and `ignored
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
+
 from .source import Location
 
 __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",
@@ -117,70 +119,10 @@ COMMANDS: dict[str, CommandSpec] = {s.name.lower(): s for s in (
     CommandSpec("ScriptSignature", _ALL, "any", ignored=True),
 )}
 
-# The four patterns below are matched by plain string tests (compiling them cost ~0.3 ms of
-# every start); `.match` answers what `re.compile(PATTERN).match` would (tests/test_startup.py).
-_WORD = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_")
-_DIGIT = frozenset("0123456789")
-_WORD_OR_DIGIT = _WORD | _DIGIT
-
-
-class _Groups(tuple):
-    def group(self, i: int):
-        return self[i - 1]
-
-
-class _Matcher:
-    __slots__ = ("pattern", "match")
-
-    def __init__(self, pattern: str, match):
-        self.pattern = pattern
-        self.match = match
-
-
-def _lead(s: str) -> int:
-    """Length of the run of [A-Za-z_] that starts `s`."""
-    i = 0
-    n = len(s)
-    while i < n and s[i] in _WORD:
-        i += 1
-    return i
-
-
-def _match_ident(s: str):
-    return True if s and s[0] in _WORD and _WORD_OR_DIGIT.issuperset(s) else None
-
-
-def _match_int(s: str):
-    return True if s and _DIGIT.issuperset(s) else None
-
-
-def _match_name_digits(s: str):
-    i = _lead(s)
-    if i == 0 or not _DIGIT.issuperset(s[i:]):
-        return None
-    return _Groups((s[:i], s[i:]))
-
-
-def _match_name_bracket(s: str):
-    i = _lead(s)
-    if i == 0:
-        return None
-    j = i
-    n = len(s)
-    while j < n and s[j].isspace():
-        j += 1
-    if j >= n or s[j] != "[" or not s.endswith("]") or j == n - 1:
-        return None
-    inner = s[j + 1:-1]
-    if "]" in inner:
-        return None
-    return _Groups((s[:i], inner))
-
-
-_IDENT = _Matcher(r"[A-Za-z_][A-Za-z0-9_]*\Z", _match_ident)
-_INT = _Matcher(r"[0-9]+\Z", _match_int)
-_NAME_DIGITS = _Matcher(r"([A-Za-z_]+?)([0-9]*)\Z", _match_name_digits)
-_NAME_BRACKET = _Matcher(r"([A-Za-z_]+)\s*\[([^\]]*)\]\Z", _match_name_bracket)
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+_INT = re.compile(r"[0-9]+\Z")
+_NAME_DIGITS = re.compile(r"([A-Za-z_]+?)([0-9]*)\Z")
+_NAME_BRACKET = re.compile(r"([A-Za-z_]+)\s*\[([^\]]*)\]\Z")
 
 
 def _where_text(where: Iterable[str]) -> str:

@@ -228,24 +228,12 @@ ERROR = ErrorType()
 BOOL_T, INT_T, UINT_T, HALF_T, FLOAT_T, DOUBLE_T = (Scalar(k) for k in SCALAR_KINDS)
 
 _NUMERIC_NAME = lazy_compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|min16uint)([1-4])?(?:x([1-4]))?$")
-_NUMERIC_KINDS = frozenset("bool int uint dword half float double min16float min10float min16int min12int "
-                           "min16uint".split())
 
 
 def _numeric_name(name: str):
-    """What `_NUMERIC_NAME.match(name)` captures, (kind name, rows text, cols text), or None;
-    plain string tests (compiling the regex cost ~0.3 ms of every start)."""
-    s = name[:-1] if name.endswith("\n") else name  # `$` also matches before a final newline
-    cols = rows = None
-    if len(s) > 2 and s[-2] == "x" and s[-1] in "1234":
-        cols = s[-1]
-        s = s[:-2]
-    if len(s) > 1 and s[-1] in "1234" and s[:-1] in _NUMERIC_KINDS:
-        rows = s[-1]
-        s = s[:-1]
-    if s in _NUMERIC_KINDS:
-        return s, rows, cols
-    return None
+    """What `_NUMERIC_NAME.match(name)` captures, (kind name, rows text, cols text), or None."""
+    m = _NUMERIC_NAME.match(name)
+    return m.groups() if m else None
 _SAMPLER_NAMES = {"sampler": "", "sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D",
                   "samplerCUBE": "CUBE", "sampler_state": "", "SamplerState": "State",
                   "SamplerComparisonState": "CmpState"}

@@ -87,22 +87,6 @@ def test_output_folder_is_not_part_of_the_key(tmp_path, monkeypatch):
     assert (tmp_path / "elsewhere" / "manifest.json").is_file()
 
 
-def test_quick_argv_parse_agrees_with_argparse():
-    from fxc import cli
-    for argv in (["compile", "a.fx"], ["compile", "-tglsl450", "a.fx", "-DX=1", "-D", "Y", "-Iinc", "-I", "x"],
-                 ["compile", "--target=spirv", "--technique", "T", "--out=o", "--report", "--no-caret", "a.fx"],
-                 ["compile", "a.fx", "-o", "o", "--no-cache"]):
-        quick = cli._quick_compile_args(argv)
-        full = cli.build_parser().parse_args(argv)
-        assert quick is not None, argv
-        for k in ("file", "target", "technique", "out", "report", "no_cache", "defines", "include_dirs",
-                  "no_caret"):
-            assert getattr(quick, k) == getattr(full, k), (argv, k)
-    for argv in (["compile"], ["compile", "-h"], ["compile", "a.fx", "b.fx"], ["compile", "a.fx", "--tech", "T"],
-                 ["compile", "a.fx", "-o"], ["compile", "a.fx", "--", "x"], ["check", "a.fx"]):
-        assert cli._quick_compile_args(argv) is None, argv
-
-
 def test_include_change_invalidates(tmp_path, monkeypatch):
     c = tmp_path / "cache"
     (tmp_path / "inc").mkdir()

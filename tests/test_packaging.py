@@ -20,9 +20,15 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
         assert z.read("fxc/grammar/fx.lark") == (ROOT / "grammar" / "fx.lark").read_bytes()
         assert z.read("fxc/syntax/fx_tables.py") == (ROOT / "fxc" / "syntax" / "fx_tables.py").read_bytes()
         names = set(z.namelist())
-        # the `fxc` command is bin/fxc itself, with the `#!python` line pip rewrites on install
-        assert z.read("fxc-0.1.0.data/scripts/fxc") == (ROOT / "bin" / "fxc").read_bytes()
-        assert not any("entry_points" in n for n in names)  # no pip wrapper (it imports re)
+        # the `fxc` command is a console-script entry point; Lark (which only computes the parser
+        # tables) is a development extra, not a dependency
+        assert z.read("fxc-0.1.0.dist-info/entry_points.txt").decode().split() == \
+            ["[console_scripts]", "fxc", "=", "fxc.cli:run"]
+        requires = [line for line in z.read("fxc-0.1.0.dist-info/METADATA").decode().splitlines()
+                    if line.startswith("Requires-Dist:")]
+        assert [r for r in requires if "lark" in r] == [
+            'Requires-Dist: lark<2,>=1.1; extra == "dev"', 'Requires-Dist: lark<2,>=1.1; extra == "test"'], requires
+        assert not any(n.startswith("fxc-0.1.0.data/scripts/") for n in names)
         # the shipped effects, their include and generated media travel too (fxc gallery's default)
         for f in (ROOT / "effects").rglob("*"):
             if f.is_file() and f.suffix in (".fx", ".fxh", ".png"):

@@ -62,8 +62,7 @@ def test_stale_tables_are_not_used(monkeypatch):
 
 
 def test_parsing_needs_no_lark():
-    """Neither a clean parse nor error recovery imports Lark (or dataclasses, pathlib).  Modules
-    the interpreter had before fxc (an editable install's finder imports pathlib) do not count."""
+    """Neither a clean parse nor error recovery imports Lark (a development extra)."""
     code = ("import sys\n"
             "before = set(sys.modules)\n"
             "from fxc.syntax.parser import parse_text\n"
@@ -71,7 +70,7 @@ def test_parsing_needs_no_lark():
             "assert not d.has_errors\n"
             "tu, d = parse_text('float x = 1\\nfloat y = ; void f() { x = (1; } struct S { @ }')\n"
             "assert d.error_count >= 3, d.render()\n"
-            "bad = [m for m in ('lark', 'dataclasses', 'pathlib') if m in sys.modules and m not in before]\n"
+            "bad = [m for m in ('lark',) if m in sys.modules and m not in before]\n"
             "assert not bad, bad\n")
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=ROOT)

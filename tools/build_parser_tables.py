@@ -5,15 +5,19 @@
     python tools/build_parser_tables.py --check  # exit 1 if it is stale (nothing written)
 
 Run it after changing the grammar (tests/test_parser_tables.py fails while the module is
-stale).  fxc parses with these tables and needs no Lark at run time; with a stale module it
-still works, computing the tables with Lark at start-up (~0.5 s per process).
+stale).  It needs Lark, the `dev` extra (`pip install -e '.[dev]'`; `.[test]` has it too).
+fxc parses with these tables and needs no Lark at run time; with a stale module it still
+works where Lark is installed, computing the tables at start-up (~0.5 s per process).
 """
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from fxc.syntax._lark import build_tables, tables_source  # noqa: E402
+try:
+    from fxc.syntax._lark import build_tables, tables_source
+except ImportError as exc:
+    sys.exit(f"build_parser_tables.py needs Lark: pip install -e '.[dev]' ({exc})")
 from generated import write_or_check  # noqa: E402  (tools/generated.py)
 
 path = Path(__file__).resolve().parents[1] / "fxc" / "syntax" / "fx_tables.py"

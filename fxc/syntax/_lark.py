@@ -1,7 +1,8 @@
 """Everything of the parser that needs Lark: computing the LALR tables, and the reference lexer.
 
-fxc parses without Lark (`fxc.syntax.parser` runs its own LALR driver over `fx_tables.py`).
-Lark is what turns grammar/fx.lark into those tables:
+fxc parses without Lark (`fxc.syntax.parser` runs its own LALR driver over `fx_tables.py`),
+so Lark is a development extra (`pip install -e '.[dev]'`): it is what turns grammar/fx.lark
+into those tables:
 
     python tools/build_parser_tables.py      # rewrites fxc/syntax/fx_tables.py
 

@@ -9,9 +9,10 @@ How it works
 * `grammar/fx.lark` is an LALR(1) grammar.  Lark computes its tables once, at development time
   (`python tools/build_parser_tables.py` writes `fxc/syntax/fx_tables.py`, see
   `fxc.syntax._lark`); at run time this module parses with its own LALR driver over those
-  tables and never imports Lark.  The tables record the grammar text they were made from: if
-  grammar/fx.lark (from the checkout, or the `fxc.grammar` package data of a wheel) differs,
-  they are ignored and Lark computes fresh ones at start-up (slow, but never wrong).  The only
+  tables and never imports Lark (a development extra: `pip install -e '.[dev]'`).  The tables
+  record the grammar text they were made from: if grammar/fx.lark (from the checkout, or the
+  `fxc.grammar` package data of a wheel) differs, they are ignored and Lark computes fresh ones
+  at start-up (slow, but never wrong; without Lark an ImportError says what to run).  The only
   LALR conflict is the dangling `else` (shift).
 * The AST is built *while parsing*: each reduction calls `_Builder`'s method for the rule (its
   name or `-> alias`), which directly returns an AST node (no parse tree is built).  All tokens
@@ -2009,11 +2010,17 @@ def _shipped_tables():
 
 
 def _load_tables():
-    """The tables to parse with: the shipped module if current, else built now with Lark."""
+    """The tables to parse with: the shipped module if current, else built now with Lark (a
+    checkout whose grammar/fx.lark was edited; Lark comes with the `dev` extra)."""
     T = _shipped_tables()
     if T is not None:
         return T
-    from . import _lark
+    try:
+        from . import _lark
+    except ImportError as exc:
+        raise ImportError("fxc/syntax/fx_tables.py does not match grammar/fx.lark: run "
+                          "`python tools/build_parser_tables.py`, which needs Lark "
+                          "(pip install -e '.[dev]')") from exc
     return _lark.tables_namespace(_lark.build_tables(grammar_text()))
 
 
