@@ -7,14 +7,16 @@ Items (numbers follow the performance issue):
   1. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
      the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
      (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).  The
-     command is the installed `fxc` itself (bin/fxc run by this interpreter, which is what its
-     `#!` line names), and each run's CPU time (user + system, from wait4) is recorded beside
+     command is the installed `fxc` itself (the console script beside this interpreter, else
+     `python -m fxc`), and each run's CPU time (user + system, from wait4) is recorded beside
      its wall time: on two shared cores the CPU figure is the steadier one.
   2. In-process compile of every shipped effect (front end + both GLSL targets) and of the whole
      effects/ folder in one process.
   3. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
      <= 11x per 10x of input).
-  4. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
+  4. The cold start-up budget (tools/bench_startup.py): interpreter start, the compile path's
+     imports step by step, and the whole cold `fxc compile`, median of N fresh processes.
+  5. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
 Each figure is a median with its spread (min..max) over N runs.  The fxc subprocesses run with
 bytecode caching allowed (PYTHONDONTWRITEBYTECODE unset), as an installed package would, and
 with a private temporary FXC_CACHE_DIR; everything temporary is removed afterwards.
@@ -35,6 +37,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
+
+import bench_startup  # noqa: E402  (tools/bench_startup.py)
 
 
 def spread(xs, scale=1e3, fmt="{:.1f}"):
@@ -88,7 +92,7 @@ def paired(runs: int) -> dict:
     glslang = shutil.which("glslangValidator")
     tmp = Path(tempfile.mkdtemp(prefix="fxc-bench-"))
     try:
-        ours = [sys.executable, str(ROOT / "bin" / "fxc"), "compile", "effects/phong.fx", "-o", str(tmp / "out")]
+        ours = [*bench_startup.fxc_command(), "compile", "effects/phong.fx", "-o", str(tmp / "out")]
         theirs = [glslang, "-D", "-V", "-S", "frag", "-e", "main", "-o", str(tmp / "ps.spv"),
                   str(ROOT / "tools" / "bench_data" / "phong_ps.hlsl")] if glslang else None
         cold_env, warm_env = _env(tmp / "cache", False), _env(tmp / "cache", True)
@@ -152,7 +156,7 @@ def main(argv=None) -> int:
     ap.add_argument("--runs", type=int, default=15, help="paired process runs (item 1)")
     ap.add_argument("--repeat", type=int, default=5, help="in-process repeats (items 2, 3)")
     ap.add_argument("--quick", action="store_true", help="fewer runs, no 100k-line input")
-    ap.add_argument("--no-runtime", action="store_true", help="skip item 4")
+    ap.add_argument("--no-runtime", action="store_true", help="skip item 5")
     ap.add_argument("--out", default=str(ROOT / "tools" / "bench" / "RESULTS.md"))
     args = ap.parse_args(argv)
     runs, repeat = (5, 2) if args.quick else (args.runs, args.repeat)
@@ -166,8 +170,8 @@ def main(argv=None) -> int:
     t_py = [run_timed([sys.executable, "-c", "pass"]) for _ in range(max(5, runs // 2))]
     r = paired(runs)
     lines += ["## 1. `fxc compile effects/phong.fx` vs `glslangValidator -D -V -S frag`", "",
-              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is `bin/fxc`, the installed "
-              f"command). Bare `python -c pass`: wall {spread([w for w, _ in t_py])} ms, "
+              f"{runs} paired runs (cold fxc, warm fxc, glslang in turn; fxc is the installed "
+              f"`fxc` command). Bare `python -c pass`: wall {spread([w for w, _ in t_py])} ms, "
               f"CPU {spread([c for _, c in t_py])} ms.", "",
               "| | wall ms | wall ratio to glslang | CPU ms (user+sys) | CPU ratio |", "|---|---:|---:|---:|---:|"]
     f2 = "{:.2f}"
@@ -202,7 +206,8 @@ def main(argv=None) -> int:
         prev = med
     lines += ["", "Linear means <= 11x per 10x of input.", ""]
 
-    lines += ["## 4. Runtime (tools/bench_runtime.py)", ""]
+    lines += ["## 4. Cold start-up budget (tools/bench_startup.py)", ""] + bench_startup.table(max(runs, 5)) + [""]
+    lines += ["## 5. Runtime (tools/bench_runtime.py)", ""]
     lines += (["(skipped: --no-runtime)"] if args.no_runtime else ["```", runtime_table(600), "```"]) + [""]
 
     text = "\n".join(lines)
