@@ -75,11 +75,10 @@ class Row:
 
 def plan(effects_dir: str, sizes=SIZES, knob_size=KNOB_SIZE, only=(), knobs: bool = True,
          root=None) -> list[Case]:
-    from .gallery import is_post_process
     from .frontend import run_frontend
     cases: list[Case] = []
     files = sorted(f for f in os.listdir(effects_dir) if f.lower().endswith(".fx"))
-    sel = {}
+    sel: dict = {}
     for spec in only:
         e, _, t = spec.partition(":")
         e = e if e.endswith(".fx") else e + ".fx"
@@ -141,12 +140,13 @@ def plan(effects_dir: str, sizes=SIZES, knob_size=KNOB_SIZE, only=(), knobs: boo
 def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root=None) -> Row:
     """Render one case with `reference=True` on a Runtime of its size and format (kept in
     `rt_cache` across cases)."""
+    import math
+
     from .diagnostics import FxError
     from .frontend import run_frontend
     from .gallery import ROTATION, is_post_process
     from .runtime.runtime import Runtime, test_pattern
     from .runtime.scene import Scene
-    import math
     row = Row(case)
     path = os.path.join(effects_dir, case.effect_file)
     r = run_frontend(path, defines=case.defines, root=root)
@@ -228,8 +228,8 @@ def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> No
                       "|---|---|---|---:|---:|---:|---:|---:|"]
             for r in rs:
                 c = r.case
-                lines.append(f"| {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {_fmt(r.max_abs)} | {_fmt(r.rms)} "
-                             f"| {_fmt(r.ideal_max)} | {_fmt(r.ideal_rms)} | {_fmt(r.gl_ms, '.2f')} |")
+                lines.append(f"| {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {_fmt(r.max_abs)} "
+                             f"| {_fmt(r.rms)} | {_fmt(r.ideal_max)} | {_fmt(r.ideal_rms)} | {_fmt(r.gl_ms, '.2f')} |")
             lines += ["", "`vs ideal`: against the exact unfiltered wave supersampled 4x4 per pixel.", ""]
             continue
         lines += [f"## {g}", "",
@@ -316,7 +316,8 @@ def main(out_dir: str, effects_dir: str | None = None, sizes=SIZES, knob_size=KN
             row = run_case(cache, effects_dir, c, frames, root)
             rows.append(row)
             what = f"error: {row.error[:100]}" if row.error else \
-                f"max {_fmt(row.max_abs)} rms {_fmt(row.rms)} GL {_fmt(row.gl_ms, '.2f')} ms ref {_fmt(row.ref_s, '.2f')} s"
+                (f"max {_fmt(row.max_abs)} rms {_fmt(row.rms)} GL {_fmt(row.gl_ms, '.2f')} ms "
+                 f"ref {_fmt(row.ref_s, '.2f')} s")
             print(f"[{i}/{len(cases)}] {c.group}: {c.effect_file} {c.technique} {c.knob} "
                   f"{c.size[0]}x{c.size[1]} {c.format}: {what}", file=log, flush=True)
         machine = machine_line(next(iter(cache.values())).ctx if cache else None)

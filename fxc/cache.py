@@ -153,7 +153,7 @@ def dependencies(unit) -> list | None:
     return out or None
 
 
-def store(d: str | None, k: str, deps: list, outputs: list, stdout: str, stderr: str) -> bool:
+def store(d: str | None, k: str, deps: list | None, outputs: list, stdout: str | None, stderr: str) -> bool:
     """Write an entry (temp file + os.replace); False, silently, when the folder is unusable."""
     if d is None or deps is None:
         return False

@@ -18,10 +18,12 @@ HLSL rules implemented here (the ones translators get wrong are noted):
 """
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+from typing import Any, cast
+
 from . import consteval as CE
 from . import intrinsics
 from . import types as T
-from dataclasses import dataclass, field
 from ._lazy import lazy_compile
 from .consteval import Const
 from .diagnostics import Diagnostics
@@ -136,12 +138,12 @@ class Program:
 class Scope:
     __slots__ = ("names", "parent")
 
-    def __init__(self, parent: "Scope | None" = None):
+    def __init__(self, parent: Scope | None = None):
         self.names: dict[str, Any] = {}
         self.parent = parent
 
     def lookup(self, name: str):
-        s = self
+        s: Scope | None = self
         while s is not None:
             v = s.names.get(name)
             if v is not None:
@@ -225,7 +227,7 @@ class Values:
 
     def fold_init(self, e: A.Expr, t: T.Type) -> Const | None:
         if isinstance(e, A.InitList):
-            flat = []
+            flat: list = []
             if not self._flatten(e, flat):
                 return None
             if isinstance(t, T.StringType) or t.size != len(flat):
@@ -278,7 +280,8 @@ class Values:
                 return None
             kind = t.kind
             if e.op == "-":
-                return Const(t, tuple(CE.convert_scalar(-v, kind) for v in CE.convert(c, t).values))
+                cc = CE.convert(c, t)
+                return None if cc is None else Const(t, tuple(CE.convert_scalar(-v, kind) for v in cc.values))
             if e.op == "+":
                 return CE.convert(c, t)
             if e.op == "!":
@@ -291,11 +294,14 @@ class Values:
             if a is None or b is None:
                 return None
             if e.op in _COMPARE or e.op in ("&&", "||"):
-                kind = T.wider_kind(a.type.kind, b.type.kind)
+                kind = T.wider_kind(cast(str, a.type.kind), cast(str, b.type.kind))
                 opshape = T.with_kind(t, kind)
             else:
                 kind, opshape = t.kind, t
-            av, bv = CE.convert(a, opshape).values, CE.convert(b, opshape).values
+            ac, bc = CE.convert(a, opshape), CE.convert(b, opshape)
+            if ac is None or bc is None:
+                return None
+            av, bv = ac.values, bc.values
             out = []
             for x, y in zip(av, bv):
                 r = CE.binary(e.op, x, y, kind)
@@ -309,15 +315,17 @@ class Values:
             if c is None or a is None or b is None:
                 return None
             a, b = CE.convert(a, t), CE.convert(b, t)
-            cv = CE.convert(c, T.with_kind(t, T.BOOL)).values if _is_numeric(t) else c.values
-            return Const(t, tuple(x if k else y for k, x, y in zip(cv, a.values, b.values)))
+            cb = CE.convert(c, T.with_kind(t, T.BOOL)) if _is_numeric(t) else c
+            if a is None or b is None or cb is None:
+                return None
+            return Const(t, tuple(x if k else y for k, x, y in zip(cb.values, a.values, b.values)))
         if isinstance(e, A.Cast):
             c = self._fold(e.operand)
             return None if c is None else CE.convert(c, t)
         if isinstance(e, A.Constructor):
-            vals = []
-            for a in e.args:
-                c = self._fold(a)
+            vals: list = []
+            for arg in e.args:
+                c = self._fold(arg)
                 if c is None:
                     return None
                 vals.extend(c.values)
@@ -352,16 +360,21 @@ class Values:
             return Const(t, c.values[i * n:(i + 1) * n])
         if isinstance(e, A.Call) and isinstance(e.target, intrinsics.Resolution):
             fn = CE.COMPONENTWISE.get(e.callee)
-            args = [self._fold(a) for a in e.args]
-            if any(a is None for a in args):
+            folded = [self._fold(a) for a in e.args]
+            args = [a for a in folded if a is not None]
+            if len(args) != len(folded):
                 return None
             if fn is not None and _is_numeric(t):
-                conv = [CE.convert(a, T.with_kind(t, a.type.kind if t.kind in (T.INT, T.UINT) else t.kind)).values
-                        for a in args]
+                convs = [CE.convert(a, T.with_kind(t, cast(str, a.type.kind if t.kind in (T.INT, T.UINT) else t.kind)))
+                         for a in args]
+                conv = [c.values for c in convs if c is not None]
+                if len(conv) != len(convs):
+                    return None
                 return Const(t, tuple(CE.convert_scalar(fn(*xs), t.kind) for xs in zip(*conv)))
             if e.callee == "dot" and len(args) == 2:
                 n = min(len(args[0].values), len(args[1].values))
-                return Const(t, (CE.convert_scalar(sum(x * y for x, y in zip(args[0].values[:n], args[1].values[:n])), t.kind),))
+                dot = sum(x * y for x, y in zip(args[0].values[:n], args[1].values[:n]))
+                return Const(t, (CE.convert_scalar(dot, t.kind),))
             if e.callee == "length" and len(args) == 1:
                 return Const(t, (sum(x * x for x in args[0].values) ** 0.5,))
             return None
@@ -379,7 +392,7 @@ class Checker(Values):
         self.func: FunctionSymbol | None = None
         self.loop_depth = 0
         self.ctor_count = 0  # constructor assignments lowered so far (their temporaries' names)
-        self.ctor_temps: list = []
+        self.ctor_temps: list[A.DeclStmt] = []  # of the function being checked
         self.switch_depth = 0
         self.depth = 0
         self.pragmas = sorted(pragmas, key=lambda p: p.offset)
@@ -599,7 +612,8 @@ class Checker(Values):
             if info is not None and info.values is not None:
                 if S.enum_value(info, v.name) is None:
                     allowed = ", ".join(sorted(info.values))
-                    self.err("FX1004", f"invalid value '{v.name}' for state '{info.name}' (expected one of: {allowed})", v.span)
+                    self.err("FX1004", f"invalid value '{v.name}' for state '{info.name}' (expected one of: {allowed})",
+                             v.span)
                 return
             if info is not None and info.kind == "shader" and _is_null_name(v, self.scope):
                 return
@@ -704,7 +718,9 @@ class Checker(Values):
                 self.compile_expr(item)
                 stage = "vertex" if item.profile.lower().startswith("vs") else \
                     "pixel" if item.profile.lower().startswith("ps") else None
-                if stage is not None and t.elem.stage in ("vertex", "pixel") and stage != t.elem.stage:
+                elem = t.elem
+                assert isinstance(elem, T.ShaderType)  # what var_decl sends here
+                if stage is not None and elem.stage in ("vertex", "pixel") and stage != elem.stage:
                     self.err("X3017", f"cannot initialize a '{t.elem.name()}' element with a "
                                       f"'{item.profile}' shader", item.span)
             elif not (isinstance(item, A.NullShader) or isinstance(item, A.Name) and _is_null_name(item, self.scope)):
@@ -827,7 +843,7 @@ class Checker(Values):
             p.symbol = vs
             self.declare(p.name, vs, p.span)
         self.push()
-        self.ctor_temps: list[A.DeclStmt] = []
+        self.ctor_temps = []
         for st in fd.body.stmts:
             self.stmt(st)
         self.pop()
@@ -965,7 +981,7 @@ class Checker(Values):
         try:
             if self.depth > MAX_DEPTH:
                 self.err("X3000", "expression nested too deeply", e.span)
-                t = T.ERROR
+                t: T.Type = T.ERROR
             else:
                 t = self._expr(e)
         finally:
@@ -1070,11 +1086,13 @@ class Checker(Values):
                 self.warn("X3206", f"implicit truncation of vector type ('{a.name()}' and '{b.name()}')", e.span)
             return T.Matrix(a.kind, r, c)
         v, mtx = (a, b) if isinstance(a, T.Vector) else (b, a)
+        if not (isinstance(v, T.Vector) and isinstance(mtx, T.Matrix)):
+            return None
         if 1 in (mtx.rows, mtx.cols) or v.n == mtx.size:
             n = min(v.n, mtx.size)
             if v.n != mtx.size:
                 self.warn("X3206", f"implicit truncation of vector type ('{a.name()}' and '{b.name()}')", e.span)
-            return T.Vector(v.kind, n)
+            return T.Vector(v.k, n)
         return None
 
     def _e_Binary(self, e: A.Binary):
@@ -1090,7 +1108,7 @@ class Checker(Values):
         if shape is None:
             self.err("X3020", f"type mismatch between '{a.name()}' and '{b.name()}' for '{e.op}'", e.span)
             return T.ERROR
-        kind = T.wider_kind(a.kind, b.kind)
+        kind = T.wider_kind(cast(str, a.kind), cast(str, b.kind))
         if e.op in _COMPARE:
             return T.with_kind(shape, T.BOOL)
         if e.op in ("&&", "||"):
@@ -1134,6 +1152,7 @@ class Checker(Values):
         `(_fxc_ctorN = v, a.xy = _fxc_ctorN.xy, b.xy = _fxc_ctorN.zw)` with the temporary
         declared at the top of the function.  Compound operators apply per part."""
         ctor = e.target
+        assert isinstance(ctor, A.Constructor)  # what the caller checked
         dst = self.resolve_type(ctor.target)
         parts = [self.check_expr(a) for a in ctor.args]
         if isinstance(dst, T.ErrorType) or any(isinstance(t, T.ErrorType) for t in parts):
@@ -1160,7 +1179,7 @@ class Checker(Values):
                          [A.Declarator(tmp, span=sp)], span=sp)
         self.var_decl(decl, "local")
         self.ctor_temps.append(A.DeclStmt(decl, span=sp))
-        items = [A.Assign("=", A.Name(tmp, span=sp), e.value, span=sp)]
+        items: list[A.Expr] = [A.Assign("=", A.Name(tmp, span=sp), e.value, span=sp)]
         k = 0
         for a, t in zip(ctor.args, parts):
             comps = "xyzw"[k:k + t.size]
@@ -1177,7 +1196,8 @@ class Checker(Values):
             if isinstance(base, A.Member):
                 sw = base.swizzle
                 if sw is not None and len(set(sw)) != len(sw):
-                    self.err("X3025", f"l-value specifies a swizzle with repeated components ('.{base.name}')", base.span)
+                    self.err("X3025", f"l-value specifies a swizzle with repeated components ('.{base.name}')",
+                             base.span)
                     return
                 base = base.object
             elif isinstance(base, A.Index):
@@ -1222,14 +1242,14 @@ class Checker(Values):
                 shape = self.binary_shape(shape, c, e) or shape
                 if shape is None:
                     return T.ERROR
-            return T.with_kind(shape, T.wider_kind(a.kind, b.kind))
+            return T.with_kind(shape, T.wider_kind(cast(str, a.kind), cast(str, b.kind)))
         if a == b:
             return a
         self.err("X3020", f"type mismatch between '{a.name()}' and '{b.name()}' in '?:'", e.span)
         return T.ERROR
 
     def _e_Sequence(self, e: A.Sequence):
-        t = T.VOID
+        t: T.Type = T.VOID
         for x in e.items:
             t = self.check_expr(x)
         return t
@@ -1248,6 +1268,7 @@ class Checker(Values):
             # `(int[4])v`, `(float4)arr` (the SDK skinning idiom): the components in order,
             # each converted; the component counts must agree
             arr, other = (dst, src) if isinstance(dst, T.Array) else (src, dst)
+            assert isinstance(arr, T.Array)
             if isinstance(arr.elem, (T.Scalar, T.Vector)) and arr.length \
                     and isinstance(other, (T.Scalar, T.Vector, T.Matrix)) \
                     and other.size == arr.length * arr.elem.size:
@@ -1274,7 +1295,7 @@ class Checker(Values):
             total += at.size
         if isinstance(dst, T.Scalar):
             if len(args) != 1:
-                self.err("X3014", f"incorrect number of arguments to numeric-type constructor", e.span)
+                self.err("X3014", "incorrect number of arguments to numeric-type constructor", e.span)
                 return T.ERROR
             if args[0].size > 1:
                 self.warn("X3206", f"implicit truncation of vector type ('{args[0].name()}' to '{dst.name()}')", e.span)
@@ -1295,10 +1316,12 @@ class Checker(Values):
         it = self.check_expr(e.index)
         if isinstance(t, T.ErrorType):
             return t
-        if not isinstance(it, T.ErrorType) and not (_is_scalarish(it) and it.kind in (T.INT, T.UINT, T.BOOL, T.FLOAT, T.HALF, T.DOUBLE)):
+        if not isinstance(it, T.ErrorType) and not (
+                _is_scalarish(it) and it.kind in (T.INT, T.UINT, T.BOOL, T.FLOAT, T.HALF, T.DOUBLE)):
             self.err("X3018", "array index must be a scalar", e.index.span)
         c = self.fold(e.index)
-        n = t.length if isinstance(t, T.Array) else t.n if isinstance(t, T.Vector) else t.rows if isinstance(t, T.Matrix) else None
+        n = (t.length if isinstance(t, T.Array) else t.n if isinstance(t, T.Vector)
+             else t.rows if isinstance(t, T.Matrix) else None)
         if c is not None and n is not None and isinstance(c.values[0], (int, float)):
             v = c.values[0]
             i = int(v) if v == v and abs(v) != float("inf") else v  # NaN / inf are out of bounds too
@@ -1396,7 +1419,7 @@ class Checker(Values):
     def apply_resolution(self, e, name, r, arg_exprs) -> T.Type:
         if isinstance(r, intrinsics.Resolution):
             e.target = r
-            for i, (a, p) in enumerate(zip(arg_exprs, r.params)):
+            for a, p in zip(arg_exprs, r.params):
                 if p.out:
                     self.lvalue(a, f"out parameter of '{name}'")
             for i in r.truncated:
@@ -1446,7 +1469,8 @@ class Checker(Values):
                 self.lvalue(a, f"out parameter '{p.name}'")
                 ok, _ = self.can_convert(p.type, at)
                 if not ok:
-                    self.err("X3017", f"cannot convert out parameter '{p.name}' from '{p.type.name()}' to '{at.name()}'", a.span)
+                    self.err("X3017", f"cannot convert out parameter '{p.name}' from '{p.type.name()}' "
+                             f"to '{at.name()}'", a.span)
             else:
                 self.coerce(a, at, p.type, f" (argument '{p.name}' of '{e.callee}')")
         return f.ret

@@ -5,7 +5,8 @@ stdout/stderr; never a Python traceback for bad input.
 
     fxc check FILE... [-D NAME[=V]] [-I DIR] [--root DIR]     (--root and -D/-I: every command)
     fxc info FILE [--json] [-D ..] [-I ..]
-    fxc compile FILE [-t glsl330|glsl450|spirv|spirv-vk] [--technique T] [-o DIR] [--report] [--safe-math] [-D ..] [-I ..]
+    fxc compile FILE [-t glsl330|glsl450|essl300|glsl450vk|spirv|spirv-vk] [--technique T] [-o DIR]
+                [--report] [--safe-math] [--no-cache] [-D ..] [-I ..]
     fxc render FILE [--technique T] [--size WxH] [--mesh NAME|PATH.obj] [--input IMAGE]
                [--scene OTHER.fx] [--set NAME=V[,V...]]... [--texture NAME=PATH]...
                [--format rgba8|rgba16f|rgba32f] [-o OUT.png] [--raw OUT.npy] [--frames N] [--reference] [--safe-math]
@@ -139,7 +140,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                        help="only this effect or technique (repeatable)")
         q.add_argument("--no-knobs", action="store_true", help="only the per-technique rows")
         q.add_argument("--frames", type=int, default=5, metavar="N", help="timed GL frames per row (default 5)")
-        q.add_argument("--effects", default=None, metavar="DIR", help="folder of .fx files (default: the shipped effects/)")
+        q.add_argument("--effects", default=None, metavar="DIR",
+                       help="folder of .fx files (default: the shipped effects/)")
         _root_option(q)
     return ap
 
@@ -197,7 +199,7 @@ def _tools_fingerprint() -> tuple:
 
 def _compile_cache_key(args, target: str) -> str:
     from . import cache
-    opts = (target, args.technique, tuple(args.defines), tuple(args.include_dirs), bool(args.report),
+    opts: tuple = (target, args.technique, tuple(args.defines), tuple(args.include_dirs), bool(args.report),
             bool(args.no_caret), _tools_fingerprint() if target in _SPIRV_TARGETS else None)
     if getattr(args, "safe_math", False):  # appended only when on: the default keys stay as they were
         opts += ("safe_math",)
@@ -251,8 +253,15 @@ def cmd_compile(args) -> int:
         from . import cache
         cdir = cache.cache_dir()
         ckey = _compile_cache_key(args, target) if cdir is not None else None
-    from .compile import (DEFAULT_TARGET, SPIRV_TARGETS, TARGETS, compile_effect, format_report,
-                          render_outputs, render_spirv_outputs, write_files)
+    from .compile import (
+        SPIRV_TARGETS,
+        TARGETS,
+        compile_effect,
+        format_report,
+        render_outputs,
+        render_spirv_outputs,
+        write_files,
+    )
     from .frontend import run_frontend
     if target not in TARGETS and target not in SPIRV_TARGETS:
         print(f"fxc compile: unknown target '{args.target}' (use {', '.join((*TARGETS, *SPIRV_TARGETS))})",
@@ -295,6 +304,7 @@ def cmd_compile(args) -> int:
         print(err_text, file=sys.stderr)
     if r.diagnostics.has_errors:
         return 1
+    assert files is not None  # written unless there were errors
     write_files(out, files)
     out_text = format_report({k: getattr(p, "glsl", p) for k, p in progs.items()}) if args.report else None
     if out_text is not None:
@@ -314,6 +324,7 @@ def _parse_size(text: str) -> tuple[int, int] | None:
 
 def cmd_render(args) -> int:
     import os
+
     from .diagnostics import FxError
     size = _parse_size(args.size)
     if size is None:
@@ -343,9 +354,10 @@ def cmd_render(args) -> int:
         return 1
     _emit(r.diagnostics, not args.no_caret)
     try:
+        import math
+
         from .runtime.runtime import Runtime
         from .runtime.scene import Scene
-        import math
         scene = Scene()
         if args.rotate:
             try:

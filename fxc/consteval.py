@@ -9,9 +9,9 @@ The checker drives folding (it knows the symbols); this module only computes.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from . import types as T
-from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
@@ -76,7 +76,6 @@ def convert(c: Const | None, dst: T.Type) -> Const | None:
     checker has already reported such a mismatch."""
     if c is None or any(isinstance(v, str) for v in c.values):
         return c if c is not None and isinstance(dst, T.StringType) else None
-    kind = dst.kind
     vals = c.values
     if isinstance(dst, (T.Scalar, T.Vector, T.Matrix)) and isinstance(c.type, (T.Scalar, T.Vector, T.Matrix)):
         n = dst.size
@@ -86,7 +85,7 @@ def convert(c: Const | None, dst: T.Type) -> Const | None:
             vals = tuple(vals[r * c.type.cols + k] for r in range(dst.rows) for k in range(dst.cols))
         else:
             vals = vals[:n]
-        return Const(dst, tuple(convert_scalar(v, kind) for v in vals))
+        return Const(dst, tuple(convert_scalar(v, dst.k) for v in vals))
     if isinstance(dst, T.StructType) and len(vals) == 1:  # (S)0
         kinds = _flat_kinds(dst)
         return Const(dst, tuple(convert_scalar(vals[0], k) for k in kinds))

@@ -13,9 +13,11 @@ stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnn
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+
 from ._lazy import lazy_compile
-from .source import Location, Span, Unit
+from .source import Location, Unit
 
 # -- the code catalogue (one place; README lists it) ------------------------------------------
 CODES = {
@@ -95,7 +97,8 @@ CODES = {
     "FX4008": "bad SAS Script at run time (loop count, target)",
     "FX4009": "generated GLSL failed to compile or link",
     "FX4010": "bad mesh or image input",
-    "FX4011": "a MikuMikuEffect semantic fxc does not (fully) provide: the parameter keeps its default, a material texture is a placeholder, an offscreen target holds its ClearColor",
+    "FX4011": "a MikuMikuEffect semantic fxc does not (fully) provide: the parameter keeps its default, "
+              "a material texture is a placeholder, an offscreen target holds its ClearColor",
     "FX5000": "reference backend: construct not supported",
     "FX5001": "reference backend: loop iteration cap reached",
     "FX9000": "input is not text",
@@ -174,7 +177,7 @@ def _caret_lines(loc: Location, length: int) -> list[str]:
     return ["    " + head + text + tail, "    " + prefix + "^" + "~" * (width - 1)]
 
 
-_LONG_QUOTED = lazy_compile("'([^'\\n]{%d,})'" % (NAME_WIDTH + 1))
+_LONG_QUOTED = lazy_compile(f"'([^'\\n]{{{NAME_WIDTH + 1},}})'")
 
 
 def _shorten_names(message: str) -> str:
@@ -246,7 +249,7 @@ class Diagnostics:
         loc, _ = self._loc(at)
         return Note(message, loc)
 
-    def extend(self, other: "Diagnostics | Iterable[Diagnostic]") -> None:
+    def extend(self, other: Diagnostics | Iterable[Diagnostic]) -> None:
         for d in (other.items if isinstance(other, Diagnostics) else other):
             self.items.append(d)
 

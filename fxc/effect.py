@@ -20,13 +20,12 @@ Everything is JSON-able through `Effect.to_json()` (the `fxc info --json` output
 """
 from __future__ import annotations
 
-
 import re
 from dataclasses import dataclass, field
+from typing import Any
 
-from . import sas
+from . import sas, texture_shaders
 from . import states as S
-from . import texture_shaders
 from . import types as T
 from ._lazy import lazy_compile
 from .check import FunctionSymbol, Program, StateObjectSymbol, Values, VarSymbol
@@ -39,8 +38,9 @@ def print_expr(e) -> str:
     from .syntax.printer import print_expr as pe
     return pe(e)
 
-PROFILE = lazy_compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
-                      r"(?:_level_9_[1-3])?$", re.IGNORECASE)
+PROFILE = lazy_compile(r"^(?P<stage>vs|ps|gs|hs|ds|cs)_"
+                       r"(?P<ver>1_1|1_2|1_3|1_4|2_0|2_a|2_b|2_sw|3_0|3_sw|4_0|4_1|5_0|5_1)"
+                       r"(?:_level_9_[1-3])?$", re.IGNORECASE)
 STAGES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
 
 
@@ -220,7 +220,7 @@ class PassModel:
     def pixel(self):
         return self.shaders.get("pixel")
 
-    def variant(self, select) -> "PassModel":
+    def variant(self, select) -> PassModel:
         """This pass with the shader-array elements `select` ({stage: element index} or
         ((stage, index), ...)) in place of the defaults; `selection` records the choice."""
         choice = tuple(sorted(dict(select).items()))
@@ -236,7 +236,7 @@ class PassModel:
     def variants(self) -> list[dict]:
         """Every combination of shader-array elements this pass can select ({stage: index}),
         in order (the last stage varies fastest); [{}] for a pass without selectors."""
-        out = [{}]
+        out: list[dict] = [{}]
         for stage in sorted(self.selectors):
             out = [dict(c, **{stage: i}) for c in out for i in range(len(self.selectors[stage].elements))]
         return out
@@ -279,6 +279,8 @@ class Effect:
     # confines them) the same way the preprocessor did includes
     root: str | None = field(default=None, repr=False, compare=False)
     include_dirs: tuple = field(default=(), repr=False, compare=False)
+    # the warnings of the load (`fxc.load`), shown again by the runtime
+    diagnostics: Diagnostics | None = field(default=None, repr=False, compare=False)
 
     def parameter(self, name: str) -> Parameter | None:
         return next((p for p in self.parameters if p.name == name), None)
@@ -303,7 +305,7 @@ def _jsonify(v):
         out = {}
         for k in v.__dataclass_fields__:
             if k in ("program", "unit", "type_obj", "symbol", "expr", "span", "selection", "root",
-                     "include_dirs", "entry", "symbols"):
+                     "include_dirs", "entry", "symbols", "diagnostics"):
                 continue
             if k == "selectors" and not v.selectors:
                 continue  # only passes that select from a shader array say so
@@ -492,8 +494,9 @@ class EffectBuilder:
                     return _json_value(sym.value)
                 return {"param": sym.name}
             return v.name.lower()
-        if isinstance(v, A.Binary) and v.op == "|" and _flags(v) is not None:
-            return "|".join(_flags(v))
+        flags = _flags(v) if isinstance(v, A.Binary) and v.op == "|" else None
+        if flags is not None:
+            return "|".join(flags)
         c = self.p_fold(v)
         if c is not None:
             return _json_value(c)
@@ -540,7 +543,7 @@ class EffectBuilder:
     def unique(self, nodes, default: str, what: str, where: str = ""):
         """(name, node) for each node whose name (or `default` + index) is not taken yet;
         FX1005 for a repeated one, pointing at the first."""
-        seen = {}
+        seen: dict = {}
         for i, n in enumerate(nodes):
             name = n.name or f"{default}{i}"
             if name in seen:
@@ -566,7 +569,9 @@ class EffectBuilder:
     def pass_(self, ps: A.Pass, name: str, tech: A.Technique) -> PassModel:
         anns = self.annotations(ps.annotations)
         script = self.script_annotation(ps.annotations, "pass")
-        states, shaders, selectors = [], {}, {}
+        states: list = []
+        shaders: dict = {}
+        selectors: dict = {}
         for st in ps.states:
             if isinstance(st, A.StateCall):
                 self.state_call(st, states, shaders, selectors)
@@ -723,7 +728,8 @@ class EffectBuilder:
                 # not a constant: a uniform/static global or an expression over them, which the
                 # backend evaluates in the shader (FX Composer passes e.g. texel offsets this way)
                 if isinstance(a, A.Name) and isinstance(a.symbol, VarSymbol):
-                    out.append(BoundArg(p.name, p.type.name(), {("param" if a.symbol.is_uniform else "static"): a.symbol.name}))
+                    kind = "param" if a.symbol.is_uniform else "static"
+                    out.append(BoundArg(p.name, p.type.name(), {kind: a.symbol.name}))
                 else:
                     pre = _preshader(a)  # evaluated in the shader (it reads only uniforms)
                     value = {"expression": pre["expression"], "globals": pre["params"]}
@@ -811,7 +817,7 @@ class EffectBuilder:
             for p in t.passes:
                 where = f"{t.name}/{p.name}"
                 names = set(_script_refs(p.script))
-                for st, sel in p.selectors.items():  # the index of a shader array
+                for sel in p.selectors.values():  # the index of a shader array
                     names |= _value_refs(sel.index)
                 for shaders, reach in reaches[(t.name, p.name)]:
                     for globs in reach.globals.values():
@@ -971,7 +977,7 @@ _REF_COMMANDS = {"rendercolortarget", "renderdepthstenciltarget", "clearsetcolor
 
 
 def _script_refs(cmds) -> list[str]:
-    out = []
+    out: list[str] = []
     for c in cmds:
         if c.name.lower() in _REF_COMMANDS and c.value and not c.ignored:
             out.extend(x for x in c.choices if x and not x.isdigit())

@@ -11,18 +11,24 @@ from __future__ import annotations
 
 import gc
 import os
-
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
 from .diagnostics import Diagnostics, FxError
 from .source import Unit
+
+if TYPE_CHECKING:
+    from .check import Program
+    from .effect import Effect
+    from .syntax.ast import TranslationUnit
 
 
 @dataclass
 class FrontEndResult:
     unit: Unit | None
-    ast: object | None
-    program: object | None
-    effect: object | None
+    ast: TranslationUnit | None
+    program: Program | None
+    effect: Effect | None
     diagnostics: Diagnostics
 
     @property

@@ -402,7 +402,7 @@ class Gallery:
                "<style>",
                "body{font-family:sans-serif;background:#1e1e1e;color:#ddd;margin:1em}",
                ".grid{display:flex;flex-wrap:wrap;gap:12px}",
-               "figure{margin:0;background:#2a2a2a;padding:6px;width:%dpx}" % max(w, 160),
+               f"figure{{margin:0;background:#2a2a2a;padding:6px;width:{max(w, 160)}px}}",
                "figure img{display:block;image-rendering:pixelated}",
                "figcaption{font-size:12px;line-height:1.4}",
                ".failed{background:#4a1f1f}",
@@ -413,7 +413,8 @@ class Gallery:
                "</style>", "</head>", "<body>",
                "<h1>fxc gallery</h1>",
                f"<p>{len(ok)} of {len(self.jobs)} renders, {w}x{h} RGBA8, median frame time over "
-               f"{self.frames} frame(s) after one warm-up frame. Object effects are turned by yaw {fmt_value(ROTATION[0])}&deg;, "
+               f"{self.frames} frame(s) after one warm-up frame. Object effects are turned by "
+               f"yaw {fmt_value(ROTATION[0])}&deg;, "
                f"pitch {fmt_value(ROTATION[1])}&deg;; post-process effects run over "
                f"{e(self.input_desc or 'a rendered scene')}. "
                f'<a href="contact_sheet.png">Contact sheet</a>.</p>']
@@ -433,10 +434,10 @@ class Gallery:
                          for k, v in j.placeholders.items())
             out += ['<figure class="placeholder">' if j.placeholders else "<figure>",
                     f'<img src="{e(j.file, quote=True)}" width="{w}" height="{h}" alt="{e(j.label, quote=True)}">',
-                    f"<figcaption><b>{e(j.effect_file)}</b> &middot; {e(j.technique)}<br>"
+                    f"<figcaption><b>{e(j.effect_file)}</b> &middot; {e(j.technique or '')}<br>"
                     f"mesh: {e(j.mesh or '-')}{' (input scene)' if j.post else ''}<br>"
                     f"parameters: {params}<br>"
-                    f"{j.time * 1000:.2f} ms (median of {j.frames}){ph}</figcaption>",
+                    f"{(j.time or 0.0) * 1000:.2f} ms (median of {j.frames}){ph}</figcaption>",
                     "</figure>"]
         out += ["</div>", "</body>", "</html>", ""]
         return "\n".join(out)

@@ -49,13 +49,32 @@ untyped DX9/`Texture` dimension ("") is treated as 2D.
 """
 from __future__ import annotations
 
-
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import NamedTuple, cast
+
 from ._lazy import lazy_compile
 from .types import (
-    BOOL, DOUBLE, FLOAT, HALF, INT, KIND_RANK, SCALAR_KINDS, UINT, VOID, Array, ErrorType, Matrix,
-    SamplerType, Scalar, TextureType, Type, Vector, builtin_type, is_float_kind, is_int_kind,
+    BOOL,
+    DOUBLE,
+    FLOAT,
+    HALF,
+    INT,
+    KIND_RANK,
+    SCALAR_KINDS,
+    UINT,
+    VOID,
+    Array,
+    ErrorType,
+    Matrix,
+    SamplerType,
+    Scalar,
+    TextureType,
+    Type,
+    Vector,
+    builtin_type,
+    is_float_kind,
+    is_int_kind,
     with_kind,
 )
 
@@ -122,8 +141,8 @@ def _is_line(t: Type) -> bool:
 
 def _shape_cost(src: Type, dst: Type) -> int | None:
     ns, nd = src.size, dst.size
-    if type(src) is type(dst) and (not isinstance(src, Vector) or src.n == dst.n) and \
-            (not isinstance(src, Matrix) or (src.rows, src.cols) == (dst.rows, dst.cols)):
+    if type(src) is type(dst) and (not isinstance(src, Vector) or (isinstance(dst, Vector) and src.n == dst.n)) and \
+            (not isinstance(src, Matrix) or (isinstance(dst, Matrix) and (src.rows, src.cols) == (dst.rows, dst.cols))):
         return SHAPE_EXACT
     if ns == 1:
         return SHAPE_EQUIVALENT if nd == 1 else SHAPE_SPLAT
@@ -166,7 +185,7 @@ def conversion_cost(src: Type, dst: Type, *, literal: bool = False) -> Cost | No
         shape = _shape_cost(src, dst)
         if shape is None:
             return None
-        return Cost(shape, _kind_cost(src.kind, dst.kind, literal), shape == SHAPE_TRUNCATE)
+        return Cost(shape, _kind_cost(cast(str, src.kind), cast(str, dst.kind), literal), shape == SHAPE_TRUNCATE)
     if isinstance(src, SamplerType) and isinstance(dst, SamplerType):
         pair = {src.dim, dst.dim}
         if "" in pair:
@@ -361,6 +380,7 @@ class _PSpec:
         if self.op == "scalar":
             return Scalar(kind)
         if self.op == "transpose":
+            assert isinstance(proto, Matrix)
             return Matrix(kind, proto.cols, proto.rows)
         return with_kind(proto, self.op)
 
@@ -471,7 +491,7 @@ class _Overload:
         # also vote for its kind
         bound = [(a, lit, p.op is None) for p, a, lit in zip(self.params, args, lits)
                  if p.var and not p.out and p.op != "scalar" and a.is_numeric]
-        kind = _deduce_kind(fam, [(a.kind, lit) for a, lit, votes in bound if votes])
+        kind = _deduce_kind(fam, [(cast(str, a.kind), lit) for a, lit, votes in bound if votes])
         cands = []
         for proto in _shape_candidates(fam, [a for a, _, _ in bound]):
             sig = self._concrete(kind, proto)
@@ -758,6 +778,7 @@ def _make_methods(dim: str, elem: Type | None) -> dict[str, tuple[_Overload, ...
             table["Sample"].append(_Overload("Sample", R, (S, loc, *off, _fx(Scalar(FLOAT), "clamp"))))
         add("SampleBias", R, S, loc, _fx(Scalar(FLOAT), "bias"))
         add("SampleLevel", R, S, loc, _fx(Scalar(FLOAT), "lod"))
+        assert grad.fixed is not None
         add("SampleGrad", R, S, loc, _fx(grad.fixed, "ddx"), _fx(grad.fixed, "ddy"))
         if dim != "3D":
             add("SampleCmp", F1, C, loc, _fx(Scalar(FLOAT), "compare"))
@@ -813,7 +834,7 @@ def _resolve(name: str, overloads: Sequence[_Overload], args: Sequence[Type],
 
 
 def resolve_intrinsic(name: str, arg_types: Sequence[Type],
-                      literals: Sequence[bool] | None = None) -> "Resolution | NoMatch | Ambiguous | None":
+                      literals: Sequence[bool] | None = None) -> Resolution | NoMatch | Ambiguous | None:
     """Resolve a call of intrinsic `name`.  None if `name` is no intrinsic.  `literals[i]`: the
     i-th argument is a literal constant (steers kinds less; see the module docstring)."""
     key = (name, tuple(arg_types), tuple(literals) if literals else None)
@@ -831,7 +852,7 @@ _MISSING = object()
 
 
 def resolve_method(tex: TextureType, method: str, arg_types: Sequence[Type],
-                   literals: Sequence[bool] | None = None) -> "Resolution | NoMatch | Ambiguous | None":
+                   literals: Sequence[bool] | None = None) -> Resolution | NoMatch | Ambiguous | None:
     """Resolve `tex.method(args)` for a texture object.  None if the texture has no such method."""
     ovs = _methods(tex.dim, tex.elem).get(method)
     if ovs is None:

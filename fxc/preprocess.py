@@ -78,10 +78,20 @@ import os
 import re
 import sys
 
-from .diagnostics import Diagnostics, Note
 from ._lazy import lazy_compile
-from .source import (Expansion, Location, Pragma, Segment, SourceFile, SourceMap, Unit, decode_source,
-                     inside_folders, real_folder)
+from .diagnostics import Diagnostics, Note
+from .source import (
+    Expansion,
+    Location,
+    Pragma,
+    Segment,
+    SourceFile,
+    SourceMap,
+    Unit,
+    decode_source,
+    inside_folders,
+    real_folder,
+)
 
 __all__ = ["preprocess"]
 
@@ -587,7 +597,7 @@ class _Preprocessor:
         self.listdirs: dict[str, list[str]] = {}
         self.arg_depth = 0
         self.pragmas: list[Pragma] = []
-        self.ctx: _Ctx | None = None
+        self.ctx: _Ctx = None  # type: ignore[assignment]  # the unit being read, set by _process
         # output: chunks joined once at the end; the map's continuity state
         self.chunks: list[str] = []
         self.n = 0
@@ -1065,7 +1075,7 @@ class _Preprocessor:
                 self._copy_run(f, a, b, t.ws, 0)
                 continue
             sep = None
-            if self.xf is o.file and self.xo <= o.off:
+            if self.xf is not None and self.xf is o.file and self.xo <= o.off:
                 # first token after copied text: keep the user's spacing before the macro name
                 gap = o.file.text[self.xo:o.off]
                 if gap and not gap.strip(" \t"):
@@ -1417,7 +1427,7 @@ class _Preprocessor:
     # -- directives ------------------------------------------------------------------------
     def _rest(self, lx: _Lexer) -> list[Tok]:
         """The tokens up to the end of the directive line (the newline is consumed)."""
-        out = []
+        out: list[Tok] = []
         nxt = lx.next
         while True:
             t = nxt()
@@ -1758,9 +1768,9 @@ class _Preprocessor:
                          for _, s, loc in self.stack[i:] if loc is not None]
                 self._err("X1505", "include cycle: " + " -> ".join(chain), at, notes)
                 return
-        sf = self._load(found, fname, key, at)
-        if sf is not None:
-            self._process(sf, key, at)
+        loaded = self._load(found, fname, key, at)
+        if loaded is not None:
+            self._process(loaded, key, at)
 
     def _load(self, full: str, fname: str, key: str, at: Location) -> SourceFile | None:
         if key in self.cache:

@@ -37,6 +37,7 @@ commands produce FX2001 and are returned with their name as written and `ignored
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass, field
 
 from .source import Location
@@ -135,7 +136,7 @@ class _Parser:
         self.where = where
         self.diag = diagnostics
         self.locate = locate
-        self.problem = None  # of the command being parsed
+        self.problem: str | None = None  # of the command being parsed
 
     def at(self, offset: int):
         return self.locate(offset)
@@ -330,7 +331,7 @@ class _Parser:
             c = commands[k]
             self.problem = None
             self.error("FX2002", message, c.span, len(c.name))
-            commands[k] = _with_problem(c, c.problem or self.problem)
+            commands[k] = _with_problem(c, c.problem or self.problem or message)
 
         open_loops: list[int] = []
         for k, c in enumerate(commands):
@@ -366,10 +367,10 @@ def parse_script(text: str, where: str, diagnostics,
 
 
 def check_references(commands: Iterable[ScriptCommand], diagnostics, *,
-                     parameters: set[str] = frozenset(), textures: set[str] = frozenset(),
-                     render_targets: set[str] = frozenset(),
-                     depth_targets: set[str] = frozenset(), passes: list[str] = (),
-                     techniques: list[str] = (), all_choices: bool = False) -> None:
+                     parameters: Collection[str] = frozenset(), textures: Collection[str] = frozenset(),
+                     render_targets: Collection[str] = frozenset(),
+                     depth_targets: Collection[str] = frozenset(), passes: Sequence[str] = (),
+                     techniques: Sequence[str] = (), all_choices: bool = False) -> None:
     """Warn FX2003 for commands naming something the effect lacks.  Names are HLSL
     identifiers and match case-sensitively.  `textures` is every texture (used to say "is a
     texture but not a render target"); `render_targets` the RENDERCOLORTARGET ones,

@@ -12,7 +12,6 @@ from bisect import bisect_right
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-
 # Encodings tried, in order, for a file that is not UTF-8.  Effect files come from Windows
 # editors: Shift-JIS (cp932: MikuMikuEffect suites, Japanese comments and UI strings) or the
 # Western ANSI code page (cp1252); latin-1 takes whatever is left (it decodes every byte).
@@ -31,7 +30,8 @@ def decode_source(data: bytes) -> tuple[str | None, str]:
     string literals (annotation values such as UIName) keep the characters their author saw;
     code is ASCII in every one of these.  Line and column numbers count characters of the
     decoded text, as for UTF-8 files."""
-    text = enc = None
+    text: str | None = None
+    enc = ""
     if data[:2] in (b"\xff\xfe", b"\xfe\xff"):
         try:
             text, enc = data.decode("utf-16"), "utf-16"
@@ -48,6 +48,7 @@ def decode_source(data: bytes) -> tuple[str | None, str]:
                 break
             except UnicodeDecodeError:
                 continue
+    assert text is not None  # latin-1, the last encoding tried, decodes any bytes
     return (text[1:] if text.startswith("\ufeff") else text), enc
 
 
@@ -122,7 +123,7 @@ class Span(NamedTuple):
     start: int
     end: int
 
-    def cover(self, other: "Span") -> "Span":
+    def cover(self, other: Span) -> Span:
         return Span(min(self.start, other.start), max(self.end, other.end))
 
 
@@ -131,7 +132,7 @@ class Expansion:
     """One macro expansion a token went through: the macro's name and where it is defined."""
 
     macro: str
-    defined_at: "Location | None"
+    defined_at: Location | None
 
 
 @dataclass(frozen=True)
@@ -198,7 +199,7 @@ class SourceMap:
         return Location(seg.file, off, seg.line_delta, seg.path_override, seg.expansions)
 
     @classmethod
-    def identity(cls, file: SourceFile) -> "SourceMap":
+    def identity(cls, file: SourceFile) -> SourceMap:
         m = cls()
         m.add(Segment(0, file, 0))
         return m

@@ -9,8 +9,8 @@ matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both 
 """
 from __future__ import annotations
 
-
 from dataclasses import dataclass
+
 from ._lazy import lazy_compile
 
 BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"
@@ -227,7 +227,8 @@ STRING = StringType()
 ERROR = ErrorType()
 BOOL_T, INT_T, UINT_T, HALF_T, FLOAT_T, DOUBLE_T = (Scalar(k) for k in SCALAR_KINDS)
 
-_NUMERIC_NAME = lazy_compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|min16uint)([1-4])?(?:x([1-4]))?$")
+_NUMERIC_NAME = lazy_compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int"
+                             r"|min16uint)([1-4])?(?:x([1-4]))?$")
 
 
 def _numeric_name(name: str):

@@ -3,8 +3,6 @@
 into an RGBA32F target.  Under CI=true a missing GL context fails, never skips."""
 from __future__ import annotations
 
-import os
-
 import numpy as np
 import pytest
 

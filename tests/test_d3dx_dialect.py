@@ -16,11 +16,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from test_reference_eval import ps as ref_ps
 
-import fxc
 from fxc.frontend import run_frontend
 from glharness import close, gl, render  # noqa: F401 - gl is a fixture
-from test_reference_eval import ps as ref_ps
 
 VS = "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
 PS = "float4 PS() : COLOR { return float4(1, 0, 0, 1); }\n"

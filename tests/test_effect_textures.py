@@ -362,7 +362,7 @@ def test_assets_regenerate_pixel_identical(assets):
 def test_asset_contents():
     px = {n: _pixels(os.path.join(MEDIA, n)) for n in
           ("checker.png", "brick.png", "height.png", "normal.png", "terrain.png", "road.png", "mask.png")}
-    for name, (mode, a) in px.items():
+    for name, (_mode, a) in px.items():
         assert a.shape[:2] == (256, 256), name
     assert px["height.png"][0] == "L"
     assert px["terrain.png"][0] == "RGB" and px["brick.png"][0] == "RGB"   # alpha 1 when sampled

@@ -56,8 +56,9 @@ def tone_of(d, n, shadow):
     return np.ones_like(d) if n == 1 else shadow + (1 - shadow) * k / (n - 1)
 
 
-def quad_reference(eff, n, wv3=np.eye(3)):
+def quad_reference(eff, n, wv3=None):
     """(expected rgb, mask of pixels away from every boundary) for the quad."""
+    wv3 = np.eye(3) if wv3 is None else wv3
     p = defaults(eff)
     q = quad_inputs(W, H)
     pos = np.stack([q["x"], q["y"], np.zeros_like(q["x"])], -1)

@@ -47,6 +47,5 @@ def test_cli_reports_without_traceback(path, in_root):
     rel = path.relative_to(ROOT).as_posix()
     p = subprocess.run([sys.executable, "-m", "fxc", "check", rel], capture_output=True, text=True, cwd=ROOT)
     assert "Traceback" not in p.stderr + p.stdout
-    has_error = any(c.startswith(("X", "FX")) for c in expected_codes(path))
     assert p.returncode in (0, 1)
     assert rel.split("/")[-1] in p.stderr

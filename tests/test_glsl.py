@@ -60,7 +60,7 @@ def test_glslang_accepts(path, defines, name, target, tmp_path):
 @pytest.mark.parametrize("target", TARGETS)
 @pytest.mark.parametrize("path,defines,name", _variants())
 def test_links_on_gl(path, defines, name, target, gl):
-    for (tech, ps), pp in _compiled(path, defines, target).items():
+    for pp in _compiled(path, defines, target).values():
         prog = gl.program(vertex_shader=pp.vertex, fragment_shader=pp.fragment)
         prog.release()
 

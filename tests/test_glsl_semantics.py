@@ -501,9 +501,8 @@ def test_sm4_texture_methods(gl, target):
         # before GLSL 4.30 (and in ES 3.00) the level count is a uniform the runtime sets
         raw_uniforms={} if target == "glsl450" else {"_fxc_levels_Tex": np.int32(3).tobytes()})
     # level 0: the grid texel (i, j) colour; levels 1, 2: constant colours
-    for j in range(4):
-        for i in range(4):
-            close(out[0, i], [i, 0, i, 1], **EXACT)
+    for i in range(4):
+        close(out[0, i], [i, 0, i, 1], **EXACT)
     for i in range(4):
         close(out[1, i], [2, 2, 22, 1] if i % 3 == 0 else MIP_COLOURS[i % 3], **EXACT)
     close(out[2, 0], [0, 1, 10, 1], **EXACT)

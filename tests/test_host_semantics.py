@@ -10,8 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import gl_runtime
-from fxc.runtime.scene import (HOST_SEMANTICS, Scene, host_semantic, host_semantics_markdown,
-                               unbound_host_semantic)
+from fxc.runtime.scene import HOST_SEMANTICS, Scene, host_semantic, host_semantics_markdown, unbound_host_semantic
 
 SIZE = (16, 8)
 

@@ -9,9 +9,16 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from fxc.runtime import images
-from fxc.runtime.images import (ImageError, checker, contact_sheet, load_image,
-                                resolve_resource, save_image, save_png, to_rgba8)
+from fxc.runtime.images import (
+    ImageError,
+    checker,
+    contact_sheet,
+    load_image,
+    resolve_resource,
+    save_image,
+    save_png,
+    to_rgba8,
+)
 
 F255 = np.float32(255)
 F65535 = np.float32(65535)

@@ -8,12 +8,36 @@ if str(Path(__file__).resolve().parents[1]) not in sys.path:  # run without an i
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fxc.intrinsics import (  # noqa: E402
-    SHAPE_EQUIVALENT, SHAPE_EXACT, SHAPE_RESHAPE, SHAPE_SPLAT, SHAPE_TRUNCATE, Ambiguous, Cost,
-    NoMatch, Resolution, better, conversion_cost, intrinsic_names, intrinsic_signatures,
-    is_intrinsic, is_narrowing, method_names, resolve_intrinsic, resolve_method,
+    SHAPE_EQUIVALENT,
+    SHAPE_EXACT,
+    SHAPE_RESHAPE,
+    SHAPE_SPLAT,
+    SHAPE_TRUNCATE,
+    Ambiguous,
+    Cost,
+    NoMatch,
+    Resolution,
+    better,
+    conversion_cost,
+    intrinsic_names,
+    intrinsic_signatures,
+    is_intrinsic,
+    is_narrowing,
+    method_names,
+    resolve_intrinsic,
+    resolve_method,
 )
 from fxc.types import (  # noqa: E402
-    ERROR, FLOAT, FLOAT_T, INT, SamplerType, StructType, Field, TextureType, Vector, builtin_type,
+    ERROR,
+    FLOAT,
+    FLOAT_T,
+    INT,
+    Field,
+    SamplerType,
+    StructType,
+    TextureType,
+    Vector,
+    builtin_type,
 )
 
 

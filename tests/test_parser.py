@@ -191,7 +191,7 @@ def test_adjacent_strings_keep_their_parts():
     s = var(src).init
     assert s.value == "ab;c\n"
     assert [p[0] for p in s.parts] == ["ab;", "c\n", ""]
-    for text, sp in s.parts:
+    for _text, sp in s.parts:
         assert src[sp.start] == '"' and src[sp.end - 1] == '"'
     assert [src[sp.start:sp.end] for _, sp in s.parts] == ['"ab;"', '"c\\n"', '""']
     assert src[s.span.start:s.span.end] == '"ab;" "c\\n" ""'
@@ -828,7 +828,7 @@ float4 c() : COLOR { float z = 3 return z; }
 float4 d() : COLOR { return 1; }
 """
     errs = errors(src)
-    assert [(m, l) for m, l, _ in errs] == [
+    assert [(m, line) for m, line, _ in errs] == [
         ("syntax error: expected expression", 2),
         ("syntax error: expected ')'", 3),
         ("syntax error: expected ';' after declaration", 4)]

@@ -82,7 +82,7 @@ def test_plain_text_passes_through_unchanged_with_identity_map():
     u, d = pp(src)
     assert u.text == src
     assert not d.items
-    for i, c in enumerate(src):
+    for i in range(len(src)):
         loc = u.source_map.resolve(i)
         assert loc.file is u.main_file and loc.offset == i
     assert u.files == [u.main_file]

@@ -108,8 +108,9 @@ def _starglow_expected(inp, t, thr=0.55, scale=3.0, spread=3, rate=2.0, floor=0.
 def test_starglow_matches_numpy(rt, t):
     """preshader_starglow.fx: star_scale() (a user function reading its own global) and
     fadeout(gTimer, rate, floor) reach the shaders as D3DX's preshaders would compute them."""
-    import fxc
     from test_library import library_input
+
+    import fxc
     eff = fxc.load(str(LIB / "preshader_starglow.fx"))
     inp = library_input((32, 32))
     scene = fxc.Scene()
@@ -337,7 +338,7 @@ def test_compile_writes_every_element(tmp_path):
     assert not (out / "ByParam" / "P.frag").exists() and (out / "ByConstant" / "P.frag").exists()
     glslang = require_tool("glslangValidator")
     for v in entry["variants"]:
-        for f, stage in ((v["vertex"], "vert"), (v["fragment"], "frag")):
+        for f in (v["vertex"], v["fragment"]):
             r = subprocess.run([glslang, str(out / f)], capture_output=True, text=True)
             assert r.returncode == 0, r.stdout
     # deterministic
@@ -459,8 +460,9 @@ def test_spirv_runtime_selects_the_element(tmp_path):
 def test_tonemap_operator_follows_the_parameter(rt, op):
     """tonemap_select.fx: `PixelShader = (gToneOps[gOperator]);` draws the operator gOperator
     names (numpy transcriptions of the four; the scene target is A16B16G16R16F)."""
-    import fxc
     from test_library import library_input
+
+    import fxc
     eff = fxc.load(str(LIB / "tonemap_select.fx"))
     inp = library_input((32, 32))
     f = rt.render(eff, "Select", params={"gOperator": op, "gExposure": 2.5}, input=inp)

@@ -10,13 +10,11 @@ rounding of the texels and weights); implicit lods at non-power-of-two scales di
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 import pytest
 
 from conftest import gl_runtime
-
 from fxc.backends import reference_intrinsics as RI
 from fxc.backends.reference_intrinsics import INTRINSICS, METHODS, SampledTexture, build_mips, ddx, ddy
 from fxc.intrinsics import intrinsic_names, method_names, resolve_intrinsic, resolve_method

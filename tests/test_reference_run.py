@@ -19,9 +19,8 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import gl_runtime
-
 import fxc
+from conftest import gl_runtime
 from fxc.runtime import reference_run as RR
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -13,9 +13,8 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import gl_runtime
-
 import fxc
+from conftest import gl_runtime
 from fxc.diagnostics import FxError
 from fxc.runtime import scene as S
 
@@ -490,7 +489,7 @@ def test_driver_errors_map_back_to_the_fx_line(monkeypatch):
         d = ei.value.diagnostics[0]
         assert d.code == "FX4009" and "'Phong/p0' of phong.fx" in d.message and "no_such_fn" in d.message
         src = open(os.path.join(ROOT, "effects", "phong.fx")).read().splitlines()
-        want = next(i for i, l in enumerate(src, 1) if "float diff = saturate(dot(N, L));" in l)
+        want = next(i for i, line in enumerate(src, 1) if "float diff = saturate(dot(N, L));" in line)
         assert d.loc is not None and d.loc.line_col[0] == want, d.render()
         assert any("fragment_shader line" in n.message and "no_such_fn" not in n.message for n in d.notes)
     finally:

@@ -179,7 +179,8 @@ def fac(name, s, d, bf):
             "blendfactor": bf, "invblendfactor": 1 - bf}[name.lower()]
 
 
-def blend(s, d, sb, db, op="add", bf=np.ones(4)):
+def blend(s, d, sb, db, op="add", bf=None):
+    bf = np.ones(4) if bf is None else bf
     fs, fd = fac(sb, s, d, bf), fac(db, s, d, bf)
     return {"add": s * fs + d * fd, "subtract": s * fs - d * fd, "revsubtract": d * fd - s * fs,
             "min": np.minimum(s, d), "max": np.maximum(s, d)}[op.lower()]

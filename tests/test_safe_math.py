@@ -105,7 +105,7 @@ def test_safe_glsl_compiles_with_glslang(tmp_path):
     tool = require_tool("glslangValidator")
     n = 0
     for name in SHIPPED:
-        for target, ext in (("glsl450", ""), ("essl300", "")):
+        for target in ("glsl450", "essl300"):
             for (tech, ps), pp in compile_effect(load(name), target, safe_math=True).items():
                 for stage, src in (("vert", pp.vertex), ("frag", pp.fragment)):
                     if "_fxc_safe_" not in src and "_fxc_fmod(" not in src:

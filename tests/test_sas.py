@@ -1,6 +1,8 @@
 """fxc.sas: SAS Script strings into commands, and their reference checks."""
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
 from fxc.diagnostics import Diagnostics
@@ -197,7 +199,7 @@ def test_frozen_and_equal():
     a = parse("Pass=a;")[0][0]
     b = ScriptCommand("Pass", None, "a", None)
     assert a == b
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         a.value = "b"  # type: ignore[misc]
 
 

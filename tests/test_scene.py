@@ -9,8 +9,16 @@ import pytest
 
 from fxc.frontend import load_effect
 from fxc.runtime import scene as S
-from fxc.runtime.scene import (Bindings, Camera, Light, Scene, bind_parameter, is_scene_bound,
-                               look_at_lh, perspective_fov_lh)
+from fxc.runtime.scene import (
+    Bindings,
+    Camera,
+    Light,
+    Scene,
+    bind_parameter,
+    is_scene_bound,
+    look_at_lh,
+    perspective_fov_lh,
+)
 
 
 # ----------------------------------------------------------------------------- helpers

@@ -20,10 +20,10 @@ import os
 
 import numpy as np
 import pytest
+from test_effect_post import K3, K5, conv1
 
 from effects_util import EFFECTS, sample
 from stiff_util import assert_outcome, is_llvmpipe, runtime
-from test_effect_post import K3, K5, conv1
 
 RGBA8_TOL = 0.5 / 255 + 1e-6
 F32_TOL = 1e-5

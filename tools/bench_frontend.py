@@ -66,13 +66,13 @@ def generate(lines: int) -> str:
 
 
 def time_stages(text: str, path: str, repeat: int) -> dict:
+    import gc
+
     from fxc.check import check
     from fxc.diagnostics import Diagnostics
     from fxc.effect import build_effect
     from fxc.preprocess import preprocess
     from fxc.syntax.parser import parse
-
-    import gc
     best = {}
     for _ in range(repeat):
         gc.collect()
@@ -118,8 +118,8 @@ def main() -> int:
     for n in (int(s) for s in args.sizes.split(",") if s):
         cases.append((f"generated {n // 1000}k lines", generate(n), f"<generated-{n}>"))
 
-    print(f"| input | lines | preprocess ms | parse ms | check ms | effect ms | total ms | lines/s |")
-    print(f"|---|---:|---:|---:|---:|---:|---:|---:|")
+    print("| input | lines | preprocess ms | parse ms | check ms | effect ms | total ms | lines/s |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for name, text, path in cases:
         r = time_stages(text, path, args.repeat)
         n = text.count("\n")

@@ -125,10 +125,10 @@ def bench(tmp: str, sizes: list[int]) -> None:
         path = os.path.join(tmp, f"gen{lines}.fx")
         u, d = run_ours(path, text)
         assert not d.has_errors, d.render()
-        ours = best_of(lambda: run_ours(path, text))
+        ours = best_of(lambda path=path, text=text: run_ours(path, text))
         rows.append(("fxc.preprocess", nlines, ours, len(u.source_map.segments)))
         if pcpp is not None:
-            theirs = best_of(lambda: run_pcpp(path, text), k=1 if lines > 20000 else 3)
+            theirs = best_of(lambda path=path, text=text: run_pcpp(path, text), k=1 if lines > 20000 else 3)
             rows.append(("pcpp", nlines, theirs, None))
     print(f"{'preprocessor':<16}{'lines':>9}{'wall s':>9}{'cpu s':>9}{'lines/s (cpu)':>15}"
           f"{'map segments':>14}")

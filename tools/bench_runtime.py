@@ -363,6 +363,7 @@ def main(argv=None) -> int:
     ap.add_argument("--shipped-frames", type=int, default=5)
     args = ap.parse_args(argv)
     import platform
+
     import fxc
     rt = fxc.Runtime(size=(64, 64))
     renderer = rt.ctx.info.get("GL_RENDERER", "?")

@@ -60,15 +60,16 @@ def main(argv=None) -> int:
         compile_effect_spirv(r.effect, "opengl", diagnostics=d, check=check)  # warm-up, and a sanity check
         if d.has_errors:
             print(f"{p.name}: {d.render(caret=False)}", file=sys.stderr)
-        glsl = median_ms(lambda: compile_effect(r.effect, "glsl450"), args.runs)
-        gl = median_ms(lambda: compile_effect_spirv(r.effect, "opengl", check=check), args.runs)
-        vk = median_ms(lambda: compile_effect_spirv(r.effect, "vulkan", check=check), args.runs)
+        glsl = median_ms(lambda r=r: compile_effect(r.effect, "glsl450"), args.runs)
+        gl = median_ms(lambda r=r: compile_effect_spirv(r.effect, "opengl", check=check), args.runs)
+        vk = median_ms(lambda r=r: compile_effect_spirv(r.effect, "vulkan", check=check), args.runs)
         rows.append((p.name, npass, glsl, gl, vk))
 
     one = median_ms(lambda: compile_glsl("#version 450 core\nvoid main() {}\n", "vertex"), args.runs)
     print(f"median of {args.runs} runs, in-process back end only (front end excluded); "
           f"{os.cpu_count()} CPUs; spirv-val {'on' if check else 'off'}")
-    head = f"{'effect':<18} {'passes':>6} {'GLSL ms':>9} {'SPV-GL ms':>10} {'x GLSL':>7} {'SPV-VK ms':>10} {'x GLSL':>7}"
+    head = (f"{'effect':<18} {'passes':>6} {'GLSL ms':>9} {'SPV-GL ms':>10} {'x GLSL':>7} {'SPV-VK ms':>10} "
+            f"{'x GLSL':>7}")
     print(head)
     print("-" * len(head))
     for name, n, glsl, gl, vk in rows:

@@ -135,7 +135,8 @@ class Gen:
         if c == 0:
             return f"-({e()})"
         if c == 1:
-            return f"{r.choice(['saturate', 'abs', 'frac', 'sin', 'cos', 'exp2', 'floor', 'ceil', 'ddx', 'ddy'])}({e()})"
+            fn = r.choice(["saturate", "abs", "frac", "sin", "cos", "exp2", "floor", "ceil", "ddx", "ddy"])
+            return f"{fn}({e()})"
         if c in (2, 3):
             return f"({e()} {r.choice('+-*')} {e()})"
         if c == 4:
@@ -220,7 +221,8 @@ class Gen:
                 i = self.name("i")
                 inner = dict((k, list(v)) for k, v in scope.items())
                 inner.setdefault("int", []).append(i)
-                out.append(f"{indent}{r.choice(['', '[unroll] ', '[loop] '])}for (int {i} = 0; {i} < {r.randrange(1, 5)}; {i}++) {{")
+                attr = r.choice(["", "[unroll] ", "[loop] "])
+                out.append(f"{indent}{attr}for (int {i} = 0; {i} < {r.randrange(1, 5)}; {i}++) {{")
                 self.stmts(inner, depth + 1, ret_t, out, indent + "    ")
                 out.append(f"{indent}}}")
             elif c == 5 and depth > 0 and ret_t is not None and r.random() < 0.3:
@@ -456,7 +458,8 @@ def mutate(text: str, r: random.Random) -> str | bytes:
         i = r.choice(sig)
         toks[i] = r.choice(["9" * r.choice([30, 400, 5000]), "0x" + "f" * 5000, "1" + "0" * 400 + ".0",
                             "1e" + "9" * 30, "0." + "0" * 5000 + "1", "1.0e-99999", "0" * 5000,
-                            "4294967296", "2147483648u", "-2147483649", "1.#INF", "0b101", "07777777777777777777777777"])
+                            "4294967296", "2147483648u", "-2147483649", "1.#INF", "0b101",
+                            "07777777777777777777777777"])
         return "".join(toks)
     if c == 10:  # deep nesting inside a function body or an expression position
         pos = [i for i in sig if toks[i] in ("return", "=", "{", "(", ",")]
@@ -535,7 +538,7 @@ class Corpus:
     files: list[tuple[str, str, str]]  # (group, name, text): group names the scratch folder
 
     @staticmethod
-    def load() -> "Corpus":
+    def load() -> Corpus:
         out = []
         for p in sorted((ROOT / "effects").glob("*.fx")):
             out.append(("effects", p.name, p.read_text(encoding="utf-8", errors="replace")))
@@ -707,7 +710,7 @@ def check_input(data, path: str, include_dirs, stage: str, render: bool) -> dict
             res["failure"] = (f"exception:glsl:{type(e).__name__}@{_fxc_frame(e.__traceback__)}",
                               traceback.format_exc())
             return res
-        f = _diag_failure(d.items, "glsl", lambda: compile_effect(r.effect, target))
+        f = _diag_failure(d.items, "glsl", lambda target=target: compile_effect(r.effect, target))
         if f:
             res["failure"] = f
             return res
@@ -876,7 +879,6 @@ def run(count: int | None = 1000, seed: int = 0, stage: str = "all", jobs: int =
     summ = Summary()
     t0 = time.perf_counter()
     slots = [_Slot(ctx, scratch) for _ in range(max(1, jobs))]
-    pending: dict[int, tuple] = {}
     nxt = 0
     last_progress = t0
 
@@ -1084,7 +1086,7 @@ def main(argv=None) -> int:
             not a.no_shrink, progress)
     print(s.text(a.seed, a.stage, a.jobs))
     if s.examples and not a.out:
-        for kind, (i, group, data, detail) in sorted(s.examples.items()):
+        for kind, (i, group, _data, detail) in sorted(s.examples.items()):
             print(f"\n--- {kind} (input {i}, group {group}) ---\n{str(detail)[-1500:]}")
     return 1 if s.failed else 0
 

@@ -294,7 +294,8 @@ def compile_effect_spirv(effect, flavour: str = "opengl", technique: str | None 
                     glsl.append((p, pp))
     results = _run_jobs([job for _, pp in glsl for job in ((pp.vertex, "vertex", flavour, check),
                                                            (pp.fragment, "pixel", flavour, check))])
-    out, variants = {}, {}
+    out: dict = {}
+    variants: dict = {}
     for i, (p, pp) in enumerate(glsl):
         sp = _finish(effect, pp, flavour, {"vertex": results[2 * i], "pixel": results[2 * i + 1]}, d)
         if sp is None:

@@ -369,7 +369,7 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
     pos = offset
     levels = []
     if kind == "cube":
-        faces = [[] for _ in range(6)]
+        faces: list[list] = [[] for _ in range(6)]
         for f in range(6):
             for i in range(stored):
                 w, h, _ = dims(i)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+from typing import TYPE_CHECKING, Any
 
 # enums (OpenGL 4.5 core)
 DEPTH_BUFFER_BIT, STENCIL_BUFFER_BIT, COLOR_BUFFER_BIT = 0x0100, 0x0400, 0x4000
@@ -20,7 +21,8 @@ STENCIL_TEST = 0x0B90
 FRONT, BACK, FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 POINT, LINE, FILL = 0x1B00, 0x1B01, 0x1B02
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(0x0200, 0x0208)
-KEEP, ZERO, REPLACE, INCR, DECR, INVERT, INCR_WRAP, DECR_WRAP = 0x1E00, 0, 0x1E01, 0x1E02, 0x1E03, 0x150A, 0x8507, 0x8508
+KEEP, ZERO, REPLACE, INCR, DECR = 0x1E00, 0, 0x1E01, 0x1E02, 0x1E03
+INVERT, INCR_WRAP, DECR_WRAP = 0x150A, 0x8507, 0x8508
 LOWER_LEFT, ZERO_TO_ONE = 0x8CA1, 0x935F
 TEXTURE_2D, TEXTURE_CUBE_MAP, TEXTURE_3D = 0x0DE1, 0x8513, 0x806F
 TEXTURE_WRAP_S, TEXTURE_WRAP_T, TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
@@ -30,7 +32,8 @@ TEXTURE_MIN_LOD, TEXTURE_MAX_LOD = 0x813A, 0x813B
 TEXTURE_COMPARE_MODE, TEXTURE_COMPARE_FUNC, COMPARE_REF_TO_TEXTURE = 0x884C, 0x884D, 0x884E
 REPEAT, CLAMP_TO_EDGE, CLAMP_TO_BORDER, MIRRORED_REPEAT, MIRROR_CLAMP_TO_EDGE = 0x2901, 0x812F, 0x812D, 0x8370, 0x8743
 NEAREST, LINEAR = 0x2600, 0x2601
-NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR = 0x2700, 0x2701, 0x2702, 0x2703
+NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST = 0x2700, 0x2701
+NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR = 0x2702, 0x2703
 FRAMEBUFFER, DRAW_FRAMEBUFFER, READ_FRAMEBUFFER = 0x8D40, 0x8CA9, 0x8CA8
 FRAMEBUFFER_BINDING = 0x8CA6
 COLOR_ATTACHMENT0, DEPTH_ATTACHMENT, DEPTH_STENCIL_ATTACHMENT = 0x8CE0, 0x8D00, 0x821A
@@ -134,13 +137,16 @@ def resolve(obj, sigs: dict) -> list[str]:
 class GL:
     """Raw entry points, resolved once per process (they dispatch to the current context)."""
 
-    _shared: "GL | None" = None
+    _shared: GL | None = None
 
     def __init__(self):
         self.missing = resolve(self, _SIGS)
 
+    if TYPE_CHECKING:
+        def __getattr__(self, name: str) -> Any: ...  # the gl* entry points `resolve` sets
+
     @classmethod
-    def get(cls) -> "GL":
+    def get(cls) -> GL:
         if cls._shared is None:
             cls._shared = GL()
         return cls._shared
@@ -165,8 +171,8 @@ class GL:
             arr = (ctypes.c_float * 1)(float(depth))
             self.glClearBufferfv(0x1801, 0, arr)  # GL_DEPTH
         elif stencil is not None:
-            arr = (ctypes.c_int * 1)(int(stencil))
-            self.glClearBufferiv(0x1802, 0, arr)  # GL_STENCIL
+            iarr = (ctypes.c_int * 1)(int(stencil))
+            self.glClearBufferiv(0x1802, 0, iarr)  # GL_STENCIL
 
     def sampler_f4(self, sampler: int, pname: int, rgba) -> None:
         arr = (ctypes.c_float * 4)(*[float(x) for x in rgba])

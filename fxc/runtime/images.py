@@ -596,7 +596,8 @@ def save_image(path, img: np.ndarray) -> None:
     """Write an image by the path's extension: ``.png`` 8-bit RGBA (`save_png`); ``.npy`` the
     float32 (h, w, 4) array itself (numpy.save, row 0 top); ``.jpg``/``.jpeg`` 8-bit RGB (alpha
     dropped, quality 95), ``.tga``/``.tif``/``.webp`` 8-bit RGBA, ``.bmp``/``.gif``/``.ppm``
-    8-bit RGB (Pillow's 32-bit BMPs carry no alpha that readers honour), through Pillow.  Unknown extensions and failed writes raise `ImageError`."""
+    8-bit RGB (Pillow's 32-bit BMPs carry no alpha that readers honour), through Pillow.  Unknown
+    extensions and failed writes raise `ImageError`."""
     spath = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
     ext = os.path.splitext(spath)[1].lower()
     if ext == ".png":

@@ -69,6 +69,7 @@ import inspect
 import math
 import os
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -455,14 +456,14 @@ def _teapot(subdivisions=8):
                   np.concatenate(parts["du"]), np.concatenate(parts["dv"]), triangles)
 
 
-_BUILDERS = {"sphere": _sphere, "torus": _torus, "plane": _plane, "quad": _quad,
+_BUILDERS: dict[str, Callable[..., Mesh]] = {"sphere": _sphere, "torus": _torus, "plane": _plane, "quad": _quad,
              "cube": _cube, "teapot": _teapot}
 BUILTIN = tuple(_BUILDERS)
 
 
 def builtin(name: str, **options) -> Mesh:
     """The built-in mesh `name` (case-insensitive) built with `options` (see the module doc)."""
-    key = name.strip().lower() if isinstance(name, str) else None
+    key = name.strip().lower() if isinstance(name, str) else ""
     builder = _BUILDERS.get(key)
     if builder is None:
         raise MeshError(f"unknown built-in mesh {name!r} (the built-ins are {', '.join(BUILTIN)})")

@@ -93,7 +93,7 @@ class RenderState:
     ccw_stencil_pass: str = "keep"
     ignored: set = field(default_factory=set)  # names of states set but not executed
 
-    def copy(self) -> "RenderState":
+    def copy(self) -> RenderState:
         return replace(self, ignored=set(self.ignored))
 
     @property
@@ -388,7 +388,7 @@ def enable_flags(rs: RenderState) -> int:
     return flags
 
 
-def apply_gl(ctx, gl: "G.GL", rs: RenderState, color_count: int) -> None:
+def apply_gl(ctx, gl: G.GL, rs: RenderState, color_count: int) -> None:
     """Make GL match `rs` for the next draw into a framebuffer with `color_count` colour
     targets (call after the framebuffer's `use()`, which resets ModernGL's masks)."""
     ctx.enable_only(enable_flags(rs))
@@ -436,7 +436,7 @@ def apply_gl(ctx, gl: "G.GL", rs: RenderState, color_count: int) -> None:
         gl.glStencilMask(0xFF)
 
 
-def unmask_for_clear(gl: "G.GL", color_count: int) -> None:
+def unmask_for_clear(gl: G.GL, color_count: int) -> None:
     """D3D's Clear ignores the write masks; GL's glClearBuffer honours them."""
     for i in range(max(1, color_count)):
         gl.glColorMaski(i, 1, 1, 1, 1)

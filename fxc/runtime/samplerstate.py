@@ -167,7 +167,7 @@ def describe(states, d3d10: bool = False) -> SamplerDesc:
     return SamplerDesc(mn, mg, mp, tuple(addr), border, aniso, bias, min_lod, max_lod, cmp)
 
 
-def configure(gl: "G.GL", sampler_glo: int, desc: SamplerDesc, has_mips: bool, max_aniso: float = 16.0) -> None:
+def configure(gl: G.GL, sampler_glo: int, desc: SamplerDesc, has_mips: bool, max_aniso: float = 16.0) -> None:
     lin_min = desc.min_filter in ("linear", "anisotropic")
     lin_mag = desc.mag_filter in ("linear", "anisotropic")
     if has_mips and desc.uses_mips:

@@ -86,8 +86,8 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from typing import Callable
 
 import numpy as np
 
@@ -275,7 +275,7 @@ class Camera:
     near: float = DEFAULT_NEAR
     far: float = DEFAULT_FAR
 
-    def sanitized(self, warn: Warn | None = None) -> "Camera":
+    def sanitized(self, warn: Warn | None = None) -> Camera:
         """A copy with every non-finite / out-of-range field replaced by its default."""
         near, far = _clip_range(self.near, self.far, warn)
         return Camera(_finite_vec3(self.eye, DEFAULT_EYE, warn, "camera eye"),
@@ -327,7 +327,7 @@ class Light:
                 d = _normalize(self.direction)
                 self.direction = d if np.any(d) else self.direction
 
-    def sanitized(self, warn: Warn | None = None) -> "Light":
+    def sanitized(self, warn: Warn | None = None) -> Light:
         what = f"light {self.name!r}"
         pos = _finite_vec3(self.position, DEFAULT_LIGHT_POSITION, warn, what + " position")
         dflt = _normalize(-pos) if np.any(pos) else np.array([0.0, 0.0, 1.0])
@@ -383,13 +383,13 @@ class Scene:
                 return of_kind[n]
         return self.lights[n] if n < len(self.lights) else None
 
-    def rotate(self, yaw: float, pitch: float = 0.0, roll: float = 0.0) -> "Scene":
+    def rotate(self, yaw: float, pitch: float = 0.0, roll: float = 0.0) -> Scene:
         """Turn the object about the world origin: world = world @ Ry(yaw) @ Rx(pitch) @ Rz(roll)."""
         self.world = np.asarray(self.world, dtype=np.float64) @ rotation_y(yaw) @ rotation_x(pitch) \
             @ rotation_z(roll)
         return self
 
-    def advance(self, dt: float) -> "Scene":
+    def advance(self, dt: float) -> Scene:
         """Next frame: time += dt, elapsed_time = dt."""
         self.time += dt
         self.elapsed_time = dt
@@ -758,6 +758,7 @@ class Bindings:
             if found is None:
                 raise KeyError(f"no light {light!r} in the scene")
             light = found
+        assert spec.matrix is not None  # a matrix semantic's spec says which
         base, op = spec.matrix
         b = base.lower()
         label = base if light is None else f"{base} of {light.name}"
@@ -834,6 +835,7 @@ def bind_parameter(param, bindings: Bindings) -> np.ndarray | None:
             bindings.warn("FX4007", f"parameter {param.name}: no light {obj!r} in the scene; "
                                     "it keeps its value", ("object", param.name))
             return None
+        assert shape is not None  # _fits checked it
         r, c = shape
         return np.array(bindings.matrix(spec.name, light)[:r, :c], dtype=np.float64)
     if kind == "time":
@@ -867,6 +869,7 @@ def bind_parameter(param, bindings: Bindings) -> np.ndarray | None:
     if kind == "position":
         return _with_w(bindings.to_space(light.position, 1.0, _space(param, bindings)), shape, 1.0)
     if kind == "direction":
+        assert light.direction is not None  # Light.__post_init__ sets it
         return _with_w(bindings.to_space(light.direction, 0.0, _space(param, bindings)), shape, 0.0)
     if kind == "color":
         return _with_w(light.color, shape, 1.0)

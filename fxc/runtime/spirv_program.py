@@ -48,7 +48,8 @@ _SIGS = {
     "glEnableVertexAttribArray": (None, [_c.c_uint]),
     "glVertexAttribPointer": (None, [_c.c_uint, _c.c_int, _c.c_uint, _c.c_ubyte, _c.c_int, _P]),
     "glDrawElements": (None, [_c.c_uint, _c.c_int, _c.c_uint, _P]),
-    **{f"glProgramUniform{n}{k}v": (None, [_c.c_uint, _c.c_int, _c.c_int, _P]) for n in "1234" for k in ("f", "i", "ui")},
+    **{f"glProgramUniform{n}{k}v": (None, [_c.c_uint, _c.c_int, _c.c_int, _P])
+       for n in "1234" for k in ("f", "i", "ui")},
     **{f"glProgramUniformMatrix{m}fv": (None, [_c.c_uint, _c.c_int, _c.c_int, _c.c_ubyte, _P])
        for m in ("2", "3", "4", "2x3", "2x4", "3x2", "3x4", "4x2", "4x3")},
 }
@@ -64,7 +65,7 @@ class _Raw:
         self.specialize = self.glSpecializeShader or self.glSpecializeShaderARB
 
     @classmethod
-    def get(cls) -> "_Raw":
+    def get(cls) -> _Raw:
         if cls._shared is None:
             cls._shared = _Raw()
         return cls._shared

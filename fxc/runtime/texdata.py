@@ -65,7 +65,7 @@ class TextureData:
         """How many levels a full chain of this size has."""
         return full_chain_length(*self.size)
 
-    def check(self) -> "TextureData":
+    def check(self) -> TextureData:
         """Raise ValueError unless the record follows the module's rules; returns self."""
         if self.kind not in KINDS:
             raise ValueError(f"texture kind must be one of {KINDS}, not {self.kind!r}")

@@ -22,6 +22,7 @@ from __future__ import annotations
 import functools
 import inspect
 import types
+from typing import Any
 
 import lark
 from lark import Lark
@@ -76,7 +77,8 @@ def extract(lk: Lark, builder, grammar: str, canonical: bool = True) -> dict:
     lalr = lk.parser.parser.parser
     table = lalr.parse_table
     callbacks = lalr.callbacks
-    rules, index = [], {}
+    rules: list = []
+    index: dict = {}
     for r, cb in callbacks.items():
         if not isinstance(r, lark.grammar.Rule):
             continue
@@ -204,7 +206,7 @@ class LarkLexerParser(P._Parser):
     def __init__(self):
         grammar = P.grammar_text()
         probe = P._Builder()
-        self.postlex = _PostLex()
+        self.postlex: Any = _PostLex()
         self.lark = Lark(grammar, lexer="contextual", postlex=self.postlex, transformer=probe, **_OPTIONS)
         data = extract(self.lark, probe, grammar, canonical=False)
         super().__init__(tables_namespace(data), lexer=False)

@@ -10,8 +10,10 @@ Syntactic types are `TypeRef`s (names as written); the checker resolves them to
 """
 from __future__ import annotations
 
-from operator import attrgetter
 from dataclasses import dataclass, field, fields
+from operator import attrgetter
+from typing import Any, TypeAlias
+
 from ..source import Span
 
 NO_SPAN = Span(0, 0)
@@ -41,7 +43,7 @@ class TypeRef(Node):
 class Register(Node):
     """`: register(c0)`, `: register(ps, s0)`, `: register(c0[2])` (text kept as written)."""
 
-    profile: Optional[str]
+    profile: str | None
     slot: str
 
 
@@ -50,7 +52,7 @@ class Attribute(Node):
     """`[unroll]`, `[unroll(4)]`, `[loop]`, `[branch]`, `[maxvertexcount(3)]`."""
 
     name: str
-    args: list["Expr"] = field(default_factory=list)
+    args: list[Expr] = field(default_factory=list)
 
 
 @dataclass
@@ -59,8 +61,8 @@ class Annotation(Node):
 
     type: TypeRef
     name: str
-    value: "Expr"
-    array_dims: list[Optional["Expr"]] = field(default_factory=list)
+    value: Expr
+    array_dims: list[Expr | None] = field(default_factory=list)
 
 
 # ----------------------------------------------------------------------------- expressions
@@ -224,7 +226,7 @@ class TextureRef(Expr):
 class SamplerStateBlock(Expr):
     """`sampler_state { MinFilter = Linear; Texture = <t>; }`."""
 
-    states: list["StateAssign"]
+    states: list[StateAssign]
 
 
 @dataclass
@@ -239,12 +241,13 @@ class StateAssign(Node):
 
     name: str
     value: Expr
-    index: Optional[Expr] = None
+    index: Expr | None = None
 
 
 @dataclass
 class StateCall(Node):
-    """D3D10 pass statements: `SetVertexShader(CompileShader(vs_4_0, f()))`, `SetBlendState(b, float4(0,0,0,0), 0xFFFFFFFF)`."""
+    """D3D10 pass statements: `SetVertexShader(CompileShader(vs_4_0, f()))`,
+    `SetBlendState(b, float4(0,0,0,0), 0xFFFFFFFF)`."""
 
     name: str
     args: list[Expr]
@@ -254,12 +257,12 @@ class StateCall(Node):
 @dataclass
 class Declarator(Node):
     name: str
-    array_dims: list[Optional[Expr]] = field(default_factory=list)  # None: `[]`
-    semantic: Optional[str] = None
-    register: Optional[Register] = None
-    packoffset: Optional[str] = None
+    array_dims: list[Expr | None] = field(default_factory=list)  # None: `[]`
+    semantic: str | None = None
+    register: Register | None = None
+    packoffset: str | None = None
     annotations: list[Annotation] = field(default_factory=list)
-    init: Optional[Expr] = None
+    init: Expr | None = None
     symbol: Any = _meta()
 
 
@@ -278,8 +281,8 @@ class StructField(Node):
     modifiers: list[str]  # interpolation: linear centroid nointerpolation noperspective sample
     type: TypeRef
     name: str
-    array_dims: list[Optional[Expr]] = field(default_factory=list)
-    semantic: Optional[str] = None
+    array_dims: list[Expr | None] = field(default_factory=list)
+    semantic: str | None = None
 
 
 @dataclass
@@ -302,7 +305,7 @@ class BufferDecl(Node):
 
     kind: str
     name: str
-    register: Optional[Register]
+    register: Register | None
     members: list[VarDecl]
     annotations: list[Annotation] = field(default_factory=list)
 
@@ -312,9 +315,9 @@ class Param(Node):
     modifiers: list[str]  # in out inout uniform const + interpolation modifiers
     type: TypeRef
     name: str
-    array_dims: list[Optional[Expr]] = field(default_factory=list)
-    semantic: Optional[str] = None
-    default: Optional[Expr] = None
+    array_dims: list[Expr | None] = field(default_factory=list)
+    semantic: str | None = None
+    default: Expr | None = None
     symbol: Any = _meta()
 
 
@@ -324,8 +327,8 @@ class FunctionDecl(Node):
     return_type: TypeRef
     name: str
     params: list[Param]
-    semantic: Optional[str] = None
-    body: Optional["Block"] = None  # None: a prototype
+    semantic: str | None = None
+    body: Block | None = None  # None: a prototype
     attributes: list[Attribute] = field(default_factory=list)
     name_span: Span = _meta(NO_SPAN)
     symbol: Any = _meta()
@@ -339,21 +342,21 @@ class StateObjectDecl(Node):
     kind: str
     name: str
     states: list[StateAssign]
-    array_dims: list[Optional[Expr]] = field(default_factory=list)
+    array_dims: list[Expr | None] = field(default_factory=list)
     annotations: list[Annotation] = field(default_factory=list)
 
 
 @dataclass
 class Pass(Node):
-    name: Optional[str]
+    name: str | None
     annotations: list[Annotation]
-    states: list[Union[StateAssign, StateCall]]
+    states: list[StateAssign | StateCall]
 
 
 @dataclass
 class Technique(Node):
     keyword: str  # 'technique' | 'technique10' | 'technique11'
-    name: Optional[str]
+    name: str | None
     annotations: list[Annotation]
     passes: list[Pass]
 
@@ -371,27 +374,27 @@ class Block(Stmt):
 
 @dataclass
 class DeclStmt(Stmt):
-    decl: Union[VarDecl, StructDecl, Typedef]
+    decl: VarDecl | StructDecl | Typedef
 
 
 @dataclass
 class ExprStmt(Stmt):
-    expr: Optional[Expr]  # None: the empty statement `;`
+    expr: Expr | None  # None: the empty statement `;`
 
 
 @dataclass
 class If(Stmt):
     cond: Expr
     then: Stmt
-    otherwise: Optional[Stmt] = None
+    otherwise: Stmt | None = None
     attributes: list[Attribute] = field(default_factory=list)
 
 
 @dataclass
 class For(Stmt):
-    init: Optional[Stmt]  # DeclStmt or ExprStmt
-    cond: Optional[Expr]
-    step: Optional[Expr]
+    init: Stmt | None  # DeclStmt or ExprStmt
+    cond: Expr | None
+    step: Expr | None
     body: Stmt
     attributes: list[Attribute] = field(default_factory=list)
 
@@ -412,7 +415,7 @@ class DoWhile(Stmt):
 
 @dataclass
 class Case(Node):
-    labels: list[Optional[Expr]]  # None: `default`
+    labels: list[Expr | None]  # None: `default`
     body: list[Stmt]
 
 
@@ -425,7 +428,7 @@ class Switch(Stmt):
 
 @dataclass
 class Return(Stmt):
-    value: Optional[Expr] = None
+    value: Expr | None = None
 
 
 @dataclass
@@ -445,7 +448,7 @@ class Discard(Stmt):
 
 # ----------------------------------------------------------------------------- the file
 # (annotations only: `from __future__ import annotations` keeps them unevaluated, so no typing import)
-TopLevel = "VarDecl | StructDecl | Typedef | BufferDecl | FunctionDecl | StateObjectDecl | Technique"
+TopLevel: TypeAlias = "VarDecl | StructDecl | Typedef | BufferDecl | FunctionDecl | StateObjectDecl | Technique"
 
 
 @dataclass

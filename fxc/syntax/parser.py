@@ -60,9 +60,10 @@ import os
 import re
 import sys
 from threading import RLock
+from typing import Any
 
-from ..diagnostics import Diagnostics
 from .._lazy import lazy_compile
+from ..diagnostics import Diagnostics
 from ..source import SourceFile, SourceMap, Span, Unit
 from ..types import builtin_type
 from . import ast as A
@@ -233,6 +234,10 @@ class Token(str):
     `new_borrow_pos`); spans never need line/column, so those are always None."""
 
     __slots__ = ("type", "value", "start_pos", "end_pos")
+    type: str
+    value: str
+    start_pos: int
+    end_pos: int
     line = column = end_line = end_column = None
 
     def __new__(cls, type, value, start_pos=None, line=None, column=None, end_line=None,
@@ -1089,9 +1094,9 @@ class _Builder:
         lst.append(c[2])
         return lst
 
-    def _bin(self, op, l, r):
-        node = A.Binary(op, l, r, span=_tnew(Span, (l.span[0], r.span[1])))
-        ld = l.__dict__.get("_d", 1)
+    def _bin(self, op, left, r):
+        node = A.Binary(op, left, r, span=_tnew(Span, (left.span[0], r.span[1])))
+        ld = left.__dict__.get("_d", 1)
         rd = r.__dict__.get("_d", 1)
         d = (ld if ld > rd else rd) + 1
         if d > MAX_EXPR_DEPTH:
@@ -1321,7 +1326,7 @@ _TOKEN_WORDS = {"IDENT": "identifier", "TYPE_NAME": "type name", "INT": "number"
 class _Context:
     """Everything one parse needs besides the (shared, stateless) parser tables and driver."""
 
-    def __init__(self, text: str, diags: Diagnostics, P: "_Parser"):
+    def __init__(self, text: str, diags: Diagnostics, P: _Parser):
         self.text = text
         self.diags = diags
         self.P = P
@@ -1544,7 +1549,6 @@ class _Context:
         stack = ps.state_stack
         values = ps.value_stack
         paren = brace = 0
-        P = self.P
         while len(stack) > 1 and "ERR" not in states[stack[-1]]:
             stack.pop()
             v = values.pop()
@@ -1743,7 +1747,7 @@ class _State:
             return NotImplemented
         return len(self.state_stack) == len(other.state_stack) and self.position == other.position
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]  # mutable: unhashable, as Lark's
 
     def __copy__(self):
         return self.copy()
@@ -1815,7 +1819,7 @@ class _Interactive:
             return False
         return self.parser_state == other.parser_state and self.lexer_thread == other.lexer_thread
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]  # mutable: unhashable, as Lark's
 
 
 class _LineCounter:
@@ -2111,7 +2115,7 @@ class _Parser:
         self.conf = _Conf(_states(T), rules, self.callbacks, T.START_STATE, T.END_STATE)
         self.driver = _Driver()
         self.fxlexer = _FxLexer(T.STR_TERMINALS, T.REGEXPS, T.IGNORE) if lexer else None
-        self.scanner = self.fxlexer
+        self.scanner: Any = self.fxlexer  # what skips input after an error (the reference path's own)
         self.keywords: dict[str, str] = {}
         self.punct: dict[str, str] = {}
         self.term_text: dict[str, str] = dict(_TOKEN_WORDS)
@@ -2159,10 +2163,12 @@ class _Parser:
         return _LexerThread(self.fxlexer, _LexerState(text))
 
     def _attach(self, ctx) -> None:
+        assert self.fxlexer is not None
         self.fxlexer.names = ctx.names
         self.fxlexer.ctx = ctx
 
     def _detach(self) -> None:
+        assert self.fxlexer is not None
         self.fxlexer.names = self.fxlexer.ctx = None
 
     def _parse(self, unit: Unit, diagnostics: Diagnostics) -> A.TranslationUnit:

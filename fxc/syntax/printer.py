@@ -63,7 +63,7 @@ def _escape(s: str) -> str:
         elif ch == "\r":
             out.append("\\r")
         elif ord(ch) < 32 or ord(ch) == 127:
-            out.append("\\%03o" % ord(ch))
+            out.append(f"\\{ord(ch):03o}")
         else:
             out.append(ch)
     return '"' + "".join(out) + '"'
