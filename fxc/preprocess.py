@@ -75,12 +75,23 @@ limits (restored afterwards).
 from __future__ import annotations
 
 import os
+import re
 import sys
 
+from ._lazy import lazy_compile
 from .diagnostics import Diagnostics, Note
-from ._lazy import DOTALL, VERBOSE, compile_regex, lazy_compile
-from .source import (Expansion, Location, Pragma, Segment, SourceFile, SourceMap, Unit, decode_source,
-                     inside_folders, real_folder)
+from .source import (
+    Expansion,
+    Location,
+    Pragma,
+    Segment,
+    SourceFile,
+    SourceMap,
+    Unit,
+    decode_source,
+    inside_folders,
+    real_folder,
+)
 
 __all__ = ["preprocess"]
 
@@ -102,7 +113,7 @@ _TOKEN = lazy_compile(r"""
         |[-+*/%&|^!~=<>?:;,.(){}\[\]\#])
       |(.)
       |(\Z))
-""", DOTALL | VERBOSE, bind=(globals(), "_TOKEN"))  # (a file without directives or macro uses never lexes)
+""", re.DOTALL | re.VERBOSE, bind=(globals(), "_TOKEN"))  # (a file without directives or macro uses never lexes)
 NL, ID, NUM, STR, CHR, UNTERM, PUNCT, OTHER, EOF = 3, 4, 5, 6, 7, 8, 9, 10, 11
 PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescanning
 # Several macro-body tokens as one piece of text (see _Macro.ops); made only where rescanning
@@ -110,18 +121,18 @@ PM = 0  # C99 placemarker: an empty argument next to `##`; removed before rescan
 BLOCK = 1
 
 # Fast path: a line can be copied unlexed if none of these occur outside strings ...
-_SPECIAL = compile_regex(r'[#"\'\\]|/[/*]')
+_SPECIAL = re.compile(r'[#"\'\\]|/[/*]')
 # ... and none of its identifiers is a macro (false positives, like the `f` of `1.0f`, just
 # take the slow path).
-_IDENT = compile_regex(r"[A-Za-z_][A-Za-z0-9_]*")
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # Whitespace and comments that may precede an `#include` file name on the same line.
-_INLINE_WS = lazy_compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", DOTALL, bind=(globals(), "_INLINE_WS"))
+_INLINE_WS = lazy_compile(r"(?:[ \t\f\v\r]+|\\\r?\n|/\*.*?\*/)*", re.DOTALL, bind=(globals(), "_INLINE_WS"))
 _SPLICE = lazy_compile(r"\\\r?\n", bind=(globals(), "_SPLICE"))
 _PATH_SEP = lazy_compile(r"[\\/]+", bind=(globals(), "_PATH_SEP"))
-_CTRL = compile_regex(r"[\x01-\x08\x0e-\x19\x1b-\x1f\x7f]")  # not \t \n \v \f \r, not DOS ^Z
+_CTRL = re.compile(r"[\x01-\x08\x0e-\x19\x1b-\x1f\x7f]")  # not \t \n \v \f \r, not DOS ^Z
 _LEADING_GUARD = lazy_compile(  # `#ifndef G` / `#if !defined(G)` opening a file
     r"(?:\s|//[^\n]*|/\*.*?\*/)*\#[ \t]*"
-    r"(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))", DOTALL)
+    r"(?:ifndef[ \t]+(\w+)|if[ \t]+![ \t]*defined[ \t]*\(?[ \t]*(\w+))", re.DOTALL)
 
 _WORDISH = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.")
 _GLUE_PAIRS = frozenset("++ -- += -= *= /= %= &= |= ^= << >> <= >= == != && || -> ## // /* */ ::"
@@ -586,7 +597,7 @@ class _Preprocessor:
         self.listdirs: dict[str, list[str]] = {}
         self.arg_depth = 0
         self.pragmas: list[Pragma] = []
-        self.ctx: _Ctx | None = None
+        self.ctx: _Ctx = None  # type: ignore[assignment]  # the unit being read, set by _process
         # output: chunks joined once at the end; the map's continuity state
         self.chunks: list[str] = []
         self.n = 0
@@ -1064,7 +1075,7 @@ class _Preprocessor:
                 self._copy_run(f, a, b, t.ws, 0)
                 continue
             sep = None
-            if self.xf is o.file and self.xo <= o.off:
+            if self.xf is not None and self.xf is o.file and self.xo <= o.off:
                 # first token after copied text: keep the user's spacing before the macro name
                 gap = o.file.text[self.xo:o.off]
                 if gap and not gap.strip(" \t"):
@@ -1416,7 +1427,7 @@ class _Preprocessor:
     # -- directives ------------------------------------------------------------------------
     def _rest(self, lx: _Lexer) -> list[Tok]:
         """The tokens up to the end of the directive line (the newline is consumed)."""
-        out = []
+        out: list[Tok] = []
         nxt = lx.next
         while True:
             t = nxt()
@@ -1757,9 +1768,9 @@ class _Preprocessor:
                          for _, s, loc in self.stack[i:] if loc is not None]
                 self._err("X1505", "include cycle: " + " -> ".join(chain), at, notes)
                 return
-        sf = self._load(found, fname, key, at)
-        if sf is not None:
-            self._process(sf, key, at)
+        loaded = self._load(found, fname, key, at)
+        if loaded is not None:
+            self._process(loaded, key, at)
 
     def _load(self, full: str, fname: str, key: str, at: Location) -> SourceFile | None:
         if key in self.cache:

@@ -8,13 +8,9 @@ byte of its output came from.
 """
 from __future__ import annotations
 
-try:  # the C module itself (bisect.py is one more import on the compile path)
-    from _bisect import bisect_right
-except ImportError:  # pragma: no cover - not CPython
-    from bisect import bisect_right
-
-from ._dataclasses import dataclass, field, named_tuple
-
+from bisect import bisect_right
+from dataclasses import dataclass, field
+from typing import NamedTuple
 
 # Encodings tried, in order, for a file that is not UTF-8.  Effect files come from Windows
 # editors: Shift-JIS (cp932: MikuMikuEffect suites, Japanese comments and UI strings) or the
@@ -34,7 +30,8 @@ def decode_source(data: bytes) -> tuple[str | None, str]:
     string literals (annotation values such as UIName) keep the characters their author saw;
     code is ASCII in every one of these.  Line and column numbers count characters of the
     decoded text, as for UTF-8 files."""
-    text = enc = None
+    text: str | None = None
+    enc = ""
     if data[:2] in (b"\xff\xfe", b"\xfe\xff"):
         try:
             text, enc = data.decode("utf-16"), "utf-16"
@@ -51,6 +48,7 @@ def decode_source(data: bytes) -> tuple[str | None, str]:
                 break
             except UnicodeDecodeError:
                 continue
+    assert text is not None  # latin-1, the last encoding tried, decodes any bytes
     return (text[1:] if text.startswith("\ufeff") else text), enc
 
 
@@ -119,14 +117,13 @@ class SourceFile:
         return f"SourceFile({self.path!r})"
 
 
-@named_tuple
-class Span:
+class Span(NamedTuple):
     """Half-open range of offsets in a unit's preprocessed text."""
 
     start: int
     end: int
 
-    def cover(self, other: "Span") -> "Span":
+    def cover(self, other: Span) -> Span:
         return Span(min(self.start, other.start), max(self.end, other.end))
 
 
@@ -135,7 +132,7 @@ class Expansion:
     """One macro expansion a token went through: the macro's name and where it is defined."""
 
     macro: str
-    defined_at: "Location | None"
+    defined_at: Location | None
 
 
 @dataclass(frozen=True)
@@ -202,7 +199,7 @@ class SourceMap:
         return Location(seg.file, off, seg.line_delta, seg.path_override, seg.expansions)
 
     @classmethod
-    def identity(cls, file: SourceFile) -> "SourceMap":
+    def identity(cls, file: SourceFile) -> SourceMap:
         m = cls()
         m.add(Segment(0, file, 0))
         return m

@@ -25,8 +25,8 @@ warning (`fxc check` exits 0, as fxc.exe does); the runtime then uses a checker 
 """
 from __future__ import annotations
 
-from .ir import reach as ir_reach
 from . import types as T
+from .ir import reach as ir_reach
 from .syntax import ast as A
 
 DEFAULT_SIZE = 64          # EffectEdit's size for a missing width / height / depth

@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import pytest
+
 from conftest import ROOT, require_tool
 
 sys.path.insert(0, str(ROOT / "tools"))

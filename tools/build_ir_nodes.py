@@ -71,8 +71,10 @@ def generate(specs: list[Spec]) -> str:
         lead = [f for f in allf if f not in base_f] if s.base else []
         out += ["", "", f"class {s.name}({s.base or 'object'}):"]
         out.append(f"    __slots__ = ({''.join(repr(f[0]) + ', ' for f in own)})")
-        out.append(f"    child_fields: tuple[str, ...] = ({''.join(repr(f[0]) + ', ' for f in allf if f[1] != 'attr')})")
-        out.append(f"    attr_fields: tuple[str, ...] = ({''.join(repr(f[0]) + ', ' for f in allf if f[1] == 'attr')})")
+        kids = "".join(repr(f[0]) + ", " for f in allf if f[1] != "attr")
+        attrs = "".join(repr(f[0]) + ", " for f in allf if f[1] == "attr")
+        out.append(f"    child_fields: tuple[str, ...] = ({kids})")
+        out.append(f"    attr_fields: tuple[str, ...] = ({attrs})")
         for fname, kind, ftype in own:
             out.append(f"    {fname}: {_annot(kind, ftype)}")
         if s.base is None:  # the root: `span` only

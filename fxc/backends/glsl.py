@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .._dataclasses import dataclass, field  # the stdlib module costs ~10 ms to import (fxc/_dataclasses.py)
+from dataclasses import dataclass, field
 
 from .. import types as T
 from ..check import FunctionSymbol

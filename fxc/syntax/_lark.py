@@ -1,7 +1,8 @@
 """Everything of the parser that needs Lark: computing the LALR tables, and the reference lexer.
 
-fxc parses without Lark (`fxc.syntax.parser` runs its own LALR driver over `fx_tables.py`).
-Lark is what turns grammar/fx.lark into those tables:
+fxc parses without Lark (`fxc.syntax.parser` runs its own LALR driver over `fx_tables.py`),
+so Lark is a development extra (`pip install -e '.[dev]'`): it is what turns grammar/fx.lark
+into those tables:
 
     python tools/build_parser_tables.py      # rewrites fxc/syntax/fx_tables.py
 
@@ -21,6 +22,7 @@ from __future__ import annotations
 import functools
 import inspect
 import types
+from typing import Any
 
 import lark
 from lark import Lark
@@ -77,7 +79,8 @@ def extract(lk: Lark, builder, grammar: str, canonical: bool = True) -> dict:
     lark_lalr = lk.parser.parser.parser
     table = lark_lalr.parse_table
     callbacks = lark_lalr.callbacks
-    rules, index = [], {}
+    rules: list = []
+    index: dict = {}
     for r, cb in callbacks.items():
         if not isinstance(r, lark.grammar.Rule):
             continue
@@ -205,7 +208,7 @@ class LarkLexerParser(lalr.Parser):
     def __init__(self):
         grammar = lalr.grammar_text()
         probe = _Builder()
-        self.postlex = _PostLex()
+        self.postlex: Any = _PostLex()
         self.lark = Lark(grammar, lexer="contextual", postlex=self.postlex, transformer=probe, **_OPTIONS)
         data = extract(self.lark, probe, grammar, canonical=False)
         super().__init__(tables_namespace(data), lexer=False)

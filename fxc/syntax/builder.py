@@ -6,13 +6,11 @@ readable X3000 message plus a one-token repair or panic-mode recovery (`_Context
 """
 from __future__ import annotations
 
-
-from ..diagnostics import Diagnostics
 from .._lazy import lazy_compile
+from ..diagnostics import Diagnostics
 from ..source import Span
 from . import ast as A
-
-from .lexer import Token, UnexpectedToken, _Names, _end, _span, _tnew
+from .lexer import Token, UnexpectedToken, _end, _Names, _span, _tnew
 
 MAX_EXPR_DEPTH = 256
 MAX_STMT_DEPTH = 128
@@ -661,9 +659,9 @@ class _Builder:
         lst.append(c[2])
         return lst
 
-    def _bin(self, op, l, r):
-        node = A.Binary(op, l, r, span=_tnew(Span, (l.span[0], r.span[1])))
-        ld = l.__dict__.get("_d", 1)
+    def _bin(self, op, left, r):
+        node = A.Binary(op, left, r, span=_tnew(Span, (left.span[0], r.span[1])))
+        ld = left.__dict__.get("_d", 1)
         rd = r.__dict__.get("_d", 1)
         d = (ld if ld > rd else rd) + 1
         if d > MAX_EXPR_DEPTH:
@@ -1116,7 +1114,6 @@ class _Context:
         stack = ps.state_stack
         values = ps.value_stack
         paren = brace = 0
-        P = self.P
         while len(stack) > 1 and "ERR" not in states[stack[-1]]:
             stack.pop()
             v = values.pop()

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import gc
 import os
+from typing import Any
 
 from ..diagnostics import Diagnostics
 from ..source import Unit
 from . import ast as A
+from .builder import _TOKEN_WORDS, _Builder, _Context
+from .lexer import _SOFT_KEYWORDS, Token, UnexpectedToken, _FxLexer, _span
 
-from .lexer import Token, UnexpectedToken, _FxLexer, _SOFT_KEYWORDS, _span
-from .builder import _Builder, _Context, _TOKEN_WORDS
 
 # ============================================================================ grammar loading
 def grammar_text() -> str:
@@ -86,7 +87,7 @@ class _State:
             return NotImplemented
         return len(self.state_stack) == len(other.state_stack) and self.position == other.position
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]  # mutable: unhashable, as Lark's
 
     def __copy__(self):
         return self.copy()
@@ -158,7 +159,7 @@ class _Interactive:
             return False
         return self.parser_state == other.parser_state and self.lexer_thread == other.lexer_thread
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]  # mutable: unhashable, as Lark's
 
 
 class _LineCounter:
@@ -441,7 +442,7 @@ class Parser:
         self.conf = _Conf(_states(T), rules, self.callbacks, T.START_STATE, T.END_STATE)
         self.driver = _Driver()
         self.fxlexer = _FxLexer(T.STR_TERMINALS, T.REGEXPS, T.IGNORE) if lexer else None
-        self.scanner = self.fxlexer
+        self.scanner: Any = self.fxlexer  # what skips input after an error (the reference path's own)
         self.keywords: dict[str, str] = {}
         self.punct: dict[str, str] = {}
         self.term_text: dict[str, str] = dict(_TOKEN_WORDS)
@@ -489,10 +490,12 @@ class Parser:
         return _LexerThread(self.fxlexer, _LexerState(text))
 
     def _attach(self, ctx) -> None:
+        assert self.fxlexer is not None
         self.fxlexer.names = ctx.names
         self.fxlexer.ctx = ctx
 
     def _detach(self) -> None:
+        assert self.fxlexer is not None
         self.fxlexer.names = self.fxlexer.ctx = None
 
     def _parse(self, unit: Unit, diagnostics: Diagnostics) -> A.TranslationUnit:

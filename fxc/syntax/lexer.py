@@ -7,13 +7,11 @@ keywords only where the parser state accepts them.  See `fxc.syntax.parser` for 
 """
 from __future__ import annotations
 
+import re
 import sys
 
-from .._lazy import compile_regex, escape as _rx_escape
 from ..source import Span
 from ..types import builtin_type
-
-
 
 # SM4/SM5 object types that `fxc.types.builtin_type` does not know (the checker reports them as
 # unsupported) but that must parse as types: `TriangleStream<GSOut> s`, `RWTexture2D<float4> t`.
@@ -163,6 +161,10 @@ class Token(str):
     `new_borrow_pos`); spans never need line/column, so those are always None."""
 
     __slots__ = ("type", "value", "start_pos", "end_pos")
+    type: str
+    value: str
+    start_pos: int
+    end_pos: int
     line = column = end_line = end_column = None
 
     def __new__(cls, type, value, start_pos=None, line=None, column=None, end_line=None,
@@ -219,22 +221,22 @@ class _FxLexer:
         self.ci: dict[str, str] = {}
         for name, pattern in regexps.items():
             if name.endswith("_CI"):
-                whole = compile_regex(pattern)
+                whole = re.compile(pattern)
                 for _, word in str_terminals:
                     if whole.fullmatch(word):
                         self.ci[word] = name
         ignore = "|".join(rx(n) for n in ignore)
-        puncts = "|".join(_rx_escape(p) for p in sorted(self.punct, key=len, reverse=True))
+        puncts = "|".join(re.escape(p) for p in sorted(self.punct, key=len, reverse=True))
         # Skip whitespace and comments *atomically*: a backtracking `(?:\s+|...)*` can split a
         # long run of blanks in exponentially many ways when no token follows (end of file).
         if sys.version_info >= (3, 11):
             skip = f"(?:{ignore})*+"
         else:  # the atomic-group idiom: a lookahead cannot be backtracked into
             skip = f"(?=((?:{ignore})*))\\1"
-        self.rx = compile_regex(
+        self.rx = re.compile(
             f"{skip}(?:(?P<I>{rx('IDENT')})|(?P<F>{rx('FLOAT')})|(?P<N>{rx('INT')})"
             f"|(?P<S>{rx('STRING')})|(?P<P>{puncts})|(?P<B>[^ \\t\\f\\r\\n]))")
-        self.asm_rx = compile_regex(rx("ASM_BLOCK"))
+        self.asm_rx = re.compile(rx("ASM_BLOCK"))
         self.names: _Names | None = None
         self.ctx = None  # the parse's builder._Context while a parse runs
 

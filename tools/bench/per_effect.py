@@ -152,9 +152,9 @@ def measure(pairs: int, only=(), wheel: bool = True) -> dict:
             timed_all(theirs[e])
         for i in range(pairs):
             for e in effects:
-                runs = [("a", lambda: timed(ours[e], env)), ("b", lambda: timed_all(theirs[e]))]
+                runs = [("a", lambda e=e: timed(ours[e], env)), ("b", lambda e=e: timed_all(theirs[e]))]
                 if wours:
-                    runs.insert(1, ("w", lambda: timed(wours[e], wenv)))
+                    runs.insert(1, ("w", lambda e=e: timed(wours[e], wenv)))
                 got = {k: f() for k, f in (runs if i % 2 == 0 else runs[::-1])}  # alternate the order
                 for k, v in got.items():
                     rows[e][k].append(v)

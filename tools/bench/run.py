@@ -18,7 +18,9 @@ Items:
      effects/ folder in one process.
   4. Scaling: generated effects of 1k, 10k and 100k lines through the front end (linear means
      <= 11x per 10x of input).
-  5. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
+  5. The cold start-up budget (tools/bench_startup.py): interpreter start, the compile path's
+     imports step by step, and the whole cold `fxc compile`, median of N fresh processes.
+  6. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
 Each figure is a median with its spread (min..max) over N runs.  The fxc subprocesses run with
 bytecode caching allowed (PYTHONDONTWRITEBYTECODE unset), as an installed package would, and
 with a private temporary FXC_CACHE_DIR; everything temporary is removed afterwards.
@@ -42,6 +44,8 @@ sys.path.insert(0, str(ROOT / "tools"))
 sys.path.insert(0, str(ROOT / "tools" / "bench"))
 
 import per_effect  # noqa: E402
+
+import bench_startup  # noqa: E402  (tools/bench_startup.py)
 
 
 def spread(xs, scale=1e3, fmt="{:.1f}"):
@@ -218,7 +222,8 @@ def main(argv=None) -> int:
         prev = med
     lines += ["", "Linear means <= 11x per 10x of input.", ""]
 
-    lines += ["## 5. Runtime (tools/bench_runtime.py)", ""]
+    lines += ["## 5. Cold start-up budget (tools/bench_startup.py)", ""] + bench_startup.table(max(runs, 5)) + [""]
+    lines += ["## 6. Runtime (tools/bench_runtime.py)", ""]
     lines += (["(skipped: --no-runtime)"] if args.no_runtime else ["```", runtime_table(600), "```"]) + [""]
 
     text = "\n".join(lines)
