@@ -85,8 +85,8 @@ def generate(specs: list[Spec]) -> str:
                     "            if isinstance(v, list):", "                yield from v",
                     "            elif v is not None:", "                yield v", "",
                     "    def __repr__(self) -> str:",
-                    "        fs = \", \".join(f\"{n}={getattr(self, n)!r}\" for n in self.attr_fields + self.child_fields"
-                    " if n not in (\"span\", \"type\"))",
+                    "        fs = \", \".join(f\"{n}={getattr(self, n)!r}\""
+                    " for n in self.attr_fields + self.child_fields if n not in (\"span\", \"type\"))",
                     "        return f\"{type(self).__name__}({fs})\""]
             continue
         params = [f"{f[0]}: {_annot(f[1], f[2])}" for f in lead]
