@@ -94,11 +94,11 @@ class _Parser(lalr.Parser):
         super().__init__(tables if tables is not None else _load_tables(), lexer=lexer)
 
 
-_PARSERS: dict[bool, _Parser] = {}
+_PARSERS: dict[bool, lalr.Parser] = {}
 _LOCK = RLock()
 
 
-def _get_parser(lark_lexer: bool = False) -> _Parser:
+def _get_parser(lark_lexer: bool = False) -> lalr.Parser:
     p = _PARSERS.get(lark_lexer)
     if p is None:
         with _LOCK:
