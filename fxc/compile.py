@@ -3,7 +3,7 @@
 Takes: an `Effect`, a target ("glsl330" | "glsl450" | "essl300", or "spirv" | "spirv-vk"),
 optionally one technique.  Gives: `DIR/<technique>/<pass>.vert|.frag` and `DIR/manifest.json`
 (per pass: file names and the reflection the runtime binds by, and what dead-code elimination
-left out; for the whole effect: the D3D register packing of its parameters, `fxc.packing`).
+left out; for the whole effect: the D3D register packing of its parameters, `fxc.ir.layout`).
 A pass whose shader is an element of a shader array selected by a parameter
 (`VertexShader = (vsArray[CurNumBones]);`) is written once per element (per combination when
 both stages select): `<pass>.<array>-<element>.vert|.frag`, and its manifest entry adds
@@ -94,7 +94,7 @@ def _pass(effect, tech: str, ps: str):
 def d3d_registers(effect) -> dict:
     """Where each parameter lives in D3D constant registers, so host code written against
     D3D9 registers (`c4`, `s0`) or D3D10 `$Globals` offsets can find it."""
-    from .packing import pack_parameters
+    from .ir.layout import pack_parameters
 
     def rows(model):
         return [{"name": s.name, "register": s.register, "components": s.components, "rows": s.rows,

@@ -803,11 +803,11 @@ class EffectBuilder:
                                      depth_targets=dts, passes=passes, techniques=techs)
 
     def pass_reaches(self, eff: Effect) -> dict:
-        """(technique, pass) -> [(shaders, what they reach (fxc.ir.reach.Reach))] for every program the
+        """(technique, pass) -> [(shaders, what they reach (fxc.reach_ast.Reach))] for every program the
         pass can draw with (its default shaders, and each element a shader array can select),
         the same reach as code generation: statics' initializers count (a parameter read only
         by `static float2 off = 0.5 / ViewportPixelSize;` is used)."""
-        from .ir import reach as ir_reach
+        from . import reach_ast
         out = {}
         for t in eff.techniques:
             for p in t.passes:
@@ -815,7 +815,7 @@ class EffectBuilder:
                 for st, sel in p.selectors.items():
                     combos += [{**p.shaders, st: ep} for ep in sel.elements if ep is not None]
                 out[(t.name, p.name)] = [
-                    (c, ir_reach.compute(self.p, {st: ep for st, ep in c.items() if ep.symbol is not None}))
+                    (c, reach_ast.compute(self.p, {st: ep for st, ep in c.items() if ep.symbol is not None}))
                     for c in combos]
         return out
 
@@ -844,7 +844,7 @@ class EffectBuilder:
     def check_global_writes(self, eff: Effect, reaches: dict):
         """An effect parameter (a non-static global) assigned in a function: D3D9 compatibility
         for SM1-3 profiles -- each invocation works on its own copy, initialised from the
-        parameter's value (the backends' rule, fxc.ir.reach.written_parameters) -- with warning FX1007;
+        parameter's value (the backends' rule, fxc.reach_ast.written_parameters) -- with warning FX1007;
         X3025 for each SM4+ pass that reaches the assignment, naming that pass, since one
         function may be compiled for ps_3_0 in one pass and ps_4_0 in another.  A function no
         pass reaches is judged by the effect target, fx_2_0 (D3D9): the warning."""

@@ -25,7 +25,7 @@ warning (`fxc check` exits 0, as fxc.exe does); the runtime then uses a checker 
 """
 from __future__ import annotations
 
-from .ir import reach as ir_reach
+from . import reach_ast
 from . import types as T
 from .syntax import ast as A
 
@@ -140,17 +140,17 @@ def build(builder, sym, decl_anns: list, anns: dict, mip_levels: int | None):
                   [d.note(f"named by texture '{tex}' here", where)])
         return None
     entry = EntryPoint("texture", target, fn.name, [], fn.signature(), fn)
-    reach = ir_reach.compute(builder.p, {"texture": entry})
+    reach = reach_ast.compute(builder.p, {"texture": entry})
     funcs = reach.functions.get("texture", set())
     globs = reach.globals.get("texture", set())
-    sampled = sorted(g.name for g in globs if ir_reach.global_kind(g) == "sampler"
+    sampled = sorted(g.name for g in globs if reach_ast.global_kind(g) == "sampler"
                      or isinstance(g.type.elem if isinstance(g.type, T.Array) else g.type, T.TextureType))
     if sampled:
         d.warning("FX1010", f"texture '{tex}': texture shader '{name}' reads '{sampled[0]}': tx_1_0 texture "
                             "shaders cannot sample textures", fn.decl.name_span or fn.decl.span,
                   [d.note(f"named by texture '{tex}' here", where)])
         return None
-    reads = sorted(g.name for g in globs if g.storage in ("global", "cbuffer") and ir_reach.global_kind(g) == "uniform")
+    reads = sorted(g.name for g in globs if g.storage in ("global", "cbuffer") and reach_ast.global_kind(g) == "uniform")
     levels = full_chain(w, h, dep)
     if mip_levels is not None and mip_levels >= 1:
         levels = min(levels, mip_levels)

@@ -1,10 +1,10 @@
-"""D3D constant-register packing (fxc.packing): the D3D9 model and the D3D10 cbuffer model."""
+"""D3D constant-register packing (fxc.ir.layout): the D3D9 model and the D3D10 cbuffer model."""
 from __future__ import annotations
 
 import pytest
 
 from fxc.frontend import run_frontend
-from fxc.packing import RegisterSlot, pack_parameters, parse_register, slot_map
+from fxc.ir.layout import RegisterSlot, pack_parameters, parse_register, slot_map
 
 
 def build(decls: str, uses: str = "0", *, profile: str = "ps_3_0"):

@@ -20,7 +20,7 @@ sys.path.insert(0, str(ROOT))
 # every module that makes records with fxc._dataclasses (the runtime uses the stdlib's)
 MODULES = ["fxc.syntax.ast", "fxc.source", "fxc.diagnostics", "fxc.types", "fxc.intrinsics",
            "fxc.consteval", "fxc.check", "fxc.sas", "fxc.states", "fxc.effect",
-           "fxc.packing", "fxc.frontend", "fxc.backends.glsl", "fxc.compile", "fxc.info", "fxc.cli"]
+           "fxc.frontend", "fxc.backends.glsl", "fxc.compile", "fxc.info", "fxc.cli"]
 
 
 def source() -> str:

@@ -29,7 +29,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from fxc.ir import reach  # noqa: E402
+from fxc import reach_ast as reach  # noqa: E402
 from fxc.frontend import run_frontend  # noqa: E402
 from fxc.syntax import ast as A  # noqa: E402
 from fxc.syntax.printer import print_fx  # noqa: E402

@@ -34,12 +34,12 @@ from .. import types as T
 from ..check import FunctionSymbol
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
-from ..intrinsics import Resolution
+from .. import reach_ast
+from ..ir import layout
 from ..ir import nodes as N
-from ..ir import reach as dce
-from ..ir.lower import LowerError, lower_pass, ps_system_input, sem_sort, signature as ir_signature, split_semantic
+from ..ir import reach as ir_reach
+from ..ir.lower import LowerError, add_struct, lower_pass, ps_system_input, sem_sort, signature as ir_signature, split_semantic
 from ..ir.lower import vs_builtin_out as _vs_builtin_out
-from ..syntax import ast as A
 from .glsl_stage import (_BINDING_MARK, _T450, _TEX_DIM, _UNDERSCORES, TARGETS, BackendError, StageGen,  # noqa: F401
                          _is_num, _sampler_glsl,
                          _shadow_glsl, ident, norm)
@@ -100,11 +100,10 @@ class PassGen:
         self.target = target
         self.d = diags
         self.vs, self.fs = ps.shaders.get("vertex"), ps.shaders.get("pixel")
-        self.reach = dce.compute(self.prog, {"vertex": self.vs, "pixel": self.fs})
+        self.reach = reach_ast.compute(self.prog, {"vertex": self.vs, "pixel": self.fs})
         self.combined: dict = {}
-        self._gnames: dict = {}
         self._fnames: dict = {}
-        self.sampler_dims: dict = {}
+        self._kept: dict[int, tuple] = {}  # id(StructType) -> the fields the module's Structs keep
 
     _ALPHA_OPS = {"never": "never", "less": "<", "equal": "==", "lessequal": "<=", "greater": ">",
                   "notequal": "!=", "greaterequal": ">="}
@@ -115,8 +114,11 @@ class PassGen:
             return None
         return self._ALPHA_OPS.get(self.alpha_test.lower().replace("_", ""))
 
-    def kept_fields(self, st):
-        return self.reach.kept_fields(st)
+    def kept_fields(self, st: T.StructType) -> tuple:
+        """The fields the pass emits of struct `st` (every emitted struct is some stage's
+        `Struct`; another, e.g. a field no code accesses, keeps its first field)."""
+        kept = self._kept.get(id(st))
+        return kept if kept is not None else tuple(st.fields[:1])
 
     def global_name(self, sym) -> str:
         return ident(sym.name)
@@ -151,8 +153,8 @@ class PassGen:
 
     def generate(self):
         self.module = mod = lower_pass(self.effect, self.tech, self.ps, self.d, reach=self.reach)
+        self._kept = {id(s.type): s.fields for s in ir_reach.emitted_structs(mod)}
         self.varyings = {v.key: (v.location, v.leaf) for v in mod.varyings}
-        self.dropped_varyings = list(mod.dropped)
         self.assign_locations()
         vs = mod.stages[0]
         vsrc, vrefl = self.stage_source(vs)
@@ -217,7 +219,12 @@ class PassGen:
         lines = [self.version(), ""]
         bool_inits: list[str] = []
         vk = self.target == "glsl450vk"
-        structs = self.structs_for(stage, ep, uni + [gl.var.symbol for gl in statics] + (self.block_syms if vk else []))
+        structs = [s.type for s in sm.structs]
+        if vk:  # every stage declares the whole block: the other stage's uniform structs too
+            extra = list(sm.structs)
+            for sym in self.block_syms:
+                add_struct(sym.type, self.kept_fields, extra)
+            structs = [s.type for s in extra]
         for st in structs:
             lines.append(f"struct {ident(st.sname)}")
             lines.append("{")
@@ -300,61 +307,11 @@ class PassGen:
             # glsl330 / essl300 GetDimensions(..., numberOfLevels): an int uniform the runtime
             # sets to the bound texture's mip level count
             sr["levels_uniform"] = g.level_uniforms.get(sr["glsl_name"])
-        refl["structs"] = structs
         return "\n".join(lines), refl
-
-    def structs_for(self, stage, ep, globs):
-        seen = []
-
-        def add(t):
-            while isinstance(t, T.Array):
-                t = t.elem
-            if isinstance(t, T.StructType) and t not in seen:
-                for f in self.kept_fields(t):
-                    add(f.type)
-                seen.append(t)
-
-        funcs = self.reach.functions[stage]
-        ordered = [d.symbol for d in self.prog.tu.decls
-                   if isinstance(d, A.FunctionDecl) and d.body is not None and d.symbol in funcs and d.symbol.decl is d]
-        for f in ordered:
-            add(f.ret)
-            for p in f.params:
-                add(p.type)
-            for n in dce.walk(f.decl.body):
-                if isinstance(n, A.Expr):
-                    add(n.type)
-                elif isinstance(n, A.Declarator) and n.symbol is not None:
-                    add(n.symbol.type)
-        for s in globs:
-            add(s.type)
-        return seen
 
     def sampler_type(self, sym) -> str:
         t = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-        dim = t.dim
-        if dim == "":
-            dim = self.infer_sampler_dim(sym)
-        return _sampler_glsl(dim)
-
-    def infer_sampler_dim(self, sym) -> str:
-        for f in self.reach.all_functions():
-            for n in dce.walk(f.decl.body):
-                if isinstance(n, A.Call) and isinstance(n.target, Resolution) and n.callee.startswith("tex") and n.args:
-                    a = n.args[0]
-                    if isinstance(a, A.Name) and a.symbol is sym:
-                        m = _TEX_DIM.match(n.callee)
-                        if m:
-                            return m.group(1)
-        for ep in (self.vs, self.fs):
-            if ep is None:
-                continue
-            for ba in ep.bound_args:
-                if isinstance(ba.value, dict) and ba.value.get("sampler") == sym.name:
-                    t = T.builtin_type(ba.type)
-                    if isinstance(t, T.SamplerType) and t.dim:
-                        return t.dim
-        return "2D"
+        return _sampler_glsl(t.dim or self.module.sampler_dims.get(sym.name, "2D"))
 
     # -- explicit locations (glsl450) --------------------------------------------------------
     def assign_locations(self):
@@ -409,21 +366,19 @@ class PassGen:
         base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
         return self.target == "glsl450" and isinstance(base, (T.Scalar, T.Vector)) and base.kind == T.BOOL
 
-    def uniform_refl(self, g, s):
-        t = s.type
+    def uniform_refl(self, g: StageGen, s: Any) -> dict:
         ib = self.int_backed(s)
-        base = t.elem if isinstance(t, T.Array) else t
-        return {"name": s.name, "glsl_name": ("_fxc_b_" if ib else "") + self.global_name(s), "type": t.name(),
-                "glsl_type": g.tname(_int_type(base) if ib else base),
-                "semantic": s.semantic, "array_size": t.length if isinstance(t, T.Array) else None,
-                "packing": self.prog.matrix_packing.get(s.name),
-                "location": self.uniform_locs.get(s.name) if self.target == "glsl450" else None}
+        base = s.type.elem if isinstance(s.type, T.Array) else s.type
+        return layout.uniform_record(s, ("_fxc_b_" if ib else "") + self.global_name(s),
+                                     g.tname(_int_type(base) if ib else base), self.prog.matrix_packing.get(s.name),
+                                     self.uniform_locs.get(s.name) if self.target == "glsl450" else None)
 
-    def sampler_refl(self, s):
-        es = next((x for x in self.effect.samplers if x.name == s.name), None)
-        return {"glsl_name": self.global_name(s), "glsl_type": self.sampler_type(s), "sampler": s.name,
-                "texture": es.texture if es else None,
-                "states": [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]}
+    def effect_sampler(self, name: str | None) -> Any:
+        """The effect model's record of sampler `name` (its states, its texture), or None."""
+        return next((x for x in self.effect.samplers if x.name == name), None) if name else None
+
+    def sampler_refl(self, s: Any) -> dict:
+        return layout.sampler_record(self.global_name(s), self.sampler_type(s), s.name, self.effect_sampler(s.name))
 
     def is_comparison(self, samp) -> bool:
         sym = self.prog.globals.get(samp) if samp else None
@@ -433,15 +388,10 @@ class PassGen:
         dim = self.prog.globals[key[0]].type.dim
         return _shadow_glsl(dim) if self.is_comparison(key[1]) else _sampler_glsl(dim)
 
-    def combined_refl(self, key, name):
+    def combined_refl(self, key: tuple, name: str) -> dict:
         tex, samp = key
-        es = next((x for x in self.effect.samplers if x.name == samp), None) if samp else None
-        out = {"glsl_name": name, "glsl_type": self.combined_type(key), "sampler": samp, "texture": tex,
-               "states": [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]}
-        if self.is_comparison(samp):
-            func = next((v.value for v in (es.states if es else []) if v.name.lower() == "comparisonfunc"), "less_equal")
-            out["compare"] = func
-        return out
+        return layout.combined_record(name, self.combined_type(key), tex, samp, self.effect_sampler(samp),
+                                      self.is_comparison(samp))
 
     # -- main wrapper ---------------------------------------------------------------------
     def main(self, g: StageGen, sm: N.StageModule):
@@ -577,44 +527,15 @@ def _to_bool(t, src: str, g) -> str:
     return f"{g.tname(t)}({src})"
 
 
-def _std140(t, pg) -> tuple[int, int]:
-    """(size, alignment) in bytes of a GLSL-emitted HLSL type under std140."""
-    t = norm(t)
-    if isinstance(t, T.Array):
-        size, align = _std140(t.elem, pg)
-        stride = -(-size // 16) * 16
-        return stride * (t.length or 0), 16
-    if isinstance(t, T.StructType):
-        off, align = 0, 16
-        for f in pg.kept_fields(t):
-            fs, fa = _std140(f.type, pg)
-            off = -(-off // fa) * fa + fs
-            align = max(align, fa)
-        return -(-off // align) * align, align
-    if isinstance(t, T.Matrix):  # HLSL RxC is GLSL matRxC: R columns of vecC, 16-byte stride
-        r, _ = T.dims(t)
-        return 16 * r, 16
-    if isinstance(t, T.Vector):
-        n = t.size
-        return 4 * n, 8 if n == 2 else 16
-    return 4, 4
-
-
-def _block_layout(pg) -> dict:
-    """glsl450vk's uniform block: each member's std140 offset (what spirv-dis shows)."""
-    members, off = [], 0
-    entries = [(sym.name, pg.global_name(sym), sym.type) for sym in pg.block_syms]
+def _block_layout(pg: PassGen) -> dict:
+    """glsl450vk's uniform block: the pass's non-opaque uniforms by GLSL name, then the
+    runtime's `_fxc_half_pixel` / `_fxc_alpha_ref` where the pass has them."""
+    entries: list[tuple[str | None, str, T.Type]] = [(sym.name, pg.global_name(sym), sym.type) for sym in pg.block_syms]
     if is_d3d9_profile(pg.vs.profile):
         entries.append((None, "_fxc_half_pixel", T.Vector(T.FLOAT, 2)))
     if pg.alpha_test_op() is not None:
         entries.append((None, "_fxc_alpha_ref", T.FLOAT_T))
-    for name, gname, t in entries:
-        size, align = _std140(t, pg)
-        off = -(-off // align) * align
-        members.append({"name": name, "glsl_name": gname, "offset": off, "size": size})
-        off += size
-    return {"name": "_fxc_Globals", "set": 0, "binding": 0, "layout": "std140",
-            "size": -(-off // 16) * 16, "members": members}
+    return layout.block_layout(entries, pg.kept_fields)
 
 
 def _group(ep, leaves, inputs: bool) -> list:
@@ -743,28 +664,7 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         d.error("FX9999", f"internal compiler error in the GLSL backend: {type(exc).__name__}: {exc} "
                           "(FXC_DEBUG=1 shows the traceback)")
         return None
-    structs = []
-    for s in vrefl.pop("structs") + frefl.pop("structs", []):
-        if s not in structs:
-            structs.append(s)
-    uniforms, seen = [], set()
-    for u in vrefl["uniforms"] + frefl.get("uniforms", []):
-        if u["glsl_name"] not in seen:
-            seen.add(u["glsl_name"])
-            uniforms.append(u)
-    samplers, seen = [], set()
-    for s in vrefl["samplers"] + frefl.get("samplers", []):
-        if s["glsl_name"] not in seen:
-            seen.add(s["glsl_name"])
-            samplers.append(s)
-        elif s.get("levels_uniform"):
-            next(x for x in samplers if x["glsl_name"] == s["glsl_name"])["levels_uniform"] = s["levels_uniform"]
-    samplers.sort(key=lambda s: s["glsl_name"])
-    for unit, s in enumerate(samplers):
-        s["unit"] = unit
-        s["binding"] = unit if target == "glsl450" else unit + 1 if target == "glsl450vk" else None
-        # 330 / ES: the runtime sets the sampler uniform to `unit`; vk: set 0, binding unit + 1
-    uniforms.sort(key=lambda u: u["glsl_name"])
+    uniforms, samplers = layout.merge_stages([vrefl, frefl], target)
     half_pixel = is_d3d9_profile(pg.vs.profile)
     refl = {
         "technique": tech.name, "pass": ps.name, "target": target,
@@ -787,8 +687,7 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
         refl["safe_math"] = True
     cpu = frozenset().union(*(t.texture_shader.symbols for t in effect.textures
                                if t.texture_shader is not None and t.texture_shader.symbols))
-    report = dce.left_out(pg.prog, pg.reach, structs, cpu)
-    report["varyings"] = pg.dropped_varyings
+    report = ir_reach.left_out(pg.prog, pg.module, cpu)
     items = d.items[before:] if hasattr(d, "items") else []
     out = PassProgram(tech.name, ps.name, target, vsrc, fsrc, refl, report, list(items), selection=dict(ps.selection))
     out.statement_spans = pg.statement_spans  # mark_statements: marker N -> the HLSL statement's span

@@ -133,7 +133,6 @@ class StageGen:
         self.target = pg.target
         self.helpers: dict[str, str] = {}
         self.combined: dict[tuple, str] = {}  # (texture, sampler|None) -> glsl name
-        self.sampler_dims: dict[str, str] = {}
         self.level_uniforms: dict = {}  # combined sampler -> uniform holding its mip level count
         self.static_names: dict = {}  # hoisted static local Var -> its module-scope name
         self.indent = 1

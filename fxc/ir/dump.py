@@ -26,6 +26,10 @@ def _fmt(v: Any) -> str:
         return f"{v.key}@{v.param}{''.join(f'.{p}' if isinstance(p, str) else f'[{p}]' for p in v.path)}"
     if isinstance(v, T.Type):
         return v.name()
+    if isinstance(v, T.Field):
+        return v.name
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k}: {_fmt(v[k])}" for k in sorted(v)) + "}"
     if isinstance(v, (list, tuple)):
         return "(" + ", ".join(_fmt(x) for x in v) + ")"
     if isinstance(v, Resolution):
@@ -49,7 +53,7 @@ def _dump(node: N.Node, depth: int, out: list[str], label: str | None) -> None:
         if name in _SKIP:
             continue
         v = getattr(node, name)
-        if v is None or v == () or v == [] or v is False:
+        if v is None or v == () or v == [] or v == {} or v is False:
             continue
         attrs.append(f"{name}={_fmt(v)}")
     pad = "  " * depth

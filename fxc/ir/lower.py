@@ -13,16 +13,16 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable
 
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
 from ..intrinsics import Resolution
+from .. import reach_ast as R
 from ..syntax import ast as A
 from . import nodes as N
-from . import reach as R
 
 
 class LowerError(Exception):
@@ -628,7 +628,7 @@ def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagno
     if vs is None:
         raise LowerError("FX3003", f"pass '{technique.name}/{pass_model.name}' has no vertex shader: "
                                    "fixed-function vertex processing is not supported")
-    mod = N.PassModule(technique.name, pass_model.name, [], [], [], reach, technique, pass_model)
+    mod = N.PassModule(technique.name, pass_model.name, [], [], [], {}, reach, technique, pass_model)
     vin, vout = signature(reach, vs, "vertex")
     fin, fout = signature(reach, fs, "pixel") if fs is not None else ([], [])
     link(mod, vs, fs, vout, fin, diagnostics)
@@ -636,6 +636,7 @@ def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagno
     for stage, ep, ins, outs in (("vertex", vs, vin, vout), ("pixel", fs, fin, fout)):
         if ep is not None:
             mod.stages.append(lower_stage(prog, reach, stage, ep, ins, outs, globals_))
+    mod.sampler_dims = sampler_dims(mod, (vs, fs))
     return mod
 
 
@@ -694,9 +695,84 @@ def lower_stage(prog: Any, reach: R.Reach, stage: str, ep: Any, ins: list, outs:
             textures.append(lw.global_var(sym))
     copies = [N.Global(lw.copies[s], N.VarRef(lw.global_var(s), type=s.type), False, span=s.span) for s in written]
     entry_fn = lw.functions[ep.symbol]
-    return N.StageModule(stage, ep.profile, ep, entry_fn, lowered, uniforms, samplers, textures,
-                         statics + lw.static_locals, copies, [lw.global_var(s) for s in written], ins, outs,
-                         span=ep.symbol.decl.span)
+    sm = N.StageModule(stage, ep.profile, ep, entry_fn, [], lowered, uniforms, samplers, textures,
+                       statics + lw.static_locals, copies, [lw.global_var(s) for s in written], ins, outs,
+                       span=ep.symbol.decl.span)
+    sm.structs = stage_structs(sm, reach.kept_fields)
+    return sm
+
+
+def stage_structs(sm: N.StageModule, kept_fields: Callable[[T.StructType], list]) -> list[N.Struct]:
+    """The struct types a stage's code, uniforms and statics use, each after the structs its
+    kept fields hold: functions in order (return type, parameters, body; a function's hoisted
+    static locals after it), then the uniforms, then the static globals."""
+    out: list[N.Struct] = []
+    hoisted = [g for g in sm.statics if g.var.storage == "static_local"]
+    for fn in sm.functions:
+        add_struct(fn.ret, kept_fields, out)
+        for n in walk(fn):
+            if isinstance(n, (N.Expr, N.Var)):
+                add_struct(n.type, kept_fields, out)
+        for g in hoisted:
+            if g.var.function is fn.symbol:
+                for n in walk(g):
+                    if isinstance(n, (N.Expr, N.Var)):
+                        add_struct(n.type, kept_fields, out)
+    for v in sm.uniforms:
+        add_struct(v.type, kept_fields, out)
+    for g in sm.statics:
+        if g.var.storage == "static":
+            for n in walk(g):
+                if isinstance(n, (N.Expr, N.Var)):
+                    add_struct(n.type, kept_fields, out)
+    return out
+
+
+def add_struct(t: Any, kept_fields: Callable[[T.StructType], list], out: list[N.Struct]) -> None:
+    """Append the Struct of `t` (or of its array element type) to `out` unless it is there,
+    after the structs its kept fields hold."""
+    while isinstance(t, T.Array):
+        t = t.elem
+    if isinstance(t, T.StructType) and all(s.type is not t for s in out):
+        kept = tuple(kept_fields(t))
+        for f in kept:
+            add_struct(f.type, kept_fields, out)
+        out.append(N.Struct(t, kept, span=None))
+
+
+_TEX_DIMS = ("1D", "2D", "3D", "CUBE")
+
+
+def sampler_dims(mod: N.PassModule, entries: tuple) -> dict[str, str]:
+    """The dimension of each untyped `sampler` (`sampler s;`, dim "") the pass's stages hold:
+    the tex* call that samples it by name (`tex3D(s, uvw)`, the first in declaration order),
+    else the type of the entry-point parameter it is bound to (`uniform sampler3D v` bound to
+    `s`), else "2D"."""
+    calls: dict[str, str] = {}
+    for sm in mod.stages:
+        for fn in sm.functions:
+            for n in walk(fn):
+                if isinstance(n, N.IntrinsicCall) and n.name.startswith("tex") and n.args and \
+                        isinstance(n.args[0], N.VarRef) and n.args[0].var.storage == "sampler":
+                    dim = next((d for d in _TEX_DIMS if n.name.startswith("tex" + d)), None)
+                    if dim is not None:
+                        calls.setdefault(n.args[0].var.name, dim)
+    out: dict[str, str] = {}
+    for sm in mod.stages:
+        for v in sm.samplers:
+            base = v.type.elem if isinstance(v.type, T.Array) else v.type
+            if base.dim != "" or v.name in out:
+                continue
+            dim = calls.get(v.name) if not isinstance(v.type, T.Array) else None
+            if dim is None:
+                for ep in entries:
+                    for ba in (ep.bound_args if ep is not None else ()):
+                        if isinstance(ba.value, dict) and ba.value.get("sampler") == v.name:
+                            bt = T.builtin_type(ba.type)
+                            if dim is None and isinstance(bt, T.SamplerType) and bt.dim:
+                                dim = bt.dim
+            out[v.name] = dim or "2D"
+    return out
 
 
 def stage_of(mod: N.PassModule, stage: str) -> N.StageModule | None:

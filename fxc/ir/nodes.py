@@ -98,13 +98,14 @@ class Function(Node):
 
 
 class StageModule(Node):
-    __slots__ = ('stage', 'profile', 'entry', 'entry_function', 'functions', 'uniforms', 'samplers', 'textures', 'statics', 'copies', 'written', 'inputs', 'outputs', )
-    child_fields: tuple[str, ...] = ('functions', 'statics', 'copies', 'inputs', 'outputs', )
+    __slots__ = ('stage', 'profile', 'entry', 'entry_function', 'structs', 'functions', 'uniforms', 'samplers', 'textures', 'statics', 'copies', 'written', 'inputs', 'outputs', )
+    child_fields: tuple[str, ...] = ('structs', 'functions', 'statics', 'copies', 'inputs', 'outputs', )
     attr_fields: tuple[str, ...] = ('span', 'stage', 'profile', 'entry', 'entry_function', 'uniforms', 'samplers', 'textures', 'written', )
     stage: str
     profile: str
     entry: Any
     entry_function: Any
+    structs: list[Struct]
     functions: list[Function]
     uniforms: list
     samplers: list
@@ -115,11 +116,12 @@ class StageModule(Node):
     inputs: list[IOLeaf]
     outputs: list[IOLeaf]
 
-    def __init__(self, stage: str, profile: str, entry: Any, entry_function: Any, functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global], copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *, span: Any = None) -> None:
+    def __init__(self, stage: str, profile: str, entry: Any, entry_function: Any, structs: list[Struct], functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global], copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *, span: Any = None) -> None:
         self.stage = stage
         self.profile = profile
         self.entry = entry
         self.entry_function = entry_function
+        self.structs = structs
         self.functions = functions
         self.uniforms = uniforms
         self.samplers = samplers
@@ -129,6 +131,19 @@ class StageModule(Node):
         self.written = written
         self.inputs = inputs
         self.outputs = outputs
+        self.span = span
+
+
+class Struct(Node):
+    __slots__ = ('type', 'fields', )
+    child_fields: tuple[str, ...] = ()
+    attr_fields: tuple[str, ...] = ('span', 'type', 'fields', )
+    type: Any
+    fields: tuple
+
+    def __init__(self, type: Any, fields: tuple, *, span: Any = None) -> None:
+        self.type = type
+        self.fields = fields
         self.span = span
 
 
@@ -188,24 +203,26 @@ class Varying(Node):
 
 
 class PassModule(Node):
-    __slots__ = ('technique', 'pass_name', 'stages', 'varyings', 'dropped', 'reach', 'tech', 'pass_model', )
+    __slots__ = ('technique', 'pass_name', 'stages', 'varyings', 'dropped', 'sampler_dims', 'reach', 'tech', 'pass_model', )
     child_fields: tuple[str, ...] = ('stages', 'varyings', )
-    attr_fields: tuple[str, ...] = ('span', 'technique', 'pass_name', 'dropped', 'reach', 'tech', 'pass_model', )
+    attr_fields: tuple[str, ...] = ('span', 'technique', 'pass_name', 'dropped', 'sampler_dims', 'reach', 'tech', 'pass_model', )
     technique: str
     pass_name: str
     stages: list[StageModule]
     varyings: list[Varying]
     dropped: list
+    sampler_dims: dict
     reach: Any
     tech: Any
     pass_model: Any
 
-    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying], dropped: list, reach: Any, tech: Any, pass_model: Any, *, span: Any = None) -> None:
+    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying], dropped: list, sampler_dims: dict, reach: Any, tech: Any, pass_model: Any, *, span: Any = None) -> None:
         self.technique = technique
         self.pass_name = pass_name
         self.stages = stages
         self.varyings = varyings
         self.dropped = dropped
+        self.sampler_dims = sampler_dims
         self.reach = reach
         self.tech = tech
         self.pass_model = pass_model
@@ -695,6 +712,7 @@ NODE_CLASSES: dict[str, type[Node]] = {
     'Var': Var,
     'Function': Function,
     'StageModule': StageModule,
+    'Struct': Struct,
     'Global': Global,
     'IOLeaf': IOLeaf,
     'Varying': Varying,

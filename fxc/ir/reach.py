@@ -1,196 +1,75 @@
-"""Reachability per pass (dead-code elimination): what a pass's shaders reach.
+"""Reachability over the IR: what a lowered pass emits against what its program declares.
 
-Takes: the checked `Program` and the entry points of one pass.  Gives: a `Reach` record with
-the functions, globals (uniforms, statics, samplers, textures) and struct fields the pass's
-shaders use, per stage and for the pass as a whole, plus `left_out()` listing everything the
-backend does not emit.
-
-Rules: a function is reached from an entry point through calls (`FunctionSymbol.calls`); a
-global is reached when a reached function names it, when a compile-time `uniform` argument of
-the entry point names it (with the functions such an argument calls), or when the initializer
-of a reached `static` global names it (to a fixed point).  A struct field is used when some reached code accesses it by name (`s.field`);
-fields nothing accesses are dropped from the emitted struct (a struct keeps its first field
-when none is accessed, GLSL has no empty structs).
+Takes: a `PassModule` (fxc/ir/lower.py) and the checked `Program` it was lowered from.
+Gives: `left_out`, the "left out" report of a pass (`PassProgram.report`, `fxc compile
+--report`): the defined functions, uniforms, statics and samplers no stage of the module
+holds, the struct fields its emitted structs (`StageModule.structs`) drop, and the vertex
+outputs no pixel input reads (`PassModule.dropped`).  What to lower in the first place comes
+from the checker's call graph (fxc/reach_ast.py): the module holds exactly that, so this is
+the one comparison of "emitted" with "declared".
 """
 from __future__ import annotations
 
-from .. import types as T
-from ..check import FunctionSymbol, VarSymbol
-from ..syntax import ast as A
+from typing import Any, Collection
+
+from ..reach_ast import global_kind
+from . import nodes as N
+
+# The reference backend still asks the AST call graph through this module until it reads the
+# PassModule (wp-ref): `compute` / `Reach` / `global_kind` live in fxc.reach_ast.
+from ..reach_ast import Reach, compute  # noqa: F401,E402
 
 
-class Reach:
-    """What one pass reaches (a plain class: `dataclasses` costs an import on the compile path)."""
-
-    __slots__ = ("functions", "globals", "fields", "stage_fields")
-
-    def __init__(self) -> None:
-        self.functions: dict = {}  # stage -> set[FunctionSymbol]
-        self.globals: dict = {}  # stage -> set[VarSymbol]
-        self.fields: set = set()  # (id(StructType), field name)
-        self.stage_fields: dict = {}  # stage -> set of (id(StructType), field name)
-
-    def all_functions(self) -> set:
-        out = set()
-        for s in self.functions.values():
-            out |= s
-        return out
-
-    def all_globals(self) -> set:
-        out = set()
-        for s in self.globals.values():
-            out |= s
-        return out
-
-    def field_used(self, st: T.StructType, name: str) -> bool:
-        return (id(st), name) in self.fields
-
-    def kept_fields(self, st: T.StructType) -> list:
-        kept = [f for f in st.fields if (id(st), f.name) in self.fields]
-        return kept or list(st.fields[:1])
+def emitted_functions(module: N.PassModule) -> set[Any]:
+    """The FunctionSymbols some stage of the module holds."""
+    return {fn.symbol for sm in module.stages for fn in sm.functions}
 
 
-walk = A.walk  # every syntax node below a node, assignment targets included
+def emitted_globals(module: N.PassModule) -> set[Any]:
+    """The VarSymbols of the uniforms, samplers, textures and static globals the stages hold."""
+    out: set[Any] = set()
+    for sm in module.stages:
+        out |= {v.symbol for v in (*sm.uniforms, *sm.samplers, *sm.textures)}
+        out |= {g.var.symbol for g in sm.statics if g.var.storage == "static"}
+    return out
 
 
-def global_kind(sym: VarSymbol) -> str | None:
-    """How a global is emitted: "sampler", "static", "uniform", or None (textures, strings,
-    shader variables and state objects have no GLSL variable of their own)."""
-    base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-    if isinstance(base, T.SamplerType):
-        return "sampler"
-    if isinstance(base, (T.TextureType, T.StringType, T.ShaderType, T.StateObjectType)):
-        return None
-    return "static" if sym.storage == "static" else "uniform"
+def emitted_structs(module: N.PassModule) -> list[N.Struct]:
+    """Each struct some stage emits, once (vertex stage's order first)."""
+    seen: dict[int, N.Struct] = {}
+    for sm in module.stages:
+        for s in sm.structs:
+            seen.setdefault(id(s.type), s)
+    return list(seen.values())
 
 
-def _names_in(expr) -> set:
-    return {n.symbol for n in walk(expr) if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol)}
-
-
-def _static_init(sym: VarSymbol):
-    d = sym.declarator
-    return getattr(d, "init", None) if isinstance(d, A.Declarator) else None
-
-
-def reach_entry(entry) -> tuple[set, set]:
-    fn: FunctionSymbol = entry.symbol
-    funcs, globs = fn.reachable()
-    globs = set(globs)
-    for ba in entry.bound_args:
-        v = ba.value
-        if ba.expr is not None:
-            # a preshader argument (`PS(fadeout(gTimer, 0.1))`) is evaluated in the shader: the
-            # functions it calls, and what they reach, are the shader's too
-            globs |= {s for s in _names_in(ba.expr) if s.storage in ("global", "static", "cbuffer")}
-            for n in walk(ba.expr):
-                if isinstance(n, A.Call) and isinstance(n.target, FunctionSymbol):
-                    f2, g2 = n.target.reachable()
-                    funcs = funcs | f2
-                    globs |= g2
-        elif isinstance(v, dict):
-            for key in ("sampler", "param", "static", "texture"):
-                if key in v:
-                    globs.add(("name", v[key]))  # resolved through the program in compute()
-    return funcs, globs
-
-
-def compute(program, entries: dict) -> Reach:
-    """entries: stage -> EntryPoint (None allowed)."""
-    r = Reach()
-    for stage, ep in entries.items():
-        if ep is None or ep.symbol is None:
-            continue
-        funcs, globs = reach_entry(ep)
-        resolved = set()
-        for g in globs:
-            if isinstance(g, tuple):
-                sym = program.globals.get(g[1])
-                if sym is not None:
-                    resolved.add(sym)
-            else:
-                resolved.add(g)
-        # statics' initializers reach further globals (and functions, for calls in them)
-        todo = list(resolved)
-        while todo:
-            g = todo.pop()
-            init = _static_init(g) if g.storage == "static" else None
-            if init is None:
-                continue
-            for n in walk(init):
-                if isinstance(n, A.Name) and isinstance(n.symbol, VarSymbol) and \
-                        n.symbol.storage in ("global", "static", "cbuffer") and n.symbol not in resolved:
-                    resolved.add(n.symbol)
-                    todo.append(n.symbol)
-                if isinstance(n, A.Call) and isinstance(n.target, FunctionSymbol):
-                    f2, g2 = n.target.reachable()
-                    funcs |= f2
-                    for s in g2 - resolved:
-                        resolved.add(s)
-                        todo.append(s)
-        r.functions[stage] = funcs
-        r.globals[stage] = resolved
-        sf = r.stage_fields[stage] = set()
-        for f in funcs:
-            if f.decl is not None and f.decl.body is not None:
-                _collect_fields(f.decl, sf)
-        for g in resolved:
-            init = _static_init(g)
-            if init is not None and g.storage == "static":
-                _collect_fields(init, sf)
-        for ba in ep.bound_args:
-            if ba.expr is not None:
-                _collect_fields(ba.expr, sf)
-        r.fields |= sf
-    return r
-
-
-def written_parameters(reach: Reach, stage: str) -> list:
-    """The effect parameters (non-static globals) that code `stage` reaches assigns, by name.
-    D3D9 compatibility: each invocation works on its own copy, initialised from the
-    parameter's value (the effect model reports X3025 instead where a pass is SM4+)."""
-    out = {}
-    for f in reach.functions.get(stage, ()):
-        for sym, _ in f.global_writes:
-            out[sym.name] = sym
-    return [out[k] for k in sorted(out)]
-
-
-def _collect_fields(node, out: set) -> None:
-    for n in walk(node):
-        if isinstance(n, A.Member) and n.swizzle is None:
-            ot = n.object.type
-            if isinstance(ot, T.StructType):
-                out.add((id(ot), n.name))
-
-
-def left_out(program, reach: Reach, structs_emitted: list, texture_shader_functions=frozenset()) -> dict:
+def left_out(program: Any, module: N.PassModule, texture_shader_functions: Collection[Any] = frozenset()
+             ) -> dict[str, list[str]]:
     """What the pass does not use: function signatures, uniforms, statics, samplers, struct
-    fields (of the structs the pass emits).  Functions that only texture shaders reach
-    (`texture_shader_functions`: FunctionSymbols evaluated on the CPU when textures are made)
-    are not dead: they are listed under "texture_shader_functions" (a key present only then)."""
-    funcs = reach.all_functions()
-    globs = reach.all_globals()
-    fn_out: list = []
-    cpu: list = []
-    for name, overloads in program.functions.items():
+    fields (of the structs the pass emits), varyings (vertex outputs no pixel input reads).
+    Functions that only texture shaders reach (`texture_shader_functions`: FunctionSymbols
+    evaluated on the CPU when textures are made) are not dead: they are listed under
+    "texture_shader_functions" (a key present only then)."""
+    funcs = emitted_functions(module)
+    globs = emitted_globals(module)
+    fn_out: list[str] = []
+    cpu: list[str] = []
+    for overloads in program.functions.values():
         for f in overloads:
             if f.defined and f not in funcs:
                 (cpu if f in texture_shader_functions else fn_out).append(f.signature())
-    uniforms: list = []
-    statics: list = []
-    samplers: list = []
-    lists = {"uniform": uniforms, "static": statics, "sampler": samplers}
+    lists: dict[str, list[str]] = {"uniform": [], "static": [], "sampler": []}
     for name, sym in program.globals.items():
         kind = global_kind(sym)
         if sym not in globs and kind in lists:
             lists[kind].append(name)
     fields = []
-    for st in structs_emitted:
-        kept = {f.name for f in reach.kept_fields(st)}
-        fields += [f"{st.sname}.{f.name}" for f in st.fields if f.name not in kept]
-    out = {"functions": sorted(fn_out), "uniforms": sorted(uniforms), "statics": sorted(statics),
-           "samplers": sorted(samplers), "struct_fields": sorted(fields)}
+    for s in emitted_structs(module):
+        kept = {f.name for f in s.fields}
+        fields += [f"{s.type.sname}.{f.name}" for f in s.type.fields if f.name not in kept]
+    out = {"functions": sorted(fn_out), "uniforms": sorted(lists["uniform"]), "statics": sorted(lists["static"]),
+           "samplers": sorted(lists["sampler"]), "struct_fields": sorted(fields)}
     if cpu:
         out["texture_shader_functions"] = sorted(cpu)
+    out["varyings"] = list(module.dropped)
     return out

@@ -1,9 +1,28 @@
-"""D3D constant-register packing of an effect's parameters (reflection for host code).
+"""Layouts and reflection: where each value of a pass lives for host code and the runtime.
 
-Takes: an `Effect` (fxc.effect) and its checked `Program` (fxc.check).  Gives: a list of
-`RegisterSlot`s saying where D3D would put each numeric parameter (and each array element and
-struct member, named "a[2]", "s.field", "arr[1].m") and each sampler, so host code written
-against D3D constant registers (`SetVertexShaderConstantF(4, ...)`, a `$Globals` buffer layout)
+Takes: an `Effect` and its checked `Program` (D3D packing); HLSL types and the names the GLSL
+backend gives them (std140, reflection records).  Gives:
+
+* `pack_parameters`: the D3D constant-register packing of an effect's parameters (below), the
+  manifest's `d3d_registers` (fxc/compile.py);
+* `std140` / `block_layout`: the std140 offsets of glsl450vk's uniform block `_fxc_Globals`
+  (what spirv-dis shows; the SPIR-V backend's Vulkan flavour);
+* `uniform_record` / `sampler_record` / `combined_record` / `merge_stages`: the reflection
+  records a `PassProgram` carries and the runtime binds by (fxc/runtime/runtime.py by
+  `glsl_name` and `unit`, fxc/runtime/spirv_program.py by `location` / `binding`).
+
+Reflection records (JSON-ready dicts, key order fixed: the snapshots in tests/out/ read them):
+  uniform   name, glsl_name, type (HLSL), glsl_type (an element's, for arrays), semantic,
+            array_size, packing (row_major / column_major when declared), location (glsl450)
+  sampler   glsl_name, glsl_type, sampler, texture, states [{name, index, value}], then
+            (pass level) levels_uniform, unit, binding; a combined texture+sampler (SM4
+            `tex.Sample(s, uv)`) also `compare` when `s` is a SamplerComparisonState.
+  `unit` is the texture unit (samplers in order of GLSL name); `binding` the layout binding
+  (glsl450: unit; glsl450vk: unit + 1, binding 0 being the uniform block; else None).
+
+D3D constant-register packing: a list of `RegisterSlot`s saying where D3D would put each
+numeric parameter (and each array element and struct member, named "a[2]", "s.field",
+"arr[1].m") and each sampler, so host code written against D3D constant registers (`SetVertexShaderConstantF(4, ...)`, a `$Globals` buffer layout)
 can find them.  Nothing here changes what the GLSL backend emits.
 
 Two models (DESIGN.md §3 "Uniform packing"):
@@ -33,10 +52,12 @@ samplers the sampler index.
 """
 from __future__ import annotations
 
-from . import types as T
-from ._dataclasses import dataclass
-from ._lazy import lazy_compile
-from .check import pack_matrix_at
+import re
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable
+
+from .. import types as T
+from ..check import pack_matrix_at
 
 GLOBALS_BUFFER = "$Globals"
 MODELS = ("d3d9", "cbuffer")
@@ -52,7 +73,7 @@ class RegisterSlot:
     buffer: str = GLOBALS_BUFFER  # cbuffer name (cbuffer model); "$Globals" otherwise
 
 
-_REG = lazy_compile(r"^\s*([a-zA-Z])\s*(\d+)\s*(?:\[\s*(\d+)\s*\])?\s*(?:\.\s*([xyzwrgba]))?\s*$")
+_REG = re.compile(r"^\s*([a-zA-Z])\s*(\d+)\s*(?:\[\s*(\d+)\s*\])?\s*(?:\.\s*([xyzwrgba]))?\s*$")
 _COMP = {"x": 0, "y": 1, "z": 2, "w": 3, "r": 0, "g": 1, "b": 2, "a": 3}
 
 
@@ -396,3 +417,102 @@ def pack_parameters(effect, program=None, model: str = "d3d9", include_unused: b
 def slot_map(slots: list[RegisterSlot]) -> dict[str, RegisterSlot]:
     """Slots by name ("$Globals" members and cbuffer members share one namespace in HLSL)."""
     return {s.name: s for s in slots}
+
+
+# ----------------------------------------------------------------------------- std140 (glsl450vk)
+KeptFields = Callable[[T.StructType], Iterable[T.Field]]
+
+
+def std140(t: T.Type, kept_fields: KeptFields) -> tuple[int, int]:
+    """(size, alignment) in bytes under std140 of an HLSL type as the GLSL backend emits it:
+    one-component types are scalars, one-row / one-column matrices vectors, HLSL floatRxC is
+    GLSL matRxC (R columns of vecC, 16-byte stride); a struct holds its kept fields."""
+    if isinstance(t, T.Array):
+        size, _ = std140(t.elem, kept_fields)
+        return _round16(size) * (t.length or 0), 16
+    if isinstance(t, T.StructType):
+        off, align = 0, 16
+        for f in kept_fields(t):
+            fs, fa = std140(f.type, kept_fields)
+            off = -(-off // fa) * fa + fs
+            align = max(align, fa)
+        return -(-off // align) * align, align
+    if isinstance(t, T.Matrix) and t.rows > 1 and t.cols > 1:
+        return 16 * t.rows, 16
+    n = t.size if isinstance(t, (T.Vector, T.Matrix)) else 1
+    if n == 1:
+        return 4, 4
+    return 4 * n, 8 if n == 2 else 16
+
+
+def block_layout(entries: list[tuple[str | None, str, T.Type]], kept_fields: KeptFields) -> dict[str, Any]:
+    """glsl450vk's uniform block `_fxc_Globals` (set 0, binding 0): each member's std140 offset.
+    `entries`: (HLSL name or None for the runtime's own, GLSL name, type) in block order."""
+    members, off = [], 0
+    for name, gname, t in entries:
+        size, align = std140(t, kept_fields)
+        off = -(-off // align) * align
+        members.append({"name": name, "glsl_name": gname, "offset": off, "size": size})
+        off += size
+    return {"name": "_fxc_Globals", "set": 0, "binding": 0, "layout": "std140",
+            "size": _round16(off), "members": members}
+
+
+# ----------------------------------------------------------------------------- reflection records
+def uniform_record(sym: Any, glsl_name: str, glsl_type: str, packing: str | None, location: int | None
+                   ) -> dict[str, Any]:
+    """The reflection of a uniform (`sym` the checker's VarSymbol of the effect parameter)."""
+    t = sym.type
+    return {"name": sym.name, "glsl_name": glsl_name, "type": t.name(), "glsl_type": glsl_type,
+            "semantic": sym.semantic, "array_size": t.length if isinstance(t, T.Array) else None,
+            "packing": packing, "location": location}
+
+
+def sampler_states(es: Any) -> list[dict[str, Any]]:
+    """The sampler_state assignments of an effect sampler record (fxc.effect), in order."""
+    return [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]
+
+
+def sampler_record(glsl_name: str, glsl_type: str, sampler: str, es: Any) -> dict[str, Any]:
+    """The reflection of a sampler uniform (`es`: the effect's record of it, or None)."""
+    return {"glsl_name": glsl_name, "glsl_type": glsl_type, "sampler": sampler,
+            "texture": es.texture if es else None, "states": sampler_states(es)}
+
+
+def combined_record(glsl_name: str, glsl_type: str, texture: str, sampler: str | None, es: Any,
+                    comparison: bool) -> dict[str, Any]:
+    """The reflection of an SM4 texture object sampled through a sampler state (`es` the
+    state's record, or None for Load / GetDimensions): `compare` is its ComparisonFunc."""
+    out = {"glsl_name": glsl_name, "glsl_type": glsl_type, "sampler": sampler, "texture": texture,
+           "states": sampler_states(es)}
+    if comparison:
+        out["compare"] = next((v.value for v in (es.states if es else []) if v.name.lower() == "comparisonfunc"),
+                              "less_equal")
+    return out
+
+
+def merge_stages(stages: list[dict[str, Any]], target: str) -> tuple[list[dict], list[dict]]:
+    """(uniforms, samplers) of a pass from its stages' reflections: each GLSL name once (the
+    first stage's record; a sampler keeps the `levels_uniform` a later stage asks for), in
+    order of GLSL name; samplers numbered: `unit`, and `binding` (see the module docstring)."""
+    uniforms: list[dict] = []
+    seen: set[str] = set()
+    for u in (u for st in stages for u in st.get("uniforms", [])):
+        if u["glsl_name"] not in seen:
+            seen.add(u["glsl_name"])
+            uniforms.append(u)
+    samplers: list[dict] = []
+    by_name: dict[str, dict] = {}
+    for s in (s for st in stages for s in st.get("samplers", [])):
+        if s["glsl_name"] not in by_name:
+            by_name[s["glsl_name"]] = s
+            samplers.append(s)
+        elif s.get("levels_uniform"):
+            by_name[s["glsl_name"]]["levels_uniform"] = s["levels_uniform"]
+    samplers.sort(key=lambda s: s["glsl_name"])
+    for unit, s in enumerate(samplers):
+        s["unit"] = unit
+        s["binding"] = unit if target == "glsl450" else unit + 1 if target == "glsl450vk" else None
+        # 330 / ES: the runtime sets the sampler uniform to `unit`; vk: set 0, binding unit + 1
+    uniforms.sort(key=lambda u: u["glsl_name"])
+    return uniforms, samplers
