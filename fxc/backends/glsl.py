@@ -212,8 +212,7 @@ class PassGen:
         protos = [g.proto(f) + ";" for f in sm.functions if f is not sm.entry_function]
         main, io_decls, refl = self.main(g, sm)
         uni = [v.symbol for v in sm.uniforms]
-        samplers = [v.symbol for v in sm.samplers if v.symbol.type.dim not in ("State", "CmpState")
-                    and not (isinstance(v.symbol.type, T.Array) and v.symbol.type.elem.dim in ("State", "CmpState"))]
+        samplers = [v.symbol for v in sm.samplers if _sampler_base(v.type).dim not in ("State", "CmpState")]
         statics = [gl for gl in sm.statics if gl.var.storage == "static"]
         static_locals = [g.static_local(gl) for gl in sm.statics if gl.var.storage == "static_local"]
         lines = [self.version(), ""]
@@ -268,10 +267,11 @@ class PassGen:
         static_init = list(bool_inits)
         for gl in sm.copies:
             lines.append(f"{g.decl(gl.var.type, g.var_name(gl.var))};")
-            static_init.append(f"    {g.var_name(gl.var)} = {g.expr(gl.init)};")
+            if gl.init is not None:  # always: the uniform it copies
+                static_init.append(f"    {g.var_name(gl.var)} = {g.expr(gl.init)};")
         for gl in statics:
             name = self.global_name(gl.var)
-            if gl.const:
+            if gl.const and gl.init is not None:
                 lines.append(f"const {g.decl(gl.var.type, name)} = {g.expr(gl.init)};")
                 continue
             lines.append(f"{g.decl(gl.var.type, name)};")
@@ -309,9 +309,8 @@ class PassGen:
             sr["levels_uniform"] = g.level_uniforms.get(sr["glsl_name"])
         return "\n".join(lines), refl
 
-    def sampler_type(self, sym) -> str:
-        t = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-        return _sampler_glsl(t.dim or self.module.sampler_dims.get(sym.name, "2D"))
+    def sampler_type(self, sym: Any) -> str:
+        return _sampler_glsl(_sampler_base(sym.type).dim or self.module.sampler_dims.get(sym.name, "2D"))
 
     # -- explicit locations (glsl450) --------------------------------------------------------
     def assign_locations(self):
@@ -514,6 +513,13 @@ class PassGen:
         return body, decls, refl
 
 
+def _sampler_base(t: Any) -> T.SamplerType:
+    """The sampler type of a sampler (or sampler array) variable."""
+    base = t.elem if isinstance(t, T.Array) else t
+    assert isinstance(base, T.SamplerType), base
+    return base
+
+
 def _int_type(t):
     if isinstance(t, T.Array):
         return T.Array(_int_type(t.elem), t.length)
@@ -707,10 +713,12 @@ def compile_effect(effect, target: str = "glsl330", technique: str | None = None
         d.error("FX3005", f"no technique '{technique}'")
     for t in techs:
         for p in t.passes:
+            pp: PassProgram | None
             if p.selectors:
-                variants = [compile_pass(effect, t.name, p.name, target, d, safe_math=safe_math, select=c)
+                compiled = [compile_pass(effect, t.name, p.name, target, d, safe_math=safe_math, select=c)
                             for c in p.variants()]
-                if any(v is None for v in variants):
+                variants = [v for v in compiled if v is not None]
+                if len(variants) < len(compiled):
                     continue
                 pp = next(v for v in variants if v.selection == p.default_selection())
                 pp.variants = variants

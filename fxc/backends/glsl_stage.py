@@ -15,7 +15,7 @@ from .. import types as T
 from ..check import FunctionSymbol
 from ..intrinsics import Resolution
 from ..ir import nodes as N
-from ..ir.lower import CONVERSIONS, walk
+from ..ir.lower import CONVERSIONS, calc_kind as _kind, flat_size as _flat_size, walk
 from .._lazy import lazy_compile
 
 TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")
@@ -81,10 +81,6 @@ class BackendError(Exception):
 
 def _is_num(t) -> bool:
     return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
-
-
-def _kind(k: str | None) -> str:
-    return {T.HALF: T.FLOAT, T.DOUBLE: T.FLOAT, None: T.FLOAT}.get(k, k)
 
 
 def norm(t):
@@ -195,7 +191,7 @@ class StageGen:
 
     def _const(self, t, it) -> str:
         if isinstance(t, T.Array):
-            return f"{self.tname(t)}(" + ", ".join(self._const(t.elem, it) for _ in range(t.length)) + ")"
+            return f"{self.tname(t)}(" + ", ".join(self._const(t.elem, it) for _ in range(t.length or 0)) + ")"
         if isinstance(t, T.StructType):
             parts = []
             for f in t.fields:
@@ -297,7 +293,7 @@ class StageGen:
         return m(e)  # type: ignore[no-any-return]
 
     def _conversion(self, e: N.Expr) -> str:
-        if _array_reshape(e):
+        if isinstance(e, N.Reshape) and _array_reshape(e):
             src, dst = e.operand.type, e.type
             if isinstance(src, T.Array) and isinstance(dst, T.Array):
                 return self.expr(e.operand)
@@ -495,7 +491,7 @@ class StageGen:
         if isinstance(n, T.Matrix):  # GLSL column r is HLSL row r
             return [(f"{v}[{r}][{c}]", T.Scalar(n.k)) for r in range(n.rows) for c in range(n.cols)]
         if isinstance(t, T.Array):
-            return [c for j in range(t.length) for c in self._components(f"{v}[{j}]", t.elem)]
+            return [c for j in range(t.length or 0) for c in self._components(f"{v}[{j}]", t.elem)]
         raise BackendError("FX3001", f"components of '{t.name()}'")
 
     def array_cast(self, operand: N.Expr, src: Any, dst: Any) -> str:
@@ -504,7 +500,7 @@ class StageGen:
         comps = self._components("v", src)
         if isinstance(dst, T.Array):
             out = []
-            for j in range(dst.length):
+            for j in range(dst.length or 0):
                 et = norm(dst.elem)
                 part = comps[j * et.size:(j + 1) * et.size]
                 args = ", ".join(self.conv(c, ct, T.Scalar(et.k)) for c, ct in part)
@@ -631,7 +627,7 @@ class StageGen:
             if isinstance(norm(ps[0].type), T.Scalar):
                 return f"({args[0]} * {args[1]})"
             if ps[0].type.kind in (T.INT, T.UINT):
-                n = ps[0].type.n
+                n = ps[0].type.size  # an int vector's components
                 return "(" + " + ".join(f"{args[0]}[{i}] * {args[1]}[{i}]" for i in range(n)) + ")"
             return f"dot({args[0]}, {args[1]})"
         if name in ("all", "any"):
@@ -1035,10 +1031,3 @@ class StageGen:
 def _array_reshape(e: N.Expr) -> bool:
     return isinstance(e, N.Reshape) and (isinstance(e.type, T.Array) or isinstance(e.operand.type, T.Array))
 
-
-def _flat_size(t: Any) -> int:
-    if isinstance(t, T.Array):
-        return _flat_size(t.elem) * t.length
-    if isinstance(t, T.StructType):
-        return sum(_flat_size(f.type) for f in t.fields)
-    return max(1, t.size)

@@ -54,7 +54,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Any, Callable, Iterable
+from typing import Any, Callable, Iterable, Iterator
 
 from .. import types as T
 from ..check import pack_matrix_at
@@ -99,7 +99,7 @@ class _Majors:
     struct members the member's own modifier, else the `#pragma pack_matrix` in force where the
     struct was declared."""
 
-    def __init__(self, effect, program):
+    def __init__(self, effect: Any, program: Any) -> None:
         self.program = program
         self.pragmas = sorted(getattr(getattr(effect, "unit", None), "pragmas", None) or (),
                               key=lambda p: p.offset)
@@ -117,7 +117,7 @@ class _Majors:
             self._structs[key] = self._at(self._struct_offset(st))
         return self._structs[key]
 
-    def _struct_offset(self, st) -> int | None:
+    def _struct_offset(self, st: T.StructType) -> int | None:
         tu = getattr(self.program, "tu", None)
         for d in getattr(tu, "decls", ()) or ():
             if getattr(d, "resolved", None) is st and getattr(d, "span", None) is not None:
@@ -175,7 +175,8 @@ def _d3d9_count(t: T.Type, letter: str, major: str, majors: _Majors) -> int:
     return 1
 
 
-def _d3d9_slots(name, t, letter, start, major, majors, out):
+def _d3d9_slots(name: str, t: T.Type, letter: str, start: int, major: str, majors: _Majors,
+                out: list[RegisterSlot]) -> None:
     """Append the slot of `name` (a value of type `t` at register `start`) and its children."""
     count = _d3d9_count(t, letter, major, majors)
     step = 4 if letter == "b" else 16
@@ -195,10 +196,10 @@ def _d3d9_slots(name, t, letter, start, major, majors, out):
 class _Files:
     """Occupied register ranges per file, for first-fit allocation."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.used: dict[str, list[tuple[int, int]]] = {}
 
-    def take(self, letter: str, start: int, count: int):
+    def take(self, letter: str, start: int, count: int) -> None:
         self.used.setdefault(letter, []).append((start, start + count))
 
     def first_fit(self, letter: str, count: int) -> int:
@@ -212,9 +213,9 @@ class _Files:
         return start
 
 
-def _pack_d3d9(effect, program, include_unused: bool) -> list[RegisterSlot]:
+def _pack_d3d9(effect: Any, program: Any, include_unused: bool) -> list[RegisterSlot]:
     majors = _Majors(effect, program)
-    plans = []  # (param, letter, count, explicit start or None, major)
+    plans: list[list[Any]] = []  # [param, letter, count, explicit start or None, major]
     for p in effect.parameters:
         t = p.type_obj
         if t is None or (not include_unused and not p.used_by):
@@ -251,7 +252,7 @@ def _pack_d3d9(effect, program, include_unused: bool) -> list[RegisterSlot]:
     return out
 
 
-def _sampler_slots(name, t, start, out, buffer=GLOBALS_BUFFER):
+def _sampler_slots(name: str, t: T.Type, start: int, out: list[RegisterSlot], buffer: str = GLOBALS_BUFFER) -> None:
     n = _length(t) if isinstance(t, T.Array) else 1
     out.append(RegisterSlot(name, f"s{start}", 0, n, start, buffer))
     if isinstance(t, T.Array):
@@ -267,7 +268,7 @@ def _scalar_bytes(kind: str | None) -> int:
 class _Layout:
     """Sizes in the D3D10 constant-buffer layout."""
 
-    def __init__(self, majors: _Majors):
+    def __init__(self, majors: _Majors) -> None:
         self.majors = majors
 
     def size(self, t: T.Type, major: str) -> int:
@@ -300,7 +301,7 @@ class _Layout:
             return _round16(cursor)
         return cursor
 
-    def members(self, st: T.StructType):
+    def members(self, st: T.StructType) -> Iterator[tuple[T.Field, str, int]]:
         """(field, major, offset from the struct start)."""
         cursor = 0
         for f in st.fields:
@@ -309,7 +310,7 @@ class _Layout:
             yield f, fm, off
             cursor = off + self.size(f.type, fm)
 
-    def _struct_end(self, st) -> int:
+    def _struct_end(self, st: T.StructType) -> int:
         end = 0
         for f, fm, off in self.members(st):
             end = off + self.size(f.type, fm)
@@ -320,7 +321,8 @@ def _round16(n: int) -> int:
     return (n + 15) // 16 * 16
 
 
-def _cb_slots(layout: _Layout, name, t, off, major, buffer, out):
+def _cb_slots(layout: _Layout, name: str, t: T.Type, off: int, major: str, buffer: str,
+              out: list[RegisterSlot]) -> None:
     size = layout.size(t, major)
     rows = 0 if size == 0 else (off + size - 1) // 16 - off // 16 + 1
     out.append(RegisterSlot(name, _reg_name("c", off // 16, off % 16 // 4), t.size, rows, off, buffer))
@@ -333,7 +335,7 @@ def _cb_slots(layout: _Layout, name, t, off, major, buffer, out):
             _cb_slots(layout, f"{name}.{f.name}", f.type, off + foff, fm, buffer, out)
 
 
-def _pack_cbuffer(effect, program) -> list[RegisterSlot]:
+def _pack_cbuffer(effect: Any, program: Any) -> list[RegisterSlot]:
     majors = _Majors(effect, program)
     layout = _Layout(majors)
     buffers: dict[str, list] = {}  # buffer -> [(param, type, major, explicit offset or None)]
@@ -381,7 +383,7 @@ def _pack_cbuffer(effect, program) -> list[RegisterSlot]:
             _cb_slots(layout, p.name, t, placed[p.name], major, buffer, out)
     # samplers: explicit first, then first fit in declaration order
     files = _Files()
-    plans = []
+    plans: list[list[Any]] = []  # [param, elements, explicit start or None]
     for p in samplers:
         n = _length(p.type_obj) if isinstance(p.type_obj, T.Array) else 1
         reg = parse_register(p.register)
@@ -398,7 +400,7 @@ def _pack_cbuffer(effect, program) -> list[RegisterSlot]:
 
 
 # ----------------------------------------------------------------------------- entry point
-def pack_parameters(effect, program=None, model: str = "d3d9", include_unused: bool = False
+def pack_parameters(effect: Any, program: Any = None, model: str = "d3d9", include_unused: bool = False
                     ) -> list[RegisterSlot]:
     """The register slots of `effect`'s parameters under `model` ("d3d9" or "cbuffer").
 

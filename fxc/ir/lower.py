@@ -13,7 +13,7 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Any, Callable, Iterable
 
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
@@ -702,7 +702,7 @@ def lower_stage(prog: Any, reach: R.Reach, stage: str, ep: Any, ins: list, outs:
     return sm
 
 
-def stage_structs(sm: N.StageModule, kept_fields: Callable[[T.StructType], list]) -> list[N.Struct]:
+def stage_structs(sm: N.StageModule, kept_fields: Callable[[T.StructType], Iterable[T.Field]]) -> list[N.Struct]:
     """The struct types a stage's code, uniforms and statics use, each after the structs its
     kept fields hold: functions in order (return type, parameters, body; a function's hoisted
     static locals after it), then the uniforms, then the static globals."""
@@ -728,7 +728,7 @@ def stage_structs(sm: N.StageModule, kept_fields: Callable[[T.StructType], list]
     return out
 
 
-def add_struct(t: Any, kept_fields: Callable[[T.StructType], list], out: list[N.Struct]) -> None:
+def add_struct(t: Any, kept_fields: Callable[[T.StructType], Iterable[T.Field]], out: list[N.Struct]) -> None:
     """Append the Struct of `t` (or of its array element type) to `out` unless it is there,
     after the structs its kept fields hold."""
     while isinstance(t, T.Array):
@@ -761,7 +761,7 @@ def sampler_dims(mod: N.PassModule, entries: tuple) -> dict[str, str]:
     for sm in mod.stages:
         for v in sm.samplers:
             base = v.type.elem if isinstance(v.type, T.Array) else v.type
-            if base.dim != "" or v.name in out:
+            if not isinstance(base, T.SamplerType) or base.dim != "" or v.name in out:
                 continue
             dim = calls.get(v.name) if not isinstance(v.type, T.Array) else None
             if dim is None:
