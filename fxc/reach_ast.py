@@ -12,8 +12,8 @@ Rules: a function is reached from an entry point through calls (`FunctionSymbol.
 global is reached when a reached function names it, when a compile-time `uniform` argument of
 the entry point names it (with the functions such an argument calls), or when the initializer
 of a reached `static` global names it (to a fixed point).  A struct field is used when some
-reached code accesses it by name (`s.field`); fields nothing accesses are dropped from the emitted struct (a struct keeps its first field
-when none is accessed, GLSL has no empty structs).
+reached code accesses it by name (`s.field`); fields nothing accesses are dropped from the
+emitted struct (a struct keeps its first field when none is accessed, GLSL has no empty structs).
 """
 from __future__ import annotations
 
