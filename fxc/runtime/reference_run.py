@@ -1,8 +1,9 @@
 """Shadow execution of a render on the float64 reference backend (`fxc render --reference`).
 
-Takes: a running `_Execution` of the GL runtime (fxc/runtime/runtime.py), which calls this
-module's `Shadow` at every frame start, clear, `ScriptExternal` and draw, so the Script's own
-semantics (targets, loops, selections) are executed once, by the runtime.  Gives: for the
+Takes: a running execution of the GL runtime (`fxc.runtime.observer.ExecutionView`), which
+reports every frame start, clear, `ScriptExternal` and draw to this module's `Shadow` (a
+`FrameObserver`, registered as the observer kind "reference"), so the Script's own semantics
+(targets, loops, selections) are executed once, by the runtime.  Gives: for the
 final image and for every colour render target the technique touched, the float64 reference
 image, the GL image, and their max abs error, RMS error and PSNR, plus the time of each side
 (`ReferenceReport`).
@@ -41,6 +42,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import samplerstate as SS
+from .globjects import Program, read_texture
+from .observer import ExecutionView, FrameObserver, register
 
 
 @dataclass
@@ -253,16 +256,16 @@ _ZF = {"never": lambda a, b: np.zeros_like(a, bool), "less": np.less, "equal": n
        "greaterequal": np.greater_equal, "always": lambda a, b: np.ones_like(a, bool)}
 
 
-class Shadow:
+class Shadow(FrameObserver):
     """The float64 side of one render (see the module docstring)."""
 
-    def __init__(self, ex):
+    def __init__(self, ex: ExecutionView) -> None:
         self.ex = ex
         self.arrays: dict = {}     # id(_Texture) -> float64 (h, w, 4) colour or (h, w) depth
         self.textures: dict = {}   # id(_Texture) -> _Texture (to name them in the report)
         self.gl_source: set = set()  # ids of targets whose content came from GL (not modelled)
         self.passes: dict = {}     # (technique, pass, selection) -> ReferencePass | None
-        self.captures: dict = {}   # (technique, pass, alpha, selection) -> (_Program, outs)
+        self.captures: dict = {}   # (technique, pass, alpha, selection) -> (Program, outs)
         self.sampled: dict = {}    # cache of SampledTexture per (id(_Texture), desc, version)
         self.version: dict = {}    # id(_Texture) -> bumped whenever its shadow array changes
         self.notes: list = []
@@ -276,8 +279,7 @@ class Shadow:
     def color(self, t) -> np.ndarray:
         a = self.arrays.get(id(t))
         if a is None:  # never cleared or drawn in this render: what GL holds
-            from .runtime import _read_texture
-            a = _read_texture(t, t.size).astype(np.float64)
+            a = read_texture(t, t.size).astype(np.float64)
             self.set(t, a)
         return a
 
@@ -298,9 +300,8 @@ class Shadow:
 
     def from_gl(self, colors, why):
         """Targets a step the reference does not model wrote: take GL's image."""
-        from .runtime import _read_texture
         for c in colors:
-            self.set(c, _read_texture(c, c.size).astype(np.float64), "gl")
+            self.set(c, read_texture(c, c.size).astype(np.float64), "gl")
         self.note(why)
 
     # -- the Script's steps -------------------------------------------------------------------
@@ -468,14 +469,13 @@ class Shadow:
         ex, rt = self.ex, self.ex.rt
         import moderngl
         from . import renderstate as RS
-        from .runtime import _Program
         key = (tech.name, p.name, state.alpha_variant, p.selection)
         cap = self.captures.get(key)
         if cap is None:
             prog = ex.rt_program(tech, p, state.alpha_variant)
             outs = capture_outputs(prog.pp)
             chunks = [outs[i:i + 8] for i in range(0, len(outs), 8)]
-            progs = [_Program(rt.ctx.program(vertex_shader=prog.pp.vertex,
+            progs = [Program(rt.ctx.program(vertex_shader=prog.pp.vertex,
                                              fragment_shader=capture_fragment(prog.pp, c)), prog.pp)
                      for c in chunks]
             cap = self.captures[key] = list(zip(progs, chunks))
@@ -502,9 +502,7 @@ class Shadow:
                 for t in texs:
                     t.release()
                 dtex.release()
-                rt._bound = rt._applied = rt._gl_masks = None
-                rt._forget_units()
-                ex._targets = None
+                ex.forget_gl_state()
         from ..backends.glsl import split_semantic
         coord = got[("coord", "(coord)")]
         covered = coord[..., 3] > 0
@@ -619,12 +617,10 @@ class Shadow:
         data = getattr(t, "data", None)  # files and placeholders: what the runtime uploaded
         if data is not None:
             return np.asarray(data.levels[0], np.float64)
-        from .runtime import _read_texture
-        return _read_texture(t, t.size).astype(np.float64)
+        return read_texture(t, t.size).astype(np.float64)
 
     # -- the report -------------------------------------------------------------------------
     def report(self, tech, back, gl_image, gl_time, es) -> ReferenceReport:
-        from .runtime import _read_texture
         ref_img = self.color(back)
         errors = [compare("(final)", gl_image, ref_img, "gl" if id(back) in self.gl_source else "reference")]
         targets = {}
@@ -633,6 +629,9 @@ class Shadow:
                 continue
             ref = self.arrays[id(t)]
             targets[name] = ref
-            errors.append(compare(name, _read_texture(t, t.size), ref,
+            errors.append(compare(name, read_texture(t, t.size), ref,
                                   "gl" if id(t) in self.gl_source else "reference"))
         return ReferenceReport(tech.name, ref_img, targets, errors, gl_time, self.time, list(self.notes))
+
+
+register("reference", Shadow)

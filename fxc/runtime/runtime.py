@@ -44,6 +44,8 @@ from . import formats as F
 from . import gl as G
 from . import renderstate as RS
 from . import samplerstate as SS
+from .globjects import Program, Texture, read_texture
+from .observer import FrameObserver, create as create_observer
 
 TARGET = "glsl330"  # what the runtime compiles to (core 3.3 runs on every desktop GL context)
 MAX_LOOP_ITERATIONS = 4096  # per LoopByCount; larger counts from parameters are refused (FX4008)
@@ -100,62 +102,6 @@ class Frame(np.ndarray):
 
 
 # ----------------------------------------------------------------------------- records
-class _Texture:
-    """A GL texture the runtime owns: a render target, a loaded file, an input or a placeholder."""
-
-    def __init__(self, name, tex, size, fmt=None, kind="file", mips=False, depth_glo=0):
-        self.name, self.tex, self.size, self.fmt, self.kind = name, tex, tuple(size), fmt, kind
-        self.mips = mips          # has a full mip chain
-        self.linear = None        # the filter blit() last set (None: not set by it)
-        self.dirty = False        # rendered to since its mips were built
-        self.depth_glo = depth_glo  # raw GL name of a packed depth-stencil texture
-        self.data = None          # TextureData of what GL holds (files, placeholders), for the reference
-        self.tex_kind = "2d"      # "2d" | "cube" | "3d" (texdata.KINDS)
-        self.level_count = 1      # mip levels GL holds (or builds: `mips`)
-
-    @property
-    def glo(self) -> int:
-        return self.depth_glo or self.tex.glo
-
-    def release(self, gl) -> None:
-        if self.tex is not None:
-            self.tex.release()
-        if self.depth_glo:
-            gl.delete_texture(self.depth_glo)
-        self.tex, self.depth_glo = None, 0
-
-
-class _Program:
-    def __init__(self, prog, pp):
-        self.prog, self.pp = prog, pp
-        refl = pp.reflection
-        self.uniforms = [(u, prog[u["glsl_name"]]) for u in refl["uniforms"] if u["glsl_name"] in prog]
-        self.samplers = refl["samplers"]
-        self.attributes = [a for a in refl["attributes"] if a["glsl_name"] in prog]
-        self.half_pixel = prog["_fxc_half_pixel"] if "_fxc_half_pixel" in prog else None
-        self.alpha_ref = prog["_fxc_alpha_ref"] if "_fxc_alpha_ref" in prog else None
-        self.vaos: dict = {}
-        self.descs: dict = {}  # texture unit -> SamplerDesc
-        self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
-        _init_draw_caches(self)
-
-    def vertex_array(self, ctx, content, ibo, count):
-        return ctx.vertex_array(self.prog, content, index_buffer=ibo, index_element_size=4)
-
-    def release(self):
-        for vao in self.vaos.values():
-            vao.release()
-        self.prog.release()
-
-
-def _init_draw_caches(prog) -> None:
-    """The per-program caches of `_Execution.upload` / `bind_textures` (both program kinds)."""
-    prog.upload_plan = None       # [(reflection, writer, dtype, value count)], built on first use
-    prog.uploaded = (None, -1)    # (values dict, its generation) the uniforms were last written from
-    prog.written_from: dict = {}  # glsl name -> the value array last written (same render only)
-    prog.bindings = (None, -1, [])  # (values dict, generation, [(unit, texture, sampler, mips)])
-
-
 class _Fbo:
     """A framebuffer the runtime made.  ModernGL keeps write masks and a viewport per
     framebuffer and sets them on `use()`: `masks` mirrors what this one's use() sets, so a
@@ -194,7 +140,7 @@ class _EffectState:
         self.diags = Diagnostics(getattr(effect, "unit", None))
         self.programs: dict = {}
         self.failed: dict = {}  # (tech, pass) -> reason, for techniques that cannot run
-        self.textures: dict[str, _Texture] = {}
+        self.textures: dict[str, Texture] = {}
         self.defaults: dict[str, np.ndarray] = {}
         self.noted: set = set()
         self.plans: dict = {}  # id(pass) -> _PassPlan
@@ -444,7 +390,7 @@ class Runtime:
         self._samplers: dict = {}    # (SamplerDesc, has_mips) -> moderngl Sampler
         self._fbos: dict = {}        # (color glos, depth glo) -> _Fbo
         self._fb_gen = 0             # bumped when framebuffers are dropped (cached look-ups go stale)
-        self._back: list[_Texture] | None = None
+        self._back: list[Texture] | None = None
         self._bound = None    # the moderngl framebuffer last bound by use()
         self._applied = None  # the render state last applied to GL by apply_gl (None: unknown)
         self._applied_n = 0   # ... for that many colour targets
@@ -454,7 +400,7 @@ class Runtime:
         self._unit_tex: dict = {}
         self._unit_samp: dict = {}
         self._blit = None
-        self._inputs: dict = {}      # id(array) -> _Texture (inputs blitted at ScriptExternal)
+        self._inputs: dict = {}      # id(array) -> Texture (inputs blitted at ScriptExternal)
         self._placeholders: dict = {}
         self._scratch: dict = {}     # size -> the target that fills an empty MRT slot
 
@@ -523,8 +469,7 @@ class Runtime:
         clock, cpu_clock = time.perf_counter, time.thread_time
         for i in range(frames):
             if reference and i == frames - 1:
-                from .reference_run import Shadow
-                run.shadow = Shadow(run)
+                run.observer = create_observer("reference", run)
             t0, c0 = clock(), cpu_clock()
             run.frame(tech)
             self.ctx.finish()
@@ -541,16 +486,16 @@ class Runtime:
                 errors += d.items
             raise FxError(errors)
         back = self._backbuffer()[0]
-        img = _read_texture(back, self.size)
+        img = read_texture(back, self.size)
         report = None
         if reference:
             gl_time = float(np.median(times[:-1] if len(times) > 1 else times))
-            report = run.shadow.report(tech, back, img, gl_time, es)
+            report = run.observer.report(tech, back, img, gl_time, es)
         targets = {}
         if keep_targets:
             for name, t in es.textures.items():
                 if t.kind == "color":
-                    targets[name] = _read_texture(t, t.size)
+                    targets[name] = read_texture(t, t.size)
         frame = Frame(img, tech.name, times, targets, es.diags.items[before:], cpu_times)
         frame.reference = report
         frame.placeholders = dict(run.placeholders)
@@ -578,7 +523,7 @@ class Runtime:
         t = es.textures.get(name)
         if t is None or t.kind != "color":
             raise _error("FX4007", f"no allocated colour render target '{name}'")
-        return _read_texture(t, t.size)
+        return read_texture(t, t.size)
 
     @_current
     def release_effect(self, effect) -> None:
@@ -650,7 +595,7 @@ class Runtime:
         if errs:
             raise FxError(errs)
 
-    def _backbuffer(self) -> list[_Texture]:
+    def _backbuffer(self) -> list[Texture]:
         if self._back is None:
             fmt = F.OUTPUT_FORMATS[self.format]
             color = self._make_color(self.size, fmt, "(default)")
@@ -665,7 +610,7 @@ class Runtime:
                 t.release(self.gl)
         self._back = None
 
-    def _make_color(self, size, fmt, name, mips=False, fill=None) -> _Texture:
+    def _make_color(self, size, fmt, name, mips=False, fill=None) -> Texture:
         """A colour target, zero-filled, or filled with RGBA `fill` as glClear would write it
         (the format's first channels, UNORM formats rounded)."""
         self._forget_units()
@@ -682,13 +627,13 @@ class Runtime:
         if fmt.swizzle != "RGBA":
             tex.swizzle = fmt.swizzle
         tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
-        t = _Texture(name, tex, size, fmt, "color", mips)
+        t = Texture(name, tex, size, fmt, "color", mips)
         t.level_count = max(w, h).bit_length() if mips else 1
         if fill is not None:
             t.dirty = True  # its mips, if any, are built from the fill before first use
         return t
 
-    def _scratch_target(self, size) -> _Texture:
+    def _scratch_target(self, size) -> Texture:
         """An RGBA8 target of `size` that fills an empty MRT slot (see _Execution.bound); one
         per size, released with the runtime."""
         t = self._scratch.get(tuple(size))
@@ -697,13 +642,13 @@ class Runtime:
             t.kind = "scratch"
         return t
 
-    def _make_depth(self, size, fmt, name) -> _Texture:
+    def _make_depth(self, size, fmt, name) -> Texture:
         self._forget_units()
         glo = self.gl.depth_stencil_texture(size[0], size[1], fmt.float_depth)
         tex = self.ctx.external_texture(glo, size, 1, 0, "f4")
-        return _Texture(name, tex, size, fmt, "depth", False, depth_glo=glo)
+        return Texture(name, tex, size, fmt, "depth", False, depth_glo=glo)
 
-    def _framebuffer(self, colors: list[_Texture], depth: _Texture | None) -> _Fbo:
+    def _framebuffer(self, colors: list[Texture], depth: Texture | None) -> _Fbo:
         key = (tuple(c.glo for c in colors), depth.glo if depth else 0)
         hit = self._fbos.get(key)
         if hit is None:
@@ -802,7 +747,7 @@ class Runtime:
             self._blit = (prog, vao)
         return self._blit
 
-    def blit(self, src: _Texture, linear: bool) -> None:
+    def blit(self, src: Texture, linear: bool) -> None:
         """Draw `src` over the bound framebuffer's viewport (no depth, no blend)."""
         prog, vao = self._blitter()
         if self._applied is None or RS.enable_flags(self._applied):  # else depth, cull and blend are off
@@ -831,7 +776,7 @@ class Runtime:
             if self._applied is not None and self._applied.stencil:
                 self._applied = None  # its stencil write mask is gone
 
-    def input_texture(self, img: np.ndarray) -> _Texture:
+    def input_texture(self, img: np.ndarray) -> Texture:
         """The ScriptExternal input, written into a texture kept per shape (no re-allocation
         from frame to frame, no stale contents: the data is written on every render)."""
         img = _rgba(np.asarray(img, np.float32))
@@ -839,7 +784,7 @@ class Runtime:
         t = self._inputs.get((w, h))
         if t is None:
             tex = self.ctx.texture((w, h), 4, dtype="f4")
-            t = self._inputs[(w, h)] = _Texture("(input)", tex, (w, h), F.FORMATS["A32B32G32R32F"], "input")
+            t = self._inputs[(w, h)] = Texture("(input)", tex, (w, h), F.FORMATS["A32B32G32R32F"], "input")
             if len(self._inputs) > 8:  # sizes come and go: keep the last few
                 old = next(iter(self._inputs))
                 self._inputs.pop(old).release(self.gl)
@@ -847,7 +792,7 @@ class Runtime:
         t.tex.write(np.ascontiguousarray(img, np.float32).tobytes())
         return t
 
-    def placeholder(self, kind: str) -> _Texture:
+    def placeholder(self, kind: str) -> Texture:
         """The checker placeholder of a sampler kind ("sampler2D", "samplerCube", "sampler3D"),
         made once: 64x64 (six equal faces; one slice), magenta and black, with a full mip chain
         as D3DX gives a loaded texture: mip-filtered and anisotropic reads then pick a small
@@ -866,7 +811,7 @@ class Runtime:
             self._placeholders[kind] = t
         return t
 
-    def upload_texture(self, data, name: str, mips: bool) -> _Texture:
+    def upload_texture(self, data, name: str, mips: bool) -> Texture:
         """A GL texture from a `TextureData` (fxc/runtime/texdata.py): 2D, cube (faces in D3D
         order, which is GL's) or 3D, row 0 first (the "rendered upside down" convention).
         Stored mips are uploaded as they are (an incomplete chain completed first, as D3DX
@@ -909,7 +854,7 @@ class Runtime:
             self._forget_units()
         elif mips:
             tex.build_mipmaps()
-        t = _Texture(name, tex, size[:2], F.FORMATS["A8R8G8B8" if eight else "A32B32G32R32F"], "file", mips)
+        t = Texture(name, tex, size[:2], F.FORMATS["A8R8G8B8" if eight else "A32B32G32R32F"], "file", mips)
         t.tex_kind = kind
         t.level_count = data.full_levels if mips else 1
         t.data = TextureData(kind, held, len(held) > 1, data.source_format)
@@ -943,28 +888,6 @@ def _rgba(img) -> np.ndarray:
     elif c == 3:
         img = np.concatenate([img, np.ones((h, w, 1), img.dtype)], axis=2)
     return img
-
-
-def _read_texture(t: _Texture, size) -> np.ndarray:
-    """A colour texture's level 0 as float32 (h, w, 4): what a sampler reads (the format's
-    swizzle applied to missing channels)."""
-    w, h = size
-    fmt = t.fmt or F.FORMATS["A32B32G32R32F"]
-    np_type = {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16, "f4": np.float32}[fmt.dtype]
-    arr = np.frombuffer(t.tex.read(), np_type).reshape(h, w, fmt.components).astype(np.float32)
-    if fmt.dtype == "f1":
-        arr /= np.float32(255)
-    elif fmt.dtype == "nu2":
-        arr /= np.float32(65535)
-    if fmt.components == 4 and fmt.swizzle == "RGBA":
-        return np.ascontiguousarray(arr)
-    out = np.zeros((h, w, 4), np.float32)
-    for i, ch in enumerate(fmt.swizzle):
-        if ch in "RGBA" and "RGBA".index(ch) < fmt.components:
-            out[:, :, i] = arr[:, :, "RGBA".index(ch)]
-        elif ch == "1":
-            out[:, :, i] = 1.0
-    return out
 
 
 def _state_key(rs) -> tuple:
@@ -1251,7 +1174,7 @@ class _Execution:
         self.fresh: set = set()  # texture overrides uploaded during this render
         self.parent = parent
         self.values: dict[str, np.ndarray] = dict(es.defaults)
-        self.shadow = None  # a reference_run.Shadow while a reference frame runs
+        self.observer: FrameObserver | None = None  # the float64 shadow while a reference frame runs
         self.overrides = {}
         self.user = set()
         self.skipped: set = set()  # Script commands warned about in this render (see skip)
@@ -1454,7 +1377,7 @@ class _Execution:
         return True
 
     # -- programs ----------------------------------------------------------------------------
-    def rt_program(self, tech, ps, alpha) -> _Program:
+    def rt_program(self, tech, ps, alpha) -> Program:
         """The program of pass `ps` (a shader-array variant: `selection`), compiled on first use."""
         key = (tech.name, ps.name, alpha, self.rt.safe_math, ps.selection)
         select = dict(ps.selection) or None
@@ -1503,7 +1426,7 @@ class _Execution:
             es.programs[key] = None
             es.failed[key] = _driver_errors(self.effect, tech, ps, alpha, str(exc), where)
             raise FxError(es.failed[key]) from None
-        es.programs[key] = _Program(prog, pp)
+        es.programs[key] = Program(prog, pp)
         es.diags.items.extend(d.warnings)  # the backend's warnings (FX3009 ...), once per program
         return es.programs[key]
 
@@ -1524,8 +1447,8 @@ class _Execution:
         rt._unmask_for_clear(1)
         rt.gl.clear_color(0, rt.background)
         rt.gl.clear_depth_stencil(1.0, 0)
-        if self.shadow is not None:
-            self.shadow.start_frame(back[0], back[1], rt.background)
+        if self.observer is not None:
+            self.observer.start_frame(back[0], back[1], rt.background)
         self.run_technique(tech, [back[0]], back[1])
 
     def run_technique(self, tech, default_colors, default_depth):
@@ -1602,7 +1525,7 @@ class _Execution:
         tx = next((x for x in self.effect.textures if x.name == name), None)
         return tx.render_target if tx is not None else None
 
-    def target(self, name, kind) -> _Texture:
+    def target(self, name, kind) -> Texture:
         es, rt = self.es, self.rt
         t = es.textures.get(name)
         if t is not None:
@@ -1730,16 +1653,16 @@ class _Execution:
         if zs:
             gl.clear_depth_stencil(self.clear_depth if "depth" in zs else None,
                                    self.clear_stencil if "stencil" in zs else None)
-        if self.shadow is not None:
-            self.shadow.clear([colors[i] for i in sorted(buffers)], depth, (zs | {"color"}) if buffers else zs,
+        if self.observer is not None:
+            self.observer.clear([colors[i] for i in sorted(buffers)], depth, (zs | {"color"}) if buffers else zs,
                               self.clear_color, self.clear_depth)
 
     # -- ScriptExternal ----------------------------------------------------------------------
     def external(self):
         if self.input_effect is not None:
             self.nested(*self.input_effect)
-            if self.shadow is not None:
-                self.shadow.external(_real(self.bound()[0]), None, nested=True)
+            if self.observer is not None:
+                self.observer.external(_real(self.bound()[0]), None, nested=True)
             return
         src = self.input
         if self.input_tex is None:  # uploaded once per render: the caller may change the array
@@ -1750,8 +1673,8 @@ class _Execution:
         for c in colors:
             c.dirty = True
         self.rt.blit(t, linear=tuple(t.size) != tuple(size))
-        if self.shadow is not None:
-            self.shadow.external(_real(colors), self.input_img)
+        if self.observer is not None:
+            self.observer.external(_real(colors), self.input_img)
 
     def _input_image(self, src) -> np.ndarray:
         if src is None:
@@ -1765,6 +1688,14 @@ class _Execution:
             except ImageError as exc:
                 raise _error("FX4010", str(exc)) from None
         return np.asarray(src, np.float32)
+
+    def forget_gl_state(self) -> None:
+        """After GL calls made outside the executor (an observer's own renders): what is bound,
+        applied and masked on GL is unknown again."""
+        rt = self.rt
+        rt._bound = rt._applied = rt._gl_masks = None
+        rt._forget_units()
+        self._targets = None
 
     def nested(self, effect, technique):
         """Render another effect (the scene of a post-process) into the bound targets."""
@@ -1818,8 +1749,8 @@ class _Execution:
         hit[3].render(TRIANGLES)
         for c in colors:
             c.dirty = True
-        if self.shadow is not None:
-            self.shadow.draw(p, what, [None if c.kind == "scratch" else c for c in colors], depth, (w, h), state)
+        if self.observer is not None:
+            self.observer.draw(p, what, [None if c.kind == "scratch" else c for c in colors], depth, (w, h), state)
 
     def vertex_array(self, prog, p, what):
         rt = self.rt
@@ -1845,7 +1776,7 @@ class _Execution:
             vao = prog.vaos[key] = prog.vertex_array(rt.ctx, content, entry[2], int(entry[0].indices.size))
         return vao
 
-    def upload(self, prog: _Program, w, h):
+    def upload(self, prog: Program, w, h):
         # the uniforms change only when the values do (a new render, a loop index): `generation`
         if prog.uploaded[0] is not self.values or prog.uploaded[1] != self.generation:
             self._write_uniforms(prog)
@@ -1861,7 +1792,7 @@ class _Execution:
                 prog.alpha_ref.value = ref
                 prog.last["_fxc_alpha_ref"] = ref
 
-    def _write_uniforms(self, prog: _Program):
+    def _write_uniforms(self, prog: Program):
         if prog.upload_plan is None:
             plan = []
             for u, uni in prog.uniforms:
@@ -1893,7 +1824,7 @@ class _Execution:
                 prog.last[glsl] = data
             written[glsl] = v
 
-    def bind_textures(self, prog: _Program, colors, depth):
+    def bind_textures(self, prog: Program, colors, depth):
         """Bind each sampler's texture and sampler object to its unit (only where the unit
         holds something else); the list is worked out once per render and values."""
         values, gen, binds = prog.bindings
@@ -1914,7 +1845,7 @@ class _Execution:
         self.es.note_once(("feedback", t.name), "FX4008", f"texture '{t.name}' is sampled while it is "
                                                          "bound as a render target (undefined in D3D too)", t.name)
 
-    def _sampler_bindings(self, prog: _Program, colors, depth) -> list:
+    def _sampler_bindings(self, prog: Program, colors, depth) -> list:
         """[(unit, texture, sampler object, rebuild mips when dirty)] of a program's samplers;
         also sets the programs' sampler-unit and mip-level-count uniforms."""
         rt = self.rt
@@ -1937,7 +1868,7 @@ class _Execution:
                 prog.prog[lv].value = t.level_count if t.mips else 1
         return binds
 
-    def sampler_desc(self, prog: _Program, s: dict) -> SS.SamplerDesc:
+    def sampler_desc(self, prog: Program, s: dict) -> SS.SamplerDesc:
         """The `SamplerDesc` of reflection sampler `s` of `prog`, with states taken from
         parameters at their current values (the reference backend samples with the same)."""
         desc = prog.descs.get(s["unit"])
@@ -1956,7 +1887,7 @@ class _Execution:
                 prog.descs[s["unit"]] = desc
         return desc
 
-    def texture(self, name, kind) -> _Texture:
+    def texture(self, name, kind) -> Texture:
         """The GL texture a sampler of GLSL type `kind` reads for effect texture `name`: a
         render target, an override (API / --texture), the file its ResourceName names, or the
         checker placeholder of that kind (recorded in `placeholders`, with a warning)."""
@@ -2025,7 +1956,7 @@ class _Execution:
             self.fresh.add(name)
         return t
 
-    def generated(self, tx, kind) -> _Texture:
+    def generated(self, tx, kind) -> Texture:
         """A texture shader's texture (fxc.runtime.texture_fill), made again only when a
         parameter the function reads has a new value (the cache key is those values).  Read
         through a sampler of another kind, as files are (`_fit_kind`, D3DX's loader rules): a 2D

@@ -16,6 +16,7 @@ from __future__ import annotations
 import ctypes
 
 from . import gl as G
+from .globjects import init_draw_caches
 
 SPIR_V_BINARY = 0x9551
 VERTEX_SHADER, FRAGMENT_SHADER = 0x8B31, 0x8B30
@@ -221,11 +222,7 @@ class SpirvProgram:
         self.vaos: dict = {}
         self.descs: dict = {}
         self.last: dict = {}
-        # the runtime's draw caches (as fxc.runtime.runtime._init_draw_caches sets them)
-        self.upload_plan = None
-        self.uploaded = (None, -1)
-        self.written_from: dict = {}
-        self.bindings = (None, -1, [])
+        init_draw_caches(self)  # the runtime's draw caches
 
     def vertex_array(self, ctx, content, ibo, count):
         by_name = {a["glsl_name"]: a["location"] for a in self.attributes}

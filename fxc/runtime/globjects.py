@@ -1,0 +1,97 @@
+"""The GL objects the runtime owns, and reading a texture back.
+
+Takes: ModernGL objects (a texture, a linked program) and the pass program's reflection.
+Gives: `Texture` (a render target, a loaded file, an input or a placeholder, with what the
+reference needs to know of it), `Program` (a linked program with its uniforms, samplers and
+attributes looked up once, and the draw caches of the Script executor), and `read_texture` (a
+colour texture's level 0 as a sampler reads it).  Shared by the executor (fxc/runtime/runtime.py)
+and the float64 shadow (fxc/runtime/reference_run.py), which imports nothing of the executor.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import formats as F
+
+
+class Texture:
+    """A GL texture the runtime owns: a render target, a loaded file, an input or a placeholder."""
+
+    def __init__(self, name: str, tex: Any, size, fmt: F.TargetFormat | None = None, kind: str = "file",
+                 mips: bool = False, depth_glo: int = 0) -> None:
+        self.name, self.tex, self.size, self.fmt, self.kind = name, tex, tuple(size), fmt, kind
+        self.mips = mips          # has a full mip chain
+        self.linear: bool | None = None  # the filter blit() last set (None: not set by it)
+        self.dirty = False        # rendered to since its mips were built
+        self.depth_glo = depth_glo  # raw GL name of a packed depth-stencil texture
+        self.data: Any = None     # TextureData of what GL holds (files, placeholders), for the reference
+        self.tex_kind = "2d"      # "2d" | "cube" | "3d" (texdata.KINDS)
+        self.level_count = 1      # mip levels GL holds (or builds: `mips`)
+
+    @property
+    def glo(self) -> int:
+        return self.depth_glo or self.tex.glo
+
+    def release(self, gl: Any) -> None:
+        if self.tex is not None:
+            self.tex.release()
+        if self.depth_glo:
+            gl.delete_texture(self.depth_glo)
+        self.tex, self.depth_glo = None, 0
+
+
+class Program:
+    """A linked ModernGL program of a pass program `pp` (fxc.backends.glsl.PassProgram)."""
+
+    def __init__(self, prog: Any, pp: Any) -> None:
+        self.prog, self.pp = prog, pp
+        refl = pp.reflection
+        self.uniforms = [(u, prog[u["glsl_name"]]) for u in refl["uniforms"] if u["glsl_name"] in prog]
+        self.samplers = refl["samplers"]
+        self.attributes = [a for a in refl["attributes"] if a["glsl_name"] in prog]
+        self.half_pixel = prog["_fxc_half_pixel"] if "_fxc_half_pixel" in prog else None
+        self.alpha_ref = prog["_fxc_alpha_ref"] if "_fxc_alpha_ref" in prog else None
+        self.vaos: dict = {}
+        self.descs: dict = {}  # texture unit -> SamplerDesc
+        self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
+        init_draw_caches(self)
+
+    def vertex_array(self, ctx: Any, content: list, ibo: Any, count: int) -> Any:
+        return ctx.vertex_array(self.prog, content, index_buffer=ibo, index_element_size=4)
+
+    def release(self) -> None:
+        for vao in self.vaos.values():
+            vao.release()
+        self.prog.release()
+
+
+def init_draw_caches(prog: Any) -> None:
+    """The per-program caches of `_Execution.upload` / `bind_textures` (both program kinds)."""
+    prog.upload_plan = None       # [(reflection, writer, dtype, value count)], built on first use
+    prog.uploaded = (None, -1)    # (values dict, its generation) the uniforms were last written from
+    prog.written_from = {}        # glsl name -> the value array last written (same render only)
+    prog.bindings = (None, -1, [])  # (values dict, generation, [(unit, texture, sampler, mips)])
+
+
+def read_texture(t: Texture, size) -> np.ndarray:
+    """A colour texture's level 0 as float32 (h, w, 4): what a sampler reads (the format's
+    swizzle applied to missing channels)."""
+    w, h = size
+    fmt = t.fmt or F.FORMATS["A32B32G32R32F"]
+    np_type = {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16, "f4": np.float32}[fmt.dtype]
+    arr = np.frombuffer(t.tex.read(), np_type).reshape(h, w, fmt.components).astype(np.float32)
+    if fmt.dtype == "f1":
+        arr /= np.float32(255)
+    elif fmt.dtype == "nu2":
+        arr /= np.float32(65535)
+    if fmt.components == 4 and fmt.swizzle == "RGBA":
+        return np.ascontiguousarray(arr)
+    out = np.zeros((h, w, 4), np.float32)
+    for i, ch in enumerate(fmt.swizzle):
+        if ch in "RGBA" and "RGBA".index(ch) < fmt.components:
+            out[:, :, i] = arr[:, :, "RGBA".index(ch)]
+        elif ch == "1":
+            out[:, :, i] = 1.0
+    return out
