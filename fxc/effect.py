@@ -305,6 +305,32 @@ class Effect:
     def technique(self, name: str) -> TechniqueModel | None:
         return next((t for t in self.techniques if t.name == name), None)
 
+    def find_pass(self, technique_name: str, pass_name: str, d: Diagnostics, select=None):
+        """(technique, pass) by name, or None after an FX3005 in `d` (shared by the backends).
+        `select` ({stage: element}) picks shader-array elements (`PassModel.variant`); a pass
+        with shader-array selectors without it gets the elements its defaults select."""
+        tech = self.technique(technique_name)
+        if tech is None:
+            d.error("FX3005", f"no technique '{technique_name}'")
+            return None
+        ps = next((p for p in tech.passes if p.name == pass_name), None)
+        if ps is None:
+            d.error("FX3005", f"technique '{technique_name}' has no pass '{pass_name}'")
+            return None
+        if ps.selectors:
+            choice = dict(ps.default_selection())
+            for stage, i in dict(select or {}).items():
+                sel = ps.selectors.get(stage)
+                if sel is None or not (isinstance(i, int) and 0 <= i < len(sel.elements)):
+                    d.error("FX3005", f"pass '{technique_name}/{pass_name}' has no {stage} shader element {i!r}")
+                    return None
+                choice[stage] = i
+            ps = ps.variant(choice)
+        elif select:
+            d.error("FX3005", f"pass '{technique_name}/{pass_name}' selects no shader from an array")
+            return None
+        return tech, ps
+
     @property
     def render_targets(self) -> list[Texture]:
         return [t for t in self.textures if t.render_target]

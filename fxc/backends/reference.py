@@ -109,17 +109,16 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
+from typing import Any, Callable
 
 import numpy as np
 
-from ..ir import reach as dce
 from .. import types as T
-from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics
-from ..intrinsics import Resolution
-from ..syntax import ast as A
 from ..effect import is_d3d9_profile
-from .glsl import VERTEX_ID_SEMANTICS, IOLeaf, PassGen, _ps_builtin_in, find_pass, split_semantic
+from ..ir import nodes as N
+from ..ir.lower import LowerError, StageLowerer, lower_pass, lower_stage, ps_system_input, signature, walk
+from ..ir.reach import compute as compute_reach, global_kind
 
 LOOP_LIMIT = 65536
 
@@ -463,7 +462,7 @@ class PixelResult:
 
 
 class Unsupported(Exception):
-    def __init__(self, what, span=None):
+    def __init__(self, what: str, span: Any = None) -> None:
         super().__init__(what)
         self.what, self.span = what, span
 
@@ -473,201 +472,214 @@ class ReferenceRunError(Exception):
 
 
 class _Frame:
-    __slots__ = ("fn", "env", "ret")
+    """One function activation: its variables (Var -> value) and its return value so far."""
+    __slots__ = ("env", "ret")
 
-    def __init__(self, fn, env, ret):
-        self.fn, self.env, self.ret = fn, env, ret
+    def __init__(self, ret: Any = None) -> None:
+        self.env: dict = {}
+        self.ret = ret
 
 
 class _Ctx:
     __slots__ = ("broken", "continued")
 
-    def __init__(self, n):
+    def __init__(self, n: int) -> None:
         self.broken = np.zeros(n, bool)
         self.continued = np.zeros(n, bool)
 
 
 _COMPARE = {"<": np.less, ">": np.greater, "<=": np.less_equal, ">=": np.greater_equal,
             "==": np.equal, "!=": np.not_equal}
-_VALUES = Values()
+_OBJECTS = (T.SamplerType, T.TextureType)
+VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))  # the vertex's index (the GLSL backend: gl_VertexID)
 
 
-def _fold_int(e):
-    c = _VALUES.fold(e)
-    if c is None or not c.values or not isinstance(c.values[0], (bool, int, float)):
-        return None
-    return int(c.values[0])
+# ============================================================================ the IR's conversions
+def _truncate(v, src, dst):
+    """Truncate: the leading components (vector prefix, top-left block, the first component;
+    a matrix to a vector takes its rows in order)."""
+    v = np.asarray(v)
+    n = v.shape[0]
+    if isinstance(src, T.Matrix) and isinstance(dst, T.Matrix):
+        return np.ascontiguousarray(v[:, :dst.rows, :dst.cols])
+    return np.ascontiguousarray(v.reshape(n, -1)[:, :max(1, dst.size)].reshape((n,) + shape_of(dst)))
+
+
+def _splat(v, dst):
+    """Splat: a scalar to every component of a vector / matrix."""
+    v = np.asarray(v)
+    shape = shape_of(dst)
+    return np.ascontiguousarray(np.broadcast_to(v.reshape((v.shape[0],) + (1,) * len(shape)), (v.shape[0],) + shape))
+
+
+def _reshape(v, src, dst, n):
+    """Reshape: the same components in HLSL order as another shape (each converted to dst's kind)."""
+    if isinstance(v, np.ndarray) and _is_np(src) and _is_np(dst):
+        return to_kind(v.reshape((n,) + shape_of(dst)), _leaf(dst).kind)
+    return _build(dst, iter(_components(v, src, [])), n)
+
+
+def _pad(v, dst):
+    """Pad: a vector widened with 0, ..., 0, 1 (D3D's rule for a missing w)."""
+    v = np.asarray(v)
+    n = v.shape[0]
+    flat = v.reshape(n, -1)
+    pad = np.zeros((n, dst.size - flat.shape[1]), flat.dtype)
+    pad[:, -1] = 1
+    return np.concatenate([flat, pad], axis=1).reshape((n,) + shape_of(dst))
+
+
+def _const_value(values, t, n):
+    """A Const's value for n lanes: ints wrap to the kind (0xFFFFFFFF as int is -1), floats
+    convert as D3D does (ftoi); a struct's components are its fields in order."""
+    if _is_num(t) and base_kind(t.kind) in (T.INT, T.UINT) and all(isinstance(x, int) for x in values):
+        a = wrap_int(np.asarray([int(x) & 0xFFFFFFFF for x in values], np.int64), t.kind)
+        if len(values) == 1 and t.size > 1:
+            a = np.repeat(a, t.size)
+        v = a.reshape(shape_of(t))
+        return np.ascontiguousarray(np.broadcast_to(v, (n,) + v.shape))
+    return value_from_flat(_const_flat(values), t, n)
 
 
 # ============================================================================ the evaluator
 class Evaluator:
-    """One run of one stage over n lanes (the `ev` intrinsics receive)."""
+    """One run of IR code over n lanes (the `ev` intrinsics receive): a stage of a pass, a
+    texture shader, or a preshader expression (`scope` says which statics it may read)."""
 
-    def __init__(self, rp: "ReferencePass", stage: str, ep, n: int, uniforms, textures, grid):
-        self.rp = rp
-        self.effect = rp.effect
-        self.program = rp.effect.program
+    def __init__(self, scope: "_Scope", stage: str, profile: str | None, n: int, uniforms: dict | None,
+                 textures: dict | None, grid) -> None:
+        self.rp = scope
+        self.effect = scope.effect
         self.stage = stage
-        self.entry = ep
-        self.profile = ep.profile if ep is not None else None
+        self.profile = profile
         self.n = n
         self.grid = grid
         self.mask = np.ones(n, bool)
         self.discarded = np.zeros(n, bool)
         self.uniforms = uniforms or {}
         self.textures = textures or {}
-        self.statics: dict = {}  # static globals
-        self.static_locals: dict = {}
-        self.copies: dict = {}  # written effect parameters (D3D9 compatibility): this run's own copy
+        self.statics: dict = {}  # Var -> value: statics, static locals, written parameters' copies
         self.ucache: dict = {}
         self.frames: list[_Frame] = []
         self.breaks: list[_Ctx] = []
         self.conts: list[_Ctx] = []
-        self._lits: dict = {}
+        self._consts: dict = {}
         self._ar = np.arange(n)
 
     # -- services for intrinsics ------------------------------------------------------------
-    def discard(self, lanes=None):
+    def discard(self, lanes=None) -> None:
         m = self.mask if lanes is None else (self.mask & np.asarray(lanes, bool))
         if m.any():
             self.discarded = self.discarded | m
             self.mask = self.mask & ~m
 
-    def warn(self, code, message, span=None):
+    def warn(self, code: str, message: str, span: Any = None) -> None:
         self.rp.diagnostics.warning(code, message, span)
 
-    def sampler_name(self, e) -> str | None:
-        """The effect sampler / texture parameter an argument expression names (bound entry
-        parameters resolved), or None."""
-        if isinstance(e, A.Name) and isinstance(e.symbol, VarSymbol):
-            sym = e.symbol
-            if sym.storage in ("global", "cbuffer", "static"):
-                return sym.name
-            return self.rp._bound_sampler.get(sym)
+    def sampler_name(self, e: N.Expr) -> str | None:
+        """The effect sampler / texture parameter an argument names (bound entry parameters
+        name the global sampler in the IR), or None."""
+        if isinstance(e, N.VarRef) and e.var.storage in ("sampler", "texture"):
+            return e.var.name
         return None
 
     # -- variables --------------------------------------------------------------------------
-    def read_var(self, sym):
-        if sym in self.static_locals:
-            return self.static_locals[sym]
-        st = sym.storage
+    def read_var(self, var: N.Var):
+        st = var.storage
         if st in ("local", "param"):
             env = self.frames[-1].env
-            if sym in env:
-                return env[sym]
-            v = zero_value(sym.type, self.n)
-            env[sym] = v
+            v = env.get(var)
+            if v is None:
+                v = env[var] = zero_value(var.type, self.n)
             return v
-        base = _leaf(sym.type)
-        if isinstance(base, (T.SamplerType, T.TextureType)):
-            return self.textures.get(sym.name)
-        if st == "static":
-            if sym not in self.statics:
-                self.init_static(sym)
-            return self.statics[sym]
-        if sym in self.copies:
-            return self.copies[sym]
-        return self.uniform_value(sym)
+        if st in ("sampler", "texture"):
+            return self.textures.get(var.name)
+        if st in ("static", "static_local", "copy"):
+            if var not in self.statics:
+                self.init_global(self.rp.global_of(var))
+            return self.statics[var]
+        return self.uniform_value(var)
 
-    def write_var(self, sym, v):
-        if sym in self.static_locals:
-            self.static_locals[sym] = v
-        elif sym.storage in ("local", "param"):
-            self.frames[-1].env[sym] = v
-        elif sym.storage == "static":
-            self.statics[sym] = v
-        else:  # an effect parameter (D3D9 compatibility): this run's copy, the uniform unchanged
-            self.copies[sym] = v
+    def write_var(self, var: N.Var, v) -> None:
+        if var.storage in ("local", "param"):
+            self.frames[-1].env[var] = v
+        else:  # statics, static locals, a written effect parameter's copy (the uniform unchanged)
+            self.statics[var] = v
 
-    def uniform_value(self, sym):
-        v = self.ucache.get(sym)
+    def uniform_value(self, var: N.Var):
+        v = self.ucache.get(var)
         if v is None:
-            spec = self.uniforms.get(sym.name)
+            spec = self.uniforms.get(var.name)
+            sym = var.symbol
             if spec is not None:
-                v = _from_spec(spec, sym.type, self.n)
-            elif sym.value is not None:
-                v = value_from_flat(_const_flat(sym.value.values), sym.type, self.n)
+                v = _from_spec(spec, var.type, self.n)
+            elif sym is not None and sym.value is not None:
+                v = value_from_flat(_const_flat(sym.value.values), var.type, self.n)
             else:
-                v = zero_value(sym.type, self.n)
-            self.ucache[sym] = v
+                v = zero_value(var.type, self.n)
+            self.ucache[var] = v
         return v
 
-    def _init_value(self, sym, init):
-        t = sym.type
-        if sym.const and sym.value is not None and (_is_np(t) or isinstance(t, T.StructType)):
-            return value_from_flat(_const_flat(sym.value.values), t, self.n)
-        if init is None:
-            return zero_value(t, self.n)
-        if isinstance(init, A.InitList):
-            return self.init_list(init, t)
-        return convert_value(self.eval(init), init.type, t)
-
-    def init_static(self, sym):
-        init = sym.declarator.init if isinstance(sym.declarator, A.Declarator) else None
+    def init_global(self, g: N.Global) -> None:
+        """A static / static local / copy initialised (all lanes, a scope of its own)."""
         saved = self.mask
         self.mask = np.ones(self.n, bool)
-        self.frames.append(_Frame(None, {}, None))
+        self.frames.append(_Frame())
         try:
-            self.statics[sym] = self._init_value(sym, init)
+            t = g.var.type
+            if isinstance(_leaf(t), _OBJECTS + (T.StringType, T.ShaderType, T.StateObjectType)):
+                v = None
+            else:
+                v = zero_value(t, self.n) if g.init is None else self.eval(g.init)
+            self.statics[g.var] = v
         finally:
             self.frames.pop()
             self.mask = saved
 
-    def init_statics(self):
-        for sym in self.rp._statics[self.stage]:
-            if sym not in self.statics:
-                self.init_static(sym)
-        saved = self.mask
-        self.mask = np.ones(self.n, bool)
-        self.frames.append(_Frame(None, {}, None))
-        try:
-            for sym, dcl in self.rp._static_locals[self.stage]:
-                self.static_locals[sym] = self._init_value(sym, dcl.init)
-        finally:
-            self.frames.pop()
-            self.mask = saved
+    def init_statics(self, stage: N.StageModule) -> None:
+        for g in stage.copies + stage.statics:
+            if g.var not in self.statics:
+                self.init_global(g)
 
     # -- lvalues ----------------------------------------------------------------------------
-    def index_value(self, ie):
-        if isinstance(ie, A.IntLiteral):
-            return int(ie.value)
-        v = convert_value(self.eval(ie), ie.type, T.INT_T if base_kind(ie.type.kind) != T.UINT else T.UINT_T)
-        v = np.asarray(v)
+    def index_value(self, ie: N.Expr):
+        v = np.asarray(self.eval(ie))
         if v.size and (v == v[0]).all():
             return int(v[0])
         return v
 
-    def lvalue(self, e):
+    def lvalue(self, e: N.Expr) -> tuple:
         steps = []
         while True:
-            if isinstance(e, A.Member):
-                ot = e.object.type
-                steps.append(("f", e.name, ot) if isinstance(ot, T.StructType) else ("sw", e.swizzle, ot))
-                e = e.object
-            elif isinstance(e, A.Index):
-                steps.append(("i", self.index_value(e.index), e.object.type))
-                e = e.object
-            elif isinstance(e, A.Name) and isinstance(e.symbol, VarSymbol):
+            if isinstance(e, N.Field):
+                steps.append(("f", e.name, e.base.type))
+            elif isinstance(e, N.Swizzle):
+                steps.append(("sw", e.components, e.base.type))
+            elif isinstance(e, N.MatrixSwizzle):
+                steps.append(("sw", e.elements, e.base.type))
+            elif isinstance(e, N.Index):
+                steps.append(("i", self.index_value(e.index), e.base.type))
+            elif isinstance(e, N.VarRef):
                 break
             else:
                 raise Unsupported(f"assignment to {type(e).__name__}", e.span)
+            e = e.base
         steps.reverse()
-        return e.symbol, steps
+        return e.var, steps
 
-    def read_lvalue(self, lv):
-        sym, steps = lv
-        v = self.read_var(sym)
+    def read_lvalue(self, lv: tuple):
+        var, steps = lv
+        v = self.read_var(var)
         for st in steps:
             v = self.get_step(v, st)
         return v
 
-    def write_lvalue(self, lv, new, mask=None):
-        sym, steps = lv
+    def write_lvalue(self, lv: tuple, new, mask=None) -> None:
+        var, steps = lv
         m = self.mask if mask is None else mask
         if not m.any():
             return
-        cur = self.read_var(sym)
-        self.write_var(sym, self._write(cur, steps, new, m))
+        self.write_var(var, self._write(self.read_var(var), steps, new, m))
 
     def get_step(self, v, st):
         kind, arg, ot = st
@@ -753,44 +765,40 @@ class Evaluator:
         return out
 
     # -- expressions ------------------------------------------------------------------------
-    def eval(self, e):
+    def eval(self, e: N.Expr):
         m = getattr(self, "_x_" + type(e).__name__, None)
         if m is None:
             raise Unsupported(f"{type(e).__name__} in shader code", e.span)
         return m(e)
 
-    def _lit(self, e, value, dtype):
-        v = self._lits.get(id(e))
+    def _x_Const(self, e: N.Const):
+        v = self._consts.get(id(e))
         if v is None:
-            v = self._lits[id(e)] = np.full(self.n, value, dtype)
+            v = self._consts[id(e)] = _const_value(e.values, e.type, self.n)
         return v
 
-    def _x_IntLiteral(self, e):
-        k = base_kind((e.type or T.INT_T).kind)
-        if k == T.FLOAT:
-            return self._lit(e, float(e.value), np.float64)
-        if k == T.BOOL:
-            return self._lit(e, bool(e.value), bool)
-        return self._lit(e, int(wrap_int(np.int64(e.value & 0xFFFFFFFF), k)), np.int64)
+    def _x_VarRef(self, e: N.VarRef):
+        return self.read_var(e.var)
 
-    def _x_FloatLiteral(self, e):
-        return self._lit(e, float(e.value), np.float64)
+    # the IR's explicit conversions, applied where they stand
+    def _x_Convert(self, e: N.Convert):
+        return to_kind(self.eval(e.operand), _leaf(e.type).kind)
 
-    def _x_BoolLiteral(self, e):
-        return self._lit(e, bool(e.value), bool)
+    def _x_Splat(self, e: N.Splat):
+        return _splat(self.eval(e.operand), e.type)
 
-    def _x_Name(self, e):
-        sym = e.symbol
-        if not isinstance(sym, VarSymbol):
-            raise Unsupported(f"'{e.name}' in shader code", e.span)
-        return self.read_var(sym)
+    def _x_Truncate(self, e: N.Truncate):
+        return _truncate(self.eval(e.operand), e.operand.type, e.type)
 
-    def _x_Unary(self, e):
-        if e.op in ("++", "--"):
-            return self._incdec(e.operand, e.op, True)
-        t = e.type
-        v = convert_value(self.eval(e.operand), e.operand.type, t)
-        k = base_kind(t.kind)
+    def _x_Reshape(self, e: N.Reshape):
+        return _reshape(self.eval(e.operand), e.operand.type, e.type, self.n)
+
+    def _x_Pad(self, e: N.Pad):
+        return _pad(self.eval(e.operand), e.type)
+
+    def _x_Unary(self, e: N.Unary):
+        v = self.eval(e.operand)
+        k = base_kind(e.type.kind)
         if e.op == "!":
             return ~v
         if e.op == "~":
@@ -799,158 +807,113 @@ class Evaluator:
             return -v if k == T.FLOAT else wrap_int(-v, k)
         return v
 
-    def _x_Postfix(self, e):
-        return self._incdec(e.operand, e.op, False)
-
-    def _incdec(self, target, op, prefix):
-        t = target.type
-        lv = self.lvalue(target)
+    def _x_IncDec(self, e: N.IncDec):
+        t = e.target.type
+        lv = self.lvalue(e.target)
         cur = self.read_lvalue(lv)
         k = base_kind(t.kind)
         one = np.ones_like(cur) if k != T.BOOL else np.ones(cur.shape, np.int64)
         c = cur if k != T.BOOL else cur.astype(np.int64)
-        new = arith("+" if op == "++" else "-", c, one, k if k != T.BOOL else T.INT)
-        new = to_kind(new, t.kind)
+        new = to_kind(arith("+" if e.op == "++" else "-", c, one, k if k != T.BOOL else T.INT), t.kind)
         self.write_lvalue(lv, new)
-        return new if prefix else cur
+        return new if e.prefix else cur
 
-    def _x_Binary(self, e):
-        op, t = e.op, e.type
-        lt, rt = e.left.type, e.right.type
+    def _x_Binary(self, e: N.Binary):
+        op = e.op
         a, b = self.eval(e.left), self.eval(e.right)  # both sides: no short-circuit (SM <= 5)
         if op in _COMPARE:
-            shape = T.with_kind(t, T.wider_kind(lt.kind, rt.kind))
-            return _COMPARE[op](convert_value(a, lt, shape), convert_value(b, rt, shape))
-        if op in ("&&", "||"):
-            bt = T.with_kind(t, T.BOOL)
-            a, b = convert_value(a, lt, bt), convert_value(b, rt, bt)
-            return (a & b) if op == "&&" else (a | b)
-        if op in ("<<", ">>"):
-            rk = rt.kind if rt.kind in (T.INT, T.UINT) else T.INT
-            return arith(op, convert_value(a, lt, t), convert_value(b, rt, T.with_kind(t, rk)), base_kind(t.kind))
-        return arith(op, convert_value(a, lt, t), convert_value(b, rt, t), base_kind(t.kind))
+            return _COMPARE[op](a, b)
+        if op == "&&":
+            return a & b
+        if op == "||":
+            return a | b
+        return arith(op, a, b, base_kind(e.type.kind))
 
-    def _x_Assign(self, e):
+    def _x_Assign(self, e: N.Assign):
         tt = e.target.type
         lv = self.lvalue(e.target)
-        vt = e.value.type
+        rhs = self.eval(e.value)
         if e.op == "=":
-            new = self.init_list(e.value, tt) if isinstance(e.value, A.InitList) else \
-                convert_value(self.eval(e.value), vt, tt)
-        else:
-            op = e.op[:-1]
-            rhs = self.eval(e.value)
+            new = rhs
+        else:  # a op= b: computed in `compute` (the IR's choice), then converted back to the target
             cur = self.read_lvalue(lv)
-            if op in ("<<", ">>"):
-                rk = vt.kind if vt.kind in (T.INT, T.UINT) else T.INT
-                new = arith(op, cur, convert_value(rhs, vt, T.with_kind(tt, rk)), base_kind(tt.kind))
-            else:
-                kind = T.wider_kind(tt.kind, vt.kind)
-                if kind == T.BOOL or (op in ("&", "|", "^") and kind not in (T.INT, T.UINT)):
-                    kind = T.INT
-                wt = T.with_kind(tt, kind)
-                new = arith(op, convert_value(cur, tt, wt), convert_value(rhs, vt, wt), base_kind(kind))
-                new = convert_value(new, wt, tt)
+            ck = base_kind(e.compute.kind)
+            new = to_kind(arith(e.op[:-1], to_kind(cur, ck), rhs, ck), tt.kind)
         self.write_lvalue(lv, new)
         return new
 
-    def _x_Conditional(self, e):
-        t = e.type
+    def _x_Select(self, e: N.Select):
         c = self.eval(e.cond)
-        a = convert_value(self.eval(e.then), e.then.type, t)
-        b = convert_value(self.eval(e.otherwise), e.otherwise.type, t)
-        ct = e.cond.type
-        if not _is_num(t) or ct.size == 1:
-            return select(convert_value(c, ct, T.BOOL_T), a, b)
-        cm = convert_value(c, ct, T.with_kind(t, T.BOOL))
-        return np.where(cm, a, b)
+        a, b = self.eval(e.then), self.eval(e.otherwise)
+        if e.cond.type.size == 1:
+            return select(np.asarray(c).reshape(self.n), a, b)
+        return np.where(c, a, b)
 
-    def _x_Sequence(self, e):
+    def _x_Sequence(self, e: N.Sequence):
         v = None
         for x in e.items:
             v = self.eval(x)
         return v
 
-    def _x_Cast(self, e):
-        t = e.type
-        v = self.eval(e.operand)
-        if isinstance(t, T.StructType):
-            if e.operand.type == t:
-                return v
-            c = convert_value(v, e.operand.type, T.Scalar(e.operand.type.kind))
-            return _build(t, _Repeat(c, e.operand.type.kind), self.n)
-        if isinstance(t, T.Array) != isinstance(e.operand.type, T.Array):  # (int[4])v, (float4)arr
-            return _build(t, iter(_components(v, e.operand.type, [])), self.n)
-        return convert_value(v, e.operand.type, t)
-
-    def _x_Constructor(self, e):
-        t = e.type
-        if isinstance(t, T.Scalar) or (len(e.args) == 1 and e.args[0].type.size == 1):
-            return convert_value(self.eval(e.args[0]), e.args[0].type, t)
-        comps = []
+    def _x_Constructor(self, e: N.Constructor):
+        comps: list = []
         for a in e.args:
             _components(self.eval(a), a.type, comps)
-        return _build(t, iter(comps), self.n)
+        return _build(e.type, iter(comps), self.n)
 
-    def _x_InitList(self, e):
-        return self.init_list(e, e.type)
+    def _x_Aggregate(self, e: N.Aggregate):
+        t = e.type
+        items = [self.eval(x) for x in e.items]
+        if isinstance(t, T.StructType):
+            return {f.name: v for f, v in zip(t.fields, items)}
+        return np.stack(items, axis=1) if _is_np(t) else items
 
-    def init_list(self, il, t):
-        comps = []
-        self._il_comps(il, comps)
-        return _build(t, iter(comps), self.n)
+    def _x_Field(self, e: N.Field):
+        return self.eval(e.base)[e.name]
 
-    def _il_comps(self, il, out):
-        for it in il.items:
-            if isinstance(it, A.InitList):
-                self._il_comps(it, out)
-            else:
-                _components(self.eval(it), it.type, out)
+    def _x_Swizzle(self, e: N.Swizzle):
+        return self.get_step(self.eval(e.base), ("sw", e.components, e.base.type))
 
-    def _x_Member(self, e):
-        ot = e.object.type
-        v = self.eval(e.object)
-        st = ("f", e.name, ot) if isinstance(ot, T.StructType) else ("sw", e.swizzle, ot)
-        return self.get_step(v, st)
+    def _x_MatrixSwizzle(self, e: N.MatrixSwizzle):
+        return self.get_step(self.eval(e.base), ("sw", e.elements, e.base.type))
 
-    def _x_Index(self, e):
-        v = self.eval(e.object)
+    def _x_Index(self, e: N.Index):
+        v = self.eval(e.base)
         idx = self.index_value(e.index)
-        if isinstance(v, list) and not isinstance(idx, int) and \
-                isinstance(_leaf(e.object.type), (T.SamplerType, T.TextureType)):
+        if isinstance(v, list) and not isinstance(idx, int) and isinstance(_leaf(e.base.type), _OBJECTS):
             act = np.flatnonzero(self.mask)  # an array of samplers: the first active lane's index
             idx = int(idx[act[0]]) if act.size else 0
-        return self.get_step(v, ("i", idx, e.object.type))
+        return self.get_step(v, ("i", idx, e.base.type))
 
-    def _x_Call(self, e):
-        tgt = e.target
-        if isinstance(tgt, FunctionSymbol):
-            return self.call_user(e, tgt)
-        if isinstance(tgt, Resolution):
-            fn = INTRINSICS.get(e.callee)
-            if fn is None:
-                raise Unsupported(f"intrinsic '{e.callee}'", e.span)
-            return self._intrinsic(e, tgt, lambda args: fn(self, args, tgt, e))
-        raise Unsupported(f"call of '{e.callee}'", e.span)
+    def _x_IntrinsicCall(self, e: N.IntrinsicCall):
+        fn = INTRINSICS.get(e.name)
+        if fn is None:
+            raise Unsupported(f"intrinsic '{e.name}'", e.span)
+        r = e.resolution
+        return self._intrinsic(e, e.args, r.params, r, lambda args: fn(self, args, r, e))
 
-    def _x_MethodCall(self, e):
-        r = e.target
+    def _x_TextureCall(self, e: N.TextureCall):
         fn = METHODS.get(e.method)
-        if fn is None or not isinstance(r, Resolution):
+        if fn is None:
             raise Unsupported(f"texture method '{e.method}'", e.span)
-        obj = self.eval(e.object)
-        return self._intrinsic(e, r, lambda args: fn(self, obj, args, r, e))
+        r = e.resolution
+        obj = self.read_var(e.texture)
+        params = r.params
+        pre = []
+        if e.sampler is not None:  # the SamplerState argument: its object, first as in the signature
+            pre, params = [self.read_var(e.sampler)], params[1:]
+        return self._intrinsic(e, e.args, params, r, lambda args: fn(self, obj, pre + args, r, e), len(pre))
 
-    def _intrinsic(self, e, r, call):
+    def _intrinsic(self, e, arg_nodes, params, r, call, shift: int = 0):
+        """Arguments (in: converted by the IR; out: lvalues, copied in and back here, HLSL's
+        copy-out rule), the call, and the out values written back under the active mask."""
         args, lvs = [], {}
-        for i, (a, p) in enumerate(zip(e.args, r.params)):
-            if isinstance(p.type, (T.SamplerType, T.TextureType)):
-                args.append(self.eval(a))
-            elif p.out:
-                lvs[i] = self.lvalue(a)
-                args.append(convert_value(self.read_lvalue(lvs[i]), a.type, p.type))
+        for i, (a, p) in enumerate(zip(arg_nodes, params)):
+            if p.out and not isinstance(p.type, _OBJECTS):
+                lvs[i + shift] = (self.lvalue(a), a.type, p.type)
+                args.append(convert_value(self.read_lvalue(lvs[i + shift][0]), a.type, p.type))
             else:
-                args.append(convert_value(self.eval(a), a.type, p.type))
+                args.append(self.eval(a))
         res = call(args)
         outs = {}
         if isinstance(res, tuple) and len(res) == 2 and isinstance(res[1], dict):
@@ -958,49 +921,38 @@ class Evaluator:
         m = self.mask
         for i, v in sorted(outs.items()):
             if i in lvs:
-                self.write_lvalue(lvs[i], convert_value(_fit(v, r.params[i].type, self.n),
-                                                        r.params[i].type, e.args[i].type), m)
+                lv, at, pt = lvs[i]
+                self.write_lvalue(lv, convert_value(_fit(v, pt, self.n), pt, at), m)
         if isinstance(r.ret, T.VoidType):
             return None
         return _fit(res, r.ret, self.n)
 
     # -- user functions ---------------------------------------------------------------------
-    def call_user(self, e, f: FunctionSymbol):
+    def _x_Call(self, e: N.Call):
+        fn = e.callee
         args, outs = [], []
-        dparams = f.decl.params
-        for i, p in enumerate(f.params):
-            if i < len(e.args):
-                a = e.args[i]
-                if p.is_out:
-                    lv = self.lvalue(a)
-                    if "inout" in p.modifiers:
-                        v = convert_value(self.read_lvalue(lv), a.type, p.type)
-                    else:
-                        v = zero_value(p.type, self.n)
-                    outs.append((i, a, lv))
-                else:
-                    v = convert_value(self.eval(a), a.type, p.type)
-            elif p.default is not None:
-                v = value_from_flat(_const_flat(p.default.values), p.type, self.n)
-            elif dparams[i].default is not None:
-                d = dparams[i].default
-                v = convert_value(self.eval(d), d.type, p.type)
-            else:
-                v = zero_value(p.type, self.n)
-            args.append(v)
-        ret, env = self.invoke(f, args)
-        for i, a, lv in outs:
-            self.write_lvalue(lv, convert_value(env[dparams[i].symbol], f.params[i].type, a.type))
+        for a, var, mode in zip(e.args, fn.params, fn.modes):
+            if mode == "in":
+                args.append(self.eval(a))
+                continue
+            lv = self.lvalue(a)  # out / inout: copy-in (inout) and copy-out convert (HLSL's rule)
+            args.append(convert_value(self.read_lvalue(lv), a.type, var.type) if mode == "inout"
+                        else zero_value(var.type, self.n))
+            outs.append((a, var, lv))
+        ret, env = self.invoke(fn, args)
+        for a, var, lv in outs:
+            self.write_lvalue(lv, convert_value(env[var], var.type, a.type))
         return ret
 
-    def invoke(self, f: FunctionSymbol, args):
-        env = {pd.symbol: v for pd, v in zip(f.decl.params, args)}
-        frame = _Frame(f, env, None if isinstance(f.ret, T.VoidType) else zero_value(f.ret, self.n))
+    def invoke(self, fn: N.Function, args: list) -> tuple:
+        frame = _Frame(None if isinstance(fn.ret, T.VoidType) else zero_value(fn.ret, self.n))
+        frame.env.update(zip(fn.params, args))
         saved, sb, sc = self.mask, self.breaks, self.conts
         self.frames.append(frame)
         self.breaks, self.conts = [], []
         try:
-            self.block(f.decl.body.stmts)
+            self.locals(fn.bindings)  # the entry's bound uniform arguments
+            self.block(fn.body.stmts)
         finally:
             self.frames.pop()
             self.breaks, self.conts = sb, sc
@@ -1008,27 +960,27 @@ class Evaluator:
         return frame.ret, frame.env
 
     # -- statements -------------------------------------------------------------------------
-    def block(self, stmts):
+    def block(self, stmts: list) -> None:
         for s in stmts:
             if not self.mask.any():
                 return
             self.stmt(s)
 
-    def stmt(self, s):
-        if isinstance(s, A.Block):
+    def locals(self, decls: list) -> None:
+        env = self.frames[-1].env
+        for loc in decls:
+            env[loc.var] = zero_value(loc.var.type, self.n) if loc.init is None else self.eval(loc.init)
+
+    def stmt(self, s: N.Stmt) -> None:
+        if isinstance(s, N.Block):
             self.block(s.stmts)
-        elif isinstance(s, A.ExprStmt):
+        elif isinstance(s, N.ExprStmt):
             if s.expr is not None:
                 self.eval(s.expr)
-        elif isinstance(s, A.DeclStmt):
-            if isinstance(s.decl, A.VarDecl):
-                for dcl in s.decl.declarators:
-                    sym = dcl.symbol
-                    if sym in self.static_locals or "static" in sym.modifiers:
-                        continue  # initialised at the start of the run
-                    self.frames[-1].env[sym] = self._init_value(sym, dcl.init)
-        elif isinstance(s, A.If):
-            c = self.truth(s.cond)
+        elif isinstance(s, N.Declare):
+            self.locals(s.locals)
+        elif isinstance(s, N.If):
+            c = self.eval(s.cond)
             m = self.mask
             self.mask = m & c
             if self.mask.any():
@@ -1038,44 +990,41 @@ class Evaluator:
             if s.otherwise is not None and self.mask.any():
                 self.stmt(s.otherwise)
             self.mask = after | self.mask
-        elif isinstance(s, A.For):
+        elif isinstance(s, N.For):
             if s.init is not None:
                 self.stmt(s.init)
             self.loop(s, s.cond, s.body, s.step, False)
-        elif isinstance(s, A.While):
+        elif isinstance(s, N.While):
             self.loop(s, s.cond, s.body, None, False)
-        elif isinstance(s, A.DoWhile):
+        elif isinstance(s, N.DoWhile):
             self.loop(s, s.cond, s.body, None, True)
-        elif isinstance(s, A.Switch):
+        elif isinstance(s, N.Switch):
             self.switch(s)
-        elif isinstance(s, A.Return):
+        elif isinstance(s, N.Return):
             fr = self.frames[-1]
             if s.value is not None:
                 v = self.eval(s.value)
                 if fr.ret is not None:
-                    fr.ret = select(self.mask, convert_value(v, s.value.type, fr.fn.ret), fr.ret)
+                    fr.ret = select(self.mask, v, fr.ret)
             self.mask = np.zeros(self.n, bool)
-        elif isinstance(s, A.Break):
+        elif isinstance(s, N.Break):
             self.breaks[-1].broken |= self.mask
             self.mask = np.zeros(self.n, bool)
-        elif isinstance(s, A.Continue):
+        elif isinstance(s, N.Continue):
             self.conts[-1].continued |= self.mask
             self.mask = np.zeros(self.n, bool)
-        elif isinstance(s, A.Discard):
+        elif isinstance(s, N.Discard):
             self.discard()
         else:
             raise Unsupported(f"{type(s).__name__} statements", s.span)
 
-    def truth(self, e):
-        return convert_value(self.eval(e), e.type, T.BOOL_T)
-
-    def loop(self, s, cond, body, step, do_while):
+    def loop(self, s: N.Stmt, cond: N.Expr | None, body: N.Stmt, step: N.Expr | None, do_while: bool) -> None:
         done = np.zeros(self.n, bool)
         first = True
         count = 0
         while True:
             if cond is not None and not (do_while and first):
-                c = self.truth(cond)
+                c = self.eval(cond)
                 done |= self.mask & ~c
                 self.mask = self.mask & c
             first = False
@@ -1100,26 +1049,22 @@ class Evaluator:
                 self.eval(step)
         self.mask = done
 
-    def switch(self, s):
-        st = s.expr.type
-        kt = T.UINT_T if st.kind == T.UINT else T.INT_T
-        v = convert_value(self.eval(s.expr), st, kt)
-        labels = []
-        for case in s.cases:
-            labels.append([None if lab is None else _fold_int(lab) for lab in case.labels])
-        every = [x for labs in labels for x in labs if x is not None]
+    def switch(self, s: N.Switch) -> None:
+        v = self.eval(s.selector)
+        kind = s.selector.type.kind
+        every = [x for case in s.cases for x in case.labels if x is not None]
         m0 = self.mask
         ctx = _Ctx(self.n)
         self.breaks.append(ctx)
         fall = np.zeros(self.n, bool)
         try:
-            for case, labs in zip(s.cases, labels):
+            for case in s.cases:
                 hit = np.zeros(self.n, bool)
-                for lab in labs:
+                for lab in case.labels:
                     if lab is None:
-                        hit |= m0 & ~np.isin(v, every)
+                        hit |= m0 & ~np.isin(v, [int(wrap_int(np.int64(int(x) & 0xFFFFFFFF), kind)) for x in every])
                     else:
-                        hit |= m0 & (v == int(wrap_int(np.int64(lab & 0xFFFFFFFF), kt.kind)))
+                        hit |= m0 & (v == int(wrap_int(np.int64(int(lab) & 0xFFFFFFFF), kind)))
                 self.mask = fall | hit
                 if self.mask.any():
                     self.block(case.body)
@@ -1127,19 +1072,6 @@ class Evaluator:
         finally:
             self.breaks.pop()
         self.mask = ctx.broken | fall
-
-
-class _Repeat:
-    """An endless stream of one component (`(S)0`: a scalar cast to a struct)."""
-
-    def __init__(self, v, kind):
-        self.item = (kind, v)
-
-    def __iter__(self):
-        return self
-
-    def __next__(self):
-        return self.item
 
 
 def _fit(v, t, n):
@@ -1206,25 +1138,33 @@ def arith(op, a, b, kind):
 
 
 # ============================================================================ the pass
-def _io_leaves(t, sem, path, out):
-    """Every semantic leaf of an entry parameter / return value (all struct fields)."""
-    if isinstance(t, T.StructType):
-        for f in t.fields:
-            _io_leaves(f.type, f.semantic, path + [f.name], out)
-        return out
-    if sem is None:
-        return out
-    base, idx = split_semantic(sem)
-    if isinstance(t, T.Array):
-        for i in range(t.length or 0):
-            _io_leaves(t.elem, f"{base}{idx + i}", path + [i], out)
-        return out
-    out.append(IOLeaf(base, idx, t, path))
-    return out
+class _Scope:
+    """What an `Evaluator` asks of the code it runs: the effect, where warnings go, and the
+    initialiser of each static / static local / copy it may read (a `Global` of the IR)."""
+
+    def __init__(self, effect: Any, diagnostics: Diagnostics) -> None:
+        self.effect = effect
+        self.program = effect.program
+        self.diagnostics = diagnostics
+        self._globals: dict = {}  # Var -> Global
+
+    def add_globals(self, stage: N.StageModule) -> None:
+        for g in stage.copies + stage.statics:
+            self._globals[g.var] = g
+
+    def global_of(self, var: N.Var) -> N.Global:
+        return self._globals[var]
 
 
-def _path_steps(v_type, path):
-    steps, t = [], v_type
+def _entry_params(fn: N.Function) -> list:
+    """(parameter index in the HLSL signature, Var, mode) of an entry point's non-uniform
+    parameters: the index an IOLeaf's `param` names."""
+    idx = [i for i, p in enumerate(fn.symbol.params) if not p.is_uniform]
+    return list(zip(idx, fn.params, fn.modes))
+
+
+def _path_steps(t, path) -> list:
+    steps = []
     for p in path:
         if isinstance(p, int):
             steps.append(("i", p, t))
@@ -1235,185 +1175,71 @@ def _path_steps(v_type, path):
     return steps
 
 
-def _pure_out(p) -> bool:
-    return "out" in p.modifiers and "inout" not in p.modifiers
+def _io_list(leaves, skip=frozenset()) -> list:
+    """[(SEMANTIC, index, components)] of I/O leaves, first of each key."""
+    out: list = []
+    for leaf in leaves:
+        key = (leaf.sem, leaf.index, max(1, leaf.type.size))
+        if leaf.sem not in skip and key not in out:
+            out.append(key)
+    return out
 
 
-class ReferencePass:
+def _run_stage(ev: Evaluator, stage: N.StageModule, value_for) -> tuple:
+    """Run a stage's entry point on `ev` (statics initialised first, inputs from `value_for`):
+    (its return value, [(output IOLeaf, value)])."""
+    fn = stage.entry_function
+    with np.errstate(all="ignore"):
+        ev.init_statics(stage)
+        ones = np.ones(ev.n, bool)
+        args, by_index = [], {}
+        for i, var, mode in _entry_params(fn):
+            v = zero_value(var.type, ev.n)
+            if mode != "out":
+                for leaf in stage.inputs:
+                    if leaf.param == i:
+                        val = value_for(leaf)
+                        if val is not None:
+                            v = ev._write(v, _path_steps(var.type, leaf.path), val, ones)
+            args.append(v)
+            by_index[i] = var
+        ret, env = ev.invoke(fn, args)
+    vals = []
+    for leaf in stage.outputs:
+        root, t = (ret, fn.ret) if leaf.param == "ret" else (env[by_index[leaf.param]], by_index[leaf.param].type)
+        for st in _path_steps(t, leaf.path):
+            root = ev.get_step(root, st)
+        vals.append((leaf, root))
+    return ret, vals
+
+
+class ReferencePass(_Scope):
     """One pass ready to run; see the module docstring."""
 
-    def __init__(self, effect, tech, ps, diagnostics):
-        self.effect = effect
-        self.program = effect.program
+    def __init__(self, effect: Any, tech: Any, ps: Any, diagnostics: Diagnostics) -> None:
+        super().__init__(effect, diagnostics)
         self.technique, self.pass_name = tech.name, ps.name
-        self.diagnostics = diagnostics
         self.vertex = ps.vertex
         self.pixel = ps.pixel
-        self._pg = PassGen(effect, tech, ps, "glsl330", Diagnostics(getattr(effect, "unit", None)))
-        self.reach = self._pg.reach
-        self._bound_sampler: dict = {}
-        self._statics = {}
-        self._static_locals = {}
-        for stage, ep in (("vertex", self.vertex), ("pixel", self.pixel)):
-            if ep is None:
-                continue
-            self._scan(stage, ep)
-        self.vertex_inputs = self._inputs(self.vertex, "vertex")
-        self.pixel_inputs = self._inputs(self.pixel, "pixel") if self.pixel is not None else []
-        self.vertex_outputs = []
-        for _, lv in self._outputs(self.vertex):
-            for leaf in lv:
-                key = (leaf.sem, leaf.index, max(1, leaf.type.size))
-                if key not in self.vertex_outputs:
-                    self.vertex_outputs.append(key)
-        if self.pixel is None:
-            self.pixel_inputs = [("COLOR", 0, 4)] if any(k[:2] == ("COLOR", 0) for k in self.vertex_outputs) else []
+        # the varying diagnostics (FX3002 / FX3009) are the GLSL backend's to report
+        self.module = lower_pass(effect, tech, ps, Diagnostics(getattr(effect, "unit", None)))
+        self.reach = self.module.reach
+        self.stages = {st.stage: st for st in self.module.stages}
+        for st in self.module.stages:
+            _scan_stage(st)
+            self.add_globals(st)
+        vs, fs = self.stages["vertex"], self.stages.get("pixel")
+        self.vertex_inputs = _io_list(vs.inputs, VERTEX_ID_SEMANTICS | {"SV_INSTANCEID"})
+        self.vertex_outputs = _io_list(vs.outputs)
+        if fs is not None:
+            self.pixel_inputs = _io_list(fs.inputs)
+        else:  # the null fragment shader reads the COLOR0 varying
+            self.pixel_inputs = [("COLOR", 0, 4)] if any(v.key == "COLOR0" for v in self.module.varyings) else []
         globs = self.reach.all_globals()
         self.samplers = [name for name, sym in self.program.globals.items()
-                         if sym in globs and isinstance(_leaf(sym.type), (T.SamplerType, T.TextureType))]
+                         if sym in globs and isinstance(_leaf(sym.type), _OBJECTS)]
         self.uniforms = [name for name, sym in self.program.globals.items()
-                         if sym in globs and dce.global_kind(sym) == "uniform"]
-
-    # -- compile-time checks ----------------------------------------------------------------
-    def _scan(self, stage, ep):
-        f = ep.symbol
-        funcs = self.reach.functions.get(stage, set())
-        _check_recursion(f)
-        for g in funcs:
-            if g.decl is None or g.decl.body is None:
-                raise Unsupported(f"a call of '{g.name}', which has no body", getattr(g.decl, "span", None))
-            for p, pd in zip(g.params, g.decl.params):
-                if isinstance(p.type, T.Array) and p.type.length is None:
-                    raise Unsupported(f"unsized array parameter '{p.name}'", pd.span)
-            _scan_node(g.decl.body)
-        statics = [sym for sym in self.program.globals.values()
-                   if sym in self.reach.globals.get(stage, set()) and sym.storage == "static"
-                   and not isinstance(_leaf(sym.type), (T.SamplerType, T.TextureType, T.StringType,
-                                                          T.ShaderType, T.StateObjectType))]
-        for sym in statics:
-            init = sym.declarator.init if isinstance(sym.declarator, A.Declarator) else None
-            _check_type(sym.type, sym.name, sym.span)
-            if init is not None and not (sym.const and sym.value is not None):
-                _scan_node(init)
-        self._statics[stage] = statics
-        for sym in self.reach.globals.get(stage, set()):
-            if sym.storage in ("global", "cbuffer"):
-                _check_type(sym.type, sym.name, sym.span)
-        locals_ = []
-        ordered = [d.symbol for d in self.program.tu.decls
-                   if isinstance(d, A.FunctionDecl) and d.body is not None and d.symbol in funcs and d.symbol.decl is d]
-        for g in ordered:
-            for n in _walk(g.decl.body):
-                if isinstance(n, A.Declarator) and isinstance(n.symbol, VarSymbol) and \
-                        n.symbol.storage == "local" and "static" in n.symbol.modifiers:
-                    if n.init is not None:
-                        for x in _walk(n.init):
-                            if isinstance(x, A.Name) and isinstance(x.symbol, VarSymbol) and \
-                                    x.symbol.storage in ("local", "param"):
-                                raise Unsupported(f"the initializer of static local '{n.name}' reading "
-                                                  f"local '{x.symbol.name}'", n.span)
-                    locals_.append((n.symbol, n))
-        self._static_locals[stage] = locals_
-        for ba in ep.bound_args:
-            p = next(pp for pp in f.params if pp.name == ba.param)
-            if ba.expr is not None:
-                _scan_node(ba.expr)
-            elif ba.value is None:
-                raise Unsupported(f"uniform parameter '{p.name}' without a value", f.decl.name_span or f.decl.span)
-            if isinstance(ba.value, dict) and "sampler" in ba.value:
-                sym = next(pd.symbol for pd in f.decl.params if pd.name == ba.param)
-                self._bound_sampler[sym] = ba.value["sampler"]
-
-    def _inputs(self, ep, stage):
-        ins, _ = self._pg.signature(ep, stage)
-        out = []
-        for _, lv in ins:
-            for leaf in lv:
-                if stage == "vertex" and (leaf.sem in VERTEX_ID_SEMANTICS or leaf.sem == "SV_INSTANCEID"):
-                    continue
-                key = (leaf.sem, leaf.index, max(1, leaf.type.size))
-                if key not in out:
-                    out.append(key)
-        return out
-
-    def _outputs(self, ep):
-        f = ep.symbol
-        outs = []
-        for i, p in enumerate(f.params):
-            if not p.is_uniform and p.is_out:
-                outs.append((i, _io_leaves(p.type, p.semantic, [], [])))
-        if not isinstance(f.ret, T.VoidType):
-            outs.append(("ret", _io_leaves(f.ret, f.semantic, [], [])))
-        return outs
-
-    # -- running ----------------------------------------------------------------------------
-    def _entry_args(self, ev, ep, value_for):
-        f = ep.symbol
-        bound = {ba.param: ba for ba in ep.bound_args}
-        args = []
-        for i, (p, pd) in enumerate(zip(f.params, f.decl.params)):
-            if p.is_uniform:
-                args.append(self._bound_value(ev, p, bound.get(p.name)))
-                continue
-            v = zero_value(p.type, ev.n)
-            if not _pure_out(p):
-                for leaf in _io_leaves(p.type, p.semantic, [], []):
-                    val = value_for(leaf)
-                    if val is not None:
-                        v = ev._write(v, _path_steps(p.type, leaf.path), val, np.ones(ev.n, bool))
-            args.append(v)
-        return args
-
-    def _bound_value(self, ev, p, ba):
-        if isinstance(p.type, (T.SamplerType, T.TextureType)):
-            v = ba.value if ba is not None else None
-            name = v.get("sampler") or v.get("texture") if isinstance(v, dict) else None
-            return ev.textures.get(name) if name else None
-        if ba is None:
-            if p.default is None:
-                return zero_value(p.type, ev.n)
-            return value_from_flat(_const_flat(p.default.values), p.type, ev.n)
-        v = ba.value
-        if ba.expr is not None:
-            ev.frames.append(_Frame(None, {}, None))
-            try:
-                return convert_value(ev.eval(ba.expr), ba.expr.type, p.type)
-            finally:
-                ev.frames.pop()
-        if isinstance(v, dict) and ("param" in v or "static" in v):
-            gs = self.program.globals.get(v.get("param") or v.get("static"))
-            return convert_value(ev.read_var(gs), gs.type, p.type)
-        if isinstance(v, dict) and ("sampler" in v or "texture" in v):
-            return ev.textures.get(v.get("sampler") or v.get("texture"))
-        return value_from_flat(_json_flat(v, []), p.type, ev.n)
-
-    def _call(self, ev, ep, value_for):
-        """Run entry point `ep` on evaluator `ev` (statics initialised first, arguments from
-        `value_for`): (return value, the parameters' final values)."""
-        with np.errstate(all="ignore"):
-            ev.init_statics()
-            ev.frames.append(_Frame(None, {}, None))
-            try:
-                args = self._entry_args(ev, ep, value_for)
-            finally:
-                ev.frames.pop()
-            return ev.invoke(ep.symbol, args)
-
-    def _run(self, ev, ep, value_for):
-        ret, env = self._call(ev, ep, value_for)
-        f = ep.symbol
-        vals = []
-        for which, lv in self._outputs(ep):
-            if which == "ret":
-                root, rt = ret, f.ret
-            else:
-                root, rt = env[f.decl.params[which].symbol], f.params[which].type
-            for leaf in lv:
-                v = root
-                for st in _path_steps(rt, leaf.path):
-                    v = ev.get_step(v, st)
-                vals.append((leaf, v))
-        return vals
+                         if sym in globs and global_kind(sym) == "uniform"]
 
     def run_vertex(self, attributes: dict, uniforms: dict | None = None, *, textures: dict | None = None,
                    n: int | None = None) -> dict:
@@ -1424,7 +1250,7 @@ class ReferencePass:
         for k, a in attrs.items():
             if a.shape[0] != n:
                 raise ReferenceRunError(f"attribute {k} has {a.shape[0]} rows, expected {n}")
-        ev = Evaluator(self, "vertex", self.vertex, n, uniforms, textures, None)
+        ev = Evaluator(self, "vertex", self.vertex.profile, n, uniforms, textures, None)
 
         def value_for(leaf):
             key = (leaf.sem, leaf.index)
@@ -1435,7 +1261,7 @@ class ReferencePass:
             return None
 
         out = {}
-        for leaf, v in self._run(ev, self.vertex, value_for):
+        for leaf, v in _run_stage(ev, self.stages["vertex"], value_for)[1]:
             key = (leaf.sem, leaf.index)
             if key not in out and v is not None and _is_np(leaf.type):
                 out[key] = to_kind(np.asarray(v).reshape(n, -1), T.FLOAT)
@@ -1468,51 +1294,46 @@ class ReferencePass:
                 pad = np.zeros((n, 4 - fc.shape[1]))
                 pad[:, -1] = 1.0
                 fc = np.concatenate([fc, pad], axis=1)
-        if self.pixel is None:  # the GLSL backend's null fragment shader
+        fs = self.stages.get("pixel")
+        if fs is None:  # the GLSL backend's null fragment shader
             col = flat.get(("COLOR", 0))
-            c = np.ones((n, 4)) if col is None else \
-                convert_value(col, T.Vector(T.FLOAT, col.shape[1]), T.Vector(T.FLOAT, 4), pad_w=True)
+            c = np.ones((n, 4)) if col is None else _float4(col, T.Vector(T.FLOAT, col.shape[1]), n)
             return PixelResult({("COLOR", 0): c.reshape(h, w, 4)}, None, np.zeros((h, w), bool))
-        ev = Evaluator(self, "pixel", self.pixel, n, uniforms, textures, (h, w))
-        profile = self.pixel.profile
+        profile = fs.profile
+        ev = Evaluator(self, "pixel", profile, n, uniforms, textures, (h, w))
 
         def value_for(leaf):
             key = (leaf.sem, leaf.index)
-            if _ps_builtin_in(leaf, profile) is not None:
+            if ps_system_input(leaf):
                 if leaf.sem in ("VPOS", "POSITION", "SV_POSITION"):
                     v = fc.copy()
                     if leaf.sem != "SV_POSITION" and is_d3d9_profile(profile):
-                        v[:, :2] -= 0.5
-                    return convert_value(v, T.Vector(T.FLOAT, 4), leaf.type) if _is_num(leaf.type) else None
+                        v[:, :2] -= 0.5  # D3D9: pixel centres at integers
+                    return _input_value(v, leaf, n)
                 if leaf.sem == "VFACE":
-                    f = flat[key][:, 0] if key in flat else np.ones(n)
-                    return convert_value(f, T.FLOAT_T, leaf.type)
-                if leaf.sem == "SV_ISFRONTFACE":
-                    f = flat[key][:, 0] != 0 if key in flat else np.ones(n, bool)
-                    return convert_value(f, T.BOOL_T, leaf.type)
+                    return _input_value(flat[key][:, 0] if key in flat else np.ones(n), leaf, n)
+                return _input_value(flat[key][:, 0] != 0 if key in flat else np.ones(n), leaf, n)  # SV_IsFrontFace
             if key in flat:
                 return _input_value(flat[key], leaf, n)
             return None
 
         outputs, depth = {}, None
-        for leaf, v in self._run(ev, self.pixel, value_for):
+        for leaf, v in _run_stage(ev, fs, value_for)[1]:
             if v is None or not _is_num(leaf.type):
                 continue
             if leaf.sem in ("COLOR", "SV_TARGET"):
                 key = ("COLOR", leaf.index)
                 if key not in outputs:
-                    lt = leaf.type
-                    src = lt if not isinstance(lt, T.Matrix) else T.Vector(lt.kind, lt.size)
-                    vv = np.asarray(v).reshape((n,) + shape_of(src))
-                    c = convert_value(vv, src, T.Vector(T.FLOAT, 4), pad_w=True)
-                    outputs[key] = c.reshape(h, w, 4)
+                    outputs[key] = _float4(v, leaf.type, n).reshape(h, w, 4)
             elif leaf.sem in ("DEPTH", "SV_DEPTH") and depth is None:
-                depth = convert_value(v, leaf.type, T.FLOAT_T).reshape(h, w)
+                depth = to_kind(np.asarray(v).reshape(n, -1)[:, 0], T.FLOAT).reshape(h, w)
         return PixelResult(outputs, depth, ev.discarded.reshape(h, w))
 
 
 def _input_value(a, leaf, n):
-    """An attribute / varying (N, k) as a value of the input's type (padding: see the docstring)."""
+    """An attribute / varying / system value (N, k) as a value of the input's type: the leading
+    components, converted by value; fewer are padded with 0, and a 4-component POSITION gets
+    w = 1 (D3D9's default for a missing w)."""
     t = leaf.type
     if not _is_num(t):
         return None
@@ -1528,29 +1349,42 @@ def _input_value(a, leaf, n):
     return to_kind(flat, t.kind).reshape((n,) + shape_of(t))
 
 
-class TextureShaderReference(ReferencePass):
+def _float4(v, t, n):
+    """An output value as the float4 a colour target (or a texture shader's texel) receives: a
+    scalar splats, a shorter vector is padded with 0 and w = 1 (a matrix: its rows in order)."""
+    flat = to_kind(np.asarray(v).reshape(n, -1), T.FLOAT)
+    k = flat.shape[1]
+    if k == 1:
+        return np.repeat(flat, 4, axis=1)
+    if k >= 4:
+        return np.ascontiguousarray(flat[:, :4])
+    pad = np.zeros((n, 4 - k))
+    pad[:, -1] = 1.0
+    return np.concatenate([flat, pad], axis=1)
+
+
+class TextureShaderReference(_Scope):
     """A texture shader (`fxc.effect.TextureShader`: a D3DX tx_1_0 function) ready to run over
-    N texels: `run(position, psize, uniforms)` -> (N, 4) float64.  The function sees the inputs
-    as D3DX gives them, 4-component registers (x, y, z, 0) padded with 0 (w is 0, not the
-    POSITION w = 1 of vertex inputs); the result becomes float4 as a pixel shader's COLOR does
-    (a scalar splats, a shorter vector is padded with 0 and w = 1).  Arithmetic is D3DX's
+    N texels: `run(position, psize, uniforms)` -> (N, 4) float64.  The function is lowered
+    through the IR as a stage "texture" of its own (`fxc.ir.lower.lower_stage`).  It sees the
+    inputs as D3DX gives them, 4-component registers (x, y, z, 0) padded with 0 (w is 0, not
+    the POSITION w = 1 of vertex inputs); the result becomes float4 as a pixel shader's COLOR
+    does (a scalar splats, a shorter vector is padded with 0 and w = 1).  Arithmetic is D3DX's
     virtual machine's, as for preshaders (`_Float32Evaluator`: every float value rounded to
     float32 as it is made; the inputs are float32 too).  The evaluator's profile is the
     shader's target (tx_1_0): `noise` is Perlin noise there.  No textures can be read."""
 
-    def __init__(self, effect, ts, diagnostics):
-        self.effect = effect
-        self.program = effect.program
-        self.technique, self.pass_name = None, None
-        self.diagnostics = diagnostics
+    def __init__(self, effect: Any, ts: Any, diagnostics: Diagnostics) -> None:
+        super().__init__(effect, diagnostics)
         self.entry = ts.entry
-        self.vertex = self.pixel = None
-        self.reach = dce.compute(self.program, {"texture": ts.entry})
-        self._bound_sampler, self._statics, self._static_locals = {}, {}, {}
-        self._scan("texture", ts.entry)
+        self.reach = compute_reach(self.program, {"texture": ts.entry})
+        ins, outs = signature(self.reach, ts.entry, "texture")
+        self.stage = lower_stage(self.program, self.reach, "texture", ts.entry, ins, outs, {})
+        _scan_stage(self.stage)
+        self.add_globals(self.stage)
         globs = self.reach.all_globals()
         self.uniforms = [name for name, sym in self.program.globals.items()
-                         if sym in globs and dce.global_kind(sym) == "uniform"]
+                         if sym in globs and global_kind(sym) == "uniform"]
 
     def run(self, position, psize, uniforms: dict | None = None) -> np.ndarray:
         pos = np.asarray(position, np.float64)
@@ -1562,19 +1396,15 @@ class TextureShaderReference(ReferencePass):
             if a.shape[1] < 4:
                 inputs[k] = np.concatenate([a, np.zeros((n, 4 - a.shape[1]))], axis=1)
             inputs[k] = inputs[k].astype(np.float32).astype(np.float64)  # D3DX's float32 registers
-        ep = self.entry
-        f = ep.symbol
-        ev = _Float32Evaluator(self, "texture", ep, n, uniforms, {}, None)
+        ev = _Float32Evaluator(self, "texture", self.entry.profile, n, uniforms, {}, None)
 
         def value_for(leaf):
             a = inputs.get(leaf.sem)
             return None if a is None or not _is_num(leaf.type) else \
                 to_kind(a[:, :leaf.type.size], leaf.type.kind).reshape((n,) + shape_of(leaf.type))
 
-        ret, _ = self._call(ev, ep, value_for)
-        rt = f.ret
-        vv = np.asarray(ret, np.float64).reshape((n,) + shape_of(rt))
-        return convert_value(vv, rt, T.Vector(T.FLOAT, 4), pad_w=True).astype(np.float64)
+        ret, _ = _run_stage(ev, self.stage, value_for)
+        return _float4(ret, self.stage.entry_function.ret, n)
 
 
 def compile_texture_shader_reference(effect, ts, diagnostics: Diagnostics | None = None):
@@ -1583,37 +1413,11 @@ def compile_texture_shader_reference(effect, ts, diagnostics: Diagnostics | None
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     decl = ts.entry.symbol.decl
     where = getattr(decl, "name_span", None) or getattr(decl, "span", None)
-    try:
-        return TextureShaderReference(effect, ts, d)
-    except Unsupported as exc:
-        d.error("FX5000", f"reference backend: {exc.what} is not supported (texture shader '{ts.function}')",
-                exc.span or where)
-    except RecursionError:
-        d.error("FX5000", "reference backend: shader code nested this deeply is not supported", where)
-    return None
+    return _guarded(d, where, f" (texture shader '{ts.function}')", lambda: TextureShaderReference(effect, ts, d))
 
 
 # ============================================================================ static checks
-_EXPR_OK = (A.IntLiteral, A.FloatLiteral, A.BoolLiteral, A.Name, A.Unary, A.Postfix, A.Binary, A.Assign,
-            A.Conditional, A.Sequence, A.Cast, A.Constructor, A.Call, A.MethodCall, A.Member, A.Index,
-            A.InitList)
-
-
-def _walk(node):
-    """Syntax nodes below `node`, skipping annotations, attributes and type references."""
-    stack = [node]
-    while stack:
-        x = stack.pop()
-        if isinstance(x, (A.Annotation, A.Attribute, A.TypeRef)):
-            continue
-        if isinstance(x, A.Node):
-            yield x
-            stack.extend(reversed([getattr(x, nm) for nm in A._child_fields(type(x))]))
-        elif isinstance(x, (list, tuple)):
-            stack.extend(reversed(x))
-
-
-def _check_type(t, name, span):
+def _check_type(t, name: str, span: Any) -> None:
     tt = t
     while isinstance(tt, T.Array):
         if tt.length is None:
@@ -1624,66 +1428,92 @@ def _check_type(t, name, span):
             _check_type(f.type, f"{name}.{f.name}", span)
 
 
-_STMT_OK = (A.Block, A.DeclStmt, A.ExprStmt, A.If, A.For, A.While, A.DoWhile, A.Switch, A.Return, A.Break,
-            A.Continue, A.Discard, A.Case)
+def _check_node(n: N.Node, bodies: set) -> None:
+    """What the evaluator cannot run, before it runs (FX5000 at compile time)."""
+    if isinstance(n, N.IntrinsicCall) and n.name not in INTRINSICS:
+        raise Unsupported(f"intrinsic '{n.name}'", n.span)
+    if isinstance(n, N.TextureCall) and n.method not in METHODS:
+        raise Unsupported(f"texture method '{n.method}'", n.span)
+    if isinstance(n, N.Call) and id(n.callee) not in bodies:
+        raise Unsupported(f"a call of '{n.callee.name}', which has no body", n.span)
+    if isinstance(n, N.Local):
+        var = n.var
+        leaf = _leaf(var.type)
+        if isinstance(leaf, _OBJECTS):
+            raise Unsupported(f"local sampler/texture variable '{var.name}'", n.span)
+        if isinstance(leaf, (T.StringType, T.ShaderType, T.StateObjectType)):
+            raise Unsupported(f"local '{var.type.name()}' variable '{var.name}'", n.span)
+        _check_type(var.type, var.name, n.span)
 
 
-def _scan_node(root):
-    for n in _walk(root):
-        if isinstance(n, A.Stmt) and not isinstance(n, _STMT_OK):
-            raise Unsupported(f"{type(n).__name__} statements", n.span)
-        if isinstance(n, A.Expr):
-            if not isinstance(n, _EXPR_OK):
-                what = {"StringLiteral": "strings", "Compile": "'compile'", "SamplerStateBlock": "sampler_state",
-                        "TextureRef": "texture references", "NullShader": "NULL"}.get(type(n).__name__,
-                                                                                       type(n).__name__)
-                raise Unsupported(f"{what} in shader code", n.span)
-            if isinstance(n, A.Name) and not isinstance(n.symbol, VarSymbol):
-                raise Unsupported(f"'{n.name}' (not a variable) in shader code", n.span)
-            if isinstance(n, A.Call):
-                if isinstance(n.target, Resolution):
-                    if n.callee not in INTRINSICS:
-                        raise Unsupported(f"intrinsic '{n.callee}'", n.callee_span or n.span)
-                elif isinstance(n.target, FunctionSymbol):
-                    if n.target.decl is None or n.target.decl.body is None:
-                        raise Unsupported(f"a call of '{n.callee}', which has no body", n.span)
-                else:
-                    raise Unsupported(f"the call of '{n.callee}'", n.span)
-            if isinstance(n, A.MethodCall) and (n.method not in METHODS or not isinstance(n.target, Resolution)):
-                raise Unsupported(f"texture method '{n.method}'", n.span)
-        if isinstance(n, A.Declarator) and isinstance(n.symbol, VarSymbol) and n.symbol.storage == "local":
-            t = n.symbol.type
-            if isinstance(_leaf(t), (T.SamplerType, T.TextureType)):
-                raise Unsupported(f"local sampler/texture variable '{n.name}'", n.span)
-            if isinstance(_leaf(t), (T.StringType, T.ShaderType, T.StateObjectType)):
-                raise Unsupported(f"local '{t.name()}' variable '{n.name}'", n.span)
-            _check_type(t, n.name, n.span)
+def _check_recursion(stage: N.StageModule) -> None:
+    calls = {id(fn): [x.callee for x in walk(fn) if isinstance(x, N.Call)] for fn in stage.functions}
+    state: dict = {}
 
-
-def _check_recursion(f):
-    state = {}
-
-    def visit(g):
-        state[g] = 1
-        for h in g.calls:
-            s = state.get(h)
+    def visit(fn: N.Function) -> None:
+        state[id(fn)] = 1
+        for h in calls.get(id(fn), ()):
+            s = state.get(id(h))
             if s == 1:
-                raise Unsupported(f"recursion ('{h.name}' calls itself)", h.decl.name_span or h.decl.span)
+                decl = h.symbol.decl
+                raise Unsupported(f"recursion ('{h.name}' calls itself)", decl.name_span or decl.span)
             if s is None:
                 visit(h)
-        state[g] = 2
+        state[id(fn)] = 2
 
-    visit(f)
+    visit(stage.entry_function)
+
+
+def _scan_stage(stage: N.StageModule) -> None:
+    _check_recursion(stage)
+    bodies = {id(fn) for fn in stage.functions}
+    for fn in stage.functions:
+        for var in fn.params:
+            if isinstance(var.type, T.Array) and var.type.length is None:
+                raise Unsupported(f"unsized array parameter '{var.name}'", var.span)
+        for n in walk(fn):
+            _check_node(n, bodies)
+    for g in stage.copies + stage.statics:
+        _check_type(g.var.type, g.var.name, g.span)
+        if g.init is None:
+            continue
+        for n in walk(g.init):
+            _check_node(n, bodies)
+            if g.var.storage == "static_local" and isinstance(n, N.VarRef) and n.var.storage in ("local", "param"):
+                raise Unsupported(f"the initializer of static local '{g.var.name}' reading local '{n.var.name}'",
+                                  g.span)
+    for var in stage.uniforms:
+        _check_type(var.type, var.name, var.span)
 
 
 # ============================================================================ API
+def _guarded(d: Diagnostics, where: Any, suffix: str, build: Callable[[], Any]) -> Any:
+    """`build()`, or None with a located diagnostic: FX5000 for what the evaluator (or the
+    lowering) cannot handle, FX9999 for an internal error (FXC_DEBUG=1 lets it through)."""
+    try:
+        return build()
+    except Unsupported as exc:
+        d.error("FX5000", f"reference backend: {exc.what} is not supported{suffix}", exc.span or where)
+    except LowerError as exc:
+        msg = exc.message if "not supported" in exc.message else f"{exc.message}: not supported"
+        d.error("FX5000", f"reference backend: {msg}{suffix}", exc.span or where)
+    except RecursionError:
+        d.error("FX5000", f"reference backend: shader code nested this deeply is not supported{suffix}", where)
+    except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
+        if os.environ.get("FXC_DEBUG"):
+            raise
+        d.error("FX9999", f"internal compiler error in the reference backend: {type(exc).__name__}: {exc} "
+                          "(FXC_DEBUG=1 shows the traceback)")
+    return None
+
+
 def compile_pass_reference(effect, technique_name: str, pass_name: str,
                            diagnostics: Diagnostics | None = None, select=None) -> ReferencePass | None:
     """A `ReferencePass` for one pass, or None with a located FX5000 diagnostic in
     `diagnostics` (FX3005 for an unknown technique or pass).  `select`: the shader-array
     elements, as in `fxc.backends.glsl.compile_pass`."""
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
-    found = find_pass(effect, technique_name, pass_name, d, select)
+    found = effect.find_pass(technique_name, pass_name, d, select)
     if found is None:
         return None
     tech, ps = found
@@ -1701,42 +1531,52 @@ def compile_pass_reference(effect, technique_name: str, pass_name: str,
                           f"'{tech.name}/{ps.name}' has no vertex shader) is not supported",
                 where(ps.pixel) or getattr(getattr(effect.program, "tu", None), "span", None))
         return None
-    try:
-        return ReferencePass(effect, tech, ps, d)
-    except Unsupported as exc:
-        d.error("FX5000", f"reference backend: {exc.what} is not supported", exc.span or where(ps.pixel or ps.vertex))
-        return None
-    except RecursionError:
-        d.error("FX5000", "reference backend: shader code nested this deeply is not supported",
-                where(ps.pixel or ps.vertex))
-        return None
-    except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
-        if os.environ.get("FXC_DEBUG"):
-            raise
-        d.error("FX9999", f"internal compiler error in the reference backend: {type(exc).__name__}: {exc} "
-                          "(FXC_DEBUG=1 shows the traceback)")
-        return None
+    return _guarded(d, where(ps.pixel or ps.vertex), "", lambda: ReferencePass(effect, tech, ps, d))
 
 
 # ============================================================================ preshaders
 class PreshaderError(Exception):
     """An expression the CPU cannot evaluate (what, and where)."""
 
-    def __init__(self, what, span=None):
+    def __init__(self, what: str, span: Any = None) -> None:
         super().__init__(what)
         self.what, self.span = what, span
 
 
-class _PreshaderScope:
-    """What an `Evaluator` asks of its pass, for an expression outside any shader."""
+class _NoEntry:
+    """The entry point of a preshader's "stage": none (no bound arguments, no I/O)."""
+    symbol = None
+    bound_args: tuple = ()
 
-    def __init__(self, effect, diagnostics):
-        self.effect = effect
-        self.program = effect.program
-        self.diagnostics = diagnostics
-        self._bound_sampler: dict = {}
-        self._statics = {"preshader": []}  # statics an expression reads are initialised on first read
-        self._static_locals = {"preshader": []}
+
+class _PreshaderScope(_Scope):
+    """An expression outside any shader, lowered through the IR (`fxc.ir.lower.StageLowerer`
+    with no entry point); the user functions it calls and the statics it reads are lowered
+    when first met."""
+
+    def __init__(self, effect: Any, expr: Any) -> None:
+        super().__init__(effect, Diagnostics(getattr(effect, "unit", None)))
+        self.lowerer = StageLowerer(self.program, compute_reach(self.program, {}), "preshader", _NoEntry(), {})
+        self.lowered: set = set()
+        self.expr = self._with_calls(self.lowerer.expr(expr))
+
+    def _with_calls(self, root: N.Node) -> Any:
+        todo = [root]
+        while todo:
+            for n in walk(todo.pop()):
+                if isinstance(n, N.Call) and n.callee.symbol not in self.lowered:
+                    f = n.callee.symbol
+                    self.lowered.add(f)
+                    if f.decl is None or f.decl.body is None:
+                        raise Unsupported(f"a call of '{f.name}', which has no body", n.span)
+                    todo.append(self.lowerer.lower_function(f))
+        return root
+
+    def global_of(self, var: N.Var) -> N.Global:
+        g = self._globals.get(var)
+        if g is None:
+            g = self._globals[var] = self._with_calls(self.lowerer.static_global(var.symbol))
+        return g
 
 
 class _Float32Evaluator(Evaluator):
@@ -1751,28 +1591,46 @@ class _Float32Evaluator(Evaluator):
         return v
 
 
+_PRESHADERS: dict = {}  # id(expr) -> (expr, _PreshaderScope): the runtime evaluates them at every draw
+
+
+def _preshader_scope(effect: Any, expr: Any) -> _PreshaderScope:
+    hit = _PRESHADERS.get(id(expr))
+    if hit is not None and hit[0] is expr and hit[1].effect is effect:
+        return hit[1]  # type: ignore[no-any-return]
+    if len(_PRESHADERS) > 512:
+        _PRESHADERS.clear()
+    scope = _PreshaderScope(effect, expr)
+    _PRESHADERS[id(expr)] = (expr, scope)
+    return scope
+
+
 def evaluate_preshader(effect, expr, uniforms: dict, diagnostics: Diagnostics | None = None):
     """A D3DX *preshader*: the value of a checked expression over effect parameters (a state
-    value such as `AlphaRef = (int)(Threshold * 255)`, a shader-array index), evaluated once on
-    the CPU with the HLSL semantics of the rest of this module, user functions included.
-    `uniforms`: name -> flat values, as for `run_vertex`.  Returns a numpy array of the
-    expression's shape (`shape_of(expr.type)`: () for a scalar) and kind (float64, int64 or
-    bool); raises PreshaderError for what it cannot evaluate (textures, shader-only intrinsics).
-    Float arithmetic is D3DX's: float32 values, every operation rounded to float32
-    (`_Float32Evaluator`), so `(int)(0.57 * 100)` is 57 as on D3DX, where float64 gives 56;
-    intrinsics such as sin or exp are float64 results rounded once (D3DX's own approximations
-    may differ in the last bits)."""
-    d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
-    ev = _Float32Evaluator(_PreshaderScope(effect, d), "preshader", None, 1, uniforms, {}, None)
+    value such as `AlphaRef = (int)(Threshold * 255)`, a shader-array index), lowered through
+    the IR and evaluated once on the CPU with the HLSL semantics of the rest of this module,
+    user functions included.  `uniforms`: name -> flat values, as for `run_vertex`.  Returns a
+    numpy array of the expression's shape (`shape_of(expr.type)`: () for a scalar) and kind
+    (float64, int64 or bool); raises PreshaderError for what it cannot evaluate (textures,
+    shader-only intrinsics).  Float arithmetic is D3DX's: float32 values, every operation
+    rounded to float32 (`_Float32Evaluator`), so `(int)(0.57 * 100)` is 57 as on D3DX, where
+    float64 gives 56; intrinsics such as sin or exp are float64 results rounded once (D3DX's
+    own approximations may differ in the last bits)."""
     t = expr.type
     if not _is_np(t):
         raise PreshaderError(f"a value of type '{t.name() if t is not None else '?'}'", expr.span)
     try:
+        scope = _preshader_scope(effect, expr)
+        if diagnostics is not None:
+            scope.diagnostics = diagnostics
+        ev = _Float32Evaluator(scope, "preshader", None, 1, uniforms, {}, None)
         with np.errstate(all="ignore"):
-            ev.frames.append(_Frame(None, {}, None))
-            v = ev.eval(expr)
-    except Unsupported as exc:
+            ev.frames.append(_Frame())
+            v = ev.eval(scope.expr)
+    except (Unsupported, PreshaderError) as exc:
         raise PreshaderError(exc.what, exc.span or expr.span) from None
+    except LowerError as exc:
+        raise PreshaderError(exc.message, exc.span or expr.span) from None
     except (ReferenceRunError, TypeError, ValueError, IndexError, KeyError, AttributeError) as exc:
         raise PreshaderError(f"this expression ({type(exc).__name__}: {exc})", expr.span) from None
     return np.asarray(v)[0]
