@@ -117,7 +117,8 @@ from .. import types as T
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
 from ..ir import nodes as N
-from ..ir.lower import LowerError, StageLowerer, lower_pass, lower_stage, ps_system_input, signature, walk
+from ..ir.lower import (CONVERSIONS, LowerError, StageLowerer, coerce, lower_pass, lower_stage, ps_system_input,
+                        signature, walk)
 from ..ir.reach import compute as compute_reach, global_kind
 
 LOOP_LIMIT = 65536
@@ -200,44 +201,6 @@ def zero_value(t, n: int):
     if isinstance(t, T.Array):
         return [zero_value(t.elem, n) for _ in range(t.length or 0)]
     return None
-
-
-def _conv_num(v, src, dst, pad_w=False):
-    v = np.asarray(v)
-    n = v.shape[0]
-    if isinstance(src, T.Matrix) and isinstance(dst, T.Matrix) and src.size > 1:
-        out = v[:, :dst.rows, :dst.cols]
-        return to_kind(out, dst.kind)
-    flat = v.reshape(n, -1)
-    m, k = flat.shape[1], dst.size
-    if m == 1 and k > 1:
-        flat = np.repeat(flat, k, axis=1)
-    elif k < m:
-        flat = flat[:, :k]
-    elif k > m:  # only at the entry boundary (outputs to float4): pad 0, w = 1
-        pad = np.zeros((n, k - m), flat.dtype)
-        if pad_w:
-            pad[:, -1] = 1
-        flat = np.concatenate([flat, pad], axis=1)
-    return to_kind(flat, dst.kind).reshape((n,) + shape_of(dst))
-
-
-def convert_value(v, src, dst, pad_w=False):
-    """HLSL conversion of a value of type `src` to `dst` (splat, truncation, reshape, kind).
-    Non-numeric values (structs of the same type, samplers) pass through."""
-    if src is None or dst is None or src == dst or isinstance(src, T.ErrorType) or isinstance(dst, T.ErrorType):
-        return v
-    if _is_num(src) and _is_num(dst):
-        return _conv_num(v, src, dst, pad_w)
-    if isinstance(src, T.Array) and isinstance(dst, T.Array):
-        if src.elem == dst.elem:
-            return v
-        if isinstance(v, np.ndarray) and _is_np(src) and _is_np(dst):
-            n, L = v.shape[:2]
-            inner = convert_value(v.reshape((n * L,) + v.shape[2:]), src.elem, dst.elem)
-            return inner.reshape((n, L) + inner.shape[1:])
-        return [convert_value(x, src.elem, dst.elem) for x in v]
-    return v
 
 
 def select(mask, a, b):
@@ -529,6 +492,45 @@ def _pad(v, dst):
     return np.concatenate([flat, pad], axis=1).reshape((n,) + shape_of(dst))
 
 
+_CONVERSION = {N.Convert: lambda v, src, dst: to_kind(v, _leaf(dst).kind), N.Splat: lambda v, src, dst: _splat(v, dst),
+               N.Truncate: _truncate, N.Reshape: lambda v, src, dst: _reshape(v, src, dst, _lanes(v)),
+               N.Pad: lambda v, src, dst: _pad(v, dst)}
+
+
+def _lanes(v) -> int:
+    """How many lanes a value holds (a struct / array of structs: its first leaf's)."""
+    while isinstance(v, (list, dict)):
+        v = v[0] if isinstance(v, list) else next(iter(v.values()))
+    return int(np.asarray(v).shape[0])
+
+
+def apply_conversion(e: N.Expr, v):
+    """One of the IR's conversion nodes applied to `v`, a value of its operand's type."""
+    return _CONVERSION[type(e)](v, e.operand.type, e.type)
+
+
+_HOLE = N.Var("(value)", None, "local", None, None, None)
+_CHAINS: dict = {}  # (src, dst) -> the IR's conversion chain from src to dst, innermost first
+
+
+def convert_value(v, src, dst):
+    """HLSL's implicit conversion of a value of type `src` to `dst`, where the IR leaves it to the
+    backend (an out / inout argument's copy-in and copy-out): the chain of conversion nodes
+    `fxc.ir.lower.coerce` would insert, applied in order.  Other values pass through."""
+    key = (src, dst)
+    chain = _CHAINS.get(key)
+    if chain is None:
+        chain = []
+        e = coerce(N.VarRef(_HOLE, type=src), dst)
+        while isinstance(e, CONVERSIONS):
+            chain.append(e)
+            e = e.operand
+        chain = _CHAINS[key] = chain[::-1]
+    for e in chain:
+        v = apply_conversion(e, v)
+    return v
+
+
 def _const_value(values, t, n):
     """A Const's value for n lanes: ints wrap to the kind (0xFFFFFFFF as int is -1), floats
     convert as D3D does (ftoi); a struct's components are its fields in order."""
@@ -780,21 +782,10 @@ class Evaluator:
     def _x_VarRef(self, e: N.VarRef):
         return self.read_var(e.var)
 
-    # the IR's explicit conversions, applied where they stand
-    def _x_Convert(self, e: N.Convert):
-        return to_kind(self.eval(e.operand), _leaf(e.type).kind)
+    def _conversion(self, e: N.Expr):  # the IR's explicit conversions, applied where they stand
+        return apply_conversion(e, self.eval(e.operand))
 
-    def _x_Splat(self, e: N.Splat):
-        return _splat(self.eval(e.operand), e.type)
-
-    def _x_Truncate(self, e: N.Truncate):
-        return _truncate(self.eval(e.operand), e.operand.type, e.type)
-
-    def _x_Reshape(self, e: N.Reshape):
-        return _reshape(self.eval(e.operand), e.operand.type, e.type, self.n)
-
-    def _x_Pad(self, e: N.Pad):
-        return _pad(self.eval(e.operand), e.type)
+    _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion
 
     def _x_Unary(self, e: N.Unary):
         v = self.eval(e.operand)

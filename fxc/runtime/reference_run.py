@@ -503,7 +503,7 @@ class Shadow(FrameObserver):
                     t.release()
                 dtex.release()
                 ex.forget_gl_state()
-        from ..backends.glsl import split_semantic
+        from ..ir.lower import split_semantic
         coord = got[("coord", "(coord)")]
         covered = coord[..., 3] > 0
         vary = {}
