@@ -1,9 +1,11 @@
 """A float64 numpy *reference backend*: one pass's vertex and pixel shaders interpreted from the
-checked HLSL AST, vectorised over N lanes (vertices or pixels).
+lowered IR, vectorised over N lanes (vertices or pixels).
 
-Takes: an `Effect` (with its checked `Program`), a technique and a pass name -- the same checked
-AST the GLSL backend translates (`fxc.backends.glsl`); the pass's entry points and their bound
-`uniform` arguments come from `effect.technique(t).passes[i].vertex / .pixel`.  Gives: a
+Takes: an `Effect` (with its checked `Program`), a technique and a pass name; the pass is lowered
+by `fxc.ir.lower.lower_pass` -- the `PassModule` every backend reads -- so the entry
+points specialised with their bound `uniform` arguments, the explicit conversions, the hoisted
+statics, the I/O leaves and the varying link all come from the IR (this module imports no other
+backend; its numbers are its own numpy semantics, below).  Gives: a
 `ReferencePass` whose `run_vertex` / `run_pixel` evaluate the HLSL with HLSL semantics in float64
 numpy, or None and a located FX5000 diagnostic ("reference backend: <what> is not supported")
 when the pass uses something it cannot evaluate.  `compile_pass_reference` never raises for user
@@ -28,14 +30,15 @@ an array of structs (or samplers) a list; a sampler / texture is the object the 
 min16float -> float64; int -> int64 wrapped to the int32 range after every operation; uint ->
 int64 wrapped to [0, 2**32); bool -> numpy bool.  Values are never modified in place (a write
 makes a new array), so they may be shared freely; intrinsics must not modify their arguments.
-Intrinsic calls convert each argument to the `Resolution`'s parameter type, then call
-`INTRINSICS[name](ev, args, res, call)`, which returns the result (of `res.ret`'s type), or
+Intrinsic calls get their in-arguments already converted to the `Resolution`'s parameter types
+(the IR's conversion nodes) and call `INTRINSICS[name](ev, args, res, call)` (`call`: the IR's
+`IntrinsicCall` / `TextureCall` node), which returns the result (of `res.ret`'s type), or
 `(result, {arg_index: new_value})` for out parameters (sincos, modf, frexp), written back under
 the active mask.  Texture methods call `METHODS[name](ev, obj, args, res, call)` (obj: the
 texture's object; a SamplerState argument is its object too).  `ev` offers: `n`, `mask` (the
 active lanes, (N,) bool), `grid` ((H, W) for pixel runs, lane = y * W + x, row 0 at the top;
 None for vertex runs), `stage`, `profile`, `textures`, `effect`, `discard(lanes)` (clip),
-`sampler_name(expr)` (the effect sampler an argument names, through bound parameters) and
+`sampler_name(expr)` (the effect sampler an IR argument names; bound parameters name it) and
 `warn(code, message, span)`.  Module helpers for intrinsics: `to_kind`, `wrap_int`,
 `convert_value`, `zero_value`, `shape_of`.  When `reference_intrinsics` is importable its tables
 win; a small private fallback (dot, normalize, lerp, saturate, mul, min, max, abs, pow, sqrt,
@@ -45,16 +48,18 @@ Semantics and documented choices:
 - Row-vector `mul` (mul(v, M) = v M; mul(M, v) = M v), row-major constructors
   (`float2x2(a, b, c, d)` rows (a, b), (c, d)), `M[i]` row i, `_m01` row 0 column 1; matrices
   `*` component-wise.
-- Every implicit conversion the checker annotates is applied: scalar splat, vector / matrix
-  truncation (float4 -> float3 keeps .xyz, float4x4 -> float3x3 the upper-left block),
-  vector <-> matrix of the same size in row-major order, kind conversions.  float -> int / uint
+- Every implicit conversion is a node of the IR (fxc/ir/__init__.py), applied where it stands:
+  Splat (scalar to vector / matrix), Truncate (float4 -> float3 keeps .xyz, float4x4 ->
+  float3x3 the upper-left block), Reshape (vector <-> matrix of the same size in row-major
+  order, array casts), Convert (kinds); an out / inout argument's copy-in and copy-out, which
+  the IR leaves to the backend, apply the chain `fxc.ir.lower.coerce` gives (`convert_value`).  float -> int / uint
   truncates toward zero, NaN gives 0 and out-of-range values clamp to the target range (D3D10
   ftoi / ftou); bool -> number is 1 / 0; number -> bool is `!= 0`.
 - int `/` and `%` truncate toward zero (the remainder has the dividend's sign); division or
   remainder by zero gives -1 for int and 0xFFFFFFFF for uint (D3D10 udiv); shifts use the low
   5 bits of the count; float `%` and fmod truncate (sign of x); float division by zero is IEEE.
-- Compound assignment `a op= b` is `a = (T)(a op b)` computed in the wider kind of a and b (C
-  semantics: `int i = 3; i *= 1.5;` gives 4).
+- Compound assignment `a op= b` is `a = (T)(a op b)` computed in the IR's `Assign.compute`
+  type (C semantics: `int i = 3; i *= 1.5;` gives 4).
 - `?:` evaluates both sides and selects per component (per lane for a scalar condition);
   `&&` / `||` evaluate both sides (no short-circuit, SM <= 5) and are component-wise on vectors.
 - Control flow runs under lane masks: if / else, for / while / do with break / continue,
@@ -86,8 +91,8 @@ Semantics and documented choices:
   with row 0 at the top (None: z = 0, w = 1); SV_Position reads it; VPOS (and POSITION0) reads
   it with xy - 0.5 in SM1-3 profiles (D3D9 pixel centres at integers) as the GLSL backend does;
   VFACE reads varyings[("VFACE", 0)] or +1; SV_IsFrontFace true.  The reported input lists are
-  the GLSL backend's view (`PassGen.signature`: the struct fields the stage reads); every field
-  with a semantic is filled when given.
+  the IR's I/O leaves (`StageModule.inputs`: the struct fields the stage reads), each filled
+  when given.
 - Outputs: `run_vertex` gives each semantic leaf of the return value and out parameters as
   float64 (N, k) (k its component count, a matrix flattened row-major; the first leaf of a
   semantic wins), POSITION / SV_Position included, with no GL y-flip or half-pixel fix-ups.
@@ -109,7 +114,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, Callable, cast
 
 import numpy as np
 
@@ -119,7 +124,7 @@ from ..effect import is_d3d9_profile
 from ..ir import nodes as N
 from ..ir.lower import (CONVERSIONS, LowerError, StageLowerer, coerce, lower_pass, lower_stage, ps_system_input,
                         signature, walk)
-from ..ir.reach import compute as compute_reach, global_kind
+from ..ir.reach import Reach, compute as compute_reach, global_kind
 
 LOOP_LIMIT = 65536
 
@@ -504,7 +509,12 @@ def _lanes(v) -> int:
     return int(np.asarray(v).shape[0])
 
 
-def apply_conversion(e: N.Expr, v):
+def _type(x: N.Node) -> Any:
+    """An IR expression's (or variable's) HLSL type (`fxc.types`; the IR types the field `object`)."""
+    return cast(Any, x).type
+
+
+def apply_conversion(e: Any, v):
     """One of the IR's conversion nodes applied to `v`, a value of its operand's type."""
     return _CONVERSION[type(e)](v, e.operand.type, e.type)
 
@@ -612,7 +622,7 @@ class Evaluator:
         v = self.ucache.get(var)
         if v is None:
             spec = self.uniforms.get(var.name)
-            sym = var.symbol
+            sym: Any = var.symbol
             if spec is not None:
                 v = _from_spec(spec, var.type, self.n)
             elif sym is not None and sym.value is not None:
@@ -651,7 +661,7 @@ class Evaluator:
         return v
 
     def lvalue(self, e: N.Expr) -> tuple:
-        steps = []
+        steps: list[tuple] = []
         while True:
             if isinstance(e, N.Field):
                 steps.append(("f", e.name, e.base.type))
@@ -782,14 +792,14 @@ class Evaluator:
     def _x_VarRef(self, e: N.VarRef):
         return self.read_var(e.var)
 
-    def _conversion(self, e: N.Expr):  # the IR's explicit conversions, applied where they stand
+    def _conversion(self, e: Any):  # the IR's explicit conversions, applied where they stand
         return apply_conversion(e, self.eval(e.operand))
 
     _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion
 
     def _x_Unary(self, e: N.Unary):
         v = self.eval(e.operand)
-        k = base_kind(e.type.kind)
+        k = base_kind(_type(e).kind)
         if e.op == "!":
             return ~v
         if e.op == "~":
@@ -799,7 +809,7 @@ class Evaluator:
         return v
 
     def _x_IncDec(self, e: N.IncDec):
-        t = e.target.type
+        t = _type(e.target)
         lv = self.lvalue(e.target)
         cur = self.read_lvalue(lv)
         k = base_kind(t.kind)
@@ -818,17 +828,17 @@ class Evaluator:
             return a & b
         if op == "||":
             return a | b
-        return arith(op, a, b, base_kind(e.type.kind))
+        return arith(op, a, b, base_kind(_type(e).kind))
 
     def _x_Assign(self, e: N.Assign):
-        tt = e.target.type
+        tt = _type(e.target)
         lv = self.lvalue(e.target)
         rhs = self.eval(e.value)
         if e.op == "=":
             new = rhs
         else:  # a op= b: computed in `compute` (the IR's choice), then converted back to the target
             cur = self.read_lvalue(lv)
-            ck = base_kind(e.compute.kind)
+            ck = base_kind(cast(Any, e.compute).kind)
             new = to_kind(arith(e.op[:-1], to_kind(cur, ck), rhs, ck), tt.kind)
         self.write_lvalue(lv, new)
         return new
@@ -836,7 +846,7 @@ class Evaluator:
     def _x_Select(self, e: N.Select):
         c = self.eval(e.cond)
         a, b = self.eval(e.then), self.eval(e.otherwise)
-        if e.cond.type.size == 1:
+        if _type(e.cond).size == 1:
             return select(np.asarray(c).reshape(self.n), a, b)
         return np.where(c, a, b)
 
@@ -880,19 +890,19 @@ class Evaluator:
         fn = INTRINSICS.get(e.name)
         if fn is None:
             raise Unsupported(f"intrinsic '{e.name}'", e.span)
-        r = e.resolution
+        r: Any = e.resolution
         return self._intrinsic(e, e.args, r.params, r, lambda args: fn(self, args, r, e))
 
     def _x_TextureCall(self, e: N.TextureCall):
         fn = METHODS.get(e.method)
         if fn is None:
             raise Unsupported(f"texture method '{e.method}'", e.span)
-        r = e.resolution
+        r: Any = e.resolution
         obj = self.read_var(e.texture)
         params = r.params
         pre = []
         if e.sampler is not None:  # the SamplerState argument: its object, first as in the signature
-            pre, params = [self.read_var(e.sampler)], params[1:]
+            pre, params = [self.read_var(cast(N.Var, e.sampler))], params[1:]
         return self._intrinsic(e, e.args, params, r, lambda args: fn(self, obj, pre + args, r, e), len(pre))
 
     def _intrinsic(self, e, arg_nodes, params, r, call, shift: int = 0):
@@ -906,7 +916,7 @@ class Evaluator:
             else:
                 args.append(self.eval(a))
         res = call(args)
-        outs = {}
+        outs: dict = {}
         if isinstance(res, tuple) and len(res) == 2 and isinstance(res[1], dict):
             res, outs = res
         m = self.mask
@@ -1042,7 +1052,7 @@ class Evaluator:
 
     def switch(self, s: N.Switch) -> None:
         v = self.eval(s.selector)
-        kind = s.selector.type.kind
+        kind = _type(s.selector).kind
         every = [x for case in s.cases for x in case.labels if x is not None]
         m0 = self.mask
         ctx = _Ctx(self.n)
@@ -1150,7 +1160,7 @@ class _Scope:
 def _entry_params(fn: N.Function) -> list:
     """(parameter index in the HLSL signature, Var, mode) of an entry point's non-uniform
     parameters: the index an IOLeaf's `param` names."""
-    idx = [i for i, p in enumerate(fn.symbol.params) if not p.is_uniform]
+    idx = [i for i, p in enumerate(cast(Any, fn.symbol).params) if not p.is_uniform]
     return list(zip(idx, fn.params, fn.modes))
 
 
@@ -1179,7 +1189,7 @@ def _io_list(leaves, skip=frozenset()) -> list:
 def _run_stage(ev: Evaluator, stage: N.StageModule, value_for) -> tuple:
     """Run a stage's entry point on `ev` (statics initialised first, inputs from `value_for`):
     (its return value, [(output IOLeaf, value)])."""
-    fn = stage.entry_function
+    fn = cast(N.Function, stage.entry_function)
     with np.errstate(all="ignore"):
         ev.init_statics(stage)
         ones = np.ones(ev.n, bool)
@@ -1212,9 +1222,10 @@ class ReferencePass(_Scope):
         self.technique, self.pass_name = tech.name, ps.name
         self.vertex = ps.vertex
         self.pixel = ps.pixel
-        # the varying diagnostics (FX3002 / FX3009) are the GLSL backend's to report
+        # the varying diagnostics (FX3002 / FX3009) are reported where the pass compiles for GL;
+        # here an input no vertex output feeds reads 0
         self.module = lower_pass(effect, tech, ps, Diagnostics(getattr(effect, "unit", None)))
-        self.reach = self.module.reach
+        self.reach = cast(Reach, self.module.reach)
         self.stages = {st.stage: st for st in self.module.stages}
         for st in self.module.stages:
             _scan_stage(st)
@@ -1288,7 +1299,7 @@ class ReferencePass(_Scope):
         fs = self.stages.get("pixel")
         if fs is None:  # the GLSL backend's null fragment shader
             col = flat.get(("COLOR", 0))
-            c = np.ones((n, 4)) if col is None else _float4(col, T.Vector(T.FLOAT, col.shape[1]), n)
+            c = np.ones((n, 4)) if col is None else _float4(col, n)
             return PixelResult({("COLOR", 0): c.reshape(h, w, 4)}, None, np.zeros((h, w), bool))
         profile = fs.profile
         ev = Evaluator(self, "pixel", profile, n, uniforms, textures, (h, w))
@@ -1315,7 +1326,7 @@ class ReferencePass(_Scope):
             if leaf.sem in ("COLOR", "SV_TARGET"):
                 key = ("COLOR", leaf.index)
                 if key not in outputs:
-                    outputs[key] = _float4(v, leaf.type, n).reshape(h, w, 4)
+                    outputs[key] = _float4(v, n).reshape(h, w, 4)
             elif leaf.sem in ("DEPTH", "SV_DEPTH") and depth is None:
                 depth = to_kind(np.asarray(v).reshape(n, -1)[:, 0], T.FLOAT).reshape(h, w)
         return PixelResult(outputs, depth, ev.discarded.reshape(h, w))
@@ -1340,7 +1351,7 @@ def _input_value(a, leaf, n):
     return to_kind(flat, t.kind).reshape((n,) + shape_of(t))
 
 
-def _float4(v, t, n):
+def _float4(v, n: int) -> np.ndarray:
     """An output value as the float4 a colour target (or a texture shader's texel) receives: a
     scalar splats, a shorter vector is padded with 0 and w = 1 (a matrix: its rows in order)."""
     flat = to_kind(np.asarray(v).reshape(n, -1), T.FLOAT)
@@ -1395,7 +1406,7 @@ class TextureShaderReference(_Scope):
                 to_kind(a[:, :leaf.type.size], leaf.type.kind).reshape((n,) + shape_of(leaf.type))
 
         ret, _ = _run_stage(ev, self.stage, value_for)
-        return _float4(ret, self.stage.entry_function.ret, n)
+        return _float4(ret, n)
 
 
 def compile_texture_shader_reference(effect, ts, diagnostics: Diagnostics | None = None):
@@ -1433,7 +1444,7 @@ def _check_node(n: N.Node, bodies: set) -> None:
         if isinstance(leaf, _OBJECTS):
             raise Unsupported(f"local sampler/texture variable '{var.name}'", n.span)
         if isinstance(leaf, (T.StringType, T.ShaderType, T.StateObjectType)):
-            raise Unsupported(f"local '{var.type.name()}' variable '{var.name}'", n.span)
+            raise Unsupported(f"local '{_type(var).name()}' variable '{var.name}'", n.span)
         _check_type(var.type, var.name, n.span)
 
 
@@ -1446,13 +1457,13 @@ def _check_recursion(stage: N.StageModule) -> None:
         for h in calls.get(id(fn), ()):
             s = state.get(id(h))
             if s == 1:
-                decl = h.symbol.decl
+                decl = cast(Any, h.symbol).decl
                 raise Unsupported(f"recursion ('{h.name}' calls itself)", decl.name_span or decl.span)
             if s is None:
                 visit(h)
         state[id(fn)] = 2
 
-    visit(stage.entry_function)
+    visit(cast(N.Function, stage.entry_function))
 
 
 def _scan_stage(stage: N.StageModule) -> None:
@@ -1483,18 +1494,26 @@ def _guarded(d: Diagnostics, where: Any, suffix: str, build: Callable[[], Any]) 
     lowering) cannot handle, FX9999 for an internal error (FXC_DEBUG=1 lets it through)."""
     try:
         return build()
-    except Unsupported as exc:
-        d.error("FX5000", f"reference backend: {exc.what} is not supported{suffix}", exc.span or where)
-    except LowerError as exc:
-        msg = exc.message if "not supported" in exc.message else f"{exc.message}: not supported"
-        d.error("FX5000", f"reference backend: {msg}{suffix}", exc.span or where)
-    except RecursionError:
-        d.error("FX5000", f"reference backend: shader code nested this deeply is not supported{suffix}", where)
     except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
-        if os.environ.get("FXC_DEBUG"):
+        what = _unsupported(exc)
+        if what is None and os.environ.get("FXC_DEBUG"):
             raise
-        d.error("FX9999", f"internal compiler error in the reference backend: {type(exc).__name__}: {exc} "
-                          "(FXC_DEBUG=1 shows the traceback)")
+        if what is None:
+            d.error("FX9999", f"internal compiler error in the reference backend: {type(exc).__name__}: {exc} "
+                              "(FXC_DEBUG=1 shows the traceback)")
+        else:
+            d.error("FX5000", f"reference backend: {what}{suffix}", getattr(exc, "span", None) or where)
+    return None
+
+
+def _unsupported(exc: Exception) -> str | None:
+    """What a failure says is not supported (None: an internal error)."""
+    if isinstance(exc, Unsupported):
+        return f"{exc.what} is not supported"
+    if isinstance(exc, LowerError):
+        return exc.message if "not supported" in exc.message else f"{exc.message}: not supported"
+    if isinstance(exc, RecursionError):
+        return "shader code nested this deeply is not supported"
     return None
 
 
@@ -1556,7 +1575,7 @@ class _PreshaderScope(_Scope):
         while todo:
             for n in walk(todo.pop()):
                 if isinstance(n, N.Call) and n.callee.symbol not in self.lowered:
-                    f = n.callee.symbol
+                    f: Any = n.callee.symbol
                     self.lowered.add(f)
                     if f.decl is None or f.decl.body is None:
                         raise Unsupported(f"a call of '{f.name}', which has no body", n.span)
@@ -1566,7 +1585,7 @@ class _PreshaderScope(_Scope):
     def global_of(self, var: N.Var) -> N.Global:
         g = self._globals.get(var)
         if g is None:
-            g = self._globals[var] = self._with_calls(self.lowerer.static_global(var.symbol))
+            g = self._globals[var] = self._with_calls(self.lowerer.static_global(cast(Any, var.symbol)))
         return g
 
 
