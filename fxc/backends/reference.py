@@ -114,7 +114,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from typing import Any, Callable, cast
+from typing import Any, Callable
 
 import numpy as np
 
@@ -124,7 +124,7 @@ from ..effect import is_d3d9_profile
 from ..ir import nodes as N
 from ..ir.lower import (CONVERSIONS, LowerError, StageLowerer, coerce, lower_pass, lower_stage, ps_system_input,
                         signature, walk)
-from ..ir.reach import Reach, compute as compute_reach, global_kind
+from ..ir.reach import compute as compute_reach, global_kind
 
 LOOP_LIMIT = 65536
 
@@ -497,6 +497,7 @@ def _pad(v, dst):
     return np.concatenate([flat, pad], axis=1).reshape((n,) + shape_of(dst))
 
 
+Conversion = N.Convert | N.Splat | N.Truncate | N.Reshape | N.Pad
 _CONVERSION = {N.Convert: lambda v, src, dst: to_kind(v, _leaf(dst).kind), N.Splat: lambda v, src, dst: _splat(v, dst),
                N.Truncate: _truncate, N.Reshape: lambda v, src, dst: _reshape(v, src, dst, _lanes(v)),
                N.Pad: lambda v, src, dst: _pad(v, dst)}
@@ -509,12 +510,7 @@ def _lanes(v) -> int:
     return int(np.asarray(v).shape[0])
 
 
-def _type(x: N.Node) -> Any:
-    """An IR expression's (or variable's) HLSL type (`fxc.types`; the IR types the field `object`)."""
-    return cast(Any, x).type
-
-
-def apply_conversion(e: Any, v):
+def apply_conversion(e: Conversion, v):
     """One of the IR's conversion nodes applied to `v`, a value of its operand's type."""
     return _CONVERSION[type(e)](v, e.operand.type, e.type)
 
@@ -792,14 +788,14 @@ class Evaluator:
     def _x_VarRef(self, e: N.VarRef):
         return self.read_var(e.var)
 
-    def _conversion(self, e: Any):  # the IR's explicit conversions, applied where they stand
+    def _conversion(self, e: Conversion):  # the IR's explicit conversions, applied where they stand
         return apply_conversion(e, self.eval(e.operand))
 
     _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion
 
     def _x_Unary(self, e: N.Unary):
         v = self.eval(e.operand)
-        k = base_kind(_type(e).kind)
+        k = base_kind(e.type.kind)
         if e.op == "!":
             return ~v
         if e.op == "~":
@@ -809,7 +805,7 @@ class Evaluator:
         return v
 
     def _x_IncDec(self, e: N.IncDec):
-        t = _type(e.target)
+        t = e.target.type
         lv = self.lvalue(e.target)
         cur = self.read_lvalue(lv)
         k = base_kind(t.kind)
@@ -828,17 +824,17 @@ class Evaluator:
             return a & b
         if op == "||":
             return a | b
-        return arith(op, a, b, base_kind(_type(e).kind))
+        return arith(op, a, b, base_kind(e.type.kind))
 
     def _x_Assign(self, e: N.Assign):
-        tt = _type(e.target)
+        tt = e.target.type
         lv = self.lvalue(e.target)
         rhs = self.eval(e.value)
         if e.op == "=":
             new = rhs
         else:  # a op= b: computed in `compute` (the IR's choice), then converted back to the target
             cur = self.read_lvalue(lv)
-            ck = base_kind(cast(Any, e.compute).kind)
+            ck = base_kind(e.compute.kind)
             new = to_kind(arith(e.op[:-1], to_kind(cur, ck), rhs, ck), tt.kind)
         self.write_lvalue(lv, new)
         return new
@@ -846,7 +842,7 @@ class Evaluator:
     def _x_Select(self, e: N.Select):
         c = self.eval(e.cond)
         a, b = self.eval(e.then), self.eval(e.otherwise)
-        if _type(e.cond).size == 1:
+        if e.cond.type.size == 1:
             return select(np.asarray(c).reshape(self.n), a, b)
         return np.where(c, a, b)
 
@@ -902,7 +898,7 @@ class Evaluator:
         params = r.params
         pre = []
         if e.sampler is not None:  # the SamplerState argument: its object, first as in the signature
-            pre, params = [self.read_var(cast(N.Var, e.sampler))], params[1:]
+            pre, params = [self.read_var(e.sampler)], params[1:]
         return self._intrinsic(e, e.args, params, r, lambda args: fn(self, obj, pre + args, r, e), len(pre))
 
     def _intrinsic(self, e, arg_nodes, params, r, call, shift: int = 0):
@@ -1052,7 +1048,7 @@ class Evaluator:
 
     def switch(self, s: N.Switch) -> None:
         v = self.eval(s.selector)
-        kind = _type(s.selector).kind
+        kind = s.selector.type.kind
         every = [x for case in s.cases for x in case.labels if x is not None]
         m0 = self.mask
         ctx = _Ctx(self.n)
@@ -1160,7 +1156,7 @@ class _Scope:
 def _entry_params(fn: N.Function) -> list:
     """(parameter index in the HLSL signature, Var, mode) of an entry point's non-uniform
     parameters: the index an IOLeaf's `param` names."""
-    idx = [i for i, p in enumerate(cast(Any, fn.symbol).params) if not p.is_uniform]
+    idx = [i for i, p in enumerate(fn.symbol.params) if not p.is_uniform]
     return list(zip(idx, fn.params, fn.modes))
 
 
@@ -1189,7 +1185,7 @@ def _io_list(leaves, skip=frozenset()) -> list:
 def _run_stage(ev: Evaluator, stage: N.StageModule, value_for) -> tuple:
     """Run a stage's entry point on `ev` (statics initialised first, inputs from `value_for`):
     (its return value, [(output IOLeaf, value)])."""
-    fn = cast(N.Function, stage.entry_function)
+    fn = stage.entry_function
     with np.errstate(all="ignore"):
         ev.init_statics(stage)
         ones = np.ones(ev.n, bool)
@@ -1225,7 +1221,7 @@ class ReferencePass(_Scope):
         # the varying diagnostics (FX3002 / FX3009) are reported where the pass compiles for GL;
         # here an input no vertex output feeds reads 0
         self.module = lower_pass(effect, tech, ps, Diagnostics(getattr(effect, "unit", None)))
-        self.reach = cast(Reach, self.module.reach)
+        self.reach = self.module.reach
         self.stages = {st.stage: st for st in self.module.stages}
         for st in self.module.stages:
             _scan_stage(st)
@@ -1444,7 +1440,7 @@ def _check_node(n: N.Node, bodies: set) -> None:
         if isinstance(leaf, _OBJECTS):
             raise Unsupported(f"local sampler/texture variable '{var.name}'", n.span)
         if isinstance(leaf, (T.StringType, T.ShaderType, T.StateObjectType)):
-            raise Unsupported(f"local '{_type(var).name()}' variable '{var.name}'", n.span)
+            raise Unsupported(f"local '{var.type.name()}' variable '{var.name}'", n.span)
         _check_type(var.type, var.name, n.span)
 
 
@@ -1457,13 +1453,13 @@ def _check_recursion(stage: N.StageModule) -> None:
         for h in calls.get(id(fn), ()):
             s = state.get(id(h))
             if s == 1:
-                decl = cast(Any, h.symbol).decl
+                decl = h.symbol.decl
                 raise Unsupported(f"recursion ('{h.name}' calls itself)", decl.name_span or decl.span)
             if s is None:
                 visit(h)
         state[id(fn)] = 2
 
-    visit(cast(N.Function, stage.entry_function))
+    visit(stage.entry_function)
 
 
 def _scan_stage(stage: N.StageModule) -> None:
@@ -1585,7 +1581,7 @@ class _PreshaderScope(_Scope):
     def global_of(self, var: N.Var) -> N.Global:
         g = self._globals.get(var)
         if g is None:
-            g = self._globals[var] = self._with_calls(self.lowerer.static_global(cast(Any, var.symbol)))
+            g = self._globals[var] = self._with_calls(self.lowerer.static_global(var.symbol))
         return g
 
 
