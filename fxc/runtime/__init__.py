@@ -11,6 +11,9 @@ Modules (one concept each):
   producer hands the uploader.
 - `dds`: DDS files as D3DX loads them (faces, slices, stored mips, BC1-7, DXGI and D3D9 formats).
 - `images`: texture files (Pillow, imagecodecs, OpenEXR, `dds`), placeholders, PNG output.
+- `globjects`: the GL objects the runtime owns (`Texture`, `Program`) and `read_texture`.
+- `observer`: `FrameObserver`, the frame events the executor reports, and the registry of
+  observer kinds ("reference": `reference_run.Shadow`, the float64 shadow of a render).
 - `runtime`: `Runtime`, `Frame`, program/target/texture caches and the Script executor.
 
 numpy and moderngl are imported here, never on the compile path.
