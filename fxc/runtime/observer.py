@@ -11,7 +11,8 @@ kind on first use.  The float64 shadow of `Runtime.render(..., reference=True)` 
 from __future__ import annotations
 
 import importlib
-from typing import Any, Callable, Protocol
+from collections.abc import Callable
+from typing import Any, Protocol
 
 
 class ExecutionView(Protocol):
