@@ -137,7 +137,7 @@ class _Builder:
     def _exprs(self, node, kids):
         d = 1
         for k in kids:
-            kd = k.__dict__.get("_d", 1)
+            kd = getattr(k, "_d", 1)
             if kd > d:
                 d = kd
         d += 1
@@ -150,7 +150,7 @@ class _Builder:
         d = 1
         for k in kids:
             if k is not None:
-                kd = k.__dict__.get("_sd", 1)
+                kd = getattr(k, "_sd", 1)
                 if kd > d:
                     d = kd
         d += 1
@@ -661,8 +661,8 @@ class _Builder:
 
     def _bin(self, op, left, r):
         node = A.Binary(op, left, r, span=_tnew(Span, (left.span[0], r.span[1])))
-        ld = left.__dict__.get("_d", 1)
-        rd = r.__dict__.get("_d", 1)
+        ld = getattr(left, "_d", 1)
+        rd = getattr(r, "_d", 1)
         d = (ld if ld > rd else rd) + 1
         if d > MAX_EXPR_DEPTH:
             return self._too_deep(node)

@@ -32,7 +32,7 @@ def _dump(n, ind: int, out: list[str], label: str):
         return
     head = [type(n).__name__]
     kids = []
-    for k in n.__dataclass_fields__:
+    for k in n._fields:
         if k in _SKIP or (k == "type" and isinstance(n, A.Expr)):
             continue
         v = getattr(n, k)
