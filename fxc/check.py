@@ -18,7 +18,6 @@ HLSL rules implemented here (the ones translators get wrong are noted):
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any, cast
 
 from . import consteval as CE
@@ -33,19 +32,54 @@ MAX_DEPTH = 400  # expression/statement nesting the checker follows before givin
 
 
 # ----------------------------------------------------------------------------- symbols
-@dataclass(eq=False)
 class VarSymbol:
+    # storage: "global" | "static" (static global) | "local" | "param" | "cbuffer"
+    # value: folded initializer (constants and parameter defaults)
+    # decl: the VarDecl / Param
+    # buffer: cbuffer name
+    # record noeq: name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (), const: bool = False,
+    #   value: Const | None = None, semantic: str | None = None, decl: Any = None, declarator: Any = None,
+    #   buffer: str | None = None
+    __slots__ = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic', 'decl',
+        'declarator', 'buffer')
+    _fields: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
+        'decl', 'declarator', 'buffer')
+    _compared: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
+        'decl', 'declarator', 'buffer')
     name: str
     type: T.Type
-    storage: str  # "global" | "static" (static global) | "local" | "param" | "cbuffer"
+    storage: str
     span: Any
-    modifiers: tuple = ()
-    const: bool = False
-    value: Const | None = None  # folded initializer (constants and parameter defaults)
-    semantic: str | None = None
-    decl: Any = None  # the VarDecl / Param
-    declarator: Any = None
-    buffer: str | None = None  # cbuffer name
+    modifiers: tuple
+    const: bool
+    value: Const | None
+    semantic: str | None
+    decl: Any
+    declarator: Any
+    buffer: str | None
+
+    def __init__(self, name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (),
+        const: bool = False, value: Const | None = None, semantic: str | None = None, decl: Any = None,
+        declarator: Any = None, buffer: str | None = None) -> None:
+        self.name = name
+        self.type = type
+        self.storage = storage
+        self.span = span
+        self.modifiers = modifiers
+        self.const = const
+        self.value = value
+        self.semantic = semantic
+        self.decl = decl
+        self.declarator = declarator
+        self.buffer = buffer
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'type={self.type!r}', f'storage={self.storage!r}', f'span={self.span!r}',
+            f'modifiers={self.modifiers!r}', f'const={self.const!r}', f'value={self.value!r}',
+            f'semantic={self.semantic!r}', f'decl={self.decl!r}', f'declarator={self.declarator!r}',
+            f'buffer={self.buffer!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     @property
     def is_uniform(self) -> bool:
@@ -53,8 +87,12 @@ class VarSymbol:
         return self.storage in ("global", "cbuffer")
 
 
-@dataclass(eq=False)
 class ParamInfo:
+    # record noeq: name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
+    #   has_default: bool, span: Any
+    __slots__ = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
+    _fields: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
+    _compared: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
     name: str
     type: T.Type
     modifiers: tuple
@@ -62,6 +100,23 @@ class ParamInfo:
     default: Const | None
     has_default: bool
     span: Any
+
+    def __init__(self, name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
+        has_default: bool, span: Any) -> None:
+        self.name = name
+        self.type = type
+        self.modifiers = modifiers
+        self.semantic = semantic
+        self.default = default
+        self.has_default = has_default
+        self.span = span
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'type={self.type!r}', f'modifiers={self.modifiers!r}',
+            f'semantic={self.semantic!r}', f'default={self.default!r}', f'has_default={self.has_default!r}',
+            f'span={self.span!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     @property
     def is_uniform(self):
@@ -72,22 +127,54 @@ class ParamInfo:
         return "out" in self.modifiers or "inout" in self.modifiers
 
 
-@dataclass(eq=False)
 class FunctionSymbol:
     """One overload of a user function."""
 
+    # globals_used: VarSymbols of global scope it reads/writes
+    # calls: FunctionSymbols it calls
+    # (VarSymbol, span) for every write of an effect parameter (a non-static global) in its body:
+    # D3D9 compatibility allows them, SM4+ does not -- the passes' profiles decide (effect.py)
+    # record noeq: name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
+    #   defined: bool = False, globals_used: set = set(), calls: set = set(), intrinsics_used: set = set(),
+    #   global_writes: list = []
+    __slots__ = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
+        'intrinsics_used', 'global_writes')
+    _fields: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
+        'intrinsics_used', 'global_writes')
+    _compared: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
+        'intrinsics_used', 'global_writes')
     name: str
     params: list[ParamInfo]
     ret: T.Type
     semantic: str | None
     decl: A.FunctionDecl
-    defined: bool = False
-    globals_used: set = field(default_factory=set)  # VarSymbols of global scope it reads/writes
-    calls: set = field(default_factory=set)  # FunctionSymbols it calls
-    intrinsics_used: set = field(default_factory=set)
-    # (VarSymbol, span) for every write of an effect parameter (a non-static global) in its body:
-    # D3D9 compatibility allows them, SM4+ does not -- the passes' profiles decide (effect.py)
-    global_writes: list = field(default_factory=list)
+    defined: bool
+    globals_used: set
+    calls: set
+    intrinsics_used: set
+    global_writes: list
+
+    def __init__(self, name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
+        defined: bool = False, globals_used: set | None = None, calls: set | None = None,
+        intrinsics_used: set | None = None, global_writes: list | None = None) -> None:
+        self.name = name
+        self.params = params
+        self.ret = ret
+        self.semantic = semantic
+        self.decl = decl
+        self.defined = defined
+        self.globals_used = set() if globals_used is None else globals_used
+        self.calls = set() if calls is None else calls
+        self.intrinsics_used = set() if intrinsics_used is None else intrinsics_used
+        self.global_writes = [] if global_writes is None else global_writes
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'params={self.params!r}', f'ret={self.ret!r}',
+            f'semantic={self.semantic!r}', f'decl={self.decl!r}', f'defined={self.defined!r}',
+            f'globals_used={self.globals_used!r}', f'calls={self.calls!r}',
+            f'intrinsics_used={self.intrinsics_used!r}', f'global_writes={self.global_writes!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     def signature(self) -> str:
         ps = ", ".join(" ".join([*[m for m in p.modifiers if m in ("in", "out", "inout", "uniform")],
@@ -107,29 +194,90 @@ class FunctionSymbol:
         return funcs, globs
 
 
-@dataclass(eq=False)
 class TypeSymbol:
+    # record noeq: name: str, type: T.Type, span: Any
+    __slots__ = ('name', 'type', 'span')
+    _fields: tuple[str, ...] = ('name', 'type', 'span')
+    _compared: tuple[str, ...] = ('name', 'type', 'span')
     name: str
     type: T.Type
     span: Any
 
+    def __init__(self, name: str, type: T.Type, span: Any) -> None:
+        self.name = name
+        self.type = type
+        self.span = span
 
-@dataclass(eq=False)
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(name={self.name!r}, type={self.type!r}, span={self.span!r})"
+    # end record
+
+
 class StateObjectSymbol:
+    # record noeq: name: str, kind: str, decl: A.StateObjectDecl
+    __slots__ = ('name', 'kind', 'decl')
+    _fields: tuple[str, ...] = ('name', 'kind', 'decl')
+    _compared: tuple[str, ...] = ('name', 'kind', 'decl')
     name: str
     kind: str
     decl: A.StateObjectDecl
 
+    def __init__(self, name: str, kind: str, decl: A.StateObjectDecl) -> None:
+        self.name = name
+        self.kind = kind
+        self.decl = decl
 
-@dataclass
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(name={self.name!r}, kind={self.kind!r}, decl={self.decl!r})"
+    # end record
+
+
 class Program:
+    # globals: in declaration order
+    # matrix_packing: global name -> row_major/column_major
+    # record: tu: A.TranslationUnit, globals: dict[str, VarSymbol] = {}, functions: dict[str,
+    #   list[FunctionSymbol]] = {}, types: dict[str, TypeSymbol] = {}, state_objects: dict[str,
+    #   StateObjectSymbol] = {}, techniques: list[A.Technique] = [], matrix_packing: dict[str, str] = {}
+    __slots__ = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques', 'matrix_packing')
+    _fields: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
+        'matrix_packing')
+    _compared: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
+        'matrix_packing')
     tu: A.TranslationUnit
-    globals: dict[str, VarSymbol] = field(default_factory=dict)  # in declaration order
-    functions: dict[str, list[FunctionSymbol]] = field(default_factory=dict)
-    types: dict[str, TypeSymbol] = field(default_factory=dict)
-    state_objects: dict[str, StateObjectSymbol] = field(default_factory=dict)
-    techniques: list[A.Technique] = field(default_factory=list)
-    matrix_packing: dict[str, str] = field(default_factory=dict)  # global name -> row_major/column_major
+    globals: dict[str, VarSymbol]
+    functions: dict[str, list[FunctionSymbol]]
+    types: dict[str, TypeSymbol]
+    state_objects: dict[str, StateObjectSymbol]
+    techniques: list[A.Technique]
+    matrix_packing: dict[str, str]
+
+    def __init__(self, tu: A.TranslationUnit, globals: dict[str, VarSymbol] | None = None, functions: dict[str,
+        list[FunctionSymbol]] | None = None, types: dict[str, TypeSymbol] | None = None, state_objects: dict[str,
+        StateObjectSymbol] | None = None, techniques: list[A.Technique] | None = None, matrix_packing: dict[str,
+        str] | None = None) -> None:
+        self.tu = tu
+        self.globals = {} if globals is None else globals
+        self.functions = {} if functions is None else functions
+        self.types = {} if types is None else types
+        self.state_objects = {} if state_objects is None else state_objects
+        self.techniques = [] if techniques is None else techniques
+        self.matrix_packing = {} if matrix_packing is None else matrix_packing
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.tu, self.globals, self.functions, self.types, self.state_objects, self.techniques,
+            self.matrix_packing) == (other.tu, other.globals, other.functions, other.types, other.state_objects,
+            other.techniques, other.matrix_packing)
+
+    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
+
+    def __repr__(self) -> str:
+        parts = (f'tu={self.tu!r}', f'globals={self.globals!r}', f'functions={self.functions!r}',
+            f'types={self.types!r}', f'state_objects={self.state_objects!r}', f'techniques={self.techniques!r}',
+            f'matrix_packing={self.matrix_packing!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     def function(self, name: str) -> list[FunctionSymbol]:
         return self.functions.get(name, [])

@@ -14,7 +14,6 @@ stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnn
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
 
 from ._lazy import lazy_compile
 from .source import Location, Unit
@@ -106,20 +105,65 @@ CODES = {
 }
 
 
-@dataclass
 class Note:
+    # record: message: str, loc: Location | None = None
+    __slots__ = ('message', 'loc')
+    _fields: tuple[str, ...] = ('message', 'loc')
+    _compared: tuple[str, ...] = ('message', 'loc')
     message: str
-    loc: Location | None = None
+    loc: Location | None
+
+    def __init__(self, message: str, loc: Location | None = None) -> None:
+        self.message = message
+        self.loc = loc
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.message, self.loc) == (other.message, other.loc)
+
+    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(message={self.message!r}, loc={self.loc!r})"
+    # end record
 
 
-@dataclass
 class Diagnostic:
-    severity: str  # "error" | "warning" | "note"
+    # severity: "error" | "warning" | "note"
+    # record: severity: str, code: str, message: str, loc: Location | None, length: int = 1, notes: list[Note] = []
+    __slots__ = ('severity', 'code', 'message', 'loc', 'length', 'notes')
+    _fields: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
+    _compared: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
+    severity: str
     code: str
     message: str
     loc: Location | None
-    length: int = 1
-    notes: list[Note] = field(default_factory=list)
+    length: int
+    notes: list[Note]
+
+    def __init__(self, severity: str, code: str, message: str, loc: Location | None, length: int = 1,
+        notes: list[Note] | None = None) -> None:
+        self.severity = severity
+        self.code = code
+        self.message = message
+        self.loc = loc
+        self.length = length
+        self.notes = [] if notes is None else notes
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.severity, self.code, self.message, self.loc, self.length, self.notes) == (other.severity,
+            other.code, other.message, other.loc, other.length, other.notes)
+
+    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
+
+    def __repr__(self) -> str:
+        parts = (f'severity={self.severity!r}', f'code={self.code!r}', f'message={self.message!r}',
+            f'loc={self.loc!r}', f'length={self.length!r}', f'notes={self.notes!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     def where(self) -> str:
         if self.loc is None:

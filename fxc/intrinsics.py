@@ -50,7 +50,6 @@ untyped DX9/`Texture` dimension ("") is treated as 2D.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from typing import NamedTuple, cast
 
 from ._lazy import lazy_compile
@@ -227,37 +226,132 @@ def better(a: Sequence[Cost], b: Sequence[Cost]) -> bool:
 # =============================================================================================
 # Results
 # =============================================================================================
-@dataclass(frozen=True)
 class Param:
+    # record frozen: type: Type, out: bool = False, nocmp name: str = ""
+    __slots__ = ('type', 'out', 'name')
+    _fields: tuple[str, ...] = ('type', 'out', 'name')
+    _compared: tuple[str, ...] = ('type', 'out')
     type: Type
-    out: bool = False
-    name: str = field(default="", compare=False)
+    out: bool
+    name: str
+
+    def __init__(self, type: Type, out: bool = False, name: str = "") -> None:
+        object.__setattr__(self, 'type', type)
+        object.__setattr__(self, 'out', out)
+        object.__setattr__(self, 'name', name)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.type, self.out) == (other.type, other.out)
+
+    def __hash__(self) -> int:
+        return hash((self.type, self.out))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.type, self.out, self.name))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(type={self.type!r}, out={self.out!r}, name={self.name!r})"
+    # end record
 
     def __str__(self):
         s = ("out " if self.out else "") + self.type.name()
         return f"{s} {self.name}" if self.name else s
 
 
-@dataclass(frozen=True)
 class Signature:
+    # record frozen: name: str, params: tuple[Param, ...], ret: Type
+    __slots__ = ('name', 'params', 'ret')
+    _fields: tuple[str, ...] = ('name', 'params', 'ret')
+    _compared: tuple[str, ...] = ('name', 'params', 'ret')
     name: str
     params: tuple[Param, ...]
     ret: Type
+
+    def __init__(self, name: str, params: tuple[Param, ...], ret: Type) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'params', params)
+        object.__setattr__(self, 'ret', ret)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.params, self.ret) == (other.name, other.params, other.ret)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.params, self.ret))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.params, self.ret))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'params={self.params!r}', f'ret={self.ret!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     def __str__(self):
         return f"{self.ret.name()} {self.name}({', '.join(map(str, self.params))})"
 
 
-@dataclass(frozen=True)
 class Resolution:
     """The chosen overload of a call.  `costs[i]` is argument i's conversion cost; for an out
     parameter it is the cost of the copy-out conversion (parameter -> argument)."""
 
+    # record frozen: name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
+    #   method: bool = False
+    __slots__ = ('name', 'params', 'ret', 'costs', 'method')
+    _fields: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
+    _compared: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
     name: str
     params: tuple[Param, ...]
     ret: Type
-    costs: tuple[Cost, ...] = ()
-    method: bool = False
+    costs: tuple[Cost, ...]
+    method: bool
+
+    def __init__(self, name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
+        method: bool = False) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'params', params)
+        object.__setattr__(self, 'ret', ret)
+        object.__setattr__(self, 'costs', costs)
+        object.__setattr__(self, 'method', method)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.params, self.ret, self.costs, self.method) == (other.name, other.params, other.ret,
+            other.costs, other.method)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.params, self.ret, self.costs, self.method))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.params, self.ret, self.costs, self.method))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'params={self.params!r}', f'ret={self.ret!r}', f'costs={self.costs!r}',
+            f'method={self.method!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
     ok = True
 
     @property
@@ -277,15 +371,48 @@ class Resolution:
         return str(self.signature)
 
 
-@dataclass(frozen=True)
 class NoMatch:
     """No overload takes these arguments (wrong count, or no implicit conversion).
     `candidates`: printable forms of every overload of the name."""
 
+    # record frozen: name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False
+    __slots__ = ('name', 'arg_count', 'candidates', 'method')
+    _fields: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
+    _compared: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
     name: str
     arg_count: int
     candidates: tuple[str, ...]
-    method: bool = False
+    method: bool
+
+    def __init__(self, name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'arg_count', arg_count)
+        object.__setattr__(self, 'candidates', candidates)
+        object.__setattr__(self, 'method', method)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.arg_count, self.candidates, self.method) == (other.name, other.arg_count,
+            other.candidates, other.method)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.arg_count, self.candidates, self.method))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.arg_count, self.candidates, self.method))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'arg_count={self.arg_count!r}', f'candidates={self.candidates!r}',
+            f'method={self.method!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
     code = "X3013"
     ok = False
 
@@ -300,13 +427,43 @@ class NoMatch:
         return [head] + ["    " + c for c in self.candidates]
 
 
-@dataclass(frozen=True)
 class Ambiguous:
     """Several overloads fit equally well.  `candidates`: the unbeaten concrete signatures."""
 
+    # record frozen: name: str, candidates: tuple[Signature, ...], method: bool = False
+    __slots__ = ('name', 'candidates', 'method')
+    _fields: tuple[str, ...] = ('name', 'candidates', 'method')
+    _compared: tuple[str, ...] = ('name', 'candidates', 'method')
     name: str
     candidates: tuple[Signature, ...]
-    method: bool = False
+    method: bool
+
+    def __init__(self, name: str, candidates: tuple[Signature, ...], method: bool = False) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'candidates', candidates)
+        object.__setattr__(self, 'method', method)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.candidates, self.method) == (other.name, other.candidates, other.method)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.candidates, self.method))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.candidates, self.method))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'candidates={self.candidates!r}', f'method={self.method!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
     code = "X3067"
     ok = False
 
@@ -326,13 +483,49 @@ _FLOATS = (HALF, FLOAT, DOUBLE)
 _NUMERICS = (INT, UINT, HALF, FLOAT, DOUBLE)
 
 
-@dataclass(frozen=True)
 class _Family:
+    # shapes: subset of "svm": scalar, vector, matrix
+    # record frozen: kinds: tuple[str, ...], default: str, shapes: str, square: bool = False, describe: str = ""
+    __slots__ = ('kinds', 'default', 'shapes', 'square', 'describe')
+    _fields: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
+    _compared: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
     kinds: tuple[str, ...]
     default: str
-    shapes: str  # subset of "svm": scalar, vector, matrix
-    square: bool = False
-    describe: str = ""
+    shapes: str
+    square: bool
+    describe: str
+
+    def __init__(self, kinds: tuple[str, ...], default: str, shapes: str, square: bool = False,
+        describe: str = "") -> None:
+        object.__setattr__(self, 'kinds', kinds)
+        object.__setattr__(self, 'default', default)
+        object.__setattr__(self, 'shapes', shapes)
+        object.__setattr__(self, 'square', square)
+        object.__setattr__(self, 'describe', describe)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.kinds, self.default, self.shapes, self.square, self.describe) == (other.kinds, other.default,
+            other.shapes, other.square, other.describe)
+
+    def __hash__(self) -> int:
+        return hash((self.kinds, self.default, self.shapes, self.square, self.describe))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.kinds, self.default, self.shapes, self.square, self.describe))
+
+    def __repr__(self) -> str:
+        parts = (f'kinds={self.kinds!r}', f'default={self.default!r}', f'shapes={self.shapes!r}',
+            f'square={self.square!r}', f'describe={self.describe!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
 
 _FAMILIES = {
@@ -351,16 +544,52 @@ _FAMILIES = {
 }
 
 
-@dataclass(frozen=True)
 class _PSpec:
     """A parameter (or return) of an overload: fixed type, or a type variable (optionally
     derived: op is a kind name, "scalar" or "transpose")."""
 
-    fixed: Type | None = None
-    var: str | None = None
-    op: str | None = None
-    out: bool = False
-    name: str = ""
+    # record frozen: fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
+    #   name: str = ""
+    __slots__ = ('fixed', 'var', 'op', 'out', 'name')
+    _fields: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
+    _compared: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
+    fixed: Type | None
+    var: str | None
+    op: str | None
+    out: bool
+    name: str
+
+    def __init__(self, fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
+        name: str = "") -> None:
+        object.__setattr__(self, 'fixed', fixed)
+        object.__setattr__(self, 'var', var)
+        object.__setattr__(self, 'op', op)
+        object.__setattr__(self, 'out', out)
+        object.__setattr__(self, 'name', name)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.fixed, self.var, self.op, self.out, self.name) == (other.fixed, other.var, other.op,
+            other.out, other.name)
+
+    def __hash__(self) -> int:
+        return hash((self.fixed, self.var, self.op, self.out, self.name))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.fixed, self.var, self.op, self.out, self.name))
+
+    def __repr__(self) -> str:
+        parts = (f'fixed={self.fixed!r}', f'var={self.var!r}', f'op={self.op!r}', f'out={self.out!r}',
+            f'name={self.name!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     def text(self) -> str:
         if self.fixed is not None:

@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Collection, Iterable, Sequence
-from dataclasses import dataclass, field
 
 from .source import Location
 
@@ -48,18 +47,65 @@ __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",
 WHERES = ("global", "technique", "pass")
 
 
-@dataclass(frozen=True)
 class ScriptCommand:
-    name: str  # canonical spelling, e.g. "RenderColorTarget"; as written when unknown
-    index: int | None  # 0 for RenderColorTarget0 (and bare RenderColorTarget), else None
-    value: str  # raw value text, stripped; "" for empty
-    span: object  # what `locate` returned for the command start (Location, Span or None)
+    # name: canonical spelling, e.g. "RenderColorTarget"; as written when unknown
+    # index: 0 for RenderColorTarget0 (and bare RenderColorTarget), else None
+    # value: raw value text, stripped; "" for empty
+    # span: what `locate` returned for the command start (Location, Span or None)
     # conditional `sel?a:b` -> ("sel", "a", "b"); Clear=Color|Depth -> ("Color", "Depth")
-    options: tuple[str, ...] = ()
-    ignored: bool = False  # accepted but not executed (RenderPort, Hint, ...) or unknown
-    value_span: object = field(default=None, compare=False)  # `locate` of the value start
+    # ignored: accepted but not executed (RenderPort, Hint, ...) or unknown
+    # value_span: `locate` of the value start
     # why the command cannot run as written (the FX2001/FX2002 message), else None
-    problem: str | None = field(default=None, compare=False)
+    # record frozen: name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
+    #   ignored: bool = False, nocmp value_span: object = None, nocmp problem: str | None = None
+    __slots__ = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
+    _fields: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
+    _compared: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored')
+    name: str
+    index: int | None
+    value: str
+    span: object
+    options: tuple[str, ...]
+    ignored: bool
+    value_span: object
+    problem: str | None
+
+    def __init__(self, name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
+        ignored: bool = False, value_span: object = None, problem: str | None = None) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'index', index)
+        object.__setattr__(self, 'value', value)
+        object.__setattr__(self, 'span', span)
+        object.__setattr__(self, 'options', options)
+        object.__setattr__(self, 'ignored', ignored)
+        object.__setattr__(self, 'value_span', value_span)
+        object.__setattr__(self, 'problem', problem)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.index, self.value, self.span, self.options, self.ignored) == (other.name,
+            other.index, other.value, other.span, other.options, other.ignored)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.index, self.value, self.span, self.options, self.ignored))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.index, self.value, self.span, self.options, self.ignored,
+            self.value_span, self.problem))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'index={self.index!r}', f'value={self.value!r}', f'span={self.span!r}',
+            f'options={self.options!r}', f'ignored={self.ignored!r}', f'value_span={self.value_span!r}',
+            f'problem={self.problem!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     @property
     def is_conditional(self) -> bool:
@@ -78,17 +124,56 @@ class ScriptCommand:
         return (self.value,)
 
 
-@dataclass(frozen=True)
 class CommandSpec:
-    name: str
-    where: frozenset[str]
     # value kinds: "technique", "target" (name or empty), "pass", "param" (parameter name),
     # "count" (parameter name or integer literal), "empty", "enum", "flags" (enum joined
     # with |), "external" (any text: ScriptExternal), "any" (free text, ignored commands)
+    # index_range: allowed indices; None: takes no index
+    # values: canonical spellings for enum/flags ("" allowed if listed)
+    # record frozen: name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
+    #   values: tuple[str, ...] = (), ignored: bool = False
+    __slots__ = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
+    _fields: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
+    _compared: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
+    name: str
+    where: frozenset[str]
     kind: str
-    index_range: tuple[int, int] | None = None  # allowed indices; None: takes no index
-    values: tuple[str, ...] = ()  # canonical spellings for enum/flags ("" allowed if listed)
-    ignored: bool = False
+    index_range: tuple[int, int] | None
+    values: tuple[str, ...]
+    ignored: bool
+
+    def __init__(self, name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
+        values: tuple[str, ...] = (), ignored: bool = False) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'where', where)
+        object.__setattr__(self, 'kind', kind)
+        object.__setattr__(self, 'index_range', index_range)
+        object.__setattr__(self, 'values', values)
+        object.__setattr__(self, 'ignored', ignored)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.where, self.kind, self.index_range, self.values, self.ignored) == (other.name,
+            other.where, other.kind, other.index_range, other.values, other.ignored)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.where, self.kind, self.index_range, self.values, self.ignored))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.where, self.kind, self.index_range, self.values, self.ignored))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'where={self.where!r}', f'kind={self.kind!r}',
+            f'index_range={self.index_range!r}', f'values={self.values!r}', f'ignored={self.ignored!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     @property
     def conditional_ok(self) -> bool:

@@ -9,15 +9,50 @@ Names are matched case-insensitively, as D3D's effect compiler does.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
-
-@dataclass(frozen=True)
 class StateInfo:
-    name: str                       # canonical spelling
-    values: frozenset | None = None  # lower-cased enumerants, None: number/bool/expression
-    indexed: bool = False
-    kind: str = "render"            # render | shader | sampler | texture_stage | transform | light | material | d3d10
+    # name: canonical spelling
+    # values: lower-cased enumerants, None: number/bool/expression
+    # kind: render | shader | sampler | texture_stage | transform | light | material | d3d10
+    # record frozen: name: str, values: frozenset | None = None, indexed: bool = False, kind: str = "render"
+    __slots__ = ('name', 'values', 'indexed', 'kind')
+    _fields: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
+    _compared: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
+    name: str
+    values: frozenset | None
+    indexed: bool
+    kind: str
+
+    def __init__(self, name: str, values: frozenset | None = None, indexed: bool = False,
+        kind: str = "render") -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'values', values)
+        object.__setattr__(self, 'indexed', indexed)
+        object.__setattr__(self, 'kind', kind)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.values, self.indexed, self.kind) == (other.name, other.values, other.indexed,
+            other.kind)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.values, self.indexed, self.kind))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.values, self.indexed, self.kind))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'values={self.values!r}', f'indexed={self.indexed!r}',
+            f'kind={self.kind!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
 
 # D3D's enumerations with their numbers (d3d9types.h, d3d10.h): an effect may write an

@@ -9,8 +9,6 @@ matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both 
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ._lazy import lazy_compile
 
 BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"
@@ -49,9 +47,36 @@ class Type:
         return self.name()
 
 
-@dataclass(frozen=True)
 class Scalar(Type):
+    # record frozen: k: str
+    __slots__ = ('k',)
+    _fields: tuple[str, ...] = ('k',)
+    _compared: tuple[str, ...] = ('k',)
     k: str
+
+    def __init__(self, k: str) -> None:
+        object.__setattr__(self, 'k', k)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.k,) == (other.k,)
+
+    def __hash__(self) -> int:
+        return hash((self.k,))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.k,))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(k={self.k!r})"
+    # end record
 
     @property
     def is_numeric(self):
@@ -69,10 +94,38 @@ class Scalar(Type):
         return self.k
 
 
-@dataclass(frozen=True)
 class Vector(Type):
+    # record frozen: k: str, n: int
+    __slots__ = ('k', 'n')
+    _fields: tuple[str, ...] = ('k', 'n')
+    _compared: tuple[str, ...] = ('k', 'n')
     k: str
     n: int
+
+    def __init__(self, k: str, n: int) -> None:
+        object.__setattr__(self, 'k', k)
+        object.__setattr__(self, 'n', n)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.k, self.n) == (other.k, other.n)
+
+    def __hash__(self) -> int:
+        return hash((self.k, self.n))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.k, self.n))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(k={self.k!r}, n={self.n!r})"
+    # end record
 
     @property
     def is_numeric(self):
@@ -90,11 +143,40 @@ class Vector(Type):
         return f"{self.k}{self.n}"
 
 
-@dataclass(frozen=True)
 class Matrix(Type):
+    # record frozen: k: str, rows: int, cols: int
+    __slots__ = ('k', 'rows', 'cols')
+    _fields: tuple[str, ...] = ('k', 'rows', 'cols')
+    _compared: tuple[str, ...] = ('k', 'rows', 'cols')
     k: str
     rows: int
     cols: int
+
+    def __init__(self, k: str, rows: int, cols: int) -> None:
+        object.__setattr__(self, 'k', k)
+        object.__setattr__(self, 'rows', rows)
+        object.__setattr__(self, 'cols', cols)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.k, self.rows, self.cols) == (other.k, other.rows, other.cols)
+
+    def __hash__(self) -> int:
+        return hash((self.k, self.rows, self.cols))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.k, self.rows, self.cols))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(k={self.k!r}, rows={self.rows!r}, cols={self.cols!r})"
+    # end record
 
     @property
     def is_numeric(self):
@@ -112,10 +194,39 @@ class Matrix(Type):
         return f"{self.k}{self.rows}x{self.cols}"
 
 
-@dataclass(frozen=True)
 class Array(Type):
+    # length: None: unsized (only in parameters / initialised declarations)
+    # record frozen: elem: Type, length: int | None
+    __slots__ = ('elem', 'length')
+    _fields: tuple[str, ...] = ('elem', 'length')
+    _compared: tuple[str, ...] = ('elem', 'length')
     elem: Type
-    length: int | None  # None: unsized (only in parameters / initialised declarations)
+    length: int | None
+
+    def __init__(self, elem: Type, length: int | None) -> None:
+        object.__setattr__(self, 'elem', elem)
+        object.__setattr__(self, 'length', length)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.elem, self.length) == (other.elem, other.length)
+
+    def __hash__(self) -> int:
+        return hash((self.elem, self.length))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.elem, self.length))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(elem={self.elem!r}, length={self.length!r})"
+    # end record
 
     @property
     def size(self):
@@ -125,20 +236,74 @@ class Array(Type):
         return f"{self.elem.name()}[{'' if self.length is None else self.length}]"
 
 
-@dataclass(frozen=True)
 class Field:
+    # record frozen: name: str, type: Type, semantic: str | None = None, interpolation: tuple[str, ...] = ()
+    __slots__ = ('name', 'type', 'semantic', 'interpolation')
+    _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
+    _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
     name: str
     type: Type
-    semantic: str | None = None
-    interpolation: tuple[str, ...] = ()
+    semantic: str | None
+    interpolation: tuple[str, ...]
+
+    def __init__(self, name: str, type: Type, semantic: str | None = None, interpolation: tuple[str,
+        ...] = ()) -> None:
+        object.__setattr__(self, 'name', name)
+        object.__setattr__(self, 'type', type)
+        object.__setattr__(self, 'semantic', semantic)
+        object.__setattr__(self, 'interpolation', interpolation)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.name, self.type, self.semantic, self.interpolation) == (other.name, other.type,
+            other.semantic, other.interpolation)
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.type, self.semantic, self.interpolation))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.name, self.type, self.semantic, self.interpolation))
+
+    def __repr__(self) -> str:
+        parts = (f'name={self.name!r}', f'type={self.type!r}', f'semantic={self.semantic!r}',
+            f'interpolation={self.interpolation!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
 
-@dataclass(frozen=True, eq=False)
 class StructType(Type):
     """Struct types compare by identity: two structs with the same fields are different types."""
 
+    # record frozen noeq: sname: str, fields: tuple[Field, ...]
+    __slots__ = ('sname', 'fields')
+    _fields: tuple[str, ...] = ('sname', 'fields')
+    _compared: tuple[str, ...] = ('sname', 'fields')
     sname: str
     fields: tuple[Field, ...]
+
+    def __init__(self, sname: str, fields: tuple[Field, ...]) -> None:
+        object.__setattr__(self, 'sname', sname)
+        object.__setattr__(self, 'fields', fields)
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.sname, self.fields))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(sname={self.sname!r}, fields={self.fields!r})"
+    # end record
 
     def field(self, name: str) -> Field | None:
         for f in self.fields:
@@ -160,20 +325,79 @@ class StructType(Type):
         return self is other
 
 
-@dataclass(frozen=True)
 class SamplerType(Type):
-    dim: str  # "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
+    # dim: "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
+    # record frozen: dim: str
+    __slots__ = ('dim',)
+    _fields: tuple[str, ...] = ('dim',)
+    _compared: tuple[str, ...] = ('dim',)
+    dim: str
+
+    def __init__(self, dim: str) -> None:
+        object.__setattr__(self, 'dim', dim)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.dim,) == (other.dim,)
+
+    def __hash__(self) -> int:
+        return hash((self.dim,))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.dim,))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(dim={self.dim!r})"
+    # end record
 
     def name(self):
         return {"": "sampler", "State": "SamplerState", "CmpState": "SamplerComparisonState"}.get(
             self.dim, "sampler" + self.dim)
 
 
-@dataclass(frozen=True)
 class TextureType(Type):
-    dim: str  # "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
-    elem: Type | None = None  # SM4 `Texture2D<float4>`
-    sm4: bool = False
+    # dim: "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
+    # elem: SM4 `Texture2D<float4>`
+    # record frozen: dim: str, elem: Type | None = None, sm4: bool = False
+    __slots__ = ('dim', 'elem', 'sm4')
+    _fields: tuple[str, ...] = ('dim', 'elem', 'sm4')
+    _compared: tuple[str, ...] = ('dim', 'elem', 'sm4')
+    dim: str
+    elem: Type | None
+    sm4: bool
+
+    def __init__(self, dim: str, elem: Type | None = None, sm4: bool = False) -> None:
+        object.__setattr__(self, 'dim', dim)
+        object.__setattr__(self, 'elem', elem)
+        object.__setattr__(self, 'sm4', sm4)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.dim, self.elem, self.sm4) == (other.dim, other.elem, other.sm4)
+
+    def __hash__(self) -> int:
+        return hash((self.dim, self.elem, self.sm4))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.dim, self.elem, self.sm4))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(dim={self.dim!r}, elem={self.elem!r}, sm4={self.sm4!r})"
+    # end record
 
     def name(self):
         if self.sm4:
@@ -182,42 +406,178 @@ class TextureType(Type):
         return "texture" + self.dim
 
 
-@dataclass(frozen=True)
 class StringType(Type):
+    # record frozen:
+    __slots__ = ()
+    _fields: tuple[str, ...] = ()
+    _compared: tuple[str, ...] = ()
+
+    def __init__(self) -> None:
+        pass
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return True
+
+    def __hash__(self) -> int:
+        return hash(())
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, ())
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}()"
+    # end record
     def name(self):
         return "string"
 
 
-@dataclass(frozen=True)
 class VoidType(Type):
+    # record frozen:
+    __slots__ = ()
+    _fields: tuple[str, ...] = ()
+    _compared: tuple[str, ...] = ()
+
+    def __init__(self) -> None:
+        pass
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return True
+
+    def __hash__(self) -> int:
+        return hash(())
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, ())
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}()"
+    # end record
     def name(self):
         return "void"
 
 
-@dataclass(frozen=True)
 class ShaderType(Type):
     """`vertexshader`/`pixelshader` variables (`vertexshader vs = compile vs_3_0 f();`)."""
 
-    stage: str  # "vertex" | "pixel" | "geometry" | ...
+    # stage: "vertex" | "pixel" | "geometry" | ...
+    # record frozen: stage: str
+    __slots__ = ('stage',)
+    _fields: tuple[str, ...] = ('stage',)
+    _compared: tuple[str, ...] = ('stage',)
+    stage: str
+
+    def __init__(self, stage: str) -> None:
+        object.__setattr__(self, 'stage', stage)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.stage,) == (other.stage,)
+
+    def __hash__(self) -> int:
+        return hash((self.stage,))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.stage,))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(stage={self.stage!r})"
+    # end record
 
     def name(self):
         return {"vertex": "vertexshader", "pixel": "pixelshader"}.get(self.stage, self.stage + "shader")
 
 
-@dataclass(frozen=True)
 class StateObjectType(Type):
     """D3D10 state objects: BlendState, DepthStencilState, RasterizerState."""
 
+    # record frozen: sname: str
+    __slots__ = ('sname',)
+    _fields: tuple[str, ...] = ('sname',)
+    _compared: tuple[str, ...] = ('sname',)
     sname: str
+
+    def __init__(self, sname: str) -> None:
+        object.__setattr__(self, 'sname', sname)
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.sname,) == (other.sname,)
+
+    def __hash__(self) -> int:
+        return hash((self.sname,))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, (self.sname,))
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}(sname={self.sname!r})"
+    # end record
 
     def name(self):
         return self.sname
 
 
-@dataclass(frozen=True)
 class ErrorType(Type):
     """The type of an expression that already produced a diagnostic; converts to anything."""
 
+    # record frozen:
+    __slots__ = ()
+    _fields: tuple[str, ...] = ()
+    _compared: tuple[str, ...] = ()
+
+    def __init__(self) -> None:
+        pass
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return True
+
+    def __hash__(self) -> int:
+        return hash(())
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
+        return (self.__class__, ())
+
+    def __repr__(self) -> str:
+        return f"{self.__class__.__qualname__}()"
+    # end record
     def name(self):
         return "<error>"
 

@@ -1,8 +1,6 @@
 """fxc.sas: SAS Script strings into commands, and their reference checks."""
 from __future__ import annotations
 
-import dataclasses
-
 import pytest
 
 from fxc.diagnostics import Diagnostics
@@ -199,7 +197,7 @@ def test_frozen_and_equal():
     a = parse("Pass=a;")[0][0]
     b = ScriptCommand("Pass", None, "a", None)
     assert a == b
-    with pytest.raises(dataclasses.FrozenInstanceError):
+    with pytest.raises(AttributeError):
         a.value = "b"  # type: ignore[misc]
 
 

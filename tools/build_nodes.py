@@ -233,13 +233,11 @@ def record_body(name: str, own: list[Field], inherited: list[Field], flags: froz
     if eq:
         def key(who: str) -> str:
             return _tuple(cmp, who + ".{}")
-        out += ["", f"{pad}def __eq__(self, other: object) -> bool:",
-                f"{pad}    if other.__class__ is not self.__class__:", f"{pad}        return NotImplemented"]
-        if cmp:
-            out += [f"{pad}    o: {name} = other  # type: ignore[assignment]  # the same class",
-                    f"{pad}    return {key('self')} == {key('o')}"]
-        else:
-            out.append(f"{pad}    return True")
+        # `other` unannotated (Any): a field may be called `object`, and it has our fields once
+        # its class is ours
+        out += ["", f"{pad}def __eq__(self, other) -> bool:",
+                f"{pad}    if other.__class__ is not self.__class__:", f"{pad}        return NotImplemented",
+                f"{pad}    return {key('self')} == {key('other')}" if cmp else f"{pad}    return True"]
         if frozen:
             out += ["", f"{pad}def __hash__(self) -> int:", f"{pad}    return hash({key('self')})"]
         else:

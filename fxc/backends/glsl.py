@@ -28,7 +28,6 @@ from __future__ import annotations
 
 from typing import Any
 
-from dataclasses import dataclass, field
 
 from .. import types as T
 from ..check import FunctionSymbol
@@ -54,8 +53,18 @@ EXTRA_ATTRIBUTE_BASE = 16  # other vertex input semantics: 16, 17, ... in order 
 VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))
 
 # ----------------------------------------------------------------------------- records
-@dataclass
 class PassProgram:
+    # selection: shader-array elements compiled ({stage: index})
+    # variants: compile_effect: every combination
+    # record: technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
+    #   report: dict, diagnostics: list = [], statement_spans: list | None = None, selection: dict = {},
+    #   meta variants: list = []
+    __slots__ = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report', 'diagnostics',
+        'statement_spans', 'selection', 'variants')
+    _fields: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
+        'diagnostics', 'statement_spans', 'selection', 'variants')
+    _compared: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
+        'diagnostics', 'statement_spans', 'selection')
     technique: str
     pass_name: str
     target: str
@@ -63,10 +72,43 @@ class PassProgram:
     fragment: str
     reflection: dict
     report: dict
-    diagnostics: list = field(default_factory=list)
-    statement_spans: list | None = None
-    selection: dict = field(default_factory=dict)  # shader-array elements compiled ({stage: index})
-    variants: list = field(default_factory=list, repr=False, compare=False)  # compile_effect: every combination
+    diagnostics: list
+    statement_spans: list | None
+    selection: dict
+    variants: list
+
+    def __init__(self, technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
+        report: dict, diagnostics: list | None = None, statement_spans: list | None = None,
+        selection: dict | None = None, variants: list | None = None) -> None:
+        self.technique = technique
+        self.pass_name = pass_name
+        self.target = target
+        self.vertex = vertex
+        self.fragment = fragment
+        self.reflection = reflection
+        self.report = report
+        self.diagnostics = [] if diagnostics is None else diagnostics
+        self.statement_spans = statement_spans
+        self.selection = {} if selection is None else selection
+        self.variants = [] if variants is None else variants
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.technique, self.pass_name, self.target, self.vertex, self.fragment, self.reflection,
+            self.report, self.diagnostics, self.statement_spans, self.selection) == (other.technique,
+            other.pass_name, other.target, other.vertex, other.fragment, other.reflection, other.report,
+            other.diagnostics, other.statement_spans, other.selection)
+
+    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
+
+    def __repr__(self) -> str:
+        parts = (f'technique={self.technique!r}', f'pass_name={self.pass_name!r}', f'target={self.target!r}',
+            f'vertex={self.vertex!r}', f'fragment={self.fragment!r}', f'reflection={self.reflection!r}',
+            f'report={self.report!r}', f'diagnostics={self.diagnostics!r}',
+            f'statement_spans={self.statement_spans!r}', f'selection={self.selection!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     @property
     def ok(self) -> bool:
@@ -74,14 +116,42 @@ class PassProgram:
 
 
 # ----------------------------------------------------------------------------- per pass
-@dataclass
 class IOLeaf:
+    # path: access path from the parameter / return value: field names and [i]
+    # span: the parameter (or entry point) that declares it
+    # record: sem: str, index: int, type: object, path: list, interp: tuple = (), span: object = None
+    __slots__ = ('sem', 'index', 'type', 'path', 'interp', 'span')
+    _fields: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
+    _compared: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
     sem: str
     index: int
     type: object
-    path: list  # access path from the parameter / return value: field names and [i]
-    interp: tuple = ()
-    span: object = None  # the parameter (or entry point) that declares it
+    path: list
+    interp: tuple
+    span: object
+
+    def __init__(self, sem: str, index: int, type: object, path: list, interp: tuple = (),
+        span: object = None) -> None:
+        self.sem = sem
+        self.index = index
+        self.type = type
+        self.path = path
+        self.interp = interp
+        self.span = span
+
+    def __eq__(self, other) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.sem, self.index, self.type, self.path, self.interp, self.span) == (other.sem, other.index,
+            other.type, other.path, other.interp, other.span)
+
+    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
+
+    def __repr__(self) -> str:
+        parts = (f'sem={self.sem!r}', f'index={self.index!r}', f'type={self.type!r}', f'path={self.path!r}',
+            f'interp={self.interp!r}', f'span={self.span!r}')
+        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+    # end record
 
     @property
     def key(self) -> str:

@@ -32,7 +32,7 @@ class Node:
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -57,11 +57,10 @@ class TypeRef(Node):
         self.args = args
         self.resolved = resolved
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: TypeRef = other  # type: ignore[assignment]  # the same class
-        return (self.name, self.args) == (o.name, o.args)
+        return (self.name, self.args) == (other.name, other.args)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -81,11 +80,10 @@ class Register(Node):
         self.profile = profile
         self.slot = slot
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Register = other  # type: ignore[assignment]  # the same class
-        return (self.profile, self.slot) == (o.profile, o.slot)
+        return (self.profile, self.slot) == (other.profile, other.slot)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -105,11 +103,10 @@ class Attribute(Node):
         self.name = name
         self.args = [] if args is None else args
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Attribute = other  # type: ignore[assignment]  # the same class
-        return (self.name, self.args) == (o.name, o.args)
+        return (self.name, self.args) == (other.name, other.args)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -134,11 +131,11 @@ class Annotation(Node):
         self.value = value
         self.array_dims = [] if array_dims is None else array_dims
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Annotation = other  # type: ignore[assignment]  # the same class
-        return (self.type, self.name, self.value, self.array_dims) == (o.type, o.name, o.value, o.array_dims)
+        return (self.type, self.name, self.value, self.array_dims) == (other.type, other.name, other.value,
+            other.array_dims)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -158,7 +155,7 @@ class Expr(Node):
         self.span = span
         self.type = type
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -185,11 +182,10 @@ class IntLiteral(Expr):
         self.suffix = suffix
         self.text = text
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: IntLiteral = other  # type: ignore[assignment]  # the same class
-        return (self.value, self.suffix) == (o.value, o.suffix)
+        return (self.value, self.suffix) == (other.value, other.suffix)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -213,11 +209,10 @@ class FloatLiteral(Expr):
         self.suffix = suffix
         self.text = text
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: FloatLiteral = other  # type: ignore[assignment]  # the same class
-        return (self.value, self.suffix) == (o.value, o.suffix)
+        return (self.value, self.suffix) == (other.value, other.suffix)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -236,11 +231,10 @@ class BoolLiteral(Expr):
         self.type = type
         self.value = value
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: BoolLiteral = other  # type: ignore[assignment]  # the same class
-        return (self.value,) == (o.value,)
+        return (self.value,) == (other.value,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -261,11 +255,10 @@ class StringLiteral(Expr):
         self.value = value
         self.parts = parts
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: StringLiteral = other  # type: ignore[assignment]  # the same class
-        return (self.value,) == (o.value,)
+        return (self.value,) == (other.value,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -286,11 +279,10 @@ class Name(Expr):
         self.name = name
         self.symbol = symbol
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Name = other  # type: ignore[assignment]  # the same class
-        return (self.name,) == (o.name,)
+        return (self.name,) == (other.name,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -311,11 +303,10 @@ class Unary(Expr):
         self.op = op
         self.operand = operand
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Unary = other  # type: ignore[assignment]  # the same class
-        return (self.op, self.operand) == (o.op, o.operand)
+        return (self.op, self.operand) == (other.op, other.operand)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -336,11 +327,10 @@ class Postfix(Expr):
         self.op = op
         self.operand = operand
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Postfix = other  # type: ignore[assignment]  # the same class
-        return (self.op, self.operand) == (o.op, o.operand)
+        return (self.op, self.operand) == (other.op, other.operand)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -363,11 +353,10 @@ class Binary(Expr):
         self.left = left
         self.right = right
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Binary = other  # type: ignore[assignment]  # the same class
-        return (self.op, self.left, self.right) == (o.op, o.left, o.right)
+        return (self.op, self.left, self.right) == (other.op, other.left, other.right)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -390,11 +379,10 @@ class Assign(Expr):
         self.target = target
         self.value = value
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Assign = other  # type: ignore[assignment]  # the same class
-        return (self.op, self.target, self.value) == (o.op, o.target, o.value)
+        return (self.op, self.target, self.value) == (other.op, other.target, other.value)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -418,11 +406,10 @@ class Conditional(Expr):
         self.then = then
         self.otherwise = otherwise
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Conditional = other  # type: ignore[assignment]  # the same class
-        return (self.cond, self.then, self.otherwise) == (o.cond, o.then, o.otherwise)
+        return (self.cond, self.then, self.otherwise) == (other.cond, other.then, other.otherwise)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -442,11 +429,10 @@ class Sequence(Expr):
         self.type = type
         self.items = items
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Sequence = other  # type: ignore[assignment]  # the same class
-        return (self.items,) == (o.items,)
+        return (self.items,) == (other.items,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -470,11 +456,10 @@ class Cast(Expr):
         self.operand = operand
         self.array_dims = [] if array_dims is None else array_dims
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Cast = other  # type: ignore[assignment]  # the same class
-        return (self.target, self.operand, self.array_dims) == (o.target, o.operand, o.array_dims)
+        return (self.target, self.operand, self.array_dims) == (other.target, other.operand, other.array_dims)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -496,11 +481,10 @@ class Constructor(Expr):
         self.target = target
         self.args = args
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Constructor = other  # type: ignore[assignment]  # the same class
-        return (self.target, self.args) == (o.target, o.args)
+        return (self.target, self.args) == (other.target, other.args)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -526,11 +510,10 @@ class Call(Expr):
         self.callee_span = callee_span
         self.target = target
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Call = other  # type: ignore[assignment]  # the same class
-        return (self.callee, self.args) == (o.callee, o.args)
+        return (self.callee, self.args) == (other.callee, other.args)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -556,11 +539,10 @@ class MethodCall(Expr):
         self.args = args
         self.target = target
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: MethodCall = other  # type: ignore[assignment]  # the same class
-        return (self.object, self.method, self.args) == (o.object, o.method, o.args)
+        return (self.object, self.method, self.args) == (other.object, other.method, other.args)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -585,11 +567,10 @@ class Member(Expr):
         self.name = name
         self.swizzle = swizzle
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Member = other  # type: ignore[assignment]  # the same class
-        return (self.object, self.name) == (o.object, o.name)
+        return (self.object, self.name) == (other.object, other.name)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -610,11 +591,10 @@ class Index(Expr):
         self.object = object
         self.index = index
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Index = other  # type: ignore[assignment]  # the same class
-        return (self.object, self.index) == (o.object, o.index)
+        return (self.object, self.index) == (other.object, other.index)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -633,11 +613,10 @@ class InitList(Expr):
         self.type = type
         self.items = items
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: InitList = other  # type: ignore[assignment]  # the same class
-        return (self.items,) == (o.items,)
+        return (self.items,) == (other.items,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -665,11 +644,11 @@ class Compile(Expr):
         self.d3d10 = d3d10
         self.entry_span = entry_span
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Compile = other  # type: ignore[assignment]  # the same class
-        return (self.profile, self.entry, self.args, self.d3d10) == (o.profile, o.entry, o.args, o.d3d10)
+        return (self.profile, self.entry, self.args, self.d3d10) == (other.profile, other.entry, other.args,
+            other.d3d10)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -690,11 +669,10 @@ class TextureRef(Expr):
         self.type = type
         self.name = name
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: TextureRef = other  # type: ignore[assignment]  # the same class
-        return (self.name,) == (o.name,)
+        return (self.name,) == (other.name,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -713,11 +691,10 @@ class SamplerStateBlock(Expr):
         self.type = type
         self.states = states
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: SamplerStateBlock = other  # type: ignore[assignment]  # the same class
-        return (self.states,) == (o.states,)
+        return (self.states,) == (other.states,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -734,7 +711,7 @@ class NullShader(Expr):
         self.span = span
         self.type = type
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -759,11 +736,10 @@ class StateAssign(Node):
         self.value = value
         self.index = index
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: StateAssign = other  # type: ignore[assignment]  # the same class
-        return (self.name, self.value, self.index) == (o.name, o.value, o.index)
+        return (self.name, self.value, self.index) == (other.name, other.value, other.index)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -784,11 +760,10 @@ class StateCall(Node):
         self.name = name
         self.args = args
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: StateCall = other  # type: ignore[assignment]  # the same class
-        return (self.name, self.args) == (o.name, o.args)
+        return (self.name, self.args) == (other.name, other.args)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -824,12 +799,12 @@ class Declarator(Node):
         self.init = init
         self.symbol = symbol
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Declarator = other  # type: ignore[assignment]  # the same class
         return (self.name, self.array_dims, self.semantic, self.register, self.packoffset, self.annotations,
-            self.init) == (o.name, o.array_dims, o.semantic, o.register, o.packoffset, o.annotations, o.init)
+            self.init) == (other.name, other.array_dims, other.semantic, other.register, other.packoffset,
+            other.annotations, other.init)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -855,11 +830,10 @@ class VarDecl(Node):
         self.type = type
         self.declarators = declarators
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: VarDecl = other  # type: ignore[assignment]  # the same class
-        return (self.modifiers, self.type, self.declarators) == (o.modifiers, o.type, o.declarators)
+        return (self.modifiers, self.type, self.declarators) == (other.modifiers, other.type, other.declarators)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -887,12 +861,11 @@ class StructField(Node):
         self.array_dims = [] if array_dims is None else array_dims
         self.semantic = semantic
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: StructField = other  # type: ignore[assignment]  # the same class
-        return (self.modifiers, self.type, self.name, self.array_dims, self.semantic) == (o.modifiers, o.type,
-            o.name, o.array_dims, o.semantic)
+        return (self.modifiers, self.type, self.name, self.array_dims, self.semantic) == (other.modifiers,
+            other.type, other.name, other.array_dims, other.semantic)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -916,11 +889,10 @@ class StructDecl(Node):
         self.fields = fields
         self.resolved = resolved
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: StructDecl = other  # type: ignore[assignment]  # the same class
-        return (self.name, self.fields) == (o.name, o.fields)
+        return (self.name, self.fields) == (other.name, other.fields)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -943,11 +915,10 @@ class Typedef(Node):
         self.type = type
         self.names = names
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Typedef = other  # type: ignore[assignment]  # the same class
-        return (self.modifiers, self.type, self.names) == (o.modifiers, o.type, o.names)
+        return (self.modifiers, self.type, self.names) == (other.modifiers, other.type, other.names)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -975,12 +946,11 @@ class BufferDecl(Node):
         self.members = members
         self.annotations = [] if annotations is None else annotations
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: BufferDecl = other  # type: ignore[assignment]  # the same class
-        return (self.kind, self.name, self.register, self.members, self.annotations) == (o.kind, o.name,
-            o.register, o.members, o.annotations)
+        return (self.kind, self.name, self.register, self.members, self.annotations) == (other.kind, other.name,
+            other.register, other.members, other.annotations)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1014,12 +984,12 @@ class Param(Node):
         self.default = default
         self.symbol = symbol
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Param = other  # type: ignore[assignment]  # the same class
         return (self.modifiers, self.type, self.name, self.array_dims, self.semantic,
-            self.default) == (o.modifiers, o.type, o.name, o.array_dims, o.semantic, o.default)
+            self.default) == (other.modifiers, other.type, other.name, other.array_dims, other.semantic,
+            other.default)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1059,12 +1029,12 @@ class FunctionDecl(Node):
         self.name_span = name_span
         self.symbol = symbol
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: FunctionDecl = other  # type: ignore[assignment]  # the same class
         return (self.modifiers, self.return_type, self.name, self.params, self.semantic, self.body,
-            self.attributes) == (o.modifiers, o.return_type, o.name, o.params, o.semantic, o.body, o.attributes)
+            self.attributes) == (other.modifiers, other.return_type, other.name, other.params, other.semantic,
+            other.body, other.attributes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1095,12 +1065,11 @@ class StateObjectDecl(Node):
         self.array_dims = [] if array_dims is None else array_dims
         self.annotations = [] if annotations is None else annotations
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: StateObjectDecl = other  # type: ignore[assignment]  # the same class
-        return (self.kind, self.name, self.states, self.array_dims, self.annotations) == (o.kind, o.name, o.states,
-            o.array_dims, o.annotations)
+        return (self.kind, self.name, self.states, self.array_dims, self.annotations) == (other.kind, other.name,
+            other.states, other.array_dims, other.annotations)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1125,11 +1094,10 @@ class Pass(Node):
         self.annotations = annotations
         self.states = states
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Pass = other  # type: ignore[assignment]  # the same class
-        return (self.name, self.annotations, self.states) == (o.name, o.annotations, o.states)
+        return (self.name, self.annotations, self.states) == (other.name, other.annotations, other.states)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1155,12 +1123,11 @@ class Technique(Node):
         self.annotations = annotations
         self.passes = passes
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Technique = other  # type: ignore[assignment]  # the same class
-        return (self.keyword, self.name, self.annotations, self.passes) == (o.keyword, o.name, o.annotations,
-            o.passes)
+        return (self.keyword, self.name, self.annotations, self.passes) == (other.keyword, other.name,
+            other.annotations, other.passes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1178,7 +1145,7 @@ class Stmt(Node):
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -1199,11 +1166,10 @@ class Block(Stmt):
         self.span = span
         self.stmts = stmts
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Block = other  # type: ignore[assignment]  # the same class
-        return (self.stmts,) == (o.stmts,)
+        return (self.stmts,) == (other.stmts,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1221,11 +1187,10 @@ class DeclStmt(Stmt):
         self.span = span
         self.decl = decl
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: DeclStmt = other  # type: ignore[assignment]  # the same class
-        return (self.decl,) == (o.decl,)
+        return (self.decl,) == (other.decl,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1243,11 +1208,10 @@ class ExprStmt(Stmt):
         self.span = span
         self.expr = expr
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: ExprStmt = other  # type: ignore[assignment]  # the same class
-        return (self.expr,) == (o.expr,)
+        return (self.expr,) == (other.expr,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1272,12 +1236,11 @@ class If(Stmt):
         self.otherwise = otherwise
         self.attributes = [] if attributes is None else attributes
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: If = other  # type: ignore[assignment]  # the same class
-        return (self.cond, self.then, self.otherwise, self.attributes) == (o.cond, o.then, o.otherwise,
-            o.attributes)
+        return (self.cond, self.then, self.otherwise, self.attributes) == (other.cond, other.then, other.otherwise,
+            other.attributes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1306,12 +1269,11 @@ class For(Stmt):
         self.body = body
         self.attributes = [] if attributes is None else attributes
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: For = other  # type: ignore[assignment]  # the same class
-        return (self.init, self.cond, self.step, self.body, self.attributes) == (o.init, o.cond, o.step, o.body,
-            o.attributes)
+        return (self.init, self.cond, self.step, self.body, self.attributes) == (other.init, other.cond,
+            other.step, other.body, other.attributes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1336,11 +1298,10 @@ class While(Stmt):
         self.body = body
         self.attributes = [] if attributes is None else attributes
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: While = other  # type: ignore[assignment]  # the same class
-        return (self.cond, self.body, self.attributes) == (o.cond, o.body, o.attributes)
+        return (self.cond, self.body, self.attributes) == (other.cond, other.body, other.attributes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1364,11 +1325,10 @@ class DoWhile(Stmt):
         self.cond = cond
         self.attributes = [] if attributes is None else attributes
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: DoWhile = other  # type: ignore[assignment]  # the same class
-        return (self.body, self.cond, self.attributes) == (o.body, o.cond, o.attributes)
+        return (self.body, self.cond, self.attributes) == (other.body, other.cond, other.attributes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1389,11 +1349,10 @@ class Case(Node):
         self.labels = labels
         self.body = body
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Case = other  # type: ignore[assignment]  # the same class
-        return (self.labels, self.body) == (o.labels, o.body)
+        return (self.labels, self.body) == (other.labels, other.body)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1416,11 +1375,10 @@ class Switch(Stmt):
         self.cases = cases
         self.attributes = [] if attributes is None else attributes
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Switch = other  # type: ignore[assignment]  # the same class
-        return (self.expr, self.cases, self.attributes) == (o.expr, o.cases, o.attributes)
+        return (self.expr, self.cases, self.attributes) == (other.expr, other.cases, other.attributes)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1439,11 +1397,10 @@ class Return(Stmt):
         self.span = span
         self.value = value
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: Return = other  # type: ignore[assignment]  # the same class
-        return (self.value,) == (o.value,)
+        return (self.value,) == (other.value,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
@@ -1459,7 +1416,7 @@ class Break(Stmt):
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -1478,7 +1435,7 @@ class Continue(Stmt):
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -1497,7 +1454,7 @@ class Discard(Stmt):
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
         return True
@@ -1518,11 +1475,10 @@ class TranslationUnit(Node):
         self.span = span
         self.decls = decls
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other) -> bool:
         if other.__class__ is not self.__class__:
             return NotImplemented
-        o: TranslationUnit = other  # type: ignore[assignment]  # the same class
-        return (self.decls,) == (o.decls,)
+        return (self.decls,) == (other.decls,)
 
     __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
 
