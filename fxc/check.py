@@ -15,6 +15,11 @@ HLSL rules implemented here (the ones translators get wrong are noted):
 - `%` is defined on floats (fmod-like); bitwise operators need int/uint (X3082).
 - vector `?:` selects per component.
 - declare before use: globals and functions are visible from their declaration on.
+
+Not dataclasses: the 6 record classes here are plain `__slots__` classes whose `__init__`, `==`,
+hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
+because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
+compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
 """
 from __future__ import annotations
 

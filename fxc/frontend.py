@@ -6,6 +6,11 @@ and include folders back from the `Effect`).  Gives: a `FrontEndResult` with the
 preprocessed `Unit`, the AST, the checked `Program`, the `Effect` model and every diagnostic.
 Nothing here raises for bad input: an unexpected internal failure becomes an "internal
 compiler error" diagnostic (set FXC_DEBUG=1 to let the Python exception through).
+
+Not a dataclass: the record class here is a plain `__slots__` class whose `__init__`, `==`,
+hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
+because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
+compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
 """
 from __future__ import annotations
 

@@ -46,6 +46,11 @@ the dimension's size (1D 1, 1DArray 2, 2D 2, 2DArray 3, 3D 3, CUBE 3, CUBEArray 
 the non-array size (none for cubes), Load locations int with one more component (mip level, or
 array slice + mip); results are the texture's element type, float4 when it has none.  An
 untyped DX9/`Texture` dimension ("") is treated as 2D.
+
+Not dataclasses: the 7 record classes here are plain `__slots__` classes whose `__init__`, `==`,
+hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
+because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
+compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
 """
 from __future__ import annotations
 

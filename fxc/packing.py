@@ -30,6 +30,11 @@ Two models (DESIGN.md §3 "Uniform packing"):
 `RegisterSlot.offset_bytes` is the byte offset in the register file / constant buffer: 16 bytes
 per `c` or `i` register; 4 per `b` register (D3D9 `SetPixelShaderConstantB` takes BOOLs); for
 samplers the sampler index.
+
+Not a dataclass: the record class here is a plain `__slots__` class whose `__init__`, `==`,
+hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
+because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
+compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
 """
 from __future__ import annotations
 

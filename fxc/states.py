@@ -6,6 +6,11 @@ None for numeric/any, whether it takes an index), `enum_value(info, value)` /
 `canonical_value(info, value)` (an enumerant from its name, C name or number) and
 `enum_by_number(table, n)`.
 Names are matched case-insensitively, as D3D's effect compiler does.
+
+Not a dataclass: the record class here is a plain `__slots__` class whose `__init__`, `==`,
+hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
+because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
+compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
 """
 from __future__ import annotations
 

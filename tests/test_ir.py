@@ -1,11 +1,9 @@
-"""The lowered IR (fxc/ir): nodes.py is what tools/build_ir_nodes.py makes of nodes.cfg; every
-pass of the corpus (tests/in, effects, tests/in/library) lowers and validates; the text dumps
+"""The lowered IR (fxc/ir): nodes.py is what tools/build_nodes.py makes of nodes.cfg (checked by
+tests/test_nodes.py); every pass of the corpus (tests/in, effects, tests/in/library) lowers and validates; the text dumps
 of tests/in/*.fx and effects/*.fx match tests/out/ir/<file>/<technique>.<pass>.txt
 (regenerate with `pytest --update-snapshots`)."""
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -40,12 +38,6 @@ def _modules(path: Path):
                 found = find_pass(r.effect, t.name, p.name, d, sel)
                 assert found is not None, d.items
                 yield t.name, p.name, sel, lower_pass(r.effect, found[0], found[1], d)
-
-
-def test_nodes_py_is_generated_from_nodes_cfg():
-    res = subprocess.run([sys.executable, str(ROOT / "tools" / "build_ir_nodes.py"), "--check"],
-                         capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
 
 
 def test_node_classes_list_their_children():

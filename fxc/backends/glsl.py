@@ -23,6 +23,11 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 - `Gather*` (2D): glsl450 `textureGather[Offset]`; glsl330 / essl300 (no textureGather) four
   `texelFetch`es of level 0 clamped to the edge whatever the sampler's address mode.
   `GatherCmp*` / `CalculateLevelOfDetail*` are still FX3001.
+
+Not dataclasses: the 2 record classes here are plain `__slots__` classes whose `__init__`, `==`,
+hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
+because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
+compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
 """
 from __future__ import annotations
 
