@@ -31,13 +31,14 @@ from . import types as T
 from ._lazy import lazy_compile
 from .consteval import Const
 from .diagnostics import Diagnostics
+from .records import IdentityRecord, Record
 from .syntax import ast as A
 
 MAX_DEPTH = 400  # expression/statement nesting the checker follows before giving up
 
 
 # ----------------------------------------------------------------------------- symbols
-class VarSymbol:
+class VarSymbol(IdentityRecord):
     # storage: "global" | "static" (static global) | "local" | "param" | "cbuffer"
     # value: folded initializer (constants and parameter defaults)
     # decl: the VarDecl / Param
@@ -50,6 +51,8 @@ class VarSymbol:
     _fields: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
         'decl', 'declarator', 'buffer')
     _compared: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
+        'decl', 'declarator', 'buffer')
+    _shown: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
         'decl', 'declarator', 'buffer')
     name: str
     type: T.Type
@@ -66,24 +69,9 @@ class VarSymbol:
     def __init__(self, name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (),
         const: bool = False, value: Const | None = None, semantic: str | None = None, decl: Any = None,
         declarator: Any = None, buffer: str | None = None) -> None:
-        self.name = name
-        self.type = type
-        self.storage = storage
-        self.span = span
-        self.modifiers = modifiers
-        self.const = const
-        self.value = value
-        self.semantic = semantic
-        self.decl = decl
-        self.declarator = declarator
-        self.buffer = buffer
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'storage={self.storage!r}', f'span={self.span!r}',
-            f'modifiers={self.modifiers!r}', f'const={self.const!r}', f'value={self.value!r}',
-            f'semantic={self.semantic!r}', f'decl={self.decl!r}', f'declarator={self.declarator!r}',
-            f'buffer={self.buffer!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.type, self.storage, self.span, self.modifiers, self.const, self.value, self.semantic,
+            self.decl, self.declarator, self.buffer) = (name, type, storage, span, modifiers, const, value,
+            semantic, decl, declarator, buffer)
     # end record
 
     @property
@@ -92,12 +80,13 @@ class VarSymbol:
         return self.storage in ("global", "cbuffer")
 
 
-class ParamInfo:
+class ParamInfo(IdentityRecord):
     # record noeq: name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
     #   has_default: bool, span: Any
     __slots__ = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
     _fields: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
     _compared: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
+    _shown: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
     name: str
     type: T.Type
     modifiers: tuple
@@ -108,19 +97,8 @@ class ParamInfo:
 
     def __init__(self, name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
         has_default: bool, span: Any) -> None:
-        self.name = name
-        self.type = type
-        self.modifiers = modifiers
-        self.semantic = semantic
-        self.default = default
-        self.has_default = has_default
-        self.span = span
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'modifiers={self.modifiers!r}',
-            f'semantic={self.semantic!r}', f'default={self.default!r}', f'has_default={self.has_default!r}',
-            f'span={self.span!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.type, self.modifiers, self.semantic, self.default, self.has_default, self.span) = (name,
+            type, modifiers, semantic, default, has_default, span)
     # end record
 
     @property
@@ -132,7 +110,7 @@ class ParamInfo:
         return "out" in self.modifiers or "inout" in self.modifiers
 
 
-class FunctionSymbol:
+class FunctionSymbol(IdentityRecord):
     """One overload of a user function."""
 
     # globals_used: VarSymbols of global scope it reads/writes
@@ -148,6 +126,8 @@ class FunctionSymbol:
         'intrinsics_used', 'global_writes')
     _compared: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
         'intrinsics_used', 'global_writes')
+    _shown: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
+        'intrinsics_used', 'global_writes')
     name: str
     params: list[ParamInfo]
     ret: T.Type
@@ -162,23 +142,10 @@ class FunctionSymbol:
     def __init__(self, name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
         defined: bool = False, globals_used: set | None = None, calls: set | None = None,
         intrinsics_used: set | None = None, global_writes: list | None = None) -> None:
-        self.name = name
-        self.params = params
-        self.ret = ret
-        self.semantic = semantic
-        self.decl = decl
-        self.defined = defined
-        self.globals_used = set() if globals_used is None else globals_used
-        self.calls = set() if calls is None else calls
-        self.intrinsics_used = set() if intrinsics_used is None else intrinsics_used
-        self.global_writes = [] if global_writes is None else global_writes
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'params={self.params!r}', f'ret={self.ret!r}',
-            f'semantic={self.semantic!r}', f'decl={self.decl!r}', f'defined={self.defined!r}',
-            f'globals_used={self.globals_used!r}', f'calls={self.calls!r}',
-            f'intrinsics_used={self.intrinsics_used!r}', f'global_writes={self.global_writes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.params, self.ret, self.semantic, self.decl, self.defined, self.globals_used, self.calls,
+            self.intrinsics_used, self.global_writes) = (name, params, ret, semantic, decl, defined,
+            set() if globals_used is None else globals_used, set() if calls is None else calls,
+            set() if intrinsics_used is None else intrinsics_used, [] if global_writes is None else global_writes)
     # end record
 
     def signature(self) -> str:
@@ -199,45 +166,37 @@ class FunctionSymbol:
         return funcs, globs
 
 
-class TypeSymbol:
+class TypeSymbol(IdentityRecord):
     # record noeq: name: str, type: T.Type, span: Any
     __slots__ = ('name', 'type', 'span')
     _fields: tuple[str, ...] = ('name', 'type', 'span')
     _compared: tuple[str, ...] = ('name', 'type', 'span')
+    _shown: tuple[str, ...] = ('name', 'type', 'span')
     name: str
     type: T.Type
     span: Any
 
     def __init__(self, name: str, type: T.Type, span: Any) -> None:
-        self.name = name
-        self.type = type
-        self.span = span
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r}, type={self.type!r}, span={self.span!r})"
+        (self.name, self.type, self.span) = (name, type, span)
     # end record
 
 
-class StateObjectSymbol:
+class StateObjectSymbol(IdentityRecord):
     # record noeq: name: str, kind: str, decl: A.StateObjectDecl
     __slots__ = ('name', 'kind', 'decl')
     _fields: tuple[str, ...] = ('name', 'kind', 'decl')
     _compared: tuple[str, ...] = ('name', 'kind', 'decl')
+    _shown: tuple[str, ...] = ('name', 'kind', 'decl')
     name: str
     kind: str
     decl: A.StateObjectDecl
 
     def __init__(self, name: str, kind: str, decl: A.StateObjectDecl) -> None:
-        self.name = name
-        self.kind = kind
-        self.decl = decl
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r}, kind={self.kind!r}, decl={self.decl!r})"
+        (self.name, self.kind, self.decl) = (name, kind, decl)
     # end record
 
 
-class Program:
+class Program(Record):
     # globals: in declaration order
     # matrix_packing: global name -> row_major/column_major
     # record: tu: A.TranslationUnit, globals: dict[str, VarSymbol] = {}, functions: dict[str,
@@ -247,6 +206,8 @@ class Program:
     _fields: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
         'matrix_packing')
     _compared: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
+        'matrix_packing')
+    _shown: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
         'matrix_packing')
     tu: A.TranslationUnit
     globals: dict[str, VarSymbol]
@@ -260,28 +221,10 @@ class Program:
         list[FunctionSymbol]] | None = None, types: dict[str, TypeSymbol] | None = None, state_objects: dict[str,
         StateObjectSymbol] | None = None, techniques: list[A.Technique] | None = None, matrix_packing: dict[str,
         str] | None = None) -> None:
-        self.tu = tu
-        self.globals = {} if globals is None else globals
-        self.functions = {} if functions is None else functions
-        self.types = {} if types is None else types
-        self.state_objects = {} if state_objects is None else state_objects
-        self.techniques = [] if techniques is None else techniques
-        self.matrix_packing = {} if matrix_packing is None else matrix_packing
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.tu, self.globals, self.functions, self.types, self.state_objects, self.techniques,
-            self.matrix_packing) == (other.tu, other.globals, other.functions, other.types, other.state_objects,
-            other.techniques, other.matrix_packing)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'tu={self.tu!r}', f'globals={self.globals!r}', f'functions={self.functions!r}',
-            f'types={self.types!r}', f'state_objects={self.state_objects!r}', f'techniques={self.techniques!r}',
-            f'matrix_packing={self.matrix_packing!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.tu, self.globals, self.functions, self.types, self.state_objects, self.techniques,
+            self.matrix_packing) = (tu, {} if globals is None else globals, {} if functions is None else functions,
+            {} if types is None else types, {} if state_objects is None else state_objects,
+            [] if techniques is None else techniques, {} if matrix_packing is None else matrix_packing)
     # end record
 
     def function(self, name: str) -> list[FunctionSymbol]:

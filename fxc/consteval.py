@@ -16,39 +16,20 @@ from __future__ import annotations
 import math
 
 from . import types as T
+from .records import FrozenRecord
 
 
-class Const:
+class Const(FrozenRecord):
     # record frozen: type: T.Type, values: tuple
     __slots__ = ('type', 'values')
     _fields: tuple[str, ...] = ('type', 'values')
     _compared: tuple[str, ...] = ('type', 'values')
+    _shown: tuple[str, ...] = ('type', 'values')
     type: T.Type
     values: tuple
 
     def __init__(self, type: T.Type, values: tuple) -> None:
-        object.__setattr__(self, 'type', type)
-        object.__setattr__(self, 'values', values)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.type, self.values) == (other.type, other.values)
-
-    def __hash__(self) -> int:
-        return hash((self.type, self.values))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.type, self.values))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(type={self.type!r}, values={self.values!r})"
+        self._assign(type, values)
     # end record
 
     def scalar(self):

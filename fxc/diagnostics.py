@@ -21,6 +21,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from ._lazy import lazy_compile
+from .records import Record
 from .source import Location, Unit
 
 # -- the code catalogue (one place; README lists it) ------------------------------------------
@@ -110,36 +111,27 @@ CODES = {
 }
 
 
-class Note:
+class Note(Record):
     # record: message: str, loc: Location | None = None
     __slots__ = ('message', 'loc')
     _fields: tuple[str, ...] = ('message', 'loc')
     _compared: tuple[str, ...] = ('message', 'loc')
+    _shown: tuple[str, ...] = ('message', 'loc')
     message: str
     loc: Location | None
 
     def __init__(self, message: str, loc: Location | None = None) -> None:
-        self.message = message
-        self.loc = loc
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.message, self.loc) == (other.message, other.loc)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(message={self.message!r}, loc={self.loc!r})"
+        (self.message, self.loc) = (message, loc)
     # end record
 
 
-class Diagnostic:
+class Diagnostic(Record):
     # severity: "error" | "warning" | "note"
     # record: severity: str, code: str, message: str, loc: Location | None, length: int = 1, notes: list[Note] = []
     __slots__ = ('severity', 'code', 'message', 'loc', 'length', 'notes')
     _fields: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
     _compared: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
+    _shown: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
     severity: str
     code: str
     message: str
@@ -149,25 +141,8 @@ class Diagnostic:
 
     def __init__(self, severity: str, code: str, message: str, loc: Location | None, length: int = 1,
         notes: list[Note] | None = None) -> None:
-        self.severity = severity
-        self.code = code
-        self.message = message
-        self.loc = loc
-        self.length = length
-        self.notes = [] if notes is None else notes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.severity, self.code, self.message, self.loc, self.length, self.notes) == (other.severity,
-            other.code, other.message, other.loc, other.length, other.notes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'severity={self.severity!r}', f'code={self.code!r}', f'message={self.message!r}',
-            f'loc={self.loc!r}', f'length={self.length!r}', f'notes={self.notes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.severity, self.code, self.message, self.loc, self.length, self.notes) = (severity, code, message,
+            loc, length, [] if notes is None else notes)
     # end record
 
     def where(self) -> str:

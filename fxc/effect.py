@@ -35,6 +35,7 @@ from ._lazy import lazy_compile
 from .check import FunctionSymbol, Program, StateObjectSymbol, Values, VarSymbol
 from .consteval import Const
 from .diagnostics import Diagnostics
+from .records import Record
 from .syntax import ast as A
 
 
@@ -75,35 +76,23 @@ STAGE_STATE = {"vertexshader": "vertex", "pixelshader": "pixel", "geometryshader
 
 
 # ----------------------------------------------------------------------------- records
-class Annotation:
+class Annotation(Record):
     # value: JSON-able: number, bool, string, list
     # record: name: str, type: str, value: Any
     __slots__ = ('name', 'type', 'value')
     _fields: tuple[str, ...] = ('name', 'type', 'value')
     _compared: tuple[str, ...] = ('name', 'type', 'value')
+    _shown: tuple[str, ...] = ('name', 'type', 'value')
     name: str
     type: str
     value: Any
 
     def __init__(self, name: str, type: str, value: Any) -> None:
-        self.name = name
-        self.type = type
-        self.value = value
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.type, self.value) == (other.name, other.type, other.value)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'value={self.value!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.type, self.value) = (name, type, value)
     # end record
 
 
-class Parameter:
+class Parameter(Record):
     """A uniform effect parameter (numeric, struct, string, texture or sampler)."""
 
     # default: JSON-able nested value, or None
@@ -117,6 +106,8 @@ class Parameter:
     _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register',
         'used_by', 'where', 'type_obj')
     _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register',
+        'used_by', 'where')
+    _shown: tuple[str, ...] = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register',
         'used_by', 'where')
     name: str
     type: str
@@ -132,31 +123,9 @@ class Parameter:
     def __init__(self, name: str, type: str, semantic: str | None, annotations: dict[str, Annotation],
         default: Any, modifiers: list[str], register: str | None = None, used_by: list[str] | None = None,
         where: str = "", type_obj: Any = None) -> None:
-        self.name = name
-        self.type = type
-        self.semantic = semantic
-        self.annotations = annotations
-        self.default = default
-        self.modifiers = modifiers
-        self.register = register
-        self.used_by = [] if used_by is None else used_by
-        self.where = where
-        self.type_obj = type_obj
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.type, self.semantic, self.annotations, self.default, self.modifiers, self.register,
-            self.used_by, self.where) == (other.name, other.type, other.semantic, other.annotations, other.default,
-            other.modifiers, other.register, other.used_by, other.where)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'semantic={self.semantic!r}',
-            f'annotations={self.annotations!r}', f'default={self.default!r}', f'modifiers={self.modifiers!r}',
-            f'register={self.register!r}', f'used_by={self.used_by!r}', f'where={self.where!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.type, self.semantic, self.annotations, self.default, self.modifiers, self.register,
+            self.used_by, self.where, self.type_obj) = (name, type, semantic, annotations, default, modifiers,
+            register, [] if used_by is None else used_by, where, type_obj)
     # end record
 
     def annotation(self, name: str, default=None):
@@ -166,7 +135,7 @@ class Parameter:
         return default
 
 
-class Texture:
+class Texture(Record):
     # render_target: "color" | "depth" | None
     # texture_shader: a procedural texture (fxc.texture_shaders)
     # record: name: str, type: str, semantic: str | None, render_target: str | None, resource_name: str | None,
@@ -177,6 +146,8 @@ class Texture:
     _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type',
         'format', 'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
     _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type',
+        'format', 'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
+    _shown: tuple[str, ...] = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type',
         'format', 'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
     name: str
     type: str
@@ -195,42 +166,14 @@ class Texture:
         resource_name: str | None, resource_type: str | None, format: str | None, viewport_ratio: list | None,
         dimensions: list | None, mip_levels: int | None, used_by: list[str] | None = None,
         texture_shader: TextureShader | None = None) -> None:
-        self.name = name
-        self.type = type
-        self.semantic = semantic
-        self.render_target = render_target
-        self.resource_name = resource_name
-        self.resource_type = resource_type
-        self.format = format
-        self.viewport_ratio = viewport_ratio
-        self.dimensions = dimensions
-        self.mip_levels = mip_levels
-        self.used_by = [] if used_by is None else used_by
-        self.texture_shader = texture_shader
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.type, self.semantic, self.render_target, self.resource_name, self.resource_type,
+        (self.name, self.type, self.semantic, self.render_target, self.resource_name, self.resource_type,
             self.format, self.viewport_ratio, self.dimensions, self.mip_levels, self.used_by,
-            self.texture_shader) == (other.name, other.type, other.semantic, other.render_target,
-            other.resource_name, other.resource_type, other.format, other.viewport_ratio, other.dimensions,
-            other.mip_levels, other.used_by, other.texture_shader)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'semantic={self.semantic!r}',
-            f'render_target={self.render_target!r}', f'resource_name={self.resource_name!r}',
-            f'resource_type={self.resource_type!r}', f'format={self.format!r}',
-            f'viewport_ratio={self.viewport_ratio!r}', f'dimensions={self.dimensions!r}',
-            f'mip_levels={self.mip_levels!r}', f'used_by={self.used_by!r}',
-            f'texture_shader={self.texture_shader!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+            self.texture_shader) = (name, type, semantic, render_target, resource_name, resource_type, format,
+            viewport_ratio, dimensions, mip_levels, [] if used_by is None else used_by, texture_shader)
     # end record
 
 
-class TextureShader:
+class TextureShader(Record):
     """A texture filled by evaluating HLSL `function` at every texel centre of every mip level
     (D3DXFill*TextureTX; the annotations are read by fxc.texture_shaders).  kind "2d" (depth 1),
     "3d", or "cube" (width x width faces, depth 1).  `reads`: the uniform parameters the
@@ -247,6 +190,8 @@ class TextureShader:
         'functions', 'entry', 'symbols')
     _compared: tuple[str, ...] = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads',
         'functions')
+    _shown: tuple[str, ...] = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads',
+        'functions')
     function: str
     kind: str
     width: int
@@ -261,36 +206,13 @@ class TextureShader:
 
     def __init__(self, function: str, kind: str, width: int, height: int, depth: int, target: str, levels: int,
         reads: list[str], functions: list[str], entry: Any = None, symbols: Any = None) -> None:
-        self.function = function
-        self.kind = kind
-        self.width = width
-        self.height = height
-        self.depth = depth
-        self.target = target
-        self.levels = levels
-        self.reads = reads
-        self.functions = functions
-        self.entry = entry
-        self.symbols = symbols
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.function, self.kind, self.width, self.height, self.depth, self.target, self.levels,
-            self.reads, self.functions) == (other.function, other.kind, other.width, other.height, other.depth,
-            other.target, other.levels, other.reads, other.functions)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'function={self.function!r}', f'kind={self.kind!r}', f'width={self.width!r}',
-            f'height={self.height!r}', f'depth={self.depth!r}', f'target={self.target!r}',
-            f'levels={self.levels!r}', f'reads={self.reads!r}', f'functions={self.functions!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.function, self.kind, self.width, self.height, self.depth, self.target, self.levels, self.reads,
+            self.functions, self.entry, self.symbols) = (function, kind, width, height, depth, target, levels,
+            reads, functions, entry, symbols)
     # end record
 
 
-class StateValue:
+class StateValue(Record):
     """`Name[index] = value`: value is a number/bool, an enumerant (lower-cased canonical
     string), {"param": name}, {"texture": name}, {"state_object": name}, a list, or a
     *preshader* {"expression": text, "params": [names]} (`AlphaRef = (int)(Threshold * 255);`):
@@ -301,6 +223,7 @@ class StateValue:
     __slots__ = ('name', 'index', 'value', 'kind', 'expr')
     _fields: tuple[str, ...] = ('name', 'index', 'value', 'kind', 'expr')
     _compared: tuple[str, ...] = ('name', 'index', 'value', 'kind')
+    _shown: tuple[str, ...] = ('name', 'index', 'value', 'kind')
     name: str
     index: int | None
     value: Any
@@ -308,30 +231,16 @@ class StateValue:
     expr: Any
 
     def __init__(self, name: str, index: int | None, value: Any, kind: str = "render", expr: Any = None) -> None:
-        self.name = name
-        self.index = index
-        self.value = value
-        self.kind = kind
-        self.expr = expr
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.index, self.value, self.kind) == (other.name, other.index, other.value, other.kind)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'index={self.index!r}', f'value={self.value!r}', f'kind={self.kind!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.index, self.value, self.kind, self.expr) = (name, index, value, kind, expr)
     # end record
 
 
-class Sampler:
+class Sampler(Record):
     # record: name: str, type: str, texture: str | None, states: list[StateValue], used_by: list[str] = []
     __slots__ = ('name', 'type', 'texture', 'states', 'used_by')
     _fields: tuple[str, ...] = ('name', 'type', 'texture', 'states', 'used_by')
     _compared: tuple[str, ...] = ('name', 'type', 'texture', 'states', 'used_by')
+    _shown: tuple[str, ...] = ('name', 'type', 'texture', 'states', 'used_by')
     name: str
     type: str
     texture: str | None
@@ -340,28 +249,12 @@ class Sampler:
 
     def __init__(self, name: str, type: str, texture: str | None, states: list[StateValue],
         used_by: list[str] | None = None) -> None:
-        self.name = name
-        self.type = type
-        self.texture = texture
-        self.states = states
-        self.used_by = [] if used_by is None else used_by
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.type, self.texture, self.states, self.used_by) == (other.name, other.type,
-            other.texture, other.states, other.used_by)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'texture={self.texture!r}',
-            f'states={self.states!r}', f'used_by={self.used_by!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.type, self.texture, self.states, self.used_by) = (name, type, texture, states,
+            [] if used_by is None else used_by)
     # end record
 
 
-class BoundArg:
+class BoundArg(Record):
     """A compile-time argument bound to a `uniform` parameter of an entry point."""
 
     # value: folded constant (JSON-able) or {"sampler": n} / {"texture": n} / {"param": n} /
@@ -371,36 +264,24 @@ class BoundArg:
     __slots__ = ('param', 'type', 'value', 'expr')
     _fields: tuple[str, ...] = ('param', 'type', 'value', 'expr')
     _compared: tuple[str, ...] = ('param', 'type', 'value')
+    _shown: tuple[str, ...] = ('param', 'type', 'value')
     param: str
     type: str
     value: Any
     expr: Any
 
     def __init__(self, param: str, type: str, value: Any, expr: Any = None) -> None:
-        self.param = param
-        self.type = type
-        self.value = value
-        self.expr = expr
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.param, self.type, self.value) == (other.param, other.type, other.value)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'param={self.param!r}', f'type={self.type!r}', f'value={self.value!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.param, self.type, self.value, self.expr) = (param, type, value, expr)
     # end record
 
 
-class EntryPoint:
+class EntryPoint(Record):
     # record: stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
     #   meta symbol: Any = None
     __slots__ = ('stage', 'profile', 'function', 'bound_args', 'signature', 'symbol')
     _fields: tuple[str, ...] = ('stage', 'profile', 'function', 'bound_args', 'signature', 'symbol')
     _compared: tuple[str, ...] = ('stage', 'profile', 'function', 'bound_args', 'signature')
+    _shown: tuple[str, ...] = ('stage', 'profile', 'function', 'bound_args', 'signature')
     stage: str
     profile: str
     function: str
@@ -410,29 +291,12 @@ class EntryPoint:
 
     def __init__(self, stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
         symbol: Any = None) -> None:
-        self.stage = stage
-        self.profile = profile
-        self.function = function
-        self.bound_args = bound_args
-        self.signature = signature
-        self.symbol = symbol
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.stage, self.profile, self.function, self.bound_args, self.signature) == (other.stage,
-            other.profile, other.function, other.bound_args, other.signature)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'stage={self.stage!r}', f'profile={self.profile!r}', f'function={self.function!r}',
-            f'bound_args={self.bound_args!r}', f'signature={self.signature!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.stage, self.profile, self.function, self.bound_args, self.signature, self.symbol) = (stage, profile,
+            function, bound_args, signature, symbol)
     # end record
 
 
-class ShaderSelect:
+class ShaderSelect(Record):
     """`VertexShader = (vsArray[CurNumBones]);`: a stage's shader is the element of a shader
     array (`VertexShader vsArray[4] = { compile vs_2_0 VS(1), ... };`) that an expression of
     parameters selects, evaluated on the CPU at every draw (a D3DX array-selector preshader).
@@ -449,6 +313,7 @@ class ShaderSelect:
     __slots__ = ('array', 'index', 'elements', 'default', 'where', 'expr', 'span')
     _fields: tuple[str, ...] = ('array', 'index', 'elements', 'default', 'where', 'expr', 'span')
     _compared: tuple[str, ...] = ('array', 'index', 'elements', 'default', 'where')
+    _shown: tuple[str, ...] = ('array', 'index', 'elements', 'default', 'where')
     array: str
     index: Any
     elements: list
@@ -459,30 +324,12 @@ class ShaderSelect:
 
     def __init__(self, array: str, index: Any, elements: list, default: int | None, where: str = "",
         expr: Any = None, span: Any = None) -> None:
-        self.array = array
-        self.index = index
-        self.elements = elements
-        self.default = default
-        self.where = where
-        self.expr = expr
-        self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.array, self.index, self.elements, self.default, self.where) == (other.array, other.index,
-            other.elements, other.default, other.where)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'array={self.array!r}', f'index={self.index!r}', f'elements={self.elements!r}',
-            f'default={self.default!r}', f'where={self.where!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.array, self.index, self.elements, self.default, self.where, self.expr, self.span) = (array, index,
+            elements, default, where, expr, span)
     # end record
 
 
-class PassModel:
+class PassModel(Record):
     # shaders: stage -> entry point ("vertex", "pixel", ...)
     # selectors: stage -> shader-array selection
     # selection: in a variant (`variant()`): ((stage, element), ...) it was made for
@@ -492,6 +339,7 @@ class PassModel:
     __slots__ = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
     _fields: tuple[str, ...] = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
     _compared: tuple[str, ...] = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
+    _shown: tuple[str, ...] = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
     name: str
     annotations: dict[str, Annotation]
     script: list[sas.ScriptCommand]
@@ -503,28 +351,9 @@ class PassModel:
     def __init__(self, name: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
         states: list[StateValue], shaders: dict[str, EntryPoint], selectors: dict[str, ShaderSelect] | None = None,
         selection: tuple = ()) -> None:
-        self.name = name
-        self.annotations = annotations
-        self.script = script
-        self.states = states
-        self.shaders = shaders
-        self.selectors = {} if selectors is None else selectors
-        self.selection = selection
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.annotations, self.script, self.states, self.shaders, self.selectors,
-            self.selection) == (other.name, other.annotations, other.script, other.states, other.shaders,
-            other.selectors, other.selection)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'annotations={self.annotations!r}', f'script={self.script!r}',
-            f'states={self.states!r}', f'shaders={self.shaders!r}', f'selectors={self.selectors!r}',
-            f'selection={self.selection!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.annotations, self.script, self.states, self.shaders, self.selectors,
+            self.selection) = (name, annotations, script, states, shaders, {} if selectors is None else selectors,
+            selection)
     # end record
 
     @property
@@ -561,12 +390,13 @@ class PassModel:
         return {st: (sel.default if sel.default is not None else 0) for st, sel in sorted(self.selectors.items())}
 
 
-class TechniqueModel:
+class TechniqueModel(Record):
     # record: name: str, keyword: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
     #   passes: list[PassModel]
     __slots__ = ('name', 'keyword', 'annotations', 'script', 'passes')
     _fields: tuple[str, ...] = ('name', 'keyword', 'annotations', 'script', 'passes')
     _compared: tuple[str, ...] = ('name', 'keyword', 'annotations', 'script', 'passes')
+    _shown: tuple[str, ...] = ('name', 'keyword', 'annotations', 'script', 'passes')
     name: str
     keyword: str
     annotations: dict[str, Annotation]
@@ -575,33 +405,18 @@ class TechniqueModel:
 
     def __init__(self, name: str, keyword: str, annotations: dict[str, Annotation],
         script: list[sas.ScriptCommand], passes: list[PassModel]) -> None:
-        self.name = name
-        self.keyword = keyword
-        self.annotations = annotations
-        self.script = script
-        self.passes = passes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.keyword, self.annotations, self.script, self.passes) == (other.name, other.keyword,
-            other.annotations, other.script, other.passes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'keyword={self.keyword!r}', f'annotations={self.annotations!r}',
-            f'script={self.script!r}', f'passes={self.passes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.name, self.keyword, self.annotations, self.script, self.passes) = (name, keyword, annotations,
+            script, passes)
     # end record
 
 
-class StandardsGlobal:
+class StandardsGlobal(Record):
     # record: parameter: str, script_class: str | None, script_order: str | None, script_output: str | None,
     #   script: list[sas.ScriptCommand]
     __slots__ = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
     _fields: tuple[str, ...] = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
     _compared: tuple[str, ...] = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
+    _shown: tuple[str, ...] = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
     parameter: str
     script_class: str | None
     script_order: str | None
@@ -610,30 +425,12 @@ class StandardsGlobal:
 
     def __init__(self, parameter: str, script_class: str | None, script_order: str | None,
         script_output: str | None, script: list[sas.ScriptCommand]) -> None:
-        self.parameter = parameter
-        self.script_class = script_class
-        self.script_order = script_order
-        self.script_output = script_output
-        self.script = script
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.parameter, self.script_class, self.script_order, self.script_output,
-            self.script) == (other.parameter, other.script_class, other.script_order, other.script_output,
-            other.script)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'parameter={self.parameter!r}', f'script_class={self.script_class!r}',
-            f'script_order={self.script_order!r}', f'script_output={self.script_output!r}',
-            f'script={self.script!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.parameter, self.script_class, self.script_order, self.script_output, self.script) = (parameter,
+            script_class, script_order, script_output, script)
     # end record
 
 
-class Effect:
+class Effect(Record):
     # what the effect was loaded with: the runtime looks texture files up (and, with a root,
     # confines them) the same way the preprocessor did includes
     # the warnings of the load (`fxc.load`), shown again by the runtime
@@ -646,6 +443,8 @@ class Effect:
     _fields: tuple[str, ...] = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global',
         'state_objects', 'program', 'unit', 'root', 'include_dirs', 'diagnostics')
     _compared: tuple[str, ...] = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global',
+        'state_objects')
+    _shown: tuple[str, ...] = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global',
         'state_objects')
     path: str
     parameters: list[Parameter]
@@ -664,33 +463,10 @@ class Effect:
         techniques: list[TechniqueModel], standards_global: StandardsGlobal | None, state_objects: dict[str,
         list[StateValue]] | None = None, program: Any = None, unit: Any = None, root: str | None = None,
         include_dirs: tuple = (), diagnostics: Diagnostics | None = None) -> None:
-        self.path = path
-        self.parameters = parameters
-        self.textures = textures
-        self.samplers = samplers
-        self.techniques = techniques
-        self.standards_global = standards_global
-        self.state_objects = {} if state_objects is None else state_objects
-        self.program = program
-        self.unit = unit
-        self.root = root
-        self.include_dirs = include_dirs
-        self.diagnostics = diagnostics
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.path, self.parameters, self.textures, self.samplers, self.techniques, self.standards_global,
-            self.state_objects) == (other.path, other.parameters, other.textures, other.samplers, other.techniques,
-            other.standards_global, other.state_objects)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'path={self.path!r}', f'parameters={self.parameters!r}', f'textures={self.textures!r}',
-            f'samplers={self.samplers!r}', f'techniques={self.techniques!r}',
-            f'standards_global={self.standards_global!r}', f'state_objects={self.state_objects!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.path, self.parameters, self.textures, self.samplers, self.techniques, self.standards_global,
+            self.state_objects, self.program, self.unit, self.root, self.include_dirs, self.diagnostics) = (path,
+            parameters, textures, samplers, techniques, standards_global,
+            {} if state_objects is None else state_objects, program, unit, root, include_dirs, diagnostics)
     # end record
 
     def parameter(self, name: str) -> Parameter | None:

@@ -19,6 +19,7 @@ import os
 from typing import TYPE_CHECKING
 
 from .diagnostics import Diagnostics, FxError
+from .records import Record
 from .source import Unit
 
 if TYPE_CHECKING:
@@ -27,12 +28,13 @@ if TYPE_CHECKING:
     from .syntax.ast import TranslationUnit
 
 
-class FrontEndResult:
+class FrontEndResult(Record):
     # record: unit: Unit | None, ast: TranslationUnit | None, program: Program | None, effect: Effect | None,
     #   diagnostics: Diagnostics
     __slots__ = ('unit', 'ast', 'program', 'effect', 'diagnostics')
     _fields: tuple[str, ...] = ('unit', 'ast', 'program', 'effect', 'diagnostics')
     _compared: tuple[str, ...] = ('unit', 'ast', 'program', 'effect', 'diagnostics')
+    _shown: tuple[str, ...] = ('unit', 'ast', 'program', 'effect', 'diagnostics')
     unit: Unit | None
     ast: TranslationUnit | None
     program: Program | None
@@ -41,24 +43,8 @@ class FrontEndResult:
 
     def __init__(self, unit: Unit | None, ast: TranslationUnit | None, program: Program | None,
         effect: Effect | None, diagnostics: Diagnostics) -> None:
-        self.unit = unit
-        self.ast = ast
-        self.program = program
-        self.effect = effect
-        self.diagnostics = diagnostics
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.unit, self.ast, self.program, self.effect, self.diagnostics) == (other.unit, other.ast,
-            other.program, other.effect, other.diagnostics)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'unit={self.unit!r}', f'ast={self.ast!r}', f'program={self.program!r}',
-            f'effect={self.effect!r}', f'diagnostics={self.diagnostics!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.unit, self.ast, self.program, self.effect, self.diagnostics) = (unit, ast, program, effect,
+            diagnostics)
     # end record
 
     @property

@@ -58,6 +58,7 @@ from collections.abc import Sequence
 from typing import NamedTuple, cast
 
 from ._lazy import lazy_compile
+from .records import FrozenRecord
 from .types import (
     BOOL,
     DOUBLE,
@@ -231,39 +232,18 @@ def better(a: Sequence[Cost], b: Sequence[Cost]) -> bool:
 # =============================================================================================
 # Results
 # =============================================================================================
-class Param:
+class Param(FrozenRecord):
     # record frozen: type: Type, out: bool = False, nocmp name: str = ""
     __slots__ = ('type', 'out', 'name')
     _fields: tuple[str, ...] = ('type', 'out', 'name')
     _compared: tuple[str, ...] = ('type', 'out')
+    _shown: tuple[str, ...] = ('type', 'out', 'name')
     type: Type
     out: bool
     name: str
 
     def __init__(self, type: Type, out: bool = False, name: str = "") -> None:
-        object.__setattr__(self, 'type', type)
-        object.__setattr__(self, 'out', out)
-        object.__setattr__(self, 'name', name)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.type, self.out) == (other.type, other.out)
-
-    def __hash__(self) -> int:
-        return hash((self.type, self.out))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.type, self.out, self.name))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(type={self.type!r}, out={self.out!r}, name={self.name!r})"
+        self._assign(type, out, name)
     # end record
 
     def __str__(self):
@@ -271,47 +251,25 @@ class Param:
         return f"{s} {self.name}" if self.name else s
 
 
-class Signature:
+class Signature(FrozenRecord):
     # record frozen: name: str, params: tuple[Param, ...], ret: Type
     __slots__ = ('name', 'params', 'ret')
     _fields: tuple[str, ...] = ('name', 'params', 'ret')
     _compared: tuple[str, ...] = ('name', 'params', 'ret')
+    _shown: tuple[str, ...] = ('name', 'params', 'ret')
     name: str
     params: tuple[Param, ...]
     ret: Type
 
     def __init__(self, name: str, params: tuple[Param, ...], ret: Type) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'params', params)
-        object.__setattr__(self, 'ret', ret)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.params, self.ret) == (other.name, other.params, other.ret)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.params, self.ret))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.params, self.ret))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'params={self.params!r}', f'ret={self.ret!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, params, ret)
     # end record
 
     def __str__(self):
         return f"{self.ret.name()} {self.name}({', '.join(map(str, self.params))})"
 
 
-class Resolution:
+class Resolution(FrozenRecord):
     """The chosen overload of a call.  `costs[i]` is argument i's conversion cost; for an out
     parameter it is the cost of the copy-out conversion (parameter -> argument)."""
 
@@ -320,6 +278,7 @@ class Resolution:
     __slots__ = ('name', 'params', 'ret', 'costs', 'method')
     _fields: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
     _compared: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
+    _shown: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
     name: str
     params: tuple[Param, ...]
     ret: Type
@@ -328,34 +287,7 @@ class Resolution:
 
     def __init__(self, name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
         method: bool = False) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'params', params)
-        object.__setattr__(self, 'ret', ret)
-        object.__setattr__(self, 'costs', costs)
-        object.__setattr__(self, 'method', method)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.params, self.ret, self.costs, self.method) == (other.name, other.params, other.ret,
-            other.costs, other.method)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.params, self.ret, self.costs, self.method))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.params, self.ret, self.costs, self.method))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'params={self.params!r}', f'ret={self.ret!r}', f'costs={self.costs!r}',
-            f'method={self.method!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, params, ret, costs, method)
     # end record
     ok = True
 
@@ -376,7 +308,7 @@ class Resolution:
         return str(self.signature)
 
 
-class NoMatch:
+class NoMatch(FrozenRecord):
     """No overload takes these arguments (wrong count, or no implicit conversion).
     `candidates`: printable forms of every overload of the name."""
 
@@ -384,39 +316,14 @@ class NoMatch:
     __slots__ = ('name', 'arg_count', 'candidates', 'method')
     _fields: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
     _compared: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
+    _shown: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
     name: str
     arg_count: int
     candidates: tuple[str, ...]
     method: bool
 
     def __init__(self, name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'arg_count', arg_count)
-        object.__setattr__(self, 'candidates', candidates)
-        object.__setattr__(self, 'method', method)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.arg_count, self.candidates, self.method) == (other.name, other.arg_count,
-            other.candidates, other.method)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.arg_count, self.candidates, self.method))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.arg_count, self.candidates, self.method))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'arg_count={self.arg_count!r}', f'candidates={self.candidates!r}',
-            f'method={self.method!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, arg_count, candidates, method)
     # end record
     code = "X3013"
     ok = False
@@ -432,42 +339,20 @@ class NoMatch:
         return [head] + ["    " + c for c in self.candidates]
 
 
-class Ambiguous:
+class Ambiguous(FrozenRecord):
     """Several overloads fit equally well.  `candidates`: the unbeaten concrete signatures."""
 
     # record frozen: name: str, candidates: tuple[Signature, ...], method: bool = False
     __slots__ = ('name', 'candidates', 'method')
     _fields: tuple[str, ...] = ('name', 'candidates', 'method')
     _compared: tuple[str, ...] = ('name', 'candidates', 'method')
+    _shown: tuple[str, ...] = ('name', 'candidates', 'method')
     name: str
     candidates: tuple[Signature, ...]
     method: bool
 
     def __init__(self, name: str, candidates: tuple[Signature, ...], method: bool = False) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'candidates', candidates)
-        object.__setattr__(self, 'method', method)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.candidates, self.method) == (other.name, other.candidates, other.method)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.candidates, self.method))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.candidates, self.method))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'candidates={self.candidates!r}', f'method={self.method!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, candidates, method)
     # end record
     code = "X3067"
     ok = False
@@ -488,12 +373,13 @@ _FLOATS = (HALF, FLOAT, DOUBLE)
 _NUMERICS = (INT, UINT, HALF, FLOAT, DOUBLE)
 
 
-class _Family:
+class _Family(FrozenRecord):
     # shapes: subset of "svm": scalar, vector, matrix
     # record frozen: kinds: tuple[str, ...], default: str, shapes: str, square: bool = False, describe: str = ""
     __slots__ = ('kinds', 'default', 'shapes', 'square', 'describe')
     _fields: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
     _compared: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
+    _shown: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
     kinds: tuple[str, ...]
     default: str
     shapes: str
@@ -502,34 +388,7 @@ class _Family:
 
     def __init__(self, kinds: tuple[str, ...], default: str, shapes: str, square: bool = False,
         describe: str = "") -> None:
-        object.__setattr__(self, 'kinds', kinds)
-        object.__setattr__(self, 'default', default)
-        object.__setattr__(self, 'shapes', shapes)
-        object.__setattr__(self, 'square', square)
-        object.__setattr__(self, 'describe', describe)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.kinds, self.default, self.shapes, self.square, self.describe) == (other.kinds, other.default,
-            other.shapes, other.square, other.describe)
-
-    def __hash__(self) -> int:
-        return hash((self.kinds, self.default, self.shapes, self.square, self.describe))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.kinds, self.default, self.shapes, self.square, self.describe))
-
-    def __repr__(self) -> str:
-        parts = (f'kinds={self.kinds!r}', f'default={self.default!r}', f'shapes={self.shapes!r}',
-            f'square={self.square!r}', f'describe={self.describe!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(kinds, default, shapes, square, describe)
     # end record
 
 
@@ -549,7 +408,7 @@ _FAMILIES = {
 }
 
 
-class _PSpec:
+class _PSpec(FrozenRecord):
     """A parameter (or return) of an overload: fixed type, or a type variable (optionally
     derived: op is a kind name, "scalar" or "transpose")."""
 
@@ -558,6 +417,7 @@ class _PSpec:
     __slots__ = ('fixed', 'var', 'op', 'out', 'name')
     _fields: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
     _compared: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
+    _shown: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
     fixed: Type | None
     var: str | None
     op: str | None
@@ -566,34 +426,7 @@ class _PSpec:
 
     def __init__(self, fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
         name: str = "") -> None:
-        object.__setattr__(self, 'fixed', fixed)
-        object.__setattr__(self, 'var', var)
-        object.__setattr__(self, 'op', op)
-        object.__setattr__(self, 'out', out)
-        object.__setattr__(self, 'name', name)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.fixed, self.var, self.op, self.out, self.name) == (other.fixed, other.var, other.op,
-            other.out, other.name)
-
-    def __hash__(self) -> int:
-        return hash((self.fixed, self.var, self.op, self.out, self.name))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.fixed, self.var, self.op, self.out, self.name))
-
-    def __repr__(self) -> str:
-        parts = (f'fixed={self.fixed!r}', f'var={self.var!r}', f'op={self.op!r}', f'out={self.out!r}',
-            f'name={self.name!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(fixed, var, op, out, name)
     # end record
 
     def text(self) -> str:
@@ -688,7 +521,8 @@ def _shape_candidates(fam: _Family, shapes: Sequence[Type]) -> list[Type]:
         if _shape_class(p) in fam.shapes and p not in out:
             out.append(p)
     if not shapes:  # nothing to deduce from (only error-typed arguments)
-        out.append({"s": Scalar(FLOAT), "v": Vector(FLOAT, 4), "m": Matrix(FLOAT, 4, 4)}[fam.shapes[0]])
+        widest: dict[str, Type] = {"s": Scalar(FLOAT), "v": Vector(FLOAT, 4), "m": Matrix(FLOAT, 4, 4)}
+        out.append(widest[fam.shapes[0]])
     return out
 
 

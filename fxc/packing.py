@@ -41,12 +41,13 @@ from __future__ import annotations
 from . import types as T
 from ._lazy import lazy_compile
 from .check import pack_matrix_at
+from .records import FrozenRecord
 
 GLOBALS_BUFFER = "$Globals"
 MODELS = ("d3d9", "cbuffer")
 
 
-class RegisterSlot:
+class RegisterSlot(FrozenRecord):
     # name: "p", "a[2]", "s.field", "arr[1].m"
     # register: "c4", "c4.y" (first component), "b0", "i0", "s0"
     # components: scalar components
@@ -58,6 +59,7 @@ class RegisterSlot:
     __slots__ = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
     _fields: tuple[str, ...] = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
     _compared: tuple[str, ...] = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
+    _shown: tuple[str, ...] = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
     name: str
     register: str
     components: int
@@ -67,37 +69,7 @@ class RegisterSlot:
 
     def __init__(self, name: str, register: str, components: int, rows: int, offset_bytes: int,
         buffer: str = GLOBALS_BUFFER) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'register', register)
-        object.__setattr__(self, 'components', components)
-        object.__setattr__(self, 'rows', rows)
-        object.__setattr__(self, 'offset_bytes', offset_bytes)
-        object.__setattr__(self, 'buffer', buffer)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.register, self.components, self.rows, self.offset_bytes,
-            self.buffer) == (other.name, other.register, other.components, other.rows, other.offset_bytes,
-            other.buffer)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.register, self.components, self.rows, self.offset_bytes, self.buffer))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.register, self.components, self.rows, self.offset_bytes,
-            self.buffer))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'register={self.register!r}', f'components={self.components!r}',
-            f'rows={self.rows!r}', f'offset_bytes={self.offset_bytes!r}', f'buffer={self.buffer!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, register, components, rows, offset_bytes, buffer)
     # end record
 
 

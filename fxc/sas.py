@@ -44,6 +44,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Collection, Iterable, Sequence
 
+from .records import FrozenRecord
 from .source import Location
 
 __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",
@@ -52,7 +53,7 @@ __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",
 WHERES = ("global", "technique", "pass")
 
 
-class ScriptCommand:
+class ScriptCommand(FrozenRecord):
     # name: canonical spelling, e.g. "RenderColorTarget"; as written when unknown
     # index: 0 for RenderColorTarget0 (and bare RenderColorTarget), else None
     # value: raw value text, stripped; "" for empty
@@ -66,6 +67,7 @@ class ScriptCommand:
     __slots__ = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
     _fields: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
     _compared: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored')
+    _shown: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
     name: str
     index: int | None
     value: str
@@ -77,39 +79,7 @@ class ScriptCommand:
 
     def __init__(self, name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
         ignored: bool = False, value_span: object = None, problem: str | None = None) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'index', index)
-        object.__setattr__(self, 'value', value)
-        object.__setattr__(self, 'span', span)
-        object.__setattr__(self, 'options', options)
-        object.__setattr__(self, 'ignored', ignored)
-        object.__setattr__(self, 'value_span', value_span)
-        object.__setattr__(self, 'problem', problem)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.index, self.value, self.span, self.options, self.ignored) == (other.name,
-            other.index, other.value, other.span, other.options, other.ignored)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.index, self.value, self.span, self.options, self.ignored))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.index, self.value, self.span, self.options, self.ignored,
-            self.value_span, self.problem))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'index={self.index!r}', f'value={self.value!r}', f'span={self.span!r}',
-            f'options={self.options!r}', f'ignored={self.ignored!r}', f'value_span={self.value_span!r}',
-            f'problem={self.problem!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, index, value, span, options, ignored, value_span, problem)
     # end record
 
     @property
@@ -129,7 +99,7 @@ class ScriptCommand:
         return (self.value,)
 
 
-class CommandSpec:
+class CommandSpec(FrozenRecord):
     # value kinds: "technique", "target" (name or empty), "pass", "param" (parameter name),
     # "count" (parameter name or integer literal), "empty", "enum", "flags" (enum joined
     # with |), "external" (any text: ScriptExternal), "any" (free text, ignored commands)
@@ -140,6 +110,7 @@ class CommandSpec:
     __slots__ = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
     _fields: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
     _compared: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
+    _shown: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
     name: str
     where: frozenset[str]
     kind: str
@@ -149,35 +120,7 @@ class CommandSpec:
 
     def __init__(self, name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
         values: tuple[str, ...] = (), ignored: bool = False) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'where', where)
-        object.__setattr__(self, 'kind', kind)
-        object.__setattr__(self, 'index_range', index_range)
-        object.__setattr__(self, 'values', values)
-        object.__setattr__(self, 'ignored', ignored)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.where, self.kind, self.index_range, self.values, self.ignored) == (other.name,
-            other.where, other.kind, other.index_range, other.values, other.ignored)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.where, self.kind, self.index_range, self.values, self.ignored))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.where, self.kind, self.index_range, self.values, self.ignored))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'where={self.where!r}', f'kind={self.kind!r}',
-            f'index_range={self.index_range!r}', f'values={self.values!r}', f'ignored={self.ignored!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, where, kind, index_range, values, ignored)
     # end record
 
     @property

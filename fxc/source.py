@@ -16,6 +16,8 @@ from __future__ import annotations
 from bisect import bisect_right
 from typing import NamedTuple
 
+from .records import FrozenRecord, Record
+
 # Encodings tried, in order, for a file that is not UTF-8.  Effect files come from Windows
 # editors: Shift-JIS (cp932: MikuMikuEffect suites, Japanese comments and UI strings) or the
 # Western ANSI code page (cp1252); latin-1 takes whatever is left (it decodes every byte).
@@ -131,49 +133,30 @@ class Span(NamedTuple):
         return Span(min(self.start, other.start), max(self.end, other.end))
 
 
-class Expansion:
+class Expansion(FrozenRecord):
     """One macro expansion a token went through: the macro's name and where it is defined."""
 
     # record frozen: macro: str, defined_at: Location | None
     __slots__ = ('macro', 'defined_at')
     _fields: tuple[str, ...] = ('macro', 'defined_at')
     _compared: tuple[str, ...] = ('macro', 'defined_at')
+    _shown: tuple[str, ...] = ('macro', 'defined_at')
     macro: str
     defined_at: Location | None
 
     def __init__(self, macro: str, defined_at: Location | None) -> None:
-        object.__setattr__(self, 'macro', macro)
-        object.__setattr__(self, 'defined_at', defined_at)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.macro, self.defined_at) == (other.macro, other.defined_at)
-
-    def __hash__(self) -> int:
-        return hash((self.macro, self.defined_at))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.macro, self.defined_at))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(macro={self.macro!r}, defined_at={self.defined_at!r})"
+        self._assign(macro, defined_at)
     # end record
 
 
-class Location:
+class Location(FrozenRecord):
     # `#line` directives rename/renumber; (line_delta, path override) applied when printing.
     # record frozen: file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
     #   expansions: tuple[Expansion, ...] = ()
     __slots__ = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
     _fields: tuple[str, ...] = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
     _compared: tuple[str, ...] = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
+    _shown: tuple[str, ...] = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
     file: SourceFile
     offset: int
     line_delta: int
@@ -182,34 +165,7 @@ class Location:
 
     def __init__(self, file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
         expansions: tuple[Expansion, ...] = ()) -> None:
-        object.__setattr__(self, 'file', file)
-        object.__setattr__(self, 'offset', offset)
-        object.__setattr__(self, 'line_delta', line_delta)
-        object.__setattr__(self, 'path_override', path_override)
-        object.__setattr__(self, 'expansions', expansions)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.file, self.offset, self.line_delta, self.path_override, self.expansions) == (other.file,
-            other.offset, other.line_delta, other.path_override, other.expansions)
-
-    def __hash__(self) -> int:
-        return hash((self.file, self.offset, self.line_delta, self.path_override, self.expansions))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.file, self.offset, self.line_delta, self.path_override, self.expansions))
-
-    def __repr__(self) -> str:
-        parts = (f'file={self.file!r}', f'offset={self.offset!r}', f'line_delta={self.line_delta!r}',
-            f'path_override={self.path_override!r}', f'expansions={self.expansions!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(file, offset, line_delta, path_override, expansions)
     # end record
 
     @property
@@ -226,7 +182,7 @@ class Location:
         return self.file.line_col(self.offset)[0]
 
 
-class Segment:
+class Segment(Record):
     """Output text from `out_start` on came from `file` at `file_offset` (advancing together),
     or, when `fixed` is set, every output character maps to the single origin `file_offset`
     (macro-expansion text maps to its invocation site)."""
@@ -238,6 +194,8 @@ class Segment:
         'expansions')
     _compared: tuple[str, ...] = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override',
         'expansions')
+    _shown: tuple[str, ...] = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override',
+        'expansions')
     out_start: int
     file: SourceFile
     file_offset: int
@@ -248,28 +206,8 @@ class Segment:
 
     def __init__(self, out_start: int, file: SourceFile, file_offset: int, fixed: bool = False,
         line_delta: int = 0, path_override: str | None = None, expansions: tuple[Expansion, ...] = ()) -> None:
-        self.out_start = out_start
-        self.file = file
-        self.file_offset = file_offset
-        self.fixed = fixed
-        self.line_delta = line_delta
-        self.path_override = path_override
-        self.expansions = expansions
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.out_start, self.file, self.file_offset, self.fixed, self.line_delta, self.path_override,
-            self.expansions) == (other.out_start, other.file, other.file_offset, other.fixed, other.line_delta,
-            other.path_override, other.expansions)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'out_start={self.out_start!r}', f'file={self.file!r}', f'file_offset={self.file_offset!r}',
-            f'fixed={self.fixed!r}', f'line_delta={self.line_delta!r}', f'path_override={self.path_override!r}',
-            f'expansions={self.expansions!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.out_start, self.file, self.file_offset, self.fixed, self.line_delta, self.path_override,
+            self.expansions) = (out_start, file, file_offset, fixed, line_delta, path_override, expansions)
     # end record
 
 
@@ -305,7 +243,7 @@ class SourceMap:
         return m
 
 
-class Pragma:
+class Pragma(FrozenRecord):
     """A `#pragma` line the preprocessor kept: its text after `pragma`, the offset in the
     output text where it stood (position-dependent pragmas such as `pack_matrix` apply to the
     declarations after it) and where it was written."""
@@ -314,39 +252,17 @@ class Pragma:
     __slots__ = ('offset', 'text', 'loc')
     _fields: tuple[str, ...] = ('offset', 'text', 'loc')
     _compared: tuple[str, ...] = ('offset', 'text', 'loc')
+    _shown: tuple[str, ...] = ('offset', 'text', 'loc')
     offset: int
     text: str
     loc: Location
 
     def __init__(self, offset: int, text: str, loc: Location) -> None:
-        object.__setattr__(self, 'offset', offset)
-        object.__setattr__(self, 'text', text)
-        object.__setattr__(self, 'loc', loc)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.offset, self.text, self.loc) == (other.offset, other.text, other.loc)
-
-    def __hash__(self) -> int:
-        return hash((self.offset, self.text, self.loc))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.offset, self.text, self.loc))
-
-    def __repr__(self) -> str:
-        parts = (f'offset={self.offset!r}', f'text={self.text!r}', f'loc={self.loc!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(offset, text, loc)
     # end record
 
 
-class Unit:
+class Unit(Record):
     """A preprocessed translation unit: the text the parser sees and where it came from."""
 
     # record: text: str, source_map: SourceMap, main_file: SourceFile, files: list[SourceFile] = [],
@@ -354,6 +270,7 @@ class Unit:
     __slots__ = ('text', 'source_map', 'main_file', 'files', 'pragmas')
     _fields: tuple[str, ...] = ('text', 'source_map', 'main_file', 'files', 'pragmas')
     _compared: tuple[str, ...] = ('text', 'source_map', 'main_file', 'files', 'pragmas')
+    _shown: tuple[str, ...] = ('text', 'source_map', 'main_file', 'files', 'pragmas')
     text: str
     source_map: SourceMap
     main_file: SourceFile
@@ -362,24 +279,8 @@ class Unit:
 
     def __init__(self, text: str, source_map: SourceMap, main_file: SourceFile,
         files: list[SourceFile] | None = None, pragmas: list[Pragma] | None = None) -> None:
-        self.text = text
-        self.source_map = source_map
-        self.main_file = main_file
-        self.files = [] if files is None else files
-        self.pragmas = [] if pragmas is None else pragmas
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.text, self.source_map, self.main_file, self.files, self.pragmas) == (other.text,
-            other.source_map, other.main_file, other.files, other.pragmas)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'text={self.text!r}', f'source_map={self.source_map!r}', f'main_file={self.main_file!r}',
-            f'files={self.files!r}', f'pragmas={self.pragmas!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.text, self.source_map, self.main_file, self.files, self.pragmas) = (text, source_map, main_file,
+            [] if files is None else files, [] if pragmas is None else pragmas)
     # end record
 
     def locate(self, span_or_offset) -> Location | None:

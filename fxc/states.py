@@ -14,8 +14,10 @@ compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compil
 """
 from __future__ import annotations
 
+from .records import FrozenRecord
 
-class StateInfo:
+
+class StateInfo(FrozenRecord):
     # name: canonical spelling
     # values: lower-cased enumerants, None: number/bool/expression
     # kind: render | shader | sampler | texture_stage | transform | light | material | d3d10
@@ -23,6 +25,7 @@ class StateInfo:
     __slots__ = ('name', 'values', 'indexed', 'kind')
     _fields: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
     _compared: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
+    _shown: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
     name: str
     values: frozenset | None
     indexed: bool
@@ -30,33 +33,7 @@ class StateInfo:
 
     def __init__(self, name: str, values: frozenset | None = None, indexed: bool = False,
         kind: str = "render") -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'values', values)
-        object.__setattr__(self, 'indexed', indexed)
-        object.__setattr__(self, 'kind', kind)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.values, self.indexed, self.kind) == (other.name, other.values, other.indexed,
-            other.kind)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.values, self.indexed, self.kind))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.values, self.indexed, self.kind))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'values={self.values!r}', f'indexed={self.indexed!r}',
-            f'kind={self.kind!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, values, indexed, kind)
     # end record
 
 

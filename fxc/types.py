@@ -15,6 +15,7 @@ compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compil
 from __future__ import annotations
 
 from ._lazy import lazy_compile
+from .records import FrozenRecord, IdentityRecord
 
 BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"
 SCALAR_KINDS = (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)
@@ -52,35 +53,16 @@ class Type:
         return self.name()
 
 
-class Scalar(Type):
+class Scalar(Type, FrozenRecord):
     # record frozen: k: str
     __slots__ = ('k',)
     _fields: tuple[str, ...] = ('k',)
     _compared: tuple[str, ...] = ('k',)
+    _shown: tuple[str, ...] = ('k',)
     k: str
 
     def __init__(self, k: str) -> None:
-        object.__setattr__(self, 'k', k)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.k,) == (other.k,)
-
-    def __hash__(self) -> int:
-        return hash((self.k,))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.k,))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(k={self.k!r})"
+        self._assign(k)
     # end record
 
     @property
@@ -99,37 +81,17 @@ class Scalar(Type):
         return self.k
 
 
-class Vector(Type):
+class Vector(Type, FrozenRecord):
     # record frozen: k: str, n: int
     __slots__ = ('k', 'n')
     _fields: tuple[str, ...] = ('k', 'n')
     _compared: tuple[str, ...] = ('k', 'n')
+    _shown: tuple[str, ...] = ('k', 'n')
     k: str
     n: int
 
     def __init__(self, k: str, n: int) -> None:
-        object.__setattr__(self, 'k', k)
-        object.__setattr__(self, 'n', n)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.k, self.n) == (other.k, other.n)
-
-    def __hash__(self) -> int:
-        return hash((self.k, self.n))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.k, self.n))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(k={self.k!r}, n={self.n!r})"
+        self._assign(k, n)
     # end record
 
     @property
@@ -148,39 +110,18 @@ class Vector(Type):
         return f"{self.k}{self.n}"
 
 
-class Matrix(Type):
+class Matrix(Type, FrozenRecord):
     # record frozen: k: str, rows: int, cols: int
     __slots__ = ('k', 'rows', 'cols')
     _fields: tuple[str, ...] = ('k', 'rows', 'cols')
     _compared: tuple[str, ...] = ('k', 'rows', 'cols')
+    _shown: tuple[str, ...] = ('k', 'rows', 'cols')
     k: str
     rows: int
     cols: int
 
     def __init__(self, k: str, rows: int, cols: int) -> None:
-        object.__setattr__(self, 'k', k)
-        object.__setattr__(self, 'rows', rows)
-        object.__setattr__(self, 'cols', cols)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.k, self.rows, self.cols) == (other.k, other.rows, other.cols)
-
-    def __hash__(self) -> int:
-        return hash((self.k, self.rows, self.cols))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.k, self.rows, self.cols))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(k={self.k!r}, rows={self.rows!r}, cols={self.cols!r})"
+        self._assign(k, rows, cols)
     # end record
 
     @property
@@ -199,38 +140,18 @@ class Matrix(Type):
         return f"{self.k}{self.rows}x{self.cols}"
 
 
-class Array(Type):
+class Array(Type, FrozenRecord):
     # length: None: unsized (only in parameters / initialised declarations)
     # record frozen: elem: Type, length: int | None
     __slots__ = ('elem', 'length')
     _fields: tuple[str, ...] = ('elem', 'length')
     _compared: tuple[str, ...] = ('elem', 'length')
+    _shown: tuple[str, ...] = ('elem', 'length')
     elem: Type
     length: int | None
 
     def __init__(self, elem: Type, length: int | None) -> None:
-        object.__setattr__(self, 'elem', elem)
-        object.__setattr__(self, 'length', length)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.elem, self.length) == (other.elem, other.length)
-
-    def __hash__(self) -> int:
-        return hash((self.elem, self.length))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.elem, self.length))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(elem={self.elem!r}, length={self.length!r})"
+        self._assign(elem, length)
     # end record
 
     @property
@@ -241,11 +162,12 @@ class Array(Type):
         return f"{self.elem.name()}[{'' if self.length is None else self.length}]"
 
 
-class Field:
+class Field(FrozenRecord):
     # record frozen: name: str, type: Type, semantic: str | None = None, interpolation: tuple[str, ...] = ()
     __slots__ = ('name', 'type', 'semantic', 'interpolation')
     _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
     _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
+    _shown: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
     name: str
     type: Type
     semantic: str | None
@@ -253,61 +175,23 @@ class Field:
 
     def __init__(self, name: str, type: Type, semantic: str | None = None, interpolation: tuple[str,
         ...] = ()) -> None:
-        object.__setattr__(self, 'name', name)
-        object.__setattr__(self, 'type', type)
-        object.__setattr__(self, 'semantic', semantic)
-        object.__setattr__(self, 'interpolation', interpolation)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.type, self.semantic, self.interpolation) == (other.name, other.type,
-            other.semantic, other.interpolation)
-
-    def __hash__(self) -> int:
-        return hash((self.name, self.type, self.semantic, self.interpolation))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.name, self.type, self.semantic, self.interpolation))
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'type={self.type!r}', f'semantic={self.semantic!r}',
-            f'interpolation={self.interpolation!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        self._assign(name, type, semantic, interpolation)
     # end record
 
 
-class StructType(Type):
+class StructType(Type, IdentityRecord, FrozenRecord):
     """Struct types compare by identity: two structs with the same fields are different types."""
 
     # record frozen noeq: sname: str, fields: tuple[Field, ...]
     __slots__ = ('sname', 'fields')
     _fields: tuple[str, ...] = ('sname', 'fields')
     _compared: tuple[str, ...] = ('sname', 'fields')
+    _shown: tuple[str, ...] = ('sname', 'fields')
     sname: str
     fields: tuple[Field, ...]
 
     def __init__(self, sname: str, fields: tuple[Field, ...]) -> None:
-        object.__setattr__(self, 'sname', sname)
-        object.__setattr__(self, 'fields', fields)
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.sname, self.fields))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(sname={self.sname!r}, fields={self.fields!r})"
+        self._assign(sname, fields)
     # end record
 
     def field(self, name: str) -> Field | None:
@@ -330,36 +214,17 @@ class StructType(Type):
         return self is other
 
 
-class SamplerType(Type):
+class SamplerType(Type, FrozenRecord):
     # dim: "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
     # record frozen: dim: str
     __slots__ = ('dim',)
     _fields: tuple[str, ...] = ('dim',)
     _compared: tuple[str, ...] = ('dim',)
+    _shown: tuple[str, ...] = ('dim',)
     dim: str
 
     def __init__(self, dim: str) -> None:
-        object.__setattr__(self, 'dim', dim)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.dim,) == (other.dim,)
-
-    def __hash__(self) -> int:
-        return hash((self.dim,))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.dim,))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(dim={self.dim!r})"
+        self._assign(dim)
     # end record
 
     def name(self):
@@ -367,41 +232,20 @@ class SamplerType(Type):
             self.dim, "sampler" + self.dim)
 
 
-class TextureType(Type):
+class TextureType(Type, FrozenRecord):
     # dim: "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
     # elem: SM4 `Texture2D<float4>`
     # record frozen: dim: str, elem: Type | None = None, sm4: bool = False
     __slots__ = ('dim', 'elem', 'sm4')
     _fields: tuple[str, ...] = ('dim', 'elem', 'sm4')
     _compared: tuple[str, ...] = ('dim', 'elem', 'sm4')
+    _shown: tuple[str, ...] = ('dim', 'elem', 'sm4')
     dim: str
     elem: Type | None
     sm4: bool
 
     def __init__(self, dim: str, elem: Type | None = None, sm4: bool = False) -> None:
-        object.__setattr__(self, 'dim', dim)
-        object.__setattr__(self, 'elem', elem)
-        object.__setattr__(self, 'sm4', sm4)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.dim, self.elem, self.sm4) == (other.dim, other.elem, other.sm4)
-
-    def __hash__(self) -> int:
-        return hash((self.dim, self.elem, self.sm4))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.dim, self.elem, self.sm4))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(dim={self.dim!r}, elem={self.elem!r}, sm4={self.sm4!r})"
+        self._assign(dim, elem, sm4)
     # end record
 
     def name(self):
@@ -411,73 +255,35 @@ class TextureType(Type):
         return "texture" + self.dim
 
 
-class StringType(Type):
+class StringType(Type, FrozenRecord):
     # record frozen:
     __slots__ = ()
     _fields: tuple[str, ...] = ()
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self) -> None:
         pass
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    def __hash__(self) -> int:
-        return hash(())
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, ())
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
     # end record
     def name(self):
         return "string"
 
 
-class VoidType(Type):
+class VoidType(Type, FrozenRecord):
     # record frozen:
     __slots__ = ()
     _fields: tuple[str, ...] = ()
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self) -> None:
         pass
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    def __hash__(self) -> int:
-        return hash(())
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, ())
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
     # end record
     def name(self):
         return "void"
 
 
-class ShaderType(Type):
+class ShaderType(Type, FrozenRecord):
     """`vertexshader`/`pixelshader` variables (`vertexshader vs = compile vs_3_0 f();`)."""
 
     # stage: "vertex" | "pixel" | "geometry" | ...
@@ -485,103 +291,46 @@ class ShaderType(Type):
     __slots__ = ('stage',)
     _fields: tuple[str, ...] = ('stage',)
     _compared: tuple[str, ...] = ('stage',)
+    _shown: tuple[str, ...] = ('stage',)
     stage: str
 
     def __init__(self, stage: str) -> None:
-        object.__setattr__(self, 'stage', stage)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.stage,) == (other.stage,)
-
-    def __hash__(self) -> int:
-        return hash((self.stage,))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.stage,))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(stage={self.stage!r})"
+        self._assign(stage)
     # end record
 
     def name(self):
         return {"vertex": "vertexshader", "pixel": "pixelshader"}.get(self.stage, self.stage + "shader")
 
 
-class StateObjectType(Type):
+class StateObjectType(Type, FrozenRecord):
     """D3D10 state objects: BlendState, DepthStencilState, RasterizerState."""
 
     # record frozen: sname: str
     __slots__ = ('sname',)
     _fields: tuple[str, ...] = ('sname',)
     _compared: tuple[str, ...] = ('sname',)
+    _shown: tuple[str, ...] = ('sname',)
     sname: str
 
     def __init__(self, sname: str) -> None:
-        object.__setattr__(self, 'sname', sname)
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.sname,) == (other.sname,)
-
-    def __hash__(self) -> int:
-        return hash((self.sname,))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, (self.sname,))
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(sname={self.sname!r})"
+        self._assign(sname)
     # end record
 
     def name(self):
         return self.sname
 
 
-class ErrorType(Type):
+class ErrorType(Type, FrozenRecord):
     """The type of an expression that already produced a diagnostic; converts to anything."""
 
     # record frozen:
     __slots__ = ()
     _fields: tuple[str, ...] = ()
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self) -> None:
         pass
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    def __hash__(self) -> int:
-        return hash(())
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"cannot delete field {name!r}")
-
-    def __reduce__(self) -> tuple:  # copy/pickle without __setattr__
-        return (self.__class__, ())
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
     # end record
     def name(self):
         return "<error>"

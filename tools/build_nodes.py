@@ -197,21 +197,22 @@ def _tuple(items: list[str], fmt: str = "{!r}") -> str:
 
 def record_body(name: str, own: list[Field], inherited: list[Field], flags: frozenset | set,
                 pad: str = "    ") -> list[str]:
-    """The generated members of one class (indented by `pad`): its __slots__, field tuples,
-    annotations, __init__, and unless inherited unchanged, __eq__/__hash__/__repr__."""
+    """The generated members of one record class (indented by `pad`): `__slots__`, the field
+    tuples fxc.records reads, the annotations and `__init__`."""
     allf = [f for f in inherited + own if not f.slot_only]
-    frozen, eq = "frozen" in flags, "noeq" not in flags
-    out = [f"{pad}__slots__ = {_tuple([f.name for f in own])}"]
-    out.append(f"{pad}_fields: tuple[str, ...] = {_tuple([f.name for f in allf])}")
-    out.append(f"{pad}_compared: tuple[str, ...] = {_tuple([f.name for f in allf if f.compare])}")
+    out = [f"{pad}__slots__ = {_tuple([f.name for f in own])}",
+           f"{pad}_fields: tuple[str, ...] = {_tuple([f.name for f in allf])}",
+           f"{pad}_compared: tuple[str, ...] = {_tuple([f.name for f in allf if f.compare])}",
+           f"{pad}_shown: tuple[str, ...] = {_tuple([f.name for f in allf if f.repr])}"]
     for f in own:
         if not f.slot_only:
-            t = _annot(f.kind, f.type)
-            out.append(f"{pad}{f.name}: {t}")
-    # __init__: positional fields in order (those without a default first is the spec's job),
+            out.append(f"{pad}{f.name}: {_annot(f.kind, f.type)}")
+    # __init__: positional fields in order (no default before a default is the spec's job),
     # then the keyword-only ones
     pos = [f for f in allf if not f.kw]
     kws = [f for f in allf if f.kw]
+    if "frozen" in flags and kws:
+        raise SystemExit(f"{name}: a frozen record has positional fields only (copy rebuilds it by position)")
 
     def param(f: Field) -> str:
         t = _annot(f.kind, f.type)
@@ -221,44 +222,19 @@ def record_body(name: str, own: list[Field], inherited: list[Field], flags: froz
             return f"{f.name}: {t} | None = None"
         return f"{f.name}: {t} = {f.default}"
 
+    def value(f: Field) -> str:
+        return f"{_FRESH[f.default]} if {f.name} is None else {f.name}" if f.default in _FRESH else f.name
+
     sig = ", ".join(["self"] + [param(f) for f in pos] + (["*"] + [param(f) for f in kws] if kws else []))
     out += ["", f"{pad}def __init__({sig}) -> None:"]
-    for f in allf:
-        value = f"{_FRESH[f.default]} if {f.name} is None else {f.name}" if f.default in _FRESH else f.name
-        out.append(f"{pad}    object.__setattr__(self, {f.name!r}, {value})" if frozen
-                   else f"{pad}    self.{f.name} = {value}")
     if not allf:
         out.append(f"{pad}    pass")
-    cmp = [f.name for f in allf if f.compare]
-    if eq:
-        def key(who: str) -> str:
-            return _tuple(cmp, who + ".{}")
-        # `other` unannotated (Any): a field may be called `object`, and it has our fields once
-        # its class is ours
-        out += ["", f"{pad}def __eq__(self, other) -> bool:",
-                f"{pad}    if other.__class__ is not self.__class__:", f"{pad}        return NotImplemented",
-                f"{pad}    return {key('self')} == {key('other')}" if cmp else f"{pad}    return True"]
-        if frozen:
-            out += ["", f"{pad}def __hash__(self) -> int:", f"{pad}    return hash({key('self')})"]
-        else:
-            out += ["", f"{pad}__hash__ = None  # type: ignore[assignment]  # mutable and compared by value"]
-    if frozen and kws:
-        raise SystemExit(f"{name}: a frozen record has positional fields only (__reduce__ rebuilds it by position)")
-    if frozen:
-        out += ["", f"{pad}def __setattr__(self, name: str, value: object) -> None:",
-                f"{pad}    raise AttributeError(f\"cannot assign to field {{name!r}}\")", "",
-                f"{pad}def __delattr__(self, name: str) -> None:",
-                f"{pad}    raise AttributeError(f\"cannot delete field {{name!r}}\")", "",
-                f"{pad}def __reduce__(self) -> tuple:  # copy/pickle without __setattr__",
-                f"{pad}    return (self.__class__, {key_all(allf)})"]
-    if "norepr" not in flags:
-        shown = [f"{n}={{self.{n}!r}}" for n in (f.name for f in allf if f.repr)]
-        out += ["", f"{pad}def __repr__(self) -> str:"]
-        if len(", ".join(shown)) < 60:
-            out.append(f"{pad}    return f\"{{self.__class__.__qualname__}}({', '.join(shown)})\"")
-        else:  # long: the parts as a tuple of f-strings, so _fit can break the line between them
-            out += [f"{pad}    parts = {_tuple(shown, 'f{!r}')}",
-                    f"{pad}    return f\"{{self.__class__.__qualname__}}({{', '.join(parts)}})\""]
+    elif "frozen" in flags:
+        out.append(f"{pad}    self._assign({', '.join(value(f) for f in allf)})")
+    elif len(allf) == 1:
+        out.append(f"{pad}    self.{allf[0].name} = {value(allf[0])}")
+    else:
+        out.append(f"{pad}    ({', '.join('self.' + f.name for f in allf)}) = ({', '.join(value(f) for f in allf)})")
     return _fit(out)
 
 
@@ -278,10 +254,6 @@ def _fit(lines: list[str], width: int = 116) -> list[str]:
     return out
 
 
-def key_all(fields: list[Field]) -> str:
-    return _tuple([f.name for f in fields], "self.{}")
-
-
 def generate_ast(specs: list[Spec], head: str, tail: str) -> str:
     by_name = {s.name: s for s in specs}
 
@@ -290,7 +262,7 @@ def generate_ast(specs: list[Spec], head: str, tail: str) -> str:
 
     out = [head.rstrip("\n")]
     for s in specs:
-        out += ["", "", f"class {s.name}({s.base}):" if s.base else f"class {s.name}:"]
+        out += ["", "", f"class {s.name}({s.base or 'Record'}):"]
         out += record_body(s.name, s.fields, inherited(s), s.flags)
     out += ["", "", "NODE_CLASSES: dict[str, type[Node]] = {", *[f"    {s.name!r}: {s.name}," for s in specs], "}"]
     if tail.strip():
@@ -333,10 +305,14 @@ def regenerate_records(text: str, path: str) -> str:
             raise SystemExit(f"{path}: cannot read the class line {header!r}")
         name, bases = cm[1], [b.strip() for b in (cm[2] or "").split(",") if b.strip()]
         inherited = next((cls_fields[b] for b in bases if b in cls_fields), [])
+        flags = set(m["flags"].split())
+        need = ["IdentityRecord"] * ("noeq" in flags) + ["FrozenRecord"] * ("frozen" in flags) or ["Record"]
+        if not inherited and [b for b in bases if b.endswith("Record")] != need:
+            raise SystemExit(f"{path}: class {name} wants the bases {', '.join(need)} (fxc.records), last")
         own = parse_fields(fields_text)
         cls_fields[name] = inherited + own
         out += spec
-        out += record_body(name, own, inherited, set(m["flags"].split()), pad=pad)
+        out += record_body(name, own, inherited, flags, pad=pad)
         out.append(pad + "# end record")
         i = j + 1
     return "\n".join(out)

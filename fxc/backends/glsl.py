@@ -43,6 +43,7 @@ from ..ir import nodes as N
 from ..ir import reach as dce
 from ..ir.lower import LowerError, lower_pass, ps_system_input, sem_sort, signature as ir_signature, split_semantic
 from ..ir.lower import vs_builtin_out as _vs_builtin_out
+from ..records import Record
 from ..syntax import ast as A
 from .glsl_stage import (_BINDING_MARK, _T450, _TEX_DIM, _UNDERSCORES, TARGETS, BackendError, StageGen,  # noqa: F401
                          _is_num, _sampler_glsl,
@@ -58,7 +59,7 @@ EXTRA_ATTRIBUTE_BASE = 16  # other vertex input semantics: 16, 17, ... in order 
 VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))
 
 # ----------------------------------------------------------------------------- records
-class PassProgram:
+class PassProgram(Record):
     # selection: shader-array elements compiled ({stage: index})
     # variants: compile_effect: every combination
     # record: technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
@@ -69,6 +70,8 @@ class PassProgram:
     _fields: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
         'diagnostics', 'statement_spans', 'selection', 'variants')
     _compared: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
+        'diagnostics', 'statement_spans', 'selection')
+    _shown: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
         'diagnostics', 'statement_spans', 'selection')
     technique: str
     pass_name: str
@@ -85,34 +88,10 @@ class PassProgram:
     def __init__(self, technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
         report: dict, diagnostics: list | None = None, statement_spans: list | None = None,
         selection: dict | None = None, variants: list | None = None) -> None:
-        self.technique = technique
-        self.pass_name = pass_name
-        self.target = target
-        self.vertex = vertex
-        self.fragment = fragment
-        self.reflection = reflection
-        self.report = report
-        self.diagnostics = [] if diagnostics is None else diagnostics
-        self.statement_spans = statement_spans
-        self.selection = {} if selection is None else selection
-        self.variants = [] if variants is None else variants
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.technique, self.pass_name, self.target, self.vertex, self.fragment, self.reflection,
-            self.report, self.diagnostics, self.statement_spans, self.selection) == (other.technique,
-            other.pass_name, other.target, other.vertex, other.fragment, other.reflection, other.report,
-            other.diagnostics, other.statement_spans, other.selection)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'technique={self.technique!r}', f'pass_name={self.pass_name!r}', f'target={self.target!r}',
-            f'vertex={self.vertex!r}', f'fragment={self.fragment!r}', f'reflection={self.reflection!r}',
-            f'report={self.report!r}', f'diagnostics={self.diagnostics!r}',
-            f'statement_spans={self.statement_spans!r}', f'selection={self.selection!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.technique, self.pass_name, self.target, self.vertex, self.fragment, self.reflection, self.report,
+            self.diagnostics, self.statement_spans, self.selection, self.variants) = (technique, pass_name, target,
+            vertex, fragment, reflection, report, [] if diagnostics is None else diagnostics, statement_spans,
+            {} if selection is None else selection, [] if variants is None else variants)
     # end record
 
     @property
@@ -121,13 +100,14 @@ class PassProgram:
 
 
 # ----------------------------------------------------------------------------- per pass
-class IOLeaf:
+class IOLeaf(Record):
     # path: access path from the parameter / return value: field names and [i]
     # span: the parameter (or entry point) that declares it
     # record: sem: str, index: int, type: object, path: list, interp: tuple = (), span: object = None
     __slots__ = ('sem', 'index', 'type', 'path', 'interp', 'span')
     _fields: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
     _compared: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
+    _shown: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
     sem: str
     index: int
     type: object
@@ -137,25 +117,8 @@ class IOLeaf:
 
     def __init__(self, sem: str, index: int, type: object, path: list, interp: tuple = (),
         span: object = None) -> None:
-        self.sem = sem
-        self.index = index
-        self.type = type
-        self.path = path
-        self.interp = interp
-        self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.sem, self.index, self.type, self.path, self.interp, self.span) == (other.sem, other.index,
-            other.type, other.path, other.interp, other.span)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'sem={self.sem!r}', f'index={self.index!r}', f'type={self.type!r}', f'path={self.path!r}',
-            f'interp={self.interp!r}', f'span={self.span!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.sem, self.index, self.type, self.path, self.interp, self.span) = (sem, index, type, path, interp,
+            span)
     # end record
 
     @property

@@ -5,7 +5,7 @@ each with a `span` (offsets in the preprocessed text; `fxc.source.Unit.locate` t
 file:line:col).  Spans and checker annotations (`type`, `symbol`, ...) are left out of `==` and
 repr, so two parses of the same program compare equal whatever their layout (the round-trip
 tests rely on that).  Not dataclasses: 56 classes at ~0.5 ms each to create at import (measured
-on the compile path), generated code costs a class statement each.
+on the compile path); `==`, repr and the field tuples are fxc.records.Record's.
 
 Syntactic types are `TypeRef`s (names as written); the checker resolves them to
 `fxc.types.Type` values.
@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from operator import attrgetter
 
+from ..records import Record
 from ..source import Span
 
 TYPE_CHECKING = False  # (typing is not imported on the compile path; mypy reads the block below)
@@ -23,101 +24,59 @@ if TYPE_CHECKING:
 NO_SPAN = Span(0, 0)
 
 
-class Node:
+class Node(Record):
     __slots__ = ('span', '_d', '_sd')
     _fields: tuple[str, ...] = ('span',)
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
     span: Span
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
 
 
 class TypeRef(Node):
     __slots__ = ('name', 'args', 'resolved')
     _fields: tuple[str, ...] = ('span', 'name', 'args', 'resolved')
     _compared: tuple[str, ...] = ('name', 'args')
+    _shown: tuple[str, ...] = ('name', 'args')
     name: str
     args: tuple
     resolved: Any
 
     def __init__(self, name: str, args: tuple = (), resolved: Any = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.args = args
-        self.resolved = resolved
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.args) == (other.name, other.args)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r}, args={self.args!r})"
+        (self.span, self.name, self.args, self.resolved) = (span, name, args, resolved)
 
 
 class Register(Node):
     __slots__ = ('profile', 'slot')
     _fields: tuple[str, ...] = ('span', 'profile', 'slot')
     _compared: tuple[str, ...] = ('profile', 'slot')
+    _shown: tuple[str, ...] = ('profile', 'slot')
     profile: str | None
     slot: str
 
     def __init__(self, profile: str | None, slot: str, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.profile = profile
-        self.slot = slot
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.profile, self.slot) == (other.profile, other.slot)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(profile={self.profile!r}, slot={self.slot!r})"
+        (self.span, self.profile, self.slot) = (span, profile, slot)
 
 
 class Attribute(Node):
     __slots__ = ('name', 'args')
     _fields: tuple[str, ...] = ('span', 'name', 'args')
     _compared: tuple[str, ...] = ('name', 'args')
+    _shown: tuple[str, ...] = ('name', 'args')
     name: str
     args: list[Expr]
 
     def __init__(self, name: str, args: list[Expr] | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.args = [] if args is None else args
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.args) == (other.name, other.args)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r}, args={self.args!r})"
+        (self.span, self.name, self.args) = (span, name, [] if args is None else args)
 
 
 class Annotation(Node):
     __slots__ = ('type', 'name', 'value', 'array_dims')
     _fields: tuple[str, ...] = ('span', 'type', 'name', 'value', 'array_dims')
     _compared: tuple[str, ...] = ('type', 'name', 'value', 'array_dims')
+    _shown: tuple[str, ...] = ('type', 'name', 'value', 'array_dims')
     type: TypeRef
     name: str
     value: Expr
@@ -125,377 +84,190 @@ class Annotation(Node):
 
     def __init__(self, type: TypeRef, name: str, value: Expr, array_dims: list[Expr | None] | None = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.type = type
-        self.name = name
-        self.value = value
-        self.array_dims = [] if array_dims is None else array_dims
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.type, self.name, self.value, self.array_dims) == (other.type, other.name, other.value,
-            other.array_dims)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'type={self.type!r}', f'name={self.name!r}', f'value={self.value!r}',
-            f'array_dims={self.array_dims!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.type, self.name, self.value, self.array_dims) = (span, type, name, value,
+            [] if array_dims is None else array_dims)
 
 
 class Expr(Node):
     __slots__ = ('type',)
     _fields: tuple[str, ...] = ('span', 'type')
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
     type: Any
 
     def __init__(self, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
+        (self.span, self.type) = (span, type)
 
 
 class IntLiteral(Expr):
     __slots__ = ('value', 'suffix', 'text')
     _fields: tuple[str, ...] = ('span', 'type', 'value', 'suffix', 'text')
     _compared: tuple[str, ...] = ('value', 'suffix')
+    _shown: tuple[str, ...] = ('value', 'suffix')
     value: int
     suffix: str
     text: str
 
     def __init__(self, value: int, suffix: str = "", text: str = "", *, span: Span = NO_SPAN,
         type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.value = value
-        self.suffix = suffix
-        self.text = text
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.value, self.suffix) == (other.value, other.suffix)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(value={self.value!r}, suffix={self.suffix!r})"
+        (self.span, self.type, self.value, self.suffix, self.text) = (span, type, value, suffix, text)
 
 
 class FloatLiteral(Expr):
     __slots__ = ('value', 'suffix', 'text')
     _fields: tuple[str, ...] = ('span', 'type', 'value', 'suffix', 'text')
     _compared: tuple[str, ...] = ('value', 'suffix')
+    _shown: tuple[str, ...] = ('value', 'suffix')
     value: float
     suffix: str
     text: str
 
     def __init__(self, value: float, suffix: str = "", text: str = "", *, span: Span = NO_SPAN,
         type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.value = value
-        self.suffix = suffix
-        self.text = text
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.value, self.suffix) == (other.value, other.suffix)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(value={self.value!r}, suffix={self.suffix!r})"
+        (self.span, self.type, self.value, self.suffix, self.text) = (span, type, value, suffix, text)
 
 
 class BoolLiteral(Expr):
     __slots__ = ('value',)
     _fields: tuple[str, ...] = ('span', 'type', 'value')
     _compared: tuple[str, ...] = ('value',)
+    _shown: tuple[str, ...] = ('value',)
     value: bool
 
     def __init__(self, value: bool, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.value = value
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.value,) == (other.value,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(value={self.value!r})"
+        (self.span, self.type, self.value) = (span, type, value)
 
 
 class StringLiteral(Expr):
     __slots__ = ('value', 'parts')
     _fields: tuple[str, ...] = ('span', 'type', 'value', 'parts')
     _compared: tuple[str, ...] = ('value',)
+    _shown: tuple[str, ...] = ('value',)
     value: str
     parts: list | None
 
     def __init__(self, value: str, parts: list | None = None, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.value = value
-        self.parts = parts
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.value,) == (other.value,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(value={self.value!r})"
+        (self.span, self.type, self.value, self.parts) = (span, type, value, parts)
 
 
 class Name(Expr):
     __slots__ = ('name', 'symbol')
     _fields: tuple[str, ...] = ('span', 'type', 'name', 'symbol')
     _compared: tuple[str, ...] = ('name',)
+    _shown: tuple[str, ...] = ('name',)
     name: str
     symbol: Any
 
     def __init__(self, name: str, symbol: Any = None, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.name = name
-        self.symbol = symbol
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name,) == (other.name,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r})"
+        (self.span, self.type, self.name, self.symbol) = (span, type, name, symbol)
 
 
 class Unary(Expr):
     __slots__ = ('op', 'operand')
     _fields: tuple[str, ...] = ('span', 'type', 'op', 'operand')
     _compared: tuple[str, ...] = ('op', 'operand')
+    _shown: tuple[str, ...] = ('op', 'operand')
     op: str
     operand: Expr
 
     def __init__(self, op: str, operand: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.op = op
-        self.operand = operand
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.op, self.operand) == (other.op, other.operand)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(op={self.op!r}, operand={self.operand!r})"
+        (self.span, self.type, self.op, self.operand) = (span, type, op, operand)
 
 
 class Postfix(Expr):
     __slots__ = ('op', 'operand')
     _fields: tuple[str, ...] = ('span', 'type', 'op', 'operand')
     _compared: tuple[str, ...] = ('op', 'operand')
+    _shown: tuple[str, ...] = ('op', 'operand')
     op: str
     operand: Expr
 
     def __init__(self, op: str, operand: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.op = op
-        self.operand = operand
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.op, self.operand) == (other.op, other.operand)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(op={self.op!r}, operand={self.operand!r})"
+        (self.span, self.type, self.op, self.operand) = (span, type, op, operand)
 
 
 class Binary(Expr):
     __slots__ = ('op', 'left', 'right')
     _fields: tuple[str, ...] = ('span', 'type', 'op', 'left', 'right')
     _compared: tuple[str, ...] = ('op', 'left', 'right')
+    _shown: tuple[str, ...] = ('op', 'left', 'right')
     op: str
     left: Expr
     right: Expr
 
     def __init__(self, op: str, left: Expr, right: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.op = op
-        self.left = left
-        self.right = right
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.op, self.left, self.right) == (other.op, other.left, other.right)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(op={self.op!r}, left={self.left!r}, right={self.right!r})"
+        (self.span, self.type, self.op, self.left, self.right) = (span, type, op, left, right)
 
 
 class Assign(Expr):
     __slots__ = ('op', 'target', 'value')
     _fields: tuple[str, ...] = ('span', 'type', 'op', 'target', 'value')
     _compared: tuple[str, ...] = ('op', 'target', 'value')
+    _shown: tuple[str, ...] = ('op', 'target', 'value')
     op: str
     target: Expr
     value: Expr
 
     def __init__(self, op: str, target: Expr, value: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.op = op
-        self.target = target
-        self.value = value
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.op, self.target, self.value) == (other.op, other.target, other.value)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'op={self.op!r}', f'target={self.target!r}', f'value={self.value!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.type, self.op, self.target, self.value) = (span, type, op, target, value)
 
 
 class Conditional(Expr):
     __slots__ = ('cond', 'then', 'otherwise')
     _fields: tuple[str, ...] = ('span', 'type', 'cond', 'then', 'otherwise')
     _compared: tuple[str, ...] = ('cond', 'then', 'otherwise')
+    _shown: tuple[str, ...] = ('cond', 'then', 'otherwise')
     cond: Expr
     then: Expr
     otherwise: Expr
 
     def __init__(self, cond: Expr, then: Expr, otherwise: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.cond = cond
-        self.then = then
-        self.otherwise = otherwise
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.cond, self.then, self.otherwise) == (other.cond, other.then, other.otherwise)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'cond={self.cond!r}', f'then={self.then!r}', f'otherwise={self.otherwise!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.type, self.cond, self.then, self.otherwise) = (span, type, cond, then, otherwise)
 
 
 class Sequence(Expr):
     __slots__ = ('items',)
     _fields: tuple[str, ...] = ('span', 'type', 'items')
     _compared: tuple[str, ...] = ('items',)
+    _shown: tuple[str, ...] = ('items',)
     items: list[Expr]
 
     def __init__(self, items: list[Expr], *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.items = items
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.items,) == (other.items,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(items={self.items!r})"
+        (self.span, self.type, self.items) = (span, type, items)
 
 
 class Cast(Expr):
     __slots__ = ('target', 'operand', 'array_dims')
     _fields: tuple[str, ...] = ('span', 'type', 'target', 'operand', 'array_dims')
     _compared: tuple[str, ...] = ('target', 'operand', 'array_dims')
+    _shown: tuple[str, ...] = ('target', 'operand', 'array_dims')
     target: TypeRef
     operand: Expr
     array_dims: list[Expr]
 
     def __init__(self, target: TypeRef, operand: Expr, array_dims: list[Expr] | None = None, *,
         span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.target = target
-        self.operand = operand
-        self.array_dims = [] if array_dims is None else array_dims
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.target, self.operand, self.array_dims) == (other.target, other.operand, other.array_dims)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'target={self.target!r}', f'operand={self.operand!r}', f'array_dims={self.array_dims!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.type, self.target, self.operand, self.array_dims) = (span, type, target, operand,
+            [] if array_dims is None else array_dims)
 
 
 class Constructor(Expr):
     __slots__ = ('target', 'args')
     _fields: tuple[str, ...] = ('span', 'type', 'target', 'args')
     _compared: tuple[str, ...] = ('target', 'args')
+    _shown: tuple[str, ...] = ('target', 'args')
     target: TypeRef
     args: list[Expr]
 
     def __init__(self, target: TypeRef, args: list[Expr], *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.target = target
-        self.args = args
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.target, self.args) == (other.target, other.args)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(target={self.target!r}, args={self.args!r})"
+        (self.span, self.type, self.target, self.args) = (span, type, target, args)
 
 
 class Call(Expr):
     __slots__ = ('callee', 'args', 'callee_span', 'target')
     _fields: tuple[str, ...] = ('span', 'type', 'callee', 'args', 'callee_span', 'target')
     _compared: tuple[str, ...] = ('callee', 'args')
+    _shown: tuple[str, ...] = ('callee', 'args')
     callee: str
     args: list[Expr]
     callee_span: Span
@@ -503,28 +275,15 @@ class Call(Expr):
 
     def __init__(self, callee: str, args: list[Expr], callee_span: Span = NO_SPAN, target: Any = None, *,
         span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.callee = callee
-        self.args = args
-        self.callee_span = callee_span
-        self.target = target
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.callee, self.args) == (other.callee, other.args)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(callee={self.callee!r}, args={self.args!r})"
+        (self.span, self.type, self.callee, self.args, self.callee_span, self.target) = (span, type, callee, args,
+            callee_span, target)
 
 
 class MethodCall(Expr):
     __slots__ = ('object', 'method', 'args', 'target')
     _fields: tuple[str, ...] = ('span', 'type', 'object', 'method', 'args', 'target')
     _compared: tuple[str, ...] = ('object', 'method', 'args')
+    _shown: tuple[str, ...] = ('object', 'method', 'args')
     object: Expr
     method: str
     args: list[Expr]
@@ -532,102 +291,52 @@ class MethodCall(Expr):
 
     def __init__(self, object: Expr, method: str, args: list[Expr], target: Any = None, *, span: Span = NO_SPAN,
         type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.object = object
-        self.method = method
-        self.args = args
-        self.target = target
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.object, self.method, self.args) == (other.object, other.method, other.args)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'object={self.object!r}', f'method={self.method!r}', f'args={self.args!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.type, self.object, self.method, self.args, self.target) = (span, type, object, method,
+            args, target)
 
 
 class Member(Expr):
     __slots__ = ('object', 'name', 'swizzle')
     _fields: tuple[str, ...] = ('span', 'type', 'object', 'name', 'swizzle')
     _compared: tuple[str, ...] = ('object', 'name')
+    _shown: tuple[str, ...] = ('object', 'name')
     object: Expr
     name: str
     swizzle: Any
 
     def __init__(self, object: Expr, name: str, swizzle: Any = None, *, span: Span = NO_SPAN,
         type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.object = object
-        self.name = name
-        self.swizzle = swizzle
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.object, self.name) == (other.object, other.name)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(object={self.object!r}, name={self.name!r})"
+        (self.span, self.type, self.object, self.name, self.swizzle) = (span, type, object, name, swizzle)
 
 
 class Index(Expr):
     __slots__ = ('object', 'index')
     _fields: tuple[str, ...] = ('span', 'type', 'object', 'index')
     _compared: tuple[str, ...] = ('object', 'index')
+    _shown: tuple[str, ...] = ('object', 'index')
     object: Expr
     index: Expr
 
     def __init__(self, object: Expr, index: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.object = object
-        self.index = index
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.object, self.index) == (other.object, other.index)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(object={self.object!r}, index={self.index!r})"
+        (self.span, self.type, self.object, self.index) = (span, type, object, index)
 
 
 class InitList(Expr):
     __slots__ = ('items',)
     _fields: tuple[str, ...] = ('span', 'type', 'items')
     _compared: tuple[str, ...] = ('items',)
+    _shown: tuple[str, ...] = ('items',)
     items: list[Expr]
 
     def __init__(self, items: list[Expr], *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.items = items
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.items,) == (other.items,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(items={self.items!r})"
+        (self.span, self.type, self.items) = (span, type, items)
 
 
 class Compile(Expr):
     __slots__ = ('profile', 'entry', 'args', 'd3d10', 'entry_span')
     _fields: tuple[str, ...] = ('span', 'type', 'profile', 'entry', 'args', 'd3d10', 'entry_span')
     _compared: tuple[str, ...] = ('profile', 'entry', 'args', 'd3d10')
+    _shown: tuple[str, ...] = ('profile', 'entry', 'args', 'd3d10')
     profile: str
     entry: str
     args: list[Expr]
@@ -636,139 +345,65 @@ class Compile(Expr):
 
     def __init__(self, profile: str, entry: str, args: list[Expr], d3d10: bool = False, entry_span: Span = NO_SPAN,
         *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.profile = profile
-        self.entry = entry
-        self.args = args
-        self.d3d10 = d3d10
-        self.entry_span = entry_span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.profile, self.entry, self.args, self.d3d10) == (other.profile, other.entry, other.args,
-            other.d3d10)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'profile={self.profile!r}', f'entry={self.entry!r}', f'args={self.args!r}',
-            f'd3d10={self.d3d10!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.type, self.profile, self.entry, self.args, self.d3d10, self.entry_span) = (span, type,
+            profile, entry, args, d3d10, entry_span)
 
 
 class TextureRef(Expr):
     __slots__ = ('name',)
     _fields: tuple[str, ...] = ('span', 'type', 'name')
     _compared: tuple[str, ...] = ('name',)
+    _shown: tuple[str, ...] = ('name',)
     name: str
 
     def __init__(self, name: str, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.name = name
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name,) == (other.name,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r})"
+        (self.span, self.type, self.name) = (span, type, name)
 
 
 class SamplerStateBlock(Expr):
     __slots__ = ('states',)
     _fields: tuple[str, ...] = ('span', 'type', 'states')
     _compared: tuple[str, ...] = ('states',)
+    _shown: tuple[str, ...] = ('states',)
     states: list[StateAssign]
 
     def __init__(self, states: list[StateAssign], *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-        self.states = states
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.states,) == (other.states,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(states={self.states!r})"
+        (self.span, self.type, self.states) = (span, type, states)
 
 
 class NullShader(Expr):
     __slots__ = ()
     _fields: tuple[str, ...] = ('span', 'type')
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN, type: Any = None) -> None:
-        self.span = span
-        self.type = type
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
+        (self.span, self.type) = (span, type)
 
 
 class StateAssign(Node):
     __slots__ = ('name', 'value', 'index')
     _fields: tuple[str, ...] = ('span', 'name', 'value', 'index')
     _compared: tuple[str, ...] = ('name', 'value', 'index')
+    _shown: tuple[str, ...] = ('name', 'value', 'index')
     name: str
     value: Expr
     index: Expr | None
 
     def __init__(self, name: str, value: Expr, index: Expr | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.value = value
-        self.index = index
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.value, self.index) == (other.name, other.value, other.index)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'value={self.value!r}', f'index={self.index!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.name, self.value, self.index) = (span, name, value, index)
 
 
 class StateCall(Node):
     __slots__ = ('name', 'args')
     _fields: tuple[str, ...] = ('span', 'name', 'args')
     _compared: tuple[str, ...] = ('name', 'args')
+    _shown: tuple[str, ...] = ('name', 'args')
     name: str
     args: list[Expr]
 
     def __init__(self, name: str, args: list[Expr], *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.args = args
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.args) == (other.name, other.args)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r}, args={self.args!r})"
+        (self.span, self.name, self.args) = (span, name, args)
 
 
 class Declarator(Node):
@@ -776,6 +411,7 @@ class Declarator(Node):
     _fields: tuple[str, ...] = ('span', 'name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations',
         'init', 'symbol')
     _compared: tuple[str, ...] = ('name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations', 'init')
+    _shown: tuple[str, ...] = ('name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations', 'init')
     name: str
     array_dims: list[Expr | None]
     semantic: str | None
@@ -789,63 +425,30 @@ class Declarator(Node):
         register: Register | None = None, packoffset: str | None = None,
         annotations: list[Annotation] | None = None, init: Expr | None = None, symbol: Any = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.array_dims = [] if array_dims is None else array_dims
-        self.semantic = semantic
-        self.register = register
-        self.packoffset = packoffset
-        self.annotations = [] if annotations is None else annotations
-        self.init = init
-        self.symbol = symbol
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.array_dims, self.semantic, self.register, self.packoffset, self.annotations,
-            self.init) == (other.name, other.array_dims, other.semantic, other.register, other.packoffset,
-            other.annotations, other.init)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'array_dims={self.array_dims!r}', f'semantic={self.semantic!r}',
-            f'register={self.register!r}', f'packoffset={self.packoffset!r}', f'annotations={self.annotations!r}',
-            f'init={self.init!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.name, self.array_dims, self.semantic, self.register, self.packoffset, self.annotations,
+            self.init, self.symbol) = (span, name, [] if array_dims is None else array_dims, semantic, register,
+            packoffset, [] if annotations is None else annotations, init, symbol)
 
 
 class VarDecl(Node):
     __slots__ = ('modifiers', 'type', 'declarators')
     _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'declarators')
     _compared: tuple[str, ...] = ('modifiers', 'type', 'declarators')
+    _shown: tuple[str, ...] = ('modifiers', 'type', 'declarators')
     modifiers: list[str]
     type: TypeRef
     declarators: list[Declarator]
 
     def __init__(self, modifiers: list[str], type: TypeRef, declarators: list[Declarator], *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.modifiers = modifiers
-        self.type = type
-        self.declarators = declarators
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.modifiers, self.type, self.declarators) == (other.modifiers, other.type, other.declarators)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'modifiers={self.modifiers!r}', f'type={self.type!r}', f'declarators={self.declarators!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.modifiers, self.type, self.declarators) = (span, modifiers, type, declarators)
 
 
 class StructField(Node):
     __slots__ = ('modifiers', 'type', 'name', 'array_dims', 'semantic')
     _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'name', 'array_dims', 'semantic')
     _compared: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic')
+    _shown: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic')
     modifiers: list[str]
     type: TypeRef
     name: str
@@ -854,83 +457,42 @@ class StructField(Node):
 
     def __init__(self, modifiers: list[str], type: TypeRef, name: str, array_dims: list[Expr | None] | None = None,
         semantic: str | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.modifiers = modifiers
-        self.type = type
-        self.name = name
-        self.array_dims = [] if array_dims is None else array_dims
-        self.semantic = semantic
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.modifiers, self.type, self.name, self.array_dims, self.semantic) == (other.modifiers,
-            other.type, other.name, other.array_dims, other.semantic)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'modifiers={self.modifiers!r}', f'type={self.type!r}', f'name={self.name!r}',
-            f'array_dims={self.array_dims!r}', f'semantic={self.semantic!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.modifiers, self.type, self.name, self.array_dims, self.semantic) = (span, modifiers, type,
+            name, [] if array_dims is None else array_dims, semantic)
 
 
 class StructDecl(Node):
     __slots__ = ('name', 'fields', 'resolved')
     _fields: tuple[str, ...] = ('span', 'name', 'fields', 'resolved')
     _compared: tuple[str, ...] = ('name', 'fields')
+    _shown: tuple[str, ...] = ('name', 'fields')
     name: str
     fields: list[StructField]
     resolved: Any
 
     def __init__(self, name: str, fields: list[StructField], resolved: Any = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.fields = fields
-        self.resolved = resolved
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.fields) == (other.name, other.fields)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(name={self.name!r}, fields={self.fields!r})"
+        (self.span, self.name, self.fields, self.resolved) = (span, name, fields, resolved)
 
 
 class Typedef(Node):
     __slots__ = ('modifiers', 'type', 'names')
     _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'names')
     _compared: tuple[str, ...] = ('modifiers', 'type', 'names')
+    _shown: tuple[str, ...] = ('modifiers', 'type', 'names')
     modifiers: list[str]
     type: TypeRef
     names: list[tuple[str, list]]
 
     def __init__(self, modifiers: list[str], type: TypeRef, names: list[tuple[str, list]], *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.modifiers = modifiers
-        self.type = type
-        self.names = names
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.modifiers, self.type, self.names) == (other.modifiers, other.type, other.names)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'modifiers={self.modifiers!r}', f'type={self.type!r}', f'names={self.names!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.modifiers, self.type, self.names) = (span, modifiers, type, names)
 
 
 class BufferDecl(Node):
     __slots__ = ('kind', 'name', 'register', 'members', 'annotations')
     _fields: tuple[str, ...] = ('span', 'kind', 'name', 'register', 'members', 'annotations')
     _compared: tuple[str, ...] = ('kind', 'name', 'register', 'members', 'annotations')
+    _shown: tuple[str, ...] = ('kind', 'name', 'register', 'members', 'annotations')
     kind: str
     name: str
     register: Register | None
@@ -939,31 +501,15 @@ class BufferDecl(Node):
 
     def __init__(self, kind: str, name: str, register: Register | None, members: list[VarDecl],
         annotations: list[Annotation] | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.kind = kind
-        self.name = name
-        self.register = register
-        self.members = members
-        self.annotations = [] if annotations is None else annotations
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.kind, self.name, self.register, self.members, self.annotations) == (other.kind, other.name,
-            other.register, other.members, other.annotations)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'kind={self.kind!r}', f'name={self.name!r}', f'register={self.register!r}',
-            f'members={self.members!r}', f'annotations={self.annotations!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.kind, self.name, self.register, self.members, self.annotations) = (span, kind, name,
+            register, members, [] if annotations is None else annotations)
 
 
 class Param(Node):
     __slots__ = ('modifiers', 'type', 'name', 'array_dims', 'semantic', 'default', 'symbol')
     _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'name', 'array_dims', 'semantic', 'default', 'symbol')
     _compared: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic', 'default')
+    _shown: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic', 'default')
     modifiers: list[str]
     type: TypeRef
     name: str
@@ -975,28 +521,9 @@ class Param(Node):
     def __init__(self, modifiers: list[str], type: TypeRef, name: str, array_dims: list[Expr | None] | None = None,
         semantic: str | None = None, default: Expr | None = None, symbol: Any = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.modifiers = modifiers
-        self.type = type
-        self.name = name
-        self.array_dims = [] if array_dims is None else array_dims
-        self.semantic = semantic
-        self.default = default
-        self.symbol = symbol
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.modifiers, self.type, self.name, self.array_dims, self.semantic,
-            self.default) == (other.modifiers, other.type, other.name, other.array_dims, other.semantic,
-            other.default)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'modifiers={self.modifiers!r}', f'type={self.type!r}', f'name={self.name!r}',
-            f'array_dims={self.array_dims!r}', f'semantic={self.semantic!r}', f'default={self.default!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.modifiers, self.type, self.name, self.array_dims, self.semantic, self.default,
+            self.symbol) = (span, modifiers, type, name, [] if array_dims is None else array_dims, semantic,
+            default, symbol)
 
 
 class FunctionDecl(Node):
@@ -1005,6 +532,7 @@ class FunctionDecl(Node):
     _fields: tuple[str, ...] = ('span', 'modifiers', 'return_type', 'name', 'params', 'semantic', 'body',
         'attributes', 'name_span', 'symbol')
     _compared: tuple[str, ...] = ('modifiers', 'return_type', 'name', 'params', 'semantic', 'body', 'attributes')
+    _shown: tuple[str, ...] = ('modifiers', 'return_type', 'name', 'params', 'semantic', 'body', 'attributes')
     modifiers: list[str]
     return_type: TypeRef
     name: str
@@ -1018,37 +546,16 @@ class FunctionDecl(Node):
     def __init__(self, modifiers: list[str], return_type: TypeRef, name: str, params: list[Param],
         semantic: str | None = None, body: Block | None = None, attributes: list[Attribute] | None = None,
         name_span: Span = NO_SPAN, symbol: Any = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.modifiers = modifiers
-        self.return_type = return_type
-        self.name = name
-        self.params = params
-        self.semantic = semantic
-        self.body = body
-        self.attributes = [] if attributes is None else attributes
-        self.name_span = name_span
-        self.symbol = symbol
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.modifiers, self.return_type, self.name, self.params, self.semantic, self.body,
-            self.attributes) == (other.modifiers, other.return_type, other.name, other.params, other.semantic,
-            other.body, other.attributes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'modifiers={self.modifiers!r}', f'return_type={self.return_type!r}', f'name={self.name!r}',
-            f'params={self.params!r}', f'semantic={self.semantic!r}', f'body={self.body!r}',
-            f'attributes={self.attributes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.modifiers, self.return_type, self.name, self.params, self.semantic, self.body,
+            self.attributes, self.name_span, self.symbol) = (span, modifiers, return_type, name, params, semantic,
+            body, [] if attributes is None else attributes, name_span, symbol)
 
 
 class StateObjectDecl(Node):
     __slots__ = ('kind', 'name', 'states', 'array_dims', 'annotations')
     _fields: tuple[str, ...] = ('span', 'kind', 'name', 'states', 'array_dims', 'annotations')
     _compared: tuple[str, ...] = ('kind', 'name', 'states', 'array_dims', 'annotations')
+    _shown: tuple[str, ...] = ('kind', 'name', 'states', 'array_dims', 'annotations')
     kind: str
     name: str
     states: list[StateAssign]
@@ -1058,58 +565,29 @@ class StateObjectDecl(Node):
     def __init__(self, kind: str, name: str, states: list[StateAssign],
         array_dims: list[Expr | None] | None = None, annotations: list[Annotation] | None = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.kind = kind
-        self.name = name
-        self.states = states
-        self.array_dims = [] if array_dims is None else array_dims
-        self.annotations = [] if annotations is None else annotations
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.kind, self.name, self.states, self.array_dims, self.annotations) == (other.kind, other.name,
-            other.states, other.array_dims, other.annotations)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'kind={self.kind!r}', f'name={self.name!r}', f'states={self.states!r}',
-            f'array_dims={self.array_dims!r}', f'annotations={self.annotations!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.kind, self.name, self.states, self.array_dims, self.annotations) = (span, kind, name,
+            states, [] if array_dims is None else array_dims, [] if annotations is None else annotations)
 
 
 class Pass(Node):
     __slots__ = ('name', 'annotations', 'states')
     _fields: tuple[str, ...] = ('span', 'name', 'annotations', 'states')
     _compared: tuple[str, ...] = ('name', 'annotations', 'states')
+    _shown: tuple[str, ...] = ('name', 'annotations', 'states')
     name: str | None
     annotations: list[Annotation]
     states: list[StateAssign | StateCall]
 
     def __init__(self, name: str | None, annotations: list[Annotation], states: list[StateAssign | StateCall], *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.name = name
-        self.annotations = annotations
-        self.states = states
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.name, self.annotations, self.states) == (other.name, other.annotations, other.states)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'name={self.name!r}', f'annotations={self.annotations!r}', f'states={self.states!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.name, self.annotations, self.states) = (span, name, annotations, states)
 
 
 class Technique(Node):
     __slots__ = ('keyword', 'name', 'annotations', 'passes')
     _fields: tuple[str, ...] = ('span', 'keyword', 'name', 'annotations', 'passes')
     _compared: tuple[str, ...] = ('keyword', 'name', 'annotations', 'passes')
+    _shown: tuple[str, ...] = ('keyword', 'name', 'annotations', 'passes')
     keyword: str
     name: str | None
     annotations: list[Annotation]
@@ -1117,112 +595,58 @@ class Technique(Node):
 
     def __init__(self, keyword: str, name: str | None, annotations: list[Annotation], passes: list[Pass], *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.keyword = keyword
-        self.name = name
-        self.annotations = annotations
-        self.passes = passes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.keyword, self.name, self.annotations, self.passes) == (other.keyword, other.name,
-            other.annotations, other.passes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'keyword={self.keyword!r}', f'name={self.name!r}', f'annotations={self.annotations!r}',
-            f'passes={self.passes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.keyword, self.name, self.annotations, self.passes) = (span, keyword, name, annotations,
+            passes)
 
 
 class Stmt(Node):
     __slots__ = ()
     _fields: tuple[str, ...] = ('span',)
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
 
 
 class Block(Stmt):
     __slots__ = ('stmts',)
     _fields: tuple[str, ...] = ('span', 'stmts')
     _compared: tuple[str, ...] = ('stmts',)
+    _shown: tuple[str, ...] = ('stmts',)
     stmts: list[Stmt]
 
     def __init__(self, stmts: list[Stmt], *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.stmts = stmts
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.stmts,) == (other.stmts,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(stmts={self.stmts!r})"
+        (self.span, self.stmts) = (span, stmts)
 
 
 class DeclStmt(Stmt):
     __slots__ = ('decl',)
     _fields: tuple[str, ...] = ('span', 'decl')
     _compared: tuple[str, ...] = ('decl',)
+    _shown: tuple[str, ...] = ('decl',)
     decl: VarDecl | StructDecl | Typedef
 
     def __init__(self, decl: VarDecl | StructDecl | Typedef, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.decl = decl
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.decl,) == (other.decl,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(decl={self.decl!r})"
+        (self.span, self.decl) = (span, decl)
 
 
 class ExprStmt(Stmt):
     __slots__ = ('expr',)
     _fields: tuple[str, ...] = ('span', 'expr')
     _compared: tuple[str, ...] = ('expr',)
+    _shown: tuple[str, ...] = ('expr',)
     expr: Expr | None
 
     def __init__(self, expr: Expr | None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.expr = expr
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.expr,) == (other.expr,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(expr={self.expr!r})"
+        (self.span, self.expr) = (span, expr)
 
 
 class If(Stmt):
     __slots__ = ('cond', 'then', 'otherwise', 'attributes')
     _fields: tuple[str, ...] = ('span', 'cond', 'then', 'otherwise', 'attributes')
     _compared: tuple[str, ...] = ('cond', 'then', 'otherwise', 'attributes')
+    _shown: tuple[str, ...] = ('cond', 'then', 'otherwise', 'attributes')
     cond: Expr
     then: Stmt
     otherwise: Stmt | None
@@ -1230,30 +654,15 @@ class If(Stmt):
 
     def __init__(self, cond: Expr, then: Stmt, otherwise: Stmt | None = None,
         attributes: list[Attribute] | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.cond = cond
-        self.then = then
-        self.otherwise = otherwise
-        self.attributes = [] if attributes is None else attributes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.cond, self.then, self.otherwise, self.attributes) == (other.cond, other.then, other.otherwise,
-            other.attributes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'cond={self.cond!r}', f'then={self.then!r}', f'otherwise={self.otherwise!r}',
-            f'attributes={self.attributes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.cond, self.then, self.otherwise, self.attributes) = (span, cond, then, otherwise,
+            [] if attributes is None else attributes)
 
 
 class For(Stmt):
     __slots__ = ('init', 'cond', 'step', 'body', 'attributes')
     _fields: tuple[str, ...] = ('span', 'init', 'cond', 'step', 'body', 'attributes')
     _compared: tuple[str, ...] = ('init', 'cond', 'step', 'body', 'attributes')
+    _shown: tuple[str, ...] = ('init', 'cond', 'step', 'body', 'attributes')
     init: Stmt | None
     cond: Expr | None
     step: Expr | None
@@ -1262,228 +671,117 @@ class For(Stmt):
 
     def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt,
         attributes: list[Attribute] | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.init = init
-        self.cond = cond
-        self.step = step
-        self.body = body
-        self.attributes = [] if attributes is None else attributes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.init, self.cond, self.step, self.body, self.attributes) == (other.init, other.cond,
-            other.step, other.body, other.attributes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'init={self.init!r}', f'cond={self.cond!r}', f'step={self.step!r}', f'body={self.body!r}',
-            f'attributes={self.attributes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.init, self.cond, self.step, self.body, self.attributes) = (span, init, cond, step, body,
+            [] if attributes is None else attributes)
 
 
 class While(Stmt):
     __slots__ = ('cond', 'body', 'attributes')
     _fields: tuple[str, ...] = ('span', 'cond', 'body', 'attributes')
     _compared: tuple[str, ...] = ('cond', 'body', 'attributes')
+    _shown: tuple[str, ...] = ('cond', 'body', 'attributes')
     cond: Expr
     body: Stmt
     attributes: list[Attribute]
 
     def __init__(self, cond: Expr, body: Stmt, attributes: list[Attribute] | None = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.cond = cond
-        self.body = body
-        self.attributes = [] if attributes is None else attributes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.cond, self.body, self.attributes) == (other.cond, other.body, other.attributes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'cond={self.cond!r}', f'body={self.body!r}', f'attributes={self.attributes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.cond, self.body, self.attributes) = (span, cond, body,
+            [] if attributes is None else attributes)
 
 
 class DoWhile(Stmt):
     __slots__ = ('body', 'cond', 'attributes')
     _fields: tuple[str, ...] = ('span', 'body', 'cond', 'attributes')
     _compared: tuple[str, ...] = ('body', 'cond', 'attributes')
+    _shown: tuple[str, ...] = ('body', 'cond', 'attributes')
     body: Stmt
     cond: Expr
     attributes: list[Attribute]
 
     def __init__(self, body: Stmt, cond: Expr, attributes: list[Attribute] | None = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.body = body
-        self.cond = cond
-        self.attributes = [] if attributes is None else attributes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.body, self.cond, self.attributes) == (other.body, other.cond, other.attributes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'body={self.body!r}', f'cond={self.cond!r}', f'attributes={self.attributes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.body, self.cond, self.attributes) = (span, body, cond,
+            [] if attributes is None else attributes)
 
 
 class Case(Node):
     __slots__ = ('labels', 'body')
     _fields: tuple[str, ...] = ('span', 'labels', 'body')
     _compared: tuple[str, ...] = ('labels', 'body')
+    _shown: tuple[str, ...] = ('labels', 'body')
     labels: list[Expr | None]
     body: list[Stmt]
 
     def __init__(self, labels: list[Expr | None], body: list[Stmt], *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.labels = labels
-        self.body = body
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.labels, self.body) == (other.labels, other.body)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(labels={self.labels!r}, body={self.body!r})"
+        (self.span, self.labels, self.body) = (span, labels, body)
 
 
 class Switch(Stmt):
     __slots__ = ('expr', 'cases', 'attributes')
     _fields: tuple[str, ...] = ('span', 'expr', 'cases', 'attributes')
     _compared: tuple[str, ...] = ('expr', 'cases', 'attributes')
+    _shown: tuple[str, ...] = ('expr', 'cases', 'attributes')
     expr: Expr
     cases: list[Case]
     attributes: list[Attribute]
 
     def __init__(self, expr: Expr, cases: list[Case], attributes: list[Attribute] | None = None, *,
         span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.expr = expr
-        self.cases = cases
-        self.attributes = [] if attributes is None else attributes
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.expr, self.cases, self.attributes) == (other.expr, other.cases, other.attributes)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        parts = (f'expr={self.expr!r}', f'cases={self.cases!r}', f'attributes={self.attributes!r}')
-        return f"{self.__class__.__qualname__}({', '.join(parts)})"
+        (self.span, self.expr, self.cases, self.attributes) = (span, expr, cases,
+            [] if attributes is None else attributes)
 
 
 class Return(Stmt):
     __slots__ = ('value',)
     _fields: tuple[str, ...] = ('span', 'value')
     _compared: tuple[str, ...] = ('value',)
+    _shown: tuple[str, ...] = ('value',)
     value: Expr | None
 
     def __init__(self, value: Expr | None = None, *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.value = value
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.value,) == (other.value,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(value={self.value!r})"
+        (self.span, self.value) = (span, value)
 
 
 class Break(Stmt):
     __slots__ = ()
     _fields: tuple[str, ...] = ('span',)
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
 
 
 class Continue(Stmt):
     __slots__ = ()
     _fields: tuple[str, ...] = ('span',)
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
 
 
 class Discard(Stmt):
     __slots__ = ()
     _fields: tuple[str, ...] = ('span',)
     _compared: tuple[str, ...] = ()
+    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return True
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}()"
 
 
 class TranslationUnit(Node):
     __slots__ = ('decls',)
     _fields: tuple[str, ...] = ('span', 'decls')
     _compared: tuple[str, ...] = ('decls',)
+    _shown: tuple[str, ...] = ('decls',)
     decls: list[TopLevel]
 
     def __init__(self, decls: list[TopLevel], *, span: Span = NO_SPAN) -> None:
-        self.span = span
-        self.decls = decls
-
-    def __eq__(self, other) -> bool:
-        if other.__class__ is not self.__class__:
-            return NotImplemented
-        return (self.decls,) == (other.decls,)
-
-    __hash__ = None  # type: ignore[assignment]  # mutable and compared by value
-
-    def __repr__(self) -> str:
-        return f"{self.__class__.__qualname__}(decls={self.decls!r})"
+        (self.span, self.decls) = (span, decls)
 
 
 NODE_CLASSES: dict[str, type[Node]] = {
