@@ -48,23 +48,6 @@ class VarSymbol(IdentityRecord):
     #   buffer: str | None = None
     __slots__ = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic', 'decl',
         'declarator', 'buffer')
-    _fields: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
-        'decl', 'declarator', 'buffer')
-    _compared: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
-        'decl', 'declarator', 'buffer')
-    _shown: tuple[str, ...] = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic',
-        'decl', 'declarator', 'buffer')
-    name: str
-    type: T.Type
-    storage: str
-    span: Any
-    modifiers: tuple
-    const: bool
-    value: Const | None
-    semantic: str | None
-    decl: Any
-    declarator: Any
-    buffer: str | None
 
     def __init__(self, name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (),
         const: bool = False, value: Const | None = None, semantic: str | None = None, decl: Any = None,
@@ -84,16 +67,6 @@ class ParamInfo(IdentityRecord):
     # record noeq: name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
     #   has_default: bool, span: Any
     __slots__ = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
-    _fields: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
-    _compared: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
-    _shown: tuple[str, ...] = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
-    name: str
-    type: T.Type
-    modifiers: tuple
-    semantic: str | None
-    default: Const | None
-    has_default: bool
-    span: Any
 
     def __init__(self, name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
         has_default: bool, span: Any) -> None:
@@ -122,22 +95,6 @@ class FunctionSymbol(IdentityRecord):
     #   global_writes: list = []
     __slots__ = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
         'intrinsics_used', 'global_writes')
-    _fields: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
-        'intrinsics_used', 'global_writes')
-    _compared: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
-        'intrinsics_used', 'global_writes')
-    _shown: tuple[str, ...] = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
-        'intrinsics_used', 'global_writes')
-    name: str
-    params: list[ParamInfo]
-    ret: T.Type
-    semantic: str | None
-    decl: A.FunctionDecl
-    defined: bool
-    globals_used: set
-    calls: set
-    intrinsics_used: set
-    global_writes: list
 
     def __init__(self, name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
         defined: bool = False, globals_used: set | None = None, calls: set | None = None,
@@ -169,12 +126,6 @@ class FunctionSymbol(IdentityRecord):
 class TypeSymbol(IdentityRecord):
     # record noeq: name: str, type: T.Type, span: Any
     __slots__ = ('name', 'type', 'span')
-    _fields: tuple[str, ...] = ('name', 'type', 'span')
-    _compared: tuple[str, ...] = ('name', 'type', 'span')
-    _shown: tuple[str, ...] = ('name', 'type', 'span')
-    name: str
-    type: T.Type
-    span: Any
 
     def __init__(self, name: str, type: T.Type, span: Any) -> None:
         (self.name, self.type, self.span) = (name, type, span)
@@ -184,12 +135,6 @@ class TypeSymbol(IdentityRecord):
 class StateObjectSymbol(IdentityRecord):
     # record noeq: name: str, kind: str, decl: A.StateObjectDecl
     __slots__ = ('name', 'kind', 'decl')
-    _fields: tuple[str, ...] = ('name', 'kind', 'decl')
-    _compared: tuple[str, ...] = ('name', 'kind', 'decl')
-    _shown: tuple[str, ...] = ('name', 'kind', 'decl')
-    name: str
-    kind: str
-    decl: A.StateObjectDecl
 
     def __init__(self, name: str, kind: str, decl: A.StateObjectDecl) -> None:
         (self.name, self.kind, self.decl) = (name, kind, decl)
@@ -203,19 +148,6 @@ class Program(Record):
     #   list[FunctionSymbol]] = {}, types: dict[str, TypeSymbol] = {}, state_objects: dict[str,
     #   StateObjectSymbol] = {}, techniques: list[A.Technique] = [], matrix_packing: dict[str, str] = {}
     __slots__ = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques', 'matrix_packing')
-    _fields: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
-        'matrix_packing')
-    _compared: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
-        'matrix_packing')
-    _shown: tuple[str, ...] = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques',
-        'matrix_packing')
-    tu: A.TranslationUnit
-    globals: dict[str, VarSymbol]
-    functions: dict[str, list[FunctionSymbol]]
-    types: dict[str, TypeSymbol]
-    state_objects: dict[str, StateObjectSymbol]
-    techniques: list[A.Technique]
-    matrix_packing: dict[str, str]
 
     def __init__(self, tu: A.TranslationUnit, globals: dict[str, VarSymbol] | None = None, functions: dict[str,
         list[FunctionSymbol]] | None = None, types: dict[str, TypeSymbol] | None = None, state_objects: dict[str,

@@ -22,14 +22,9 @@ from .records import FrozenRecord
 class Const(FrozenRecord):
     # record frozen: type: T.Type, values: tuple
     __slots__ = ('type', 'values')
-    _fields: tuple[str, ...] = ('type', 'values')
-    _compared: tuple[str, ...] = ('type', 'values')
-    _shown: tuple[str, ...] = ('type', 'values')
-    type: T.Type
-    values: tuple
 
     def __init__(self, type: T.Type, values: tuple) -> None:
-        self._assign(type, values)
+        (self.type, self.values) = (type, values)
     # end record
 
     def scalar(self):

@@ -114,11 +114,6 @@ CODES = {
 class Note(Record):
     # record: message: str, loc: Location | None = None
     __slots__ = ('message', 'loc')
-    _fields: tuple[str, ...] = ('message', 'loc')
-    _compared: tuple[str, ...] = ('message', 'loc')
-    _shown: tuple[str, ...] = ('message', 'loc')
-    message: str
-    loc: Location | None
 
     def __init__(self, message: str, loc: Location | None = None) -> None:
         (self.message, self.loc) = (message, loc)
@@ -129,15 +124,6 @@ class Diagnostic(Record):
     # severity: "error" | "warning" | "note"
     # record: severity: str, code: str, message: str, loc: Location | None, length: int = 1, notes: list[Note] = []
     __slots__ = ('severity', 'code', 'message', 'loc', 'length', 'notes')
-    _fields: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
-    _compared: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
-    _shown: tuple[str, ...] = ('severity', 'code', 'message', 'loc', 'length', 'notes')
-    severity: str
-    code: str
-    message: str
-    loc: Location | None
-    length: int
-    notes: list[Note]
 
     def __init__(self, severity: str, code: str, message: str, loc: Location | None, length: int = 1,
         notes: list[Note] | None = None) -> None:

@@ -80,12 +80,6 @@ class Annotation(Record):
     # value: JSON-able: number, bool, string, list
     # record: name: str, type: str, value: Any
     __slots__ = ('name', 'type', 'value')
-    _fields: tuple[str, ...] = ('name', 'type', 'value')
-    _compared: tuple[str, ...] = ('name', 'type', 'value')
-    _shown: tuple[str, ...] = ('name', 'type', 'value')
-    name: str
-    type: str
-    value: Any
 
     def __init__(self, name: str, type: str, value: Any) -> None:
         (self.name, self.type, self.value) = (name, type, value)
@@ -103,22 +97,7 @@ class Parameter(Record):
     #   meta type_obj: Any = None
     __slots__ = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register', 'used_by', 'where',
         'type_obj')
-    _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register',
-        'used_by', 'where', 'type_obj')
-    _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register',
-        'used_by', 'where')
-    _shown: tuple[str, ...] = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register',
-        'used_by', 'where')
-    name: str
-    type: str
-    semantic: str | None
-    annotations: dict[str, Annotation]
-    default: Any
-    modifiers: list[str]
-    register: str | None
-    used_by: list[str]
-    where: str
-    type_obj: Any
+    _meta: tuple[str, ...] = ('type_obj',)
 
     def __init__(self, name: str, type: str, semantic: str | None, annotations: dict[str, Annotation],
         default: Any, modifiers: list[str], register: str | None = None, used_by: list[str] | None = None,
@@ -143,24 +122,6 @@ class Texture(Record):
     #   mip_levels: int | None, used_by: list[str] = [], texture_shader: TextureShader | None = None
     __slots__ = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type', 'format',
         'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
-    _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type',
-        'format', 'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
-    _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type',
-        'format', 'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
-    _shown: tuple[str, ...] = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type',
-        'format', 'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
-    name: str
-    type: str
-    semantic: str | None
-    render_target: str | None
-    resource_name: str | None
-    resource_type: str | None
-    format: str | None
-    viewport_ratio: list | None
-    dimensions: list | None
-    mip_levels: int | None
-    used_by: list[str]
-    texture_shader: TextureShader | None
 
     def __init__(self, name: str, type: str, semantic: str | None, render_target: str | None,
         resource_name: str | None, resource_type: str | None, format: str | None, viewport_ratio: list | None,
@@ -186,23 +147,7 @@ class TextureShader(Record):
     #   reads: list[str], functions: list[str], meta entry: Any = None, meta symbols: Any = None
     __slots__ = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads', 'functions', 'entry',
         'symbols')
-    _fields: tuple[str, ...] = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads',
-        'functions', 'entry', 'symbols')
-    _compared: tuple[str, ...] = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads',
-        'functions')
-    _shown: tuple[str, ...] = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads',
-        'functions')
-    function: str
-    kind: str
-    width: int
-    height: int
-    depth: int
-    target: str
-    levels: int
-    reads: list[str]
-    functions: list[str]
-    entry: Any
-    symbols: Any
+    _meta: tuple[str, ...] = ('entry', 'symbols')
 
     def __init__(self, function: str, kind: str, width: int, height: int, depth: int, target: str, levels: int,
         reads: list[str], functions: list[str], entry: Any = None, symbols: Any = None) -> None:
@@ -221,14 +166,7 @@ class StateValue(Record):
 
     # record: name: str, index: int | None, value: Any, kind: str = "render", meta expr: Any = None
     __slots__ = ('name', 'index', 'value', 'kind', 'expr')
-    _fields: tuple[str, ...] = ('name', 'index', 'value', 'kind', 'expr')
-    _compared: tuple[str, ...] = ('name', 'index', 'value', 'kind')
-    _shown: tuple[str, ...] = ('name', 'index', 'value', 'kind')
-    name: str
-    index: int | None
-    value: Any
-    kind: str
-    expr: Any
+    _meta: tuple[str, ...] = ('expr',)
 
     def __init__(self, name: str, index: int | None, value: Any, kind: str = "render", expr: Any = None) -> None:
         (self.name, self.index, self.value, self.kind, self.expr) = (name, index, value, kind, expr)
@@ -238,14 +176,6 @@ class StateValue(Record):
 class Sampler(Record):
     # record: name: str, type: str, texture: str | None, states: list[StateValue], used_by: list[str] = []
     __slots__ = ('name', 'type', 'texture', 'states', 'used_by')
-    _fields: tuple[str, ...] = ('name', 'type', 'texture', 'states', 'used_by')
-    _compared: tuple[str, ...] = ('name', 'type', 'texture', 'states', 'used_by')
-    _shown: tuple[str, ...] = ('name', 'type', 'texture', 'states', 'used_by')
-    name: str
-    type: str
-    texture: str | None
-    states: list[StateValue]
-    used_by: list[str]
 
     def __init__(self, name: str, type: str, texture: str | None, states: list[StateValue],
         used_by: list[str] | None = None) -> None:
@@ -262,13 +192,7 @@ class BoundArg(Record):
     # expr: the AST of a non-constant argument
     # record: param: str, type: str, value: Any, meta expr: Any = None
     __slots__ = ('param', 'type', 'value', 'expr')
-    _fields: tuple[str, ...] = ('param', 'type', 'value', 'expr')
-    _compared: tuple[str, ...] = ('param', 'type', 'value')
-    _shown: tuple[str, ...] = ('param', 'type', 'value')
-    param: str
-    type: str
-    value: Any
-    expr: Any
+    _meta: tuple[str, ...] = ('expr',)
 
     def __init__(self, param: str, type: str, value: Any, expr: Any = None) -> None:
         (self.param, self.type, self.value, self.expr) = (param, type, value, expr)
@@ -279,15 +203,7 @@ class EntryPoint(Record):
     # record: stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
     #   meta symbol: Any = None
     __slots__ = ('stage', 'profile', 'function', 'bound_args', 'signature', 'symbol')
-    _fields: tuple[str, ...] = ('stage', 'profile', 'function', 'bound_args', 'signature', 'symbol')
-    _compared: tuple[str, ...] = ('stage', 'profile', 'function', 'bound_args', 'signature')
-    _shown: tuple[str, ...] = ('stage', 'profile', 'function', 'bound_args', 'signature')
-    stage: str
-    profile: str
-    function: str
-    bound_args: list[BoundArg]
-    signature: str
-    symbol: Any
+    _meta: tuple[str, ...] = ('symbol',)
 
     def __init__(self, stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
         symbol: Any = None) -> None:
@@ -311,16 +227,7 @@ class ShaderSelect(Record):
     # record: array: str, index: Any, elements: list, default: int | None, where: str = "", meta expr: Any = None,
     #   meta span: Any = None
     __slots__ = ('array', 'index', 'elements', 'default', 'where', 'expr', 'span')
-    _fields: tuple[str, ...] = ('array', 'index', 'elements', 'default', 'where', 'expr', 'span')
-    _compared: tuple[str, ...] = ('array', 'index', 'elements', 'default', 'where')
-    _shown: tuple[str, ...] = ('array', 'index', 'elements', 'default', 'where')
-    array: str
-    index: Any
-    elements: list
-    default: int | None
-    where: str
-    expr: Any
-    span: Any
+    _meta: tuple[str, ...] = ('expr', 'span')
 
     def __init__(self, array: str, index: Any, elements: list, default: int | None, where: str = "",
         expr: Any = None, span: Any = None) -> None:
@@ -337,16 +244,6 @@ class PassModel(Record):
     #   states: list[StateValue], shaders: dict[str, EntryPoint], selectors: dict[str, ShaderSelect] = {},
     #   selection: tuple = ()
     __slots__ = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
-    _fields: tuple[str, ...] = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
-    _compared: tuple[str, ...] = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
-    _shown: tuple[str, ...] = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
-    name: str
-    annotations: dict[str, Annotation]
-    script: list[sas.ScriptCommand]
-    states: list[StateValue]
-    shaders: dict[str, EntryPoint]
-    selectors: dict[str, ShaderSelect]
-    selection: tuple
 
     def __init__(self, name: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
         states: list[StateValue], shaders: dict[str, EntryPoint], selectors: dict[str, ShaderSelect] | None = None,
@@ -394,14 +291,6 @@ class TechniqueModel(Record):
     # record: name: str, keyword: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
     #   passes: list[PassModel]
     __slots__ = ('name', 'keyword', 'annotations', 'script', 'passes')
-    _fields: tuple[str, ...] = ('name', 'keyword', 'annotations', 'script', 'passes')
-    _compared: tuple[str, ...] = ('name', 'keyword', 'annotations', 'script', 'passes')
-    _shown: tuple[str, ...] = ('name', 'keyword', 'annotations', 'script', 'passes')
-    name: str
-    keyword: str
-    annotations: dict[str, Annotation]
-    script: list[sas.ScriptCommand]
-    passes: list[PassModel]
 
     def __init__(self, name: str, keyword: str, annotations: dict[str, Annotation],
         script: list[sas.ScriptCommand], passes: list[PassModel]) -> None:
@@ -414,14 +303,6 @@ class StandardsGlobal(Record):
     # record: parameter: str, script_class: str | None, script_order: str | None, script_output: str | None,
     #   script: list[sas.ScriptCommand]
     __slots__ = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
-    _fields: tuple[str, ...] = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
-    _compared: tuple[str, ...] = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
-    _shown: tuple[str, ...] = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
-    parameter: str
-    script_class: str | None
-    script_order: str | None
-    script_output: str | None
-    script: list[sas.ScriptCommand]
 
     def __init__(self, parameter: str, script_class: str | None, script_order: str | None,
         script_output: str | None, script: list[sas.ScriptCommand]) -> None:
@@ -440,24 +321,7 @@ class Effect(Record):
     #   meta include_dirs: tuple = (), meta diagnostics: Diagnostics | None = None
     __slots__ = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global', 'state_objects',
         'program', 'unit', 'root', 'include_dirs', 'diagnostics')
-    _fields: tuple[str, ...] = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global',
-        'state_objects', 'program', 'unit', 'root', 'include_dirs', 'diagnostics')
-    _compared: tuple[str, ...] = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global',
-        'state_objects')
-    _shown: tuple[str, ...] = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global',
-        'state_objects')
-    path: str
-    parameters: list[Parameter]
-    textures: list[Texture]
-    samplers: list[Sampler]
-    techniques: list[TechniqueModel]
-    standards_global: StandardsGlobal | None
-    state_objects: dict[str, list[StateValue]]
-    program: Any
-    unit: Any
-    root: str | None
-    include_dirs: tuple
-    diagnostics: Diagnostics | None
+    _meta: tuple[str, ...] = ('program', 'unit', 'root', 'include_dirs', 'diagnostics')
 
     def __init__(self, path: str, parameters: list[Parameter], textures: list[Texture], samplers: list[Sampler],
         techniques: list[TechniqueModel], standards_global: StandardsGlobal | None, state_objects: dict[str,

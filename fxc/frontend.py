@@ -32,14 +32,6 @@ class FrontEndResult(Record):
     # record: unit: Unit | None, ast: TranslationUnit | None, program: Program | None, effect: Effect | None,
     #   diagnostics: Diagnostics
     __slots__ = ('unit', 'ast', 'program', 'effect', 'diagnostics')
-    _fields: tuple[str, ...] = ('unit', 'ast', 'program', 'effect', 'diagnostics')
-    _compared: tuple[str, ...] = ('unit', 'ast', 'program', 'effect', 'diagnostics')
-    _shown: tuple[str, ...] = ('unit', 'ast', 'program', 'effect', 'diagnostics')
-    unit: Unit | None
-    ast: TranslationUnit | None
-    program: Program | None
-    effect: Effect | None
-    diagnostics: Diagnostics
 
     def __init__(self, unit: Unit | None, ast: TranslationUnit | None, program: Program | None,
         effect: Effect | None, diagnostics: Diagnostics) -> None:

@@ -235,15 +235,10 @@ def better(a: Sequence[Cost], b: Sequence[Cost]) -> bool:
 class Param(FrozenRecord):
     # record frozen: type: Type, out: bool = False, nocmp name: str = ""
     __slots__ = ('type', 'out', 'name')
-    _fields: tuple[str, ...] = ('type', 'out', 'name')
-    _compared: tuple[str, ...] = ('type', 'out')
-    _shown: tuple[str, ...] = ('type', 'out', 'name')
-    type: Type
-    out: bool
-    name: str
+    _nocmp: tuple[str, ...] = ('name',)
 
     def __init__(self, type: Type, out: bool = False, name: str = "") -> None:
-        self._assign(type, out, name)
+        (self.type, self.out, self.name) = (type, out, name)
     # end record
 
     def __str__(self):
@@ -254,15 +249,9 @@ class Param(FrozenRecord):
 class Signature(FrozenRecord):
     # record frozen: name: str, params: tuple[Param, ...], ret: Type
     __slots__ = ('name', 'params', 'ret')
-    _fields: tuple[str, ...] = ('name', 'params', 'ret')
-    _compared: tuple[str, ...] = ('name', 'params', 'ret')
-    _shown: tuple[str, ...] = ('name', 'params', 'ret')
-    name: str
-    params: tuple[Param, ...]
-    ret: Type
 
     def __init__(self, name: str, params: tuple[Param, ...], ret: Type) -> None:
-        self._assign(name, params, ret)
+        (self.name, self.params, self.ret) = (name, params, ret)
     # end record
 
     def __str__(self):
@@ -276,18 +265,10 @@ class Resolution(FrozenRecord):
     # record frozen: name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
     #   method: bool = False
     __slots__ = ('name', 'params', 'ret', 'costs', 'method')
-    _fields: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
-    _compared: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
-    _shown: tuple[str, ...] = ('name', 'params', 'ret', 'costs', 'method')
-    name: str
-    params: tuple[Param, ...]
-    ret: Type
-    costs: tuple[Cost, ...]
-    method: bool
 
     def __init__(self, name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
         method: bool = False) -> None:
-        self._assign(name, params, ret, costs, method)
+        (self.name, self.params, self.ret, self.costs, self.method) = (name, params, ret, costs, method)
     # end record
     ok = True
 
@@ -314,16 +295,9 @@ class NoMatch(FrozenRecord):
 
     # record frozen: name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False
     __slots__ = ('name', 'arg_count', 'candidates', 'method')
-    _fields: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
-    _compared: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
-    _shown: tuple[str, ...] = ('name', 'arg_count', 'candidates', 'method')
-    name: str
-    arg_count: int
-    candidates: tuple[str, ...]
-    method: bool
 
     def __init__(self, name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False) -> None:
-        self._assign(name, arg_count, candidates, method)
+        (self.name, self.arg_count, self.candidates, self.method) = (name, arg_count, candidates, method)
     # end record
     code = "X3013"
     ok = False
@@ -344,15 +318,9 @@ class Ambiguous(FrozenRecord):
 
     # record frozen: name: str, candidates: tuple[Signature, ...], method: bool = False
     __slots__ = ('name', 'candidates', 'method')
-    _fields: tuple[str, ...] = ('name', 'candidates', 'method')
-    _compared: tuple[str, ...] = ('name', 'candidates', 'method')
-    _shown: tuple[str, ...] = ('name', 'candidates', 'method')
-    name: str
-    candidates: tuple[Signature, ...]
-    method: bool
 
     def __init__(self, name: str, candidates: tuple[Signature, ...], method: bool = False) -> None:
-        self._assign(name, candidates, method)
+        (self.name, self.candidates, self.method) = (name, candidates, method)
     # end record
     code = "X3067"
     ok = False
@@ -377,18 +345,11 @@ class _Family(FrozenRecord):
     # shapes: subset of "svm": scalar, vector, matrix
     # record frozen: kinds: tuple[str, ...], default: str, shapes: str, square: bool = False, describe: str = ""
     __slots__ = ('kinds', 'default', 'shapes', 'square', 'describe')
-    _fields: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
-    _compared: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
-    _shown: tuple[str, ...] = ('kinds', 'default', 'shapes', 'square', 'describe')
-    kinds: tuple[str, ...]
-    default: str
-    shapes: str
-    square: bool
-    describe: str
 
     def __init__(self, kinds: tuple[str, ...], default: str, shapes: str, square: bool = False,
         describe: str = "") -> None:
-        self._assign(kinds, default, shapes, square, describe)
+        (self.kinds, self.default, self.shapes, self.square, self.describe) = (kinds, default, shapes, square,
+            describe)
     # end record
 
 
@@ -415,18 +376,10 @@ class _PSpec(FrozenRecord):
     # record frozen: fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
     #   name: str = ""
     __slots__ = ('fixed', 'var', 'op', 'out', 'name')
-    _fields: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
-    _compared: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
-    _shown: tuple[str, ...] = ('fixed', 'var', 'op', 'out', 'name')
-    fixed: Type | None
-    var: str | None
-    op: str | None
-    out: bool
-    name: str
 
     def __init__(self, fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
         name: str = "") -> None:
-        self._assign(fixed, var, op, out, name)
+        (self.fixed, self.var, self.op, self.out, self.name) = (fixed, var, op, out, name)
     # end record
 
     def text(self) -> str:

@@ -57,19 +57,11 @@ class RegisterSlot(FrozenRecord):
     # record frozen: name: str, register: str, components: int, rows: int, offset_bytes: int,
     #   buffer: str = GLOBALS_BUFFER
     __slots__ = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
-    _fields: tuple[str, ...] = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
-    _compared: tuple[str, ...] = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
-    _shown: tuple[str, ...] = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
-    name: str
-    register: str
-    components: int
-    rows: int
-    offset_bytes: int
-    buffer: str
 
     def __init__(self, name: str, register: str, components: int, rows: int, offset_bytes: int,
         buffer: str = GLOBALS_BUFFER) -> None:
-        self._assign(name, register, components, rows, offset_bytes, buffer)
+        (self.name, self.register, self.components, self.rows, self.offset_bytes, self.buffer) = (name, register,
+            components, rows, offset_bytes, buffer)
     # end record
 
 

@@ -1,12 +1,11 @@
 """The shared half of fxc's record classes (the syntax tree's nodes and the `# record` classes).
 
 Takes: nothing.  Gives: `Record` (fields compared by value, unhashable: a mutable record),
-`FrozenRecord` (assignment raises AttributeError, hashed by value) and `IdentityRecord`
+`FrozenRecord` (assignment after `__init__` raises AttributeError, hashed by value) and `IdentityRecord`
 (`==` and hash by identity), the bases of the classes tools/build_nodes.py writes.  The
-generator writes each class's `__slots__`, its field tuples (`_fields`: every field, in
-constructor order, as `dataclasses.fields()` gave; `_compared`: those `==` and hash read;
-`_shown`: those repr shows) and its `__init__`; what every record does with those tuples lives
-here once, as pycparser's `c_ast.Node` holds what its generated nodes share.
+generator writes each class's `__slots__` (its fields), `_meta` / `_nocmp` and `__init__`;
+what every record does with its fields lives here once, as pycparser's `c_ast.Node` holds what
+its generated nodes share.
 
 Not `dataclasses`: a stdlib dataclass exec()s its generated methods when the class is created,
 ~0.5 ms a class, and the compile path had ~110 of them (issue 15: a cold `fxc compile` went
@@ -27,19 +26,37 @@ def _nothing(obj: object) -> tuple:
 
 
 class Record:
-    """Fields compared by value (when both sides are of the same class), repr `Name(f=v, ...)`."""
+    """Fields compared by value (when both sides are of the same class), repr `Name(f=v, ...)`.
+
+    A subclass names its fields in `__slots__` (after its bases' fields; a slot starting with
+    `_` is scratch, not a field) and may list some in `_meta` (left out of `==`, hash and
+    repr) or `_nocmp` (left out of `==` and hash only); from those, class creation sets
+    `_fields` (every field, in constructor order: what `dataclasses.fields()` gave),
+    `_compared`, `_shown` and `_key` (the compared values, as a C attrgetter: no Python loop in
+    `==` or hash)."""
 
     __slots__ = ()
+    _meta: tuple[str, ...] = ()
+    _nocmp: tuple[str, ...] = ()
     _fields: tuple[str, ...] = ()
     _compared: tuple[str, ...] = ()
     _shown: tuple[str, ...] = ()
-    _key: Callable[[Any], Any] = staticmethod(_nothing)  # the compared fields' values
+    _key: Callable[[Any], Any] = staticmethod(_nothing)
 
     def __init_subclass__(cls, **kw: Any) -> None:
         super().__init_subclass__(**kw)
-        names = cls.__dict__.get("_compared")
-        if names is not None:  # a C attrgetter, so `==` and hash cost no Python loop
-            cls._key = staticmethod(attrgetter(*names) if names else _nothing)
+        fields: list[str] = []
+        meta: set[str] = set()
+        nocmp: set[str] = set()
+        for c in reversed(cls.__mro__):
+            d = c.__dict__
+            fields += [n for n in d.get("__slots__", ()) if not n.startswith("_")]
+            meta.update(d.get("_meta", ()))
+            nocmp.update(d.get("_nocmp", ()))
+        cls._fields = tuple(fields)
+        cls._compared = tuple(n for n in fields if n not in meta and n not in nocmp)
+        cls._shown = tuple(n for n in fields if n not in meta)
+        cls._key = staticmethod(attrgetter(*cls._compared) if cls._compared else _nothing)
 
     def __eq__(self, other: object) -> bool:
         if other.__class__ is not self.__class__:
@@ -55,19 +72,17 @@ class Record:
 
 
 class FrozenRecord(Record):
-    """A value: its fields are set once, by `_assign` in the generated `__init__`."""
+    """A value: each field is set once, by the generated `__init__`."""
 
     __slots__ = ()
-
-    def _assign(self, *values: object) -> None:
-        for name, value in zip(self._fields, values):
-            object.__setattr__(self, name, value)
 
     def __hash__(self) -> int:  # type: ignore[override]  # Record: None (unhashable)
         return hash(self._key(self))
 
     def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"cannot assign to field {name!r}")
+        if hasattr(self, name):  # set already: only __init__ assigns
+            raise AttributeError(f"cannot assign to field {name!r}")
+        object.__setattr__(self, name, value)
 
     def __delattr__(self, name: str) -> None:
         raise AttributeError(f"cannot delete field {name!r}")

@@ -65,21 +65,12 @@ class ScriptCommand(FrozenRecord):
     # record frozen: name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
     #   ignored: bool = False, nocmp value_span: object = None, nocmp problem: str | None = None
     __slots__ = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
-    _fields: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
-    _compared: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored')
-    _shown: tuple[str, ...] = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
-    name: str
-    index: int | None
-    value: str
-    span: object
-    options: tuple[str, ...]
-    ignored: bool
-    value_span: object
-    problem: str | None
+    _nocmp: tuple[str, ...] = ('value_span', 'problem')
 
     def __init__(self, name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
         ignored: bool = False, value_span: object = None, problem: str | None = None) -> None:
-        self._assign(name, index, value, span, options, ignored, value_span, problem)
+        (self.name, self.index, self.value, self.span, self.options, self.ignored, self.value_span,
+            self.problem) = (name, index, value, span, options, ignored, value_span, problem)
     # end record
 
     @property
@@ -108,19 +99,11 @@ class CommandSpec(FrozenRecord):
     # record frozen: name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
     #   values: tuple[str, ...] = (), ignored: bool = False
     __slots__ = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
-    _fields: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
-    _compared: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
-    _shown: tuple[str, ...] = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
-    name: str
-    where: frozenset[str]
-    kind: str
-    index_range: tuple[int, int] | None
-    values: tuple[str, ...]
-    ignored: bool
 
     def __init__(self, name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
         values: tuple[str, ...] = (), ignored: bool = False) -> None:
-        self._assign(name, where, kind, index_range, values, ignored)
+        (self.name, self.where, self.kind, self.index_range, self.values, self.ignored) = (name, where, kind,
+            index_range, values, ignored)
     # end record
 
     @property

@@ -138,14 +138,9 @@ class Expansion(FrozenRecord):
 
     # record frozen: macro: str, defined_at: Location | None
     __slots__ = ('macro', 'defined_at')
-    _fields: tuple[str, ...] = ('macro', 'defined_at')
-    _compared: tuple[str, ...] = ('macro', 'defined_at')
-    _shown: tuple[str, ...] = ('macro', 'defined_at')
-    macro: str
-    defined_at: Location | None
 
     def __init__(self, macro: str, defined_at: Location | None) -> None:
-        self._assign(macro, defined_at)
+        (self.macro, self.defined_at) = (macro, defined_at)
     # end record
 
 
@@ -154,18 +149,11 @@ class Location(FrozenRecord):
     # record frozen: file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
     #   expansions: tuple[Expansion, ...] = ()
     __slots__ = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
-    _fields: tuple[str, ...] = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
-    _compared: tuple[str, ...] = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
-    _shown: tuple[str, ...] = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
-    file: SourceFile
-    offset: int
-    line_delta: int
-    path_override: str | None
-    expansions: tuple[Expansion, ...]
 
     def __init__(self, file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
         expansions: tuple[Expansion, ...] = ()) -> None:
-        self._assign(file, offset, line_delta, path_override, expansions)
+        (self.file, self.offset, self.line_delta, self.path_override, self.expansions) = (file, offset, line_delta,
+            path_override, expansions)
     # end record
 
     @property
@@ -190,19 +178,6 @@ class Segment(Record):
     # record: out_start: int, file: SourceFile, file_offset: int, fixed: bool = False, line_delta: int = 0,
     #   path_override: str | None = None, expansions: tuple[Expansion, ...] = ()
     __slots__ = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override', 'expansions')
-    _fields: tuple[str, ...] = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override',
-        'expansions')
-    _compared: tuple[str, ...] = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override',
-        'expansions')
-    _shown: tuple[str, ...] = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override',
-        'expansions')
-    out_start: int
-    file: SourceFile
-    file_offset: int
-    fixed: bool
-    line_delta: int
-    path_override: str | None
-    expansions: tuple[Expansion, ...]
 
     def __init__(self, out_start: int, file: SourceFile, file_offset: int, fixed: bool = False,
         line_delta: int = 0, path_override: str | None = None, expansions: tuple[Expansion, ...] = ()) -> None:
@@ -250,15 +225,9 @@ class Pragma(FrozenRecord):
 
     # record frozen: offset: int, text: str, loc: Location
     __slots__ = ('offset', 'text', 'loc')
-    _fields: tuple[str, ...] = ('offset', 'text', 'loc')
-    _compared: tuple[str, ...] = ('offset', 'text', 'loc')
-    _shown: tuple[str, ...] = ('offset', 'text', 'loc')
-    offset: int
-    text: str
-    loc: Location
 
     def __init__(self, offset: int, text: str, loc: Location) -> None:
-        self._assign(offset, text, loc)
+        (self.offset, self.text, self.loc) = (offset, text, loc)
     # end record
 
 
@@ -268,14 +237,6 @@ class Unit(Record):
     # record: text: str, source_map: SourceMap, main_file: SourceFile, files: list[SourceFile] = [],
     #   pragmas: list[Pragma] = []
     __slots__ = ('text', 'source_map', 'main_file', 'files', 'pragmas')
-    _fields: tuple[str, ...] = ('text', 'source_map', 'main_file', 'files', 'pragmas')
-    _compared: tuple[str, ...] = ('text', 'source_map', 'main_file', 'files', 'pragmas')
-    _shown: tuple[str, ...] = ('text', 'source_map', 'main_file', 'files', 'pragmas')
-    text: str
-    source_map: SourceMap
-    main_file: SourceFile
-    files: list[SourceFile]
-    pragmas: list[Pragma]
 
     def __init__(self, text: str, source_map: SourceMap, main_file: SourceFile,
         files: list[SourceFile] | None = None, pragmas: list[Pragma] | None = None) -> None:

@@ -23,17 +23,10 @@ class StateInfo(FrozenRecord):
     # kind: render | shader | sampler | texture_stage | transform | light | material | d3d10
     # record frozen: name: str, values: frozenset | None = None, indexed: bool = False, kind: str = "render"
     __slots__ = ('name', 'values', 'indexed', 'kind')
-    _fields: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
-    _compared: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
-    _shown: tuple[str, ...] = ('name', 'values', 'indexed', 'kind')
-    name: str
-    values: frozenset | None
-    indexed: bool
-    kind: str
 
     def __init__(self, name: str, values: frozenset | None = None, indexed: bool = False,
         kind: str = "render") -> None:
-        self._assign(name, values, indexed, kind)
+        (self.name, self.values, self.indexed, self.kind) = (name, values, indexed, kind)
     # end record
 
 

@@ -56,13 +56,9 @@ class Type:
 class Scalar(Type, FrozenRecord):
     # record frozen: k: str
     __slots__ = ('k',)
-    _fields: tuple[str, ...] = ('k',)
-    _compared: tuple[str, ...] = ('k',)
-    _shown: tuple[str, ...] = ('k',)
-    k: str
 
     def __init__(self, k: str) -> None:
-        self._assign(k)
+        self.k = k
     # end record
 
     @property
@@ -84,14 +80,9 @@ class Scalar(Type, FrozenRecord):
 class Vector(Type, FrozenRecord):
     # record frozen: k: str, n: int
     __slots__ = ('k', 'n')
-    _fields: tuple[str, ...] = ('k', 'n')
-    _compared: tuple[str, ...] = ('k', 'n')
-    _shown: tuple[str, ...] = ('k', 'n')
-    k: str
-    n: int
 
     def __init__(self, k: str, n: int) -> None:
-        self._assign(k, n)
+        (self.k, self.n) = (k, n)
     # end record
 
     @property
@@ -113,15 +104,9 @@ class Vector(Type, FrozenRecord):
 class Matrix(Type, FrozenRecord):
     # record frozen: k: str, rows: int, cols: int
     __slots__ = ('k', 'rows', 'cols')
-    _fields: tuple[str, ...] = ('k', 'rows', 'cols')
-    _compared: tuple[str, ...] = ('k', 'rows', 'cols')
-    _shown: tuple[str, ...] = ('k', 'rows', 'cols')
-    k: str
-    rows: int
-    cols: int
 
     def __init__(self, k: str, rows: int, cols: int) -> None:
-        self._assign(k, rows, cols)
+        (self.k, self.rows, self.cols) = (k, rows, cols)
     # end record
 
     @property
@@ -144,14 +129,9 @@ class Array(Type, FrozenRecord):
     # length: None: unsized (only in parameters / initialised declarations)
     # record frozen: elem: Type, length: int | None
     __slots__ = ('elem', 'length')
-    _fields: tuple[str, ...] = ('elem', 'length')
-    _compared: tuple[str, ...] = ('elem', 'length')
-    _shown: tuple[str, ...] = ('elem', 'length')
-    elem: Type
-    length: int | None
 
     def __init__(self, elem: Type, length: int | None) -> None:
-        self._assign(elem, length)
+        (self.elem, self.length) = (elem, length)
     # end record
 
     @property
@@ -165,17 +145,10 @@ class Array(Type, FrozenRecord):
 class Field(FrozenRecord):
     # record frozen: name: str, type: Type, semantic: str | None = None, interpolation: tuple[str, ...] = ()
     __slots__ = ('name', 'type', 'semantic', 'interpolation')
-    _fields: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
-    _compared: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
-    _shown: tuple[str, ...] = ('name', 'type', 'semantic', 'interpolation')
-    name: str
-    type: Type
-    semantic: str | None
-    interpolation: tuple[str, ...]
 
     def __init__(self, name: str, type: Type, semantic: str | None = None, interpolation: tuple[str,
         ...] = ()) -> None:
-        self._assign(name, type, semantic, interpolation)
+        (self.name, self.type, self.semantic, self.interpolation) = (name, type, semantic, interpolation)
     # end record
 
 
@@ -184,14 +157,9 @@ class StructType(Type, IdentityRecord, FrozenRecord):
 
     # record frozen noeq: sname: str, fields: tuple[Field, ...]
     __slots__ = ('sname', 'fields')
-    _fields: tuple[str, ...] = ('sname', 'fields')
-    _compared: tuple[str, ...] = ('sname', 'fields')
-    _shown: tuple[str, ...] = ('sname', 'fields')
-    sname: str
-    fields: tuple[Field, ...]
 
     def __init__(self, sname: str, fields: tuple[Field, ...]) -> None:
-        self._assign(sname, fields)
+        (self.sname, self.fields) = (sname, fields)
     # end record
 
     def field(self, name: str) -> Field | None:
@@ -218,13 +186,9 @@ class SamplerType(Type, FrozenRecord):
     # dim: "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
     # record frozen: dim: str
     __slots__ = ('dim',)
-    _fields: tuple[str, ...] = ('dim',)
-    _compared: tuple[str, ...] = ('dim',)
-    _shown: tuple[str, ...] = ('dim',)
-    dim: str
 
     def __init__(self, dim: str) -> None:
-        self._assign(dim)
+        self.dim = dim
     # end record
 
     def name(self):
@@ -237,15 +201,9 @@ class TextureType(Type, FrozenRecord):
     # elem: SM4 `Texture2D<float4>`
     # record frozen: dim: str, elem: Type | None = None, sm4: bool = False
     __slots__ = ('dim', 'elem', 'sm4')
-    _fields: tuple[str, ...] = ('dim', 'elem', 'sm4')
-    _compared: tuple[str, ...] = ('dim', 'elem', 'sm4')
-    _shown: tuple[str, ...] = ('dim', 'elem', 'sm4')
-    dim: str
-    elem: Type | None
-    sm4: bool
 
     def __init__(self, dim: str, elem: Type | None = None, sm4: bool = False) -> None:
-        self._assign(dim, elem, sm4)
+        (self.dim, self.elem, self.sm4) = (dim, elem, sm4)
     # end record
 
     def name(self):
@@ -258,9 +216,6 @@ class TextureType(Type, FrozenRecord):
 class StringType(Type, FrozenRecord):
     # record frozen:
     __slots__ = ()
-    _fields: tuple[str, ...] = ()
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self) -> None:
         pass
@@ -272,9 +227,6 @@ class StringType(Type, FrozenRecord):
 class VoidType(Type, FrozenRecord):
     # record frozen:
     __slots__ = ()
-    _fields: tuple[str, ...] = ()
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self) -> None:
         pass
@@ -289,13 +241,9 @@ class ShaderType(Type, FrozenRecord):
     # stage: "vertex" | "pixel" | "geometry" | ...
     # record frozen: stage: str
     __slots__ = ('stage',)
-    _fields: tuple[str, ...] = ('stage',)
-    _compared: tuple[str, ...] = ('stage',)
-    _shown: tuple[str, ...] = ('stage',)
-    stage: str
 
     def __init__(self, stage: str) -> None:
-        self._assign(stage)
+        self.stage = stage
     # end record
 
     def name(self):
@@ -307,13 +255,9 @@ class StateObjectType(Type, FrozenRecord):
 
     # record frozen: sname: str
     __slots__ = ('sname',)
-    _fields: tuple[str, ...] = ('sname',)
-    _compared: tuple[str, ...] = ('sname',)
-    _shown: tuple[str, ...] = ('sname',)
-    sname: str
 
     def __init__(self, sname: str) -> None:
-        self._assign(sname)
+        self.sname = sname
     # end record
 
     def name(self):
@@ -325,9 +269,6 @@ class ErrorType(Type, FrozenRecord):
 
     # record frozen:
     __slots__ = ()
-    _fields: tuple[str, ...] = ()
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self) -> None:
         pass

@@ -197,16 +197,19 @@ def _tuple(items: list[str], fmt: str = "{!r}") -> str:
 
 def record_body(name: str, own: list[Field], inherited: list[Field], flags: frozenset | set,
                 pad: str = "    ") -> list[str]:
-    """The generated members of one record class (indented by `pad`): `__slots__`, the field
-    tuples fxc.records reads, the annotations and `__init__`."""
+    """The generated members of one record class (indented by `pad`): `__slots__`, `_meta` /
+    `_nocmp` (what fxc.records.Record reads) and `__init__` (its assignments give mypy the
+    attribute types)."""
     allf = [f for f in inherited + own if not f.slot_only]
-    out = [f"{pad}__slots__ = {_tuple([f.name for f in own])}",
-           f"{pad}_fields: tuple[str, ...] = {_tuple([f.name for f in allf])}",
-           f"{pad}_compared: tuple[str, ...] = {_tuple([f.name for f in allf if f.compare])}",
-           f"{pad}_shown: tuple[str, ...] = {_tuple([f.name for f in allf if f.repr])}"]
-    for f in own:
-        if not f.slot_only:
-            out.append(f"{pad}{f.name}: {_annot(f.kind, f.type)}")
+    out = [f"{pad}__slots__ = {_tuple([f.name for f in own])}"]
+    meta = [f.name for f in own if not f.repr]
+    nocmp = [f.name for f in own if f.repr and not f.compare]
+    if meta:
+        out.append(f"{pad}_meta: tuple[str, ...] = {_tuple(meta)}")
+    if nocmp:
+        out.append(f"{pad}_nocmp: tuple[str, ...] = {_tuple(nocmp)}")
+    if [f.name for f in own if f.slot_only] != [f.name for f in own if f.name.startswith("_")]:
+        raise SystemExit(f"{name}: a field starting with `_` must be a `slot`, and a slot must start with `_`")
     # __init__: positional fields in order (no default before a default is the spec's job),
     # then the keyword-only ones
     pos = [f for f in allf if not f.kw]
@@ -229,8 +232,6 @@ def record_body(name: str, own: list[Field], inherited: list[Field], flags: froz
     out += ["", f"{pad}def __init__({sig}) -> None:"]
     if not allf:
         out.append(f"{pad}    pass")
-    elif "frozen" in flags:
-        out.append(f"{pad}    self._assign({', '.join(value(f) for f in allf)})")
     elif len(allf) == 1:
         out.append(f"{pad}    self.{allf[0].name} = {value(allf[0])}")
     else:

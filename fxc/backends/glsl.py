@@ -67,23 +67,7 @@ class PassProgram(Record):
     #   meta variants: list = []
     __slots__ = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report', 'diagnostics',
         'statement_spans', 'selection', 'variants')
-    _fields: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
-        'diagnostics', 'statement_spans', 'selection', 'variants')
-    _compared: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
-        'diagnostics', 'statement_spans', 'selection')
-    _shown: tuple[str, ...] = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report',
-        'diagnostics', 'statement_spans', 'selection')
-    technique: str
-    pass_name: str
-    target: str
-    vertex: str
-    fragment: str
-    reflection: dict
-    report: dict
-    diagnostics: list
-    statement_spans: list | None
-    selection: dict
-    variants: list
+    _meta: tuple[str, ...] = ('variants',)
 
     def __init__(self, technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
         report: dict, diagnostics: list | None = None, statement_spans: list | None = None,
@@ -105,15 +89,6 @@ class IOLeaf(Record):
     # span: the parameter (or entry point) that declares it
     # record: sem: str, index: int, type: object, path: list, interp: tuple = (), span: object = None
     __slots__ = ('sem', 'index', 'type', 'path', 'interp', 'span')
-    _fields: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
-    _compared: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
-    _shown: tuple[str, ...] = ('sem', 'index', 'type', 'path', 'interp', 'span')
-    sem: str
-    index: int
-    type: object
-    path: list
-    interp: tuple
-    span: object
 
     def __init__(self, sem: str, index: int, type: object, path: list, interp: tuple = (),
         span: object = None) -> None:

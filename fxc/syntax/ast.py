@@ -26,10 +26,7 @@ NO_SPAN = Span(0, 0)
 
 class Node(Record):
     __slots__ = ('span', '_d', '_sd')
-    _fields: tuple[str, ...] = ('span',)
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
-    span: Span
+    _meta: tuple[str, ...] = ('span',)
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
@@ -37,12 +34,7 @@ class Node(Record):
 
 class TypeRef(Node):
     __slots__ = ('name', 'args', 'resolved')
-    _fields: tuple[str, ...] = ('span', 'name', 'args', 'resolved')
-    _compared: tuple[str, ...] = ('name', 'args')
-    _shown: tuple[str, ...] = ('name', 'args')
-    name: str
-    args: tuple
-    resolved: Any
+    _meta: tuple[str, ...] = ('resolved',)
 
     def __init__(self, name: str, args: tuple = (), resolved: Any = None, *, span: Span = NO_SPAN) -> None:
         (self.span, self.name, self.args, self.resolved) = (span, name, args, resolved)
@@ -50,11 +42,6 @@ class TypeRef(Node):
 
 class Register(Node):
     __slots__ = ('profile', 'slot')
-    _fields: tuple[str, ...] = ('span', 'profile', 'slot')
-    _compared: tuple[str, ...] = ('profile', 'slot')
-    _shown: tuple[str, ...] = ('profile', 'slot')
-    profile: str | None
-    slot: str
 
     def __init__(self, profile: str | None, slot: str, *, span: Span = NO_SPAN) -> None:
         (self.span, self.profile, self.slot) = (span, profile, slot)
@@ -62,11 +49,6 @@ class Register(Node):
 
 class Attribute(Node):
     __slots__ = ('name', 'args')
-    _fields: tuple[str, ...] = ('span', 'name', 'args')
-    _compared: tuple[str, ...] = ('name', 'args')
-    _shown: tuple[str, ...] = ('name', 'args')
-    name: str
-    args: list[Expr]
 
     def __init__(self, name: str, args: list[Expr] | None = None, *, span: Span = NO_SPAN) -> None:
         (self.span, self.name, self.args) = (span, name, [] if args is None else args)
@@ -74,13 +56,6 @@ class Attribute(Node):
 
 class Annotation(Node):
     __slots__ = ('type', 'name', 'value', 'array_dims')
-    _fields: tuple[str, ...] = ('span', 'type', 'name', 'value', 'array_dims')
-    _compared: tuple[str, ...] = ('type', 'name', 'value', 'array_dims')
-    _shown: tuple[str, ...] = ('type', 'name', 'value', 'array_dims')
-    type: TypeRef
-    name: str
-    value: Expr
-    array_dims: list[Expr | None]
 
     def __init__(self, type: TypeRef, name: str, value: Expr, array_dims: list[Expr | None] | None = None, *,
         span: Span = NO_SPAN) -> None:
@@ -90,10 +65,7 @@ class Annotation(Node):
 
 class Expr(Node):
     __slots__ = ('type',)
-    _fields: tuple[str, ...] = ('span', 'type')
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
-    type: Any
+    _meta: tuple[str, ...] = ('type',)
 
     def __init__(self, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type) = (span, type)
@@ -101,12 +73,7 @@ class Expr(Node):
 
 class IntLiteral(Expr):
     __slots__ = ('value', 'suffix', 'text')
-    _fields: tuple[str, ...] = ('span', 'type', 'value', 'suffix', 'text')
-    _compared: tuple[str, ...] = ('value', 'suffix')
-    _shown: tuple[str, ...] = ('value', 'suffix')
-    value: int
-    suffix: str
-    text: str
+    _meta: tuple[str, ...] = ('text',)
 
     def __init__(self, value: int, suffix: str = "", text: str = "", *, span: Span = NO_SPAN,
         type: Any = None) -> None:
@@ -115,12 +82,7 @@ class IntLiteral(Expr):
 
 class FloatLiteral(Expr):
     __slots__ = ('value', 'suffix', 'text')
-    _fields: tuple[str, ...] = ('span', 'type', 'value', 'suffix', 'text')
-    _compared: tuple[str, ...] = ('value', 'suffix')
-    _shown: tuple[str, ...] = ('value', 'suffix')
-    value: float
-    suffix: str
-    text: str
+    _meta: tuple[str, ...] = ('text',)
 
     def __init__(self, value: float, suffix: str = "", text: str = "", *, span: Span = NO_SPAN,
         type: Any = None) -> None:
@@ -129,10 +91,6 @@ class FloatLiteral(Expr):
 
 class BoolLiteral(Expr):
     __slots__ = ('value',)
-    _fields: tuple[str, ...] = ('span', 'type', 'value')
-    _compared: tuple[str, ...] = ('value',)
-    _shown: tuple[str, ...] = ('value',)
-    value: bool
 
     def __init__(self, value: bool, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.value) = (span, type, value)
@@ -140,11 +98,7 @@ class BoolLiteral(Expr):
 
 class StringLiteral(Expr):
     __slots__ = ('value', 'parts')
-    _fields: tuple[str, ...] = ('span', 'type', 'value', 'parts')
-    _compared: tuple[str, ...] = ('value',)
-    _shown: tuple[str, ...] = ('value',)
-    value: str
-    parts: list | None
+    _meta: tuple[str, ...] = ('parts',)
 
     def __init__(self, value: str, parts: list | None = None, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.value, self.parts) = (span, type, value, parts)
@@ -152,11 +106,7 @@ class StringLiteral(Expr):
 
 class Name(Expr):
     __slots__ = ('name', 'symbol')
-    _fields: tuple[str, ...] = ('span', 'type', 'name', 'symbol')
-    _compared: tuple[str, ...] = ('name',)
-    _shown: tuple[str, ...] = ('name',)
-    name: str
-    symbol: Any
+    _meta: tuple[str, ...] = ('symbol',)
 
     def __init__(self, name: str, symbol: Any = None, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.name, self.symbol) = (span, type, name, symbol)
@@ -164,11 +114,6 @@ class Name(Expr):
 
 class Unary(Expr):
     __slots__ = ('op', 'operand')
-    _fields: tuple[str, ...] = ('span', 'type', 'op', 'operand')
-    _compared: tuple[str, ...] = ('op', 'operand')
-    _shown: tuple[str, ...] = ('op', 'operand')
-    op: str
-    operand: Expr
 
     def __init__(self, op: str, operand: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.op, self.operand) = (span, type, op, operand)
@@ -176,11 +121,6 @@ class Unary(Expr):
 
 class Postfix(Expr):
     __slots__ = ('op', 'operand')
-    _fields: tuple[str, ...] = ('span', 'type', 'op', 'operand')
-    _compared: tuple[str, ...] = ('op', 'operand')
-    _shown: tuple[str, ...] = ('op', 'operand')
-    op: str
-    operand: Expr
 
     def __init__(self, op: str, operand: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.op, self.operand) = (span, type, op, operand)
@@ -188,12 +128,6 @@ class Postfix(Expr):
 
 class Binary(Expr):
     __slots__ = ('op', 'left', 'right')
-    _fields: tuple[str, ...] = ('span', 'type', 'op', 'left', 'right')
-    _compared: tuple[str, ...] = ('op', 'left', 'right')
-    _shown: tuple[str, ...] = ('op', 'left', 'right')
-    op: str
-    left: Expr
-    right: Expr
 
     def __init__(self, op: str, left: Expr, right: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.op, self.left, self.right) = (span, type, op, left, right)
@@ -201,12 +135,6 @@ class Binary(Expr):
 
 class Assign(Expr):
     __slots__ = ('op', 'target', 'value')
-    _fields: tuple[str, ...] = ('span', 'type', 'op', 'target', 'value')
-    _compared: tuple[str, ...] = ('op', 'target', 'value')
-    _shown: tuple[str, ...] = ('op', 'target', 'value')
-    op: str
-    target: Expr
-    value: Expr
 
     def __init__(self, op: str, target: Expr, value: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.op, self.target, self.value) = (span, type, op, target, value)
@@ -214,12 +142,6 @@ class Assign(Expr):
 
 class Conditional(Expr):
     __slots__ = ('cond', 'then', 'otherwise')
-    _fields: tuple[str, ...] = ('span', 'type', 'cond', 'then', 'otherwise')
-    _compared: tuple[str, ...] = ('cond', 'then', 'otherwise')
-    _shown: tuple[str, ...] = ('cond', 'then', 'otherwise')
-    cond: Expr
-    then: Expr
-    otherwise: Expr
 
     def __init__(self, cond: Expr, then: Expr, otherwise: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.cond, self.then, self.otherwise) = (span, type, cond, then, otherwise)
@@ -227,10 +149,6 @@ class Conditional(Expr):
 
 class Sequence(Expr):
     __slots__ = ('items',)
-    _fields: tuple[str, ...] = ('span', 'type', 'items')
-    _compared: tuple[str, ...] = ('items',)
-    _shown: tuple[str, ...] = ('items',)
-    items: list[Expr]
 
     def __init__(self, items: list[Expr], *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.items) = (span, type, items)
@@ -238,12 +156,6 @@ class Sequence(Expr):
 
 class Cast(Expr):
     __slots__ = ('target', 'operand', 'array_dims')
-    _fields: tuple[str, ...] = ('span', 'type', 'target', 'operand', 'array_dims')
-    _compared: tuple[str, ...] = ('target', 'operand', 'array_dims')
-    _shown: tuple[str, ...] = ('target', 'operand', 'array_dims')
-    target: TypeRef
-    operand: Expr
-    array_dims: list[Expr]
 
     def __init__(self, target: TypeRef, operand: Expr, array_dims: list[Expr] | None = None, *,
         span: Span = NO_SPAN, type: Any = None) -> None:
@@ -253,11 +165,6 @@ class Cast(Expr):
 
 class Constructor(Expr):
     __slots__ = ('target', 'args')
-    _fields: tuple[str, ...] = ('span', 'type', 'target', 'args')
-    _compared: tuple[str, ...] = ('target', 'args')
-    _shown: tuple[str, ...] = ('target', 'args')
-    target: TypeRef
-    args: list[Expr]
 
     def __init__(self, target: TypeRef, args: list[Expr], *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.target, self.args) = (span, type, target, args)
@@ -265,13 +172,7 @@ class Constructor(Expr):
 
 class Call(Expr):
     __slots__ = ('callee', 'args', 'callee_span', 'target')
-    _fields: tuple[str, ...] = ('span', 'type', 'callee', 'args', 'callee_span', 'target')
-    _compared: tuple[str, ...] = ('callee', 'args')
-    _shown: tuple[str, ...] = ('callee', 'args')
-    callee: str
-    args: list[Expr]
-    callee_span: Span
-    target: Any
+    _meta: tuple[str, ...] = ('callee_span', 'target')
 
     def __init__(self, callee: str, args: list[Expr], callee_span: Span = NO_SPAN, target: Any = None, *,
         span: Span = NO_SPAN, type: Any = None) -> None:
@@ -281,13 +182,7 @@ class Call(Expr):
 
 class MethodCall(Expr):
     __slots__ = ('object', 'method', 'args', 'target')
-    _fields: tuple[str, ...] = ('span', 'type', 'object', 'method', 'args', 'target')
-    _compared: tuple[str, ...] = ('object', 'method', 'args')
-    _shown: tuple[str, ...] = ('object', 'method', 'args')
-    object: Expr
-    method: str
-    args: list[Expr]
-    target: Any
+    _meta: tuple[str, ...] = ('target',)
 
     def __init__(self, object: Expr, method: str, args: list[Expr], target: Any = None, *, span: Span = NO_SPAN,
         type: Any = None) -> None:
@@ -297,12 +192,7 @@ class MethodCall(Expr):
 
 class Member(Expr):
     __slots__ = ('object', 'name', 'swizzle')
-    _fields: tuple[str, ...] = ('span', 'type', 'object', 'name', 'swizzle')
-    _compared: tuple[str, ...] = ('object', 'name')
-    _shown: tuple[str, ...] = ('object', 'name')
-    object: Expr
-    name: str
-    swizzle: Any
+    _meta: tuple[str, ...] = ('swizzle',)
 
     def __init__(self, object: Expr, name: str, swizzle: Any = None, *, span: Span = NO_SPAN,
         type: Any = None) -> None:
@@ -311,11 +201,6 @@ class Member(Expr):
 
 class Index(Expr):
     __slots__ = ('object', 'index')
-    _fields: tuple[str, ...] = ('span', 'type', 'object', 'index')
-    _compared: tuple[str, ...] = ('object', 'index')
-    _shown: tuple[str, ...] = ('object', 'index')
-    object: Expr
-    index: Expr
 
     def __init__(self, object: Expr, index: Expr, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.object, self.index) = (span, type, object, index)
@@ -323,10 +208,6 @@ class Index(Expr):
 
 class InitList(Expr):
     __slots__ = ('items',)
-    _fields: tuple[str, ...] = ('span', 'type', 'items')
-    _compared: tuple[str, ...] = ('items',)
-    _shown: tuple[str, ...] = ('items',)
-    items: list[Expr]
 
     def __init__(self, items: list[Expr], *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.items) = (span, type, items)
@@ -334,14 +215,7 @@ class InitList(Expr):
 
 class Compile(Expr):
     __slots__ = ('profile', 'entry', 'args', 'd3d10', 'entry_span')
-    _fields: tuple[str, ...] = ('span', 'type', 'profile', 'entry', 'args', 'd3d10', 'entry_span')
-    _compared: tuple[str, ...] = ('profile', 'entry', 'args', 'd3d10')
-    _shown: tuple[str, ...] = ('profile', 'entry', 'args', 'd3d10')
-    profile: str
-    entry: str
-    args: list[Expr]
-    d3d10: bool
-    entry_span: Span
+    _meta: tuple[str, ...] = ('entry_span',)
 
     def __init__(self, profile: str, entry: str, args: list[Expr], d3d10: bool = False, entry_span: Span = NO_SPAN,
         *, span: Span = NO_SPAN, type: Any = None) -> None:
@@ -351,10 +225,6 @@ class Compile(Expr):
 
 class TextureRef(Expr):
     __slots__ = ('name',)
-    _fields: tuple[str, ...] = ('span', 'type', 'name')
-    _compared: tuple[str, ...] = ('name',)
-    _shown: tuple[str, ...] = ('name',)
-    name: str
 
     def __init__(self, name: str, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.name) = (span, type, name)
@@ -362,10 +232,6 @@ class TextureRef(Expr):
 
 class SamplerStateBlock(Expr):
     __slots__ = ('states',)
-    _fields: tuple[str, ...] = ('span', 'type', 'states')
-    _compared: tuple[str, ...] = ('states',)
-    _shown: tuple[str, ...] = ('states',)
-    states: list[StateAssign]
 
     def __init__(self, states: list[StateAssign], *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type, self.states) = (span, type, states)
@@ -373,9 +239,6 @@ class SamplerStateBlock(Expr):
 
 class NullShader(Expr):
     __slots__ = ()
-    _fields: tuple[str, ...] = ('span', 'type')
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN, type: Any = None) -> None:
         (self.span, self.type) = (span, type)
@@ -383,12 +246,6 @@ class NullShader(Expr):
 
 class StateAssign(Node):
     __slots__ = ('name', 'value', 'index')
-    _fields: tuple[str, ...] = ('span', 'name', 'value', 'index')
-    _compared: tuple[str, ...] = ('name', 'value', 'index')
-    _shown: tuple[str, ...] = ('name', 'value', 'index')
-    name: str
-    value: Expr
-    index: Expr | None
 
     def __init__(self, name: str, value: Expr, index: Expr | None = None, *, span: Span = NO_SPAN) -> None:
         (self.span, self.name, self.value, self.index) = (span, name, value, index)
@@ -396,11 +253,6 @@ class StateAssign(Node):
 
 class StateCall(Node):
     __slots__ = ('name', 'args')
-    _fields: tuple[str, ...] = ('span', 'name', 'args')
-    _compared: tuple[str, ...] = ('name', 'args')
-    _shown: tuple[str, ...] = ('name', 'args')
-    name: str
-    args: list[Expr]
 
     def __init__(self, name: str, args: list[Expr], *, span: Span = NO_SPAN) -> None:
         (self.span, self.name, self.args) = (span, name, args)
@@ -408,18 +260,7 @@ class StateCall(Node):
 
 class Declarator(Node):
     __slots__ = ('name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations', 'init', 'symbol')
-    _fields: tuple[str, ...] = ('span', 'name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations',
-        'init', 'symbol')
-    _compared: tuple[str, ...] = ('name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations', 'init')
-    _shown: tuple[str, ...] = ('name', 'array_dims', 'semantic', 'register', 'packoffset', 'annotations', 'init')
-    name: str
-    array_dims: list[Expr | None]
-    semantic: str | None
-    register: Register | None
-    packoffset: str | None
-    annotations: list[Annotation]
-    init: Expr | None
-    symbol: Any
+    _meta: tuple[str, ...] = ('symbol',)
 
     def __init__(self, name: str, array_dims: list[Expr | None] | None = None, semantic: str | None = None,
         register: Register | None = None, packoffset: str | None = None,
@@ -432,12 +273,6 @@ class Declarator(Node):
 
 class VarDecl(Node):
     __slots__ = ('modifiers', 'type', 'declarators')
-    _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'declarators')
-    _compared: tuple[str, ...] = ('modifiers', 'type', 'declarators')
-    _shown: tuple[str, ...] = ('modifiers', 'type', 'declarators')
-    modifiers: list[str]
-    type: TypeRef
-    declarators: list[Declarator]
 
     def __init__(self, modifiers: list[str], type: TypeRef, declarators: list[Declarator], *,
         span: Span = NO_SPAN) -> None:
@@ -446,14 +281,6 @@ class VarDecl(Node):
 
 class StructField(Node):
     __slots__ = ('modifiers', 'type', 'name', 'array_dims', 'semantic')
-    _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'name', 'array_dims', 'semantic')
-    _compared: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic')
-    _shown: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic')
-    modifiers: list[str]
-    type: TypeRef
-    name: str
-    array_dims: list[Expr | None]
-    semantic: str | None
 
     def __init__(self, modifiers: list[str], type: TypeRef, name: str, array_dims: list[Expr | None] | None = None,
         semantic: str | None = None, *, span: Span = NO_SPAN) -> None:
@@ -463,12 +290,7 @@ class StructField(Node):
 
 class StructDecl(Node):
     __slots__ = ('name', 'fields', 'resolved')
-    _fields: tuple[str, ...] = ('span', 'name', 'fields', 'resolved')
-    _compared: tuple[str, ...] = ('name', 'fields')
-    _shown: tuple[str, ...] = ('name', 'fields')
-    name: str
-    fields: list[StructField]
-    resolved: Any
+    _meta: tuple[str, ...] = ('resolved',)
 
     def __init__(self, name: str, fields: list[StructField], resolved: Any = None, *, span: Span = NO_SPAN) -> None:
         (self.span, self.name, self.fields, self.resolved) = (span, name, fields, resolved)
@@ -476,12 +298,6 @@ class StructDecl(Node):
 
 class Typedef(Node):
     __slots__ = ('modifiers', 'type', 'names')
-    _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'names')
-    _compared: tuple[str, ...] = ('modifiers', 'type', 'names')
-    _shown: tuple[str, ...] = ('modifiers', 'type', 'names')
-    modifiers: list[str]
-    type: TypeRef
-    names: list[tuple[str, list]]
 
     def __init__(self, modifiers: list[str], type: TypeRef, names: list[tuple[str, list]], *,
         span: Span = NO_SPAN) -> None:
@@ -490,14 +306,6 @@ class Typedef(Node):
 
 class BufferDecl(Node):
     __slots__ = ('kind', 'name', 'register', 'members', 'annotations')
-    _fields: tuple[str, ...] = ('span', 'kind', 'name', 'register', 'members', 'annotations')
-    _compared: tuple[str, ...] = ('kind', 'name', 'register', 'members', 'annotations')
-    _shown: tuple[str, ...] = ('kind', 'name', 'register', 'members', 'annotations')
-    kind: str
-    name: str
-    register: Register | None
-    members: list[VarDecl]
-    annotations: list[Annotation]
 
     def __init__(self, kind: str, name: str, register: Register | None, members: list[VarDecl],
         annotations: list[Annotation] | None = None, *, span: Span = NO_SPAN) -> None:
@@ -507,16 +315,7 @@ class BufferDecl(Node):
 
 class Param(Node):
     __slots__ = ('modifiers', 'type', 'name', 'array_dims', 'semantic', 'default', 'symbol')
-    _fields: tuple[str, ...] = ('span', 'modifiers', 'type', 'name', 'array_dims', 'semantic', 'default', 'symbol')
-    _compared: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic', 'default')
-    _shown: tuple[str, ...] = ('modifiers', 'type', 'name', 'array_dims', 'semantic', 'default')
-    modifiers: list[str]
-    type: TypeRef
-    name: str
-    array_dims: list[Expr | None]
-    semantic: str | None
-    default: Expr | None
-    symbol: Any
+    _meta: tuple[str, ...] = ('symbol',)
 
     def __init__(self, modifiers: list[str], type: TypeRef, name: str, array_dims: list[Expr | None] | None = None,
         semantic: str | None = None, default: Expr | None = None, symbol: Any = None, *,
@@ -529,19 +328,7 @@ class Param(Node):
 class FunctionDecl(Node):
     __slots__ = ('modifiers', 'return_type', 'name', 'params', 'semantic', 'body', 'attributes', 'name_span',
         'symbol')
-    _fields: tuple[str, ...] = ('span', 'modifiers', 'return_type', 'name', 'params', 'semantic', 'body',
-        'attributes', 'name_span', 'symbol')
-    _compared: tuple[str, ...] = ('modifiers', 'return_type', 'name', 'params', 'semantic', 'body', 'attributes')
-    _shown: tuple[str, ...] = ('modifiers', 'return_type', 'name', 'params', 'semantic', 'body', 'attributes')
-    modifiers: list[str]
-    return_type: TypeRef
-    name: str
-    params: list[Param]
-    semantic: str | None
-    body: Block | None
-    attributes: list[Attribute]
-    name_span: Span
-    symbol: Any
+    _meta: tuple[str, ...] = ('name_span', 'symbol')
 
     def __init__(self, modifiers: list[str], return_type: TypeRef, name: str, params: list[Param],
         semantic: str | None = None, body: Block | None = None, attributes: list[Attribute] | None = None,
@@ -553,14 +340,6 @@ class FunctionDecl(Node):
 
 class StateObjectDecl(Node):
     __slots__ = ('kind', 'name', 'states', 'array_dims', 'annotations')
-    _fields: tuple[str, ...] = ('span', 'kind', 'name', 'states', 'array_dims', 'annotations')
-    _compared: tuple[str, ...] = ('kind', 'name', 'states', 'array_dims', 'annotations')
-    _shown: tuple[str, ...] = ('kind', 'name', 'states', 'array_dims', 'annotations')
-    kind: str
-    name: str
-    states: list[StateAssign]
-    array_dims: list[Expr | None]
-    annotations: list[Annotation]
 
     def __init__(self, kind: str, name: str, states: list[StateAssign],
         array_dims: list[Expr | None] | None = None, annotations: list[Annotation] | None = None, *,
@@ -571,12 +350,6 @@ class StateObjectDecl(Node):
 
 class Pass(Node):
     __slots__ = ('name', 'annotations', 'states')
-    _fields: tuple[str, ...] = ('span', 'name', 'annotations', 'states')
-    _compared: tuple[str, ...] = ('name', 'annotations', 'states')
-    _shown: tuple[str, ...] = ('name', 'annotations', 'states')
-    name: str | None
-    annotations: list[Annotation]
-    states: list[StateAssign | StateCall]
 
     def __init__(self, name: str | None, annotations: list[Annotation], states: list[StateAssign | StateCall], *,
         span: Span = NO_SPAN) -> None:
@@ -585,13 +358,6 @@ class Pass(Node):
 
 class Technique(Node):
     __slots__ = ('keyword', 'name', 'annotations', 'passes')
-    _fields: tuple[str, ...] = ('span', 'keyword', 'name', 'annotations', 'passes')
-    _compared: tuple[str, ...] = ('keyword', 'name', 'annotations', 'passes')
-    _shown: tuple[str, ...] = ('keyword', 'name', 'annotations', 'passes')
-    keyword: str
-    name: str | None
-    annotations: list[Annotation]
-    passes: list[Pass]
 
     def __init__(self, keyword: str, name: str | None, annotations: list[Annotation], passes: list[Pass], *,
         span: Span = NO_SPAN) -> None:
@@ -601,9 +367,6 @@ class Technique(Node):
 
 class Stmt(Node):
     __slots__ = ()
-    _fields: tuple[str, ...] = ('span',)
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
@@ -611,10 +374,6 @@ class Stmt(Node):
 
 class Block(Stmt):
     __slots__ = ('stmts',)
-    _fields: tuple[str, ...] = ('span', 'stmts')
-    _compared: tuple[str, ...] = ('stmts',)
-    _shown: tuple[str, ...] = ('stmts',)
-    stmts: list[Stmt]
 
     def __init__(self, stmts: list[Stmt], *, span: Span = NO_SPAN) -> None:
         (self.span, self.stmts) = (span, stmts)
@@ -622,10 +381,6 @@ class Block(Stmt):
 
 class DeclStmt(Stmt):
     __slots__ = ('decl',)
-    _fields: tuple[str, ...] = ('span', 'decl')
-    _compared: tuple[str, ...] = ('decl',)
-    _shown: tuple[str, ...] = ('decl',)
-    decl: VarDecl | StructDecl | Typedef
 
     def __init__(self, decl: VarDecl | StructDecl | Typedef, *, span: Span = NO_SPAN) -> None:
         (self.span, self.decl) = (span, decl)
@@ -633,10 +388,6 @@ class DeclStmt(Stmt):
 
 class ExprStmt(Stmt):
     __slots__ = ('expr',)
-    _fields: tuple[str, ...] = ('span', 'expr')
-    _compared: tuple[str, ...] = ('expr',)
-    _shown: tuple[str, ...] = ('expr',)
-    expr: Expr | None
 
     def __init__(self, expr: Expr | None, *, span: Span = NO_SPAN) -> None:
         (self.span, self.expr) = (span, expr)
@@ -644,13 +395,6 @@ class ExprStmt(Stmt):
 
 class If(Stmt):
     __slots__ = ('cond', 'then', 'otherwise', 'attributes')
-    _fields: tuple[str, ...] = ('span', 'cond', 'then', 'otherwise', 'attributes')
-    _compared: tuple[str, ...] = ('cond', 'then', 'otherwise', 'attributes')
-    _shown: tuple[str, ...] = ('cond', 'then', 'otherwise', 'attributes')
-    cond: Expr
-    then: Stmt
-    otherwise: Stmt | None
-    attributes: list[Attribute]
 
     def __init__(self, cond: Expr, then: Stmt, otherwise: Stmt | None = None,
         attributes: list[Attribute] | None = None, *, span: Span = NO_SPAN) -> None:
@@ -660,14 +404,6 @@ class If(Stmt):
 
 class For(Stmt):
     __slots__ = ('init', 'cond', 'step', 'body', 'attributes')
-    _fields: tuple[str, ...] = ('span', 'init', 'cond', 'step', 'body', 'attributes')
-    _compared: tuple[str, ...] = ('init', 'cond', 'step', 'body', 'attributes')
-    _shown: tuple[str, ...] = ('init', 'cond', 'step', 'body', 'attributes')
-    init: Stmt | None
-    cond: Expr | None
-    step: Expr | None
-    body: Stmt
-    attributes: list[Attribute]
 
     def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt,
         attributes: list[Attribute] | None = None, *, span: Span = NO_SPAN) -> None:
@@ -677,12 +413,6 @@ class For(Stmt):
 
 class While(Stmt):
     __slots__ = ('cond', 'body', 'attributes')
-    _fields: tuple[str, ...] = ('span', 'cond', 'body', 'attributes')
-    _compared: tuple[str, ...] = ('cond', 'body', 'attributes')
-    _shown: tuple[str, ...] = ('cond', 'body', 'attributes')
-    cond: Expr
-    body: Stmt
-    attributes: list[Attribute]
 
     def __init__(self, cond: Expr, body: Stmt, attributes: list[Attribute] | None = None, *,
         span: Span = NO_SPAN) -> None:
@@ -692,12 +422,6 @@ class While(Stmt):
 
 class DoWhile(Stmt):
     __slots__ = ('body', 'cond', 'attributes')
-    _fields: tuple[str, ...] = ('span', 'body', 'cond', 'attributes')
-    _compared: tuple[str, ...] = ('body', 'cond', 'attributes')
-    _shown: tuple[str, ...] = ('body', 'cond', 'attributes')
-    body: Stmt
-    cond: Expr
-    attributes: list[Attribute]
 
     def __init__(self, body: Stmt, cond: Expr, attributes: list[Attribute] | None = None, *,
         span: Span = NO_SPAN) -> None:
@@ -707,11 +431,6 @@ class DoWhile(Stmt):
 
 class Case(Node):
     __slots__ = ('labels', 'body')
-    _fields: tuple[str, ...] = ('span', 'labels', 'body')
-    _compared: tuple[str, ...] = ('labels', 'body')
-    _shown: tuple[str, ...] = ('labels', 'body')
-    labels: list[Expr | None]
-    body: list[Stmt]
 
     def __init__(self, labels: list[Expr | None], body: list[Stmt], *, span: Span = NO_SPAN) -> None:
         (self.span, self.labels, self.body) = (span, labels, body)
@@ -719,12 +438,6 @@ class Case(Node):
 
 class Switch(Stmt):
     __slots__ = ('expr', 'cases', 'attributes')
-    _fields: tuple[str, ...] = ('span', 'expr', 'cases', 'attributes')
-    _compared: tuple[str, ...] = ('expr', 'cases', 'attributes')
-    _shown: tuple[str, ...] = ('expr', 'cases', 'attributes')
-    expr: Expr
-    cases: list[Case]
-    attributes: list[Attribute]
 
     def __init__(self, expr: Expr, cases: list[Case], attributes: list[Attribute] | None = None, *,
         span: Span = NO_SPAN) -> None:
@@ -734,10 +447,6 @@ class Switch(Stmt):
 
 class Return(Stmt):
     __slots__ = ('value',)
-    _fields: tuple[str, ...] = ('span', 'value')
-    _compared: tuple[str, ...] = ('value',)
-    _shown: tuple[str, ...] = ('value',)
-    value: Expr | None
 
     def __init__(self, value: Expr | None = None, *, span: Span = NO_SPAN) -> None:
         (self.span, self.value) = (span, value)
@@ -745,9 +454,6 @@ class Return(Stmt):
 
 class Break(Stmt):
     __slots__ = ()
-    _fields: tuple[str, ...] = ('span',)
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
@@ -755,9 +461,6 @@ class Break(Stmt):
 
 class Continue(Stmt):
     __slots__ = ()
-    _fields: tuple[str, ...] = ('span',)
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
@@ -765,9 +468,6 @@ class Continue(Stmt):
 
 class Discard(Stmt):
     __slots__ = ()
-    _fields: tuple[str, ...] = ('span',)
-    _compared: tuple[str, ...] = ()
-    _shown: tuple[str, ...] = ()
 
     def __init__(self, *, span: Span = NO_SPAN) -> None:
         self.span = span
@@ -775,10 +475,6 @@ class Discard(Stmt):
 
 class TranslationUnit(Node):
     __slots__ = ('decls',)
-    _fields: tuple[str, ...] = ('span', 'decls')
-    _compared: tuple[str, ...] = ('decls',)
-    _shown: tuple[str, ...] = ('decls',)
-    decls: list[TopLevel]
 
     def __init__(self, decls: list[TopLevel], *, span: Span = NO_SPAN) -> None:
         (self.span, self.decls) = (span, decls)
