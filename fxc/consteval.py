@@ -6,10 +6,11 @@ for arrays, field order for structs) — and the HLSL value rules used when fold
 division truncating toward zero, 32-bit wrap-around, `fmod` truncation, kind conversions.
 The checker drives folding (it knows the symbols); this module only computes.
 
-Not a dataclass: the record class here is a plain `__slots__` class whose `__init__`, `==`,
-hash and repr tools/build_nodes.py writes in place (between `# record: fields` and `# end record`),
-because a stdlib dataclass costs ~0.5 ms to create at import (it exec()s generated code) and the
-compile path had ~110 of them (issue 15: 66 -> 150 ms CPU for a cold `fxc compile`).
+Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
+there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
+`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
+import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 

@@ -4,31 +4,34 @@
     python tools/build_nodes.py --check   # exit 1 when any of them is not what its spec gives
 
 Why generated and not `@dataclass`: a stdlib dataclass builds its methods with exec() when the
-class is created, ~0.5 ms per class at import (measured on the compile path: ~110 classes, ~60
-ms of a ~150 ms cold `fxc compile`), and importing `dataclasses` pulls in inspect/ast/dis/
-tokenize/copy.  Generated plain `__slots__` classes cost what a class statement costs; the code
-is checked in, so nothing is generated at run time and a reader sees ordinary Python.
+class is created, ~0.5 ms a class at import (the compile path had ~110: fxc.syntax.ast alone
+took 37 ms to import, 2 ms now), and importing `dataclasses` pulls in inspect/ast/dis/tokenize/
+copy.  The generated code is checked in, so nothing is generated at run time and a reader sees
+ordinary Python.
 
-Three outputs, one spec language (one line per class, `Name(Base): field, field, ...`):
+Three outputs, one spec language (one line per class, `Name(Base): field, field, ...`; a line
+ending in `,` goes on on the next):
 
 * fxc/ir/nodes.cfg -> fxc/ir/nodes.py, the lowered IR.  Fields `name: Type`; `name*` a child
   node, `name**` a list of child nodes, `name*?` an optional child (see nodes.cfg).
-* fxc/syntax/ast.cfg -> fxc/syntax/ast.py, the syntax tree.  Fields may also have a default
-  (`= value`; `[]`, `{}`, `set()` give a fresh one per instance) and words before the name:
-  `meta` (left out of `==` and repr: spans, checker annotations), `kw` (keyword-only, after the
-  positional fields), `slot` (a scratch slot, not a field: no constructor argument).
-* records: a `# record[ flags]: fields` comment inside a hand-written class of a RECORD_MODULES
-  module; the generator writes the class's `__slots__`, `__init__`, `__eq__`/`__hash__` and
-  `__repr__` between that comment and `# end record`, so the class keeps its methods and its
-  docstring where they are.  Flags: `frozen` (assignment raises AttributeError; with eq, hashed
-  by value), `noeq` (identity equality and hash), `norepr`.  Field words as for the AST, plus
-  `nocmp` (left out of `==` but kept in repr).
+* fxc/syntax/ast.cfg -> fxc/syntax/ast.py, the syntax tree (its `%% head` / `%% tail`
+  sections are copied around the classes).  Fields may also have a default (`= value`; `[]`,
+  `{}`, `set()` give a fresh one per instance) and words before the name: `meta` (left out of
+  `==`, hash and repr: spans, checker annotations), `kw` (keyword-only, after the positional
+  fields), `slot` (a scratch slot starting with `_`, not a field: no constructor argument).
+* records: a `# record[ frozen][ noeq]: fields` comment (continued on `#   ` lines) inside a
+  hand-written class of a RECORD_MODULES module; the generator rewrites what follows it down
+  to `# end record`, so the class keeps its docstring and methods where they are.  The class
+  must name its fxc.records base last: `FrozenRecord` for `frozen`, `IdentityRecord` for
+  `noeq` (both: `IdentityRecord, FrozenRecord`), else `Record`.  Field words as for the AST,
+  plus `nocmp` (left out of `==` and hash, kept in repr).
 
-The generated methods behave as the dataclass ones did: `__init__(positional fields, then
-keyword-only ones)`, `==` compares the compared fields when the classes are the same
-(NotImplemented otherwise), a mutable class with `==` is unhashable, repr is
-`Name(field=value, ...)` over the repr fields, `_fields` lists every field in order (what
-`dataclasses.fields()` gave) and `_compared` the compared ones.
+What is generated per class is its `__slots__` (its own fields), `_meta` / `_nocmp` and an
+`__init__` (positional fields, then keyword-only ones; one tuple assignment, from which mypy
+reads the attribute types).  `==` (same class only, else NotImplemented), hash (frozen: by
+value; mutable with `==`: unhashable; noeq: identity), repr `Name(field=value, ...)` and the
+field tuples (`_fields`, what `dataclasses.fields()` gave; `_compared`; `_shown`) are
+fxc/records.py's, once for every class: the dataclass behaviour, without per-class code.
 """
 from __future__ import annotations
 
