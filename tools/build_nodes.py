@@ -20,7 +20,7 @@ ending in `,` goes on on the next):
   `==`, hash and repr: spans, checker annotations), `kw` (keyword-only, after the positional
   fields), `slot` (a scratch slot starting with `_`, not a field: no constructor argument).
 * records: a `# record[ frozen][ noeq]: fields` comment (continued on `#   ` lines) inside a
-  hand-written class of a RECORD_MODULES module; the generator rewrites what follows it down
+  hand-written class of a module under fxc/; the generator rewrites what follows it down
   to `# end record`, so the class keeps its docstring and methods where they are.  The class
   must name its fxc.records base last: `FrozenRecord` for `frozen`, `IdentityRecord` for
   `noeq` (both: `IdentityRecord, FrozenRecord`), else `Record`.  Field words as for the AST,
@@ -44,10 +44,8 @@ IR_CFG = ROOT / "fxc" / "ir" / "nodes.cfg"
 IR_OUT = ROOT / "fxc" / "ir" / "nodes.py"
 AST_CFG = ROOT / "fxc" / "syntax" / "ast.cfg"
 AST_OUT = ROOT / "fxc" / "syntax" / "ast.py"
-# modules with `# record` blocks (hand-written classes whose boilerplate is generated in place)
-RECORD_MODULES = ("fxc/types.py", "fxc/source.py", "fxc/intrinsics.py", "fxc/check.py", "fxc/effect.py",
-                  "fxc/diagnostics.py", "fxc/consteval.py", "fxc/sas.py", "fxc/states.py", "fxc/frontend.py",
-                  "fxc/packing.py", "fxc/backends/glsl.py")
+# the `# record` blocks are found by scanning fxc/ (so moving a module needs no edit here)
+PACKAGE = ROOT / "fxc"
 
 _FRESH = {"[]": "[]", "{}": "{}", "set()": "set()"}  # defaults made fresh per instance
 
@@ -275,7 +273,7 @@ def generate_ast(specs: list[Spec], head: str, tail: str) -> str:
 
 
 # in-place record blocks: `# record[ flags]: fields` (continued on `#` lines) ... `# end record`
-_RECORD = re.compile(r"^(?P<pad>[ ]*)# record(?P<flags>(?: \w+)*):(?P<fields>.*)$")
+_RECORD = re.compile(r"^(?P<pad>[ ]*)# record(?P<flags>(?: \w+)*):(?P<fields>.*)$", re.M)
 
 
 def regenerate_records(text: str, path: str) -> str:
@@ -328,9 +326,10 @@ def outputs() -> dict[Path, str]:
     res = {IR_OUT: generate_ir(parse(IR_CFG.read_text(encoding="utf-8")))}
     specs, head, tail = _parse_cfg(AST_CFG.read_text(encoding="utf-8"))
     res[AST_OUT] = generate_ast(specs, head, tail)
-    for rel in RECORD_MODULES:
-        p = ROOT / rel
-        res[p] = regenerate_records(p.read_text(encoding="utf-8"), rel)
+    for p in sorted(PACKAGE.rglob("*.py")):
+        text = p.read_text(encoding="utf-8")
+        if _RECORD.search(text) and p not in res:
+            res[p] = regenerate_records(text, p.relative_to(ROOT).as_posix())
     return res
 
 
