@@ -15,10 +15,15 @@ HLSL rules implemented here (the ones translators get wrong are noted):
 - `%` is defined on floats (fmod-like); bitwise operators need int/uint (X3082).
 - vector `?:` selects per component.
 - declare before use: globals and functions are visible from their declaration on.
+
+Not dataclasses: the 6 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any, cast
 
 from . import consteval as CE
@@ -27,25 +32,31 @@ from . import types as T
 from ._lazy import lazy_compile
 from .consteval import Const
 from .diagnostics import Diagnostics
+from .records import IdentityRecord, Record
 from .syntax import ast as A
 
 MAX_DEPTH = 400  # expression/statement nesting the checker follows before giving up
 
 
 # ----------------------------------------------------------------------------- symbols
-@dataclass(eq=False)
-class VarSymbol:
-    name: str
-    type: T.Type
-    storage: str  # "global" | "static" (static global) | "local" | "param" | "cbuffer"
-    span: Any
-    modifiers: tuple = ()
-    const: bool = False
-    value: Const | None = None  # folded initializer (constants and parameter defaults)
-    semantic: str | None = None
-    decl: Any = None  # the VarDecl / Param
-    declarator: Any = None
-    buffer: str | None = None  # cbuffer name
+class VarSymbol(IdentityRecord):
+    # storage: "global" | "static" (static global) | "local" | "param" | "cbuffer"
+    # value: folded initializer (constants and parameter defaults)
+    # decl: the VarDecl / Param
+    # buffer: cbuffer name
+    # record noeq: name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (), const: bool = False,
+    #   value: Const | None = None, semantic: str | None = None, decl: Any = None, declarator: Any = None,
+    #   buffer: str | None = None
+    __slots__ = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic', 'decl',
+        'declarator', 'buffer')
+
+    def __init__(self, name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (),
+        const: bool = False, value: Const | None = None, semantic: str | None = None, decl: Any = None,
+        declarator: Any = None, buffer: str | None = None) -> None:
+        (self.name, self.type, self.storage, self.span, self.modifiers, self.const, self.value, self.semantic,
+            self.decl, self.declarator, self.buffer) = (name, type, storage, span, modifiers, const, value,
+            semantic, decl, declarator, buffer)
+    # end record
 
     @property
     def is_uniform(self) -> bool:
@@ -53,15 +64,16 @@ class VarSymbol:
         return self.storage in ("global", "cbuffer")
 
 
-@dataclass(eq=False)
-class ParamInfo:
-    name: str
-    type: T.Type
-    modifiers: tuple
-    semantic: str | None
-    default: Const | None
-    has_default: bool
-    span: Any
+class ParamInfo(IdentityRecord):
+    # record noeq: name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
+    #   has_default: bool, span: Any
+    __slots__ = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
+
+    def __init__(self, name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
+        has_default: bool, span: Any) -> None:
+        (self.name, self.type, self.modifiers, self.semantic, self.default, self.has_default, self.span) = (name,
+            type, modifiers, semantic, default, has_default, span)
+    # end record
 
     @property
     def is_uniform(self):
@@ -72,22 +84,27 @@ class ParamInfo:
         return "out" in self.modifiers or "inout" in self.modifiers
 
 
-@dataclass(eq=False)
-class FunctionSymbol:
+class FunctionSymbol(IdentityRecord):
     """One overload of a user function."""
 
-    name: str
-    params: list[ParamInfo]
-    ret: T.Type
-    semantic: str | None
-    decl: A.FunctionDecl
-    defined: bool = False
-    globals_used: set = field(default_factory=set)  # VarSymbols of global scope it reads/writes
-    calls: set = field(default_factory=set)  # FunctionSymbols it calls
-    intrinsics_used: set = field(default_factory=set)
+    # globals_used: VarSymbols of global scope it reads/writes
+    # calls: FunctionSymbols it calls
     # (VarSymbol, span) for every write of an effect parameter (a non-static global) in its body:
     # D3D9 compatibility allows them, SM4+ does not -- the passes' profiles decide (effect.py)
-    global_writes: list = field(default_factory=list)
+    # record noeq: name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
+    #   defined: bool = False, globals_used: set = set(), calls: set = set(), intrinsics_used: set = set(),
+    #   global_writes: list = []
+    __slots__ = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
+        'intrinsics_used', 'global_writes')
+
+    def __init__(self, name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
+        defined: bool = False, globals_used: set | None = None, calls: set | None = None,
+        intrinsics_used: set | None = None, global_writes: list | None = None) -> None:
+        (self.name, self.params, self.ret, self.semantic, self.decl, self.defined, self.globals_used, self.calls,
+            self.intrinsics_used, self.global_writes) = (name, params, ret, semantic, decl, defined,
+            set() if globals_used is None else globals_used, set() if calls is None else calls,
+            set() if intrinsics_used is None else intrinsics_used, [] if global_writes is None else global_writes)
+    # end record
 
     def signature(self) -> str:
         ps = ", ".join(" ".join([*[m for m in p.modifiers if m in ("in", "out", "inout", "uniform")],
@@ -107,29 +124,41 @@ class FunctionSymbol:
         return funcs, globs
 
 
-@dataclass(eq=False)
-class TypeSymbol:
-    name: str
-    type: T.Type
-    span: Any
+class TypeSymbol(IdentityRecord):
+    # record noeq: name: str, type: T.Type, span: Any
+    __slots__ = ('name', 'type', 'span')
+
+    def __init__(self, name: str, type: T.Type, span: Any) -> None:
+        (self.name, self.type, self.span) = (name, type, span)
+    # end record
 
 
-@dataclass(eq=False)
-class StateObjectSymbol:
-    name: str
-    kind: str
-    decl: A.StateObjectDecl
+class StateObjectSymbol(IdentityRecord):
+    # record noeq: name: str, kind: str, decl: A.StateObjectDecl
+    __slots__ = ('name', 'kind', 'decl')
+
+    def __init__(self, name: str, kind: str, decl: A.StateObjectDecl) -> None:
+        (self.name, self.kind, self.decl) = (name, kind, decl)
+    # end record
 
 
-@dataclass
-class Program:
-    tu: A.TranslationUnit
-    globals: dict[str, VarSymbol] = field(default_factory=dict)  # in declaration order
-    functions: dict[str, list[FunctionSymbol]] = field(default_factory=dict)
-    types: dict[str, TypeSymbol] = field(default_factory=dict)
-    state_objects: dict[str, StateObjectSymbol] = field(default_factory=dict)
-    techniques: list[A.Technique] = field(default_factory=list)
-    matrix_packing: dict[str, str] = field(default_factory=dict)  # global name -> row_major/column_major
+class Program(Record):
+    # globals: in declaration order
+    # matrix_packing: global name -> row_major/column_major
+    # record: tu: A.TranslationUnit, globals: dict[str, VarSymbol] = {}, functions: dict[str,
+    #   list[FunctionSymbol]] = {}, types: dict[str, TypeSymbol] = {}, state_objects: dict[str,
+    #   StateObjectSymbol] = {}, techniques: list[A.Technique] = [], matrix_packing: dict[str, str] = {}
+    __slots__ = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques', 'matrix_packing')
+
+    def __init__(self, tu: A.TranslationUnit, globals: dict[str, VarSymbol] | None = None, functions: dict[str,
+        list[FunctionSymbol]] | None = None, types: dict[str, TypeSymbol] | None = None, state_objects: dict[str,
+        StateObjectSymbol] | None = None, techniques: list[A.Technique] | None = None, matrix_packing: dict[str,
+        str] | None = None) -> None:
+        (self.tu, self.globals, self.functions, self.types, self.state_objects, self.techniques,
+            self.matrix_packing) = (tu, {} if globals is None else globals, {} if functions is None else functions,
+            {} if types is None else types, {} if state_objects is None else state_objects,
+            [] if techniques is None else techniques, {} if matrix_packing is None else matrix_packing)
+    # end record
 
     def function(self, name: str) -> list[FunctionSymbol]:
         return self.functions.get(name, [])

@@ -5,19 +5,28 @@ its type plus a flat tuple of components in HLSL order (row-major for matrices, 
 for arrays, field order for structs) — and the HLSL value rules used when folding: integer
 division truncating toward zero, 32-bit wrap-around, `fmod` truncation, kind conversions.
 The checker drives folding (it knows the symbols); this module only computes.
+
+Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
+there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
+`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
+import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from . import types as T
+from .records import FrozenRecord
 
 
-@dataclass(frozen=True)
-class Const:
-    type: T.Type
-    values: tuple
+class Const(FrozenRecord):
+    # record frozen: type: T.Type, values: tuple
+    __slots__ = ('type', 'values')
+
+    def __init__(self, type: T.Type, values: tuple) -> None:
+        (self.type, self.values) = (type, values)
+    # end record
 
     def scalar(self):
         return self.values[0] if self.values else None

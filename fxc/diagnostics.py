@@ -10,13 +10,19 @@ only at API boundaries, carrying every diagnostic), and text like
 
 Codes follow Microsoft's fxc where fxc has one (X1xxx preprocessor, X3xxx front end, X4xxx
 stage/semantic problems); fxc-specific checks that fxc has no code for use FXnnnn (see README).
+
+Not dataclasses: the 2 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
 
 from ._lazy import lazy_compile
+from .records import Record
 from .source import Location, Unit
 
 # -- the code catalogue (one place; README lists it) ------------------------------------------
@@ -106,20 +112,25 @@ CODES = {
 }
 
 
-@dataclass
-class Note:
-    message: str
-    loc: Location | None = None
+class Note(Record):
+    # record: message: str, loc: Location | None = None
+    __slots__ = ('message', 'loc')
+
+    def __init__(self, message: str, loc: Location | None = None) -> None:
+        (self.message, self.loc) = (message, loc)
+    # end record
 
 
-@dataclass
-class Diagnostic:
-    severity: str  # "error" | "warning" | "note"
-    code: str
-    message: str
-    loc: Location | None
-    length: int = 1
-    notes: list[Note] = field(default_factory=list)
+class Diagnostic(Record):
+    # severity: "error" | "warning" | "note"
+    # record: severity: str, code: str, message: str, loc: Location | None, length: int = 1, notes: list[Note] = []
+    __slots__ = ('severity', 'code', 'message', 'loc', 'length', 'notes')
+
+    def __init__(self, severity: str, code: str, message: str, loc: Location | None, length: int = 1,
+        notes: list[Note] | None = None) -> None:
+        (self.severity, self.code, self.message, self.loc, self.length, self.notes) = (severity, code, message,
+            loc, length, [] if notes is None else notes)
+    # end record
 
     def where(self) -> str:
         if self.loc is None:

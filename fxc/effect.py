@@ -17,11 +17,16 @@ draw), and a shader-array index (`VertexShader = (vsArray[CurNumBones]);`, a Sha
 with chosen elements).
 
 Everything is JSON-able through `Effect.to_json()` (the `fxc info --json` output).
+
+Not dataclasses: the 13 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
 from typing import Any
 
 from . import sas, texture_shaders
@@ -31,6 +36,7 @@ from ._lazy import lazy_compile
 from .check import FunctionSymbol, Program, StateObjectSymbol, Values, VarSymbol
 from .consteval import Const
 from .diagnostics import Diagnostics
+from .records import Record
 from .syntax import ast as A
 
 
@@ -71,27 +77,36 @@ STAGE_STATE = {"vertexshader": "vertex", "pixelshader": "pixel", "geometryshader
 
 
 # ----------------------------------------------------------------------------- records
-@dataclass
-class Annotation:
-    name: str
-    type: str
-    value: Any  # JSON-able: number, bool, string, list
+class Annotation(Record):
+    # value: JSON-able: number, bool, string, list
+    # record: name: str, type: str, value: Any
+    __slots__ = ('name', 'type', 'value')
+
+    def __init__(self, name: str, type: str, value: Any) -> None:
+        (self.name, self.type, self.value) = (name, type, value)
+    # end record
 
 
-@dataclass
-class Parameter:
+class Parameter(Record):
     """A uniform effect parameter (numeric, struct, string, texture or sampler)."""
 
-    name: str
-    type: str
-    semantic: str | None
-    annotations: dict[str, Annotation]
-    default: Any  # JSON-able nested value, or None
-    modifiers: list[str]
-    register: str | None = None
-    used_by: list[str] = field(default_factory=list)  # "Technique/Pass"
-    where: str = ""  # file(line,col)
-    type_obj: Any = field(default=None, repr=False, compare=False)
+    # default: JSON-able nested value, or None
+    # used_by: "Technique/Pass"
+    # where: file(line,col)
+    # record: name: str, type: str, semantic: str | None, annotations: dict[str, Annotation], default: Any,
+    #   modifiers: list[str], register: str | None = None, used_by: list[str] = [], where: str = "",
+    #   meta type_obj: Any = None
+    __slots__ = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register', 'used_by', 'where',
+        'type_obj')
+    _meta: tuple[str, ...] = ('type_obj',)
+
+    def __init__(self, name: str, type: str, semantic: str | None, annotations: dict[str, Annotation],
+        default: Any, modifiers: list[str], register: str | None = None, used_by: list[str] | None = None,
+        where: str = "", type_obj: Any = None) -> None:
+        (self.name, self.type, self.semantic, self.annotations, self.default, self.modifiers, self.register,
+            self.used_by, self.where, self.type_obj) = (name, type, semantic, annotations, default, modifiers,
+            register, [] if used_by is None else used_by, where, type_obj)
+    # end record
 
     def annotation(self, name: str, default=None):
         for k, a in self.annotations.items():
@@ -100,90 +115,105 @@ class Parameter:
         return default
 
 
-@dataclass
-class Texture:
-    name: str
-    type: str
-    semantic: str | None
-    render_target: str | None  # "color" | "depth" | None
-    resource_name: str | None
-    resource_type: str | None
-    format: str | None
-    viewport_ratio: list | None
-    dimensions: list | None
-    mip_levels: int | None
-    used_by: list[str] = field(default_factory=list)
-    texture_shader: TextureShader | None = None  # a procedural texture (fxc.texture_shaders)
+class Texture(Record):
+    # render_target: "color" | "depth" | None
+    # texture_shader: a procedural texture (fxc.texture_shaders)
+    # record: name: str, type: str, semantic: str | None, render_target: str | None, resource_name: str | None,
+    #   resource_type: str | None, format: str | None, viewport_ratio: list | None, dimensions: list | None,
+    #   mip_levels: int | None, used_by: list[str] = [], texture_shader: TextureShader | None = None
+    __slots__ = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type', 'format',
+        'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
+
+    def __init__(self, name: str, type: str, semantic: str | None, render_target: str | None,
+        resource_name: str | None, resource_type: str | None, format: str | None, viewport_ratio: list | None,
+        dimensions: list | None, mip_levels: int | None, used_by: list[str] | None = None,
+        texture_shader: TextureShader | None = None) -> None:
+        (self.name, self.type, self.semantic, self.render_target, self.resource_name, self.resource_type,
+            self.format, self.viewport_ratio, self.dimensions, self.mip_levels, self.used_by,
+            self.texture_shader) = (name, type, semantic, render_target, resource_name, resource_type, format,
+            viewport_ratio, dimensions, mip_levels, [] if used_by is None else used_by, texture_shader)
+    # end record
 
 
-@dataclass
-class TextureShader:
+class TextureShader(Record):
     """A texture filled by evaluating HLSL `function` at every texel centre of every mip level
     (D3DXFill*TextureTX; the annotations are read by fxc.texture_shaders).  kind "2d" (depth 1),
     "3d", or "cube" (width x width faces, depth 1).  `reads`: the uniform parameters the
     function and what it calls read (their values key the runtime's cache); `functions`: the
     signatures it reaches (evaluated on the CPU, never emitted into a pass's GLSL)."""
 
-    function: str
-    kind: str
-    width: int
-    height: int
-    depth: int
-    target: str
-    levels: int
-    reads: list[str]
-    functions: list[str]
-    entry: Any = field(default=None, repr=False, compare=False)  # EntryPoint, stage "texture"
-    symbols: Any = field(default=None, repr=False, compare=False)  # frozenset of FunctionSymbols
+    # entry: EntryPoint, stage "texture"
+    # symbols: frozenset of FunctionSymbols
+    # record: function: str, kind: str, width: int, height: int, depth: int, target: str, levels: int,
+    #   reads: list[str], functions: list[str], meta entry: Any = None, meta symbols: Any = None
+    __slots__ = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads', 'functions', 'entry',
+        'symbols')
+    _meta: tuple[str, ...] = ('entry', 'symbols')
+
+    def __init__(self, function: str, kind: str, width: int, height: int, depth: int, target: str, levels: int,
+        reads: list[str], functions: list[str], entry: Any = None, symbols: Any = None) -> None:
+        (self.function, self.kind, self.width, self.height, self.depth, self.target, self.levels, self.reads,
+            self.functions, self.entry, self.symbols) = (function, kind, width, height, depth, target, levels,
+            reads, functions, entry, symbols)
+    # end record
 
 
-@dataclass
-class StateValue:
+class StateValue(Record):
     """`Name[index] = value`: value is a number/bool, an enumerant (lower-cased canonical
     string), {"param": name}, {"texture": name}, {"state_object": name}, a list, or a
     *preshader* {"expression": text, "params": [names]} (`AlphaRef = (int)(Threshold * 255);`):
     an expression over parameters, evaluated on the CPU at every draw (as D3DX does), `expr`
     its checked AST."""
 
-    name: str
-    index: int | None
-    value: Any
-    kind: str = "render"
-    expr: Any = field(default=None, repr=False, compare=False)
+    # record: name: str, index: int | None, value: Any, kind: str = "render", meta expr: Any = None
+    __slots__ = ('name', 'index', 'value', 'kind', 'expr')
+    _meta: tuple[str, ...] = ('expr',)
+
+    def __init__(self, name: str, index: int | None, value: Any, kind: str = "render", expr: Any = None) -> None:
+        (self.name, self.index, self.value, self.kind, self.expr) = (name, index, value, kind, expr)
+    # end record
 
 
-@dataclass
-class Sampler:
-    name: str
-    type: str
-    texture: str | None
-    states: list[StateValue]
-    used_by: list[str] = field(default_factory=list)
+class Sampler(Record):
+    # record: name: str, type: str, texture: str | None, states: list[StateValue], used_by: list[str] = []
+    __slots__ = ('name', 'type', 'texture', 'states', 'used_by')
+
+    def __init__(self, name: str, type: str, texture: str | None, states: list[StateValue],
+        used_by: list[str] | None = None) -> None:
+        (self.name, self.type, self.texture, self.states, self.used_by) = (name, type, texture, states,
+            [] if used_by is None else used_by)
+    # end record
 
 
-@dataclass
-class BoundArg:
+class BoundArg(Record):
     """A compile-time argument bound to a `uniform` parameter of an entry point."""
 
-    param: str
-    type: str
-    value: Any  # folded constant (JSON-able) or {"sampler": n} / {"texture": n} / {"param": n} /
+    # value: folded constant (JSON-able) or {"sampler": n} / {"texture": n} / {"param": n} /
     # {"static": n} / {"expression": text, "globals": [...]}
-    expr: Any = field(default=None, repr=False, compare=False)  # the AST of a non-constant argument
+    # expr: the AST of a non-constant argument
+    # record: param: str, type: str, value: Any, meta expr: Any = None
+    __slots__ = ('param', 'type', 'value', 'expr')
+    _meta: tuple[str, ...] = ('expr',)
+
+    def __init__(self, param: str, type: str, value: Any, expr: Any = None) -> None:
+        (self.param, self.type, self.value, self.expr) = (param, type, value, expr)
+    # end record
 
 
-@dataclass
-class EntryPoint:
-    stage: str
-    profile: str
-    function: str
-    bound_args: list[BoundArg]
-    signature: str = ""
-    symbol: Any = field(default=None, repr=False, compare=False)
+class EntryPoint(Record):
+    # record: stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
+    #   meta symbol: Any = None
+    __slots__ = ('stage', 'profile', 'function', 'bound_args', 'signature', 'symbol')
+    _meta: tuple[str, ...] = ('symbol',)
+
+    def __init__(self, stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
+        symbol: Any = None) -> None:
+        (self.stage, self.profile, self.function, self.bound_args, self.signature, self.symbol) = (stage, profile,
+            function, bound_args, signature, symbol)
+    # end record
 
 
-@dataclass
-class ShaderSelect:
+class ShaderSelect(Record):
     """`VertexShader = (vsArray[CurNumBones]);`: a stage's shader is the element of a shader
     array (`VertexShader vsArray[4] = { compile vs_2_0 VS(1), ... };`) that an expression of
     parameters selects, evaluated on the CPU at every draw (a D3DX array-selector preshader).
@@ -193,24 +223,36 @@ class ShaderSelect:
     An index of -1 selects element 0 and one out of range selects nothing (D3DX's BeginPass
     fails and leaves the shader as it was): the runtime skips the draw with a warning."""
 
-    array: str
-    index: Any
-    elements: list
-    default: int | None
-    where: str = ""
-    expr: Any = field(default=None, repr=False, compare=False)  # the checked index expression
-    span: Any = field(default=None, repr=False, compare=False)  # the shader state, for diagnostics
+    # expr: the checked index expression
+    # span: the shader state, for diagnostics
+    # record: array: str, index: Any, elements: list, default: int | None, where: str = "", meta expr: Any = None,
+    #   meta span: Any = None
+    __slots__ = ('array', 'index', 'elements', 'default', 'where', 'expr', 'span')
+    _meta: tuple[str, ...] = ('expr', 'span')
+
+    def __init__(self, array: str, index: Any, elements: list, default: int | None, where: str = "",
+        expr: Any = None, span: Any = None) -> None:
+        (self.array, self.index, self.elements, self.default, self.where, self.expr, self.span) = (array, index,
+            elements, default, where, expr, span)
+    # end record
 
 
-@dataclass
-class PassModel:
-    name: str
-    annotations: dict[str, Annotation]
-    script: list[sas.ScriptCommand]
-    states: list[StateValue]
-    shaders: dict[str, EntryPoint]  # stage -> entry point ("vertex", "pixel", ...)
-    selectors: dict[str, ShaderSelect] = field(default_factory=dict)  # stage -> shader-array selection
-    selection: tuple = ()  # in a variant (`variant()`): ((stage, element), ...) it was made for
+class PassModel(Record):
+    # shaders: stage -> entry point ("vertex", "pixel", ...)
+    # selectors: stage -> shader-array selection
+    # selection: in a variant (`variant()`): ((stage, element), ...) it was made for
+    # record: name: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
+    #   states: list[StateValue], shaders: dict[str, EntryPoint], selectors: dict[str, ShaderSelect] = {},
+    #   selection: tuple = ()
+    __slots__ = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
+
+    def __init__(self, name: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
+        states: list[StateValue], shaders: dict[str, EntryPoint], selectors: dict[str, ShaderSelect] | None = None,
+        selection: tuple = ()) -> None:
+        (self.name, self.annotations, self.script, self.states, self.shaders, self.selectors,
+            self.selection) = (name, annotations, script, states, shaders, {} if selectors is None else selectors,
+            selection)
+    # end record
 
     @property
     def vertex(self):
@@ -246,41 +288,51 @@ class PassModel:
         return {st: (sel.default if sel.default is not None else 0) for st, sel in sorted(self.selectors.items())}
 
 
-@dataclass
-class TechniqueModel:
-    name: str
-    keyword: str
-    annotations: dict[str, Annotation]
-    script: list[sas.ScriptCommand]
-    passes: list[PassModel]
+class TechniqueModel(Record):
+    # record: name: str, keyword: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
+    #   passes: list[PassModel]
+    __slots__ = ('name', 'keyword', 'annotations', 'script', 'passes')
+
+    def __init__(self, name: str, keyword: str, annotations: dict[str, Annotation],
+        script: list[sas.ScriptCommand], passes: list[PassModel]) -> None:
+        (self.name, self.keyword, self.annotations, self.script, self.passes) = (name, keyword, annotations,
+            script, passes)
+    # end record
 
 
-@dataclass
-class StandardsGlobal:
-    parameter: str
-    script_class: str | None
-    script_order: str | None
-    script_output: str | None
-    script: list[sas.ScriptCommand]
+class StandardsGlobal(Record):
+    # record: parameter: str, script_class: str | None, script_order: str | None, script_output: str | None,
+    #   script: list[sas.ScriptCommand]
+    __slots__ = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
+
+    def __init__(self, parameter: str, script_class: str | None, script_order: str | None,
+        script_output: str | None, script: list[sas.ScriptCommand]) -> None:
+        (self.parameter, self.script_class, self.script_order, self.script_output, self.script) = (parameter,
+            script_class, script_order, script_output, script)
+    # end record
 
 
-@dataclass
-class Effect:
-    path: str
-    parameters: list[Parameter]
-    textures: list[Texture]
-    samplers: list[Sampler]
-    techniques: list[TechniqueModel]
-    standards_global: StandardsGlobal | None
-    state_objects: dict[str, list[StateValue]] = field(default_factory=dict)
-    program: Any = field(default=None, repr=False, compare=False)
-    unit: Any = field(default=None, repr=False, compare=False)
+class Effect(Record):
     # what the effect was loaded with: the runtime looks texture files up (and, with a root,
     # confines them) the same way the preprocessor did includes
-    root: str | None = field(default=None, repr=False, compare=False)
-    include_dirs: tuple = field(default=(), repr=False, compare=False)
     # the warnings of the load (`fxc.load`), shown again by the runtime
-    diagnostics: Diagnostics | None = field(default=None, repr=False, compare=False)
+    # record: path: str, parameters: list[Parameter], textures: list[Texture], samplers: list[Sampler],
+    #   techniques: list[TechniqueModel], standards_global: StandardsGlobal | None, state_objects: dict[str,
+    #   list[StateValue]] = {}, meta program: Any = None, meta unit: Any = None, meta root: str | None = None,
+    #   meta include_dirs: tuple = (), meta diagnostics: Diagnostics | None = None
+    __slots__ = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global', 'state_objects',
+        'program', 'unit', 'root', 'include_dirs', 'diagnostics')
+    _meta: tuple[str, ...] = ('program', 'unit', 'root', 'include_dirs', 'diagnostics')
+
+    def __init__(self, path: str, parameters: list[Parameter], textures: list[Texture], samplers: list[Sampler],
+        techniques: list[TechniqueModel], standards_global: StandardsGlobal | None, state_objects: dict[str,
+        list[StateValue]] | None = None, program: Any = None, unit: Any = None, root: str | None = None,
+        include_dirs: tuple = (), diagnostics: Diagnostics | None = None) -> None:
+        (self.path, self.parameters, self.textures, self.samplers, self.techniques, self.standards_global,
+            self.state_objects, self.program, self.unit, self.root, self.include_dirs, self.diagnostics) = (path,
+            parameters, textures, samplers, techniques, standards_global,
+            {} if state_objects is None else state_objects, program, unit, root, include_dirs, diagnostics)
+    # end record
 
     def parameter(self, name: str) -> Parameter | None:
         return next((p for p in self.parameters if p.name == name), None)
@@ -329,7 +381,7 @@ def _jsonify(v):
     if isinstance(v, (Effect, Parameter, Texture, StateValue, Sampler, BoundArg, EntryPoint,
                       PassModel, TechniqueModel, StandardsGlobal, Annotation, ShaderSelect, TextureShader)):
         out = {}
-        for k in v.__dataclass_fields__:
+        for k in v._fields:
             if k in ("program", "unit", "type_obj", "symbol", "expr", "span", "selection", "root",
                      "include_dirs", "entry", "symbols", "diagnostics"):
                 continue

@@ -6,15 +6,21 @@ and include folders back from the `Effect`).  Gives: a `FrontEndResult` with the
 preprocessed `Unit`, the AST, the checked `Program`, the `Effect` model and every diagnostic.
 Nothing here raises for bad input: an unexpected internal failure becomes an "internal
 compiler error" diagnostic (set FXC_DEBUG=1 to let the Python exception through).
+
+Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
+there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
+`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
+import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 import gc
 import os
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from .diagnostics import Diagnostics, FxError
+from .records import Record
 from .source import Unit
 
 if TYPE_CHECKING:
@@ -23,13 +29,16 @@ if TYPE_CHECKING:
     from .syntax.ast import TranslationUnit
 
 
-@dataclass
-class FrontEndResult:
-    unit: Unit | None
-    ast: TranslationUnit | None
-    program: Program | None
-    effect: Effect | None
-    diagnostics: Diagnostics
+class FrontEndResult(Record):
+    # record: unit: Unit | None, ast: TranslationUnit | None, program: Program | None, effect: Effect | None,
+    #   diagnostics: Diagnostics
+    __slots__ = ('unit', 'ast', 'program', 'effect', 'diagnostics')
+
+    def __init__(self, unit: Unit | None, ast: TranslationUnit | None, program: Program | None,
+        effect: Effect | None, diagnostics: Diagnostics) -> None:
+        (self.unit, self.ast, self.program, self.effect, self.diagnostics) = (unit, ast, program, effect,
+            diagnostics)
+    # end record
 
     @property
     def ok(self) -> bool:

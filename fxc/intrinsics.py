@@ -46,14 +46,20 @@ the dimension's size (1D 1, 1DArray 2, 2D 2, 2DArray 3, 3D 3, CUBE 3, CUBEArray 
 the non-array size (none for cubes), Load locations int with one more component (mip level, or
 array slice + mip); results are the texture's element type, float4 when it has none.  An
 untyped DX9/`Texture` dimension ("") is treated as 2D.
+
+Not dataclasses: the 7 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from typing import NamedTuple, cast
 
 from ._lazy import lazy_compile
+from .records import FrozenRecord
 from .types import (
     BOOL,
     DOUBLE,
@@ -227,37 +233,44 @@ def better(a: Sequence[Cost], b: Sequence[Cost]) -> bool:
 # =============================================================================================
 # Results
 # =============================================================================================
-@dataclass(frozen=True)
-class Param:
-    type: Type
-    out: bool = False
-    name: str = field(default="", compare=False)
+class Param(FrozenRecord):
+    # record frozen: type: Type, out: bool = False, nocmp name: str = ""
+    __slots__ = ('type', 'out', 'name')
+    _nocmp: tuple[str, ...] = ('name',)
+
+    def __init__(self, type: Type, out: bool = False, name: str = "") -> None:
+        (self.type, self.out, self.name) = (type, out, name)
+    # end record
 
     def __str__(self):
         s = ("out " if self.out else "") + self.type.name()
         return f"{s} {self.name}" if self.name else s
 
 
-@dataclass(frozen=True)
-class Signature:
-    name: str
-    params: tuple[Param, ...]
-    ret: Type
+class Signature(FrozenRecord):
+    # record frozen: name: str, params: tuple[Param, ...], ret: Type
+    __slots__ = ('name', 'params', 'ret')
+
+    def __init__(self, name: str, params: tuple[Param, ...], ret: Type) -> None:
+        (self.name, self.params, self.ret) = (name, params, ret)
+    # end record
 
     def __str__(self):
         return f"{self.ret.name()} {self.name}({', '.join(map(str, self.params))})"
 
 
-@dataclass(frozen=True)
-class Resolution:
+class Resolution(FrozenRecord):
     """The chosen overload of a call.  `costs[i]` is argument i's conversion cost; for an out
     parameter it is the cost of the copy-out conversion (parameter -> argument)."""
 
-    name: str
-    params: tuple[Param, ...]
-    ret: Type
-    costs: tuple[Cost, ...] = ()
-    method: bool = False
+    # record frozen: name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
+    #   method: bool = False
+    __slots__ = ('name', 'params', 'ret', 'costs', 'method')
+
+    def __init__(self, name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
+        method: bool = False) -> None:
+        (self.name, self.params, self.ret, self.costs, self.method) = (name, params, ret, costs, method)
+    # end record
     ok = True
 
     @property
@@ -277,15 +290,16 @@ class Resolution:
         return str(self.signature)
 
 
-@dataclass(frozen=True)
-class NoMatch:
+class NoMatch(FrozenRecord):
     """No overload takes these arguments (wrong count, or no implicit conversion).
     `candidates`: printable forms of every overload of the name."""
 
-    name: str
-    arg_count: int
-    candidates: tuple[str, ...]
-    method: bool = False
+    # record frozen: name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False
+    __slots__ = ('name', 'arg_count', 'candidates', 'method')
+
+    def __init__(self, name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False) -> None:
+        (self.name, self.arg_count, self.candidates, self.method) = (name, arg_count, candidates, method)
+    # end record
     code = "X3013"
     ok = False
 
@@ -300,13 +314,15 @@ class NoMatch:
         return [head] + ["    " + c for c in self.candidates]
 
 
-@dataclass(frozen=True)
-class Ambiguous:
+class Ambiguous(FrozenRecord):
     """Several overloads fit equally well.  `candidates`: the unbeaten concrete signatures."""
 
-    name: str
-    candidates: tuple[Signature, ...]
-    method: bool = False
+    # record frozen: name: str, candidates: tuple[Signature, ...], method: bool = False
+    __slots__ = ('name', 'candidates', 'method')
+
+    def __init__(self, name: str, candidates: tuple[Signature, ...], method: bool = False) -> None:
+        (self.name, self.candidates, self.method) = (name, candidates, method)
+    # end record
     code = "X3067"
     ok = False
 
@@ -326,13 +342,16 @@ _FLOATS = (HALF, FLOAT, DOUBLE)
 _NUMERICS = (INT, UINT, HALF, FLOAT, DOUBLE)
 
 
-@dataclass(frozen=True)
-class _Family:
-    kinds: tuple[str, ...]
-    default: str
-    shapes: str  # subset of "svm": scalar, vector, matrix
-    square: bool = False
-    describe: str = ""
+class _Family(FrozenRecord):
+    # shapes: subset of "svm": scalar, vector, matrix
+    # record frozen: kinds: tuple[str, ...], default: str, shapes: str, square: bool = False, describe: str = ""
+    __slots__ = ('kinds', 'default', 'shapes', 'square', 'describe')
+
+    def __init__(self, kinds: tuple[str, ...], default: str, shapes: str, square: bool = False,
+        describe: str = "") -> None:
+        (self.kinds, self.default, self.shapes, self.square, self.describe) = (kinds, default, shapes, square,
+            describe)
+    # end record
 
 
 _FAMILIES = {
@@ -351,16 +370,18 @@ _FAMILIES = {
 }
 
 
-@dataclass(frozen=True)
-class _PSpec:
+class _PSpec(FrozenRecord):
     """A parameter (or return) of an overload: fixed type, or a type variable (optionally
     derived: op is a kind name, "scalar" or "transpose")."""
 
-    fixed: Type | None = None
-    var: str | None = None
-    op: str | None = None
-    out: bool = False
-    name: str = ""
+    # record frozen: fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
+    #   name: str = ""
+    __slots__ = ('fixed', 'var', 'op', 'out', 'name')
+
+    def __init__(self, fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
+        name: str = "") -> None:
+        (self.fixed, self.var, self.op, self.out, self.name) = (fixed, var, op, out, name)
+    # end record
 
     def text(self) -> str:
         if self.fixed is not None:
@@ -454,7 +475,8 @@ def _shape_candidates(fam: _Family, shapes: Sequence[Type]) -> list[Type]:
         if _shape_class(p) in fam.shapes and p not in out:
             out.append(p)
     if not shapes:  # nothing to deduce from (only error-typed arguments)
-        out.append({"s": Scalar(FLOAT), "v": Vector(FLOAT, 4), "m": Matrix(FLOAT, 4, 4)}[fam.shapes[0]])
+        widest: dict[str, Type] = {"s": Scalar(FLOAT), "v": Vector(FLOAT, 4), "m": Matrix(FLOAT, 4, 4)}
+        out.append(widest[fam.shapes[0]])
     return out
 
 

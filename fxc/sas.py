@@ -33,13 +33,19 @@ Syntax handled (DESIGN.md section 3, "Script strings"):
 Commands known but not executed (`RenderPort`, `Hint`, `ScriptSignature`) are returned with
 `ignored=True` and produce no diagnostic here (the effect layer may note FX2004).  Unknown
 commands produce FX2001 and are returned with their name as written and `ignored=True`.
+
+Not dataclasses: the 2 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 import re
 from collections.abc import Callable, Collection, Iterable, Sequence
-from dataclasses import dataclass, field
 
+from .records import FrozenRecord
 from .source import Location
 
 __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",
@@ -48,18 +54,25 @@ __all__ = ["ScriptCommand", "CommandSpec", "COMMANDS", "WHERES", "parse_script",
 WHERES = ("global", "technique", "pass")
 
 
-@dataclass(frozen=True)
-class ScriptCommand:
-    name: str  # canonical spelling, e.g. "RenderColorTarget"; as written when unknown
-    index: int | None  # 0 for RenderColorTarget0 (and bare RenderColorTarget), else None
-    value: str  # raw value text, stripped; "" for empty
-    span: object  # what `locate` returned for the command start (Location, Span or None)
+class ScriptCommand(FrozenRecord):
+    # name: canonical spelling, e.g. "RenderColorTarget"; as written when unknown
+    # index: 0 for RenderColorTarget0 (and bare RenderColorTarget), else None
+    # value: raw value text, stripped; "" for empty
+    # span: what `locate` returned for the command start (Location, Span or None)
     # conditional `sel?a:b` -> ("sel", "a", "b"); Clear=Color|Depth -> ("Color", "Depth")
-    options: tuple[str, ...] = ()
-    ignored: bool = False  # accepted but not executed (RenderPort, Hint, ...) or unknown
-    value_span: object = field(default=None, compare=False)  # `locate` of the value start
+    # ignored: accepted but not executed (RenderPort, Hint, ...) or unknown
+    # value_span: `locate` of the value start
     # why the command cannot run as written (the FX2001/FX2002 message), else None
-    problem: str | None = field(default=None, compare=False)
+    # record frozen: name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
+    #   ignored: bool = False, nocmp value_span: object = None, nocmp problem: str | None = None
+    __slots__ = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
+    _nocmp: tuple[str, ...] = ('value_span', 'problem')
+
+    def __init__(self, name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
+        ignored: bool = False, value_span: object = None, problem: str | None = None) -> None:
+        (self.name, self.index, self.value, self.span, self.options, self.ignored, self.value_span,
+            self.problem) = (name, index, value, span, options, ignored, value_span, problem)
+    # end record
 
     @property
     def is_conditional(self) -> bool:
@@ -78,17 +91,21 @@ class ScriptCommand:
         return (self.value,)
 
 
-@dataclass(frozen=True)
-class CommandSpec:
-    name: str
-    where: frozenset[str]
+class CommandSpec(FrozenRecord):
     # value kinds: "technique", "target" (name or empty), "pass", "param" (parameter name),
     # "count" (parameter name or integer literal), "empty", "enum", "flags" (enum joined
     # with |), "external" (any text: ScriptExternal), "any" (free text, ignored commands)
-    kind: str
-    index_range: tuple[int, int] | None = None  # allowed indices; None: takes no index
-    values: tuple[str, ...] = ()  # canonical spellings for enum/flags ("" allowed if listed)
-    ignored: bool = False
+    # index_range: allowed indices; None: takes no index
+    # values: canonical spellings for enum/flags ("" allowed if listed)
+    # record frozen: name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
+    #   values: tuple[str, ...] = (), ignored: bool = False
+    __slots__ = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
+
+    def __init__(self, name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
+        values: tuple[str, ...] = (), ignored: bool = False) -> None:
+        (self.name, self.where, self.kind, self.index_range, self.values, self.ignored) = (name, where, kind,
+            index_range, values, ignored)
+    # end record
 
     @property
     def conditional_ok(self) -> bool:

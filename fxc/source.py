@@ -5,12 +5,19 @@ Takes: file paths / text / bytes.  Gives: `decode_source` (a file's bytes as tex
 unit, kept on every AST node), `Location` (file, line, column, macro-expansion chain) computed
 only when a diagnostic is printed, and `SourceMap`, the preprocessor's record of where every
 byte of its output came from.
+
+Not dataclasses: the 5 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 from bisect import bisect_right
-from dataclasses import dataclass, field
 from typing import NamedTuple
+
+from .records import FrozenRecord, Record
 
 # Encodings tried, in order, for a file that is not UTF-8.  Effect files come from Windows
 # editors: Shift-JIS (cp932: MikuMikuEffect suites, Japanese comments and UI strings) or the
@@ -127,22 +134,28 @@ class Span(NamedTuple):
         return Span(min(self.start, other.start), max(self.end, other.end))
 
 
-@dataclass(frozen=True)
-class Expansion:
+class Expansion(FrozenRecord):
     """One macro expansion a token went through: the macro's name and where it is defined."""
 
-    macro: str
-    defined_at: Location | None
+    # record frozen: macro: str, defined_at: Location | None
+    __slots__ = ('macro', 'defined_at')
+
+    def __init__(self, macro: str, defined_at: Location | None) -> None:
+        (self.macro, self.defined_at) = (macro, defined_at)
+    # end record
 
 
-@dataclass(frozen=True)
-class Location:
-    file: SourceFile
-    offset: int
+class Location(FrozenRecord):
     # `#line` directives rename/renumber; (line_delta, path override) applied when printing.
-    line_delta: int = 0
-    path_override: str | None = None
-    expansions: tuple[Expansion, ...] = ()
+    # record frozen: file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
+    #   expansions: tuple[Expansion, ...] = ()
+    __slots__ = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
+
+    def __init__(self, file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
+        expansions: tuple[Expansion, ...] = ()) -> None:
+        (self.file, self.offset, self.line_delta, self.path_override, self.expansions) = (file, offset, line_delta,
+            path_override, expansions)
+    # end record
 
     @property
     def path(self) -> str:
@@ -158,19 +171,20 @@ class Location:
         return self.file.line_col(self.offset)[0]
 
 
-@dataclass
-class Segment:
+class Segment(Record):
     """Output text from `out_start` on came from `file` at `file_offset` (advancing together),
     or, when `fixed` is set, every output character maps to the single origin `file_offset`
     (macro-expansion text maps to its invocation site)."""
 
-    out_start: int
-    file: SourceFile
-    file_offset: int
-    fixed: bool = False
-    line_delta: int = 0
-    path_override: str | None = None
-    expansions: tuple[Expansion, ...] = ()
+    # record: out_start: int, file: SourceFile, file_offset: int, fixed: bool = False, line_delta: int = 0,
+    #   path_override: str | None = None, expansions: tuple[Expansion, ...] = ()
+    __slots__ = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override', 'expansions')
+
+    def __init__(self, out_start: int, file: SourceFile, file_offset: int, fixed: bool = False,
+        line_delta: int = 0, path_override: str | None = None, expansions: tuple[Expansion, ...] = ()) -> None:
+        (self.out_start, self.file, self.file_offset, self.fixed, self.line_delta, self.path_override,
+            self.expansions) = (out_start, file, file_offset, fixed, line_delta, path_override, expansions)
+    # end record
 
 
 class SourceMap:
@@ -205,26 +219,31 @@ class SourceMap:
         return m
 
 
-@dataclass(frozen=True)
-class Pragma:
+class Pragma(FrozenRecord):
     """A `#pragma` line the preprocessor kept: its text after `pragma`, the offset in the
     output text where it stood (position-dependent pragmas such as `pack_matrix` apply to the
     declarations after it) and where it was written."""
 
-    offset: int
-    text: str
-    loc: Location
+    # record frozen: offset: int, text: str, loc: Location
+    __slots__ = ('offset', 'text', 'loc')
+
+    def __init__(self, offset: int, text: str, loc: Location) -> None:
+        (self.offset, self.text, self.loc) = (offset, text, loc)
+    # end record
 
 
-@dataclass
-class Unit:
+class Unit(Record):
     """A preprocessed translation unit: the text the parser sees and where it came from."""
 
-    text: str
-    source_map: SourceMap
-    main_file: SourceFile
-    files: list[SourceFile] = field(default_factory=list)
-    pragmas: list[Pragma] = field(default_factory=list)
+    # record: text: str, source_map: SourceMap, main_file: SourceFile, files: list[SourceFile] = [],
+    #   pragmas: list[Pragma] = []
+    __slots__ = ('text', 'source_map', 'main_file', 'files', 'pragmas')
+
+    def __init__(self, text: str, source_map: SourceMap, main_file: SourceFile,
+        files: list[SourceFile] | None = None, pragmas: list[Pragma] | None = None) -> None:
+        (self.text, self.source_map, self.main_file, self.files, self.pragmas) = (text, source_map, main_file,
+            [] if files is None else files, [] if pragmas is None else pragmas)
+    # end record
 
     def locate(self, span_or_offset) -> Location | None:
         off = span_or_offset[0] if isinstance(span_or_offset, tuple) else span_or_offset

@@ -6,18 +6,29 @@ None for numeric/any, whether it takes an index), `enum_value(info, value)` /
 `canonical_value(info, value)` (an enumerant from its name, C name or number) and
 `enum_by_number(table, n)`.
 Names are matched case-insensitively, as D3D's effect compiler does.
+
+Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
+there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
+`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
+import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from .records import FrozenRecord
 
 
-@dataclass(frozen=True)
-class StateInfo:
-    name: str                       # canonical spelling
-    values: frozenset | None = None  # lower-cased enumerants, None: number/bool/expression
-    indexed: bool = False
-    kind: str = "render"            # render | shader | sampler | texture_stage | transform | light | material | d3d10
+class StateInfo(FrozenRecord):
+    # name: canonical spelling
+    # values: lower-cased enumerants, None: number/bool/expression
+    # kind: render | shader | sampler | texture_stage | transform | light | material | d3d10
+    # record frozen: name: str, values: frozenset | None = None, indexed: bool = False, kind: str = "render"
+    __slots__ = ('name', 'values', 'indexed', 'kind')
+
+    def __init__(self, name: str, values: frozenset | None = None, indexed: bool = False,
+        kind: str = "render") -> None:
+        (self.name, self.values, self.indexed, self.kind) = (name, values, indexed, kind)
+    # end record
 
 
 # D3D's enumerations with their numbers (d3d9types.h, d3d10.h): an effect may write an

@@ -6,12 +6,17 @@ types of effect files, and the shape helpers the checker and backends share.
 
 Convention: `Matrix(kind, rows, cols)` is HLSL `kind{rows}x{cols}`; a `Vector` is never a
 matrix; `float1` is `Vector(FLOAT, 1)` (distinct from `float`, convertible both ways).
+
+Not dataclasses: the 13 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ._lazy import lazy_compile
+from .records import FrozenRecord, IdentityRecord
 
 BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "double"
 SCALAR_KINDS = (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)
@@ -49,9 +54,13 @@ class Type:
         return self.name()
 
 
-@dataclass(frozen=True)
-class Scalar(Type):
-    k: str
+class Scalar(Type, FrozenRecord):
+    # record frozen: k: str
+    __slots__ = ('k',)
+
+    def __init__(self, k: str) -> None:
+        self.k = k
+    # end record
 
     @property
     def is_numeric(self):
@@ -69,10 +78,13 @@ class Scalar(Type):
         return self.k
 
 
-@dataclass(frozen=True)
-class Vector(Type):
-    k: str
-    n: int
+class Vector(Type, FrozenRecord):
+    # record frozen: k: str, n: int
+    __slots__ = ('k', 'n')
+
+    def __init__(self, k: str, n: int) -> None:
+        (self.k, self.n) = (k, n)
+    # end record
 
     @property
     def is_numeric(self):
@@ -90,11 +102,13 @@ class Vector(Type):
         return f"{self.k}{self.n}"
 
 
-@dataclass(frozen=True)
-class Matrix(Type):
-    k: str
-    rows: int
-    cols: int
+class Matrix(Type, FrozenRecord):
+    # record frozen: k: str, rows: int, cols: int
+    __slots__ = ('k', 'rows', 'cols')
+
+    def __init__(self, k: str, rows: int, cols: int) -> None:
+        (self.k, self.rows, self.cols) = (k, rows, cols)
+    # end record
 
     @property
     def is_numeric(self):
@@ -112,10 +126,14 @@ class Matrix(Type):
         return f"{self.k}{self.rows}x{self.cols}"
 
 
-@dataclass(frozen=True)
-class Array(Type):
-    elem: Type
-    length: int | None  # None: unsized (only in parameters / initialised declarations)
+class Array(Type, FrozenRecord):
+    # length: None: unsized (only in parameters / initialised declarations)
+    # record frozen: elem: Type, length: int | None
+    __slots__ = ('elem', 'length')
+
+    def __init__(self, elem: Type, length: int | None) -> None:
+        (self.elem, self.length) = (elem, length)
+    # end record
 
     @property
     def size(self):
@@ -125,20 +143,25 @@ class Array(Type):
         return f"{self.elem.name()}[{'' if self.length is None else self.length}]"
 
 
-@dataclass(frozen=True)
-class Field:
-    name: str
-    type: Type
-    semantic: str | None = None
-    interpolation: tuple[str, ...] = ()
+class Field(FrozenRecord):
+    # record frozen: name: str, type: Type, semantic: str | None = None, interpolation: tuple[str, ...] = ()
+    __slots__ = ('name', 'type', 'semantic', 'interpolation')
+
+    def __init__(self, name: str, type: Type, semantic: str | None = None, interpolation: tuple[str,
+        ...] = ()) -> None:
+        (self.name, self.type, self.semantic, self.interpolation) = (name, type, semantic, interpolation)
+    # end record
 
 
-@dataclass(frozen=True, eq=False)
-class StructType(Type):
+class StructType(Type, IdentityRecord, FrozenRecord):
     """Struct types compare by identity: two structs with the same fields are different types."""
 
-    sname: str
-    fields: tuple[Field, ...]
+    # record frozen noeq: sname: str, fields: tuple[Field, ...]
+    __slots__ = ('sname', 'fields')
+
+    def __init__(self, sname: str, fields: tuple[Field, ...]) -> None:
+        (self.sname, self.fields) = (sname, fields)
+    # end record
 
     def field(self, name: str) -> Field | None:
         for f in self.fields:
@@ -160,20 +183,29 @@ class StructType(Type):
         return self is other
 
 
-@dataclass(frozen=True)
-class SamplerType(Type):
-    dim: str  # "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
+class SamplerType(Type, FrozenRecord):
+    # dim: "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
+    # record frozen: dim: str
+    __slots__ = ('dim',)
+
+    def __init__(self, dim: str) -> None:
+        self.dim = dim
+    # end record
 
     def name(self):
         return {"": "sampler", "State": "SamplerState", "CmpState": "SamplerComparisonState"}.get(
             self.dim, "sampler" + self.dim)
 
 
-@dataclass(frozen=True)
-class TextureType(Type):
-    dim: str  # "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
-    elem: Type | None = None  # SM4 `Texture2D<float4>`
-    sm4: bool = False
+class TextureType(Type, FrozenRecord):
+    # dim: "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
+    # elem: SM4 `Texture2D<float4>`
+    # record frozen: dim: str, elem: Type | None = None, sm4: bool = False
+    __slots__ = ('dim', 'elem', 'sm4')
+
+    def __init__(self, dim: str, elem: Type | None = None, sm4: bool = False) -> None:
+        (self.dim, self.elem, self.sm4) = (dim, elem, sm4)
+    # end record
 
     def name(self):
         if self.sm4:
@@ -182,42 +214,66 @@ class TextureType(Type):
         return "texture" + self.dim
 
 
-@dataclass(frozen=True)
-class StringType(Type):
+class StringType(Type, FrozenRecord):
+    # record frozen:
+    __slots__ = ()
+
+    def __init__(self) -> None:
+        pass
+    # end record
     def name(self):
         return "string"
 
 
-@dataclass(frozen=True)
-class VoidType(Type):
+class VoidType(Type, FrozenRecord):
+    # record frozen:
+    __slots__ = ()
+
+    def __init__(self) -> None:
+        pass
+    # end record
     def name(self):
         return "void"
 
 
-@dataclass(frozen=True)
-class ShaderType(Type):
+class ShaderType(Type, FrozenRecord):
     """`vertexshader`/`pixelshader` variables (`vertexshader vs = compile vs_3_0 f();`)."""
 
-    stage: str  # "vertex" | "pixel" | "geometry" | ...
+    # stage: "vertex" | "pixel" | "geometry" | ...
+    # record frozen: stage: str
+    __slots__ = ('stage',)
+
+    def __init__(self, stage: str) -> None:
+        self.stage = stage
+    # end record
 
     def name(self):
         return {"vertex": "vertexshader", "pixel": "pixelshader"}.get(self.stage, self.stage + "shader")
 
 
-@dataclass(frozen=True)
-class StateObjectType(Type):
+class StateObjectType(Type, FrozenRecord):
     """D3D10 state objects: BlendState, DepthStencilState, RasterizerState."""
 
-    sname: str
+    # record frozen: sname: str
+    __slots__ = ('sname',)
+
+    def __init__(self, sname: str) -> None:
+        self.sname = sname
+    # end record
 
     def name(self):
         return self.sname
 
 
-@dataclass(frozen=True)
-class ErrorType(Type):
+class ErrorType(Type, FrozenRecord):
     """The type of an expression that already produced a diagnostic; converts to anything."""
 
+    # record frozen:
+    __slots__ = ()
+
+    def __init__(self) -> None:
+        pass
+    # end record
     def name(self):
         return "<error>"
 

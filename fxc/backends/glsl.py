@@ -23,12 +23,17 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 - `Gather*` (2D): glsl450 `textureGather[Offset]`; glsl330 / essl300 (no textureGather) four
   `texelFetch`es of level 0 clamped to the edge whatever the sampler's address mode.
   `GatherCmp*` / `CalculateLevelOfDetail*` are still FX3001.
+
+Not dataclasses: the 2 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 from typing import Any
 
-from dataclasses import dataclass, field
 
 from .. import types as T
 from ..check import FunctionSymbol
@@ -40,6 +45,7 @@ from ..ir import nodes as N
 from ..ir import reach as ir_reach
 from ..ir.lower import LowerError, add_struct, lower_pass, ps_system_input, sem_sort, signature as ir_signature, split_semantic
 from ..ir.lower import vs_builtin_out as _vs_builtin_out
+from ..records import Record
 from .glsl_stage import (_BINDING_MARK, _T450, _TEX_DIM, _UNDERSCORES, TARGETS, BackendError, StageGen,  # noqa: F401
                          _is_num, _sampler_glsl,
                          _shadow_glsl, ident, norm)
@@ -54,19 +60,24 @@ EXTRA_ATTRIBUTE_BASE = 16  # other vertex input semantics: 16, 17, ... in order 
 VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))
 
 # ----------------------------------------------------------------------------- records
-@dataclass
-class PassProgram:
-    technique: str
-    pass_name: str
-    target: str
-    vertex: str
-    fragment: str
-    reflection: dict
-    report: dict
-    diagnostics: list = field(default_factory=list)
-    statement_spans: list | None = None
-    selection: dict = field(default_factory=dict)  # shader-array elements compiled ({stage: index})
-    variants: list = field(default_factory=list, repr=False, compare=False)  # compile_effect: every combination
+class PassProgram(Record):
+    # selection: shader-array elements compiled ({stage: index})
+    # variants: compile_effect: every combination
+    # record: technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
+    #   report: dict, diagnostics: list = [], statement_spans: list | None = None, selection: dict = {},
+    #   meta variants: list = []
+    __slots__ = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report', 'diagnostics',
+        'statement_spans', 'selection', 'variants')
+    _meta: tuple[str, ...] = ('variants',)
+
+    def __init__(self, technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
+        report: dict, diagnostics: list | None = None, statement_spans: list | None = None,
+        selection: dict | None = None, variants: list | None = None) -> None:
+        (self.technique, self.pass_name, self.target, self.vertex, self.fragment, self.reflection, self.report,
+            self.diagnostics, self.statement_spans, self.selection, self.variants) = (technique, pass_name, target,
+            vertex, fragment, reflection, report, [] if diagnostics is None else diagnostics, statement_spans,
+            {} if selection is None else selection, [] if variants is None else variants)
+    # end record
 
     @property
     def ok(self) -> bool:
@@ -74,14 +85,17 @@ class PassProgram:
 
 
 # ----------------------------------------------------------------------------- per pass
-@dataclass
-class IOLeaf:
-    sem: str
-    index: int
-    type: object
-    path: list  # access path from the parameter / return value: field names and [i]
-    interp: tuple = ()
-    span: object = None  # the parameter (or entry point) that declares it
+class IOLeaf(Record):
+    # path: access path from the parameter / return value: field names and [i]
+    # span: the parameter (or entry point) that declares it
+    # record: sem: str, index: int, type: object, path: list, interp: tuple = (), span: object = None
+    __slots__ = ('sem', 'index', 'type', 'path', 'interp', 'span')
+
+    def __init__(self, sem: str, index: int, type: object, path: list, interp: tuple = (),
+        span: object = None) -> None:
+        (self.sem, self.index, self.type, self.path, self.interp, self.span) = (sem, index, type, path, interp,
+            span)
+    # end record
 
     @property
     def key(self) -> str:

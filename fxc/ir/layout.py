@@ -49,28 +49,42 @@ Two models (DESIGN.md §3 "Uniform packing"):
 `RegisterSlot.offset_bytes` is the byte offset in the register file / constant buffer: 16 bytes
 per `c` or `i` register; 4 per `b` register (D3D9 `SetPixelShaderConstantB` takes BOOLs); for
 samplers the sampler index.
+
+Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
+there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
+`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
+import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
 """
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Iterator
 
 from .. import types as T
 from ..check import pack_matrix_at
+from ..records import FrozenRecord
 
 GLOBALS_BUFFER = "$Globals"
 MODELS = ("d3d9", "cbuffer")
 
 
-@dataclass(frozen=True)
-class RegisterSlot:
-    name: str          # "p", "a[2]", "s.field", "arr[1].m"
-    register: str      # "c4", "c4.y" (first component), "b0", "i0", "s0"
-    components: int    # scalar components
-    rows: int          # registers spanned
-    offset_bytes: int  # byte offset in the register file / constant buffer
-    buffer: str = GLOBALS_BUFFER  # cbuffer name (cbuffer model); "$Globals" otherwise
+class RegisterSlot(FrozenRecord):
+    # name: "p", "a[2]", "s.field", "arr[1].m"
+    # register: "c4", "c4.y" (first component), "b0", "i0", "s0"
+    # components: scalar components
+    # rows: registers spanned
+    # offset_bytes: byte offset in the register file / constant buffer
+    # buffer: cbuffer name (cbuffer model); "$Globals" otherwise
+    # record frozen: name: str, register: str, components: int, rows: int, offset_bytes: int,
+    #   buffer: str = GLOBALS_BUFFER
+    __slots__ = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
+
+    def __init__(self, name: str, register: str, components: int, rows: int, offset_bytes: int,
+        buffer: str = GLOBALS_BUFFER) -> None:
+        (self.name, self.register, self.components, self.rows, self.offset_bytes, self.buffer) = (name, register,
+            components, rows, offset_bytes, buffer)
+    # end record
 
 
 _REG = re.compile(r"^\s*([a-zA-Z])\s*(\d+)\s*(?:\[\s*(\d+)\s*\])?\s*(?:\.\s*([xyzwrgba]))?\s*$")
