@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 
 from conftest import gl_runtime
+from fxc import sampler_desc as SS
 from fxc.backends import reference_intrinsics as RI
 from fxc.backends.reference_intrinsics import INTRINSICS, METHODS, SampledTexture, build_mips, ddx, ddy
 from fxc.intrinsics import intrinsic_names, method_names, resolve_intrinsic, resolve_method
-from fxc.runtime import samplerstate as SS
-from fxc.runtime.samplerstate import SamplerDesc
+from fxc.sampler_desc import SamplerDesc
 from fxc.types import TextureType, builtin_type
 
 NAN, INF = math.nan, math.inf

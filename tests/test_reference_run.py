@@ -145,17 +145,17 @@ def test_planted_gain_bug_is_caught(rt32, monkeypatch):
 def test_planted_half_pixel_bug_is_caught(monkeypatch):
     """Dropping D3D9's half-pixel shift (the runtime sets _fxc_half_pixel) moves every point
     sample by half a texel: the reference, rasterising at D3D9's sample positions, sees it."""
-    from fxc.runtime import runtime as R
+    from fxc.runtime import execute as X
     rt = _runtime(size=(64, 64), format="rgba32f")
     try:
-        real = R._Execution.upload
+        real = X.Execution.upload
 
         def no_half_pixel(self, prog, w, h):
             real(self, prog, w, h)
             if prog.half_pixel is not None:
                 prog.half_pixel.value = (0.0, 0.0)
 
-        monkeypatch.setattr(R._Execution, "upload", no_half_pixel)
+        monkeypatch.setattr(X.Execution, "upload", no_half_pixel)
         fr = _render(rt, "blur.fx", "Box3x3")
         assert fr.reference.errors[0].max_abs > 0.05, fr.reference.table()
     finally:

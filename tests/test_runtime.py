@@ -247,7 +247,7 @@ def test_targets_allocated_only_when_touched_and_resized():
 
 
 def test_target_size_rules():
-    from fxc.runtime.runtime import target_size
+    from fxc.runtime.execute import target_size
 
     class T:
         dimensions, viewport_ratio = None, [0.25, 0.25]

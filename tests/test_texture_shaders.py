@@ -269,7 +269,7 @@ def test_cube_texels_are_where_texcube_reads_their_direction():
     """Point-sampling the filled cube at each texel's own Pos returns that texel: the face
     layout agrees with the samplers' (the reference's texCUBE, which GL's matches)."""
     from fxc.backends.reference_intrinsics import SampledTexture
-    from fxc.runtime.samplerstate import describe
+    from fxc.sampler_desc import describe
     src = ("float4 f(float3 Pos : POSITION) : COLOR { return float4(Pos * 0.5 + 0.5, 1); }\n"
            'texture C < string function = "f"; string TextureType = "CUBE"; int width = 8; int MipLevels = 1; >;\n')
     raw = fill_of(load(src), "C")[0]
@@ -570,7 +570,7 @@ technique Volume { pass p { VertexShader = compile vs_3_0 VS(); PixelShader = co
 
 def test_cube_and_volume_texture_shaders_upload_and_sample(rt):
     from fxc.backends.reference_intrinsics import SampledTexture
-    from fxc.runtime.samplerstate import describe
+    from fxc.sampler_desc import describe
     eff = load(CUBE_AND_VOLUME)
     point = describe([{"name": "MinFilter", "value": "point"}, {"name": "MagFilter", "value": "point"},
                       {"name": "MipFilter", "value": "point"}])

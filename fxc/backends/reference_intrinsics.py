@@ -693,8 +693,8 @@ _COORDS = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3, "2DArray": 3, "1DArray": 2}  # 
 
 
 def _default_desc(d3d10: bool = False):
-    from ..runtime import samplerstate as SS
-    return SS.describe([], True) if d3d10 else SS.SamplerDesc()
+    from ..sampler_desc import SamplerDesc, describe
+    return describe([], True) if d3d10 else SamplerDesc()
 
 
 def _resample_axis(a: np.ndarray, axis: int, n_out: int) -> np.ndarray:
@@ -1329,7 +1329,7 @@ def _tex_intrinsic(ev, args, res, call):
 
 # -- texture methods ------------------------------------------------------------------------
 def _sampler_desc(obj: SampledTexture, s):
-    from ..runtime.samplerstate import SamplerDesc
+    from ..sampler_desc import SamplerDesc
     if isinstance(s, SampledTexture) and s.desc is not None:
         return s.desc
     if isinstance(s, SamplerDesc):

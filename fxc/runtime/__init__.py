@@ -4,6 +4,7 @@ Modules (one concept each):
 - `gl`: the few raw OpenGL calls ModernGL does not expose (stencil, wrap modes, clip control,
   mip levels of cube and volume textures).
 - `formats`: D3D format names -> GL texture formats.
+- `samplerstate`: GL sampler objects configured from a `fxc.sampler_desc.SamplerDesc`.
 - `renderstate`: D3D9 / D3D10 pass states -> a GL state record, applied per pass.
 - `meshes`: built-in meshes (sphere, torus, plane, quad, cube, teapot) and OBJ loading.
 - `scene`: camera, lights, object transform, and the SAS semantics bound from them.
@@ -14,7 +15,12 @@ Modules (one concept each):
 - `globjects`: the GL objects the runtime owns (`Texture`, `Program`) and `read_texture`.
 - `observer`: `FrameObserver`, the frame events the executor reports, and the registry of
   observer kinds ("reference": `reference_run.Shadow`, the float64 shadow of a render).
-- `runtime`: `Runtime`, `Frame`, program/target/texture caches and the Script executor.
+- `errors`: `ImageError` (a file that cannot be read or written) and `runtime_error`.
+- `script`: the Script compiler (SAS Script commands -> one operation per command).
+- `caches`: what a Runtime keeps between renders (`EffectState` per effect; `Caches`, its GL
+  objects and what GL has bound now).
+- `execute`: `Execution`, one render: targets, clears, states, programs, draws, observer calls.
+- `runtime`: the API: `Runtime`, `Frame`, `test_pattern`.
 
 numpy and moderngl are imported here, never on the compile path.
 """

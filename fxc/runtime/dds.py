@@ -2,7 +2,7 @@
 
 Takes: the bytes of a .dds file.  Gives: a `TextureData` with every face (cube maps), every
 slice (volume textures) and every stored mip level, decoded to float32 RGBA, row 0 the top.
-Anything malformed, truncated or unsupported raises `images.ImageError` and nothing else.
+Anything malformed, truncated or unsupported raises `errors.ImageError` and nothing else.
 
 What is read:
 * The DDS_HEADER (124 bytes after ``"DDS "``) and, for FourCC ``DX10``, the DDS_HEADER_DXT10
@@ -41,6 +41,7 @@ import struct
 
 import numpy as np
 
+from .errors import ImageError
 from .texdata import TextureData, full_chain_length
 
 MAGIC = b"DDS "
@@ -64,11 +65,6 @@ class _Fmt:
         if self.block:
             return max(1, (w + 3) // 4) * max(1, (h + 3) // 4) * self.block
         return ((w * self.bpp + 7) // 8) * h
-
-
-def _error(path, reason):
-    from .images import ImageError
-    return ImageError(path, reason)
 
 
 # ---------------------------------------------------------------------------- decoders
@@ -273,14 +269,14 @@ def _pixel_format(path, pf) -> _Fmt:
         if f is None:
             f = _D3DFMT.get(struct.unpack("<I", fourcc)[0])
         if f is None:
-            raise _error(path, f"unsupported DDS format (FourCC {_fourcc_text(fourcc)})")
+            raise ImageError(path, f"unsupported DDS format (FourCC {_fourcc_text(fourcc)})")
         return f
     if flags & _PF_PAL8:
-        raise _error(path, "unsupported DDS format (palettised P8)")
+        raise ImageError(path, "unsupported DDS format (palettised P8)")
     if flags & _PF_YUV:
-        raise _error(path, "unsupported DDS format (YUV)")
+        raise ImageError(path, "unsupported DDS format (YUV)")
     if bits not in (8, 16, 24, 32):
-        raise _error(path, f"unsupported DDS pixel size ({bits} bits)")
+        raise ImageError(path, f"unsupported DDS pixel size ({bits} bits)")
     if not flags & (_PF_ALPHAPIXELS | _PF_ALPHA):
         am = 0
     if flags & _PF_BUMPDUDV:
@@ -293,30 +289,30 @@ def _pixel_format(path, pf) -> _Fmt:
         name = _MASK_NAMES.get((bits, rm, gm, bm, am), f"RGB {bits}-bit")
         f = _m(bits, rm, gm, bm, am)
     else:
-        raise _error(path, f"unsupported DDS pixel format (flags {flags:#x})")
+        raise ImageError(path, f"unsupported DDS pixel format (flags {flags:#x})")
     if not (rm | gm | bm | am) or any(m >> bits for m in (rm, gm, bm, am)):
-        raise _error(path, f"bad DDS channel masks for {bits}-bit pixels")
+        raise ImageError(path, f"bad DDS channel masks for {bits}-bit pixels")
     return _named(name, f)
 
 
 def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
     """A .dds file's bytes -> TextureData (module docstring); ImageError on anything wrong."""
     if len(data) < 128 or data[:4] != MAGIC:
-        raise _error(path, "truncated DDS header" if data[:4] == MAGIC else "not a DDS file")
+        raise ImageError(path, "truncated DDS header" if data[:4] == MAGIC else "not a DDS file")
     size, flags, height, width, _pitch, depth, mips = struct.unpack_from("<7I", data, 4)
     pf = struct.unpack_from("<II4s5I", data, 76)
     caps2 = struct.unpack_from("<I", data, 112)[0]
     if size != 124 or pf[0] != 32:
-        raise _error(path, f"corrupt DDS header (sizes {size} and {pf[0]}, expected 124 and 32)")
+        raise ImageError(path, f"corrupt DDS header (sizes {size} and {pf[0]}, expected 124 and 32)")
     offset = 128
     if pf[1] & _PF_FOURCC and pf[2] == b"DX10":
         if len(data) < 148:
-            raise _error(path, "truncated DDS header (DX10 extension)")
+            raise ImageError(path, "truncated DDS header (DX10 extension)")
         dxgi, dim, misc, array_size, _ = struct.unpack_from("<5I", data, 128)
         offset = 148
         entry = _DXGI.get(dxgi)
         if entry is None:
-            raise _error(path, f"unsupported DDS format (DXGI format {dxgi})")
+            raise ImageError(path, f"unsupported DDS format (DXGI format {dxgi})")
         fmt = _named("DXGI " + entry[0], entry[1])
         if dim == 4:
             kind = "3d"
@@ -325,28 +321,28 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
             if dim == 2:
                 height = 1
         else:
-            raise _error(path, f"corrupt DDS header (DX10 resource dimension {dim})")
+            raise ImageError(path, f"corrupt DDS header (DX10 resource dimension {dim})")
         if array_size == 0:
-            raise _error(path, "corrupt DDS header (DX10 array size 0)")
+            raise ImageError(path, "corrupt DDS header (DX10 array size 0)")
     else:
         fmt = _pixel_format(path, pf)
         kind = "2d"
         if caps2 & _CAPS2_CUBEMAP:
             kind = "cube"
             if caps2 & _CAPS2_ALLFACES != _CAPS2_ALLFACES:
-                raise _error(path, "partial cube map (not all six faces stored); fxc needs all six")
+                raise ImageError(path, "partial cube map (not all six faces stored); fxc needs all six")
         elif caps2 & _CAPS2_VOLUME or (flags & _DDSD_DEPTH and depth > 1):
             kind = "3d"
     if kind != "3d":
         depth = 1
     if width < 1 or height < 1 or depth < 1:
-        raise _error(path, f"image has zero size ({width}x{height}" + (f"x{depth})" if kind == "3d" else ")"))
+        raise ImageError(path, f"image has zero size ({width}x{height}" + (f"x{depth})" if kind == "3d" else ")"))
     if max(width, height, depth) > max_size or width * height * depth > max_size * max_size:
-        raise _error(path, f"image is {width}x{height}" + (f"x{depth}" if kind == "3d" else "")
+        raise ImageError(path, f"image is {width}x{height}" + (f"x{depth}" if kind == "3d" else "")
                      + f", over the limit of {max_size} texels a side")
     stored = mips if flags & _DDSD_MIPMAPCOUNT and mips > 0 else 1
     if stored > _MAX_LEVELS:
-        raise _error(path, f"corrupt DDS header ({stored} mip levels)")
+        raise ImageError(path, f"corrupt DDS header ({stored} mip levels)")
     full = full_chain_length(width, height, depth)
     read = min(stored, full)
 
@@ -356,14 +352,14 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
     def surface(pos, w, h, what):
         n = fmt.surface_bytes(w, h)
         if pos + n > len(data):
-            raise _error(path, f"truncated DDS (the data of {what} is missing)")
+            raise ImageError(path, f"truncated DDS (the data of {what} is missing)")
         return data[pos:pos + n], pos + n
 
     def decode(buf, w, h):
         try:
             out = fmt.decode(buf, w, h)
         except (ValueError, RuntimeError) as e:  # imagecodecs' errors for bad blocks
-            raise _error(path, f"cannot decode {fmt.name} data: {e}") from None
+            raise ImageError(path, f"cannot decode {fmt.name} data: {e}") from None
         return np.ascontiguousarray(out, np.float32)
 
     pos = offset

@@ -4,7 +4,7 @@ Takes: ModernGL objects (a texture, a linked program) and the pass program's ref
 Gives: `Texture` (a render target, a loaded file, an input or a placeholder, with what the
 reference needs to know of it), `Program` (a linked program with its uniforms, samplers and
 attributes looked up once, and the draw caches of the Script executor), and `read_texture` (a
-colour texture's level 0 as a sampler reads it).  Shared by the executor (fxc/runtime/runtime.py)
+colour texture's level 0 as a sampler reads it).  Shared by the executor (fxc/runtime/execute.py)
 and the float64 shadow (fxc/runtime/reference_run.py), which imports nothing of the executor.
 """
 from __future__ import annotations
@@ -29,6 +29,7 @@ class Texture:
         self.data: Any = None     # TextureData of what GL holds (files, placeholders), for the reference
         self.tex_kind = "2d"      # "2d" | "cube" | "3d" (texdata.KINDS)
         self.level_count = 1      # mip levels GL holds (or builds: `mips`)
+        self.key: Any = None      # what a file / override / texture-shader texture was made from (Execution.texture)
 
     @property
     def glo(self) -> int:
@@ -42,10 +43,40 @@ class Texture:
         self.tex, self.depth_glo = None, 0
 
 
-class Program:
+class DrawProgram:
+    """What the executor uses of a linked pass program of either kind (`Program`, linked by
+    ModernGL from GLSL; `spirv_program.SpirvProgram`, from SPIR-V): its reflection lists, the
+    writers of its uniforms, and the per-program caches of `Execution.upload` / `bind_textures`."""
+
+    prog: Any  # the program's uniforms by GLSL name (`name in prog`, `prog[name].value = ...`)
+    pp: Any    # the backend's PassProgram (GLSL text and reflection)
+    uniforms: list  # [(reflection entry, writer)]
+    samplers: list  # reflection entries
+    attributes: list  # reflection entries of the attributes the program reads
+    half_pixel: Any  # the writer of `_fxc_half_pixel` (None: not read)
+    alpha_ref: Any   # the writer of `_fxc_alpha_ref` (None: no alpha test)
+
+    def __init__(self) -> None:
+        self.vaos: dict = {}
+        self.descs: dict = {}  # texture unit -> SamplerDesc
+        self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
+        self.upload_plan: list | None = None  # [(reflection, writer, dtype, value count)], built on first use
+        self.uploaded: tuple = (None, -1)  # (values dict, its generation) the uniforms were last written from
+        self.written_from: dict = {}  # glsl name -> the value array last written (same render only)
+        self.bindings: tuple = (None, -1, [])  # (values dict, generation, [(unit, texture, sampler, mips)])
+
+    def vertex_array(self, ctx: Any, content: list, ibo: Any, count: int) -> Any:
+        raise NotImplementedError
+
+    def release(self) -> None:
+        raise NotImplementedError
+
+
+class Program(DrawProgram):
     """A linked ModernGL program of a pass program `pp` (fxc.backends.glsl.PassProgram)."""
 
     def __init__(self, prog: Any, pp: Any) -> None:
+        super().__init__()
         self.prog, self.pp = prog, pp
         refl = pp.reflection
         self.uniforms = [(u, prog[u["glsl_name"]]) for u in refl["uniforms"] if u["glsl_name"] in prog]
@@ -53,10 +84,6 @@ class Program:
         self.attributes = [a for a in refl["attributes"] if a["glsl_name"] in prog]
         self.half_pixel = prog["_fxc_half_pixel"] if "_fxc_half_pixel" in prog else None
         self.alpha_ref = prog["_fxc_alpha_ref"] if "_fxc_alpha_ref" in prog else None
-        self.vaos: dict = {}
-        self.descs: dict = {}  # texture unit -> SamplerDesc
-        self.last: dict = {}  # glsl name -> bytes last written (no redundant uniform writes)
-        init_draw_caches(self)
 
     def vertex_array(self, ctx: Any, content: list, ibo: Any, count: int) -> Any:
         return ctx.vertex_array(self.prog, content, index_buffer=ibo, index_element_size=4)
@@ -65,14 +92,6 @@ class Program:
         for vao in self.vaos.values():
             vao.release()
         self.prog.release()
-
-
-def init_draw_caches(prog: Any) -> None:
-    """The per-program caches of `_Execution.upload` / `bind_textures` (both program kinds)."""
-    prog.upload_plan = None       # [(reflection, writer, dtype, value count)], built on first use
-    prog.uploaded = (None, -1)    # (values dict, its generation) the uniforms were last written from
-    prog.written_from = {}        # glsl name -> the value array last written (same render only)
-    prog.bindings = (None, -1, [])  # (values dict, generation, [(unit, texture, sampler, mips)])
 
 
 def read_texture(t: Texture, size) -> np.ndarray:

@@ -48,20 +48,13 @@ from contextlib import contextmanager
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
+from .errors import ImageError  # (raised here; its home is errors.py, which dds shares)
+
 __all__ = [
     "ImageError", "load_image", "load_texture", "resolve_resource", "find_resource", "checker", "to_rgba8",
     "save_png",
     "save_image", "contact_sheet",
 ]
-
-
-class ImageError(Exception):
-    """A texture or output file that cannot be read or written; str() is "path: reason"."""
-
-    def __init__(self, path, reason: str):
-        self.path = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
-        self.reason = reason
-        super().__init__(f"{self.path}: {reason}")
 
 
 # --------------------------------------------------------------------------------------------

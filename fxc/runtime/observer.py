@@ -16,7 +16,7 @@ from typing import Any, Protocol
 
 
 class ExecutionView(Protocol):
-    """What an observer may use of the running `_Execution` (fxc/runtime/runtime.py)."""
+    """What an observer may use of the running `Execution` (fxc/runtime/execute.py)."""
 
     rt: Any        # the Runtime: `ctx` (ModernGL), `gl` (fxc.runtime.gl.GL)
     effect: Any    # the Effect being rendered

@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import samplerstate as SS
+from ..sampler_desc import describe
 from .globjects import Program, read_texture
 from .observer import ExecutionView, FrameObserver, register
 
@@ -345,7 +345,7 @@ class Shadow(FrameObserver):
             if img.shape[1] == w and img.shape[0] == h:
                 v = img
             else:  # GL blits with LINEAR filtering at pixel centres
-                desc = SS.describe([{"name": "MinFilter", "index": None, "value": "linear"},
+                desc = describe([{"name": "MinFilter", "index": None, "value": "linear"},
                                     {"name": "MagFilter", "index": None, "value": "linear"},
                                     {"name": "AddressU", "index": None, "value": "clamp"},
                                     {"name": "AddressV", "index": None, "value": "clamp"}], False)
@@ -431,7 +431,7 @@ class Shadow(FrameObserver):
             if state.blend:
                 bf = np.asarray(state.blend_factor, np.float64)
 
-                def f(name):
+                def f(name, src=src, dst=dst, bf=bf):  # this iteration's arrays
                     return np.broadcast_to(_factor(name, src, dst, bf), src.shape)
                 sep = state.separate_alpha
                 rgb = _blend_op(state.blend_op, src[..., :3] * f(state.src_blend)[..., :3],
@@ -468,6 +468,7 @@ class Shadow(FrameObserver):
     def _capture(self, tech, p, state, size):
         ex, rt = self.ex, self.ex.rt
         import moderngl
+
         from . import renderstate as RS
         key = (tech.name, p.name, state.alpha_variant, p.selection)
         cap = self.captures.get(key)
@@ -527,7 +528,8 @@ class Shadow(FrameObserver):
         partly uncovered, or a neighbour lies on another primitive across a discontinuity
         (a UV seam) -- are shaded again, each in a quad of its own built the way GL's helper
         invocations see it: the pixel's varyings plus the differences GL's fine derivatives
-        captured there (dFdx, dFdy, and dFdx(dFdy) for the diagonal lane).  Their derivatives are then GL's (fine, per row / column of the quad)."""
+        captured there (dFdx, dFdy, and dFdx(dFdy) for the diagonal lane).  Their derivatives are
+        then GL's (fine, per row / column of the quad)."""
         derivs, _ = self._derivs
         if not derivs:
             return
@@ -578,7 +580,7 @@ class Shadow(FrameObserver):
 
     def _textures(self, p, state):
         """SampledTexture per sampler (and texture) name the pass reads: the textures and
-        sampler states GL binds for it (`_Execution.texture` / `sampler_desc`)."""
+        sampler states GL binds for it (`Execution.texture` / `sampler_desc`)."""
         from ..backends.reference_intrinsics import SampledTexture
         ex = self.ex
         prog = ex.rt_program(ex.tech, p, state.alpha_variant)

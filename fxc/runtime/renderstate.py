@@ -4,7 +4,8 @@ Takes: a pass's `StateValue`s (fxc.effect; names canonical, enumerants lower-cas
 D3D numbers, values maybe `{"param": name}`), the effect's D3D10 state objects, and a callback
 giving a parameter's current value.  Gives: `RenderState` (D3D9 device-state vocabulary,
 starting at D3D's defaults), `apply_pass_states` (set what a pass sets; the rest keeps its
-value, as on a D3D device), and `apply_gl` (make the GL context match before a draw).
+value, as on a D3D device), `apply_gl` (make the GL context match before a draw), and the
+write masks a draw or a clear needs (`write_masks`, `all_masks`, `apply_masks`).
 
 Winding: meshes are D3D-front-facing clockwise; the backend renders upside down (y negated),
 which mirrors the image, so D3D "clockwise" is GL's counter-clockwise: `CullMode = CCW` (the
@@ -442,3 +443,20 @@ def unmask_for_clear(gl: G.GL, color_count: int) -> None:
         gl.glColorMaski(i, 1, 1, 1, 1)
     gl.glDepthMask(1)
     gl.glStencilMask(0xFF)
+
+
+def write_masks(rs: RenderState, color_count: int) -> tuple:
+    """The write masks a draw with state `rs` into `color_count` colour targets needs (what
+    apply_gl sets): (colour masks of the first max(1, color_count) targets, depth write)."""
+    return rs.color_write[:color_count or 1], rs.z_write
+
+
+def all_masks(color_count: int) -> tuple:
+    return (15,) * (color_count or 1), True
+
+
+def apply_masks(gl: G.GL, masks: tuple) -> None:
+    colors, z = masks
+    for i, m in enumerate(colors):
+        gl.glColorMaski(i, m & 1, m >> 1 & 1, m >> 2 & 1, m >> 3 & 1)
+    gl.glDepthMask(1 if z else 0)

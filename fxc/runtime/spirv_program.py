@@ -16,7 +16,7 @@ from __future__ import annotations
 import ctypes
 
 from . import gl as G
-from .globjects import init_draw_caches
+from .globjects import DrawProgram
 
 SPIR_V_BINARY = 0x9551
 VERTEX_SHADER, FRAGMENT_SHADER = 0x8B31, 0x8B30
@@ -183,8 +183,9 @@ class _RawVAO:
         self.raw.glDeleteVertexArrays(1, ctypes.byref(v))
 
 
-class SpirvProgram:
+class SpirvProgram(DrawProgram):
     def __init__(self, sp):
+        super().__init__()
         raw = self.raw = _Raw.get()
         if raw.specialize is None or raw.glShaderBinary is None:
             raise LinkError("this GL has no glSpecializeShader / glShaderBinary")
@@ -220,10 +221,6 @@ class SpirvProgram:
         self.half_pixel = _Vec(raw, prog, hp["location"], 2) if hp and hp.get("location") is not None else None
         at = refl.get("alpha_test")
         self.alpha_ref = _Vec(raw, prog, at["location"], 1) if at and at.get("location") is not None else None
-        self.vaos: dict = {}
-        self.descs: dict = {}
-        self.last: dict = {}
-        init_draw_caches(self)  # the runtime's draw caches
 
     def vertex_array(self, ctx, content, ibo, count):
         by_name = {a["glsl_name"]: a["location"] for a in self.attributes}

@@ -4,7 +4,7 @@ Producers: texture files (`images.load_texture`: DDS with its faces, slices and 
 PNG/JPEG/HDR/EXR/... as one 2D level), the missing-texture placeholder, images given through
 the API (`textures=` / `params=`), and texture shaders (D3DXFillTextureTX: procedural 2D,
 volume and cube textures evaluated from an HLSL function).  Consumer: `Runtime.upload_texture`
-(fxc/runtime/runtime.py), which makes the GL texture, and the reference backend, which samples
+(fxc/runtime/caches.py), which makes the GL texture, and the reference backend, which samples
 the same levels.
 
 The record (plain, no GL in it):
@@ -31,13 +31,18 @@ The record (plain, no GL in it):
   (RGBA8) when every stored value is k / 255, else makes it RGBA32F.
 
 Helpers: `full_chain_length`, `level_size`, `from_image`, `TextureData.size`,
-`TextureData.check`, `complete_chain`, `first_image`.
+`TextureData.check`, `complete_chain`, `first_image`; `rgba` (an API image array as RGBA) and
+`SAMPLER_KIND` (the kind a GLSL sampler type reads).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
+
+from .errors import runtime_error
+
+SAMPLER_KIND = {"samplerCube": "cube", "sampler3D": "3d"}  # GLSL sampler type -> texdata kind (else 2d)
 
 KINDS = ("2d", "cube", "3d")
 _LEVEL_NDIM = {"2d": 3, "cube": 4, "3d": 4}
@@ -129,3 +134,20 @@ def complete_chain(data: TextureData) -> TextureData:
     tail = build_mips(data.levels[-1].astype(np.float64), axes)[1:]
     extra = [np.ascontiguousarray(a, np.float32) for a in tail[:n - len(data.levels)]]
     return TextureData(data.kind, list(data.levels) + extra, True, data.source_format)
+
+
+def rgba(img) -> np.ndarray:
+    """(h, w), (h, w, 1..4) -> (h, w, 4): grey (+alpha) as D3D's L8 / A8L8 read, alpha 1."""
+    img = np.asarray(img)
+    if img.ndim == 2:
+        img = img[:, :, None]
+    if img.ndim != 3 or img.shape[2] not in (1, 2, 3, 4) or img.shape[0] < 1 or img.shape[1] < 1:
+        raise runtime_error("FX4010", f"an image must be (h, w), or (h, w, 1..4); got shape {img.shape}")
+    h, w, c = img.shape
+    if c in (1, 2):
+        rgb = np.repeat(img[:, :, :1], 3, axis=2)
+        a = img[:, :, 1:2] if c == 2 else np.ones((h, w, 1), img.dtype)
+        img = np.concatenate([rgb, a], axis=2)
+    elif c == 3:
+        img = np.concatenate([img, np.ones((h, w, 1), img.dtype)], axis=2)
+    return img
