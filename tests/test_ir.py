@@ -12,7 +12,6 @@ import pytest
 
 from conftest import ROOT, compare_snapshot
 from fxc import types as T
-from fxc.backends.glsl import find_pass
 from fxc.diagnostics import Diagnostics
 from fxc.frontend import run_frontend
 from fxc.ir import nodes as N
@@ -37,7 +36,7 @@ def _modules(path: Path):
         for p in t.passes:
             for sel in (p.variants() if p.selectors else [None]):
                 d = Diagnostics(r.effect.unit)
-                found = find_pass(r.effect, t.name, p.name, d, sel)
+                found = r.effect.find_pass(t.name, p.name, d, sel)
                 assert found is not None, d.items
                 yield t.name, p.name, sel, lower_pass(r.effect, found[0], found[1], d)
 

@@ -5,7 +5,7 @@ structs a stage emits (`StageModule.structs`) and the dimension of untyped sampl
 import subprocess
 import sys
 
-from fxc.backends.glsl import compile_pass, find_pass
+from fxc.backends.glsl import compile_pass
 from fxc.diagnostics import Diagnostics
 from fxc.frontend import load_effect
 from fxc.ir import reach as ir_reach
@@ -38,7 +38,7 @@ technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile
 def _module(text: str, tech: str = "T", ps: str = "P"):
     eff = load_effect(text=text)
     d = Diagnostics(eff.unit)
-    t, p = find_pass(eff, tech, ps, d)
+    t, p = eff.find_pass(tech, ps, d)
     return eff, lower_pass(eff, t, p, d)
 
 

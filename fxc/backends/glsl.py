@@ -26,32 +26,37 @@ Conventions (see README "GLSL backend"; DESIGN.md section 3):
 """
 from __future__ import annotations
 
-from typing import Any
-
 from dataclasses import dataclass, field
+from typing import Any
 
 from .. import types as T
 from ..check import FunctionSymbol
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
-from .. import reach_ast
 from ..ir import layout
 from ..ir import nodes as N
 from ..ir import reach as ir_reach
-from ..ir.lower import LowerError, add_struct, lower_pass, ps_system_input, sem_sort, signature as ir_signature, split_semantic
+from ..ir.lower import VERTEX_ID_SEMANTICS, LowerError, add_struct, lower_pass
 from ..ir.lower import vs_builtin_out as _vs_builtin_out
-from .glsl_stage import (_BINDING_MARK, _T450, _TEX_DIM, _UNDERSCORES, TARGETS, BackendError, StageGen,  # noqa: F401
-                         _is_num, _sampler_glsl,
-                         _shadow_glsl, ident, norm)
+from .glsl_stage import (  # TARGETS, ident: also the API of this module (fxc.compile, fxc.backends.spirv)
+    _BINDING_MARK,
+    _T450,
+    _UNDERSCORES,
+    TARGETS,
+    BackendError,
+    StageGen,
+    _is_num,
+    _sampler_glsl,
+    _shadow_glsl,
+    ident,
+    norm,
+)
 
 # Fixed vertex attribute locations by semantic (the runtime uploads meshes by this table).
 ATTRIBUTE_LOCATIONS = {("POSITION", 0): 0, ("NORMAL", 0): 1, **{("TEXCOORD", i): 2 + i for i in range(8)},
                        ("TANGENT", 0): 10, ("BINORMAL", 0): 11, ("COLOR", 0): 12, ("COLOR", 1): 13,
                        ("BLENDWEIGHT", 0): 14, ("BLENDINDICES", 0): 15}
 EXTRA_ATTRIBUTE_BASE = 16  # other vertex input semantics: 16, 17, ... in order of appearance
-# Vertex inputs that are the vertex's index, not an attribute: D3D10's SV_VertexID and
-# MikuMikuEffect's `_INDEX` (the model's vertex number, for the same indexed draws).
-VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))
 
 # ----------------------------------------------------------------------------- records
 @dataclass
@@ -74,20 +79,6 @@ class PassProgram:
 
 
 # ----------------------------------------------------------------------------- per pass
-@dataclass
-class IOLeaf:
-    sem: str
-    index: int
-    type: object
-    path: list  # access path from the parameter / return value: field names and [i]
-    interp: tuple = ()
-    span: object = None  # the parameter (or entry point) that declares it
-
-    @property
-    def key(self) -> str:
-        return f"{self.sem}{self.index}"
-
-
 class PassGen:
     def __init__(self, effect, tech, ps, target: str, diags: Diagnostics, alpha_test: str | None = None,
                  mark_statements: bool = False, safe_math: bool = False):
@@ -100,7 +91,6 @@ class PassGen:
         self.target = target
         self.d = diags
         self.vs, self.fs = ps.shaders.get("vertex"), ps.shaders.get("pixel")
-        self.reach = reach_ast.compute(self.prog, {"vertex": self.vs, "pixel": self.fs})
         self.combined: dict = {}
         self._fnames: dict = {}
         self._kept: dict[int, tuple] = {}  # id(StructType) -> the fields the module's Structs keep
@@ -144,15 +134,8 @@ class PassGen:
         gen.combined[key] = n
         return n
 
-    # -- io -------------------------------------------------------------------------------
-    def signature(self, ep, stage):
-        """(inputs, outputs): lists of (param index | 'ret', [IOLeaf]) (the IR's leaves grouped
-        by parameter; kept for the reference backend until it reads the PassModule)."""
-        ins, outs = ir_signature(self.reach, ep, stage)
-        return _group(ep, ins, True), _group(ep, outs, False)
-
     def generate(self):
-        self.module = mod = lower_pass(self.effect, self.tech, self.ps, self.d, reach=self.reach)
+        self.module = mod = lower_pass(self.effect, self.tech, self.ps, self.d)
         self._kept = {id(s.type): s.fields for s in ir_reach.emitted_structs(mod)}
         self.varyings = {v.key: (v.location, v.leaf) for v in mod.varyings}
         self.assign_locations()
@@ -319,15 +302,12 @@ class PassGen:
         location, an array one per element, a struct one per emitted member); the runtime's
         `_fxc_half_pixel` comes last.  Samplers get `layout(binding = N)` in order of GLSL name
         (the reflection's `unit`), filled in once both stages are generated."""
-        self.uniform_locs = {}
-        used = set()
-        for stage in ("vertex", "pixel"):
-            used |= self.reach.globals.get(stage, set())
+        self.uniform_locs: dict[str | None, int] = {}
+        used = {v.symbol for sm in self.module.stages for v in sm.uniforms}
         syms = []
         for sym in self.prog.globals.values():
             base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-            if sym in used and sym.storage != "static" and _is_num(base) or \
-                    sym in used and sym.storage != "static" and isinstance(base, T.StructType):
+            if sym in used and (_is_num(base) or isinstance(base, T.StructType)):
                 syms.append(sym)
         nxt = 0
         self.block_syms = sorted(syms, key=self.global_name)  # glsl450vk: the uniform block's members
@@ -594,33 +574,6 @@ def _ps_builtin_in(leaf, profile):
 
 
 # ----------------------------------------------------------------------------- API
-def find_pass(effect, technique_name: str, pass_name: str, d: Diagnostics, select=None):
-    """(technique, pass) of an effect by name, or None after an FX3005 in `d` (shared by the
-    backends).  `select` ({stage: element}) picks shader-array elements (`PassModel.variant`);
-    a pass with shader-array selectors without it gets the elements its defaults select."""
-    tech = effect.technique(technique_name)
-    if tech is None:
-        d.error("FX3005", f"no technique '{technique_name}'")
-        return None
-    ps = next((p for p in tech.passes if p.name == pass_name), None)
-    if ps is None:
-        d.error("FX3005", f"technique '{technique_name}' has no pass '{pass_name}'")
-        return None
-    if ps.selectors:
-        choice = dict(ps.default_selection())
-        for stage, i in dict(select or {}).items():
-            sel = ps.selectors.get(stage)
-            if sel is None or not (isinstance(i, int) and 0 <= i < len(sel.elements)):
-                d.error("FX3005", f"pass '{technique_name}/{pass_name}' has no {stage} shader element {i!r}")
-                return None
-            choice[stage] = i
-        ps = ps.variant(choice)
-    elif select:
-        d.error("FX3005", f"pass '{technique_name}/{pass_name}' selects no shader from an array")
-        return None
-    return tech, ps
-
-
 def compile_pass(effect, technique_name: str, pass_name: str, target: str = "glsl330",
                  diagnostics: Diagnostics | None = None, alpha_test: str | None = None,
                  mark_statements: bool = False, safe_math: bool = False,
@@ -644,7 +597,7 @@ def compile_pass(effect, technique_name: str, pass_name: str, target: str = "gls
     if target not in TARGETS:
         raise ValueError(f"unknown target {target!r} (expected one of {', '.join(TARGETS)})")
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
-    found = find_pass(effect, technique_name, pass_name, d, select)
+    found = effect.find_pass(technique_name, pass_name, d, select)
     if found is None:
         return None
     tech, ps = found

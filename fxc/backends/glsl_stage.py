@@ -12,11 +12,13 @@ import math
 from typing import Any
 
 from .. import types as T
+from .._lazy import lazy_compile
 from ..check import FunctionSymbol
 from ..intrinsics import Resolution
 from ..ir import nodes as N
-from ..ir.lower import CONVERSIONS, calc_kind as _kind, flat_size as _flat_size, walk
-from .._lazy import lazy_compile
+from ..ir.lower import CONVERSIONS, walk
+from ..ir.lower import calc_kind as _kind
+from ..ir.lower import flat_size as _flat_size
 
 TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")
 _T450 = ("glsl450", "glsl450vk")  # GLSL 4.50 features (textureGather, textureQueryLevels, explicit locations)
@@ -56,7 +58,6 @@ bitfieldExtract bitfieldInsert packHalf2x16 unpackHalf2x16 EmitVertex EndPrimiti
 
 _UNDERSCORES = lazy_compile(r"_{2,}")
 _TEX_CALL = lazy_compile(r"tex(1D|2D|3D|CUBE)(|bias|grad|lod|proj)$")
-_TEX_DIM = lazy_compile(r"tex(1D|2D|3D|CUBE)")
 _BINDING_MARK = lazy_compile("\x00([^\x00]*)\x00")
 
 

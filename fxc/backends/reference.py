@@ -113,8 +113,9 @@ Semantics and documented choices:
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -122,9 +123,18 @@ from .. import types as T
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
 from ..ir import nodes as N
-from ..ir.lower import (CONVERSIONS, LowerError, StageLowerer, coerce, lower_pass, lower_stage, ps_system_input,
-                        signature, walk)
-from ..ir.reach import compute as compute_reach, global_kind
+from ..ir.lower import (
+    CONVERSIONS,
+    VERTEX_ID_SEMANTICS,
+    LowerError,
+    coerce,
+    lower_entry_stage,
+    lower_expression,
+    lower_pass,
+    ps_system_input,
+    vs_system_input,
+    walk,
+)
 
 LOOP_LIMIT = 65536
 
@@ -413,7 +423,8 @@ _FALLBACK_INTRINSICS = {
 _FALLBACK_METHODS: dict = {}
 
 try:  # the other half of the reference backend: its tables win, the fallback fills gaps
-    from .reference_intrinsics import INTRINSICS as _RI, METHODS as _RM
+    from .reference_intrinsics import INTRINSICS as _RI
+    from .reference_intrinsics import METHODS as _RM
     INTRINSICS = {**_FALLBACK_INTRINSICS, **_RI}
     METHODS = {**_FALLBACK_METHODS, **_RM}
 except ImportError:
@@ -459,7 +470,6 @@ class _Ctx:
 _COMPARE = {"<": np.less, ">": np.greater, "<=": np.less_equal, ">=": np.greater_equal,
             "==": np.equal, "!=": np.not_equal}
 _OBJECTS = (T.SamplerType, T.TextureType)
-VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))  # the vertex's index (the GLSL backend: gl_VertexID)
 
 
 # ============================================================================ the IR's conversions
@@ -554,7 +564,7 @@ class Evaluator:
     """One run of IR code over n lanes (the `ev` intrinsics receive): a stage of a pass, a
     texture shader, or a preshader expression (`scope` says which statics it may read)."""
 
-    def __init__(self, scope: "_Scope", stage: str, profile: str | None, n: int, uniforms: dict | None,
+    def __init__(self, scope: _Scope, stage: str, profile: str | None, n: int, uniforms: dict | None,
                  textures: dict | None, grid) -> None:
         self.rp = scope
         self.effect = scope.effect
@@ -1153,6 +1163,12 @@ class _Scope:
         return self._globals[var]
 
 
+def _names(program: Any, variables: list) -> list[str]:
+    """The names of the globals behind IR Vars, in the program's declaration order."""
+    held = {v.symbol for v in variables}
+    return [name for name, sym in program.globals.items() if sym in held]
+
+
 def _entry_params(fn: N.Function) -> list:
     """(parameter index in the HLSL signature, Var, mode) of an entry point's non-uniform
     parameters: the index an IOLeaf's `param` names."""
@@ -1221,23 +1237,19 @@ class ReferencePass(_Scope):
         # the varying diagnostics (FX3002 / FX3009) are reported where the pass compiles for GL;
         # here an input no vertex output feeds reads 0
         self.module = lower_pass(effect, tech, ps, Diagnostics(getattr(effect, "unit", None)))
-        self.reach = self.module.reach
         self.stages = {st.stage: st for st in self.module.stages}
         for st in self.module.stages:
             _scan_stage(st)
             self.add_globals(st)
         vs, fs = self.stages["vertex"], self.stages.get("pixel")
-        self.vertex_inputs = _io_list(vs.inputs, VERTEX_ID_SEMANTICS | {"SV_INSTANCEID"})
+        self.vertex_inputs = _io_list([leaf for leaf in vs.inputs if not vs_system_input(leaf)])
         self.vertex_outputs = _io_list(vs.outputs)
         if fs is not None:
             self.pixel_inputs = _io_list(fs.inputs)
         else:  # the null fragment shader reads the COLOR0 varying
             self.pixel_inputs = [("COLOR", 0, 4)] if any(v.key == "COLOR0" for v in self.module.varyings) else []
-        globs = self.reach.all_globals()
-        self.samplers = [name for name, sym in self.program.globals.items()
-                         if sym in globs and isinstance(_leaf(sym.type), _OBJECTS)]
-        self.uniforms = [name for name, sym in self.program.globals.items()
-                         if sym in globs and global_kind(sym) == "uniform"]
+        self.samplers = _names(self.program, [v for st in self.module.stages for v in (*st.samplers, *st.textures)])
+        self.uniforms = _names(self.program, [v for st in self.module.stages for v in st.uniforms])
 
     def run_vertex(self, attributes: dict, uniforms: dict | None = None, *, textures: dict | None = None,
                    n: int | None = None) -> dict:
@@ -1364,7 +1376,7 @@ def _float4(v, n: int) -> np.ndarray:
 class TextureShaderReference(_Scope):
     """A texture shader (`fxc.effect.TextureShader`: a D3DX tx_1_0 function) ready to run over
     N texels: `run(position, psize, uniforms)` -> (N, 4) float64.  The function is lowered
-    through the IR as a stage "texture" of its own (`fxc.ir.lower.lower_stage`).  It sees the
+    through the IR as a stage "texture" of its own (`fxc.ir.lower.lower_entry_stage`).  It sees the
     inputs as D3DX gives them, 4-component registers (x, y, z, 0) padded with 0 (w is 0, not
     the POSITION w = 1 of vertex inputs); the result becomes float4 as a pixel shader's COLOR
     does (a scalar splats, a shorter vector is padded with 0 and w = 1).  Arithmetic is D3DX's
@@ -1375,14 +1387,10 @@ class TextureShaderReference(_Scope):
     def __init__(self, effect: Any, ts: Any, diagnostics: Diagnostics) -> None:
         super().__init__(effect, diagnostics)
         self.entry = ts.entry
-        self.reach = compute_reach(self.program, {"texture": ts.entry})
-        ins, outs = signature(self.reach, ts.entry, "texture")
-        self.stage = lower_stage(self.program, self.reach, "texture", ts.entry, ins, outs, {})
+        self.stage = lower_entry_stage(effect, ts.entry, "texture")
         _scan_stage(self.stage)
         self.add_globals(self.stage)
-        globs = self.reach.all_globals()
-        self.uniforms = [name for name, sym in self.program.globals.items()
-                         if sym in globs and global_kind(sym) == "uniform"]
+        self.uniforms = _names(self.program, self.stage.uniforms)
 
     def run(self, position, psize, uniforms: dict | None = None) -> np.ndarray:
         pos = np.asarray(position, np.float64)
@@ -1549,40 +1557,16 @@ class PreshaderError(Exception):
         self.what, self.span = what, span
 
 
-class _NoEntry:
-    """The entry point of a preshader's "stage": none (no bound arguments, no I/O)."""
-    symbol = None
-    bound_args: tuple = ()
-
-
 class _PreshaderScope(_Scope):
-    """An expression outside any shader, lowered through the IR (`fxc.ir.lower.StageLowerer`
-    with no entry point); the user functions it calls and the statics it reads are lowered
-    when first met."""
+    """An expression outside any shader, lowered through the IR (`fxc.ir.lower.lower_expression`:
+    with the user functions it calls and the statics it reads)."""
 
     def __init__(self, effect: Any, expr: Any) -> None:
         super().__init__(effect, Diagnostics(getattr(effect, "unit", None)))
-        self.lowerer = StageLowerer(self.program, compute_reach(self.program, {}), "preshader", _NoEntry(), {})
-        self.lowered: set = set()
-        self.expr = self._with_calls(self.lowerer.expr(expr))
-
-    def _with_calls(self, root: N.Node) -> Any:
-        todo = [root]
-        while todo:
-            for n in walk(todo.pop()):
-                if isinstance(n, N.Call) and n.callee.symbol not in self.lowered:
-                    f: Any = n.callee.symbol
-                    self.lowered.add(f)
-                    if f.decl is None or f.decl.body is None:
-                        raise Unsupported(f"a call of '{f.name}', which has no body", n.span)
-                    todo.append(self.lowerer.lower_function(f))
-        return root
-
-    def global_of(self, var: N.Var) -> N.Global:
-        g = self._globals.get(var)
-        if g is None:
-            g = self._globals[var] = self._with_calls(self.lowerer.static_global(var.symbol))
-        return g
+        lowered = lower_expression(effect, expr)
+        self.expr = lowered.expr
+        for g in lowered.statics:
+            self._globals[g.var] = g
 
 
 class _Float32Evaluator(Evaluator):

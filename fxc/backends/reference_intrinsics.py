@@ -828,7 +828,7 @@ class SampledTexture:
 
     # -- construction ---------------------------------------------------------------------
     @classmethod
-    def from_image(cls, img, desc=None, kind: str = "2D", mips: bool = True) -> "SampledTexture":
+    def from_image(cls, img, desc=None, kind: str = "2D", mips: bool = True) -> SampledTexture:
         """img: 1D/2D (h, w[, c]); 3D (d, h, w[, c]); CUBE (6, s, s[, c]) or a 6:1 / 1:6 strip
         (another image is used for every face, as the runtime does); arrays (L, h, w[, c]).
         mips: build the full chain (see `build_mips`)."""
@@ -850,7 +850,7 @@ class SampledTexture:
         levels = build_mips(base, axes) if mips else [base]
         return cls(levels, desc, kind)
 
-    def with_desc(self, desc) -> "SampledTexture":
+    def with_desc(self, desc) -> SampledTexture:
         t = SampledTexture.__new__(SampledTexture)
         t.kind, t.desc, t._levels = self.kind, desc, self._levels
         return t

@@ -53,8 +53,9 @@ samplers the sampler index.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
-from typing import Any, Callable, Iterable, Iterator
+from typing import Any
 
 from .. import types as T
 from ..check import pack_matrix_at

@@ -13,14 +13,15 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Iterable
+from collections.abc import Callable, Iterable
+from typing import Any
 
+from .. import reach_ast as R
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
 from ..intrinsics import Resolution
-from .. import reach_ast as R
 from ..syntax import ast as A
 from . import nodes as N
 
@@ -109,6 +110,17 @@ def split_semantic(sem: str) -> tuple[str, int]:
 
 def sem_sort(k: str) -> tuple[str, int]:
     return split_semantic(k)
+
+
+# Vertex inputs that are the vertex's index, not an attribute: D3D10's SV_VertexID and
+# MikuMikuEffect's `_INDEX` (the model's vertex number, for the same indexed draws).
+VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))
+
+
+def vs_system_input(leaf: N.IOLeaf) -> bool:
+    """Vertex inputs the draw provides (the vertex index, SV_InstanceID) rather than a vertex
+    attribute."""
+    return leaf.sem in VERTEX_ID_SEMANTICS or leaf.sem == "SV_INSTANCEID"
 
 
 def vs_builtin_out(leaf: N.IOLeaf) -> bool:
@@ -207,7 +219,7 @@ class StageLowerer:
     def function(self, f: FunctionSymbol) -> N.Function:
         fn = self.functions.get(f)
         if fn is None:
-            entry = f is self.ep.symbol
+            entry = self.ep is not None and f is self.ep.symbol
             ps = [p for p in f.params if not (entry and p.is_uniform)]
             modes = tuple("inout" if "inout" in p.modifiers else "out" if "out" in p.modifiers else "in" for p in ps)
             fn = self.functions[f] = N.Function(f.name, f, [], modes, f.ret, [], N.Block([]), entry,
@@ -225,7 +237,10 @@ class StageLowerer:
             fn.params.append(self.var_of(by_name[p.name].symbol))
         if entry:
             fn.bindings = self.bindings(f)
-        fn.body = N.Block([self.stmt(s) for s in f.decl.body.stmts], span=f.decl.body.span)
+        body = f.decl.body
+        if body is None:
+            raise LowerError("FX3001", f"a call of '{f.name}', which has no body", f.decl.span)
+        fn.body = N.Block([self.stmt(s) for s in body.stmts], span=body.span)
         return fn
 
     def bindings(self, f: FunctionSymbol) -> list[N.Local]:
@@ -401,7 +416,7 @@ class StageLowerer:
         stream = _CompStream([self.expr(x) for x in leaves])
         return self._build(t, stream, il.span)
 
-    def _build(self, t: Any, stream: "_CompStream", span: Any) -> N.Expr:
+    def _build(self, t: Any, stream: _CompStream, span: Any) -> N.Expr:
         if isinstance(t, T.Array):
             return N.Aggregate([self._build(t.elem, stream, span) for _ in range(t.length or 0)], type=t, span=span)
         if isinstance(t, T.StructType):
@@ -700,6 +715,52 @@ def lower_stage(prog: Any, reach: R.Reach, stage: str, ep: Any, ins: list, outs:
                        span=ep.symbol.decl.span)
     sm.structs = stage_structs(sm, reach.kept_fields)
     return sm
+
+
+def lower_entry_stage(effect: Any, entry: Any, stage: str) -> N.StageModule:
+    """The StageModule of one entry point outside any pass (a texture shader, stage "texture"):
+    what it reaches, its I/O leaves, its code, as `lower_pass` lowers a pass's stages."""
+    reach = R.compute(effect.program, {stage: entry})
+    ins, outs = signature(reach, entry, stage)
+    return lower_stage(effect.program, reach, stage, entry, ins, outs, {})
+
+
+class LoweredExpression:
+    """An expression outside any shader (a preshader: a state value, a shader-array index),
+    lowered: `expr`, the user functions it calls (`functions`, each once, callers first) and the
+    static globals and static locals it reads (`statics`, Globals, as first met)."""
+
+    __slots__ = ("expr", "functions", "statics")
+
+    def __init__(self, expr: N.Expr, functions: list[N.Function], statics: list[N.Global]) -> None:
+        self.expr, self.functions, self.statics = expr, functions, statics
+
+
+def lower_expression(effect: Any, expr: A.Expr, stage: str = "preshader") -> LoweredExpression:
+    """A checked expression of the effect lowered with no entry point: the expression, then
+    (to a fixed point) every user function a lowered node calls and every static global it
+    reads.  Raises LowerError for what cannot be lowered (a call of a function with no body)."""
+    lw = StageLowerer(effect.program, R.Reach(), stage, None, {})
+    root = lw.expr(expr)
+    functions: dict[Any, N.Function] = {}  # FunctionSymbol -> Function
+    statics: dict[N.Var, N.Global] = {}
+    todo: list[N.Node] = [root]
+    while todo:
+        for n in walk(todo.pop()):
+            if isinstance(n, N.Call) and n.callee.symbol not in functions:
+                f = n.callee.symbol
+                if f.decl is None or f.decl.body is None:
+                    raise LowerError("FX3001", f"a call of '{f.name}', which has no body", n.span)
+                functions[f] = n.callee
+                todo.append(lw.lower_function(f))
+            elif isinstance(n, N.VarRef) and n.var.storage == "static" and n.var not in statics:
+                g = statics[n.var] = lw.static_global(n.var.symbol)
+                todo.append(g)
+        for g in lw.static_locals:
+            if g.var not in statics:
+                statics[g.var] = g
+                todo.append(g)
+    return LoweredExpression(root, list(functions.values()), list(statics.values()))
 
 
 def stage_structs(sm: N.StageModule, kept_fields: Callable[[T.StructType], Iterable[T.Field]]) -> list[N.Struct]:

@@ -2,16 +2,17 @@
 
 See fxc/ir/nodes.cfg (one line per node) and fxc/ir/__init__.py (the contract).
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterator
 from typing import Any
 
 
-class Node(object):
-    __slots__ = ('span', )
+class Node:
+    __slots__ = ("span",)
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', )
+    attr_fields: tuple[str, ...] = ("span",)
     span: Any
 
     def __init__(self, span: Any = None) -> None:
@@ -27,14 +28,15 @@ class Node(object):
                 yield v
 
     def __repr__(self) -> str:
-        fs = ", ".join(f"{n}={getattr(self, n)!r}" for n in self.attr_fields + self.child_fields if n not in ("span", "type"))
+        names = self.attr_fields + self.child_fields
+        fs = ", ".join(f"{n}={getattr(self, n)!r}" for n in names if n not in ("span", "type"))
         return f"{type(self).__name__}({fs})"
 
 
 class Expr(Node):
-    __slots__ = ('type', )
+    __slots__ = ("type",)
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    attr_fields: tuple[str, ...] = ("span", "type")
     type: Any
 
     def __init__(self, type: Any, *, span: Any = None) -> None:
@@ -45,16 +47,16 @@ class Expr(Node):
 class Stmt(Node):
     __slots__ = ()
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', )
+    attr_fields: tuple[str, ...] = ("span",)
 
     def __init__(self, *, span: Any = None) -> None:
         self.span = span
 
 
 class Var(Node):
-    __slots__ = ('name', 'type', 'storage', 'symbol', 'origin', 'function', )
+    __slots__ = ("name", "type", "storage", "symbol", "origin", "function")
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'name', 'type', 'storage', 'symbol', 'origin', 'function', )
+    attr_fields: tuple[str, ...] = ("span", "name", "type", "storage", "symbol", "origin", "function")
     name: str
     type: Any
     storage: str
@@ -62,7 +64,17 @@ class Var(Node):
     origin: Any
     function: Any
 
-    def __init__(self, name: str, type: Any, storage: str, symbol: Any, origin: Any, function: Any, *, span: Any = None) -> None:
+    def __init__(
+        self,
+        name: str,
+        type: Any,
+        storage: str,
+        symbol: Any,
+        origin: Any,
+        function: Any,
+        *,
+        span: Any = None,
+    ) -> None:
         self.name = name
         self.type = type
         self.storage = storage
@@ -73,9 +85,9 @@ class Var(Node):
 
 
 class Function(Node):
-    __slots__ = ('name', 'symbol', 'params', 'modes', 'ret', 'bindings', 'body', 'entry', )
-    child_fields: tuple[str, ...] = ('params', 'bindings', 'body', )
-    attr_fields: tuple[str, ...] = ('span', 'name', 'symbol', 'modes', 'ret', 'entry', )
+    __slots__ = ("name", "symbol", "params", "modes", "ret", "bindings", "body", "entry")
+    child_fields: tuple[str, ...] = ("params", "bindings", "body")
+    attr_fields: tuple[str, ...] = ("span", "name", "symbol", "modes", "ret", "entry")
     name: str
     symbol: Any
     params: list[Var]
@@ -85,7 +97,19 @@ class Function(Node):
     body: Block
     entry: bool
 
-    def __init__(self, name: str, symbol: Any, params: list[Var], modes: tuple, ret: Any, bindings: list[Local], body: Block, entry: bool, *, span: Any = None) -> None:
+    def __init__(
+        self,
+        name: str,
+        symbol: Any,
+        params: list[Var],
+        modes: tuple,
+        ret: Any,
+        bindings: list[Local],
+        body: Block,
+        entry: bool,
+        *,
+        span: Any = None,
+    ) -> None:
         self.name = name
         self.symbol = symbol
         self.params = params
@@ -98,9 +122,34 @@ class Function(Node):
 
 
 class StageModule(Node):
-    __slots__ = ('stage', 'profile', 'entry', 'entry_function', 'structs', 'functions', 'uniforms', 'samplers', 'textures', 'statics', 'copies', 'written', 'inputs', 'outputs', )
-    child_fields: tuple[str, ...] = ('structs', 'functions', 'statics', 'copies', 'inputs', 'outputs', )
-    attr_fields: tuple[str, ...] = ('span', 'stage', 'profile', 'entry', 'entry_function', 'uniforms', 'samplers', 'textures', 'written', )
+    __slots__ = (
+        "stage",
+        "profile",
+        "entry",
+        "entry_function",
+        "structs",
+        "functions",
+        "uniforms",
+        "samplers",
+        "textures",
+        "statics",
+        "copies",
+        "written",
+        "inputs",
+        "outputs",
+    )
+    child_fields: tuple[str, ...] = ("structs", "functions", "statics", "copies", "inputs", "outputs")
+    attr_fields: tuple[str, ...] = (
+        "span",
+        "stage",
+        "profile",
+        "entry",
+        "entry_function",
+        "uniforms",
+        "samplers",
+        "textures",
+        "written",
+    )
     stage: str
     profile: str
     entry: Any
@@ -116,7 +165,25 @@ class StageModule(Node):
     inputs: list[IOLeaf]
     outputs: list[IOLeaf]
 
-    def __init__(self, stage: str, profile: str, entry: Any, entry_function: Any, structs: list[Struct], functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global], copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *, span: Any = None) -> None:
+    def __init__(
+        self,
+        stage: str,
+        profile: str,
+        entry: Any,
+        entry_function: Any,
+        structs: list[Struct],
+        functions: list[Function],
+        uniforms: list,
+        samplers: list,
+        textures: list,
+        statics: list[Global],
+        copies: list[Global],
+        written: list,
+        inputs: list[IOLeaf],
+        outputs: list[IOLeaf],
+        *,
+        span: Any = None,
+    ) -> None:
         self.stage = stage
         self.profile = profile
         self.entry = entry
@@ -135,9 +202,9 @@ class StageModule(Node):
 
 
 class Struct(Node):
-    __slots__ = ('type', 'fields', )
+    __slots__ = ("type", "fields")
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'type', 'fields', )
+    attr_fields: tuple[str, ...] = ("span", "type", "fields")
     type: Any
     fields: tuple
 
@@ -148,9 +215,9 @@ class Struct(Node):
 
 
 class Global(Node):
-    __slots__ = ('var', 'init', 'const', )
-    child_fields: tuple[str, ...] = ('var', 'init', )
-    attr_fields: tuple[str, ...] = ('span', 'const', )
+    __slots__ = ("var", "init", "const")
+    child_fields: tuple[str, ...] = ("var", "init")
+    attr_fields: tuple[str, ...] = ("span", "const")
     var: Var
     init: Expr | None
     const: bool
@@ -163,9 +230,9 @@ class Global(Node):
 
 
 class IOLeaf(Node):
-    __slots__ = ('sem', 'index', 'key', 'type', 'path', 'interp', 'param', 'stage_in', )
+    __slots__ = ("sem", "index", "key", "type", "path", "interp", "param", "stage_in")
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'sem', 'index', 'key', 'type', 'path', 'interp', 'param', 'stage_in', )
+    attr_fields: tuple[str, ...] = ("span", "sem", "index", "key", "type", "path", "interp", "param", "stage_in")
     sem: str
     index: int
     key: str
@@ -175,7 +242,19 @@ class IOLeaf(Node):
     param: Any
     stage_in: bool
 
-    def __init__(self, sem: str, index: int, key: str, type: Any, path: tuple, interp: tuple, param: Any, stage_in: bool, *, span: Any = None) -> None:
+    def __init__(
+        self,
+        sem: str,
+        index: int,
+        key: str,
+        type: Any,
+        path: tuple,
+        interp: tuple,
+        param: Any,
+        stage_in: bool,
+        *,
+        span: Any = None,
+    ) -> None:
         self.sem = sem
         self.index = index
         self.key = key
@@ -188,9 +267,9 @@ class IOLeaf(Node):
 
 
 class Varying(Node):
-    __slots__ = ('key', 'location', 'leaf', )
+    __slots__ = ("key", "location", "leaf")
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'key', 'location', 'leaf', )
+    attr_fields: tuple[str, ...] = ("span", "key", "location", "leaf")
     key: str
     location: int
     leaf: Any
@@ -203,9 +282,28 @@ class Varying(Node):
 
 
 class PassModule(Node):
-    __slots__ = ('technique', 'pass_name', 'stages', 'varyings', 'dropped', 'sampler_dims', 'reach', 'tech', 'pass_model', )
-    child_fields: tuple[str, ...] = ('stages', 'varyings', )
-    attr_fields: tuple[str, ...] = ('span', 'technique', 'pass_name', 'dropped', 'sampler_dims', 'reach', 'tech', 'pass_model', )
+    __slots__ = (
+        "technique",
+        "pass_name",
+        "stages",
+        "varyings",
+        "dropped",
+        "sampler_dims",
+        "reach",
+        "tech",
+        "pass_model",
+    )
+    child_fields: tuple[str, ...] = ("stages", "varyings")
+    attr_fields: tuple[str, ...] = (
+        "span",
+        "technique",
+        "pass_name",
+        "dropped",
+        "sampler_dims",
+        "reach",
+        "tech",
+        "pass_model",
+    )
     technique: str
     pass_name: str
     stages: list[StageModule]
@@ -216,7 +314,20 @@ class PassModule(Node):
     tech: Any
     pass_model: Any
 
-    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying], dropped: list, sampler_dims: dict, reach: Any, tech: Any, pass_model: Any, *, span: Any = None) -> None:
+    def __init__(
+        self,
+        technique: str,
+        pass_name: str,
+        stages: list[StageModule],
+        varyings: list[Varying],
+        dropped: list,
+        sampler_dims: dict,
+        reach: Any,
+        tech: Any,
+        pass_model: Any,
+        *,
+        span: Any = None,
+    ) -> None:
         self.technique = technique
         self.pass_name = pass_name
         self.stages = stages
@@ -230,9 +341,9 @@ class PassModule(Node):
 
 
 class Const(Expr):
-    __slots__ = ('values', )
+    __slots__ = ("values",)
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'type', 'values', )
+    attr_fields: tuple[str, ...] = ("span", "type", "values")
     values: tuple
 
     def __init__(self, values: tuple, *, span: Any = None, type: Any = None) -> None:
@@ -242,9 +353,9 @@ class Const(Expr):
 
 
 class VarRef(Expr):
-    __slots__ = ('var', )
+    __slots__ = ("var",)
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', 'type', 'var', )
+    attr_fields: tuple[str, ...] = ("span", "type", "var")
     var: Var
 
     def __init__(self, var: Var, *, span: Any = None, type: Any = None) -> None:
@@ -254,9 +365,9 @@ class VarRef(Expr):
 
 
 class Unary(Expr):
-    __slots__ = ('op', 'operand', )
-    child_fields: tuple[str, ...] = ('operand', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'op', )
+    __slots__ = ("op", "operand")
+    child_fields: tuple[str, ...] = ("operand",)
+    attr_fields: tuple[str, ...] = ("span", "type", "op")
     op: str
     operand: Expr
 
@@ -268,9 +379,9 @@ class Unary(Expr):
 
 
 class IncDec(Expr):
-    __slots__ = ('op', 'prefix', 'target', )
-    child_fields: tuple[str, ...] = ('target', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'op', 'prefix', )
+    __slots__ = ("op", "prefix", "target")
+    child_fields: tuple[str, ...] = ("target",)
+    attr_fields: tuple[str, ...] = ("span", "type", "op", "prefix")
     op: str
     prefix: bool
     target: Expr
@@ -284,9 +395,9 @@ class IncDec(Expr):
 
 
 class Binary(Expr):
-    __slots__ = ('op', 'left', 'right', )
-    child_fields: tuple[str, ...] = ('left', 'right', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'op', )
+    __slots__ = ("op", "left", "right")
+    child_fields: tuple[str, ...] = ("left", "right")
+    attr_fields: tuple[str, ...] = ("span", "type", "op")
     op: str
     left: Expr
     right: Expr
@@ -300,9 +411,9 @@ class Binary(Expr):
 
 
 class Assign(Expr):
-    __slots__ = ('op', 'target', 'value', 'compute', )
-    child_fields: tuple[str, ...] = ('target', 'value', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'op', 'compute', )
+    __slots__ = ("op", "target", "value", "compute")
+    child_fields: tuple[str, ...] = ("target", "value")
+    attr_fields: tuple[str, ...] = ("span", "type", "op", "compute")
     op: str
     target: Expr
     value: Expr
@@ -318,9 +429,9 @@ class Assign(Expr):
 
 
 class Select(Expr):
-    __slots__ = ('cond', 'then', 'otherwise', )
-    child_fields: tuple[str, ...] = ('cond', 'then', 'otherwise', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("cond", "then", "otherwise")
+    child_fields: tuple[str, ...] = ("cond", "then", "otherwise")
+    attr_fields: tuple[str, ...] = ("span", "type")
     cond: Expr
     then: Expr
     otherwise: Expr
@@ -334,9 +445,9 @@ class Select(Expr):
 
 
 class Sequence(Expr):
-    __slots__ = ('items', )
-    child_fields: tuple[str, ...] = ('items', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("items",)
+    child_fields: tuple[str, ...] = ("items",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     items: list[Expr]
 
     def __init__(self, items: list[Expr], *, span: Any = None, type: Any = None) -> None:
@@ -346,9 +457,9 @@ class Sequence(Expr):
 
 
 class Convert(Expr):
-    __slots__ = ('operand', )
-    child_fields: tuple[str, ...] = ('operand', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("operand",)
+    child_fields: tuple[str, ...] = ("operand",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     operand: Expr
 
     def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
@@ -358,9 +469,9 @@ class Convert(Expr):
 
 
 class Splat(Expr):
-    __slots__ = ('operand', )
-    child_fields: tuple[str, ...] = ('operand', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("operand",)
+    child_fields: tuple[str, ...] = ("operand",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     operand: Expr
 
     def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
@@ -370,9 +481,9 @@ class Splat(Expr):
 
 
 class Truncate(Expr):
-    __slots__ = ('operand', )
-    child_fields: tuple[str, ...] = ('operand', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("operand",)
+    child_fields: tuple[str, ...] = ("operand",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     operand: Expr
 
     def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
@@ -382,9 +493,9 @@ class Truncate(Expr):
 
 
 class Reshape(Expr):
-    __slots__ = ('operand', )
-    child_fields: tuple[str, ...] = ('operand', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("operand",)
+    child_fields: tuple[str, ...] = ("operand",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     operand: Expr
 
     def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
@@ -394,9 +505,9 @@ class Reshape(Expr):
 
 
 class Pad(Expr):
-    __slots__ = ('operand', )
-    child_fields: tuple[str, ...] = ('operand', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("operand",)
+    child_fields: tuple[str, ...] = ("operand",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     operand: Expr
 
     def __init__(self, operand: Expr, *, span: Any = None, type: Any = None) -> None:
@@ -406,9 +517,9 @@ class Pad(Expr):
 
 
 class Constructor(Expr):
-    __slots__ = ('args', )
-    child_fields: tuple[str, ...] = ('args', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("args",)
+    child_fields: tuple[str, ...] = ("args",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     args: list[Expr]
 
     def __init__(self, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
@@ -418,9 +529,9 @@ class Constructor(Expr):
 
 
 class Aggregate(Expr):
-    __slots__ = ('items', )
-    child_fields: tuple[str, ...] = ('items', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("items",)
+    child_fields: tuple[str, ...] = ("items",)
+    attr_fields: tuple[str, ...] = ("span", "type")
     items: list[Expr]
 
     def __init__(self, items: list[Expr], *, span: Any = None, type: Any = None) -> None:
@@ -430,9 +541,9 @@ class Aggregate(Expr):
 
 
 class Field(Expr):
-    __slots__ = ('base', 'name', )
-    child_fields: tuple[str, ...] = ('base', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'name', )
+    __slots__ = ("base", "name")
+    child_fields: tuple[str, ...] = ("base",)
+    attr_fields: tuple[str, ...] = ("span", "type", "name")
     base: Expr
     name: str
 
@@ -444,9 +555,9 @@ class Field(Expr):
 
 
 class Swizzle(Expr):
-    __slots__ = ('base', 'components', )
-    child_fields: tuple[str, ...] = ('base', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'components', )
+    __slots__ = ("base", "components")
+    child_fields: tuple[str, ...] = ("base",)
+    attr_fields: tuple[str, ...] = ("span", "type", "components")
     base: Expr
     components: tuple
 
@@ -458,9 +569,9 @@ class Swizzle(Expr):
 
 
 class MatrixSwizzle(Expr):
-    __slots__ = ('base', 'elements', )
-    child_fields: tuple[str, ...] = ('base', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'elements', )
+    __slots__ = ("base", "elements")
+    child_fields: tuple[str, ...] = ("base",)
+    attr_fields: tuple[str, ...] = ("span", "type", "elements")
     base: Expr
     elements: tuple
 
@@ -472,9 +583,9 @@ class MatrixSwizzle(Expr):
 
 
 class Index(Expr):
-    __slots__ = ('base', 'index', )
-    child_fields: tuple[str, ...] = ('base', 'index', )
-    attr_fields: tuple[str, ...] = ('span', 'type', )
+    __slots__ = ("base", "index")
+    child_fields: tuple[str, ...] = ("base", "index")
+    attr_fields: tuple[str, ...] = ("span", "type")
     base: Expr
     index: Expr
 
@@ -486,9 +597,9 @@ class Index(Expr):
 
 
 class Call(Expr):
-    __slots__ = ('callee', 'args', )
-    child_fields: tuple[str, ...] = ('args', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'callee', )
+    __slots__ = ("callee", "args")
+    child_fields: tuple[str, ...] = ("args",)
+    attr_fields: tuple[str, ...] = ("span", "type", "callee")
     callee: Function
     args: list[Expr]
 
@@ -500,9 +611,9 @@ class Call(Expr):
 
 
 class IntrinsicCall(Expr):
-    __slots__ = ('name', 'resolution', 'args', )
-    child_fields: tuple[str, ...] = ('args', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'name', 'resolution', )
+    __slots__ = ("name", "resolution", "args")
+    child_fields: tuple[str, ...] = ("args",)
+    attr_fields: tuple[str, ...] = ("span", "type", "name", "resolution")
     name: str
     resolution: Any
     args: list[Expr]
@@ -516,16 +627,26 @@ class IntrinsicCall(Expr):
 
 
 class TextureCall(Expr):
-    __slots__ = ('method', 'texture', 'sampler', 'resolution', 'args', )
-    child_fields: tuple[str, ...] = ('args', )
-    attr_fields: tuple[str, ...] = ('span', 'type', 'method', 'texture', 'sampler', 'resolution', )
+    __slots__ = ("method", "texture", "sampler", "resolution", "args")
+    child_fields: tuple[str, ...] = ("args",)
+    attr_fields: tuple[str, ...] = ("span", "type", "method", "texture", "sampler", "resolution")
     method: str
     texture: Var
     sampler: Any
     resolution: Any
     args: list[Expr]
 
-    def __init__(self, method: str, texture: Var, sampler: Any, resolution: Any, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
+    def __init__(
+        self,
+        method: str,
+        texture: Var,
+        sampler: Any,
+        resolution: Any,
+        args: list[Expr],
+        *,
+        span: Any = None,
+        type: Any = None,
+    ) -> None:
         self.method = method
         self.texture = texture
         self.sampler = sampler
@@ -536,9 +657,9 @@ class TextureCall(Expr):
 
 
 class Block(Stmt):
-    __slots__ = ('stmts', )
-    child_fields: tuple[str, ...] = ('stmts', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("stmts",)
+    child_fields: tuple[str, ...] = ("stmts",)
+    attr_fields: tuple[str, ...] = ("span",)
     stmts: list[Stmt]
 
     def __init__(self, stmts: list[Stmt], *, span: Any = None) -> None:
@@ -547,9 +668,9 @@ class Block(Stmt):
 
 
 class Declare(Stmt):
-    __slots__ = ('locals', )
-    child_fields: tuple[str, ...] = ('locals', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("locals",)
+    child_fields: tuple[str, ...] = ("locals",)
+    attr_fields: tuple[str, ...] = ("span",)
     locals: list[Local]
 
     def __init__(self, locals: list[Local], *, span: Any = None) -> None:
@@ -558,9 +679,9 @@ class Declare(Stmt):
 
 
 class Local(Node):
-    __slots__ = ('var', 'init', 'const', )
-    child_fields: tuple[str, ...] = ('var', 'init', )
-    attr_fields: tuple[str, ...] = ('span', 'const', )
+    __slots__ = ("var", "init", "const")
+    child_fields: tuple[str, ...] = ("var", "init")
+    attr_fields: tuple[str, ...] = ("span", "const")
     var: Var
     init: Expr | None
     const: bool
@@ -573,9 +694,9 @@ class Local(Node):
 
 
 class ExprStmt(Stmt):
-    __slots__ = ('expr', )
-    child_fields: tuple[str, ...] = ('expr', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("expr",)
+    child_fields: tuple[str, ...] = ("expr",)
+    attr_fields: tuple[str, ...] = ("span",)
     expr: Expr | None
 
     def __init__(self, expr: Expr | None, *, span: Any = None) -> None:
@@ -584,9 +705,9 @@ class ExprStmt(Stmt):
 
 
 class If(Stmt):
-    __slots__ = ('cond', 'then', 'otherwise', )
-    child_fields: tuple[str, ...] = ('cond', 'then', 'otherwise', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("cond", "then", "otherwise")
+    child_fields: tuple[str, ...] = ("cond", "then", "otherwise")
+    attr_fields: tuple[str, ...] = ("span",)
     cond: Expr
     then: Stmt
     otherwise: Stmt | None
@@ -599,15 +720,23 @@ class If(Stmt):
 
 
 class For(Stmt):
-    __slots__ = ('init', 'cond', 'step', 'body', )
-    child_fields: tuple[str, ...] = ('init', 'cond', 'step', 'body', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("init", "cond", "step", "body")
+    child_fields: tuple[str, ...] = ("init", "cond", "step", "body")
+    attr_fields: tuple[str, ...] = ("span",)
     init: Stmt | None
     cond: Expr | None
     step: Expr | None
     body: Stmt
 
-    def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt, *, span: Any = None) -> None:
+    def __init__(
+        self,
+        init: Stmt | None,
+        cond: Expr | None,
+        step: Expr | None,
+        body: Stmt,
+        *,
+        span: Any = None,
+    ) -> None:
         self.init = init
         self.cond = cond
         self.step = step
@@ -616,9 +745,9 @@ class For(Stmt):
 
 
 class While(Stmt):
-    __slots__ = ('cond', 'body', )
-    child_fields: tuple[str, ...] = ('cond', 'body', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("cond", "body")
+    child_fields: tuple[str, ...] = ("cond", "body")
+    attr_fields: tuple[str, ...] = ("span",)
     cond: Expr
     body: Stmt
 
@@ -629,9 +758,9 @@ class While(Stmt):
 
 
 class DoWhile(Stmt):
-    __slots__ = ('body', 'cond', )
-    child_fields: tuple[str, ...] = ('body', 'cond', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("body", "cond")
+    child_fields: tuple[str, ...] = ("body", "cond")
+    attr_fields: tuple[str, ...] = ("span",)
     body: Stmt
     cond: Expr
 
@@ -642,9 +771,9 @@ class DoWhile(Stmt):
 
 
 class Switch(Stmt):
-    __slots__ = ('selector', 'cases', )
-    child_fields: tuple[str, ...] = ('selector', 'cases', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("selector", "cases")
+    child_fields: tuple[str, ...] = ("selector", "cases")
+    attr_fields: tuple[str, ...] = ("span",)
     selector: Expr
     cases: list[Case]
 
@@ -655,9 +784,9 @@ class Switch(Stmt):
 
 
 class Case(Node):
-    __slots__ = ('labels', 'body', )
-    child_fields: tuple[str, ...] = ('body', )
-    attr_fields: tuple[str, ...] = ('span', 'labels', )
+    __slots__ = ("labels", "body")
+    child_fields: tuple[str, ...] = ("body",)
+    attr_fields: tuple[str, ...] = ("span", "labels")
     labels: tuple
     body: list[Stmt]
 
@@ -668,9 +797,9 @@ class Case(Node):
 
 
 class Return(Stmt):
-    __slots__ = ('value', )
-    child_fields: tuple[str, ...] = ('value', )
-    attr_fields: tuple[str, ...] = ('span', )
+    __slots__ = ("value",)
+    child_fields: tuple[str, ...] = ("value",)
+    attr_fields: tuple[str, ...] = ("span",)
     value: Expr | None
 
     def __init__(self, value: Expr | None, *, span: Any = None) -> None:
@@ -681,7 +810,7 @@ class Return(Stmt):
 class Break(Stmt):
     __slots__ = ()
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', )
+    attr_fields: tuple[str, ...] = ("span",)
 
     def __init__(self, *, span: Any = None) -> None:
         self.span = span
@@ -690,7 +819,7 @@ class Break(Stmt):
 class Continue(Stmt):
     __slots__ = ()
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', )
+    attr_fields: tuple[str, ...] = ("span",)
 
     def __init__(self, *, span: Any = None) -> None:
         self.span = span
@@ -699,58 +828,58 @@ class Continue(Stmt):
 class Discard(Stmt):
     __slots__ = ()
     child_fields: tuple[str, ...] = ()
-    attr_fields: tuple[str, ...] = ('span', )
+    attr_fields: tuple[str, ...] = ("span",)
 
     def __init__(self, *, span: Any = None) -> None:
         self.span = span
 
 
 NODE_CLASSES: dict[str, type[Node]] = {
-    'Node': Node,
-    'Expr': Expr,
-    'Stmt': Stmt,
-    'Var': Var,
-    'Function': Function,
-    'StageModule': StageModule,
-    'Struct': Struct,
-    'Global': Global,
-    'IOLeaf': IOLeaf,
-    'Varying': Varying,
-    'PassModule': PassModule,
-    'Const': Const,
-    'VarRef': VarRef,
-    'Unary': Unary,
-    'IncDec': IncDec,
-    'Binary': Binary,
-    'Assign': Assign,
-    'Select': Select,
-    'Sequence': Sequence,
-    'Convert': Convert,
-    'Splat': Splat,
-    'Truncate': Truncate,
-    'Reshape': Reshape,
-    'Pad': Pad,
-    'Constructor': Constructor,
-    'Aggregate': Aggregate,
-    'Field': Field,
-    'Swizzle': Swizzle,
-    'MatrixSwizzle': MatrixSwizzle,
-    'Index': Index,
-    'Call': Call,
-    'IntrinsicCall': IntrinsicCall,
-    'TextureCall': TextureCall,
-    'Block': Block,
-    'Declare': Declare,
-    'Local': Local,
-    'ExprStmt': ExprStmt,
-    'If': If,
-    'For': For,
-    'While': While,
-    'DoWhile': DoWhile,
-    'Switch': Switch,
-    'Case': Case,
-    'Return': Return,
-    'Break': Break,
-    'Continue': Continue,
-    'Discard': Discard,
+    "Node": Node,
+    "Expr": Expr,
+    "Stmt": Stmt,
+    "Var": Var,
+    "Function": Function,
+    "StageModule": StageModule,
+    "Struct": Struct,
+    "Global": Global,
+    "IOLeaf": IOLeaf,
+    "Varying": Varying,
+    "PassModule": PassModule,
+    "Const": Const,
+    "VarRef": VarRef,
+    "Unary": Unary,
+    "IncDec": IncDec,
+    "Binary": Binary,
+    "Assign": Assign,
+    "Select": Select,
+    "Sequence": Sequence,
+    "Convert": Convert,
+    "Splat": Splat,
+    "Truncate": Truncate,
+    "Reshape": Reshape,
+    "Pad": Pad,
+    "Constructor": Constructor,
+    "Aggregate": Aggregate,
+    "Field": Field,
+    "Swizzle": Swizzle,
+    "MatrixSwizzle": MatrixSwizzle,
+    "Index": Index,
+    "Call": Call,
+    "IntrinsicCall": IntrinsicCall,
+    "TextureCall": TextureCall,
+    "Block": Block,
+    "Declare": Declare,
+    "Local": Local,
+    "ExprStmt": ExprStmt,
+    "If": If,
+    "For": For,
+    "While": While,
+    "DoWhile": DoWhile,
+    "Switch": Switch,
+    "Case": Case,
+    "Return": Return,
+    "Break": Break,
+    "Continue": Continue,
+    "Discard": Discard,
 }

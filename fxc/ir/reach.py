@@ -10,14 +10,11 @@ the one comparison of "emitted" with "declared".
 """
 from __future__ import annotations
 
-from typing import Any, Collection
+from collections.abc import Collection
+from typing import Any
 
 from ..reach_ast import global_kind
 from . import nodes as N
-
-# The reference backend still asks the AST call graph through this module until it reads the
-# PassModule (wp-ref): `compute` / `Reach` / `global_kind` live in fxc.reach_ast.
-from ..reach_ast import Reach, compute  # noqa: F401,E402
 
 
 def emitted_functions(module: N.PassModule) -> set[Any]:
