@@ -145,7 +145,8 @@ class PassGen:
             fsrc, frefl = self.stage_source(mod.stages[1])
         else:
             fsrc, frefl = self.null_fragment(), {"outputs": [{"semantic": "COLOR0", "location": 0}]}
-        vsrc, fsrc = self.fill_bindings([vsrc, fsrc], [s["glsl_name"] for s in vrefl["samplers"] + frefl.get("samplers", [])])
+        names = [s["glsl_name"] for s in vrefl["samplers"] + frefl.get("samplers", [])]
+        vsrc, fsrc = self.fill_bindings([vsrc, fsrc], names)
         return vsrc, fsrc, vrefl, frefl
 
     def null_fragment(self):
@@ -242,7 +243,6 @@ class PassGen:
             name = self.global_name(sym)
             lines.append(f"{self.binding_layout(name)}uniform {self.sampler_type(sym)} {name};")
         for key in sorted(g.combined, key=_ckey):
-            tex = self.prog.globals[key[0]]
             name = g.combined[key]
             lines.append(f"{self.binding_layout(name)}uniform {self.combined_type(key)} {name};")
         for cs in sorted(g.level_uniforms):
@@ -455,7 +455,7 @@ class PassGen:
                         if wleaf is not leaf:
                             continue
                         t = norm(leaf.type)
-                        dt = (T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T) if t.kind == T.BOOL else t
+                        dt = t if t.kind != T.BOOL else T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
                         decls.append(self.varying_decl("out", leaf, loc))
                         body.append(f"    _fxc_v_{leaf.key} = {g.conv(src, leaf.type, dt)};")
                 else:

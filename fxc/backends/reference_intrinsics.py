@@ -90,14 +90,15 @@ Textures (`SampledTexture`):
   texels propagate as that IEEE arithmetic does: a NaN or inf texel with weight 0 still gives
   NaN (0 * inf, inf - inf), llvmpipe the same (measured).  Non-finite coordinates are read as 0
   (GPUs return some texel, never NaN, for a NaN coordinate).
-* Address modes per axis on integer texel indices (GL's rules, D3D's too): wrap (i mod n),
-  clamp (to [0, n-1]; for linear filtering the texel-space coordinate is clamped to [0, n-1]
-  before the taps, as llvmpipe does: the same result for finite texels, but a NaN/inf texel
-  next to an edge texel then reaches, with weight 0, the pixels beyond that edge), mirror (period 2n), mirroronce (mirror once about 0, then clamp), border
-  (indices outside give the desc's border colour; with linear filtering it is weighted like a
-  texel).  Cube maps ignore the address modes and filter seamlessly (D3D10's rule; llvmpipe
-  does the same): a texel beyond a face edge is read from the neighbouring face, and the
-  missing texel at a cube corner is the average of the footprint's other three.
+* Address modes per axis on integer texel indices (GL's rules, D3D's too): wrap (i mod n), clamp
+  (to [0, n-1]; for linear filtering the texel-space coordinate is clamped to [0, n-1] before
+  the taps, as llvmpipe does: the same result for finite texels, but a NaN/inf texel next to an
+  edge texel then reaches, with weight 0, the pixels beyond that edge), mirror (period 2n),
+  mirroronce (mirror once about 0, then clamp), border (indices outside give the desc's border
+  colour; with linear filtering it is weighted like a texel).  Cube maps ignore the address modes
+  and filter seamlessly (D3D10's rule; llvmpipe does the same): a texel beyond a face edge is
+  read from the neighbouring face, and the missing texel at a cube corner is the average of the
+  footprint's other three.
 * Level of detail: lambda = log2(rho) + MipLODBias + shader bias (tex*bias / SampleBias),
   rho = max(|d(uv)/dx * size|, |d(uv)/dy * size|) (Euclidean lengths in level-0 texels); an
   explicit lod (tex*lod, SampleLevel) replaces log2(rho) and the sampler's MipLODBias is still
@@ -112,14 +113,15 @@ Textures (`SampledTexture`):
   up to 0.043 between powers of two; exact at them); `SampledTexture.lod_log2 = "llvmpipe"`
   reproduces that for comparisons with GL renders.
 * lambda > 0 minifies (MinFilter), else magnifies (MagFilter) -- also for a texture with one
-  level (D3D's rule; the GL runtime sets GL_TEXTURE_MAX_LOD = 0 for textures without mips, so
-  GL always takes the MagFilter there).  MipFilter none (or one level, or magnification): level
+  level (D3D's rule; the GL runtime sets GL_TEXTURE_MAX_LOD = 0 for textures without mips, so GL
+  always takes the MagFilter there).  MipFilter none (or one level, or magnification): level
   0.  MipFilter point: level round-to-even(lambda) clamped to the chain (lod 1.5 reads level 2,
-  2.5 level 2: llvmpipe's rule for explicit lods; its implicit lods + bias round ties up).  MipFilter linear: lerp of levels floor(lambda) and +1 by the
-  fraction (at the last level only that one).  Anisotropic filtering is treated as linear with
-  the isotropic lod above (the longer axis, GL's non-anisotropic scale factor).  llvmpipe's
-  own anisotropic filter (MaxAnisotropy > 1) differs by up to ~0.17 on a random texture, even
-  for an isotropic footprint; with MaxAnisotropy 1 it equals linear (measured).
+  2.5 level 2: llvmpipe's rule for explicit lods; its implicit lods + bias round ties up).
+  MipFilter linear: lerp of levels floor(lambda) and +1 by the fraction (at the last level only
+  that one).  Anisotropic filtering is treated as linear with the isotropic lod above (the longer
+  axis, GL's non-anisotropic scale factor).  llvmpipe's own anisotropic filter (MaxAnisotropy
+  > 1) differs by up to ~0.17 on a random texture, even for an isotropic footprint; with
+  MaxAnisotropy 1 it equals linear (measured).
 * Cube face: the major axis, ties to z, then y, then x (llvmpipe's choice: (1, 1, 0) reads +Y,
   (1, 1, 1) +Z, (0, 0, 0) +Z); face coordinates as D3D and GL define them (+X: u = -z/|x|,
   v = -y/|x|; ...).  texCUBEproj ignores w (as the GLSL backend), tex1D/2D/3Dproj divide by w.
@@ -145,7 +147,6 @@ from .. import types as T
 __all__ = ["INTRINSICS", "METHODS", "SampledTexture", "ddx", "ddy", "fwidth", "fit",
            "build_mips"]
 
-_ERR = dict(all="ignore")
 _FLOATS = (T.HALF, T.FLOAT, T.DOUBLE)
 
 
@@ -175,7 +176,7 @@ def _ftoi(x) -> np.ndarray:
     """float -> int64 the way the GPU converts: truncation, NaN 0, clamped to int64's range
     (the caller wraps or clamps further)."""
     x = np.asarray(x, np.float64)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         t = np.trunc(np.nan_to_num(x, nan=0.0, posinf=2.0 ** 62, neginf=-2.0 ** 62))
     return np.clip(t, -2.0 ** 62, 2.0 ** 62).astype(np.int64)
 
@@ -244,7 +245,7 @@ def _deriv(v, grid, axis) -> np.ndarray:
         return np.zeros(v.shape, np.float64)
     h, w = grid
     g = v.astype(np.float64).reshape((h, w) + v.shape[1:])
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _axis_diff(g, axis).reshape(v.shape)
 
 
@@ -259,7 +260,7 @@ def ddy(v, grid) -> np.ndarray:
 
 
 def fwidth(v, grid) -> np.ndarray:
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return np.abs(ddx(v, grid)) + np.abs(ddy(v, grid))
 
 
@@ -341,7 +342,7 @@ def _float_args(args):
 
 def _componentwise(fn, floats=True):
     def impl(ev, args, res, call):
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             xs = _float_args(args) if floats else [np.asarray(a) for a in args]
             return _out(fn(*xs), res.ret)
     return impl
@@ -351,7 +352,7 @@ def _numeric(float_fn, int_fn=None):
     """N-family intrinsics: float64 for float kinds, exact integer arithmetic otherwise."""
     def impl(ev, args, res, call):
         kind = res.params[0].type.kind
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             if _is_int(kind):
                 r = (int_fn or float_fn)(*[np.asarray(a).astype(np.int64) for a in args])
             else:
@@ -395,29 +396,29 @@ def _length(x):
 
 
 def _i_dot(ev, args, res, call):
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(_dot(args[0], args[1], res.params[0].type.kind), res.ret)
 
 
 def _i_length(ev, args, res, call):
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(_length(args[0]), res.ret)
 
 
 def _i_distance(ev, args, res, call):
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(_length(np.asarray(args[0], np.float64) - np.asarray(args[1], np.float64)), res.ret)
 
 
 def _i_normalize(ev, args, res, call):
     x = np.asarray(args[0], np.float64)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(x / _col(_length(x), x), res.ret)
 
 
 def _i_cross(ev, args, res, call):
     a, b = _float_args(args)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
                               a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
                               a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=-1), res.ret)
@@ -425,13 +426,13 @@ def _i_cross(ev, args, res, call):
 
 def _i_reflect(ev, args, res, call):
     i, n = _float_args(args)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(i - 2.0 * _col(_fdot(n, i), i) * n, res.ret)
 
 
 def _i_refract(ev, args, res, call):
     i, n, eta = _float_args(args)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         d = _fdot(n, i)
         k = 1.0 - eta * eta * (1.0 - d * d)
         r = _col(eta, i) * i - _col(eta * d + np.sqrt(np.where(k < 0, 0.0, k)), i) * n
@@ -440,21 +441,21 @@ def _i_refract(ev, args, res, call):
 
 def _i_faceforward(ev, args, res, call):
     n, i, ng = _float_args(args)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(np.where(_col(_fdot(i, ng) < 0, n), n, -n), res.ret)
 
 
 def _i_lit(ev, args, res, call):
-    l, h, m = _float_args(args)
-    with np.errstate(**_ERR):
-        spec = np.where((l < 0) | (h < 0), 0.0, _pow(h, m))
-        one = np.ones_like(l)
-        return _out(np.stack([one, np.fmax(l, 0.0), spec, one], axis=-1), res.ret)
+    n_dot_l, n_dot_h, m = _float_args(args)
+    with np.errstate(all="ignore"):
+        spec = np.where((n_dot_l < 0) | (n_dot_h < 0), 0.0, _pow(n_dot_h, m))
+        one = np.ones_like(n_dot_l)
+        return _out(np.stack([one, np.fmax(n_dot_l, 0.0), spec, one], axis=-1), res.ret)
 
 
 def _i_dst(ev, args, res, call):
     a, b = _float_args(args)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(np.stack([np.ones(a.shape[0]), a[:, 1] * b[:, 1], a[:, 2], b[:, 3]], axis=-1), res.ret)
 
 
@@ -473,7 +474,7 @@ def _det(m):
 
 
 def _i_determinant(ev, args, res, call):
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(_det(np.asarray(args[0], np.float64)), res.ret)
 
 
@@ -490,7 +491,7 @@ def _i_mul(ev, args, res, call):
         a, b = _u64(a), _u64(b)
     else:
         a, b = a.astype(np.float64), b.astype(np.float64)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         if isinstance(ta, T.Scalar) or isinstance(tb, T.Scalar):
             r = _col(a, b) * b if isinstance(ta, T.Scalar) else a * _col(b, a)
         elif isinstance(ta, T.Vector) and isinstance(tb, T.Vector):
@@ -524,7 +525,7 @@ def _i_all(ev, args, res, call):
 # Bits
 # =============================================================================================
 def _f32_bits(x) -> np.ndarray:
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return np.asarray(x, np.float64).astype(np.float32).view(np.uint32).astype(np.int64)
 
 
@@ -606,7 +607,7 @@ def _i_f16tof32(ev, args, res, call):
 
 
 def _i_f32tof16(ev, args, res, call):
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         h = np.asarray(args[0], np.float64).astype(np.float16)
     return _out(h.view(np.uint16).astype(np.int64), res.ret)
 
@@ -630,7 +631,7 @@ def _i_msad4(ev, args, res, call):
 
 def _i_d3dcolor(ev, args, res, call):
     c = np.asarray(args[0], np.float64)[:, [2, 1, 0, 3]]
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return _out(_ftoi32(c * 255.001953), res.ret)
 
 
@@ -639,7 +640,7 @@ def _i_d3dcolor(ev, args, res, call):
 # =============================================================================================
 def _i_sincos(ev, args, res, call):
     x = np.asarray(args[0], np.float64)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return None, {1: _out(np.sin(x), res.params[1].type), 2: _out(np.cos(x), res.params[2].type)}
 
 
@@ -711,7 +712,7 @@ def _resample_axis(a: np.ndarray, axis: int, n_out: int) -> np.ndarray:
     shape = [1] * a.ndim
     shape[axis] = n_out
     f = f.reshape(shape)
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         return a0 + f * (a1 - a0)
 
 
@@ -923,7 +924,7 @@ class SampledTexture:
     def _rho(self, c, dx, dy) -> np.ndarray:
         w, h = self.size(0)[:2]
         scale = np.array([w, h, self.size(0)[2]] if self.kind == "3D" else [w, h], np.float64)
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             tx = self._tc_deriv(c, dx) * scale
             ty = self._tc_deriv(c, dy) * scale
             return np.fmax(np.sqrt((tx * tx).sum(-1)), np.sqrt((ty * ty).sum(-1)))
@@ -932,7 +933,7 @@ class SampledTexture:
     def _lambda(self, c, desc, lod=None, bias=None, grads=None, grid=None):
         """Unclamped lambda per lane (with MipLODBias and shader bias)."""
         n = c.shape[0]
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             if lod is not None:
                 lam = np.broadcast_to(np.asarray(lod, np.float64), (n,)).astype(np.float64)
             else:
@@ -1021,7 +1022,7 @@ class SampledTexture:
                   (desc.address[d] if d < len(desc.address) else "wrap")) for d in range(dims)]
         border = tuple(desc.border)
         m = tc.shape[0]
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             xs = [tc[:, d] * sizes[d] for d in range(dims)]
         off = None
         if offset is not None:
@@ -1059,7 +1060,7 @@ class SampledTexture:
                     valid = v if valid is None else valid & v
             return self._fetch(level, layer, idx, valid, border, cmp)
 
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             fx, fy = wrapped[0][2][:, None], wrapped[1][2][:, None]
             t00, t10, t01, t11 = (corner(b) for b in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)))
             if cube:
@@ -1106,7 +1107,7 @@ class SampledTexture:
         out[:] = ra
         if blend.any():
             rb = lookup(lb, blend)
-            with np.errstate(**_ERR):
+            with np.errstate(all="ignore"):
                 out[blend] = _lerp(ra[blend], rb, f[blend][:, None])
         return out
 
@@ -1146,7 +1147,7 @@ class SampledTexture:
         off = None if offset is None else np.asarray(offset).astype(np.int64).reshape(n, -1)
         idx = []
         for d in range(2):
-            with np.errstate(**_ERR):
+            with np.errstate(all="ignore"):
                 x = tc[:, d] * sizes[d] - 0.5
                 if off is not None and d < off.shape[1]:
                     x = x + off[:, d]
@@ -1232,7 +1233,7 @@ def _cube_face_uv(c: np.ndarray):
                     np.where(ymaj, np.where(y >= 0, 2, 3), np.where(x >= 0, 0, 1))).astype(np.int64)
     tab = _FACE_TAB[face]
     n = np.arange(c.shape[0])
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         ma = c[n, tab[:, 0]] * tab[:, 1]
         sc = c[n, tab[:, 2]] * tab[:, 3]
         tc = c[n, tab[:, 4]] * tab[:, 5]
@@ -1275,7 +1276,7 @@ def _cube_corners(taps, first, s):
         corner = ((i < 0) | (i >= s)) & ((j < 0) | (j >= s))
         if corner.any():
             others = [taps[m][corner] for m in range(4) if m != k]
-            with np.errstate(**_ERR):
+            with np.errstate(all="ignore"):
                 taps[k][corner] = (others[0] + others[1] + others[2]) / 3.0
     return taps
 
@@ -1284,7 +1285,7 @@ def _cube_uv_deriv(c: np.ndarray, dc: np.ndarray) -> np.ndarray:
     face, _, _ = _cube_face_uv(c)
     tab = _FACE_TAB[face]
     n = np.arange(c.shape[0])
-    with np.errstate(**_ERR):
+    with np.errstate(all="ignore"):
         ma, dma = c[n, tab[:, 0]] * tab[:, 1], dc[n, tab[:, 0]] * tab[:, 1]
         out = []
         for a, s in ((2, 3), (4, 5)):
@@ -1321,7 +1322,7 @@ def _tex_intrinsic(ev, args, res, call):
     elif kind == "lod":
         r = st.sample(a1[:, :k], lod=a1[:, 3])
     else:  # proj
-        with np.errstate(**_ERR):
+        with np.errstate(all="ignore"):
             cc = a1[:, :k] if dim == "CUBE" else a1[:, :k] / a1[:, 3:4]
         r = st.sample(cc, grid=grid)
     return _out(r, res.ret)

@@ -22,8 +22,9 @@ Reflection records (JSON-ready dicts, key order fixed: the snapshots in tests/ou
 
 D3D constant-register packing: a list of `RegisterSlot`s saying where D3D would put each
 numeric parameter (and each array element and struct member, named "a[2]", "s.field",
-"arr[1].m") and each sampler, so host code written against D3D constant registers (`SetVertexShaderConstantF(4, ...)`, a `$Globals` buffer layout)
-can find them.  Nothing here changes what the GLSL backend emits.
+"arr[1].m") and each sampler, so host code written against D3D constant registers
+(`SetVertexShaderConstantF(4, ...)`, a `$Globals` buffer layout) can find them.  Nothing here
+changes what the GLSL backend emits.
 
 Two models (DESIGN.md §3 "Uniform packing"):
 
@@ -244,7 +245,7 @@ def _pack_d3d9(effect: Any, program: Any, include_unused: bool) -> list[Register
         if plan[3] is None:
             plan[3] = files.first_fit(plan[1], plan[2])
     out: list[RegisterSlot] = []
-    for p, letter, count, start, major in plans:
+    for p, letter, _count, start, major in plans:
         t = p.type_obj
         if letter == "s":
             _sampler_slots(p.name, t, start, out)
@@ -395,7 +396,7 @@ def _pack_cbuffer(effect: Any, program: Any) -> list[RegisterSlot]:
     for plan in plans:
         if plan[2] is None:
             plan[2] = files.first_fit("s", plan[1])
-    for p, n, start in plans:
+    for p, _n, start in plans:
         _sampler_slots(p.name, p.type_obj, start, out)
     return out
 

@@ -131,7 +131,8 @@ def vs_builtin_out(leaf: N.IOLeaf) -> bool:
 def ps_system_input(leaf: N.IOLeaf) -> bool:
     """Pixel inputs the rasterizer provides (VPOS / POSITION0 / SV_POSITION, VFACE,
     SV_ISFRONTFACE) rather than a vertex output."""
-    return leaf.sem in ("VPOS", "SV_POSITION", "VFACE", "SV_ISFRONTFACE") or (leaf.sem == "POSITION" and leaf.index == 0)
+    return leaf.sem in ("VPOS", "SV_POSITION", "VFACE", "SV_ISFRONTFACE") or (
+        leaf.sem == "POSITION" and leaf.index == 0)
 
 
 _INTERP = ("linear", "centroid", "nointerpolation", "noperspective", "sample")
@@ -147,7 +148,8 @@ def io_leaves(reach: R.Reach, t: Any, sem: str | None, interp: tuple, path: tupl
         for f in t.fields:
             if f not in kept or (stage_in and (id(t), f.name) not in sf):
                 continue
-            io_leaves(reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param, span)
+            io_leaves(reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param,
+                      span)
         return
     if sem is None:
         return
@@ -348,7 +350,8 @@ class StageLowerer:
             # HLSL (as C): `i *= 1.5` is `i = i * 1.5` computed in float, then converted back
             wt = T.with_kind(tt, T.FLOAT) if not isinstance(tt, T.Scalar) else T.FLOAT_T
             return N.Assign(e.op, target, self.operand(e.value, wt, T.FLOAT), wt, type=tt, span=e.span)
-        if op == "%" and kind in (T.FLOAT, T.INT) or op == "*" and isinstance(tt, T.Matrix) and isinstance(vt, T.Matrix):
+        if op == "%" and kind in (T.FLOAT, T.INT) or \
+                op == "*" and isinstance(tt, T.Matrix) and isinstance(vt, T.Matrix):
             return N.Assign(e.op, target, self.cexpr(e.value, tt), tt, type=tt, span=e.span)
         ct = T.Scalar(kind) if isinstance(tt, T.Scalar) else T.with_kind(tt, kind)
         return N.Assign(e.op, target, self.operand(e.value, tt, kind), ct, type=tt, span=e.span)
@@ -447,7 +450,8 @@ class StageLowerer:
 
     def _x_MethodCall(self, e: A.MethodCall) -> N.Expr:
         obj, r = e.object, e.target
-        if not (isinstance(obj, A.Name) and isinstance(obj.symbol, VarSymbol) and obj.symbol.storage in ("global", "cbuffer")):
+        if not (isinstance(obj, A.Name) and isinstance(obj.symbol, VarSymbol)
+                and obj.symbol.storage in ("global", "cbuffer")):
             raise LowerError("FX3001", f"'{e.method}' needs a global texture object", e.span)
         ps = r.params
         rest = list(zip(e.args, ps))
@@ -476,8 +480,8 @@ class StageLowerer:
         if isinstance(s, A.ExprStmt):
             return N.ExprStmt(self.expr(s.expr) if s.expr is not None else None, span=sp)
         if isinstance(s, A.If):
-            return N.If(self.cond(s.cond), self.stmt(s.then), self.stmt(s.otherwise) if s.otherwise is not None else None,
-                        span=sp)
+            cond, then = self.cond(s.cond), self.stmt(s.then)  # lowered in source order (hoisted statics)
+            return N.If(cond, then, self.stmt(s.otherwise) if s.otherwise is not None else None, span=sp)
         if isinstance(s, A.For):
             init = self.stmt(s.init) if s.init is not None else None
             return N.For(init, self.cond(s.cond) if s.cond is not None else None,
