@@ -1,11 +1,14 @@
 """Lowering: one pass of a checked effect to a `PassModule` (fxc/ir/nodes.cfg).
 
-Takes: an `Effect` (with its checked `Program`), a technique and pass (by name, or the
-`find_pass` result) and a `Diagnostics`.  Gives: the pass's `PassModule`: per stage the entry
+Takes: an `Effect` (with its checked `Program`), a technique and pass (the `Effect.find_pass`
+result) and a `Diagnostics`.  Gives: the pass's `PassModule`: per stage the entry
 point specialised with its bound `uniform` arguments, the functions it reaches (declaration
 order), hoisted statics, the written-parameter copies, the I/O leaves; for the pass the
 varyings that link the stages.  Every implicit conversion of HLSL is an explicit node here,
 inserted where HLSL applies it (the one home of that rule for the backends).
+
+Outside a pass: `lower_entry_stage` (one entry point, e.g. a texture shader, as a StageModule)
+and `lower_expression` (a preshader: the expression with the functions and statics it reaches).
 
 Problems that no backend could translate (a sampler parameter bound to no sampler, a
 non-constant default argument, a pass without vertex shader, ...) raise `LowerError`; the
@@ -638,7 +641,7 @@ def _shape_key(t: Any) -> tuple:
 def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics,
                reach: R.Reach | None = None) -> N.PassModule:
     """The PassModule of one pass (`technique` / `pass_model`: the effect model's records, e.g.
-    from `fxc.backends.glsl.find_pass`).  Raises LowerError for code no backend can translate;
+    from `Effect.find_pass`).  Raises LowerError for code no backend can translate;
     varying problems are diagnostics (FX3002 error, FX3009 warning)."""
     prog = effect.program
     vs, fs = pass_model.shaders.get("vertex"), pass_model.shaders.get("pixel")
