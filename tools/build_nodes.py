@@ -155,7 +155,7 @@ def generate_ir(specs: list[Spec]) -> str:
         # base fields (span, type) come last in the constructor, as keywords with a default
         base_f = inherited(by_name[s.base]) if s.base else []
         lead = [f for f in allf if f not in base_f] if s.base else []
-        out += ["", "", f"class {s.name}({s.base or 'object'}):"]
+        out += ["", "", f"class {s.name}({s.base}):" if s.base else f"class {s.name}:"]
         out.append(f"    __slots__ = ({''.join(repr(f[0]) + ', ' for f in own)})")
         kids = "".join(repr(f[0]) + ", " for f in allf if f[1] != "attr")
         attrs = "".join(repr(f[0]) + ", " for f in allf if f[1] == "attr")
@@ -171,8 +171,8 @@ def generate_ir(specs: list[Spec]) -> str:
                     "            if isinstance(v, list):", "                yield from v",
                     "            elif v is not None:", "                yield v", "",
                     "    def __repr__(self) -> str:",
-                    "        fs = \", \".join(f\"{n}={getattr(self, n)!r}\""
-                    " for n in self.attr_fields + self.child_fields if n not in (\"span\", \"type\"))",
+                    "        names = self.attr_fields + self.child_fields",
+                    '        fs = ", ".join(f"{n}={getattr(self, n)!r}" for n in names if n not in ("span", "type"))',
                     "        return f\"{type(self).__name__}({fs})\""]
             continue
         params = [f"{f[0]}: {_annot(f[1], f[2])}" for f in lead]
@@ -186,7 +186,7 @@ def generate_ir(specs: list[Spec]) -> str:
         if not lead and not base_f:
             out.append("        pass")
     out += ["", "", "NODE_CLASSES: dict[str, type[Node]] = {", *[f"    {s.name!r}: {s.name}," for s in specs], "}", ""]
-    return "\n".join(out)
+    return "\n".join(_fit(out))
 
 
 # ----------------------------------------------------------------------------- records (AST + in place)

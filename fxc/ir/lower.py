@@ -1,11 +1,14 @@
 """Lowering: one pass of a checked effect to a `PassModule` (fxc/ir/nodes.cfg).
 
-Takes: an `Effect` (with its checked `Program`), a technique and pass (by name, or the
-`find_pass` result) and a `Diagnostics`.  Gives: the pass's `PassModule`: per stage the entry
+Takes: an `Effect` (with its checked `Program`), a technique and pass (the `Effect.find_pass`
+result) and a `Diagnostics`.  Gives: the pass's `PassModule`: per stage the entry
 point specialised with its bound `uniform` arguments, the functions it reaches (declaration
 order), hoisted statics, the written-parameter copies, the I/O leaves; for the pass the
 varyings that link the stages.  Every implicit conversion of HLSL is an explicit node here,
 inserted where HLSL applies it (the one home of that rule for the backends).
+
+Outside a pass: `lower_entry_stage` (one entry point, e.g. a texture shader, as a StageModule)
+and `lower_expression` (a preshader: the expression with the functions and statics it reaches).
 
 Problems that no backend could translate (a sampler parameter bound to no sampler, a
 non-constant default argument, a pass without vertex shader, ...) raise `LowerError`; the
@@ -13,14 +16,15 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Iterable
+from collections.abc import Callable, Iterable
+from typing import Any
 
+from .. import reach_ast as R
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics
 from ..effect import is_d3d9_profile
 from ..intrinsics import Resolution
-from .. import reach_ast as R
 from ..syntax import ast as A
 from . import nodes as N
 
@@ -111,6 +115,17 @@ def sem_sort(k: str) -> tuple[str, int]:
     return split_semantic(k)
 
 
+# Vertex inputs that are the vertex's index, not an attribute: D3D10's SV_VertexID and
+# MikuMikuEffect's `_INDEX` (the model's vertex number, for the same indexed draws).
+VERTEX_ID_SEMANTICS = frozenset(("SV_VERTEXID", "_INDEX"))
+
+
+def vs_system_input(leaf: N.IOLeaf) -> bool:
+    """Vertex inputs the draw provides (the vertex index, SV_InstanceID) rather than a vertex
+    attribute."""
+    return leaf.sem in VERTEX_ID_SEMANTICS or leaf.sem == "SV_INSTANCEID"
+
+
 def vs_builtin_out(leaf: N.IOLeaf) -> bool:
     """Vertex outputs that are no varying: the position and the point size."""
     return (leaf.sem in ("POSITION", "SV_POSITION") and leaf.index == 0) or leaf.sem == "PSIZE"
@@ -119,7 +134,8 @@ def vs_builtin_out(leaf: N.IOLeaf) -> bool:
 def ps_system_input(leaf: N.IOLeaf) -> bool:
     """Pixel inputs the rasterizer provides (VPOS / POSITION0 / SV_POSITION, VFACE,
     SV_ISFRONTFACE) rather than a vertex output."""
-    return leaf.sem in ("VPOS", "SV_POSITION", "VFACE", "SV_ISFRONTFACE") or (leaf.sem == "POSITION" and leaf.index == 0)
+    return leaf.sem in ("VPOS", "SV_POSITION", "VFACE", "SV_ISFRONTFACE") or (
+        leaf.sem == "POSITION" and leaf.index == 0)
 
 
 _INTERP = ("linear", "centroid", "nointerpolation", "noperspective", "sample")
@@ -135,7 +151,8 @@ def io_leaves(reach: R.Reach, t: Any, sem: str | None, interp: tuple, path: tupl
         for f in t.fields:
             if f not in kept or (stage_in and (id(t), f.name) not in sf):
                 continue
-            io_leaves(reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param, span)
+            io_leaves(reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param,
+                      span)
         return
     if sem is None:
         return
@@ -207,7 +224,7 @@ class StageLowerer:
     def function(self, f: FunctionSymbol) -> N.Function:
         fn = self.functions.get(f)
         if fn is None:
-            entry = f is self.ep.symbol
+            entry = self.ep is not None and f is self.ep.symbol
             ps = [p for p in f.params if not (entry and p.is_uniform)]
             modes = tuple("inout" if "inout" in p.modifiers else "out" if "out" in p.modifiers else "in" for p in ps)
             fn = self.functions[f] = N.Function(f.name, f, [], modes, f.ret, [], N.Block([]), entry,
@@ -225,7 +242,10 @@ class StageLowerer:
             fn.params.append(self.var_of(by_name[p.name].symbol))
         if entry:
             fn.bindings = self.bindings(f)
-        fn.body = N.Block([self.stmt(s) for s in f.decl.body.stmts], span=f.decl.body.span)
+        body = f.decl.body
+        if body is None:
+            raise LowerError("FX3001", f"a call of '{f.name}', which has no body", f.decl.span)
+        fn.body = N.Block([self.stmt(s) for s in body.stmts], span=body.span)
         return fn
 
     def bindings(self, f: FunctionSymbol) -> list[N.Local]:
@@ -333,7 +353,8 @@ class StageLowerer:
             # HLSL (as C): `i *= 1.5` is `i = i * 1.5` computed in float, then converted back
             wt = T.with_kind(tt, T.FLOAT) if not isinstance(tt, T.Scalar) else T.FLOAT_T
             return N.Assign(e.op, target, self.operand(e.value, wt, T.FLOAT), wt, type=tt, span=e.span)
-        if op == "%" and kind in (T.FLOAT, T.INT) or op == "*" and isinstance(tt, T.Matrix) and isinstance(vt, T.Matrix):
+        if op == "%" and kind in (T.FLOAT, T.INT) or \
+                op == "*" and isinstance(tt, T.Matrix) and isinstance(vt, T.Matrix):
             return N.Assign(e.op, target, self.cexpr(e.value, tt), tt, type=tt, span=e.span)
         ct = T.Scalar(kind) if isinstance(tt, T.Scalar) else T.with_kind(tt, kind)
         return N.Assign(e.op, target, self.operand(e.value, tt, kind), ct, type=tt, span=e.span)
@@ -401,7 +422,7 @@ class StageLowerer:
         stream = _CompStream([self.expr(x) for x in leaves])
         return self._build(t, stream, il.span)
 
-    def _build(self, t: Any, stream: "_CompStream", span: Any) -> N.Expr:
+    def _build(self, t: Any, stream: _CompStream, span: Any) -> N.Expr:
         if isinstance(t, T.Array):
             return N.Aggregate([self._build(t.elem, stream, span) for _ in range(t.length or 0)], type=t, span=span)
         if isinstance(t, T.StructType):
@@ -432,7 +453,8 @@ class StageLowerer:
 
     def _x_MethodCall(self, e: A.MethodCall) -> N.Expr:
         obj, r = e.object, e.target
-        if not (isinstance(obj, A.Name) and isinstance(obj.symbol, VarSymbol) and obj.symbol.storage in ("global", "cbuffer")):
+        if not (isinstance(obj, A.Name) and isinstance(obj.symbol, VarSymbol)
+                and obj.symbol.storage in ("global", "cbuffer")):
             raise LowerError("FX3001", f"'{e.method}' needs a global texture object", e.span)
         ps = r.params
         rest = list(zip(e.args, ps))
@@ -461,8 +483,8 @@ class StageLowerer:
         if isinstance(s, A.ExprStmt):
             return N.ExprStmt(self.expr(s.expr) if s.expr is not None else None, span=sp)
         if isinstance(s, A.If):
-            return N.If(self.cond(s.cond), self.stmt(s.then), self.stmt(s.otherwise) if s.otherwise is not None else None,
-                        span=sp)
+            cond, then = self.cond(s.cond), self.stmt(s.then)  # lowered in source order (hoisted statics)
+            return N.If(cond, then, self.stmt(s.otherwise) if s.otherwise is not None else None, span=sp)
         if isinstance(s, A.For):
             init = self.stmt(s.init) if s.init is not None else None
             return N.For(init, self.cond(s.cond) if s.cond is not None else None,
@@ -619,7 +641,7 @@ def _shape_key(t: Any) -> tuple:
 def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics,
                reach: R.Reach | None = None) -> N.PassModule:
     """The PassModule of one pass (`technique` / `pass_model`: the effect model's records, e.g.
-    from `fxc.backends.glsl.find_pass`).  Raises LowerError for code no backend can translate;
+    from `Effect.find_pass`).  Raises LowerError for code no backend can translate;
     varying problems are diagnostics (FX3002 error, FX3009 warning)."""
     prog = effect.program
     vs, fs = pass_model.shaders.get("vertex"), pass_model.shaders.get("pixel")
@@ -700,6 +722,52 @@ def lower_stage(prog: Any, reach: R.Reach, stage: str, ep: Any, ins: list, outs:
                        span=ep.symbol.decl.span)
     sm.structs = stage_structs(sm, reach.kept_fields)
     return sm
+
+
+def lower_entry_stage(effect: Any, entry: Any, stage: str) -> N.StageModule:
+    """The StageModule of one entry point outside any pass (a texture shader, stage "texture"):
+    what it reaches, its I/O leaves, its code, as `lower_pass` lowers a pass's stages."""
+    reach = R.compute(effect.program, {stage: entry})
+    ins, outs = signature(reach, entry, stage)
+    return lower_stage(effect.program, reach, stage, entry, ins, outs, {})
+
+
+class LoweredExpression:
+    """An expression outside any shader (a preshader: a state value, a shader-array index),
+    lowered: `expr`, the user functions it calls (`functions`, each once, callers first) and the
+    static globals and static locals it reads (`statics`, Globals, as first met)."""
+
+    __slots__ = ("expr", "functions", "statics")
+
+    def __init__(self, expr: N.Expr, functions: list[N.Function], statics: list[N.Global]) -> None:
+        self.expr, self.functions, self.statics = expr, functions, statics
+
+
+def lower_expression(effect: Any, expr: A.Expr, stage: str = "preshader") -> LoweredExpression:
+    """A checked expression of the effect lowered with no entry point: the expression, then
+    (to a fixed point) every user function a lowered node calls and every static global it
+    reads.  Raises LowerError for what cannot be lowered (a call of a function with no body)."""
+    lw = StageLowerer(effect.program, R.Reach(), stage, None, {})
+    root = lw.expr(expr)
+    functions: dict[Any, N.Function] = {}  # FunctionSymbol -> Function
+    statics: dict[N.Var, N.Global] = {}
+    todo: list[N.Node] = [root]
+    while todo:
+        for n in walk(todo.pop()):
+            if isinstance(n, N.Call) and n.callee.symbol not in functions:
+                f = n.callee.symbol
+                if f.decl is None or f.decl.body is None:
+                    raise LowerError("FX3001", f"a call of '{f.name}', which has no body", n.span)
+                functions[f] = n.callee
+                todo.append(lw.lower_function(f))
+            elif isinstance(n, N.VarRef) and n.var.storage == "static" and n.var not in statics:
+                g = statics[n.var] = lw.static_global(n.var.symbol)
+                todo.append(g)
+        for g in lw.static_locals:
+            if g.var not in statics:
+                statics[g.var] = g
+                todo.append(g)
+    return LoweredExpression(root, list(functions.values()), list(statics.values()))
 
 
 def stage_structs(sm: N.StageModule, kept_fields: Callable[[T.StructType], Iterable[T.Field]]) -> list[N.Struct]:

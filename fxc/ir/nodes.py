@@ -8,7 +8,7 @@ from collections.abc import Iterator
 from typing import Any
 
 
-class Node(object):
+class Node:
     __slots__ = ('span', )
     child_fields: tuple[str, ...] = ()
     attr_fields: tuple[str, ...] = ('span', )
@@ -27,7 +27,8 @@ class Node(object):
                 yield v
 
     def __repr__(self) -> str:
-        fs = ", ".join(f"{n}={getattr(self, n)!r}" for n in self.attr_fields + self.child_fields if n not in ("span", "type"))
+        names = self.attr_fields + self.child_fields
+        fs = ", ".join(f"{n}={getattr(self, n)!r}" for n in names if n not in ("span", "type"))
         return f"{type(self).__name__}({fs})"
 
 
@@ -62,7 +63,8 @@ class Var(Node):
     origin: Any
     function: Any
 
-    def __init__(self, name: str, type: Any, storage: str, symbol: Any, origin: Any, function: Any, *, span: Any = None) -> None:
+    def __init__(self, name: str, type: Any, storage: str, symbol: Any, origin: Any, function: Any, *,
+        span: Any = None) -> None:
         self.name = name
         self.type = type
         self.storage = storage
@@ -85,7 +87,8 @@ class Function(Node):
     body: Block
     entry: bool
 
-    def __init__(self, name: str, symbol: Any, params: list[Var], modes: tuple, ret: Any, bindings: list[Local], body: Block, entry: bool, *, span: Any = None) -> None:
+    def __init__(self, name: str, symbol: Any, params: list[Var], modes: tuple, ret: Any, bindings: list[Local],
+        body: Block, entry: bool, *, span: Any = None) -> None:
         self.name = name
         self.symbol = symbol
         self.params = params
@@ -98,9 +101,11 @@ class Function(Node):
 
 
 class StageModule(Node):
-    __slots__ = ('stage', 'profile', 'entry', 'entry_function', 'structs', 'functions', 'uniforms', 'samplers', 'textures', 'statics', 'copies', 'written', 'inputs', 'outputs', )
+    __slots__ = ('stage', 'profile', 'entry', 'entry_function', 'structs', 'functions', 'uniforms', 'samplers',
+        'textures', 'statics', 'copies', 'written', 'inputs', 'outputs', )
     child_fields: tuple[str, ...] = ('structs', 'functions', 'statics', 'copies', 'inputs', 'outputs', )
-    attr_fields: tuple[str, ...] = ('span', 'stage', 'profile', 'entry', 'entry_function', 'uniforms', 'samplers', 'textures', 'written', )
+    attr_fields: tuple[str, ...] = ('span', 'stage', 'profile', 'entry', 'entry_function', 'uniforms', 'samplers',
+        'textures', 'written', )
     stage: str
     profile: str
     entry: Any
@@ -116,7 +121,10 @@ class StageModule(Node):
     inputs: list[IOLeaf]
     outputs: list[IOLeaf]
 
-    def __init__(self, stage: str, profile: str, entry: Any, entry_function: Any, structs: list[Struct], functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global], copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *, span: Any = None) -> None:
+    def __init__(self, stage: str, profile: str, entry: Any, entry_function: Any, structs: list[Struct],
+        functions: list[Function], uniforms: list, samplers: list, textures: list, statics: list[Global],
+        copies: list[Global], written: list, inputs: list[IOLeaf], outputs: list[IOLeaf], *,
+        span: Any = None) -> None:
         self.stage = stage
         self.profile = profile
         self.entry = entry
@@ -175,7 +183,8 @@ class IOLeaf(Node):
     param: Any
     stage_in: bool
 
-    def __init__(self, sem: str, index: int, key: str, type: Any, path: tuple, interp: tuple, param: Any, stage_in: bool, *, span: Any = None) -> None:
+    def __init__(self, sem: str, index: int, key: str, type: Any, path: tuple, interp: tuple, param: Any,
+        stage_in: bool, *, span: Any = None) -> None:
         self.sem = sem
         self.index = index
         self.key = key
@@ -203,9 +212,11 @@ class Varying(Node):
 
 
 class PassModule(Node):
-    __slots__ = ('technique', 'pass_name', 'stages', 'varyings', 'dropped', 'sampler_dims', 'reach', 'tech', 'pass_model', )
+    __slots__ = ('technique', 'pass_name', 'stages', 'varyings', 'dropped', 'sampler_dims', 'reach', 'tech',
+        'pass_model', )
     child_fields: tuple[str, ...] = ('stages', 'varyings', )
-    attr_fields: tuple[str, ...] = ('span', 'technique', 'pass_name', 'dropped', 'sampler_dims', 'reach', 'tech', 'pass_model', )
+    attr_fields: tuple[str, ...] = ('span', 'technique', 'pass_name', 'dropped', 'sampler_dims', 'reach', 'tech',
+        'pass_model', )
     technique: str
     pass_name: str
     stages: list[StageModule]
@@ -216,7 +227,8 @@ class PassModule(Node):
     tech: Any
     pass_model: Any
 
-    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying], dropped: list, sampler_dims: dict, reach: Any, tech: Any, pass_model: Any, *, span: Any = None) -> None:
+    def __init__(self, technique: str, pass_name: str, stages: list[StageModule], varyings: list[Varying],
+        dropped: list, sampler_dims: dict, reach: Any, tech: Any, pass_model: Any, *, span: Any = None) -> None:
         self.technique = technique
         self.pass_name = pass_name
         self.stages = stages
@@ -308,7 +320,8 @@ class Assign(Expr):
     value: Expr
     compute: Any
 
-    def __init__(self, op: str, target: Expr, value: Expr, compute: Any, *, span: Any = None, type: Any = None) -> None:
+    def __init__(self, op: str, target: Expr, value: Expr, compute: Any, *, span: Any = None,
+        type: Any = None) -> None:
         self.op = op
         self.target = target
         self.value = value
@@ -525,7 +538,8 @@ class TextureCall(Expr):
     resolution: Any
     args: list[Expr]
 
-    def __init__(self, method: str, texture: Var, sampler: Any, resolution: Any, args: list[Expr], *, span: Any = None, type: Any = None) -> None:
+    def __init__(self, method: str, texture: Var, sampler: Any, resolution: Any, args: list[Expr], *,
+        span: Any = None, type: Any = None) -> None:
         self.method = method
         self.texture = texture
         self.sampler = sampler
@@ -607,7 +621,8 @@ class For(Stmt):
     step: Expr | None
     body: Stmt
 
-    def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt, *, span: Any = None) -> None:
+    def __init__(self, init: Stmt | None, cond: Expr | None, step: Expr | None, body: Stmt, *,
+        span: Any = None) -> None:
         self.init = init
         self.cond = cond
         self.step = step
