@@ -11,7 +11,7 @@ import pytest
 from conftest import ROOT, require_tool
 
 sys.path.insert(0, str(ROOT / "tools"))
-from make_bench_hlsl import HEADER, stage_files  # noqa: E402
+from make_bench_hlsl import HEADER, pass_stages, stage_files  # noqa: E402
 
 STAGES = stage_files()
 FILES = [(f, args) for files in STAGES.values() for f, args in files]
@@ -21,6 +21,21 @@ def test_every_shipped_effect_has_its_stages():
     effects = sorted(p.stem for p in (ROOT / "effects").glob("*.fx"))
     assert sorted(STAGES) == effects
     assert all(STAGES[e] for e in effects)
+
+
+def test_pass_stages_are_the_effects_passes():
+    """The benchmark's primary count: one glslang run per shader of every pass of every
+    technique, read from the stage files' second lines, is what the effect model lists."""
+    from fxc.frontend import run_frontend
+    got = pass_stages()
+    for e, files in got.items():
+        fe = run_frontend(str(ROOT / "effects" / f"{e}.fx"))
+        want = sorted(f"{t.name}/{p.name}/{stage}" for t in fe.effect.techniques for p in t.passes
+                      for stage in p.shaders)
+        stage = {"vert": "vertex", "frag": "pixel"}
+        have = sorted(f"{u}/{stage[args[3]]}" for _, args, used_by in files for u in used_by)
+        assert have == want, e
+    assert sum(len(u) for _, _, u in got["phong"]) == 4  # the issue's "four glslangValidator runs"
 
 
 def test_stage_files_are_current():
@@ -56,4 +71,6 @@ def test_per_effect_bench_runs():
     rows = [ln for ln in p.stdout.splitlines() if ln.startswith("| ")]
     assert [r.split(" | ")[0] for r in rows[1:]] == ["| phong.fx", "| **all 1 effects**",
                                                       "| phong.fx vs phong_ps.hlsl only (old single-stage row)"]
-    assert rows[1].split(" | ")[1] == "3"  # LightingVS, LightingPS, BlinnPS: the shared VS counts once
+    cells = rows[1].split(" | ")
+    assert cells[1] == "4"  # pass stages: Phong/p0 and BlinnPhong/p0, a VS and a PS each
+    assert cells[8] == "3"  # distinct stages: LightingVS, LightingPS, BlinnPS (the shared VS once)

@@ -38,6 +38,8 @@ OUT = ROOT / "tools" / "bench_data"
 GLSLANG_STAGE = {"vertex": "vert", "pixel": "frag"}
 _IDENT = re.compile(r"[A-Za-z_]\w*")
 HEADER = re.compile(r"// glslangValidator (-D -V -S (\w+) -e (\w+)) \S+\n")
+# the second line's "(PROFILE; Tech/Pass, Tech/Pass) as plain HLSL,": the passes that compile the stage
+USED_BY = re.compile(r"\((\w+); ([\w/, ]+)\) as plain HLSL,$")
 
 
 def stages_of(effect) -> list[tuple[str, object, list[str]]]:
@@ -192,6 +194,20 @@ def stage_files(folder: Path = OUT) -> dict[str, list[tuple[Path, list[str]]]]:
             if m is None:
                 raise SystemExit(f"{f}: no '// glslangValidator -D -V -S STAGE -e ENTRY' first line")
             out.setdefault(sub.name, []).append((f, m.group(1).split()))
+    return out
+
+
+def pass_stages(folder: Path = OUT) -> dict[str, list[tuple[Path, list[str], list[str]]]]:
+    """effect stem -> [(file, glslang arguments, ["technique/pass", ...])]: stage_files() with the
+    passes whose `compile` each file stands for (from its second line), one glslang run per pass
+    stage for a user who compiles every pass's shaders as the effect lists them."""
+    out: dict = {}
+    for effect, files in stage_files(folder).items():
+        for f, args in files:
+            m = USED_BY.search(f.read_text(encoding="utf-8").splitlines()[1])
+            if m is None:
+                raise SystemExit(f"{f}: no '(PROFILE; Technique/Pass, ...) as plain HLSL,' on its second line")
+            out.setdefault(effect, []).append((f, args, m.group(2).split(", ")))
     return out
 
 

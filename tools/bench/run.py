@@ -5,8 +5,9 @@
 
 Items:
   1. Per shipped effect: one cold `fxc compile effects/X.fx` process against glslangValidator run
-     once per distinct shader stage of X on plain HLSL (tools/bench_data/<effect>/*.hlsl), paired
-     runs, wall and CPU, for the checkout's `fxc` and for a wheel installed in a fresh venv
+     once per pass stage of X (every `compile` of every pass) on plain HLSL
+     (tools/bench_data/<effect>/*.hlsl), and, stricter, once per distinct stage; paired runs,
+     wall and CPU, for the checkout's `fxc` and for a wheel installed in a fresh venv
      (tools/bench/per_effect.py); the old single-stage comparison is its last row.
   2. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
      the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
@@ -178,8 +179,12 @@ def main(argv=None) -> int:
     lines += ["## 1. Per effect: cold `fxc compile` vs `glslangValidator -D -V` once per stage", "",
               f"Each shipped effect's distinct stages as plain HLSL (tools/bench_data/<effect>/*.hlsl, "
               f"tools/make_bench_hlsl.py); A = one `fxc compile effects/X.fx` process (`FXC_NO_CACHE=1`), "
-              f"B = one `glslangValidator -D -V -S vert|frag -e ENTRY` process per stage, in turn; "
-              f"{runs} pairs in alternating order, bytecode cached (tools/bench/per_effect.py).", ""]
+              f"B = one `glslangValidator -D -V -S vert|frag -e ENTRY` process per pass stage (every "
+              f"`compile` in every pass of every technique, as a user compiling each pass's shaders "
+              f"would: phong.fx 2 passes x 2 stages = 4), in turn; the stricter columns count each "
+              f"distinct (stage, entry, bound arguments) once (the first run of each stage file in "
+              f"the same sequence: phong.fx 3); {runs} pairs in alternating order, bytecode cached "
+              f"(tools/bench/per_effect.py).", ""]
     lines += per_effect.report(pe, runs) + [""]
 
     t_py = [run_timed([sys.executable, "-c", "pass"]) for _ in range(max(5, runs // 2))]
