@@ -10,7 +10,9 @@ used instead of when their module is imported.  Patterns every run needs are pla
 from __future__ import annotations
 
 import re
-from typing import Any
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 
 class LazyPattern:

@@ -24,7 +24,9 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 """
 from __future__ import annotations
 
-from typing import Any, cast
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 from . import consteval as CE
 from . import intrinsics
@@ -323,7 +325,7 @@ class Values:
             if a is None or b is None:
                 return None
             if e.op in _COMPARE or e.op in ("&&", "||"):
-                kind = T.wider_kind(cast(str, a.type.kind), cast(str, b.type.kind))
+                kind = T.wider_kind(T.numeric_kind(a.type), T.numeric_kind(b.type))
                 opshape = T.with_kind(t, kind)
             else:
                 kind, opshape = t.kind, t
@@ -394,7 +396,7 @@ class Values:
             if len(args) != len(folded):
                 return None
             if fn is not None and _is_numeric(t):
-                convs = [CE.convert(a, T.with_kind(t, cast(str, a.type.kind if t.kind in (T.INT, T.UINT) else t.kind)))
+                convs = [CE.convert(a, T.with_kind(t, T.numeric_kind(a.type if t.kind in (T.INT, T.UINT) else t)))
                          for a in args]
                 conv = [c.values for c in convs if c is not None]
                 if len(conv) != len(convs):
@@ -1137,7 +1139,7 @@ class Checker(Values):
         if shape is None:
             self.err("X3020", f"type mismatch between '{a.name()}' and '{b.name()}' for '{e.op}'", e.span)
             return T.ERROR
-        kind = T.wider_kind(cast(str, a.kind), cast(str, b.kind))
+        kind = T.wider_kind(T.numeric_kind(a), T.numeric_kind(b))
         if e.op in _COMPARE:
             return T.with_kind(shape, T.BOOL)
         if e.op in ("&&", "||"):
@@ -1271,7 +1273,7 @@ class Checker(Values):
                 shape = self.binary_shape(shape, c, e) or shape
                 if shape is None:
                     return T.ERROR
-            return T.with_kind(shape, T.wider_kind(cast(str, a.kind), cast(str, b.kind)))
+            return T.with_kind(shape, T.wider_kind(T.numeric_kind(a), T.numeric_kind(b)))
         if a == b:
             return a
         self.err("X3020", f"type mismatch between '{a.name()}' and '{b.name()}' in '?:'", e.span)

@@ -16,7 +16,42 @@ stdout/stderr; never a Python traceback for bad input.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+
+
+def _terminal_columns() -> int:
+    """The terminal's width as `shutil.get_terminal_size()` finds it (COLUMNS, else the
+    terminal of stdout, else 80), without importing shutil: argparse's HelpFormatter imports it
+    (and with it fnmatch, zlib, bz2, lzma: ~3.3 ms of every cold `fxc compile`) only when it is
+    given no width, and every `add_argument` builds a formatter."""
+    try:
+        columns = int(os.environ["COLUMNS"])
+    except (KeyError, ValueError):
+        columns = 0
+    if columns <= 0:
+        try:
+            columns = os.get_terminal_size(sys.__stdout__.fileno()).columns  # type: ignore[union-attr]
+        except (AttributeError, ValueError, OSError):
+            columns = 0
+    return columns or 80
+
+
+class _HelpFormatter(argparse.HelpFormatter):
+    """argparse's formatter, given the width it would compute itself (columns - 2)."""
+
+    def __init__(self, prog: str, indent_increment: int = 2, max_help_position: int = 24,
+                 width: int | None = None) -> None:
+        super().__init__(prog, indent_increment, max_help_position,
+                         _terminal_columns() - 2 if width is None else width)
+
+
+class _ArgumentParser(argparse.ArgumentParser):
+    """An ArgumentParser with `_HelpFormatter`; `add_subparsers` makes its subparsers of the
+    same class, so every parser of the command line gets it."""
+
+    def __init__(self, *args, formatter_class: type = _HelpFormatter, **kw) -> None:
+        super().__init__(*args, formatter_class=formatter_class, **kw)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -52,7 +87,7 @@ def _normalise_fxc_spellings(argv: list[str]) -> list[str]:
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The parser of every subcommand; with `command`, only that subcommand's options are added
     (the others still show in `fxc --help`): building all of them is ~9 ms of a short run."""
-    ap = argparse.ArgumentParser(prog="fxc", description="HLSL effect (.fx) compiler: check, inspect, compile.")
+    ap = _ArgumentParser(prog="fxc", description="HLSL effect (.fx) compiler: check, inspect, compile.")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
     c = sub.add_parser("check", help="preprocess, parse and type-check effect files")
     if command in (None, "check"):

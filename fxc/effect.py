@@ -27,7 +27,9 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 from __future__ import annotations
 
 import re
-from typing import Any
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 from . import sas, texture_shaders
 from . import states as S

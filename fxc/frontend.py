@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import gc
 import os
-from typing import TYPE_CHECKING
+TYPE_CHECKING = False  # typing stays off the run-time path; mypy reads the block below
 
 from .diagnostics import Diagnostics, FxError
 from .records import Record

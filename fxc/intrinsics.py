@@ -56,7 +56,6 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import NamedTuple, cast
 
 from ._lazy import lazy_compile
 from .records import FrozenRecord
@@ -81,6 +80,7 @@ from .types import (
     builtin_type,
     is_float_kind,
     is_int_kind,
+    numeric_kind,
     with_kind,
 )
 
@@ -113,15 +113,25 @@ _LITERAL_INT_COST = {INT: 0, FLOAT: 1, UINT: 2, HALF: 2, DOUBLE: 2, BOOL: 3}
 _LITERAL_FLOAT_COST = {FLOAT: 0, HALF: 1, DOUBLE: 1, INT: 3, UINT: 3, BOOL: 3}
 
 
-class Cost(NamedTuple):
-    """Cost of one implicit conversion.  Compares as a tuple: the shape rank dominates, then the
-    kind rank (so a splat with an exact kind is worse than an int -> float conversion of the
-    same shape, as in DXC's ranking).  `truncation` is True exactly when shape == SHAPE_TRUNCATE
-    (the caller warns X3206)."""
+class Cost(FrozenRecord):
+    """Cost of one implicit conversion.  Orders as the tuple (shape, kind, truncation): the shape
+    rank dominates, then the kind rank (so a splat with an exact kind is worse than an int ->
+    float conversion of the same shape, as in DXC's ranking).  `truncation` is True exactly when
+    shape == SHAPE_TRUNCATE (the caller warns X3206).  (A record, not a `typing.NamedTuple`:
+    typing costs ~3.6 ms to import on every cold start.)"""
 
-    shape: int
-    kind: int
-    truncation: bool = False
+    # record frozen: shape: int, kind: int, truncation: bool = False
+    __slots__ = ('shape', 'kind', 'truncation')
+
+    def __init__(self, shape: int, kind: int, truncation: bool = False) -> None:
+        (self.shape, self.kind, self.truncation) = (shape, kind, truncation)
+    # end record
+
+    def __lt__(self, other: Cost) -> bool:
+        return self._key(self) < self._key(other)
+
+    def __le__(self, other: Cost) -> bool:
+        return self._key(self) <= self._key(other)
 
 
 EXACT = Cost(SHAPE_EXACT, KIND_EXACT, False)
@@ -191,7 +201,7 @@ def conversion_cost(src: Type, dst: Type, *, literal: bool = False) -> Cost | No
         shape = _shape_cost(src, dst)
         if shape is None:
             return None
-        return Cost(shape, _kind_cost(cast(str, src.kind), cast(str, dst.kind), literal), shape == SHAPE_TRUNCATE)
+        return Cost(shape, _kind_cost(numeric_kind(src), numeric_kind(dst), literal), shape == SHAPE_TRUNCATE)
     if isinstance(src, SamplerType) and isinstance(dst, SamplerType):
         pair = {src.dim, dst.dim}
         if "" in pair:
@@ -513,7 +523,7 @@ class _Overload:
         # also vote for its kind
         bound = [(a, lit, p.op is None) for p, a, lit in zip(self.params, args, lits)
                  if p.var and not p.out and p.op != "scalar" and a.is_numeric]
-        kind = _deduce_kind(fam, [(cast(str, a.kind), lit) for a, lit, votes in bound if votes])
+        kind = _deduce_kind(fam, [(numeric_kind(a), lit) for a, lit, votes in bound if votes])
         cands = []
         for proto in _shape_candidates(fam, [a for a, _, _ in bound]):
             sig = self._concrete(kind, proto)

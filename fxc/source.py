@@ -15,7 +15,7 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 from __future__ import annotations
 
 from bisect import bisect_right
-from typing import NamedTuple
+from collections import namedtuple
 
 from .records import FrozenRecord, Record
 
@@ -124,11 +124,12 @@ class SourceFile:
         return f"SourceFile({self.path!r})"
 
 
-class Span(NamedTuple):
-    """Half-open range of offsets in a unit's preprocessed text."""
+class Span(namedtuple("Span", ("start", "end"))):
+    """Half-open range of offsets in a unit's preprocessed text: a named tuple `(start, end)`.
+    (`collections.namedtuple`, which `typing.NamedTuple` wraps: collections is imported anyway,
+    typing costs ~3.6 ms of a cold start.)"""
 
-    start: int
-    end: int
+    __slots__ = ()
 
     def cover(self, other: Span) -> Span:
         return Span(min(self.start, other.start), max(self.end, other.end))

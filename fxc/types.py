@@ -392,5 +392,12 @@ def is_int_kind(kind: str | None) -> bool:
     return kind in (INT, UINT)
 
 
+def numeric_kind(t: Type) -> str:
+    """The element kind of a numeric type (`Type.kind` is None for the others)."""
+    kind = t.kind
+    assert kind is not None, t
+    return kind
+
+
 def wider_kind(a: str, b: str) -> str:
     return a if KIND_RANK[a] >= KIND_RANK[b] else b

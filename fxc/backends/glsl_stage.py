@@ -9,7 +9,9 @@ each IR conversion chain prints as one `conv` of its innermost operand to its ty
 from __future__ import annotations
 
 import math
-from typing import Any
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 from .. import types as T
 from ..check import FunctionSymbol

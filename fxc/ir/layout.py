@@ -59,7 +59,10 @@ import (it exec()s generated code) and the compile path had ~110 of them (issue 
 from __future__ import annotations
 
 import re
-from typing import Any, Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator  # (KeptFields below subscripts them at run time)
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 from .. import types as T
 from ..check import pack_matrix_at

@@ -13,7 +13,9 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Iterable
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any, Callable, Iterable
 
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol

@@ -5,7 +5,10 @@ See fxc/ir/nodes.cfg (one line per node) and fxc/ir/__init__.py (the contract).
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import Any
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 
 class Node(object):

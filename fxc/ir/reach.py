@@ -10,7 +10,9 @@ the one comparison of "emitted" with "declared".
 """
 from __future__ import annotations
 
-from typing import Any, Collection
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any, Collection
 
 from ..reach_ast import global_kind
 from . import nodes as N

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import gc
 import os
-from typing import Any
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 from ..diagnostics import Diagnostics
 from ..source import Unit
