@@ -10,6 +10,7 @@ used instead of when their module is imported.  Patterns every run needs are pla
 from __future__ import annotations
 
 import re
+
 TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any

@@ -24,10 +24,6 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 """
 from __future__ import annotations
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any
-
 from . import consteval as CE
 from . import intrinsics
 from . import types as T
@@ -36,6 +32,10 @@ from .consteval import Const
 from .diagnostics import Diagnostics
 from .records import IdentityRecord, Record
 from .syntax import ast as A
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 MAX_DEPTH = 400  # expression/statement nesting the checker follows before giving up
 

@@ -19,6 +19,10 @@ import argparse
 import os
 import sys
 
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
+
 
 def _terminal_columns() -> int:
     """The terminal's width as `shutil.get_terminal_size()` finds it (COLUMNS, else the
@@ -50,8 +54,9 @@ class _ArgumentParser(argparse.ArgumentParser):
     """An ArgumentParser with `_HelpFormatter`; `add_subparsers` makes its subparsers of the
     same class, so every parser of the command line gets it."""
 
-    def __init__(self, *args, formatter_class: type = _HelpFormatter, **kw) -> None:
-        super().__init__(*args, formatter_class=formatter_class, **kw)
+    def __init__(self, **kw: Any) -> None:
+        kw.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(**kw)
 
 
 def _common(p: argparse.ArgumentParser) -> None:

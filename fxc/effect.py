@@ -27,9 +27,6 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 from __future__ import annotations
 
 import re
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any
 
 from . import sas, texture_shaders
 from . import states as S
@@ -40,6 +37,10 @@ from .consteval import Const
 from .diagnostics import Diagnostics
 from .records import Record
 from .syntax import ast as A
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 
 def print_expr(e) -> str:

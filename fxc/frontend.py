@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import gc
 import os
-TYPE_CHECKING = False  # typing stays off the run-time path; mypy reads the block below
 
 from .diagnostics import Diagnostics, FxError
 from .records import Record
 from .source import Unit
 
+TYPE_CHECKING = False  # typing stays off the run-time path; mypy reads the block below
 if TYPE_CHECKING:
     from .check import Program
     from .effect import Effect

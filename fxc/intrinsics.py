@@ -55,6 +55,7 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 """
 from __future__ import annotations
 
+from collections import namedtuple
 from collections.abc import Sequence
 
 from ._lazy import lazy_compile
@@ -113,25 +114,15 @@ _LITERAL_INT_COST = {INT: 0, FLOAT: 1, UINT: 2, HALF: 2, DOUBLE: 2, BOOL: 3}
 _LITERAL_FLOAT_COST = {FLOAT: 0, HALF: 1, DOUBLE: 1, INT: 3, UINT: 3, BOOL: 3}
 
 
-class Cost(FrozenRecord):
-    """Cost of one implicit conversion.  Orders as the tuple (shape, kind, truncation): the shape
-    rank dominates, then the kind rank (so a splat with an exact kind is worse than an int ->
-    float conversion of the same shape, as in DXC's ranking).  `truncation` is True exactly when
-    shape == SHAPE_TRUNCATE (the caller warns X3206).  (A record, not a `typing.NamedTuple`:
-    typing costs ~3.6 ms to import on every cold start.)"""
+class Cost(namedtuple("Cost", ("shape", "kind", "truncation"), defaults=(False,))):
+    """Cost of one implicit conversion: a named tuple (shape, kind, truncation=False).  Compares
+    as a tuple: the shape rank dominates, then the kind rank (so a splat with an exact kind is
+    worse than an int -> float conversion of the same shape, as in DXC's ranking).  `truncation`
+    is True exactly when shape == SHAPE_TRUNCATE (the caller warns X3206).  (`collections.
+    namedtuple`, which `typing.NamedTuple` wraps: collections is imported anyway, typing costs
+    ~3.6 ms of a cold start.)"""
 
-    # record frozen: shape: int, kind: int, truncation: bool = False
-    __slots__ = ('shape', 'kind', 'truncation')
-
-    def __init__(self, shape: int, kind: int, truncation: bool = False) -> None:
-        (self.shape, self.kind, self.truncation) = (shape, kind, truncation)
-    # end record
-
-    def __lt__(self, other: Cost) -> bool:
-        return self._key(self) < self._key(other)
-
-    def __le__(self, other: Cost) -> bool:
-        return self._key(self) <= self._key(other)
+    __slots__ = ()
 
 
 EXACT = Cost(SHAPE_EXACT, KIND_EXACT, False)

@@ -152,3 +152,23 @@ def test_include_dirs_backslashes_case_and_macro_notes(tmp_path):
     m = [m for m in DIAG.finditer(p.stderr) if m["code"] == "X3004"][0]
     assert m["path"].endswith("main.fx") and m["line"] == "4"  # the user's line, not the macro's
     assert "note: in expansion of macro 'BAD_MUL'" in p.stderr and "Common.fxh(1," in p.stderr
+
+
+@pytest.mark.parametrize("columns", ["50", "132", "", "0", "x"])
+def test_help_is_wrapped_as_argparse_wraps_it(columns, monkeypatch):
+    """The CLI's formatter is given the width argparse's own HelpFormatter would take from
+    shutil.get_terminal_size() (COLUMNS, else stdout's terminal, else 80), without shutil; the
+    subcommands' parsers have it too."""
+    import argparse
+
+    from fxc import cli
+    monkeypatch.setenv("COLUMNS", columns)
+    words = " ".join(f"word{i}" for i in range(60))
+    ours, theirs = (argparse.ArgumentParser(prog="fxc", description=words, formatter_class=f)
+                    for f in (cli._HelpFormatter, argparse.HelpFormatter))
+    for p in (ours, theirs):
+        p.add_argument("--opt", help=words)
+    assert ours.format_help() == theirs.format_help()
+    parser = cli.build_parser("compile")
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert all(p.formatter_class is cli._HelpFormatter for p in [parser, *sub.choices.values()])

@@ -32,9 +32,6 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 """
 from __future__ import annotations
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any
 
 
 from .. import types as T
@@ -51,6 +48,10 @@ from ..records import Record
 from .glsl_stage import (_BINDING_MARK, _T450, _TEX_DIM, _UNDERSCORES, TARGETS, BackendError, StageGen,  # noqa: F401
                          _is_num, _sampler_glsl,
                          _shadow_glsl, ident, norm)
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 # Fixed vertex attribute locations by semantic (the runtime uploads meshes by this table).
 ATTRIBUTE_LOCATIONS = {("POSITION", 0): 0, ("NORMAL", 0): 1, **{("TEXCOORD", i): 2 + i for i in range(8)},

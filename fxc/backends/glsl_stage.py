@@ -9,9 +9,6 @@ each IR conversion chain prints as one `conv` of its innermost operand to its ty
 from __future__ import annotations
 
 import math
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any
 
 from .. import types as T
 from ..check import FunctionSymbol
@@ -19,6 +16,10 @@ from ..intrinsics import Resolution
 from ..ir import nodes as N
 from ..ir.lower import CONVERSIONS, calc_kind as _kind, flat_size as _flat_size, walk
 from .._lazy import lazy_compile
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")
 _T450 = ("glsl450", "glsl450vk")  # GLSL 4.50 features (textureGather, textureQueryLevels, explicit locations)

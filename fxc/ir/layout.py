@@ -60,13 +60,14 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Iterator  # (KeptFields below subscripts them at run time)
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any
 
 from .. import types as T
 from ..check import pack_matrix_at
 from ..records import FrozenRecord
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 GLOBALS_BUFFER = "$Globals"
 MODELS = ("d3d9", "cbuffer")

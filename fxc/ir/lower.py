@@ -13,9 +13,6 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any, Callable, Iterable
 
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
@@ -25,6 +22,10 @@ from ..intrinsics import Resolution
 from .. import reach_ast as R
 from ..syntax import ast as A
 from . import nodes as N
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any, Callable, Iterable
 
 
 class LowerError(Exception):

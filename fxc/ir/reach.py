@@ -10,9 +10,6 @@ the one comparison of "emitted" with "declared".
 """
 from __future__ import annotations
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any, Collection
 
 from ..reach_ast import global_kind
 from . import nodes as N
@@ -20,6 +17,10 @@ from . import nodes as N
 # The reference backend still asks the AST call graph through this module until it reads the
 # PassModule (wp-ref): `compute` / `Reach` / `global_kind` live in fxc.reach_ast.
 from ..reach_ast import Reach, compute  # noqa: F401,E402
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any, Collection
 
 
 def emitted_functions(module: N.PassModule) -> set[Any]:

@@ -11,15 +11,16 @@ from __future__ import annotations
 
 import gc
 import os
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
-if TYPE_CHECKING:
-    from typing import Any
 
 from ..diagnostics import Diagnostics
 from ..source import Unit
 from . import ast as A
 from .builder import _TOKEN_WORDS, _Builder, _Context
 from .lexer import _SOFT_KEYWORDS, Token, UnexpectedToken, _FxLexer, _span
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 
 # ============================================================================ grammar loading
