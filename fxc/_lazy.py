@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 

@@ -33,7 +33,7 @@ from .diagnostics import Diagnostics
 from .records import IdentityRecord, Record
 from .syntax import ast as A
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 

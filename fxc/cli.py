@@ -19,7 +19,7 @@ import argparse
 import os
 import sys
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 
@@ -27,7 +27,8 @@ if TYPE_CHECKING:
 def _terminal_columns() -> int:
     """The terminal's width as `shutil.get_terminal_size()` finds it (COLUMNS, else the
     terminal of stdout, else 80), without importing shutil: argparse's HelpFormatter imports it
-    (and with it fnmatch, zlib, bz2, lzma: ~3.3 ms of every cold `fxc compile`) only when it is
+    (and with it fnmatch, zlib, bz2, lzma: ~3.0 ms of every cold `fxc compile`, median of 15 fresh
+    processes that import it after re, argparse and json) only when it is
     given no width, and every `add_argument` builds a formatter."""
     try:
         columns = int(os.environ["COLUMNS"])

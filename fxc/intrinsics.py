@@ -120,7 +120,7 @@ class Cost(namedtuple("Cost", ("shape", "kind", "truncation"), defaults=(False,)
     worse than an int -> float conversion of the same shape, as in DXC's ranking).  `truncation`
     is True exactly when shape == SHAPE_TRUNCATE (the caller warns X3206).  (`collections.
     namedtuple`, which `typing.NamedTuple` wraps: collections is imported anyway, typing costs
-    ~3.6 ms of a cold start.)"""
+    ~4.7 ms of a cold start.)"""
 
     __slots__ = ()
 

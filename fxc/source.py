@@ -127,7 +127,7 @@ class SourceFile:
 class Span(namedtuple("Span", ("start", "end"))):
     """Half-open range of offsets in a unit's preprocessed text: a named tuple `(start, end)`.
     (`collections.namedtuple`, which `typing.NamedTuple` wraps: collections is imported anyway,
-    typing costs ~3.6 ms of a cold start.)"""
+    typing costs ~4.7 ms of a cold start.)"""
 
     __slots__ = ()
 

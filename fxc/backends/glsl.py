@@ -49,7 +49,7 @@ from .glsl_stage import (_BINDING_MARK, _T450, _TEX_DIM, _UNDERSCORES, TARGETS, 
                          _is_num, _sampler_glsl,
                          _shadow_glsl, ident, norm)
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 

@@ -17,7 +17,7 @@ from ..ir import nodes as N
 from ..ir.lower import CONVERSIONS, calc_kind as _kind, flat_size as _flat_size, walk
 from .._lazy import lazy_compile
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 

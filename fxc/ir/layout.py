@@ -65,7 +65,7 @@ from .. import types as T
 from ..check import pack_matrix_at
 from ..records import FrozenRecord
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 

@@ -23,7 +23,7 @@ from .. import reach_ast as R
 from ..syntax import ast as A
 from . import nodes as N
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterable
 

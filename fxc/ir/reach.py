@@ -18,7 +18,7 @@ from . import nodes as N
 # PassModule (wp-ref): `compute` / `Reach` / `global_kind` live in fxc.reach_ast.
 from ..reach_ast import Reach, compute  # noqa: F401,E402
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any, Collection
 

@@ -18,7 +18,7 @@ from . import ast as A
 from .builder import _TOKEN_WORDS, _Builder, _Context
 from .lexer import _SOFT_KEYWORDS, Token, UnexpectedToken, _FxLexer, _span
 
-TYPE_CHECKING = False  # typing stays off the run-time path (~3.6 ms to import); mypy reads the block
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
     from typing import Any
 
