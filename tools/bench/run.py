@@ -159,6 +159,20 @@ def runtime_table(timeout: int) -> str:
     return p.stdout.strip()
 
 
+def per_effect_section(runs: int) -> list[str]:
+    """Item 1: its heading, what it times, and tools/bench/per_effect.py's tables."""
+    lines = ["## 1. Per effect: cold `fxc compile` vs `glslangValidator -D -V` once per stage", "",
+             f"Each shipped effect's distinct stages as plain HLSL (tools/bench_data/<effect>/*.hlsl, "
+             f"tools/make_bench_hlsl.py); A = one `fxc compile effects/X.fx` process (`FXC_NO_CACHE=1`), "
+             f"B = one `glslangValidator -D -V -S vert|frag -e ENTRY` process per pass stage (every "
+             f"`compile` in every pass of every technique, as a user compiling each pass's shaders "
+             f"would: phong.fx 2 passes x 2 stages = 4), in turn; the stricter columns count each "
+             f"distinct (stage, entry, bound arguments) once (the first run of each stage file in "
+             f"the same sequence: phong.fx 3); {runs} pairs in alternating order, bytecode cached "
+             f"(tools/bench/per_effect.py).", ""]
+    return lines + per_effect.report(per_effect.measure(runs), runs) + [""]
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="regenerate tools/bench/RESULTS.md")
     ap.add_argument("--runs", type=int, default=15, help="paired process runs (items 1, 2)")
@@ -175,17 +189,7 @@ def main(argv=None) -> int:
              "Machine: " + machine_line(), "",
              "Figures: median (min..max) over the runs stated; ms unless marked.", ""]
 
-    pe = per_effect.measure(runs)
-    lines += ["## 1. Per effect: cold `fxc compile` vs `glslangValidator -D -V` once per stage", "",
-              f"Each shipped effect's distinct stages as plain HLSL (tools/bench_data/<effect>/*.hlsl, "
-              f"tools/make_bench_hlsl.py); A = one `fxc compile effects/X.fx` process (`FXC_NO_CACHE=1`), "
-              f"B = one `glslangValidator -D -V -S vert|frag -e ENTRY` process per pass stage (every "
-              f"`compile` in every pass of every technique, as a user compiling each pass's shaders "
-              f"would: phong.fx 2 passes x 2 stages = 4), in turn; the stricter columns count each "
-              f"distinct (stage, entry, bound arguments) once (the first run of each stage file in "
-              f"the same sequence: phong.fx 3); {runs} pairs in alternating order, bytecode cached "
-              f"(tools/bench/per_effect.py).", ""]
-    lines += per_effect.report(pe, runs) + [""]
+    lines += per_effect_section(runs)
 
     t_py = [run_timed([sys.executable, "-c", "pass"]) for _ in range(max(5, runs // 2))]
     r = paired(runs)
