@@ -32,8 +32,6 @@ at import (it exec()s generated code) and the compile path had ~110 of them (iss
 """
 from __future__ import annotations
 
-from typing import Any
-
 from .. import types as T
 from ..check import FunctionSymbol
 from ..diagnostics import Diagnostics
@@ -57,6 +55,10 @@ from .glsl_stage import (  # TARGETS, ident: also the API of this module (fxc.co
     ident,
     norm,
 )
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 # Fixed vertex attribute locations by semantic (the runtime uploads meshes by this table).
 ATTRIBUTE_LOCATIONS = {("POSITION", 0): 0, ("NORMAL", 0): 1, **{("TEXCOORD", i): 2 + i for i in range(8)},

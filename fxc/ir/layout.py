@@ -60,12 +60,15 @@ import (it exec()s generated code) and the compile path had ~110 of them (issue 
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable, Iterator
-from typing import Any
+from collections.abc import Callable, Iterable, Iterator  # (KeptFields below subscripts them at run time)
 
 from .. import types as T
 from ..check import pack_matrix_at
 from ..records import FrozenRecord
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 GLOBALS_BUFFER = "$Globals"
 MODELS = ("d3d9", "cbuffer")

@@ -16,9 +16,6 @@ varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
-from typing import Any
-
 from .. import reach_ast as R
 from .. import types as T
 from ..check import FunctionSymbol, Values, VarSymbol
@@ -27,6 +24,11 @@ from ..effect import is_d3d9_profile
 from ..intrinsics import Resolution
 from ..syntax import ast as A
 from . import nodes as N
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from collections.abc import Callable, Iterable
+    from typing import Any
 
 
 class LowerError(Exception):

@@ -10,11 +10,13 @@ the one comparison of "emitted" with "declared".
 """
 from __future__ import annotations
 
-from collections.abc import Collection
-from typing import Any
-
 from ..reach_ast import global_kind
 from . import nodes as N
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from collections.abc import Collection
+    from typing import Any
 
 
 def emitted_functions(module: N.PassModule) -> set[Any]:
