@@ -49,6 +49,7 @@ class VarSymbol(IdentityRecord):
     # record noeq: name: str, type: T.Type, storage: str, span: Any, modifiers: tuple = (), const: bool = False,
     #   value: Const | None = None, semantic: str | None = None, decl: Any = None, declarator: Any = None,
     #   buffer: str | None = None
+    # fmt: off
     __slots__ = ('name', 'type', 'storage', 'span', 'modifiers', 'const', 'value', 'semantic', 'decl',
         'declarator', 'buffer')
 
@@ -58,6 +59,7 @@ class VarSymbol(IdentityRecord):
         (self.name, self.type, self.storage, self.span, self.modifiers, self.const, self.value, self.semantic,
             self.decl, self.declarator, self.buffer) = (name, type, storage, span, modifiers, const, value,
             semantic, decl, declarator, buffer)
+    # fmt: on
     # end record
 
     @property
@@ -69,12 +71,14 @@ class VarSymbol(IdentityRecord):
 class ParamInfo(IdentityRecord):
     # record noeq: name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
     #   has_default: bool, span: Any
+    # fmt: off
     __slots__ = ('name', 'type', 'modifiers', 'semantic', 'default', 'has_default', 'span')
 
     def __init__(self, name: str, type: T.Type, modifiers: tuple, semantic: str | None, default: Const | None,
         has_default: bool, span: Any) -> None:
         (self.name, self.type, self.modifiers, self.semantic, self.default, self.has_default, self.span) = (name,
             type, modifiers, semantic, default, has_default, span)
+    # fmt: on
     # end record
 
     @property
@@ -96,6 +100,7 @@ class FunctionSymbol(IdentityRecord):
     # record noeq: name: str, params: list[ParamInfo], ret: T.Type, semantic: str | None, decl: A.FunctionDecl,
     #   defined: bool = False, globals_used: set = set(), calls: set = set(), intrinsics_used: set = set(),
     #   global_writes: list = []
+    # fmt: off
     __slots__ = ('name', 'params', 'ret', 'semantic', 'decl', 'defined', 'globals_used', 'calls',
         'intrinsics_used', 'global_writes')
 
@@ -106,6 +111,7 @@ class FunctionSymbol(IdentityRecord):
             self.intrinsics_used, self.global_writes) = (name, params, ret, semantic, decl, defined,
             set() if globals_used is None else globals_used, set() if calls is None else calls,
             set() if intrinsics_used is None else intrinsics_used, [] if global_writes is None else global_writes)
+    # fmt: on
     # end record
 
     def signature(self) -> str:
@@ -128,19 +134,23 @@ class FunctionSymbol(IdentityRecord):
 
 class TypeSymbol(IdentityRecord):
     # record noeq: name: str, type: T.Type, span: Any
+    # fmt: off
     __slots__ = ('name', 'type', 'span')
 
     def __init__(self, name: str, type: T.Type, span: Any) -> None:
         (self.name, self.type, self.span) = (name, type, span)
+    # fmt: on
     # end record
 
 
 class StateObjectSymbol(IdentityRecord):
     # record noeq: name: str, kind: str, decl: A.StateObjectDecl
+    # fmt: off
     __slots__ = ('name', 'kind', 'decl')
 
     def __init__(self, name: str, kind: str, decl: A.StateObjectDecl) -> None:
         (self.name, self.kind, self.decl) = (name, kind, decl)
+    # fmt: on
     # end record
 
 
@@ -150,6 +160,7 @@ class Program(Record):
     # record: tu: A.TranslationUnit, globals: dict[str, VarSymbol] = {}, functions: dict[str,
     #   list[FunctionSymbol]] = {}, types: dict[str, TypeSymbol] = {}, state_objects: dict[str,
     #   StateObjectSymbol] = {}, techniques: list[A.Technique] = [], matrix_packing: dict[str, str] = {}
+    # fmt: off
     __slots__ = ('tu', 'globals', 'functions', 'types', 'state_objects', 'techniques', 'matrix_packing')
 
     def __init__(self, tu: A.TranslationUnit, globals: dict[str, VarSymbol] | None = None, functions: dict[str,
@@ -160,6 +171,7 @@ class Program(Record):
             self.matrix_packing) = (tu, {} if globals is None else globals, {} if functions is None else functions,
             {} if types is None else types, {} if state_objects is None else state_objects,
             [] if techniques is None else techniques, {} if matrix_packing is None else matrix_packing)
+    # fmt: on
     # end record
 
     def function(self, name: str) -> list[FunctionSymbol]:

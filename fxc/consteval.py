@@ -22,10 +22,12 @@ from .records import FrozenRecord
 
 class Const(FrozenRecord):
     # record frozen: type: T.Type, values: tuple
+    # fmt: off
     __slots__ = ('type', 'values')
 
     def __init__(self, type: T.Type, values: tuple) -> None:
         (self.type, self.values) = (type, values)
+    # fmt: on
     # end record
 
     def scalar(self):

@@ -114,22 +114,26 @@ CODES = {
 
 class Note(Record):
     # record: message: str, loc: Location | None = None
+    # fmt: off
     __slots__ = ('message', 'loc')
 
     def __init__(self, message: str, loc: Location | None = None) -> None:
         (self.message, self.loc) = (message, loc)
+    # fmt: on
     # end record
 
 
 class Diagnostic(Record):
     # severity: "error" | "warning" | "note"
     # record: severity: str, code: str, message: str, loc: Location | None, length: int = 1, notes: list[Note] = []
+    # fmt: off
     __slots__ = ('severity', 'code', 'message', 'loc', 'length', 'notes')
 
     def __init__(self, severity: str, code: str, message: str, loc: Location | None, length: int = 1,
         notes: list[Note] | None = None) -> None:
         (self.severity, self.code, self.message, self.loc, self.length, self.notes) = (severity, code, message,
             loc, length, [] if notes is None else notes)
+    # fmt: on
     # end record
 
     def where(self) -> str:

@@ -83,10 +83,12 @@ STAGE_STATE = {"vertexshader": "vertex", "pixelshader": "pixel", "geometryshader
 class Annotation(Record):
     # value: JSON-able: number, bool, string, list
     # record: name: str, type: str, value: Any
+    # fmt: off
     __slots__ = ('name', 'type', 'value')
 
     def __init__(self, name: str, type: str, value: Any) -> None:
         (self.name, self.type, self.value) = (name, type, value)
+    # fmt: on
     # end record
 
 
@@ -99,6 +101,7 @@ class Parameter(Record):
     # record: name: str, type: str, semantic: str | None, annotations: dict[str, Annotation], default: Any,
     #   modifiers: list[str], register: str | None = None, used_by: list[str] = [], where: str = "",
     #   meta type_obj: Any = None
+    # fmt: off
     __slots__ = ('name', 'type', 'semantic', 'annotations', 'default', 'modifiers', 'register', 'used_by', 'where',
         'type_obj')
     _meta: tuple[str, ...] = ('type_obj',)
@@ -109,6 +112,7 @@ class Parameter(Record):
         (self.name, self.type, self.semantic, self.annotations, self.default, self.modifiers, self.register,
             self.used_by, self.where, self.type_obj) = (name, type, semantic, annotations, default, modifiers,
             register, [] if used_by is None else used_by, where, type_obj)
+    # fmt: on
     # end record
 
     def annotation(self, name: str, default=None):
@@ -124,6 +128,7 @@ class Texture(Record):
     # record: name: str, type: str, semantic: str | None, render_target: str | None, resource_name: str | None,
     #   resource_type: str | None, format: str | None, viewport_ratio: list | None, dimensions: list | None,
     #   mip_levels: int | None, used_by: list[str] = [], texture_shader: TextureShader | None = None
+    # fmt: off
     __slots__ = ('name', 'type', 'semantic', 'render_target', 'resource_name', 'resource_type', 'format',
         'viewport_ratio', 'dimensions', 'mip_levels', 'used_by', 'texture_shader')
 
@@ -135,6 +140,7 @@ class Texture(Record):
             self.format, self.viewport_ratio, self.dimensions, self.mip_levels, self.used_by,
             self.texture_shader) = (name, type, semantic, render_target, resource_name, resource_type, format,
             viewport_ratio, dimensions, mip_levels, [] if used_by is None else used_by, texture_shader)
+    # fmt: on
     # end record
 
 
@@ -149,6 +155,7 @@ class TextureShader(Record):
     # symbols: frozenset of FunctionSymbols
     # record: function: str, kind: str, width: int, height: int, depth: int, target: str, levels: int,
     #   reads: list[str], functions: list[str], meta entry: Any = None, meta symbols: Any = None
+    # fmt: off
     __slots__ = ('function', 'kind', 'width', 'height', 'depth', 'target', 'levels', 'reads', 'functions', 'entry',
         'symbols')
     _meta: tuple[str, ...] = ('entry', 'symbols')
@@ -158,6 +165,7 @@ class TextureShader(Record):
         (self.function, self.kind, self.width, self.height, self.depth, self.target, self.levels, self.reads,
             self.functions, self.entry, self.symbols) = (function, kind, width, height, depth, target, levels,
             reads, functions, entry, symbols)
+    # fmt: on
     # end record
 
 
@@ -169,22 +177,26 @@ class StateValue(Record):
     its checked AST."""
 
     # record: name: str, index: int | None, value: Any, kind: str = "render", meta expr: Any = None
+    # fmt: off
     __slots__ = ('name', 'index', 'value', 'kind', 'expr')
     _meta: tuple[str, ...] = ('expr',)
 
     def __init__(self, name: str, index: int | None, value: Any, kind: str = "render", expr: Any = None) -> None:
         (self.name, self.index, self.value, self.kind, self.expr) = (name, index, value, kind, expr)
+    # fmt: on
     # end record
 
 
 class Sampler(Record):
     # record: name: str, type: str, texture: str | None, states: list[StateValue], used_by: list[str] = []
+    # fmt: off
     __slots__ = ('name', 'type', 'texture', 'states', 'used_by')
 
     def __init__(self, name: str, type: str, texture: str | None, states: list[StateValue],
         used_by: list[str] | None = None) -> None:
         (self.name, self.type, self.texture, self.states, self.used_by) = (name, type, texture, states,
             [] if used_by is None else used_by)
+    # fmt: on
     # end record
 
 
@@ -195,17 +207,20 @@ class BoundArg(Record):
     # {"static": n} / {"expression": text, "globals": [...]}
     # expr: the AST of a non-constant argument
     # record: param: str, type: str, value: Any, meta expr: Any = None
+    # fmt: off
     __slots__ = ('param', 'type', 'value', 'expr')
     _meta: tuple[str, ...] = ('expr',)
 
     def __init__(self, param: str, type: str, value: Any, expr: Any = None) -> None:
         (self.param, self.type, self.value, self.expr) = (param, type, value, expr)
+    # fmt: on
     # end record
 
 
 class EntryPoint(Record):
     # record: stage: str, profile: str, function: str, bound_args: list[BoundArg], signature: str = "",
     #   meta symbol: Any = None
+    # fmt: off
     __slots__ = ('stage', 'profile', 'function', 'bound_args', 'signature', 'symbol')
     _meta: tuple[str, ...] = ('symbol',)
 
@@ -213,6 +228,7 @@ class EntryPoint(Record):
         symbol: Any = None) -> None:
         (self.stage, self.profile, self.function, self.bound_args, self.signature, self.symbol) = (stage, profile,
             function, bound_args, signature, symbol)
+    # fmt: on
     # end record
 
 
@@ -230,6 +246,7 @@ class ShaderSelect(Record):
     # span: the shader state, for diagnostics
     # record: array: str, index: Any, elements: list, default: int | None, where: str = "", meta expr: Any = None,
     #   meta span: Any = None
+    # fmt: off
     __slots__ = ('array', 'index', 'elements', 'default', 'where', 'expr', 'span')
     _meta: tuple[str, ...] = ('expr', 'span')
 
@@ -237,6 +254,7 @@ class ShaderSelect(Record):
         expr: Any = None, span: Any = None) -> None:
         (self.array, self.index, self.elements, self.default, self.where, self.expr, self.span) = (array, index,
             elements, default, where, expr, span)
+    # fmt: on
     # end record
 
 
@@ -247,6 +265,7 @@ class PassModel(Record):
     # record: name: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
     #   states: list[StateValue], shaders: dict[str, EntryPoint], selectors: dict[str, ShaderSelect] = {},
     #   selection: tuple = ()
+    # fmt: off
     __slots__ = ('name', 'annotations', 'script', 'states', 'shaders', 'selectors', 'selection')
 
     def __init__(self, name: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
@@ -255,6 +274,7 @@ class PassModel(Record):
         (self.name, self.annotations, self.script, self.states, self.shaders, self.selectors,
             self.selection) = (name, annotations, script, states, shaders, {} if selectors is None else selectors,
             selection)
+    # fmt: on
     # end record
 
     @property
@@ -294,24 +314,28 @@ class PassModel(Record):
 class TechniqueModel(Record):
     # record: name: str, keyword: str, annotations: dict[str, Annotation], script: list[sas.ScriptCommand],
     #   passes: list[PassModel]
+    # fmt: off
     __slots__ = ('name', 'keyword', 'annotations', 'script', 'passes')
 
     def __init__(self, name: str, keyword: str, annotations: dict[str, Annotation],
         script: list[sas.ScriptCommand], passes: list[PassModel]) -> None:
         (self.name, self.keyword, self.annotations, self.script, self.passes) = (name, keyword, annotations,
             script, passes)
+    # fmt: on
     # end record
 
 
 class StandardsGlobal(Record):
     # record: parameter: str, script_class: str | None, script_order: str | None, script_output: str | None,
     #   script: list[sas.ScriptCommand]
+    # fmt: off
     __slots__ = ('parameter', 'script_class', 'script_order', 'script_output', 'script')
 
     def __init__(self, parameter: str, script_class: str | None, script_order: str | None,
         script_output: str | None, script: list[sas.ScriptCommand]) -> None:
         (self.parameter, self.script_class, self.script_order, self.script_output, self.script) = (parameter,
             script_class, script_order, script_output, script)
+    # fmt: on
     # end record
 
 
@@ -323,6 +347,7 @@ class Effect(Record):
     #   techniques: list[TechniqueModel], standards_global: StandardsGlobal | None, state_objects: dict[str,
     #   list[StateValue]] = {}, meta program: Any = None, meta unit: Any = None, meta root: str | None = None,
     #   meta include_dirs: tuple = (), meta diagnostics: Diagnostics | None = None
+    # fmt: off
     __slots__ = ('path', 'parameters', 'textures', 'samplers', 'techniques', 'standards_global', 'state_objects',
         'program', 'unit', 'root', 'include_dirs', 'diagnostics')
     _meta: tuple[str, ...] = ('program', 'unit', 'root', 'include_dirs', 'diagnostics')
@@ -335,6 +360,7 @@ class Effect(Record):
             self.state_objects, self.program, self.unit, self.root, self.include_dirs, self.diagnostics) = (path,
             parameters, textures, samplers, techniques, standards_global,
             {} if state_objects is None else state_objects, program, unit, root, include_dirs, diagnostics)
+    # fmt: on
     # end record
 
     def parameter(self, name: str) -> Parameter | None:

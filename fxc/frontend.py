@@ -32,12 +32,14 @@ if TYPE_CHECKING:
 class FrontEndResult(Record):
     # record: unit: Unit | None, ast: TranslationUnit | None, program: Program | None, effect: Effect | None,
     #   diagnostics: Diagnostics
+    # fmt: off
     __slots__ = ('unit', 'ast', 'program', 'effect', 'diagnostics')
 
     def __init__(self, unit: Unit | None, ast: TranslationUnit | None, program: Program | None,
         effect: Effect | None, diagnostics: Diagnostics) -> None:
         (self.unit, self.ast, self.program, self.effect, self.diagnostics) = (unit, ast, program, effect,
             diagnostics)
+    # fmt: on
     # end record
 
     @property

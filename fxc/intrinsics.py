@@ -236,11 +236,13 @@ def better(a: Sequence[Cost], b: Sequence[Cost]) -> bool:
 # =============================================================================================
 class Param(FrozenRecord):
     # record frozen: type: Type, out: bool = False, nocmp name: str = ""
+    # fmt: off
     __slots__ = ('type', 'out', 'name')
     _nocmp: tuple[str, ...] = ('name',)
 
     def __init__(self, type: Type, out: bool = False, name: str = "") -> None:
         (self.type, self.out, self.name) = (type, out, name)
+    # fmt: on
     # end record
 
     def __str__(self):
@@ -250,10 +252,12 @@ class Param(FrozenRecord):
 
 class Signature(FrozenRecord):
     # record frozen: name: str, params: tuple[Param, ...], ret: Type
+    # fmt: off
     __slots__ = ('name', 'params', 'ret')
 
     def __init__(self, name: str, params: tuple[Param, ...], ret: Type) -> None:
         (self.name, self.params, self.ret) = (name, params, ret)
+    # fmt: on
     # end record
 
     def __str__(self):
@@ -266,11 +270,13 @@ class Resolution(FrozenRecord):
 
     # record frozen: name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
     #   method: bool = False
+    # fmt: off
     __slots__ = ('name', 'params', 'ret', 'costs', 'method')
 
     def __init__(self, name: str, params: tuple[Param, ...], ret: Type, costs: tuple[Cost, ...] = (),
         method: bool = False) -> None:
         (self.name, self.params, self.ret, self.costs, self.method) = (name, params, ret, costs, method)
+    # fmt: on
     # end record
     ok = True
 
@@ -296,10 +302,12 @@ class NoMatch(FrozenRecord):
     `candidates`: printable forms of every overload of the name."""
 
     # record frozen: name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False
+    # fmt: off
     __slots__ = ('name', 'arg_count', 'candidates', 'method')
 
     def __init__(self, name: str, arg_count: int, candidates: tuple[str, ...], method: bool = False) -> None:
         (self.name, self.arg_count, self.candidates, self.method) = (name, arg_count, candidates, method)
+    # fmt: on
     # end record
     code = "X3013"
     ok = False
@@ -319,10 +327,12 @@ class Ambiguous(FrozenRecord):
     """Several overloads fit equally well.  `candidates`: the unbeaten concrete signatures."""
 
     # record frozen: name: str, candidates: tuple[Signature, ...], method: bool = False
+    # fmt: off
     __slots__ = ('name', 'candidates', 'method')
 
     def __init__(self, name: str, candidates: tuple[Signature, ...], method: bool = False) -> None:
         (self.name, self.candidates, self.method) = (name, candidates, method)
+    # fmt: on
     # end record
     code = "X3067"
     ok = False
@@ -346,12 +356,14 @@ _NUMERICS = (INT, UINT, HALF, FLOAT, DOUBLE)
 class _Family(FrozenRecord):
     # shapes: subset of "svm": scalar, vector, matrix
     # record frozen: kinds: tuple[str, ...], default: str, shapes: str, square: bool = False, describe: str = ""
+    # fmt: off
     __slots__ = ('kinds', 'default', 'shapes', 'square', 'describe')
 
     def __init__(self, kinds: tuple[str, ...], default: str, shapes: str, square: bool = False,
         describe: str = "") -> None:
         (self.kinds, self.default, self.shapes, self.square, self.describe) = (kinds, default, shapes, square,
             describe)
+    # fmt: on
     # end record
 
 
@@ -377,11 +389,13 @@ class _PSpec(FrozenRecord):
 
     # record frozen: fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
     #   name: str = ""
+    # fmt: off
     __slots__ = ('fixed', 'var', 'op', 'out', 'name')
 
     def __init__(self, fixed: Type | None = None, var: str | None = None, op: str | None = None, out: bool = False,
         name: str = "") -> None:
         (self.fixed, self.var, self.op, self.out, self.name) = (fixed, var, op, out, name)
+    # fmt: on
     # end record
 
     def text(self) -> str:

@@ -65,6 +65,7 @@ class ScriptCommand(FrozenRecord):
     # why the command cannot run as written (the FX2001/FX2002 message), else None
     # record frozen: name: str, index: int | None, value: str, span: object, options: tuple[str, ...] = (),
     #   ignored: bool = False, nocmp value_span: object = None, nocmp problem: str | None = None
+    # fmt: off
     __slots__ = ('name', 'index', 'value', 'span', 'options', 'ignored', 'value_span', 'problem')
     _nocmp: tuple[str, ...] = ('value_span', 'problem')
 
@@ -72,6 +73,7 @@ class ScriptCommand(FrozenRecord):
         ignored: bool = False, value_span: object = None, problem: str | None = None) -> None:
         (self.name, self.index, self.value, self.span, self.options, self.ignored, self.value_span,
             self.problem) = (name, index, value, span, options, ignored, value_span, problem)
+    # fmt: on
     # end record
 
     @property
@@ -99,12 +101,14 @@ class CommandSpec(FrozenRecord):
     # values: canonical spellings for enum/flags ("" allowed if listed)
     # record frozen: name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
     #   values: tuple[str, ...] = (), ignored: bool = False
+    # fmt: off
     __slots__ = ('name', 'where', 'kind', 'index_range', 'values', 'ignored')
 
     def __init__(self, name: str, where: frozenset[str], kind: str, index_range: tuple[int, int] | None = None,
         values: tuple[str, ...] = (), ignored: bool = False) -> None:
         (self.name, self.where, self.kind, self.index_range, self.values, self.ignored) = (name, where, kind,
             index_range, values, ignored)
+    # fmt: on
     # end record
 
     @property

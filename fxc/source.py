@@ -139,10 +139,12 @@ class Expansion(FrozenRecord):
     """One macro expansion a token went through: the macro's name and where it is defined."""
 
     # record frozen: macro: str, defined_at: Location | None
+    # fmt: off
     __slots__ = ('macro', 'defined_at')
 
     def __init__(self, macro: str, defined_at: Location | None) -> None:
         (self.macro, self.defined_at) = (macro, defined_at)
+    # fmt: on
     # end record
 
 
@@ -150,12 +152,14 @@ class Location(FrozenRecord):
     # `#line` directives rename/renumber; (line_delta, path override) applied when printing.
     # record frozen: file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
     #   expansions: tuple[Expansion, ...] = ()
+    # fmt: off
     __slots__ = ('file', 'offset', 'line_delta', 'path_override', 'expansions')
 
     def __init__(self, file: SourceFile, offset: int, line_delta: int = 0, path_override: str | None = None,
         expansions: tuple[Expansion, ...] = ()) -> None:
         (self.file, self.offset, self.line_delta, self.path_override, self.expansions) = (file, offset, line_delta,
             path_override, expansions)
+    # fmt: on
     # end record
 
     @property
@@ -179,12 +183,14 @@ class Segment(Record):
 
     # record: out_start: int, file: SourceFile, file_offset: int, fixed: bool = False, line_delta: int = 0,
     #   path_override: str | None = None, expansions: tuple[Expansion, ...] = ()
+    # fmt: off
     __slots__ = ('out_start', 'file', 'file_offset', 'fixed', 'line_delta', 'path_override', 'expansions')
 
     def __init__(self, out_start: int, file: SourceFile, file_offset: int, fixed: bool = False,
         line_delta: int = 0, path_override: str | None = None, expansions: tuple[Expansion, ...] = ()) -> None:
         (self.out_start, self.file, self.file_offset, self.fixed, self.line_delta, self.path_override,
             self.expansions) = (out_start, file, file_offset, fixed, line_delta, path_override, expansions)
+    # fmt: on
     # end record
 
 
@@ -226,10 +232,12 @@ class Pragma(FrozenRecord):
     declarations after it) and where it was written."""
 
     # record frozen: offset: int, text: str, loc: Location
+    # fmt: off
     __slots__ = ('offset', 'text', 'loc')
 
     def __init__(self, offset: int, text: str, loc: Location) -> None:
         (self.offset, self.text, self.loc) = (offset, text, loc)
+    # fmt: on
     # end record
 
 
@@ -238,12 +246,14 @@ class Unit(Record):
 
     # record: text: str, source_map: SourceMap, main_file: SourceFile, files: list[SourceFile] = [],
     #   pragmas: list[Pragma] = []
+    # fmt: off
     __slots__ = ('text', 'source_map', 'main_file', 'files', 'pragmas')
 
     def __init__(self, text: str, source_map: SourceMap, main_file: SourceFile,
         files: list[SourceFile] | None = None, pragmas: list[Pragma] | None = None) -> None:
         (self.text, self.source_map, self.main_file, self.files, self.pragmas) = (text, source_map, main_file,
             [] if files is None else files, [] if pragmas is None else pragmas)
+    # fmt: on
     # end record
 
     def locate(self, span_or_offset) -> Location | None:

@@ -23,11 +23,13 @@ class StateInfo(FrozenRecord):
     # values: lower-cased enumerants, None: number/bool/expression
     # kind: render | shader | sampler | texture_stage | transform | light | material | d3d10
     # record frozen: name: str, values: frozenset | None = None, indexed: bool = False, kind: str = "render"
+    # fmt: off
     __slots__ = ('name', 'values', 'indexed', 'kind')
 
     def __init__(self, name: str, values: frozenset | None = None, indexed: bool = False,
         kind: str = "render") -> None:
         (self.name, self.values, self.indexed, self.kind) = (name, values, indexed, kind)
+    # fmt: on
     # end record
 
 

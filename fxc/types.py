@@ -56,10 +56,12 @@ class Type:
 
 class Scalar(Type, FrozenRecord):
     # record frozen: k: str
+    # fmt: off
     __slots__ = ('k',)
 
     def __init__(self, k: str) -> None:
         self.k = k
+    # fmt: on
     # end record
 
     @property
@@ -80,10 +82,12 @@ class Scalar(Type, FrozenRecord):
 
 class Vector(Type, FrozenRecord):
     # record frozen: k: str, n: int
+    # fmt: off
     __slots__ = ('k', 'n')
 
     def __init__(self, k: str, n: int) -> None:
         (self.k, self.n) = (k, n)
+    # fmt: on
     # end record
 
     @property
@@ -104,10 +108,12 @@ class Vector(Type, FrozenRecord):
 
 class Matrix(Type, FrozenRecord):
     # record frozen: k: str, rows: int, cols: int
+    # fmt: off
     __slots__ = ('k', 'rows', 'cols')
 
     def __init__(self, k: str, rows: int, cols: int) -> None:
         (self.k, self.rows, self.cols) = (k, rows, cols)
+    # fmt: on
     # end record
 
     @property
@@ -129,10 +135,12 @@ class Matrix(Type, FrozenRecord):
 class Array(Type, FrozenRecord):
     # length: None: unsized (only in parameters / initialised declarations)
     # record frozen: elem: Type, length: int | None
+    # fmt: off
     __slots__ = ('elem', 'length')
 
     def __init__(self, elem: Type, length: int | None) -> None:
         (self.elem, self.length) = (elem, length)
+    # fmt: on
     # end record
 
     @property
@@ -145,11 +153,13 @@ class Array(Type, FrozenRecord):
 
 class Field(FrozenRecord):
     # record frozen: name: str, type: Type, semantic: str | None = None, interpolation: tuple[str, ...] = ()
+    # fmt: off
     __slots__ = ('name', 'type', 'semantic', 'interpolation')
 
     def __init__(self, name: str, type: Type, semantic: str | None = None, interpolation: tuple[str,
         ...] = ()) -> None:
         (self.name, self.type, self.semantic, self.interpolation) = (name, type, semantic, interpolation)
+    # fmt: on
     # end record
 
 
@@ -157,10 +167,12 @@ class StructType(Type, IdentityRecord, FrozenRecord):
     """Struct types compare by identity: two structs with the same fields are different types."""
 
     # record frozen noeq: sname: str, fields: tuple[Field, ...]
+    # fmt: off
     __slots__ = ('sname', 'fields')
 
     def __init__(self, sname: str, fields: tuple[Field, ...]) -> None:
         (self.sname, self.fields) = (sname, fields)
+    # fmt: on
     # end record
 
     def field(self, name: str) -> Field | None:
@@ -186,10 +198,12 @@ class StructType(Type, IdentityRecord, FrozenRecord):
 class SamplerType(Type, FrozenRecord):
     # dim: "" (untyped `sampler`), "1D", "2D", "3D", "CUBE", "State", "CmpState"
     # record frozen: dim: str
+    # fmt: off
     __slots__ = ('dim',)
 
     def __init__(self, dim: str) -> None:
         self.dim = dim
+    # fmt: on
     # end record
 
     def name(self):
@@ -201,10 +215,12 @@ class TextureType(Type, FrozenRecord):
     # dim: "" (untyped DX9 `texture`), "1D", "2D", "3D", "CUBE", "2DArray", "2DMS", ...
     # elem: SM4 `Texture2D<float4>`
     # record frozen: dim: str, elem: Type | None = None, sm4: bool = False
+    # fmt: off
     __slots__ = ('dim', 'elem', 'sm4')
 
     def __init__(self, dim: str, elem: Type | None = None, sm4: bool = False) -> None:
         (self.dim, self.elem, self.sm4) = (dim, elem, sm4)
+    # fmt: on
     # end record
 
     def name(self):
@@ -216,10 +232,12 @@ class TextureType(Type, FrozenRecord):
 
 class StringType(Type, FrozenRecord):
     # record frozen:
+    # fmt: off
     __slots__ = ()
 
     def __init__(self) -> None:
         pass
+    # fmt: on
     # end record
     def name(self):
         return "string"
@@ -227,10 +245,12 @@ class StringType(Type, FrozenRecord):
 
 class VoidType(Type, FrozenRecord):
     # record frozen:
+    # fmt: off
     __slots__ = ()
 
     def __init__(self) -> None:
         pass
+    # fmt: on
     # end record
     def name(self):
         return "void"
@@ -241,10 +261,12 @@ class ShaderType(Type, FrozenRecord):
 
     # stage: "vertex" | "pixel" | "geometry" | ...
     # record frozen: stage: str
+    # fmt: off
     __slots__ = ('stage',)
 
     def __init__(self, stage: str) -> None:
         self.stage = stage
+    # fmt: on
     # end record
 
     def name(self):
@@ -255,10 +277,12 @@ class StateObjectType(Type, FrozenRecord):
     """D3D10 state objects: BlendState, DepthStencilState, RasterizerState."""
 
     # record frozen: sname: str
+    # fmt: off
     __slots__ = ('sname',)
 
     def __init__(self, sname: str) -> None:
         self.sname = sname
+    # fmt: on
     # end record
 
     def name(self):
@@ -269,10 +293,12 @@ class ErrorType(Type, FrozenRecord):
     """The type of an expression that already produced a diagnostic; converts to anything."""
 
     # record frozen:
+    # fmt: off
     __slots__ = ()
 
     def __init__(self) -> None:
         pass
+    # fmt: on
     # end record
     def name(self):
         return "<error>"

@@ -316,7 +316,9 @@ def regenerate_records(text: str, path: str) -> str:
         own = parse_fields(fields_text)
         cls_fields[name] = inherited + own
         out += spec
+        out.append(pad + "# fmt: off")  # generated: `ruff format` leaves it as the generator wrote it
         out += record_body(name, own, inherited, flags, pad=pad)
+        out.append(pad + "# fmt: on")
         out.append(pad + "# end record")
         i = j + 1
     return "\n".join(out)

@@ -73,6 +73,7 @@ class PassProgram(Record):
     # record: technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
     #   report: dict, diagnostics: list = [], statement_spans: list | None = None, selection: dict = {},
     #   meta variants: list = []
+    # fmt: off
     __slots__ = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report', 'diagnostics',
         'statement_spans', 'selection', 'variants')
     _meta: tuple[str, ...] = ('variants',)
@@ -84,6 +85,7 @@ class PassProgram(Record):
             self.diagnostics, self.statement_spans, self.selection, self.variants) = (technique, pass_name, target,
             vertex, fragment, reflection, report, [] if diagnostics is None else diagnostics, statement_spans,
             {} if selection is None else selection, [] if variants is None else variants)
+    # fmt: on
     # end record
 
     @property

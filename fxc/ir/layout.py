@@ -83,12 +83,14 @@ class RegisterSlot(FrozenRecord):
     # buffer: cbuffer name (cbuffer model); "$Globals" otherwise
     # record frozen: name: str, register: str, components: int, rows: int, offset_bytes: int,
     #   buffer: str = GLOBALS_BUFFER
+    # fmt: off
     __slots__ = ('name', 'register', 'components', 'rows', 'offset_bytes', 'buffer')
 
     def __init__(self, name: str, register: str, components: int, rows: int, offset_bytes: int,
         buffer: str = GLOBALS_BUFFER) -> None:
         (self.name, self.register, self.components, self.rows, self.offset_bytes, self.buffer) = (name, register,
             components, rows, offset_bytes, buffer)
+    # fmt: on
     # end record
 
 
