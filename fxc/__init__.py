@@ -1,17 +1,24 @@
 """fxc: HLSL effect files (.fx) to GLSL / SPIR-V, and a ModernGL runtime.
 
 The compile path imports only the standard library (the parser's tables are prebuilt:
-fxc/syntax/fx_tables.py; Lark only rebuilds them); numpy and moderngl are imported lazily by
+fxc/front/syntax/fx_tables.py; Lark only rebuilds them); numpy and moderngl are imported lazily by
 the stages that need them (`fxc.Runtime`, `fxc.Scene` ... load on first use).
 
     effect = fxc.load("effects/phong.fx")
     with fxc.Runtime(size=(512, 512)) as rt:
         rt.render(effect, "Phong").save("phong.png")
 """
+
 __version__ = "0.1.0"
 
-_RUNTIME_NAMES = {"Runtime": "runtime", "Frame": "runtime", "Scene": "scene", "Camera": "scene",
-                  "Light": "scene", "Mesh": "meshes"}
+_RUNTIME_NAMES = {
+    "Runtime": "runtime",
+    "Frame": "runtime",
+    "Scene": "scene",
+    "Camera": "scene",
+    "Light": "scene",
+    "Mesh": "meshes",
+}
 
 
 def load(path, defines=None, include_dirs=(), text=None, root=None):
@@ -21,7 +28,8 @@ def load(path, defines=None, include_dirs=(), text=None, root=None):
     With `root` (a folder; for effects you do not trust) the effect may only read files inside
     `root` and `include_dirs`: an include elsewhere is error FX1507, a texture file elsewhere
     is refused at render time (warning FX1507, checker placeholder)."""
-    from .frontend import load_effect
+    from .effect.load import load_effect
+
     return load_effect(path, text, defines=defines, include_dirs=include_dirs, root=root)
 
 
@@ -30,4 +38,5 @@ def __getattr__(name):
     if mod is None:
         raise AttributeError(f"module 'fxc' has no attribute {name!r}")
     import importlib
+
     return getattr(importlib.import_module(f"fxc.runtime.{mod}"), name)

@@ -1,5 +1,6 @@
-"""`python -m fxc ...`: the `fxc` command (`fxc.cli.run`)."""
-from .cli import run
+"""`python -m fxc ...`: the `fxc` command (`fxc.app.cli.run`)."""
+
+from .app.cli import run
 
 if __name__ == "__main__":
     run()

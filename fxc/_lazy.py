@@ -7,6 +7,7 @@ patterns that many runs never touch (error paths, rare constructs) are compiled 
 used instead of when their module is imported.  Patterns every run needs are plain
 `re.compile` calls.
 """
+
 from __future__ import annotations
 
 import re

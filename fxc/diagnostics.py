@@ -17,6 +17,7 @@ each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0
 at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
 `fxc compile` went from 66 to 150 ms CPU).
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable
@@ -104,7 +105,7 @@ CODES = {
     "FX4009": "generated GLSL failed to compile or link",
     "FX4010": "bad mesh or image input",
     "FX4011": "a MikuMikuEffect semantic fxc does not (fully) provide: the parameter keeps its default, "
-              "a material texture is a placeholder, an offscreen target holds its ClearColor",
+    "a material texture is a placeholder, an offscreen target holds its ClearColor",
     "FX5000": "reference backend: construct not supported",
     "FX5001": "reference backend: loop iteration cap reached",
     "FX9000": "input is not text",
@@ -150,7 +151,7 @@ class Diagnostic(Record):
         out = [self.headline()]
         if caret and self.loc is not None:
             out.extend(_caret_lines(self.loc, self.length))
-        for exp in (self.loc.expansions if self.loc else ()):
+        for exp in self.loc.expansions if self.loc else ():
             where = ""
             if exp.defined_at is not None:
                 line, col = exp.defined_at.line_col
@@ -168,8 +169,8 @@ class Diagnostic(Record):
         return self.headline()
 
 
-CARET_WIDTH = 160   # a longer source line is shown as a window around the column
-NAME_WIDTH = 60     # a longer quoted name in a message is shortened
+CARET_WIDTH = 160  # a longer source line is shown as a window around the column
+NAME_WIDTH = 60  # a longer quoted name in a message is shortened
 
 
 def _caret_lines(loc: Location, length: int) -> list[str]:
@@ -185,7 +186,7 @@ def _caret_lines(loc: Location, length: int) -> list[str]:
             head = "..."
         if start + CARET_WIDTH < len(text):
             tail = "..."
-        text = text[start:start + CARET_WIDTH]
+        text = text[start : start + CARET_WIDTH]
     c = col - 1 - start
     prefix = " " * len(head) + "".join(ch if ch == "\t" else " " for ch in text[:c])
     width = max(1, min(length, len(text) - c))
@@ -200,8 +201,7 @@ def _shorten_names(message: str) -> str:
     if len(message) <= 2 * NAME_WIDTH:
         return message
     k = NAME_WIDTH // 2 - 2
-    return _LONG_QUOTED.sub(lambda m: f"'{m[1][:k]}...{m[1][-k:]}' ({len(m[1])} characters)",
-                            message)
+    return _LONG_QUOTED.sub(lambda m: f"'{m[1][:k]}...{m[1][-k:]}' ({len(m[1])} characters)", message)
 
 
 class Diagnostics:
@@ -234,8 +234,9 @@ class Diagnostics:
             return loc, length
         return None, 1
 
-    def add(self, severity: str, code: str, message: str, at=None,
-            notes: Iterable[Note] = (), length: int | None = None) -> Diagnostic | None:
+    def add(
+        self, severity: str, code: str, message: str, at=None, notes: Iterable[Note] = (), length: int | None = None
+    ) -> Diagnostic | None:
         loc, ln = self._loc(at)
         message = _shorten_names(message)
         key = (severity, code, message, loc.file.path if loc else None, loc.offset if loc else None)
@@ -265,7 +266,7 @@ class Diagnostics:
         return Note(message, loc)
 
     def extend(self, other: Diagnostics | Iterable[Diagnostic]) -> None:
-        for d in (other.items if isinstance(other, Diagnostics) else other):
+        for d in other.items if isinstance(other, Diagnostics) else other:
             self.items.append(d)
 
     # -- reading ---------------------------------------------------------------------------
@@ -290,6 +291,7 @@ class Diagnostics:
             if d.loc is None:
                 return ("", 0, 0)
             return (d.loc.path, *d.loc.line_col)
+
         return sorted(self.items, key=key)
 
     def render(self, caret: bool = True) -> str:

@@ -11,6 +11,7 @@ Not `dataclasses`: a stdlib dataclass exec()s its generated methods when the cla
 ~0.5 ms a class, and the compile path had ~110 of them (issue 15: a cold `fxc compile` went
 from 66 to 150 ms CPU); a class statement with these bases costs a few microseconds.
 """
+
 from __future__ import annotations
 
 from operator import attrgetter

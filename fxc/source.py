@@ -12,6 +12,7 @@ each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0
 at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
 `fxc compile` went from 66 to 150 ms CPU).
 """
+
 from __future__ import annotations
 
 from bisect import bisect_right
@@ -62,6 +63,7 @@ def decode_source(data: bytes) -> tuple[str | None, str]:
 def real_folder(d: str) -> str:
     """A folder as confinement compares it: symlinks resolved, case-normalised ("" = ".")."""
     import os
+
     try:
         return os.path.normcase(os.path.realpath(d or "."))
     except (OSError, ValueError):
@@ -72,6 +74,7 @@ def inside_folders(path: str, folders) -> bool:
     """Is the file `path` (symlinks resolved) inside one of `folders` (each a `real_folder`)?
     The one rule `--root` confinement follows, for includes and texture files alike."""
     import os
+
     try:
         real = os.path.normcase(os.path.realpath(path))
     except (OSError, ValueError):

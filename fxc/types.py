@@ -13,6 +13,7 @@ each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0
 at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
 `fxc compile` went from 66 to 150 ms CPU).
 """
+
 from __future__ import annotations
 
 from ._lazy import lazy_compile
@@ -22,9 +23,19 @@ BOOL, INT, UINT, HALF, FLOAT, DOUBLE = "bool", "int", "uint", "half", "float", "
 SCALAR_KINDS = (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)
 # Names that spell scalar kinds (SM4 min-precision types and `dword` fold onto the basic kinds).
 KIND_ALIASES = {
-    "bool": BOOL, "int": INT, "uint": UINT, "dword": UINT, "unsigned int": UINT,
-    "half": HALF, "float": FLOAT, "double": DOUBLE,
-    "min16float": HALF, "min10float": HALF, "min16int": INT, "min12int": INT, "min16uint": UINT,
+    "bool": BOOL,
+    "int": INT,
+    "uint": UINT,
+    "dword": UINT,
+    "unsigned int": UINT,
+    "half": HALF,
+    "float": FLOAT,
+    "double": DOUBLE,
+    "min16float": HALF,
+    "min10float": HALF,
+    "min16int": INT,
+    "min12int": INT,
+    "min16uint": UINT,
 }
 # Rank of kinds for "the wider of two" in binary arithmetic (HLSL: bool < int < uint < half < float < double).
 KIND_RANK = {BOOL: 0, INT: 1, UINT: 2, HALF: 3, FLOAT: 4, DOUBLE: 5}
@@ -208,7 +219,8 @@ class SamplerType(Type, FrozenRecord):
 
     def name(self):
         return {"": "sampler", "State": "SamplerState", "CmpState": "SamplerComparisonState"}.get(
-            self.dim, "sampler" + self.dim)
+            self.dim, "sampler" + self.dim
+        )
 
 
 class TextureType(Type, FrozenRecord):
@@ -309,24 +321,53 @@ STRING = StringType()
 ERROR = ErrorType()
 BOOL_T, INT_T, UINT_T, HALF_T, FLOAT_T, DOUBLE_T = (Scalar(k) for k in SCALAR_KINDS)
 
-_NUMERIC_NAME = lazy_compile(r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int"
-                             r"|min16uint)([1-4])?(?:x([1-4]))?$")
+_NUMERIC_NAME = lazy_compile(
+    r"^(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int"
+    r"|min16uint)([1-4])?(?:x([1-4]))?$"
+)
 
 
 def _numeric_name(name: str):
     """What `_NUMERIC_NAME.match(name)` captures, (kind name, rows text, cols text), or None."""
     m = _NUMERIC_NAME.match(name)
     return m.groups() if m else None
-_SAMPLER_NAMES = {"sampler": "", "sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D",
-                  "samplerCUBE": "CUBE", "sampler_state": "", "SamplerState": "State",
-                  "SamplerComparisonState": "CmpState"}
-_TEXTURE_NAMES = {"texture": "", "Texture": "", "texture1D": "1D", "texture2D": "2D", "texture3D": "3D",
-                  "textureCUBE": "CUBE", "Texture1D": "1D", "Texture2D": "2D", "Texture3D": "3D",
-                  "TextureCube": "CUBE", "Texture1DArray": "1DArray", "Texture2DArray": "2DArray",
-                  "Texture2DMS": "2DMS", "TextureCubeArray": "CUBEArray"}
+
+
+_SAMPLER_NAMES = {
+    "sampler": "",
+    "sampler1D": "1D",
+    "sampler2D": "2D",
+    "sampler3D": "3D",
+    "samplerCUBE": "CUBE",
+    "sampler_state": "",
+    "SamplerState": "State",
+    "SamplerComparisonState": "CmpState",
+}
+_TEXTURE_NAMES = {
+    "texture": "",
+    "Texture": "",
+    "texture1D": "1D",
+    "texture2D": "2D",
+    "texture3D": "3D",
+    "textureCUBE": "CUBE",
+    "Texture1D": "1D",
+    "Texture2D": "2D",
+    "Texture3D": "3D",
+    "TextureCube": "CUBE",
+    "Texture1DArray": "1DArray",
+    "Texture2DArray": "2DArray",
+    "Texture2DMS": "2DMS",
+    "TextureCubeArray": "CUBEArray",
+}
 STATE_OBJECT_NAMES = ("BlendState", "DepthStencilState", "RasterizerState")
-SHADER_TYPE_NAMES = {"vertexshader": "vertex", "pixelshader": "pixel", "VertexShader": "vertex",
-                     "PixelShader": "pixel", "GeometryShader": "geometry", "geometryshader": "geometry"}
+SHADER_TYPE_NAMES = {
+    "vertexshader": "vertex",
+    "pixelshader": "pixel",
+    "VertexShader": "vertex",
+    "PixelShader": "pixel",
+    "GeometryShader": "geometry",
+    "geometryshader": "geometry",
+}
 
 
 def numeric(kind: str, rows: int = 0, cols: int = 0) -> Type:
@@ -339,7 +380,7 @@ def numeric(kind: str, rows: int = 0, cols: int = 0) -> Type:
 
 
 _BUILTIN_TYPES: dict = {}  # name -> builtin_type(name); a dict, not functools.lru_cache: no
-_UNKNOWN = object()          # functools import (~1.5 ms with collections) on the compile path
+_UNKNOWN = object()  # functools import (~1.5 ms with collections) on the compile path
 
 
 def builtin_type(name: str) -> Type | None:

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from conftest import missing_tool
-from fxc.backends.glsl import compile_pass
-from fxc.frontend import run_frontend
+from fxc.back.glsl import compile_pass
+from fxc.effect.load import run_frontend
 
 W, H = 4, 3
 VS_SM3 = """

@@ -26,7 +26,7 @@ def test_every_shipped_effect_has_its_stages():
 def test_pass_stages_are_the_effects_passes():
     """The benchmark's primary count: one glslang run per shader of every pass of every
     technique, read from the stage files' second lines, is what the effect model lists."""
-    from fxc.frontend import run_frontend
+    from fxc.effect.load import run_frontend
     got = pass_stages()
     for e, files in got.items():
         fe = run_frontend(str(ROOT / "effects" / f"{e}.fx"))

@@ -4,8 +4,8 @@ from __future__ import annotations
 import pytest
 
 from fxc import types as T
-from fxc.frontend import run_frontend
-from fxc.syntax import ast as A
+from fxc.effect.load import run_frontend
+from fxc.front.syntax import ast as A
 
 PS_TAIL = "\nfloat4 PS() : COLOR { return 0; }\ntechnique t { pass p { PixelShader = compile ps_2_0 PS(); } }\n"
 

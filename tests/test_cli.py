@@ -11,7 +11,7 @@ import sys
 import pytest
 
 from conftest import ROOT
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 
 DIAG = re.compile(r"^(?P<path>[^\n(]+)\((?P<line>\d+),(?P<col>\d+)\): (?P<sev>error|warning) (?P<code>(X|FX)\d{4}): .+$",
                   re.M)
@@ -161,7 +161,7 @@ def test_help_is_wrapped_as_argparse_wraps_it(columns, monkeypatch):
     subcommands' parsers have it too."""
     import argparse
 
-    from fxc import cli
+    from fxc.app import cli
     monkeypatch.setenv("COLUMNS", columns)
     words = " ".join(f"word{i}" for i in range(60))
     ours, theirs = (argparse.ArgumentParser(prog="fxc", description=words, formatter_class=f)

@@ -1,4 +1,4 @@
-"""The `fxc compile` cache (fxc/cache.py): hits and misses, what the key covers, includes,
+"""The `fxc compile` cache (fxc/app/cache.py): hits and misses, what the key covers, includes,
 corrupted entries, concurrent writers, the ways to turn it off, an unwritable folder."""
 from __future__ import annotations
 
@@ -36,8 +36,8 @@ def tree(d: Path) -> dict:
 
 def in_process(args, cache_dir, monkeypatch):
     """Run the CLI in this process; returns (rc, whether the front end ran)."""
-    import fxc.frontend as fe
-    from fxc import cache, cli
+    import fxc.effect.load as fe
+    from fxc.app import cache, cli
     monkeypatch.setenv("FXC_CACHE_DIR", str(cache_dir))
     monkeypatch.delenv("FXC_NO_CACHE", raising=False)
     ran = []
@@ -157,7 +157,7 @@ def test_disabled_modes_write_nothing(tmp_path):
 
 
 def test_location_follows_xdg_then_home(tmp_path, monkeypatch):
-    from fxc import cache
+    from fxc.app import cache
     monkeypatch.delenv("FXC_NO_CACHE", raising=False)
     monkeypatch.setenv("FXC_CACHE_DIR", str(tmp_path / "explicit"))
     assert cache.cache_dir() == str(tmp_path / "explicit")

@@ -20,9 +20,9 @@ import pytest
 
 import fxc
 from conftest import ROOT, gl_runtime
-from fxc.backends.glsl import compile_pass
+from fxc.back.glsl import compile_pass
 from fxc.diagnostics import Diagnostics, FxError
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 
 W, H = 8, 6
 TOL = 1e-6

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from test_reference_eval import ps as ref_ps
 
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 from glharness import close, gl, render  # noqa: F401 - gl is a fixture
 
 VS = "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
@@ -64,7 +64,7 @@ def test_lower_case_effect_keywords_stay_reserved():
 
 
 def test_both_lexers_agree_on_case_insensitive_keywords():
-    from fxc.syntax.parser import parse_text
+    from fxc.front.syntax.parser import parse_text
     src = ("float Pass = 1;\n" + VS + PS +
            "TECHNIQUE T { PASS P0 { VertexShader = compile vs_2_0 VS(); PixelShader = null; } }\n"
            "Technique10 U < int w = 2 * 3, h = 4; > { Pass { SetPixelShader(NULL); } }")
@@ -175,8 +175,8 @@ def test_annotation_values_are_constant_expressions():
 
 
 def test_annotation_declarators_print_and_reparse():
-    from fxc.syntax.parser import parse_text
-    from fxc.syntax.printer import print_fx
+    from fxc.front.syntax.parser import parse_text
+    from fxc.front.syntax.printer import print_fx
     src = "texture T < int width = 64, height = 2 * 32; float m = 1.0 / 3.0; >;\n"
     a, _ = parse_text(src)
     b, d = parse_text(print_fx(a))

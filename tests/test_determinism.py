@@ -23,9 +23,9 @@ def outputs(rel: str) -> dict[str, str]:
     """Every output of one effect as text: per target and pass the vertex and fragment source,
     the reflection and the left-out report, plus `fxc info --json` (through the CLI's own
     entry point) and the API's Effect.to_json()."""
-    from fxc.backends.glsl import compile_effect
-    from fxc.cli import main as cli_main
-    from fxc.frontend import run_frontend
+    from fxc.app.cli import main as cli_main
+    from fxc.back.glsl import compile_effect
+    from fxc.effect.load import run_frontend
 
     r = run_frontend(rel)
     assert r.ok and r.effect is not None, r.diagnostics.render()

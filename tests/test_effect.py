@@ -3,7 +3,7 @@ compile-argument binding, states, Scripts and STANDARDSGLOBAL."""
 from __future__ import annotations
 
 from conftest import ROOT
-from fxc.frontend import load_effect, run_frontend
+from fxc.effect.load import load_effect, run_frontend
 
 POST = str(ROOT / "tests" / "in" / "fxcomposer_post.fx")
 

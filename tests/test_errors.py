@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, compare_snapshot
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 
 ERRORS = sorted((ROOT / "tests" / "errors").glob("*.fx"))
 _EXPECT = re.compile(r"//\s*EXPECT:\s*(.*)")

@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 import fuzz  # noqa: E402
 
 from conftest import gl_runtime  # noqa: E402
-from fxc.frontend import run_frontend  # noqa: E402
+from fxc.effect.load import run_frontend  # noqa: E402
 
 REGRESSIONS = sorted((ROOT / "tests" / "fuzz" / "regressions").glob("*.fx"))
 RENDER = sorted((ROOT / "tests" / "fuzz" / "render").glob("*.fx"))
@@ -94,7 +94,7 @@ def test_regression_input(path):
     if expect == ["output"]:
         assert not errs and res["outcome"] == "glsl-ok", r.diagnostics.render()
     elif expect[0].startswith("glsl:"):
-        from fxc.backends.glsl import compile_effect
+        from fxc.back.glsl import compile_effect
         from fxc.diagnostics import Diagnostics
         assert not errs and r.effect is not None, r.diagnostics.render()
         d = Diagnostics(r.effect.unit)

@@ -1,4 +1,4 @@
-"""`fxc gallery` (fxc/gallery.py) run through the command line in a subprocess, on small images:
+"""`fxc gallery` (fxc/app/gallery.py) run through the command line in a subprocess, on small images:
 the PNGs (names, sizes, content), the parameter sweeps, the contact sheet, index.html (every
 image referenced, parameters and times shown, well-formed, self-contained), the progress lines
 on stderr, exit codes, and an effect with errors (reported, the others still rendered)."""

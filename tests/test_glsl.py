@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, compare_snapshot, require_tool
-from fxc.backends.glsl import compile_effect, compile_pass
-from fxc.frontend import run_frontend
+from fxc.back.glsl import compile_effect, compile_pass
+from fxc.effect.load import run_frontend
 from glharness import H, W, gl, render  # noqa: F401 - gl is a fixture
 
 TARGETS = ("glsl330", "glsl450", "essl300")
@@ -158,7 +158,7 @@ def test_unwritten_input_error_sm4_warning_d3d9(prof, target):
 
 
 def test_cli_compile(tmp_path):
-    from fxc.cli import main
+    from fxc.app.cli import main
     out = tmp_path / "o"
     assert main(["compile", str(ROOT / "tests/in/fxcomposer_post.fx"), "/T", "fx_2_0", "/Fo", str(out), "--report"]) == 0
     assert (out / "Main" / "Blur.vert").exists() and (out / "Main" / "Composite.frag").exists()

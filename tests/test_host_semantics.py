@@ -201,7 +201,7 @@ def test_index_is_the_vertex_number(rt, effect):
 
 
 def test_glsl_reads_gl_vertex_id_for_index(effect):
-    from fxc.compile import compile_effect
+    from fxc.app.compile import compile_effect
     progs = compile_effect(effect, "glsl330", "MainTec")
     vert = next(iter(progs.values())).vertex
     assert "gl_VertexID" in vert and "_INDEX" not in vert.replace("_fxc", "")

@@ -7,8 +7,8 @@ from __future__ import annotations
 import pytest
 
 from fxc.diagnostics import Diagnostics
-from fxc.frontend import run_frontend
-from fxc.preprocess import preprocess
+from fxc.effect.load import run_frontend
+from fxc.front.preprocess import preprocess
 
 
 def pp_file(path, **kw):

@@ -1,4 +1,4 @@
-"""Intrinsic signature table and overload resolution (fxc/intrinsics.py)."""
+"""Intrinsic signature table and overload resolution (fxc/sema/intrinsics.py)."""
 import sys
 from pathlib import Path
 
@@ -7,7 +7,7 @@ import pytest
 if str(Path(__file__).resolve().parents[1]) not in sys.path:  # run without an install
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from fxc.intrinsics import (  # noqa: E402
+from fxc.sema.intrinsics import (
     SHAPE_EQUIVALENT,
     SHAPE_EXACT,
     SHAPE_RESHAPE,
@@ -27,18 +27,7 @@ from fxc.intrinsics import (  # noqa: E402
     resolve_intrinsic,
     resolve_method,
 )
-from fxc.types import (  # noqa: E402
-    ERROR,
-    FLOAT,
-    FLOAT_T,
-    INT,
-    Field,
-    SamplerType,
-    StructType,
-    TextureType,
-    Vector,
-    builtin_type,
-)
+from fxc.types import ERROR, FLOAT, FLOAT_T, INT, Field, SamplerType, StructType, TextureType, Vector, builtin_type
 
 
 def T(name):

@@ -11,7 +11,7 @@ import pytest
 from conftest import ROOT, compare_snapshot
 from fxc import types as T
 from fxc.diagnostics import Diagnostics
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 from fxc.ir import lower as L
 from fxc.ir import nodes as N
 from fxc.ir.dump import dump
@@ -149,8 +149,8 @@ def test_lower_entry_stage_lowers_a_texture_shader():
 
 
 def test_vertex_system_inputs_are_the_irs_rule():
-    from fxc.backends.glsl import compile_pass
-    from fxc.backends.reference import compile_pass_reference
+    from fxc.back.glsl import compile_pass
+    from fxc.back.reference import compile_pass_reference
     e = _entry_effect()
     d = Diagnostics(e.unit)
     t, p = e.find_pass("T", "P", d)
@@ -165,8 +165,8 @@ def test_vertex_system_inputs_are_the_irs_rule():
 
 def test_the_backends_keep_no_transition_copies():
     # one home each: the pass lookup in the effect model, the IR's leaves and rules in fxc.ir.lower,
-    # the AST call graph in fxc.reach_ast (fxc.ir.reach is the pass over the module only)
-    from fxc.backends import glsl, reference
+    # the AST call graph in fxc.sema.uses (fxc.ir.reach is the pass over the module only)
+    from fxc.back import glsl, reference
     from fxc.ir import reach as ir_reach
     for name in ("find_pass", "IOLeaf", "VERTEX_ID_SEMANTICS", "split_semantic"):
         assert not hasattr(glsl, name) or getattr(glsl, name) is getattr(L, name), name

@@ -1,13 +1,13 @@
 """Reachability as a pass over the IR (fxc/ir/reach.py), the AST call graph it is lowered from
-(fxc/reach_ast.py), and what PassGen now takes from the PassModule instead of the AST: the
+(fxc/sema/uses.py), and what PassGen now takes from the PassModule instead of the AST: the
 structs a stage emits (`StageModule.structs`) and the dimension of untyped samplers
 (`PassModule.sampler_dims`)."""
 import subprocess
 import sys
 
-from fxc.backends.glsl import compile_pass
+from fxc.back.glsl import compile_pass
 from fxc.diagnostics import Diagnostics
-from fxc.frontend import load_effect
+from fxc.effect.load import load_effect
 from fxc.ir import reach as ir_reach
 from fxc.ir.lower import lower_pass, stage_of
 
@@ -102,8 +102,8 @@ def test_struct_used_only_by_a_static_initializer_is_declared():
 
 def test_the_effect_model_does_not_import_the_ir():
     # front < sema < effect < ir: the effect model's reachability (Effect.pass_reaches, texture
-    # shaders) is the AST call graph of fxc.reach_ast
-    code = ("import sys; from fxc.frontend import load_effect; load_effect('effects/phong.fx'); "
-            "print(sorted(m for m in sys.modules if m.startswith(('fxc.ir', 'fxc.backends'))))")
+    # shaders) is the AST call graph of fxc.sema.uses
+    code = ("import sys; from fxc.effect.load import load_effect; load_effect('effects/phong.fx'); "
+            "print(sorted(m for m in sys.modules if m.startswith(('fxc.ir', 'fxc.back'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -90,7 +90,7 @@ def test_library_has_enough_files():
 
 @pytest.mark.parametrize("path", FILES, ids=rel)
 def test_library_file_checks_clean(path):
-    from fxc.frontend import run_frontend
+    from fxc.effect.load import run_frontend
     r = run_frontend(str(path))
     errors = [d for d in r.diagnostics.items if d.severity == "error"]
     assert not errors, r.diagnostics.render()
@@ -131,7 +131,7 @@ def _load_snapshot(path: Path) -> np.ndarray:
 
 def _render(rt, path: Path, technique: str):
     import fxc
-    from fxc.gallery import is_post_process
+    from fxc.app.gallery import is_post_process
     eff = fxc.load(str(path))
     opts = header(path)["RENDER"]
     size = tuple(int(s) for s in opts.get("size", "64x64").split("x"))
@@ -198,8 +198,8 @@ def test_library_passes_validate_in_every_target(path, target, tmp_path):
     import subprocess
 
     from conftest import require_tool
-    from fxc.backends.glsl import compile_pass
-    from fxc.frontend import run_frontend
+    from fxc.back.glsl import compile_pass
+    from fxc.effect.load import run_frontend
     tool = require_tool("glslangValidator")
     r = run_frontend(str(path))
     assert r.effect is not None and not r.diagnostics.has_errors, r.diagnostics.render()

@@ -618,7 +618,7 @@ def test_cli_render_strict(tmp_path):
 def test_gallery_labels_placeholder_renders(tmp_path):
     from PIL import Image
 
-    from fxc.gallery import run_gallery
+    from fxc.app.gallery import run_gallery
     from fxc.runtime.images import MARK_COLOUR
     effects = tmp_path / "fx"
     effects.mkdir()
@@ -668,7 +668,7 @@ def test_gallery_labels_placeholder_renders(tmp_path):
                                             ("hdr_tonemap.fx", "Reinhard"), ("hdr_tonemap.fx", "BloomEXR")])
 def test_library_texture_effects_agree_with_the_reference(name, technique):
     import fxc
-    from fxc.backends.reference_intrinsics import SampledTexture
+    from fxc.back.reference_intrinsics import SampledTexture
     rt = gl_runtime(size=(64, 64))
     old = SampledTexture.lod_log2
     SampledTexture.lod_log2 = "llvmpipe"          # llvmpipe's piecewise-linear lod (module docstring)

@@ -1,10 +1,10 @@
 """Limits with clear errors: each runaway input ends in a located diagnostic, never in a
 traceback, a RecursionError or an internal compiler error (FX9999).
 
-Preprocessor (fxc/preprocess.py, defaults): 64 nested includes, 200 nested macro expansions,
+Preprocessor (fxc/front/preprocess.py, defaults): 64 nested includes, 200 nested macro expansions,
 200 nested macro-argument expansions, 16 million characters of output, 300k tokens made by
 macro substitution plus 1 per source character (exponential macros), 64-bit `#if` integers,
-`#line` numbers up to 2^31-1 -- X1519 / X1508 / X1500.  Parser (fxc/syntax/parser.py):
+`#line` numbers up to 2^31-1 -- X1519 / X1508 / X1500.  Parser (fxc/front/syntax/parser.py):
 expressions deeper than MAX_EXPR_DEPTH and statements deeper than MAX_STMT_DEPTH are X3000
 "nested too deeply"; any number of parentheses is fine."""
 from __future__ import annotations
@@ -13,10 +13,10 @@ import time
 
 import pytest
 
-from fxc.backends.glsl import compile_effect
+from fxc.back.glsl import compile_effect
 from fxc.diagnostics import Diagnostics
-from fxc.frontend import run_frontend
-from fxc.preprocess import preprocess
+from fxc.effect.load import run_frontend
+from fxc.front.preprocess import preprocess
 
 VS = "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
 TECH = "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n"
@@ -90,7 +90,7 @@ def test_macro_invocations_count_as_work_in_a_big_file(monkeypatch):
     """A big file earns a bigger substitution budget (1 token per source character); a macro
     bomb in it must still stop after at most budget/2 invocations, each costing its tokens plus
     one (fuzz seed 20240611 input 7440: 600 KB, 600k invocations, 2 s)."""
-    from fxc import preprocess as P
+    from fxc.front import preprocess as P
     calls = [0]
     real = P._Preprocessor._subst
 
@@ -230,7 +230,7 @@ def test_parentheses_create_no_depth_and_compile_to_glsl():
 
 
 def test_just_under_the_parser_limits_compiles():
-    from fxc.syntax.parser import MAX_EXPR_DEPTH, MAX_STMT_DEPTH
+    from fxc.front.syntax.parser import MAX_EXPR_DEPTH, MAX_STMT_DEPTH
     r = run_frontend(text=ps("return " + "-(" * (MAX_EXPR_DEPTH // 2) + "g" + ")" * (MAX_EXPR_DEPTH // 2) + ";"))
     assert r.ok, r.diagnostics.render()
     n = MAX_STMT_DEPTH // 2
@@ -248,7 +248,7 @@ def test_deep_struct_nesting_and_long_names():
 
 
 def test_huge_decimal_literal_in_shader_code():
-    """Was FX9999 (fxc/syntax/parser.py:_int_value: int() of more than 4300 digits)."""
+    """Was FX9999 (fxc/front/syntax/parser.py:_int_value: int() of more than 4300 digits)."""
     r = run_frontend(text=ps("int x = " + "9" * 5000 + "; return g;"))
     errs = errors(r)
     assert errs and all(d.code != "FX9999" and d.loc is not None for d in errs), \
@@ -257,7 +257,7 @@ def test_huge_decimal_literal_in_shader_code():
 
 # -- found by tools/fuzz.py, fixed in the checker and effect builder (commit 7eb8f63) ----------
 def test_constant_index_infinity():
-    """Was FX9999: fxc/check.py:Checker._e_Index did int() of a constant index folding to inf."""
+    """Was FX9999: fxc/sema/check.py:Checker._e_Index did int() of a constant index folding to inf."""
     r = run_frontend(text=ps("float a[2] = {1, 2}; return g * a[1e999];"))
     errs = errors(r)
     assert errs and all(d.code != "FX9999" and d.loc is not None for d in errs), \
@@ -265,7 +265,7 @@ def test_constant_index_infinity():
 
 
 def test_state_index_infinity():
-    """Was FX9999: fxc/effect.py:EffectBuilder.state_value did int() of a state index of inf."""
+    """Was FX9999: fxc/effect/model.py:EffectBuilder.state_value did int() of a state index of inf."""
     r = run_frontend(text="BlendState A { BlendEnable[1e999] = TRUE; };\n" + ps("return g;"))
     errs = errors(r)
     assert errs and all(d.code != "FX9999" and d.loc is not None for d in errs), \

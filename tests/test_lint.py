@@ -31,7 +31,6 @@ def test_ruff_check():
     assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-2000:]
 
 
-@pytest.mark.xfail(reason="formatted at merge", strict=False)
 def test_ruff_format():
     r = _run([*_tool("ruff"), "format", "--check", "fxc"])
     assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-2000:]

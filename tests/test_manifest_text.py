@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, compare_snapshot
-from fxc.compile import compile_effect, render_outputs
-from fxc.frontend import run_frontend
+from fxc.app.compile import compile_effect, render_outputs
+from fxc.effect.load import run_frontend
 
 EFFECTS = sorted((ROOT / "effects").glob("*.fx"))
 

@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 
 from fxc import types as T
+from fxc.front.syntax import ast as A
 from fxc.source import Span
-from fxc.syntax import ast as A
 
 ROOT = Path(__file__).resolve().parents[1]
 

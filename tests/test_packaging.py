@@ -18,12 +18,12 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     site = tmp_path / "site"
     with zipfile.ZipFile(whl) as z:
         assert z.read("fxc/grammar/fx.lark") == (ROOT / "grammar" / "fx.lark").read_bytes()
-        assert z.read("fxc/syntax/fx_tables.py") == (ROOT / "fxc" / "syntax" / "fx_tables.py").read_bytes()
+        assert z.read("fxc/front/syntax/fx_tables.py") == (ROOT / "fxc" / "front" / "syntax" / "fx_tables.py").read_bytes()
         names = set(z.namelist())
         # the `fxc` command is a console-script entry point; Lark (which only computes the parser
         # tables) is a development extra, not a dependency
         assert z.read("fxc-0.1.0.dist-info/entry_points.txt").decode().split() == \
-            ["[console_scripts]", "fxc", "=", "fxc.cli:run"]
+            ["[console_scripts]", "fxc", "=", "fxc.app.cli:run"]
         requires = [line for line in z.read("fxc-0.1.0.dist-info/METADATA").decode().splitlines()
                     if line.startswith("Requires-Dist:")]
         assert [r for r in requires if "lark" in r] == [
@@ -38,10 +38,10 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
     # not reachable, so the package data must be what loads
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     env["PYTHONPATH"] = str(site)
-    code = ("import fxc.syntax.parser as p, pathlib; assert 'site' in p.__file__; "
+    code = ("import fxc.front.syntax.parser as p, pathlib; assert 'site' in p.__file__; "
             "tu, d = p.parse_text('float4 f() : COLOR { return 1; }'); assert not d.has_errors; "
             "assert p._shipped_tables() is not None; import sys; assert 'lark' not in sys.modules; "
-            "import fxc.gallery as g; d = g.default_effects_dir(); assert 'site' in d, d; "
+            "import fxc.app.gallery as g; d = g.default_effects_dir(); assert 'site' in d, d; "
             "import fxc; e = fxc.load(d + '/bump.fx'); print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, env=env)
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr[-3000:]

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 from fxc.ir.layout import RegisterSlot, pack_parameters, parse_register, slot_map
 
 

@@ -1,4 +1,4 @@
-"""The FX parser (grammar/fx.lark + fxc/syntax/parser.py): AST shapes for every construct,
+"""The FX parser (grammar/fx.lark + fxc/front/syntax/parser.py): AST shapes for every construct,
 spans, type-name handling, syntax errors and their recovery, limits, speed."""
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import time
 
 import pytest
 
-from fxc.syntax import ast as A
-from fxc.syntax import parser as P
-from fxc.syntax.parser import parse_text
+from fxc.front.syntax import ast as A
+from fxc.front.syntax import parser as P
+from fxc.front.syntax.parser import parse_text
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -753,7 +753,7 @@ def test_fast_lexer_agrees_on_the_corpus():
     from pathlib import Path
 
     from fxc.diagnostics import Diagnostics
-    from fxc.preprocess import preprocess
+    from fxc.front.preprocess import preprocess
 
     root = Path(__file__).resolve().parents[1]
     files = sorted((root / "tests" / "in").glob("*.fx")) + sorted((root / "tests" / "errors").glob("*.fx"))
@@ -963,7 +963,7 @@ def test_deeply_nested_everything_never_raises():
                 "void f() { " + "x = " * 2000 + "1; }"]:
         tu, d = parse_text(src)
         assert any("nested too deeply" in x.message for x in d.items), src[:40]
-        from fxc.syntax.printer import print_fx
+        from fxc.front.syntax.printer import print_fx
         print_fx(tu)  # and the partial AST prints
 
 

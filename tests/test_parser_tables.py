@@ -1,4 +1,4 @@
-"""The parser tables (fxc/syntax/fx_tables.py, generated from grammar/fx.lark by
+"""The parser tables (fxc/front/syntax/fx_tables.py, generated from grammar/fx.lark by
 tools/build_parser_tables.py) match the grammar exactly, parse like tables computed afresh,
 and the parser needs no Lark to use them; a stale tables module is never used."""
 from __future__ import annotations
@@ -8,27 +8,27 @@ import subprocess
 import sys
 
 from conftest import ROOT
-from fxc.syntax import parser as P
-from fxc.syntax.dump import dump
+from fxc.front.syntax import parser as P
+from fxc.front.syntax.dump import dump
 
 FILES = sorted((ROOT / "tests" / "in").glob("*.fx")) + sorted((ROOT / "tests" / "errors").glob("*.fx"))
 
 
 def test_shipped_tables_are_current():
     """The committed module is byte for byte what the build tool makes of the grammar now."""
-    from fxc.syntax import _lark, fx_tables
+    from fxc.front.syntax import _lark, fx_tables
 
     assert fx_tables.GRAMMAR == P.grammar_text(), \
         "fx_tables.py is stale: run python tools/build_parser_tables.py"
-    path = ROOT / "fxc" / "syntax" / "fx_tables.py"
+    path = ROOT / "fxc" / "front" / "syntax" / "fx_tables.py"
     assert path.read_text(encoding="utf-8") == _lark.tables_source(_lark.build_tables()), \
         "fx_tables.py differs from a fresh build: run python tools/build_parser_tables.py"
 
 
 def test_tables_parse_like_a_fresh_build(monkeypatch):
     from fxc.diagnostics import Diagnostics
-    from fxc.frontend import run_frontend
-    from fxc.syntax import _lark, fx_tables
+    from fxc.effect.load import run_frontend
+    from fxc.front.syntax import _lark, fx_tables
 
     loaded = P._Parser()
     assert loaded.tables is fx_tables  # really the shipped module
@@ -46,7 +46,7 @@ def test_tables_parse_like_a_fresh_build(monkeypatch):
 
 
 def test_stale_tables_are_not_used(monkeypatch):
-    from fxc.syntax import fx_tables
+    from fxc.front.syntax import fx_tables
 
     assert P._shipped_tables() is fx_tables
     monkeypatch.setattr(fx_tables, "GRAMMAR", fx_tables.GRAMMAR.replace("technique", "technique_", 1))
@@ -65,7 +65,7 @@ def test_parsing_needs_no_lark():
     """Neither a clean parse nor error recovery imports Lark (a development extra)."""
     code = ("import sys\n"
             "before = set(sys.modules)\n"
-            "from fxc.syntax.parser import parse_text\n"
+            "from fxc.front.syntax.parser import parse_text\n"
             "tu, d = parse_text('float4 f() : COLOR { return 1; }')\n"
             "assert not d.has_errors\n"
             "tu, d = parse_text('float x = 1\\nfloat y = ; void f() { x = (1; } struct S { @ }')\n"

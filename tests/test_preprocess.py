@@ -1,4 +1,4 @@
-"""Tests for fxc.preprocess: directives, macro expansion, includes, the source map, limits and
+"""Tests for fxc.front.preprocess: directives, macro expansion, includes, the source map, limits and
 robustness against bad input.  Fixture files live in tests/pp/."""
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import time
 import pytest
 
 from fxc.diagnostics import Diagnostics
-from fxc.preprocess import preprocess
+from fxc.front.preprocess import preprocess
 from fxc.source import Location, Unit
 
 PP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "pp")

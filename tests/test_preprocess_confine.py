@@ -15,8 +15,8 @@ import sys
 import pytest
 
 from fxc.diagnostics import CODES, Diagnostics
-from fxc.frontend import run_frontend
-from fxc.preprocess import preprocess
+from fxc.effect.load import run_frontend
+from fxc.front.preprocess import preprocess
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -294,7 +294,7 @@ def test_cli_root_flag_on_every_command(tmp_path):
 
 
 def test_every_effect_command_has_the_root_option():
-    from fxc.cli import build_parser
+    from fxc.app.cli import build_parser
     ap = build_parser()
     sub = next(a for a in ap._actions if a.dest == "command")
     for name in ("check", "info", "compile", "render", "gallery", "report"):
@@ -316,7 +316,7 @@ def test_compile_cache_key_depends_on_the_root(tmp_path, monkeypatch):
                   "float4 PS() : COLOR0 { return k; }\n"
                   "technique T { pass P { VertexShader = compile vs_2_0 VS();\n"
                   "                       PixelShader = compile ps_2_0 PS(); } }\n")
-    from fxc.cli import main
+    from fxc.app.cli import main
     out = str(tmp_path / "out")
     assert main(["compile", str(fx), "-o", out]) == 0
     assert main(["compile", str(fx), "-o", out]) == 0  # a hit

@@ -59,7 +59,7 @@ technique T { pass P {
 def test_compile_argument_functions_are_emitted(tmp_path):
     """The GLSL defines every function a compile argument calls and declares the uniforms those
     functions read (before: `fadeout(...)` was called but never defined)."""
-    from fxc.backends.glsl import compile_pass
+    from fxc.back.glsl import compile_pass
     eff = load_text(tmp_path, PRESHADER_ARGS)
     pp = compile_pass(eff, "T", "P")
     assert pp is not None and pp.ok
@@ -352,8 +352,8 @@ def test_spirv_compile_writes_every_element(tmp_path):
     require_tool("glslangValidator")
     require_tool("spirv-val")
     require_tool("spirv-dis")
-    from fxc.backends.spirv import compile_effect_spirv
-    from fxc.compile import render_spirv_outputs
+    from fxc.app.compile import render_spirv_outputs
+    from fxc.back.spirv import compile_effect_spirv
     eff = load_text(tmp_path, SELECT)
     passes = compile_effect_spirv(eff, "opengl", "ByParam")
     sp = passes[("ByParam", "P")]
@@ -363,7 +363,7 @@ def test_spirv_compile_writes_every_element(tmp_path):
 
 
 def test_info_shows_the_selection(tmp_path):
-    from fxc.info import format_effect as format_info
+    from fxc.app.info import format_effect as format_info
     eff = load_text(tmp_path, SELECT)
     text = format_info(eff)
     assert 'pixel: psArray[{"param":"Choice"}] (default element 1)' in text

@@ -1,4 +1,4 @@
-"""The float64 reference backend (fxc.backends.reference): small effects evaluated over a few
+"""The float64 reference backend (fxc.back.reference): small effects evaluated over a few
 lanes and compared with hand-written numpy, HLSL semantics being the truth (row-vector mul,
 row-major constructors, fmod / integer division truncation, 32-bit wrap, masks for control flow)."""
 from __future__ import annotations
@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 import fxc
-from fxc.backends import reference as R
-from fxc.backends.reference import PixelResult, ReferencePass, compile_pass_reference
+from fxc.back import reference as R
+from fxc.back.reference import PixelResult, ReferencePass, compile_pass_reference
 from fxc.diagnostics import Diagnostics
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -1,5 +1,5 @@
 """The float64 reference backend's intrinsics, derivatives and texture sampling
-(fxc/backends/reference_intrinsics.py), against hand-written float64 expectations, and its
+(fxc/back/reference_intrinsics.py), against hand-written float64 expectations, and its
 sampling against GL renders on Mesa llvmpipe (rgba32f targets, float32 textures).
 
 Measured GL-vs-reference differences (float textures): point sampling exact; bilinear, mip
@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 
 from conftest import gl_runtime
-from fxc import sampler_desc as SS
-from fxc.backends import reference_intrinsics as RI
-from fxc.backends.reference_intrinsics import INTRINSICS, METHODS, SampledTexture, build_mips, ddx, ddy
-from fxc.intrinsics import intrinsic_names, method_names, resolve_intrinsic, resolve_method
-from fxc.sampler_desc import SamplerDesc
+from fxc.back import reference_intrinsics as RI
+from fxc.back.reference_intrinsics import INTRINSICS, METHODS, SampledTexture, build_mips, ddx, ddy
+from fxc.effect import sampler_desc as SS
+from fxc.effect.sampler_desc import SamplerDesc
+from fxc.sema.intrinsics import intrinsic_names, method_names, resolve_intrinsic, resolve_method
 from fxc.types import TextureType, builtin_type
 
 NAN, INF = math.nan, math.inf

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 import fxc
-from fxc.backends import reference as R
+from fxc.back import reference as R
 from fxc.diagnostics import Diagnostics
 from fxc.ir import nodes as N
 
@@ -28,10 +28,10 @@ technique A { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = (arr[Wh
 
 
 def test_the_reference_backend_imports_no_other_backend():
-    tree = ast.parse((ROOT / "fxc" / "backends" / "reference.py").read_text())
+    tree = ast.parse((ROOT / "fxc" / "back" / "reference.py").read_text())
     froms = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level >= 1}
     assert not {m for m in froms if m and m.split(".")[0] in ("glsl", "glsl_stage", "spirv")}
-    code = "import sys, fxc.backends.reference; print(sorted(m for m in sys.modules if m.startswith('fxc.backends.')))"
+    code = "import sys, fxc.back.reference; print(sorted(m for m in sys.modules if m.startswith('fxc.back.')))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert "glsl" not in out, out
 

@@ -81,7 +81,7 @@ def rt8():
 
 
 def _render(rt, f, tech, **kw):
-    from fxc.gallery import is_post_process
+    from fxc.app.gallery import is_post_process
     from fxc.runtime.runtime import test_pattern
     e = fxc.load(os.path.join(EFFECTS, f))
     inp = test_pattern(*rt.size) if is_post_process(e) else None
@@ -128,7 +128,7 @@ def test_intermediate_targets_are_compared(rt32):
 
 def test_planted_gain_bug_is_caught(rt32, monkeypatch):
     """A 1 % gain planted in every generated fragment shader must show as an error."""
-    from fxc.backends import glsl
+    from fxc.back import glsl
     real = glsl.compile_pass
 
     def buggy(*a, **kw):
@@ -208,7 +208,7 @@ def test_render_reference_cli(tmp_path):
 
 
 def test_report_writes_its_files(tmp_path):
-    from fxc import accuracy
+    from fxc.app import report as accuracy
     rc = accuracy.main(str(tmp_path / "acc"), None, [(16, 16)], (16, 16), ["color.fx:GreyYIQ", "blur.fx:Box3x3"],
                        knobs=True, frames=2, log=open(os.devnull, "w"))
     assert rc == 0
@@ -242,7 +242,7 @@ def test_minified_mipless_texture_uses_the_min_filter(rt32):
 def test_report_procedural_rows_measure_aliasing(tmp_path):
     """The procedural-filtering knob also compares with the ideal image (the exact unfiltered
     wave, 4x4 supersampled): there the band-limited wave must beat the plain one."""
-    from fxc import accuracy
+    from fxc.app import report as accuracy
     rc = accuracy.main(str(tmp_path / "acc"), None, [(16, 16)], (96, 96), ["procedural.fx"], knobs=True,
                        frames=2, log=open(os.devnull, "w"))
     assert rc == 0

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from fxc.syntax import ast as A
-from fxc.syntax.parser import parse, parse_text
-from fxc.syntax.printer import print_expr, print_fx
+from fxc.front.syntax import ast as A
+from fxc.front.syntax.parser import parse, parse_text
+from fxc.front.syntax.printer import print_expr, print_fx
 
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS = sorted((ROOT / "tests" / "in").glob("*.fx"))
@@ -27,7 +27,7 @@ def roundtrip(tu: A.TranslationUnit) -> str:
 @pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.name)
 def test_corpus_roundtrip(path):
     from fxc.diagnostics import Diagnostics
-    from fxc.preprocess import preprocess
+    from fxc.front.preprocess import preprocess
 
     diags = Diagnostics()
     unit = preprocess(str(path), diagnostics=diags)

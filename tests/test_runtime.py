@@ -471,7 +471,7 @@ def test_cli_render_errors_are_diagnostics_not_tracebacks(tmp_path):
 def test_driver_errors_map_back_to_the_fx_line(monkeypatch):
     """A GLSL line the driver rejects is reported at the HLSL statement that produced it (the
     backend's statement markers), naming effect, technique and pass, with the GLSL as a note."""
-    import fxc.backends.glsl as B
+    import fxc.back.glsl as B
     real = B.compile_pass
 
     def broken(*a, **kw):

@@ -68,7 +68,7 @@ def test_the_runtime_layers():
 
 def test_the_backends_import_nothing_of_the_runtime():
     """Layering (issue 15 item 4): back < runtime.  The reference backend's default sampler
-    description comes from fxc/sampler_desc.py (D3D sampler states as numbers), below both."""
+    description comes from fxc/effect/sampler_desc.py (D3D sampler states as numbers), below both."""
     backends = RUNTIME.parent / "backends"
     for path in sorted(backends.glob("*.py")):
         for node in ast.walk(ast.parse(path.read_text())):

@@ -1,6 +1,6 @@
 """`--safe-math`: the GLSL backend's guards for what HLSL leaves undefined, and the range
 fixes for two results float32 rounding takes out of HLSL's documented range
-(`fxc.backends.glsl.compile_pass(..., safe_math=True)`, `compile_effect`, `fxc compile/render
+(`fxc.back.glsl.compile_pass(..., safe_math=True)`, `compile_effect`, `fxc compile/render
 --safe-math`, `fxc.Runtime(safe_math=True)`).
 
 The guards (StageGen._math_helper / _fmod):
@@ -74,7 +74,7 @@ def test_safe_glsl_only_adds_guards(target):
     output is the default output plus the guard helpers and their calls (taking them out again
     gives the default text back, blank helper-separator lines aside), and its reflection says
     "safe_math": true (the default reflection has no such key)."""
-    from fxc.backends.glsl import compile_effect, compile_pass
+    from fxc.back.glsl import compile_effect, compile_pass
     guarded_somewhere = set()
     for name in SHIPPED:
         eff = load(name)
@@ -101,7 +101,7 @@ def test_safe_glsl_compiles_with_glslang(tmp_path):
     """Every safe pass of every shipped effect in glsl450 and essl300 is accepted by
     glslangValidator (glsl330 links in the render tests below)."""
     from conftest import require_tool
-    from fxc.backends.glsl import compile_effect
+    from fxc.back.glsl import compile_effect
     tool = require_tool("glslangValidator")
     n = 0
     for name in SHIPPED:

@@ -1,10 +1,10 @@
-"""fxc.sas: SAS Script strings into commands, and their reference checks."""
+"""fxc.effect.sas: SAS Script strings into commands, and their reference checks."""
 from __future__ import annotations
 
 import pytest
 
 from fxc.diagnostics import Diagnostics
-from fxc.sas import COMMANDS, ScriptCommand, check_references, parse_script
+from fxc.effect.sas import COMMANDS, ScriptCommand, check_references, parse_script
 from fxc.source import Location, SourceFile, Span
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fxc.frontend import load_effect
+from fxc.effect.load import load_effect
 from fxc.runtime import scene as S
 from fxc.runtime.scene import (
     Bindings,

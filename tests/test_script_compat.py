@@ -17,7 +17,7 @@ import pytest
 
 import fxc
 from conftest import ROOT, gl_runtime
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 
 W, H = 8, 6
 TOL = 1e-6

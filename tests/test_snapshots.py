@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, compare_snapshot
-from fxc.frontend import run_frontend
-from fxc.info import format_effect
-from fxc.syntax.dump import dump
+from fxc.app.info import format_effect
+from fxc.effect.load import run_frontend
+from fxc.front.syntax.dump import dump
 
 CORPUS = sorted((ROOT / "tests" / "in").glob("*.fx")) + sorted((ROOT / "effects").glob("*.fx"))
 OUT = ROOT / "tests" / "out"

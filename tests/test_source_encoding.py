@@ -9,8 +9,8 @@ from __future__ import annotations
 import pytest
 
 from fxc.diagnostics import Diagnostics
-from fxc.frontend import run_frontend
-from fxc.preprocess import preprocess
+from fxc.effect.load import run_frontend
+from fxc.front.preprocess import preprocess
 from fxc.source import decode_source
 
 PS = ("float4 PS() : COLOR0 { return Tint; }\n"
@@ -107,7 +107,7 @@ def test_binary_input_is_still_fx9000(tmp_path):
 def test_compile_cache_keeps_non_utf8_files(tmp_path, monkeypatch):
     """The cache re-reads every dependency and compares it with the compiled text: it must
     decode it the way the preprocessor did, or a Shift-JIS effect would never be stored."""
-    from fxc import cache
+    from fxc.app import cache
     src = ("// 色の表\nfloat4 Tint = 1;\nfloat4 VS(float4 p : POSITION) : POSITION { return p; }\n"
            "float4 PS() : COLOR0 { return Tint; }\n"
            "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n")

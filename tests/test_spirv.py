@@ -17,10 +17,10 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, compare_snapshot, require_tool
-from fxc.backends import spirv as S
-from fxc.backends.glsl import compile_pass as glsl_compile_pass
+from fxc.back import spirv as S
+from fxc.back.glsl import compile_pass as glsl_compile_pass
 from fxc.diagnostics import CODES, Diagnostics
-from fxc.frontend import run_frontend
+from fxc.effect.load import run_frontend
 
 FILES = sorted(glob.glob(str(ROOT / "tests/in/*.fx"))) + sorted(glob.glob(str(ROOT / "effects/*.fx")))
 D3D10 = {"DIRECT3D_VERSION": "0xa00"}

@@ -25,7 +25,7 @@ def _env(tmp_path):
 def test_compile_path_imports(tmp_path):
     code = ("import sys\n"
             f"sys.argv = ['fxc', 'compile', {str(ROOT / 'effects' / 'phong.fx')!r}, '-o', {str(tmp_path / 'o')!r}]\n"
-            "from fxc.cli import main\n"
+            "from fxc.app.cli import main\n"
             "assert main() == 0\n"
             f"bad = [m for m in {NOT_ON_THE_COMPILE_PATH!r} if m in sys.modules]\n"
             "assert not bad, bad\n")
@@ -56,7 +56,7 @@ def test_atexit_handlers_and_profilers_still_run(tmp_path):
     code = ("import atexit, sys\n"
             "atexit.register(lambda: print('atexit ran'))\n"
             f"sys.argv = ['fxc', 'compile', {str(ROOT / 'effects' / 'phong.fx')!r}, '-o', {str(tmp_path / 'o')!r}]\n"
-            "from fxc.cli import run\n"
+            "from fxc.app.cli import run\n"
             "run()\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=_env(tmp_path))
     assert r.returncode == 0 and r.stdout.strip() == "atexit ran", r.stderr[-3000:]

@@ -25,7 +25,7 @@ def effect(name):
 
 
 def levels_of(eff, texture, values=None):
-    from fxc.backends.reference import compile_texture_shader_reference
+    from fxc.back.reference import compile_texture_shader_reference
     from fxc.runtime import formats as F
     from fxc.runtime import texture_fill as TF
     ts = next(t for t in eff.textures if t.name == texture).texture_shader
@@ -112,7 +112,7 @@ def test_stripes_levels_as_the_runtime_uploads_them():
 
 # ---------------------------------------------------------------------------- tx_noise_marble.fx
 def test_noise_marble_texels():
-    from fxc.backends.reference_intrinsics import perlin_noise
+    from fxc.back.reference_intrinsics import perlin_noise
 
     def f(u, v, sx, sy, scale=6.0):
         t = np.zeros_like(u)
@@ -179,7 +179,7 @@ def test_spot_cookie_texels():
 @pytest.mark.parametrize("name", ["tx_stripes.fx", "tx_noise_marble.fx", "tx_color_curve.fx", "tx_halftone.fx",
                                   "tx_spot_cookie.fx", "tx_cube_sky.fx", "tx_volume_wood.fx"])
 def test_library_texture_shader_functions_stay_out_of_the_glsl(name):
-    from fxc.backends.glsl import compile_effect
+    from fxc.back.glsl import compile_effect
     eff = effect(name)
     (ts,) = [t.texture_shader for t in eff.textures if t.texture_shader is not None]
     for pp in compile_effect(eff).values():
@@ -224,7 +224,7 @@ def test_cube_sky_texels():
 
 # ---------------------------------------------------------------------------- tx_volume_wood.fx
 def test_volume_wood_texels():
-    from fxc.backends.reference_intrinsics import perlin_noise
+    from fxc.back.reference_intrinsics import perlin_noise
 
     def volume(d, h, w, scale=3.0):
         z, y, x = np.meshgrid((np.arange(d) + 0.5) / d, (np.arange(h) + 0.5) / h, (np.arange(w) + 0.5) / w,

@@ -44,7 +44,7 @@ technique t { pass p { VertexShader = compile vs_2_0 VS(); PixelShader = compile
 
 
 def frontend(text):
-    from fxc.frontend import run_frontend
+    from fxc.effect.load import run_frontend
     return run_frontend(text=text)
 
 
@@ -59,7 +59,7 @@ def shader_of(eff, name):
 
 def fill_of(eff, name, values=None, kind=None, fmt="A8R8G8B8"):
     """The levels the runtime uploads (stored in `fmt`), without GL."""
-    from fxc.backends.reference import compile_texture_shader_reference
+    from fxc.back.reference import compile_texture_shader_reference
     from fxc.runtime import formats as F
     from fxc.runtime import texture_fill as TF
     ts = shader_of(eff, name)
@@ -170,7 +170,7 @@ def test_fxc_check_exits_0_with_texture_shader_warnings(tmp_path):
 
 
 def test_info_lists_texture_shader_and_its_parameters():
-    from fxc.info import format_effect
+    from fxc.app.info import format_effect
     text = format_effect(load(BASIC))
     assert "texture shader=make_tex (2d 16x8, 5 levels, tx_1_0)" in text
     assert "float gFreq = 3.0\n    used by: texture shader of T" in text
@@ -178,7 +178,7 @@ def test_info_lists_texture_shader_and_its_parameters():
 
 # ============================================================================ code generation
 def test_function_is_not_emitted_into_glsl_unless_a_pass_calls_it():
-    from fxc.backends.glsl import compile_effect
+    from fxc.back.glsl import compile_effect
     eff = load(BASIC)
     pp = compile_effect(eff)[("t", "p")]
     assert "make_tex" not in pp.fragment and "bend" not in pp.fragment
@@ -268,8 +268,8 @@ def test_cube_positions_follow_d3d_faces_and_psize():
 def test_cube_texels_are_where_texcube_reads_their_direction():
     """Point-sampling the filled cube at each texel's own Pos returns that texel: the face
     layout agrees with the samplers' (the reference's texCUBE, which GL's matches)."""
-    from fxc.backends.reference_intrinsics import SampledTexture
-    from fxc.sampler_desc import describe
+    from fxc.back.reference_intrinsics import SampledTexture
+    from fxc.effect.sampler_desc import describe
     src = ("float4 f(float3 Pos : POSITION) : COLOR { return float4(Pos * 0.5 + 0.5, 1); }\n"
            'texture C < string function = "f"; string TextureType = "CUBE"; int width = 8; int MipLevels = 1; >;\n')
     raw = fill_of(load(src), "C")[0]
@@ -356,7 +356,7 @@ def _improved_noise_scalar(x, y, z, perm):
 
 
 def test_perlin_noise_is_improved_noise():
-    from fxc.backends.reference_intrinsics import _PERM, perlin_noise
+    from fxc.back.reference_intrinsics import _PERM, perlin_noise
     perm = [int(v) for v in _PERM]
     assert sorted(perm[:256]) == list(range(256)) and perm[256:] == perm[:256]
     rng = np.random.default_rng(7)
@@ -376,8 +376,8 @@ def test_perlin_noise_is_improved_noise():
 
 
 def test_noise_is_perlin_in_texture_shaders_and_0_in_pixel_shaders():
-    from fxc.backends.reference import compile_pass_reference
-    from fxc.backends.reference_intrinsics import perlin_noise
+    from fxc.back.reference import compile_pass_reference
+    from fxc.back.reference_intrinsics import perlin_noise
     src = QUAD_VS + """
 float4 f(float2 Pos : POSITION) : COLOR { return noise(Pos * 8) * 0.5 + 0.5; }
 texture T < string function = "f"; int width = 8; int height = 8; >;
@@ -569,8 +569,8 @@ technique Volume { pass p { VertexShader = compile vs_3_0 VS(); PixelShader = co
 
 
 def test_cube_and_volume_texture_shaders_upload_and_sample(rt):
-    from fxc.backends.reference_intrinsics import SampledTexture
-    from fxc.sampler_desc import describe
+    from fxc.back.reference_intrinsics import SampledTexture
+    from fxc.effect.sampler_desc import describe
     eff = load(CUBE_AND_VOLUME)
     point = describe([{"name": "MinFilter", "value": "point"}, {"name": "MagFilter", "value": "point"},
                       {"name": "MipFilter", "value": "point"}])

@@ -27,8 +27,8 @@ sys.path.insert(0, str(ROOT))
 
 
 def in_process(paths: list[Path], targets=("glsl330", "glsl450"), repeat: int = 5):
-    from fxc.backends.glsl import compile_effect
-    from fxc.frontend import run_frontend
+    from fxc.back.glsl import compile_effect
+    from fxc.effect.load import run_frontend
     rows = []
     for p in paths:
         best_fe, best = 1e9, {t: 1e9 for t in targets}
@@ -46,8 +46,8 @@ def in_process(paths: list[Path], targets=("glsl330", "glsl450"), repeat: int = 
 
 
 def folder_once(paths: list[Path]) -> float:
-    from fxc.backends.glsl import compile_effect
-    from fxc.frontend import run_frontend
+    from fxc.back.glsl import compile_effect
+    from fxc.effect.load import run_frontend
     t0 = time.perf_counter()
     for p in paths:
         r = run_frontend(str(p))
@@ -88,7 +88,7 @@ def main() -> int:
     args = ap.parse_args()
     shipped = sorted((ROOT / "effects").glob("*.fx"))
     corpus = sorted((ROOT / "tests" / "in").glob("*.fx"))
-    from fxc.syntax import parser as P
+    from fxc.front.syntax import parser as P
     t0 = time.perf_counter()
     P.parse_text("float x;")
     print(f"# fxc compile benchmark (python {sys.version.split()[0]})")

@@ -68,15 +68,15 @@ def generate(lines: int) -> str:
 def time_stages(text: str, path: str, repeat: int) -> dict:
     import gc
 
-    from fxc.check import check
     from fxc.diagnostics import Diagnostics
-    from fxc.effect import build_effect
-    from fxc.preprocess import preprocess
-    from fxc.syntax.parser import parse
+    from fxc.effect.model import build_effect
+    from fxc.front.preprocess import preprocess
+    from fxc.front.syntax.parser import parse
+    from fxc.sema.check import check
     best = {}
     for _ in range(repeat):
         gc.collect()
-        gc.disable()  # as fxc.frontend.run_frontend does
+        gc.disable()  # as fxc.effect.load.run_frontend does
         d = Diagnostics()
         t0 = time.perf_counter()
         unit = preprocess(path, text, diagnostics=d)
@@ -104,7 +104,7 @@ def main() -> int:
     args = ap.parse_args()
 
     t0 = time.perf_counter()
-    from fxc.syntax import parser as P
+    from fxc.front.syntax import parser as P
     P.get_parser() if hasattr(P, "get_parser") else P.parse_text("float x;")
     build = time.perf_counter() - t0
     print(f"# fxc front-end benchmark (python {sys.version.split()[0]})")

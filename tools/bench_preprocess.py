@@ -1,8 +1,8 @@
-"""Benchmark fxc.preprocess against pcpp on generated effect files.
+"""Benchmark fxc.front.preprocess against pcpp on generated effect files.
 
 Takes: nothing (optional `--lines N ...`).  Gives: a table of best-of-3 times and lines/s for
 effect-like files of 10k and 100k lines (globals with annotations, structs, functions using a
-few macros, comments, #if blocks and an include), for `fxc.preprocess.preprocess` and, when it
+few macros, comments, #if blocks and an include), for `fxc.front.preprocess.preprocess` and, when it
 is importable, `pcpp.Preprocessor`; then what each produced on a few tricky cases.  Everything
 is generated in a temporary folder that is removed afterwards.
 
@@ -20,7 +20,7 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
 from fxc.diagnostics import Diagnostics  # noqa: E402
-from fxc.preprocess import preprocess  # noqa: E402
+from fxc.front.preprocess import preprocess  # noqa: E402
 
 try:
     import pcpp  # type: ignore
@@ -126,7 +126,7 @@ def bench(tmp: str, sizes: list[int]) -> None:
         u, d = run_ours(path, text)
         assert not d.has_errors, d.render()
         ours = best_of(lambda path=path, text=text: run_ours(path, text))
-        rows.append(("fxc.preprocess", nlines, ours, len(u.source_map.segments)))
+        rows.append(("fxc.front.preprocess", nlines, ours, len(u.source_map.segments)))
         if pcpp is not None:
             theirs = best_of(lambda path=path, text=text: run_pcpp(path, text), k=1 if lines > 20000 else 3)
             rows.append(("pcpp", nlines, theirs, None))

@@ -40,10 +40,10 @@ def main(argv=None) -> int:
     ap.add_argument("--no-validate", action="store_true", help="skip spirv-val (glslang only)")
     args = ap.parse_args(argv)
 
-    from fxc.backends.glsl import compile_effect
-    from fxc.backends.spirv import compile_effect_spirv, compile_glsl, glslang_path
+    from fxc.back.glsl import compile_effect
+    from fxc.back.spirv import compile_effect_spirv, compile_glsl, glslang_path
     from fxc.diagnostics import Diagnostics
-    from fxc.frontend import run_frontend
+    from fxc.effect.load import run_frontend
 
     if glslang_path() is None:
         print("glslangValidator not found: install the Debian package glslang-tools", file=sys.stderr)

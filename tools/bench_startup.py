@@ -8,7 +8,7 @@ package runs).  Rows:
   * interpreter start: `python -c pass` (wall and CPU of the process);
   * the imports of the compile path, each step on top of the one before, timed inside one
     process with `time.perf_counter`: the CLI (argparse), the front end (preprocessor, parser
-    and its tables, checker, effect model), the GLSL backend, the outputs (`fxc.compile`:
+    and its tables, checker, effect model), the GLSL backend, the outputs (`fxc.app.compile`:
     manifest, json);
   * the whole command: cold `fxc compile EFFECT` (`FXC_NO_CACHE=1`: every stage runs), wall
     and CPU (user + system, from wait4), through the installed `fxc` console script (or
@@ -31,11 +31,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 # (row label, modules imported by that step)
 STEPS = (
-    ("import the CLI (fxc.cli: argparse)", ("fxc.cli",)),
+    ("import the CLI (fxc.app.cli: argparse)", ("fxc.app.cli",)),
     ("+ front end (preprocess, parser + tables, checker, effect model)",
-     ("fxc.frontend", "fxc.preprocess", "fxc.syntax.parser", "fxc.check", "fxc.effect")),
-    ("+ GLSL backend (fxc.backends.glsl)", ("fxc.backends.glsl",)),
-    ("+ outputs (fxc.compile: manifest, json)", ("fxc.compile",)),
+     ("fxc.effect.load", "fxc.front.preprocess", "fxc.front.syntax.parser", "fxc.sema.check", "fxc.effect.model")),
+    ("+ GLSL backend (fxc.back.glsl)", ("fxc.back.glsl",)),
+    ("+ outputs (fxc.app.compile: manifest, json)", ("fxc.app.compile",)),
 )
 
 _PROBE = """

@@ -4,7 +4,7 @@
     python tools/build_nodes.py --check   # exit 1 when any of them is not what its spec gives
 
 Why generated and not `@dataclass`: a stdlib dataclass builds its methods with exec() when the
-class is created, ~0.5 ms a class at import (the compile path had ~110: fxc.syntax.ast alone
+class is created, ~0.5 ms a class at import (the compile path had ~110: fxc.front.syntax.ast alone
 took 37 ms to import, 2 ms now), and importing `dataclasses` pulls in inspect/ast/dis/tokenize/
 copy.  The generated code is checked in, so nothing is generated at run time and a reader sees
 ordinary Python.
@@ -14,7 +14,7 @@ ending in `,` goes on on the next):
 
 * fxc/ir/nodes.cfg -> fxc/ir/nodes.py, the lowered IR.  Fields `name: Type`; `name*` a child
   node, `name**` a list of child nodes, `name*?` an optional child (see nodes.cfg).
-* fxc/syntax/ast.cfg -> fxc/syntax/ast.py, the syntax tree (its `%% head` / `%% tail`
+* fxc/front/syntax/ast.cfg -> fxc/front/syntax/ast.py, the syntax tree (its `%% head` / `%% tail`
   sections are copied around the classes).  Fields may also have a default (`= value`; `[]`,
   `{}`, `set()` give a fresh one per instance) and words before the name: `meta` (left out of
   `==`, hash and repr: spans, checker annotations), `kw` (keyword-only, after the positional
@@ -42,8 +42,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 IR_CFG = ROOT / "fxc" / "ir" / "nodes.cfg"
 IR_OUT = ROOT / "fxc" / "ir" / "nodes.py"
-AST_CFG = ROOT / "fxc" / "syntax" / "ast.cfg"
-AST_OUT = ROOT / "fxc" / "syntax" / "ast.py"
+AST_CFG = ROOT / "fxc" / "front" / "syntax" / "ast.cfg"
+AST_OUT = ROOT / "fxc" / "front" / "syntax" / "ast.py"
 # the `# record` blocks are found by scanning fxc/ (so moving a module needs no edit here)
 PACKAGE = ROOT / "fxc"
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Rebuild fxc/syntax/fx_tables.py, the LALR tables of grammar/fx.lark (computed by Lark).
+"""Rebuild fxc/front/syntax/fx_tables.py, the LALR tables of grammar/fx.lark (computed by Lark).
 
     python tools/build_parser_tables.py          # rewrite the module
     python tools/build_parser_tables.py --check  # exit 1 if it is stale (nothing written)
@@ -15,11 +15,11 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 try:
-    from fxc.syntax._lark import build_tables, tables_source
+    from fxc.front.syntax._lark import build_tables, tables_source
 except ImportError as exc:
     sys.exit(f"build_parser_tables.py needs Lark: pip install -e '.[dev]' ({exc})")
 from generated import write_or_check  # noqa: E402  (tools/generated.py)
 
-path = Path(__file__).resolve().parents[1] / "fxc" / "syntax" / "fx_tables.py"
+path = Path(__file__).resolve().parents[1] / "fxc" / "front" / "syntax" / "fx_tables.py"
 text = tables_source(build_tables())
 write_or_check(path, text, "python tools/build_parser_tables.py", f"{len(text)} bytes")

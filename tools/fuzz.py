@@ -25,8 +25,8 @@ oddities, and includes: cycles, self-includes, 80-deep chains, binary headers, m
 of its folder (with the headers it needs and the fuzz headers above).
 
 Checks, per input, in a worker process (killed when it runs past `--timeout`, 2 s):
-preprocess -> parse -> check -> effect (`fxc.frontend.run_frontend`), then when that has no
-errors GLSL for glsl330 and glsl450 (`fxc.backends.glsl.compile_effect`), then for one in
+preprocess -> parse -> check -> effect (`fxc.effect.load.run_frontend`), then when that has no
+errors GLSL for glsl330 and glsl450 (`fxc.back.glsl.compile_effect`), then for one in
 `--render-every` (50) of those that compile, a render at 8x8 (`fxc.Runtime(size=(8, 8))`,
 the default technique, sphere mesh).  A failure is:
 
@@ -674,7 +674,7 @@ def _diag_failure(items, stage, rerun=None):
 
 def check_input(data, path: str, include_dirs, stage: str, render: bool) -> dict:
     """Run one input; never raises.  Returns {"outcome": ..., "failure": (kind, detail) | None}."""
-    from fxc.frontend import run_frontend
+    from fxc.effect.load import run_frontend
     res = {"outcome": "diagnostics", "failure": None}
     # fuzz inputs are hostile effects: confined to their own folder (and the -I folders), as
     # --root confines them (the "../", absolute and symlinked includes above are refused)
@@ -697,7 +697,7 @@ def check_input(data, path: str, include_dirs, stage: str, render: bool) -> dict
     res["outcome"] = "frontend-ok"
     if stage == "frontend":
         return res
-    from fxc.backends.glsl import compile_effect
+    from fxc.back.glsl import compile_effect
     from fxc.diagnostics import Diagnostics
     compiled = True
     for target in GLSL_TARGETS:

@@ -29,10 +29,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from fxc import reach_ast as reach  # noqa: E402
-from fxc.frontend import run_frontend  # noqa: E402
-from fxc.syntax import ast as A  # noqa: E402
-from fxc.syntax.printer import print_fx  # noqa: E402
+from fxc.effect.load import run_frontend  # noqa: E402
+from fxc.front.syntax import ast as A  # noqa: E402
+from fxc.front.syntax.printer import print_fx  # noqa: E402
+from fxc.sema import uses as reach  # noqa: E402
 
 OUT = ROOT / "tools" / "bench_data"
 GLSLANG_STAGE = {"vertex": "vert", "pixel": "frag"}

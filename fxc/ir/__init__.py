@@ -3,7 +3,7 @@
 Takes: a checked `Effect` and one of its passes (the technique / pass records from
 `Effect.find_pass`, which also picks shader-array elements).  Gives: a `nodes.PassModule`,
 validated by `validate.validate` in the tests, dumped by `dump.dump` (tests/out/ir/).  Nothing
-here imports a backend; what to lower comes from the checker's call graph (fxc/reach_ast.py).
+here imports a backend; what to lower comes from the checker's call graph (fxc/sema/uses.py).
 
 Entry points (fxc/ir/lower.py), the only ways into the IR the backends use:
   lower_pass(effect, technique, pass_model, diagnostics)  -> PassModule (a pass; the varying
@@ -34,7 +34,7 @@ shader; `lower.stage_of(mod, "pixel")`), `varyings` (Varying: key "TEXCOORD0", l
 semantic order, `leaf` the vertex output IOLeaf that feeds it), `dropped` (vertex output keys no
 pixel input reads), `sampler_dims` (name -> "1D" | "2D" | "3D" | "CUBE" for each untyped
 `sampler` the stages hold: the tex* call that samples it, else the bound parameter's type, else
-"2D"), `reach` (the fxc.reach_ast.Reach it was lowered from), `tech` / `pass_model` (the effect
+"2D"), `reach` (the fxc.sema.uses.Reach it was lowered from), `tech` / `pass_model` (the effect
 model's records).
 FX3002 (error: a pixel input no vertex output writes, D3D10+) and FX3009 (its D3D9 warning: it
 reads 0) are reported by lower_pass, the one home of that rule.

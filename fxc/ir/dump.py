@@ -5,13 +5,14 @@ attributes as `name=value` (types by their HLSL spelling, variables as `name:sto
 functions by name, intrinsics by their chosen signature); spans and checker records are left
 out, so the dump depends on the code alone and is deterministic.
 """
+
 from __future__ import annotations
 
 from typing import Any
 
 from .. import types as T
-from ..check import FunctionSymbol
-from ..intrinsics import Resolution
+from ..sema.check import FunctionSymbol
+from ..sema.intrinsics import Resolution
 from . import nodes as N
 
 _SKIP = {"span", "reach", "tech", "pass_model", "symbol", "entry"}

@@ -4,7 +4,7 @@ Takes: an `Effect` and its checked `Program` (D3D packing); HLSL types and the n
 backend gives them (std140, reflection records).  Gives:
 
 * `pack_parameters`: the D3D constant-register packing of an effect's parameters (below), the
-  manifest's `d3d_registers` (fxc/compile.py);
+  manifest's `d3d_registers` (fxc/app/compile.py);
 * `std140` / `block_layout`: the std140 offsets of glsl450vk's uniform block `_fxc_Globals`
   (what spirv-dis shows; the SPIR-V backend's Vulkan flavour);
 * `uniform_record` / `sampler_record` / `combined_record` / `merge_stages`: the reflection
@@ -57,14 +57,15 @@ there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, fr
 import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
 `fxc compile` went from 66 to 150 ms CPU).
 """
+
 from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Iterator  # (KeptFields below subscripts them at run time)
 
 from .. import types as T
-from ..check import pack_matrix_at
 from ..records import FrozenRecord
+from ..sema.check import pack_matrix_at
 
 TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
 if TYPE_CHECKING:
@@ -122,8 +123,7 @@ class _Majors:
 
     def __init__(self, effect: Any, program: Any) -> None:
         self.program = program
-        self.pragmas = sorted(getattr(getattr(effect, "unit", None), "pragmas", None) or (),
-                              key=lambda p: p.offset)
+        self.pragmas = sorted(getattr(getattr(effect, "unit", None), "pragmas", None) or (), key=lambda p: p.offset)
         self._structs: dict[int, str] = {}
 
     def of_global(self, name: str) -> str:
@@ -196,8 +196,9 @@ def _d3d9_count(t: T.Type, letter: str, major: str, majors: _Majors) -> int:
     return 1
 
 
-def _d3d9_slots(name: str, t: T.Type, letter: str, start: int, major: str, majors: _Majors,
-                out: list[RegisterSlot]) -> None:
+def _d3d9_slots(
+    name: str, t: T.Type, letter: str, start: int, major: str, majors: _Majors, out: list[RegisterSlot]
+) -> None:
     """Append the slot of `name` (a value of type `t` at register `start`) and its children."""
     count = _d3d9_count(t, letter, major, majors)
     step = 4 if letter == "b" else 16
@@ -342,8 +343,9 @@ def _round16(n: int) -> int:
     return (n + 15) // 16 * 16
 
 
-def _cb_slots(layout: _Layout, name: str, t: T.Type, off: int, major: str, buffer: str,
-              out: list[RegisterSlot]) -> None:
+def _cb_slots(
+    layout: _Layout, name: str, t: T.Type, off: int, major: str, buffer: str, out: list[RegisterSlot]
+) -> None:
     size = layout.size(t, major)
     rows = 0 if size == 0 else (off + size - 1) // 16 - off // 16 + 1
     out.append(RegisterSlot(name, _reg_name("c", off // 16, off % 16 // 4), t.size, rows, off, buffer))
@@ -421,8 +423,9 @@ def _pack_cbuffer(effect: Any, program: Any) -> list[RegisterSlot]:
 
 
 # ----------------------------------------------------------------------------- entry point
-def pack_parameters(effect: Any, program: Any = None, model: str = "d3d9", include_unused: bool = False
-                    ) -> list[RegisterSlot]:
+def pack_parameters(
+    effect: Any, program: Any = None, model: str = "d3d9", include_unused: bool = False
+) -> list[RegisterSlot]:
     """The register slots of `effect`'s parameters under `model` ("d3d9" or "cbuffer").
 
     Each parameter gives one slot for the whole value, followed (arrays, structs) by one per
@@ -477,40 +480,66 @@ def block_layout(entries: list[tuple[str | None, str, T.Type]], kept_fields: Kep
         off = -(-off // align) * align
         members.append({"name": name, "glsl_name": gname, "offset": off, "size": size})
         off += size
-    return {"name": "_fxc_Globals", "set": 0, "binding": 0, "layout": "std140",
-            "size": _round16(off), "members": members}
+    return {
+        "name": "_fxc_Globals",
+        "set": 0,
+        "binding": 0,
+        "layout": "std140",
+        "size": _round16(off),
+        "members": members,
+    }
 
 
 # ----------------------------------------------------------------------------- reflection records
-def uniform_record(sym: Any, glsl_name: str, glsl_type: str, packing: str | None, location: int | None
-                   ) -> dict[str, Any]:
+def uniform_record(
+    sym: Any, glsl_name: str, glsl_type: str, packing: str | None, location: int | None
+) -> dict[str, Any]:
     """The reflection of a uniform (`sym` the checker's VarSymbol of the effect parameter)."""
     t = sym.type
-    return {"name": sym.name, "glsl_name": glsl_name, "type": t.name(), "glsl_type": glsl_type,
-            "semantic": sym.semantic, "array_size": t.length if isinstance(t, T.Array) else None,
-            "packing": packing, "location": location}
+    return {
+        "name": sym.name,
+        "glsl_name": glsl_name,
+        "type": t.name(),
+        "glsl_type": glsl_type,
+        "semantic": sym.semantic,
+        "array_size": t.length if isinstance(t, T.Array) else None,
+        "packing": packing,
+        "location": location,
+    }
 
 
 def sampler_states(es: Any) -> list[dict[str, Any]]:
-    """The sampler_state assignments of an effect sampler record (fxc.effect), in order."""
+    """The sampler_state assignments of an effect sampler record (fxc.effect.model), in order."""
     return [{"name": v.name, "index": v.index, "value": v.value} for v in (es.states if es else [])]
 
 
 def sampler_record(glsl_name: str, glsl_type: str, sampler: str, es: Any) -> dict[str, Any]:
     """The reflection of a sampler uniform (`es`: the effect's record of it, or None)."""
-    return {"glsl_name": glsl_name, "glsl_type": glsl_type, "sampler": sampler,
-            "texture": es.texture if es else None, "states": sampler_states(es)}
+    return {
+        "glsl_name": glsl_name,
+        "glsl_type": glsl_type,
+        "sampler": sampler,
+        "texture": es.texture if es else None,
+        "states": sampler_states(es),
+    }
 
 
-def combined_record(glsl_name: str, glsl_type: str, texture: str, sampler: str | None, es: Any,
-                    comparison: bool) -> dict[str, Any]:
+def combined_record(
+    glsl_name: str, glsl_type: str, texture: str, sampler: str | None, es: Any, comparison: bool
+) -> dict[str, Any]:
     """The reflection of an SM4 texture object sampled through a sampler state (`es` the
     state's record, or None for Load / GetDimensions): `compare` is its ComparisonFunc."""
-    out = {"glsl_name": glsl_name, "glsl_type": glsl_type, "sampler": sampler, "texture": texture,
-           "states": sampler_states(es)}
+    out = {
+        "glsl_name": glsl_name,
+        "glsl_type": glsl_type,
+        "sampler": sampler,
+        "texture": texture,
+        "states": sampler_states(es),
+    }
     if comparison:
-        out["compare"] = next((v.value for v in (es.states if es else []) if v.name.lower() == "comparisonfunc"),
-                              "less_equal")
+        out["compare"] = next(
+            (v.value for v in (es.states if es else []) if v.name.lower() == "comparisonfunc"), "less_equal"
+        )
     return out
 
 

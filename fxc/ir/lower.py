@@ -14,15 +14,16 @@ Problems that no backend could translate (a sampler parameter bound to no sample
 non-constant default argument, a pass without vertex shader, ...) raise `LowerError`; the
 varying diagnostics (FX3002 / FX3009) go to the Diagnostics.
 """
+
 from __future__ import annotations
 
-from .. import reach_ast as R
 from .. import types as T
-from ..check import FunctionSymbol, Values, VarSymbol
 from ..diagnostics import Diagnostics
-from ..effect import is_d3d9_profile
-from ..intrinsics import Resolution
-from ..syntax import ast as A
+from ..effect.model import is_d3d9_profile
+from ..front.syntax import ast as A
+from ..sema import uses as R
+from ..sema.check import FunctionSymbol, Values, VarSymbol
+from ..sema.intrinsics import Resolution
 from . import nodes as N
 
 TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
@@ -137,14 +138,25 @@ def ps_system_input(leaf: N.IOLeaf) -> bool:
     """Pixel inputs the rasterizer provides (VPOS / POSITION0 / SV_POSITION, VFACE,
     SV_ISFRONTFACE) rather than a vertex output."""
     return leaf.sem in ("VPOS", "SV_POSITION", "VFACE", "SV_ISFRONTFACE") or (
-        leaf.sem == "POSITION" and leaf.index == 0)
+        leaf.sem == "POSITION" and leaf.index == 0
+    )
 
 
 _INTERP = ("linear", "centroid", "nointerpolation", "noperspective", "sample")
 
 
-def io_leaves(reach: R.Reach, t: Any, sem: str | None, interp: tuple, path: tuple, out: list, stage_in: bool,
-              stage: str | None, param: Any, span: Any) -> None:
+def io_leaves(
+    reach: R.Reach,
+    t: Any,
+    sem: str | None,
+    interp: tuple,
+    path: tuple,
+    out: list,
+    stage_in: bool,
+    stage: str | None,
+    param: Any,
+    span: Any,
+) -> None:
     """Semantic leaves of a signature value.  `stage_in`: an input of `stage` -- only the struct
     fields that stage's code reads are inputs."""
     if isinstance(t, T.StructType):
@@ -153,8 +165,9 @@ def io_leaves(reach: R.Reach, t: Any, sem: str | None, interp: tuple, path: tupl
         for f in t.fields:
             if f not in kept or (stage_in and (id(t), f.name) not in sf):
                 continue
-            io_leaves(reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param,
-                      span)
+            io_leaves(
+                reach, f.type, f.semantic, tuple(f.interpolation), path + (f.name,), out, stage_in, stage, param, span
+            )
         return
     if sem is None:
         return
@@ -207,8 +220,15 @@ class StageLowerer:
         v = self.globals.get(sym)
         if v is None:
             base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-            storage = ("sampler" if isinstance(base, T.SamplerType) else "texture" if isinstance(base, T.TextureType)
-                       else "static" if sym.storage == "static" else "uniform")
+            storage = (
+                "sampler"
+                if isinstance(base, T.SamplerType)
+                else "texture"
+                if isinstance(base, T.TextureType)
+                else "static"
+                if sym.storage == "static"
+                else "uniform"
+            )
             v = self.globals[sym] = N.Var(sym.name, sym.type, storage, sym, None, None, span=sym.span)
         return v
 
@@ -218,8 +238,9 @@ class StageLowerer:
             return v
         if sym.storage in ("global", "static", "cbuffer"):
             return self.copies.get(sym) or self.global_var(sym)
-        v = self.local_map[sym] = N.Var(sym.name, sym.type, "param" if sym.storage == "param" else "local", sym, None,
-                                        self.cur_fn, span=sym.span)
+        v = self.local_map[sym] = N.Var(
+            sym.name, sym.type, "param" if sym.storage == "param" else "local", sym, None, self.cur_fn, span=sym.span
+        )
         return v
 
     # -- functions ----------------------------------------------------------------------------
@@ -229,8 +250,7 @@ class StageLowerer:
             entry = self.ep is not None and f is self.ep.symbol
             ps = [p for p in f.params if not (entry and p.is_uniform)]
             modes = tuple("inout" if "inout" in p.modifiers else "out" if "out" in p.modifiers else "in" for p in ps)
-            fn = self.functions[f] = N.Function(f.name, f, [], modes, f.ret, [], N.Block([]), entry,
-                                                span=f.decl.span)
+            fn = self.functions[f] = N.Function(f.name, f, [], modes, f.ret, [], N.Block([]), entry, span=f.decl.span)
         return fn
 
     def lower_function(self, f: FunctionSymbol) -> N.Function:
@@ -350,13 +370,23 @@ class StageLowerer:
         if op in ("<<", ">>"):
             rk = calc_kind(vt.kind) if vt.kind in (T.INT, T.UINT) else T.INT
             return N.Assign(e.op, target, self.operand(e.value, tt, rk), tt, type=tt, span=e.span)
-        if op in "+-*/" and kind in (T.INT, T.UINT) and _is_num(vt) and calc_kind(vt.kind) == T.FLOAT \
-                and not isinstance(tt, T.Matrix):
+        if (
+            op in "+-*/"
+            and kind in (T.INT, T.UINT)
+            and _is_num(vt)
+            and calc_kind(vt.kind) == T.FLOAT
+            and not isinstance(tt, T.Matrix)
+        ):
             # HLSL (as C): `i *= 1.5` is `i = i * 1.5` computed in float, then converted back
             wt = T.with_kind(tt, T.FLOAT) if not isinstance(tt, T.Scalar) else T.FLOAT_T
             return N.Assign(e.op, target, self.operand(e.value, wt, T.FLOAT), wt, type=tt, span=e.span)
-        if op == "%" and kind in (T.FLOAT, T.INT) or \
-                op == "*" and isinstance(tt, T.Matrix) and isinstance(vt, T.Matrix):
+        if (
+            op == "%"
+            and kind in (T.FLOAT, T.INT)
+            or op == "*"
+            and isinstance(tt, T.Matrix)
+            and isinstance(vt, T.Matrix)
+        ):
             return N.Assign(e.op, target, self.cexpr(e.value, tt), tt, type=tt, span=e.span)
         ct = T.Scalar(kind) if isinstance(tt, T.Scalar) else T.with_kind(tt, kind)
         return N.Assign(e.op, target, self.operand(e.value, tt, kind), ct, type=tt, span=e.span)
@@ -443,7 +473,7 @@ class StageLowerer:
             args = []
             for a, p in zip(e.args, tgt.params):
                 args.append(self.expr(a) if p.is_out else self.cexpr(a, p.type))
-            for p in tgt.params[len(e.args):]:
+            for p in tgt.params[len(e.args) :]:
                 if p.default is None:
                     raise LowerError("FX3001", f"default argument of '{p.name}' is not a constant", e.span)
                 args.append(N.Const(tuple(p.default.values), type=p.type, span=e.span))
@@ -455,8 +485,11 @@ class StageLowerer:
 
     def _x_MethodCall(self, e: A.MethodCall) -> N.Expr:
         obj, r = e.object, e.target
-        if not (isinstance(obj, A.Name) and isinstance(obj.symbol, VarSymbol)
-                and obj.symbol.storage in ("global", "cbuffer")):
+        if not (
+            isinstance(obj, A.Name)
+            and isinstance(obj.symbol, VarSymbol)
+            and obj.symbol.storage in ("global", "cbuffer")
+        ):
             raise LowerError("FX3001", f"'{e.method}' needs a global texture object", e.span)
         ps = r.params
         rest = list(zip(e.args, ps))
@@ -489,8 +522,13 @@ class StageLowerer:
             return N.If(cond, then, self.stmt(s.otherwise) if s.otherwise is not None else None, span=sp)
         if isinstance(s, A.For):
             init = self.stmt(s.init) if s.init is not None else None
-            return N.For(init, self.cond(s.cond) if s.cond is not None else None,
-                         self.expr(s.step) if s.step is not None else None, self.stmt(s.body), span=sp)
+            return N.For(
+                init,
+                self.cond(s.cond) if s.cond is not None else None,
+                self.expr(s.step) if s.step is not None else None,
+                self.stmt(s.body),
+                span=sp,
+            )
         if isinstance(s, A.While):
             return N.While(self.cond(s.cond), self.stmt(s.body), span=sp)
         if isinstance(s, A.DoWhile):
@@ -640,8 +678,9 @@ def _shape_key(t: Any) -> tuple:
 
 
 # ----------------------------------------------------------------------------- a pass
-def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics,
-               reach: R.Reach | None = None) -> N.PassModule:
+def lower_pass(
+    effect: Any, technique: Any, pass_model: Any, diagnostics: Diagnostics, reach: R.Reach | None = None
+) -> N.PassModule:
     """The PassModule of one pass (`technique` / `pass_model`: the effect model's records, e.g.
     from `Effect.find_pass`).  Raises LowerError for code no backend can translate;
     varying problems are diagnostics (FX3002 error, FX3009 warning)."""
@@ -650,8 +689,11 @@ def lower_pass(effect: Any, technique: Any, pass_model: Any, diagnostics: Diagno
     if reach is None:
         reach = R.compute(prog, {"vertex": vs, "pixel": fs})
     if vs is None:
-        raise LowerError("FX3003", f"pass '{technique.name}/{pass_model.name}' has no vertex shader: "
-                                   "fixed-function vertex processing is not supported")
+        raise LowerError(
+            "FX3003",
+            f"pass '{technique.name}/{pass_model.name}' has no vertex shader: "
+            "fixed-function vertex processing is not supported",
+        )
     mod = N.PassModule(technique.name, pass_model.name, [], [], [], {}, reach, technique, pass_model)
     vin, vout = signature(reach, vs, "vertex")
     fin, fout = signature(reach, fs, "pixel") if fs is not None else ([], [])
@@ -682,10 +724,16 @@ def link(mod: N.PassModule, vs: Any, fs: Any, vout: list, fin: list, d: Diagnost
         d3d9 = is_d3d9_profile(fs.profile)
         msg = f"pixel shader '{fs.function}' reads {k}, which vertex shader '{vs.function}' does not write"
         (d.warning if d3d9 else d.error)(
-            "FX3009" if d3d9 else "FX3002", msg + ("; it reads 0 (D3D9)" if d3d9 else ""),
+            "FX3009" if d3d9 else "FX3002",
+            msg + ("; it reads 0 (D3D9)" if d3d9 else ""),
             read[k].span or fs.symbol.decl.name_span or fs.symbol.decl.span,
-            [d.note(f"vertex shader '{vs.function}' (the pass's other stage) is here",
-                    vs.symbol.decl.name_span or vs.symbol.decl.span)])
+            [
+                d.note(
+                    f"vertex shader '{vs.function}' (the pass's other stage) is here",
+                    vs.symbol.decl.name_span or vs.symbol.decl.span,
+                )
+            ],
+        )
     keys = sorted(set(read) & set(written), key=sem_sort)
     mod.varyings = [N.Varying(k, i, written[k]) for i, k in enumerate(keys)]
     mod.dropped = sorted(set(written) - set(read), key=sem_sort)
@@ -719,9 +767,23 @@ def lower_stage(prog: Any, reach: R.Reach, stage: str, ep: Any, ins: list, outs:
             textures.append(lw.global_var(sym))
     copies = [N.Global(lw.copies[s], N.VarRef(lw.global_var(s), type=s.type), False, span=s.span) for s in written]
     entry_fn = lw.functions[ep.symbol]
-    sm = N.StageModule(stage, ep.profile, ep, entry_fn, [], lowered, uniforms, samplers, textures,
-                       statics + lw.static_locals, copies, [lw.global_var(s) for s in written], ins, outs,
-                       span=ep.symbol.decl.span)
+    sm = N.StageModule(
+        stage,
+        ep.profile,
+        ep,
+        entry_fn,
+        [],
+        lowered,
+        uniforms,
+        samplers,
+        textures,
+        statics + lw.static_locals,
+        copies,
+        [lw.global_var(s) for s in written],
+        ins,
+        outs,
+        span=ep.symbol.decl.span,
+    )
     sm.structs = stage_structs(sm, reach.kept_fields)
     return sm
 
@@ -822,8 +884,13 @@ def sampler_dims(mod: N.PassModule, entries: tuple) -> dict[str, str]:
     for sm in mod.stages:
         for fn in sm.functions:
             for n in walk(fn):
-                if isinstance(n, N.IntrinsicCall) and n.name.startswith("tex") and n.args and \
-                        isinstance(n.args[0], N.VarRef) and n.args[0].var.storage == "sampler":
+                if (
+                    isinstance(n, N.IntrinsicCall)
+                    and n.name.startswith("tex")
+                    and n.args
+                    and isinstance(n.args[0], N.VarRef)
+                    and n.args[0].var.storage == "sampler"
+                ):
                     dim = next((d for d in _TEX_DIMS if n.name.startswith("tex" + d)), None)
                     if dim is not None:
                         calls.setdefault(n.args[0].var.name, dim)
@@ -836,7 +903,7 @@ def sampler_dims(mod: N.PassModule, entries: tuple) -> dict[str, str]:
             dim = calls.get(v.name) if not isinstance(v.type, T.Array) else None
             if dim is None:
                 for ep in entries:
-                    for ba in (ep.bound_args if ep is not None else ()):
+                    for ba in ep.bound_args if ep is not None else ():
                         if isinstance(ba.value, dict) and ba.value.get("sampler") == v.name:
                             bt = T.builtin_type(ba.type)
                             if dim is None and isinstance(bt, T.SamplerType) and bt.dim:

@@ -5,12 +5,13 @@ Gives: `left_out`, the "left out" report of a pass (`PassProgram.report`, `fxc c
 --report`): the defined functions, uniforms, statics and samplers no stage of the module
 holds, the struct fields its emitted structs (`StageModule.structs`) drop, and the vertex
 outputs no pixel input reads (`PassModule.dropped`).  What to lower in the first place comes
-from the checker's call graph (fxc/reach_ast.py): the module holds exactly that, so this is
+from the checker's call graph (fxc/sema/uses.py): the module holds exactly that, so this is
 the one comparison of "emitted" with "declared".
 """
+
 from __future__ import annotations
 
-from ..reach_ast import global_kind
+from ..sema.uses import global_kind
 from . import nodes as N
 
 TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
@@ -42,8 +43,9 @@ def emitted_structs(module: N.PassModule) -> list[N.Struct]:
     return list(seen.values())
 
 
-def left_out(program: Any, module: N.PassModule, texture_shader_functions: Collection[Any] = frozenset()
-             ) -> dict[str, list[str]]:
+def left_out(
+    program: Any, module: N.PassModule, texture_shader_functions: Collection[Any] = frozenset()
+) -> dict[str, list[str]]:
     """What the pass does not use: function signatures, uniforms, statics, samplers, struct
     fields (of the structs the pass emits), varyings (vertex outputs no pixel input reads).
     Functions that only texture shaders reach (`texture_shader_functions`: FunctionSymbols
@@ -66,8 +68,13 @@ def left_out(program: Any, module: N.PassModule, texture_shader_functions: Colle
     for s in emitted_structs(module):
         kept = {f.name for f in s.fields}
         fields += [f"{s.type.sname}.{f.name}" for f in s.type.fields if f.name not in kept]
-    out = {"functions": sorted(fn_out), "uniforms": sorted(lists["uniform"]), "statics": sorted(lists["static"]),
-           "samplers": sorted(lists["sampler"]), "struct_fields": sorted(fields)}
+    out = {
+        "functions": sorted(fn_out),
+        "uniforms": sorted(lists["uniform"]),
+        "statics": sorted(lists["static"]),
+        "samplers": sorted(lists["sampler"]),
+        "struct_fields": sorted(fields),
+    }
     if cpu:
         out["texture_shader_functions"] = sorted(cpu)
     out["varyings"] = list(module.dropped)

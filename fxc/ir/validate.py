@@ -17,6 +17,7 @@ Rules (types are HLSL types, compared exactly):
   their declared types; conditions are bool; indices int/uint scalars; Constructor arguments
   and Const values add up to the type's components.
 """
+
 from __future__ import annotations
 
 from typing import Any

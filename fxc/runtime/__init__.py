@@ -4,7 +4,7 @@ Modules (one concept each):
 - `gl`: the few raw OpenGL calls ModernGL does not expose (stencil, wrap modes, clip control,
   mip levels of cube and volume textures).
 - `formats`: D3D format names -> GL texture formats.
-- `samplerstate`: GL sampler objects configured from a `fxc.sampler_desc.SamplerDesc`.
+- `samplerstate`: GL sampler objects configured from a `fxc.effect.sampler_desc.SamplerDesc`.
 - `renderstate`: D3D9 / D3D10 pass states -> a GL state record, applied per pass.
 - `meshes`: built-in meshes (sphere, torus, plane, quad, cube, teapot) and OBJ loading.
 - `scene`: camera, lights, object transform, and the SAS semantics bound from them.

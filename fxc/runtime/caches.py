@@ -12,6 +12,7 @@ Takes: effects (`fxc.load`), the GL context and settings of the `Runtime` that o
   what is bound on GL now (framebuffer, applied render state, write masks, texture units), so
   that the executor (fxc/runtime/execute.py) makes no redundant GL calls.
 """
+
 from __future__ import annotations
 
 import os
@@ -20,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from ..diagnostics import Diagnostics, FxError
-from ..sampler_desc import SamplerDesc
+from ..effect.sampler_desc import SamplerDesc
 from . import formats as F
 from . import gl as G
 from . import renderstate as RS
@@ -88,14 +89,15 @@ class EffectState:
         self.dir = os.path.dirname(os.path.abspath(effect.path)) if getattr(effect, "path", None) else os.getcwd()
         # parameters whose host semantic (MikuMikuEffect's) fxc does not provide: name -> spec
         from .scene import unbound_host_semantic
-        self.host_unbound = {p.name: spec for p in effect.parameters
-                             if (spec := unbound_host_semantic(p)) is not None}
+
+        self.host_unbound = {p.name: spec for p in effect.parameters if (spec := unbound_host_semantic(p)) is not None}
         # loaded with a root (fxc.load(root=...), --root): texture files only from there and the
         # include folders, as the preprocessor confined the includes
         root = getattr(effect, "root", None)
         self.allowed = None
         if root is not None:
             from ..source import real_folder
+
             self.allowed = [real_folder(root)] + [real_folder(d) for d in getattr(effect, "include_dirs", ())]
         self.shader_refs: dict = {}  # texture name -> its compiled TextureShaderReference (None: failed)
         for p in effect.parameters:
@@ -123,8 +125,7 @@ class EffectState:
 
     def note_host(self, name, semantic, what):
         """FX4011 once per parameter: a host semantic fxc does not (fully) provide."""
-        self.note_once(("host", name), "FX4011", f"'{name}' has the MikuMikuEffect semantic {semantic}: {what}",
-                       name)
+        self.note_once(("host", name), "FX4011", f"'{name}' has the MikuMikuEffect semantic {semantic}: {what}", name)
 
     def canonical(self, rs):
         """The one state object with `rs`'s value."""
@@ -146,8 +147,7 @@ class EffectState:
 
     def state_after(self, plan, base, run):
         """The state after a pass's states are applied to `base` (see _PassPlan.after)."""
-        new = self.canonical(RS.apply_pass_states(base.copy(), plan.p.states, self.effect.state_objects,
-                                                  run.value_of))
+        new = self.canonical(RS.apply_pass_states(base.copy(), plan.p.states, self.effect.state_objects, run.value_of))
         if not plan.dynamic:  # the same every frame: cached
             if len(plan.after) > 4096:
                 plan.after.clear()
@@ -174,8 +174,9 @@ class EffectState:
         hit = self.inputs.get(id(expr))
         if hit is not None and hit[0] is expr:
             return hit[1]
-        from ..check import FunctionSymbol, VarSymbol
-        from ..syntax import ast as A
+        from ..front.syntax import ast as A
+        from ..sema.check import FunctionSymbol, VarSymbol
+
         names, seen, todo = set(), set(), [expr]
         while todo:
             node = todo.pop()
@@ -210,6 +211,7 @@ def _numeric_default(p) -> np.ndarray | None:
     """A numeric parameter's default as a flat float64 array (zeros where none is given), or
     None for textures, samplers, strings and structs."""
     from .. import types as T
+
     t = p.type_obj
     base = t.elem if isinstance(t, T.Array) else t
     if base is None or not base.is_numeric or (isinstance(t, T.Array) and not t.length):
@@ -245,7 +247,6 @@ def _flatten(v, out):
         out.append(v)
 
 
-
 def _state_key(rs) -> tuple:
     """A render state's value, hashable (the names of states not executed included)."""
     return tuple(v for k, v in rs.__dict__.items() if k != "ignored") + (frozenset(rs.ignored),)
@@ -254,14 +255,23 @@ def _state_key(rs) -> tuple:
 def _param_dependent(p, effect) -> bool:
     """Whether a pass's states read a parameter (directly, through a preshader expression or
     through a D3D10 state object)."""
+
     def refs(v):
         if isinstance(v, dict):
-            return "param" in v or "expression" in v or ("texture" in v and effect.parameter(v["texture"]) is not None
-                                    and not any(t.name == v["texture"] for t in effect.textures)) or \
-                any(refs(x) for x in v.values() if isinstance(x, (dict, list)))
+            return (
+                "param" in v
+                or "expression" in v
+                or (
+                    "texture" in v
+                    and effect.parameter(v["texture"]) is not None
+                    and not any(t.name == v["texture"] for t in effect.textures)
+                )
+                or any(refs(x) for x in v.values() if isinstance(x, (dict, list)))
+            )
         if isinstance(v, list):
             return any(refs(x) for x in v)
         return False
+
     for st in p.states:
         if refs(st.value):
             return True
@@ -286,7 +296,6 @@ def _is_8bit(a: np.ndarray) -> bool:
         return False
     as8 = np.rint(f.astype(np.float64) * 255.0)
     return bool(np.all((as8 >= 0) & (as8 <= 255)) and np.all(np.abs(as8 / 255.0 - f) <= 1e-6))
-
 
 
 _BLIT_VS = """#version 330 core
@@ -323,23 +332,23 @@ class Caches:
 
     def __init__(self) -> None:
         self._effects: dict[int, EffectState] = {}
-        self._meshes: dict = {}      # key -> [Mesh, {semantic: Buffer}, index Buffer]
-        self._samplers: dict = {}    # (SamplerDesc, has_mips) -> moderngl Sampler
-        self._fbos: dict = {}        # (color glos, depth glo) -> _Fbo
-        self._fb_gen = 0             # bumped when framebuffers are dropped (cached look-ups go stale)
+        self._meshes: dict = {}  # key -> [Mesh, {semantic: Buffer}, index Buffer]
+        self._samplers: dict = {}  # (SamplerDesc, has_mips) -> moderngl Sampler
+        self._fbos: dict = {}  # (color glos, depth glo) -> _Fbo
+        self._fb_gen = 0  # bumped when framebuffers are dropped (cached look-ups go stale)
         self._back: list[Texture] | None = None
-        self._bound: Any = None    # the moderngl framebuffer last bound by use()
+        self._bound: Any = None  # the moderngl framebuffer last bound by use()
         self._applied: RS.RenderState | None = None  # the render state last applied to GL by apply_gl (None: unknown)
-        self._applied_n = 0   # ... for that many colour targets
+        self._applied_n = 0  # ... for that many colour targets
         self._gl_masks: tuple | None = None  # the write masks GL has now: (colour masks, depth write); None: unknown
         # what the runtime bound to each texture unit; forgotten whenever something else may
         # have bound textures (ModernGL binds one to create, write or configure a texture)
         self._unit_tex: dict = {}
         self._unit_samp: dict = {}
         self._blit: tuple | None = None  # (program, vertex array) of blit()
-        self._inputs: dict = {}      # id(array) -> Texture (inputs blitted at ScriptExternal)
+        self._inputs: dict = {}  # id(array) -> Texture (inputs blitted at ScriptExternal)
         self._placeholders: dict = {}
-        self._scratch: dict = {}     # size -> the target that fills an empty MRT slot
+        self._scratch: dict = {}  # size -> the target that fills an empty MRT slot
 
     @property
     def size(self) -> tuple[int, int]:
@@ -379,7 +388,7 @@ class Caches:
         dtype = {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16, "f4": np.float32}[fmt.dtype]
         data = np.zeros((h, w, fmt.components), dtype)
         if fill is not None:
-            c = np.asarray(fill, np.float64)[:fmt.components]
+            c = np.asarray(fill, np.float64)[: fmt.components]
             if fmt.dtype in ("f1", "nu2"):
                 top = 255 if fmt.dtype == "f1" else 65535
                 c = np.round(np.clip(np.nan_to_num(c), 0, 1) * top)
@@ -416,9 +425,12 @@ class Caches:
             raw, status = self.gl.framebuffer([c.tex.glo for c in colors], depth.depth_glo if depth else None)
             if status != G.FRAMEBUFFER_COMPLETE:
                 self.gl.delete_framebuffer(raw)
-                raise runtime_error("FX4005", f"render targets {[c.name for c in colors]} + "
-                                       f"{depth.name if depth else 'no depth'} do not make a complete "
-                                       f"framebuffer (GL status 0x{status:x})")
+                raise runtime_error(
+                    "FX4005",
+                    f"render targets {[c.name for c in colors]} + "
+                    f"{depth.name if depth else 'no depth'} do not make a complete "
+                    f"framebuffer (GL status 0x{status:x})",
+                )
             first = colors[0] if colors else depth  # D3D: the viewport is the whole first target
             assert first is not None  # a framebuffer without attachments is incomplete (above)
             hit = self._fbos[key] = _Fbo(self.ctx.detect_framebuffer(raw), raw, len(colors), first.size)
@@ -472,6 +484,7 @@ class Caches:
 
     def _mesh(self, spec, base_dir):
         from .meshes import Mesh, MeshError, get_mesh
+
         if isinstance(spec, Mesh):
             key = ("obj", id(spec))
             mesh = spec
@@ -564,11 +577,13 @@ class Caches:
         if t is None:
             from .images import checker
             from .texdata import TextureData
+
             img = np.round(checker(64, 64, 8) * 255) / np.float32(255)
             tk = SAMPLER_KIND.get(kind, "2d")
             level = np.stack([img] * 6) if tk == "cube" else img[None] if tk == "3d" else img
-            t = self.upload_texture(TextureData(tk, [np.ascontiguousarray(level, np.float32)], False, "A8R8G8B8"),
-                                    "(placeholder)", True)
+            t = self.upload_texture(
+                TextureData(tk, [np.ascontiguousarray(level, np.float32)], False, "A8R8G8B8"), "(placeholder)", True
+            )
             t.kind = "placeholder"
             self._placeholders[kind] = t
         return t
@@ -582,21 +597,26 @@ class Caches:
         anything else is RGBA32F (floats keep their range).  The record of what GL holds goes
         into `.data` (the reference backend samples it)."""
         from .texdata import TextureData, complete_chain
+
         try:
             data.check()
         except ValueError as exc:
             raise runtime_error("FX4010", f"texture '{name}': {exc}") from None
         size = data.size
         if max(size) > self.max_texture_size:
-            raise runtime_error("FX4005", f"texture '{name}' is {'x'.join(map(str, size))}, over GL_MAX_TEXTURE_SIZE "
-                                   f"{self.max_texture_size}")
+            raise runtime_error(
+                "FX4005",
+                f"texture '{name}' is {'x'.join(map(str, size))}, over GL_MAX_TEXTURE_SIZE {self.max_texture_size}",
+            )
         self._forget_units()
         stored = mips and data.stored_mips and len(data.levels) > 1
         levels = list(complete_chain(data).levels) if stored else data.levels[:1]
-        eight = all(_is_8bit(a) for a in levels[:len(data.levels)])
+        eight = all(_is_8bit(a) for a in levels[: len(data.levels)])
         if eight:  # an 8-bit file stays 8-bit, generated tail levels too (D3DX fills its own format)
-            raw = [np.ascontiguousarray(np.clip(np.rint(a.astype(np.float64) * 255.0), 0, 255).astype(np.uint8))
-                   for a in levels]
+            raw = [
+                np.ascontiguousarray(np.clip(np.rint(a.astype(np.float64) * 255.0), 0, 255).astype(np.uint8))
+                for a in levels
+            ]
             held = [np.ascontiguousarray(r.astype(np.float32) / np.float32(255)) for r in raw]
         else:
             raw = held = [np.ascontiguousarray(a, np.float32) for a in levels]
@@ -621,4 +641,3 @@ class Caches:
         t.level_count = data.full_levels if mips else 1
         t.data = TextureData(kind, held, len(held) > 1, data.source_format)
         return t
-

@@ -35,6 +35,7 @@ What is read:
   - sRGB formats are read as their UNORM values (no colour management, as `images`).
   - Refused with a message: palettised, YUV, typeless and integer DXGI formats, anything else.
 """
+
 from __future__ import annotations
 
 import struct
@@ -49,7 +50,7 @@ _DDSD_MIPMAPCOUNT, _DDSD_DEPTH = 0x20000, 0x800000
 _PF_ALPHAPIXELS, _PF_ALPHA, _PF_FOURCC, _PF_PAL8 = 0x1, 0x2, 0x4, 0x20
 _PF_RGB, _PF_YUV, _PF_LUMINANCE, _PF_BUMPDUDV = 0x40, 0x200, 0x20000, 0x80000
 _CAPS2_CUBEMAP, _CAPS2_ALLFACES, _CAPS2_VOLUME = 0x200, 0xFC00, 0x200000
-_MAX_LEVELS = 32                                   # dwMipMapCount beyond this is garbage
+_MAX_LEVELS = 32  # dwMipMapCount beyond this is garbage
 
 
 class _Fmt:
@@ -83,6 +84,7 @@ def _bc(n: int, signed: bool = False):
 
     def decode(buf, w, h):
         import imagecodecs
+
         bw, bh = max(1, (w + 3) // 4), max(1, (h + 3) // 4)
         data = buf
         if signed and n in (4, 5):
@@ -106,6 +108,7 @@ def _bc(n: int, signed: bool = False):
         if n in (4, 5):  # D3D10: BC4 samples (R, 0, 0, 1), BC5 (R, G, 0, 1)
             return _rgba(h, w, *v.transpose(2, 0, 1))
         return np.ascontiguousarray(v)
+
     return decode
 
 
@@ -127,12 +130,13 @@ def _masks(bpp: int, masks, signed: bool = False, luminance: bool = False):
     def decode(buf, w, h):
         raw = np.frombuffer(buf, np.uint8).reshape(h, w, nbytes).astype(np.uint64)
         px = np.zeros((h, w), np.uint64)
-        for i in range(nbytes):                          # little-endian pixels
+        for i in range(nbytes):  # little-endian pixels
             px |= raw[..., i] << np.uint64(8 * i)
         r, g, b, a = (channel(px, m) for m in masks)
         if luminance:
             return _rgba(h, w, r, r, r, a)
         return _rgba(h, w, r, g, b, a)
+
     return decode
 
 
@@ -154,6 +158,7 @@ def _typed(dtype, count: int, kind: str, places=(0, 1, 2, 3)):
         for i, p in enumerate(places[:count]):
             ch[p] = f[..., i]
         return _rgba(h, w, *ch)
+
     return decode
 
 
@@ -170,11 +175,13 @@ def _packed(kind: str):
     def decode(buf, w, h):
         v = np.frombuffer(buf, "<u4").reshape(h, w).astype(np.int64)
         if kind == "r11g11b10":
-            return _rgba(h, w, _small_float(v & 0x7FF, 6), _small_float((v >> 11) & 0x7FF, 6),
-                         _small_float((v >> 22) & 0x3FF, 5))
+            return _rgba(
+                h, w, _small_float(v & 0x7FF, 6), _small_float((v >> 11) & 0x7FF, 6), _small_float((v >> 22) & 0x3FF, 5)
+            )
         # r9g9b9e5: mantissas * 2^(E - 15 - 9)
         scale = np.ldexp(1.0, ((v >> 27) & 31) - 24)
         return _rgba(h, w, *[((v >> s) & 511) * scale for s in (0, 9, 18)])
+
     return decode
 
 
@@ -192,11 +199,16 @@ def _named(name, f: _Fmt) -> _Fmt:
 
 
 _FOURCC = {
-    b"DXT1": _Fmt("DXT1 (BC1)", _bc(1), 8), b"DXT2": _Fmt("DXT2 (BC2)", _bc(2), 16),
-    b"DXT3": _Fmt("DXT3 (BC2)", _bc(2), 16), b"DXT4": _Fmt("DXT4 (BC3)", _bc(3), 16),
-    b"DXT5": _Fmt("DXT5 (BC3)", _bc(3), 16), b"ATI1": _Fmt("ATI1 (BC4)", _bc(4), 8),
-    b"BC4U": _Fmt("BC4U", _bc(4), 8), b"BC4S": _Fmt("BC4S", _bc(4, True), 8),
-    b"ATI2": _Fmt("ATI2 (BC5)", _bc(5), 16), b"BC5U": _Fmt("BC5U", _bc(5), 16),
+    b"DXT1": _Fmt("DXT1 (BC1)", _bc(1), 8),
+    b"DXT2": _Fmt("DXT2 (BC2)", _bc(2), 16),
+    b"DXT3": _Fmt("DXT3 (BC2)", _bc(2), 16),
+    b"DXT4": _Fmt("DXT4 (BC3)", _bc(3), 16),
+    b"DXT5": _Fmt("DXT5 (BC3)", _bc(3), 16),
+    b"ATI1": _Fmt("ATI1 (BC4)", _bc(4), 8),
+    b"BC4U": _Fmt("BC4U", _bc(4), 8),
+    b"BC4S": _Fmt("BC4S", _bc(4, True), 8),
+    b"ATI2": _Fmt("ATI2 (BC5)", _bc(5), 16),
+    b"BC5U": _Fmt("BC5U", _bc(5), 16),
     b"BC5S": _Fmt("BC5S", _bc(5, True), 16),
 }
 _D3DFMT = {
@@ -210,50 +222,80 @@ _D3DFMT = {
     116: _named("A32B32G32R32F", _t(np.float32, 4, "float")),
 }
 _DXGI = {
-    2: ("R32G32B32A32_FLOAT", _t(np.float32, 4, "float")), 6: ("R32G32B32_FLOAT", _t(np.float32, 3, "float")),
-    10: ("R16G16B16A16_FLOAT", _t(np.float16, 4, "float")), 11: ("R16G16B16A16_UNORM", _t(np.uint16, 4, "unorm")),
-    13: ("R16G16B16A16_SNORM", _t(np.int16, 4, "snorm")), 16: ("R32G32_FLOAT", _t(np.float32, 2, "float")),
+    2: ("R32G32B32A32_FLOAT", _t(np.float32, 4, "float")),
+    6: ("R32G32B32_FLOAT", _t(np.float32, 3, "float")),
+    10: ("R16G16B16A16_FLOAT", _t(np.float16, 4, "float")),
+    11: ("R16G16B16A16_UNORM", _t(np.uint16, 4, "unorm")),
+    13: ("R16G16B16A16_SNORM", _t(np.int16, 4, "snorm")),
+    16: ("R32G32_FLOAT", _t(np.float32, 2, "float")),
     24: ("R10G10B10A2_UNORM", _m(32, 0x3FF, 0xFFC00, 0x3FF00000, 0xC0000000)),
     26: ("R11G11B10_FLOAT", _Fmt("", _packed("r11g11b10"), bpp=32)),
-    28: ("R8G8B8A8_UNORM", _t(np.uint8, 4, "unorm")), 29: ("R8G8B8A8_UNORM_SRGB", _t(np.uint8, 4, "unorm")),
+    28: ("R8G8B8A8_UNORM", _t(np.uint8, 4, "unorm")),
+    29: ("R8G8B8A8_UNORM_SRGB", _t(np.uint8, 4, "unorm")),
     31: ("R8G8B8A8_SNORM", _t(np.int8, 4, "snorm")),
-    34: ("R16G16_FLOAT", _t(np.float16, 2, "float")), 35: ("R16G16_UNORM", _t(np.uint16, 2, "unorm")),
-    37: ("R16G16_SNORM", _t(np.int16, 2, "snorm")), 41: ("R32_FLOAT", _t(np.float32, 1, "float")),
-    49: ("R8G8_UNORM", _t(np.uint8, 2, "unorm")), 51: ("R8G8_SNORM", _t(np.int8, 2, "snorm")),
-    54: ("R16_FLOAT", _t(np.float16, 1, "float")), 56: ("R16_UNORM", _t(np.uint16, 1, "unorm")),
-    58: ("R16_SNORM", _t(np.int16, 1, "snorm")), 61: ("R8_UNORM", _t(np.uint8, 1, "unorm")),
-    63: ("R8_SNORM", _t(np.int8, 1, "snorm")), 65: ("A8_UNORM", _t(np.uint8, 1, "unorm", (3,))),
+    34: ("R16G16_FLOAT", _t(np.float16, 2, "float")),
+    35: ("R16G16_UNORM", _t(np.uint16, 2, "unorm")),
+    37: ("R16G16_SNORM", _t(np.int16, 2, "snorm")),
+    41: ("R32_FLOAT", _t(np.float32, 1, "float")),
+    49: ("R8G8_UNORM", _t(np.uint8, 2, "unorm")),
+    51: ("R8G8_SNORM", _t(np.int8, 2, "snorm")),
+    54: ("R16_FLOAT", _t(np.float16, 1, "float")),
+    56: ("R16_UNORM", _t(np.uint16, 1, "unorm")),
+    58: ("R16_SNORM", _t(np.int16, 1, "snorm")),
+    61: ("R8_UNORM", _t(np.uint8, 1, "unorm")),
+    63: ("R8_SNORM", _t(np.int8, 1, "snorm")),
+    65: ("A8_UNORM", _t(np.uint8, 1, "unorm", (3,))),
     67: ("R9G9B9E5_SHAREDEXP", _Fmt("", _packed("r9g9b9e5"), bpp=32)),
-    71: ("BC1_UNORM", _Fmt("", _bc(1), 8)), 72: ("BC1_UNORM_SRGB", _Fmt("", _bc(1), 8)),
-    74: ("BC2_UNORM", _Fmt("", _bc(2), 16)), 75: ("BC2_UNORM_SRGB", _Fmt("", _bc(2), 16)),
-    77: ("BC3_UNORM", _Fmt("", _bc(3), 16)), 78: ("BC3_UNORM_SRGB", _Fmt("", _bc(3), 16)),
-    80: ("BC4_UNORM", _Fmt("", _bc(4), 8)), 81: ("BC4_SNORM", _Fmt("", _bc(4, True), 8)),
-    83: ("BC5_UNORM", _Fmt("", _bc(5), 16)), 84: ("BC5_SNORM", _Fmt("", _bc(5, True), 16)),
+    71: ("BC1_UNORM", _Fmt("", _bc(1), 8)),
+    72: ("BC1_UNORM_SRGB", _Fmt("", _bc(1), 8)),
+    74: ("BC2_UNORM", _Fmt("", _bc(2), 16)),
+    75: ("BC2_UNORM_SRGB", _Fmt("", _bc(2), 16)),
+    77: ("BC3_UNORM", _Fmt("", _bc(3), 16)),
+    78: ("BC3_UNORM_SRGB", _Fmt("", _bc(3), 16)),
+    80: ("BC4_UNORM", _Fmt("", _bc(4), 8)),
+    81: ("BC4_SNORM", _Fmt("", _bc(4, True), 8)),
+    83: ("BC5_UNORM", _Fmt("", _bc(5), 16)),
+    84: ("BC5_SNORM", _Fmt("", _bc(5, True), 16)),
     85: ("B5G6R5_UNORM", _m(16, 0xF800, 0x07E0, 0x001F, 0)),
     86: ("B5G5R5A1_UNORM", _m(16, 0x7C00, 0x03E0, 0x001F, 0x8000)),
     87: ("B8G8R8A8_UNORM", _m(32, 0xFF0000, 0xFF00, 0xFF, 0xFF000000)),
     88: ("B8G8R8X8_UNORM", _m(32, 0xFF0000, 0xFF00, 0xFF, 0)),
     91: ("B8G8R8A8_UNORM_SRGB", _m(32, 0xFF0000, 0xFF00, 0xFF, 0xFF000000)),
     93: ("B8G8R8X8_UNORM_SRGB", _m(32, 0xFF0000, 0xFF00, 0xFF, 0)),
-    95: ("BC6H_UF16", _Fmt("", _bc(6), 16)), 96: ("BC6H_SF16", _Fmt("", _bc(6, True), 16)),
-    98: ("BC7_UNORM", _Fmt("", _bc(7), 16)), 99: ("BC7_UNORM_SRGB", _Fmt("", _bc(7), 16)),
+    95: ("BC6H_UF16", _Fmt("", _bc(6), 16)),
+    96: ("BC6H_SF16", _Fmt("", _bc(6, True), 16)),
+    98: ("BC7_UNORM", _Fmt("", _bc(7), 16)),
+    99: ("BC7_UNORM_SRGB", _Fmt("", _bc(7), 16)),
     115: ("B4G4R4A4_UNORM", _m(16, 0x0F00, 0x00F0, 0x000F, 0xF000)),
 }
 # names of legacy mask formats, for messages: (bits, R, G, B, A) -> D3DFMT name
 _MASK_NAMES = {
-    (32, 0xFF0000, 0xFF00, 0xFF, 0xFF000000): "A8R8G8B8", (32, 0xFF0000, 0xFF00, 0xFF, 0): "X8R8G8B8",
-    (32, 0xFF, 0xFF00, 0xFF0000, 0xFF000000): "A8B8G8R8", (32, 0xFF, 0xFF00, 0xFF0000, 0): "X8B8G8R8",
-    (24, 0xFF0000, 0xFF00, 0xFF, 0): "R8G8B8", (16, 0xF800, 0x07E0, 0x001F, 0): "R5G6B5",
-    (16, 0x7C00, 0x03E0, 0x001F, 0): "X1R5G5B5", (16, 0x7C00, 0x03E0, 0x001F, 0x8000): "A1R5G5B5",
-    (16, 0x0F00, 0x00F0, 0x000F, 0xF000): "A4R4G4B4", (16, 0x0F00, 0x00F0, 0x000F, 0): "X4R4G4B4",
-    (8, 0xE0, 0x1C, 0x03, 0): "R3G3B2", (16, 0xE0, 0x1C, 0x03, 0xFF00): "A8R3G3B2",
+    (32, 0xFF0000, 0xFF00, 0xFF, 0xFF000000): "A8R8G8B8",
+    (32, 0xFF0000, 0xFF00, 0xFF, 0): "X8R8G8B8",
+    (32, 0xFF, 0xFF00, 0xFF0000, 0xFF000000): "A8B8G8R8",
+    (32, 0xFF, 0xFF00, 0xFF0000, 0): "X8B8G8R8",
+    (24, 0xFF0000, 0xFF00, 0xFF, 0): "R8G8B8",
+    (16, 0xF800, 0x07E0, 0x001F, 0): "R5G6B5",
+    (16, 0x7C00, 0x03E0, 0x001F, 0): "X1R5G5B5",
+    (16, 0x7C00, 0x03E0, 0x001F, 0x8000): "A1R5G5B5",
+    (16, 0x0F00, 0x00F0, 0x000F, 0xF000): "A4R4G4B4",
+    (16, 0x0F00, 0x00F0, 0x000F, 0): "X4R4G4B4",
+    (8, 0xE0, 0x1C, 0x03, 0): "R3G3B2",
+    (16, 0xE0, 0x1C, 0x03, 0xFF00): "A8R3G3B2",
     (32, 0x3FF, 0xFFC00, 0x3FF00000, 0xC0000000): "A2B10G10R10",
-    (32, 0x3FF00000, 0xFFC00, 0x3FF, 0xC0000000): "A2R10G10B10", (32, 0xFFFF, 0xFFFF0000, 0, 0): "G16R16",
-    (8, 0xFF, 0, 0, 0): "L8", (16, 0xFF, 0, 0, 0xFF00): "A8L8", (8, 0x0F, 0, 0, 0xF0): "A4L4",
-    (16, 0xFFFF, 0, 0, 0): "L16", (8, 0, 0, 0, 0xFF): "A8",
+    (32, 0x3FF00000, 0xFFC00, 0x3FF, 0xC0000000): "A2R10G10B10",
+    (32, 0xFFFF, 0xFFFF0000, 0, 0): "G16R16",
+    (8, 0xFF, 0, 0, 0): "L8",
+    (16, 0xFF, 0, 0, 0xFF00): "A8L8",
+    (8, 0x0F, 0, 0, 0xF0): "A4L4",
+    (16, 0xFFFF, 0, 0, 0): "L16",
+    (8, 0, 0, 0, 0xFF): "A8",
 }
-_SIGNED_NAMES = {(16, 0xFF, 0xFF00, 0, 0): "V8U8", (32, 0xFF, 0xFF00, 0xFF0000, 0xFF000000): "Q8W8V8U8",
-                 (32, 0xFFFF, 0xFFFF0000, 0, 0): "V16U16"}
+_SIGNED_NAMES = {
+    (16, 0xFF, 0xFF00, 0, 0): "V8U8",
+    (32, 0xFF, 0xFF00, 0xFF0000, 0xFF000000): "Q8W8V8U8",
+    (32, 0xFFFF, 0xFFFF0000, 0, 0): "V16U16",
+}
 
 
 def _fourcc_text(code: bytes) -> str:
@@ -338,8 +380,12 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
     if width < 1 or height < 1 or depth < 1:
         raise ImageError(path, f"image has zero size ({width}x{height}" + (f"x{depth})" if kind == "3d" else ")"))
     if max(width, height, depth) > max_size or width * height * depth > max_size * max_size:
-        raise ImageError(path, f"image is {width}x{height}" + (f"x{depth}" if kind == "3d" else "")
-                     + f", over the limit of {max_size} texels a side")
+        raise ImageError(
+            path,
+            f"image is {width}x{height}"
+            + (f"x{depth}" if kind == "3d" else "")
+            + f", over the limit of {max_size} texels a side",
+        )
     stored = mips if flags & _DDSD_MIPMAPCOUNT and mips > 0 else 1
     if stored > _MAX_LEVELS:
         raise ImageError(path, f"corrupt DDS header ({stored} mip levels)")
@@ -353,7 +399,7 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
         n = fmt.surface_bytes(w, h)
         if pos + n > len(data):
             raise ImageError(path, f"truncated DDS (the data of {what} is missing)")
-        return data[pos:pos + n], pos + n
+        return data[pos : pos + n], pos + n
 
     def decode(buf, w, h):
         try:

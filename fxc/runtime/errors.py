@@ -5,6 +5,7 @@ Takes: nothing (this module imports no other runtime module, so the file readers
 or output file that cannot be read or written, and `runtime_error`, the unlocated `FxError` of
 one runtime diagnostic (FX4xxx: a bad argument, a GL limit, a context that cannot be made).
 """
+
 from __future__ import annotations
 
 import os

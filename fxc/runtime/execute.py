@@ -8,6 +8,7 @@ clears, applies render states, compiles programs, uploads uniforms, binds textur
 samplers, draws, draws the ScriptExternal input (`test_pattern` without one), and reports
 each event to the frame observer (fxc/runtime/observer.py) when one is attached.
 """
+
 from __future__ import annotations
 
 import math
@@ -16,9 +17,9 @@ import os
 import numpy as np
 
 from ..diagnostics import Diagnostic, Diagnostics, FxError
-from ..sampler_desc import SamplerDesc, describe
+from ..effect.sampler_desc import SamplerDesc, describe
+from ..front.syntax.printer import print_expr
 from ..source import Location
-from ..syntax.printer import print_expr
 from . import formats as F
 from . import renderstate as RS
 from .caches import Caches, EffectState
@@ -40,11 +41,16 @@ class Execution:
     def __init__(self, rt: Caches, es: EffectState, params, scene, mesh, input_, textures, parent=None):
         self.rt, self.es, self.effect = rt, es, es.effect
         self.scene, self.mesh_spec, self.input = scene, mesh, input_
-        from ..effect import Effect
+        from ..effect.model import Effect
+
         src = input_  # an effect (or (effect, technique)) is rendered at ScriptExternal
-        self.input_effect = (src[0], src[1] if len(src) > 1 else None) \
-            if isinstance(src, tuple) and src and isinstance(src[0], Effect) \
-            else (src, None) if isinstance(src, Effect) else None
+        self.input_effect = (
+            (src[0], src[1] if len(src) > 1 else None)
+            if isinstance(src, tuple) and src and isinstance(src[0], Effect)
+            else (src, None)
+            if isinstance(src, Effect)
+            else None
+        )
         self.input_tex = None
         self.input_img = None
         self._quad = self._geometry = None  # (key, mesh entry) of the full-screen quad / the mesh
@@ -77,8 +83,11 @@ class Execution:
     # -- parameters ------------------------------------------------------------------------
     def _texture_override(self, name, v):
         if not any(t.name == name for t in self.effect.textures):
-            raise runtime_error("FX4007", f"effect has no texture parameter '{name}' "
-                                   f"(textures: {', '.join(t.name for t in self.effect.textures) or 'none'})")
+            raise runtime_error(
+                "FX4007",
+                f"effect has no texture parameter '{name}' "
+                f"(textures: {', '.join(t.name for t in self.effect.textures) or 'none'})",
+            )
         self.overrides[name] = v
 
     def set_param(self, name, v):
@@ -106,6 +115,7 @@ class Execution:
 
     def bind_scene(self):
         from .scene import Bindings, bind_parameter, is_scene_bound
+
         b = Bindings(self.scene, self.rt.size, lambda code, msg: self.es.warn(code, msg))
         for p in self.effect.parameters:
             if p.name in self.user or p.name not in self.es.defaults or not is_scene_bound(p):
@@ -140,9 +150,15 @@ class Execution:
             return
         root.skipped.add(key)
         loc = c.span if isinstance(c.span, Location) else None
-        self.es.diags.items.append(Diagnostic(
-            "warning", "FX4008", f"Script command '{command_text(c)}' {consequence}: {reason}", loc,
-            max(1, len(c.name) + (0 if c.index is None else len(str(c.index))))))
+        self.es.diags.items.append(
+            Diagnostic(
+                "warning",
+                "FX4008",
+                f"Script command '{command_text(c)}' {consequence}: {reason}",
+                loc,
+                max(1, len(c.name) + (0 if c.index is None else len(str(c.index)))),
+            )
+        )
 
     def loop_count(self, value, c) -> float | None:
         """LoopByCount's count: a numeric parameter or an integer literal; None (skipped, with
@@ -167,13 +183,19 @@ class Execution:
         hit = es.preshaders.get(key)
         if hit is not None and hit[0] is expr:
             return hit[1]
-        from ..backends.reference import PreshaderError, evaluate_preshader
+        from ..back.reference import PreshaderError, evaluate_preshader
+
         uniforms = {n: self.values[n] for n in inputs if n in self.values}
         try:
             r = evaluate_preshader(self.effect, expr, uniforms, es.diags)
         except PreshaderError as exc:
-            es.warn_once(("preshader", id(expr)), "FX4006", f"cannot evaluate '{print_expr(expr)}' on the CPU: "
-                         f"{exc.what} is not supported; the state keeps its value", exc.span or expr.span)
+            es.warn_once(
+                ("preshader", id(expr)),
+                "FX4006",
+                f"cannot evaluate '{print_expr(expr)}' on the CPU: "
+                f"{exc.what} is not supported; the state keeps its value",
+                exc.span or expr.span,
+            )
             r = None
         if len(es.preshaders) > 4096:
             es.preshaders.clear()
@@ -197,11 +219,14 @@ class Execution:
                 i = 0  # D3DX: an index of -1 selects the first element, without an error
             if i is None or not 0 <= i < n:
                 self.es.warn_once(
-                    ("shader-index", id(sel), i), "FX4006",
+                    ("shader-index", id(sel), i),
+                    "FX4006",
                     f"pass '{p.name}': {stage} shader index '{print_expr(sel.expr)}' is "
                     f"{r.item() if r is not None else 'not evaluable'}, outside '{sel.array}' "
                     f"({n} element{'s' if n != 1 else ''}): the pass is not drawn (D3DX's BeginPass "
-                    "fails and leaves the shader unset)", sel.span)
+                    "fails and leaves the shader unset)",
+                    sel.span,
+                )
                 return None
             choice.append((stage, i))
         return self.es.variant(p, tuple(choice))
@@ -221,8 +246,10 @@ class Execution:
         if name is not None:
             t = eff.technique(name)
             if t is None:
-                raise runtime_error("FX4007", f"no technique '{name}' (techniques: "
-                                       f"{', '.join(x.name for x in eff.techniques) or 'none'})")
+                raise runtime_error(
+                    "FX4007",
+                    f"no technique '{name}' (techniques: {', '.join(x.name for x in eff.techniques) or 'none'})",
+                )
             self.check_runnable(t, raise_=True)
             return t
         sg = eff.standards_global
@@ -237,8 +264,9 @@ class Execution:
                 candidates = list(cmd.choices)
             if not any(eff.technique(t) is not None for t in candidates):
                 named = " or ".join(f"'{t}'" for t in candidates)
-                self.skip(cmd, f"the effect has no technique {named}",
-                          "skipped (the first technique that runs is used)")
+                self.skip(
+                    cmd, f"the effect has no technique {named}", "skipped (the first technique that runs is used)"
+                )
         candidates += [t.name for t in eff.techniques]
         first_error = None
         for c in candidates:
@@ -275,31 +303,48 @@ class Execution:
         d = Diagnostics(getattr(self.effect, "unit", None))
         where = f"'{tech.name}/{ps.name}' of {os.path.basename(self.effect.path or '<input>')}"
         if self.rt.backend == "spirv":
-            from ..backends.spirv import compile_pass_spirv
+            from ..back.spirv import compile_pass_spirv
             from .spirv_program import LinkError, SpirvProgram
-            sp = compile_pass_spirv(self.effect, tech.name, ps.name, "opengl", d, alpha_test=alpha,
-                                    safe_math=self.rt.safe_math, select=select)
+
+            sp = compile_pass_spirv(
+                self.effect,
+                tech.name,
+                ps.name,
+                "opengl",
+                d,
+                alpha_test=alpha,
+                safe_math=self.rt.safe_math,
+                select=select,
+            )
             if sp is None:
                 es.programs[key] = None
-                es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass {where} to SPIR-V",
-                                                         None)]
+                es.failed[key] = d.errors or [
+                    Diagnostic("error", "FX4009", f"cannot compile pass {where} to SPIR-V", None)
+                ]
                 raise FxError(es.failed[key])
             try:
                 prog = SpirvProgram(sp)
             except LinkError as exc:
                 es.programs[key] = None
-                es.failed[key] = [Diagnostic("error", "FX4009", f"SPIR-V for {where} does not load on this GL: {exc}",
-                                             None)]
+                es.failed[key] = [
+                    Diagnostic("error", "FX4009", f"SPIR-V for {where} does not load on this GL: {exc}", None)
+                ]
                 raise FxError(es.failed[key]) from None
             for name in prog.skipped:
-                es.note_once(("spirv-skip", name), "FX4004", f"uniform '{name}' (a struct) is not set by the spirv "
-                                                            "backend; it stays 0", name)
+                es.note_once(
+                    ("spirv-skip", name),
+                    "FX4004",
+                    f"uniform '{name}' (a struct) is not set by the spirv backend; it stays 0",
+                    name,
+                )
             es.programs[key] = prog
             es.diags.items.extend(d.warnings)  # the backend's warnings (FX3009 ...), once per program
             return prog
-        from ..backends.glsl import compile_pass
-        pp = compile_pass(self.effect, tech.name, ps.name, TARGET, d, alpha_test=alpha, safe_math=self.rt.safe_math,
-                          select=select)
+        from ..back.glsl import compile_pass
+
+        pp = compile_pass(
+            self.effect, tech.name, ps.name, TARGET, d, alpha_test=alpha, safe_math=self.rt.safe_math, select=select
+        )
         if pp is None or not pp.ok:
             es.programs[key] = None
             es.failed[key] = d.errors or [Diagnostic("error", "FX4009", f"cannot compile pass {where}", None)]
@@ -406,7 +451,7 @@ class Execution:
             self._targets = None
 
     def _target_kind(self, name):
-        """"color" / "depth" for a render-target texture of the effect, else None."""
+        """ "color" / "depth" for a render-target texture of the effect, else None."""
         tx = next((x for x in self.effect.textures if x.name == name), None)
         return tx.render_target if tx is not None else None
 
@@ -417,32 +462,55 @@ class Execution:
             return t
         tx = next((x for x in self.effect.textures if x.name == name), None)
         if tx is None or not tx.render_target:
-            raise runtime_error("FX4008", f"'{name}' is not a render target (textures with semantic "
-                                   "RENDERCOLORTARGET / RENDERDEPTHSTENCILTARGET are)")
+            raise runtime_error(
+                "FX4008",
+                f"'{name}' is not a render target (textures with semantic "
+                "RENDERCOLORTARGET / RENDERDEPTHSTENCILTARGET are)",
+            )
         fmt = F.lookup(tx.format)
         if fmt is None:
-            es.note_once(("format", name), "FX4005", f"unknown format '{tx.format}' for render target '{name}'; "
-                                                     "A8R8G8B8 is used", name)
+            es.note_once(
+                ("format", name),
+                "FX4005",
+                f"unknown format '{tx.format}' for render target '{name}'; A8R8G8B8 is used",
+                name,
+            )
             fmt = F.FORMATS["D24S8" if tx.render_target == "depth" else "A8R8G8B8"]
         if fmt.depth != (tx.render_target == "depth"):
-            es.note_once(("fmtkind", name), "FX4005", f"render target '{name}' has {tx.render_target} semantic "
-                                                      f"but format {tx.format}; a default format is used", name)
+            es.note_once(
+                ("fmtkind", name),
+                "FX4005",
+                f"render target '{name}' has {tx.render_target} semantic "
+                f"but format {tx.format}; a default format is used",
+                name,
+            )
             fmt = F.FORMATS["D24S8" if tx.render_target == "depth" else "A8R8G8B8"]
         size = target_size(tx, rt.size)
         if size[0] > rt.max_texture_size or size[1] > rt.max_texture_size:
-            raise self._located("FX4005", name, f"render target '{name}' would be {size[0]}x{size[1]}, over "
-                                   f"GL_MAX_TEXTURE_SIZE ({rt.max_texture_size})")
+            raise self._located(
+                "FX4005",
+                name,
+                f"render target '{name}' would be {size[0]}x{size[1]}, over "
+                f"GL_MAX_TEXTURE_SIZE ({rt.max_texture_size})",
+            )
         have = sum(x.size[0] * x.size[1] * 16 for x in es.textures.values())
         if have + size[0] * size[1] * 16 > MAX_TARGET_BYTES:
-            raise self._located("FX4005", name, f"render target '{name}' ({size[0]}x{size[1]}) would take the effect's "
-                                   f"targets over {MAX_TARGET_BYTES >> 30} GiB")
+            raise self._located(
+                "FX4005",
+                name,
+                f"render target '{name}' ({size[0]}x{size[1]}) would take the effect's "
+                f"targets over {MAX_TARGET_BYTES >> 30} GiB",
+            )
         fill = None
         if (tx.semantic or "").upper() == "OFFSCREENRENDERTARGET":
             fill = _offscreen_clear_color(self.effect.parameter(name))
-            es.note_host(name, "OFFSCREENRENDERTARGET",
-                         "MikuMikuEffect draws the other objects of the scene into it with the effects its "
-                         "DefaultEffect names; the scene of fxc has no other objects, so it holds its ClearColor "
-                         f"({', '.join(f'{c:g}' for c in fill)})")
+            es.note_host(
+                name,
+                "OFFSCREENRENDERTARGET",
+                "MikuMikuEffect draws the other objects of the scene into it with the effects its "
+                "DefaultEffect names; the scene of fxc has no other objects, so it holds its ClearColor "
+                f"({', '.join(f'{c:g}' for c in fill)})",
+            )
         if fmt.depth:
             t = rt._make_depth(size, fmt, name)
         else:
@@ -487,9 +555,12 @@ class Execution:
             fbo.fb.viewport = (0, 0, fbo.size[0], fbo.size[1])
             w, h = fbo.size
             if depth is not None and colors and (depth.size[0] < w or depth.size[1] < h):
-                self.es.note_once(("depthsize", depth.name, colors[0].name), "FX4005",
-                                  f"depth target '{depth.name}' {depth.size} is smaller than colour target "
-                                  f"'{colors[0].name}' {colors[0].size}; only their overlap is drawn")
+                self.es.note_once(
+                    ("depthsize", depth.name, colors[0].name),
+                    "FX4005",
+                    f"depth target '{depth.name}' {depth.size} is smaller than colour target "
+                    f"'{colors[0].name}' {colors[0].size}; only their overlap is drawn",
+                )
             hit = self._fb_cache[key] = (fbo, colors, depth, fbo.size)
         return hit
 
@@ -536,11 +607,17 @@ class Execution:
             gl.clear_color(i, self.clear_color)
             colors[i].dirty = True
         if zs:
-            gl.clear_depth_stencil(self.clear_depth if "depth" in zs else None,
-                                   self.clear_stencil if "stencil" in zs else None)
+            gl.clear_depth_stencil(
+                self.clear_depth if "depth" in zs else None, self.clear_stencil if "stencil" in zs else None
+            )
         if self.observer is not None:
-            self.observer.clear([colors[i] for i in sorted(buffers)], depth, (zs | {"color"}) if buffers else zs,
-                              self.clear_color, self.clear_depth)
+            self.observer.clear(
+                [colors[i] for i in sorted(buffers)],
+                depth,
+                (zs | {"color"}) if buffers else zs,
+                self.clear_color,
+                self.clear_depth,
+            )
 
     # -- ScriptExternal ----------------------------------------------------------------------
     def external(self):
@@ -563,11 +640,15 @@ class Execution:
 
     def _input_image(self, src) -> np.ndarray:
         if src is None:
-            self.es.note_once("testpattern", "FX4004", "no input image or scene given: a test pattern is drawn at "
-                                                      "ScriptExternal=color")
+            self.es.note_once(
+                "testpattern",
+                "FX4004",
+                "no input image or scene given: a test pattern is drawn at ScriptExternal=color",
+            )
             return test_pattern(*self.rt.size)
         if isinstance(src, (str, os.PathLike)):
             from .images import ImageError, load_image
+
             try:
                 return load_image(os.fspath(src))
             except ImageError as exc:
@@ -653,9 +734,11 @@ class Execution:
             for a in prog.attributes:
                 buf = rt._attribute_buffer(entry, a["semantic"])
                 if buf is None:
-                    self.es.note_once(("attr", key, a["semantic"]), "FX4004",
-                                      f"mesh '{entry[0].name}' has no {a['semantic']}; pass '{p.name}' reads "
-                                      "(0, 0, 0, 1) there")
+                    self.es.note_once(
+                        ("attr", key, a["semantic"]),
+                        "FX4004",
+                        f"mesh '{entry[0].name}' has no {a['semantic']}; pass '{p.name}' reads (0, 0, 0, 1) there",
+                    )
                     continue
                 content.append((buf[0], f"{buf[1]}f", a["glsl_name"]))
             vao = prog.vaos[key] = prog.vertex_array(rt.ctx, content, entry[2], int(entry[0].indices.size))
@@ -683,8 +766,11 @@ class Execution:
             for u, uni in prog.uniforms:
                 spec = self.es.host_unbound.get(u["name"])
                 if spec is not None and u["name"] not in self.user:
-                    self.es.note_host(u["name"], spec.name, f"{spec.host_meaning}; fxc has no such value, so "
-                                                            "the parameter keeps its default value")
+                    self.es.note_host(
+                        u["name"],
+                        spec.name,
+                        f"{spec.host_meaning}; fxc has no such value, so the parameter keeps its default value",
+                    )
                 gt = u["glsl_type"]
                 dt = np.int32 if gt[0] in "ib" else np.uint32 if gt[0] == "u" else np.float32
                 plan.append((u, uni, dt, uni.dimension * max(1, uni.array_length)))
@@ -695,15 +781,22 @@ class Execution:
         for u, uni, dt, want in prog.upload_plan:
             v = self.values.get(u["name"])
             if v is None:
-                self.es.note_once(("nouniform", u["name"]), "FX4004",
-                                  f"uniform '{u['name']}' ({u['type']}) has no numeric value; it stays 0", u["name"])
+                self.es.note_once(
+                    ("nouniform", u["name"]),
+                    "FX4004",
+                    f"uniform '{u['name']}' ({u['type']}) has no numeric value; it stays 0",
+                    u["name"],
+                )
                 continue
             glsl = u["glsl_name"]
             if written.get(glsl) is v:  # value arrays are replaced, never changed in place
                 continue
             flat = v if v.size == want else np.resize(v, want)
-            data = np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes() \
-                if dt is not np.float32 else flat.astype(np.float32).tobytes()
+            data = (
+                np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes()
+                if dt is not np.float32
+                else flat.astype(np.float32).tobytes()
+            )
             if prog.last.get(glsl) != data:
                 uni.write(data)
                 prog.last[glsl] = data
@@ -727,8 +820,12 @@ class Execution:
             rt._bind_unit(unit, sampler, t.tex)
 
     def _note_feedback(self, t):
-        self.es.note_once(("feedback", t.name), "FX4008", f"texture '{t.name}' is sampled while it is "
-                                                         "bound as a render target (undefined in D3D too)", t.name)
+        self.es.note_once(
+            ("feedback", t.name),
+            "FX4008",
+            f"texture '{t.name}' is sampled while it is bound as a render target (undefined in D3D too)",
+            t.name,
+        )
 
     def _sampler_bindings(self, prog: DrawProgram, colors, depth) -> list:
         """[(unit, texture, sampler object, rebuild mips when dirty)] of a program's samplers;
@@ -760,11 +857,19 @@ class Execution:
         if desc is None:  # constant sampler states are described once per program
             samp = next((x for x in self.effect.samplers if x.name == s.get("sampler")), None)
             d3d10 = samp is not None and samp.type in D3D10_SAMPLER_TYPES
-            dynamic = any(isinstance(st["value"], dict) and ("param" in st["value"] or "expression" in st["value"])
-                          for st in s["states"])
+            dynamic = any(
+                isinstance(st["value"], dict) and ("param" in st["value"] or "expression" in st["value"])
+                for st in s["states"]
+            )
             exprs = {(sv.name, sv.index): sv.expr for sv in (samp.states if samp is not None else [])}
-            states = [{**st, "value": self.value_of(st["value"], exprs.get((st["name"], st["index"])))}
-                      for st in s["states"]] if dynamic else s["states"]
+            states = (
+                [
+                    {**st, "value": self.value_of(st["value"], exprs.get((st["name"], st["index"])))}
+                    for st in s["states"]
+                ]
+                if dynamic
+                else s["states"]
+            )
             desc = describe(states, d3d10)
             if s.get("compare"):
                 desc = SamplerDesc(**{**desc.__dict__, "compare": s["compare"]})
@@ -790,8 +895,12 @@ class Execution:
         if over is None and tx is not None and tx.texture_shader is not None:
             return self.generated(tx, kind)
         key = "override" if over is not None else "file"
-        if t is not None and getattr(t, "key", None) == key and t.tex_kind == want and \
-                (over is None or name in self.fresh):
+        if (
+            t is not None
+            and getattr(t, "key", None) == key
+            and t.tex_kind == want
+            and (over is None or name in self.fresh)
+        ):
             return t  # a file stays; an override is uploaded again once per render
         if t is not None:
             t.release(rt.gl)
@@ -800,8 +909,11 @@ class Execution:
         data, what = None, None
         host = es.host_unbound.get(name) if over is None else None
         if host is not None:  # a material's texture: nothing to load
-            es.note_host(name, host.name, f"{host.host_meaning}; the scene of fxc has no materials, so "
-                                          "the texture is a checker placeholder")
+            es.note_host(
+                name,
+                host.name,
+                f"{host.host_meaning}; the scene of fxc has no materials, so the texture is a checker placeholder",
+            )
             return rt.placeholder(kind)
         if over is not None:
             what = "the given image" if not isinstance(over, (str, os.PathLike)) else f"'{os.fspath(over)}'"
@@ -810,25 +922,37 @@ class Execution:
             if (tx.semantic or "").upper() == "ANIMATEDTEXTURE":
                 es.note_host(name, "ANIMATEDTEXTURE", "fxc shows the first frame of the file, not the animation")
             from .images import find_resource
+
             path, refused = find_resource(str(tx.resource_name), es.dir, allowed=es.allowed)
             if refused is not None:
-                self._placeholder(name, f"texture '{name}': file '{tx.resource_name}' resolves to '{refused}', "
-                                        f"outside the root folder '{self.effect.root}' and the include "
-                                        "folders; a checker placeholder is used", "FX1507")
+                self._placeholder(
+                    name,
+                    f"texture '{name}': file '{tx.resource_name}' resolves to '{refused}', "
+                    f"outside the root folder '{self.effect.root}' and the include "
+                    "folders; a checker placeholder is used",
+                    "FX1507",
+                )
                 return rt.placeholder(kind)
             if path is None:
-                self._placeholder(name, f"texture '{name}': file '{tx.resource_name}' not found (looked in {es.dir}); "
-                                        "a checker placeholder is used")
+                self._placeholder(
+                    name,
+                    f"texture '{name}': file '{tx.resource_name}' not found (looked in {es.dir}); "
+                    "a checker placeholder is used",
+                )
                 return rt.placeholder(kind)
             what = f"'{tx.resource_name}'"
             data = self._load(path, name, want)
         elif self.effect.parameter(name) is not None and self.effect.parameter(name).annotation("function"):
-            self._placeholder(name, f"texture '{name}': its texture shader cannot be used (see fxc check); a "
-                                    "checker placeholder is used", "FX1010")
+            self._placeholder(
+                name,
+                f"texture '{name}': its texture shader cannot be used (see fxc check); a checker placeholder is used",
+                "FX1010",
+            )
             return rt.placeholder(kind)
         else:
-            self._placeholder(name, f"texture '{name}' has no ResourceName and no value was given; a checker "
-                                    "placeholder is used")
+            self._placeholder(
+                name, f"texture '{name}' has no ResourceName and no value was given; a checker placeholder is used"
+            )
             return rt.placeholder(kind)
         if data is not None:
             data = self._fit_kind(data, want, name, what)
@@ -851,14 +975,21 @@ class Execution:
         ts, name = tx.texture_shader, tx.name
         want = SAMPLER_KIND.get(kind, "2d")
         if want == "cube" and ts.kind != "cube":
-            self._placeholder(name, f"texture '{name}' is a {ts.kind} texture shader read through a {kind}; a "
-                                    "checker placeholder is used", "FX1010")
+            self._placeholder(
+                name,
+                f"texture '{name}' is a {ts.kind} texture shader read through a {kind}; a checker placeholder is used",
+                "FX1010",
+            )
             return rt.placeholder(kind)
         make = "2d" if (want, ts.kind) == ("2d", "3d") else ts.kind
         if want != ts.kind:
             part = {"3d": "its first slice", "cube": "its +X face"}.get(ts.kind, "a volume one slice deep")
-            es.note_once(("shaderkind", name), "FX4004", f"texture '{name}' is a {ts.kind} texture shader read "
-                                                         f"through a {kind}: {part} is used", name)
+            es.note_once(
+                ("shaderkind", name),
+                "FX4004",
+                f"texture '{name}' is a {ts.kind} texture shader read through a {kind}: {part} is used",
+                name,
+            )
         key = ("shader", want, tuple(self.values[n].tobytes() if n in self.values else b"" for n in ts.reads))
         t = es.textures.get(name)
         if t is not None and getattr(t, "key", None) == key:
@@ -880,10 +1011,12 @@ class Execution:
         format holds it), or None (recorded as a placeholder; a warning says why)."""
         from . import texture_fill
         from .texdata import TextureData
+
         es, name, ts = self.es, tx.name, tx.texture_shader
         failed = f"texture '{name}' is a checker placeholder"
         if name not in es.shader_refs:
-            from ..backends.reference import compile_texture_shader_reference
+            from ..back.reference import compile_texture_shader_reference
+
             d = Diagnostics(getattr(self.effect, "unit", None))
             es.shader_refs[name] = compile_texture_shader_reference(self.effect, ts, d)
             for x in d.items:  # run-time problems are warnings: the texture falls back to a placeholder
@@ -895,16 +1028,24 @@ class Execution:
             return None
         fmt = F.lookup(tx.format)
         if fmt is None or fmt.depth:
-            es.note_once(("txfmt", name), "FX4005", f"texture '{name}': format '{tx.format}' is not a colour "
-                                                    "format; A8R8G8B8 is used", name)
+            es.note_once(
+                ("txfmt", name),
+                "FX4005",
+                f"texture '{name}': format '{tx.format}' is not a colour format; A8R8G8B8 is used",
+                name,
+            )
             fmt = F.FORMATS["A8R8G8B8"]
         try:
             levels = texture_fill.fill(ref, ts, self.values, make)
         except Exception as exc:  # noqa: BLE001 - becomes a diagnostic
             if os.environ.get("FXC_DEBUG"):
                 raise
-            self._placeholder(name, f"internal error evaluating texture shader '{ts.function}' of texture "
-                                    f"'{name}': {type(exc).__name__}: {exc}; a checker placeholder is used", "FX9999")
+            self._placeholder(
+                name,
+                f"internal error evaluating texture shader '{ts.function}' of texture "
+                f"'{name}': {type(exc).__name__}: {exc}; a checker placeholder is used",
+                "FX9999",
+            )
             return None
         stored = texture_fill.store_levels(levels, fmt)
         return TextureData(make, [np.ascontiguousarray(a, np.float32) for a in stored], True, fmt.name)
@@ -932,36 +1073,43 @@ class Execution:
         out as a 6:1 or 1:6 strip (+X -X +Y -Y +Z -Z) gives the six faces.  None (with the
         placeholder's warning) when the file cannot serve."""
         from .texdata import TextureData
+
         if data.kind == want:
             return data
         if want == "2d":  # (a volume deeper than wide has more levels than its slices' 2D chain)
             from .texdata import full_chain_length
+
             first = data.levels[0][0]
             n = full_chain_length(first.shape[1], first.shape[0])
-            return TextureData("2d", [np.ascontiguousarray(a[0]) for a in data.levels[:n]], data.stored_mips,
-                               data.source_format)
+            return TextureData(
+                "2d", [np.ascontiguousarray(a[0]) for a in data.levels[:n]], data.stored_mips, data.source_format
+            )
         if want == "3d":
             src = data.levels if data.kind == "2d" else [a[0] for a in data.levels]
-            return TextureData("3d", [np.ascontiguousarray(a[None]) for a in src], data.stored_mips,
-                               data.source_format)
+            return TextureData("3d", [np.ascontiguousarray(a[None]) for a in src], data.stored_mips, data.source_format)
         if data.kind == "2d":  # want a cube
             img = data.levels[0]
             h, w = img.shape[:2]
             if w == 6 * h or h == 6 * w:
                 s_ = min(w, h)
-                faces = [img[:, i * s_:(i + 1) * s_] if w > h else img[i * s_:(i + 1) * s_] for i in range(6)]
+                faces = [img[:, i * s_ : (i + 1) * s_] if w > h else img[i * s_ : (i + 1) * s_] for i in range(6)]
                 return TextureData("cube", [np.ascontiguousarray(np.stack(faces))], False, data.source_format)
-        self._placeholder(name, f"texture '{name}': {what} is a {'volume' if data.kind == '3d' else '2D'} texture, "
-                                "not a cube map (or a 6:1 / 1:6 strip of its faces); a checker placeholder is used")
+        self._placeholder(
+            name,
+            f"texture '{name}': {what} is a {'volume' if data.kind == '3d' else '2D'} texture, "
+            "not a cube map (or a 6:1 / 1:6 strip of its faces); a checker placeholder is used",
+        )
         return None
 
     def _load(self, v, name, want):
         """An override or a file -> TextureData, or None (placeholder, with a warning)."""
         from .texdata import TextureData
+
         if isinstance(v, TextureData):
             return v
         if isinstance(v, (str, os.PathLike)):
             from .images import ImageError, load_texture
+
             try:
                 return load_texture(os.fspath(v))
             except ImageError as exc:
@@ -983,17 +1131,25 @@ def _real(colors) -> list:
     return [c for c in colors if c.kind != "scratch"]
 
 
-
 def _driver_errors(effect, tech, ps, alpha, log: str, where: str) -> list:
     """FX4009 diagnostics from a GL compile/link log, each at the HLSL statement that produced
     the GLSL line the driver names (found through the backend's statement markers), with the
     driver's message and the GLSL line as notes; unmapped lines stay unlocated."""
     import re
 
-    from ..backends.glsl import compile_pass
+    from ..back.glsl import compile_pass
     from ..diagnostics import Note
-    marked = compile_pass(effect, tech.name, ps.name, TARGET, Diagnostics(getattr(effect, "unit", None)),
-                          alpha_test=alpha, mark_statements=True, select=dict(ps.selection) or None)
+
+    marked = compile_pass(
+        effect,
+        tech.name,
+        ps.name,
+        TARGET,
+        Diagnostics(getattr(effect, "unit", None)),
+        alpha_test=alpha,
+        mark_statements=True,
+        select=dict(ps.selection) or None,
+    )
     unit = getattr(effect, "unit", None)
     out, stage = [], None
     for raw in log.splitlines():
@@ -1014,13 +1170,25 @@ def _driver_errors(effect, tech, ps, alpha, log: str, where: str) -> list:
                 if mm and marked.statement_spans is not None:
                     loc = unit.locate(marked.statement_spans[int(mm.group(1))][0])
                     break
-        notes = [Note(f"{stage or 'GLSL'} line {n}: {re.sub(r' */[*]@fxc:[0-9]+[*]/', '', glsl_line)}")] \
-            if glsl_line else []
-        out.append(Diagnostic("error", "FX4009", f"the GL driver rejects the GLSL generated for {where}: {text}",
-                              loc, 1, notes))
+        notes = (
+            [Note(f"{stage or 'GLSL'} line {n}: {re.sub(r' */[*]@fxc:[0-9]+[*]/', '', glsl_line)}")]
+            if glsl_line
+            else []
+        )
+        out.append(
+            Diagnostic(
+                "error", "FX4009", f"the GL driver rejects the GLSL generated for {where}: {text}", loc, 1, notes
+            )
+        )
     if not out:
-        out.append(Diagnostic("error", "FX4009", f"generated GLSL for {where} does not compile or link on this "
-                                                 f"GL: {log.strip()[:2000]}", None))
+        out.append(
+            Diagnostic(
+                "error",
+                "FX4009",
+                f"generated GLSL for {where} does not compile or link on this GL: {log.strip()[:2000]}",
+                None,
+            )
+        )
     return out
 
 
@@ -1033,7 +1201,7 @@ def _offscreen_clear_color(param) -> tuple[float, ...]:
         c = []
     if not c or not all(np.isfinite(c)):
         return (0.0, 0.0, 0.0, 0.0)
-    c = (c * 4)[:4] if len(c) == 1 else (c + [0.0, 0.0, 0.0, 1.0][len(c):])[:4]
+    c = (c * 4)[:4] if len(c) == 1 else (c + [0.0, 0.0, 0.0, 1.0][len(c) :])[:4]
     return tuple(c)
 
 

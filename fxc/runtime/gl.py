@@ -9,6 +9,7 @@ depth / stencil, framebuffers with a packed depth-stencil attachment, and the mi
 Entry points are looked up in libOpenGL (glvnd), then libGL, then through eglGetProcAddress;
 a missing one is None and the caller degrades (and says so) instead of crashing.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -69,10 +70,14 @@ _SIGS = {
     "glGenTextures": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
     "glDeleteTextures": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
     "glBindTexture": (None, [_c.c_uint, _c.c_uint]),
-    "glTexImage2D": (None, [_c.c_uint, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_uint, _c.c_uint,
-                            _c.c_void_p]),
-    "glTexImage3D": (None, [_c.c_uint, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_uint,
-                            _c.c_uint, _c.c_void_p]),
+    "glTexImage2D": (
+        None,
+        [_c.c_uint, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_uint, _c.c_uint, _c.c_void_p],
+    ),
+    "glTexImage3D": (
+        None,
+        [_c.c_uint, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_int, _c.c_uint, _c.c_uint, _c.c_void_p],
+    ),
     "glPixelStorei": (None, [_c.c_uint, _c.c_int]),
     "glTexParameteri": (None, [_c.c_uint, _c.c_uint, _c.c_int]),
     "glGenFramebuffers": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
@@ -143,6 +148,7 @@ class GL:
         self.missing = resolve(self, _SIGS)
 
     if TYPE_CHECKING:
+
         def __getattr__(self, name: str) -> Any: ...  # the gl* entry points `resolve` sets
 
     @classmethod
@@ -192,12 +198,18 @@ class GL:
         tex = self.gen_texture()
         self.glBindTexture(TEXTURE_2D, tex)
         if float_depth:
-            self.glTexImage2D(TEXTURE_2D, 0, DEPTH32F_STENCIL8, width, height, 0, DEPTH_STENCIL,
-                              FLOAT_32_UNSIGNED_INT_24_8_REV, None)
+            self.glTexImage2D(
+                TEXTURE_2D, 0, DEPTH32F_STENCIL8, width, height, 0, DEPTH_STENCIL, FLOAT_32_UNSIGNED_INT_24_8_REV, None
+            )
         else:
             self.glTexImage2D(TEXTURE_2D, 0, DEPTH24_STENCIL8, width, height, 0, DEPTH_STENCIL, UNSIGNED_INT_24_8, None)
-        for p, v in ((TEXTURE_MIN_FILTER, NEAREST), (TEXTURE_MAG_FILTER, NEAREST), (TEXTURE_MAX_LEVEL, 0),
-                     (TEXTURE_WRAP_S, CLAMP_TO_EDGE), (TEXTURE_WRAP_T, CLAMP_TO_EDGE)):
+        for p, v in (
+            (TEXTURE_MIN_FILTER, NEAREST),
+            (TEXTURE_MAG_FILTER, NEAREST),
+            (TEXTURE_MAX_LEVEL, 0),
+            (TEXTURE_WRAP_S, CLAMP_TO_EDGE),
+            (TEXTURE_WRAP_T, CLAMP_TO_EDGE),
+        ):
             self.glTexParameteri(TEXTURE_2D, p, v)
         self.glBindTexture(TEXTURE_2D, 0)
         return tex
@@ -220,8 +232,17 @@ class GL:
             else:
                 face_bytes = a[0].nbytes
                 for f in range(6):
-                    self.glTexImage2D(TEXTURE_CUBE_MAP_POSITIVE_X + f, i, internal, a.shape[2], a.shape[1], 0,
-                                      RGBA, ctype, ctypes.c_void_p(a.ctypes.data + f * face_bytes))
+                    self.glTexImage2D(
+                        TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                        i,
+                        internal,
+                        a.shape[2],
+                        a.shape[1],
+                        0,
+                        RGBA,
+                        ctype,
+                        ctypes.c_void_p(a.ctypes.data + f * face_bytes),
+                    )
         self.glTexParameteri(target, TEXTURE_BASE_LEVEL, 0)
         self.glTexParameteri(target, TEXTURE_MAX_LEVEL, len(levels) - 1)
 

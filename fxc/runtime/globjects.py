@@ -7,6 +7,7 @@ attributes looked up once, and the draw caches of the Script executor), and `rea
 colour texture's level 0 as a sampler reads it).  Shared by the executor (fxc/runtime/execute.py)
 and the float64 shadow (fxc/runtime/reference_run.py), which imports nothing of the executor.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -19,17 +20,25 @@ from . import formats as F
 class Texture:
     """A GL texture the runtime owns: a render target, a loaded file, an input or a placeholder."""
 
-    def __init__(self, name: str, tex: Any, size, fmt: F.TargetFormat | None = None, kind: str = "file",
-                 mips: bool = False, depth_glo: int = 0) -> None:
+    def __init__(
+        self,
+        name: str,
+        tex: Any,
+        size,
+        fmt: F.TargetFormat | None = None,
+        kind: str = "file",
+        mips: bool = False,
+        depth_glo: int = 0,
+    ) -> None:
         self.name, self.tex, self.size, self.fmt, self.kind = name, tex, tuple(size), fmt, kind
-        self.mips = mips          # has a full mip chain
+        self.mips = mips  # has a full mip chain
         self.linear: bool | None = None  # the filter blit() last set (None: not set by it)
-        self.dirty = False        # rendered to since its mips were built
+        self.dirty = False  # rendered to since its mips were built
         self.depth_glo = depth_glo  # raw GL name of a packed depth-stencil texture
-        self.data: Any = None     # TextureData of what GL holds (files, placeholders), for the reference
-        self.tex_kind = "2d"      # "2d" | "cube" | "3d" (texdata.KINDS)
-        self.level_count = 1      # mip levels GL holds (or builds: `mips`)
-        self.key: Any = None      # what a file / override / texture-shader texture was made from (Execution.texture)
+        self.data: Any = None  # TextureData of what GL holds (files, placeholders), for the reference
+        self.tex_kind = "2d"  # "2d" | "cube" | "3d" (texdata.KINDS)
+        self.level_count = 1  # mip levels GL holds (or builds: `mips`)
+        self.key: Any = None  # what a file / override / texture-shader texture was made from (Execution.texture)
 
     @property
     def glo(self) -> int:
@@ -49,12 +58,12 @@ class DrawProgram:
     writers of its uniforms, and the per-program caches of `Execution.upload` / `bind_textures`."""
 
     prog: Any  # the program's uniforms by GLSL name (`name in prog`, `prog[name].value = ...`)
-    pp: Any    # the backend's PassProgram (GLSL text and reflection)
+    pp: Any  # the backend's PassProgram (GLSL text and reflection)
     uniforms: list  # [(reflection entry, writer)]
     samplers: list  # reflection entries
     attributes: list  # reflection entries of the attributes the program reads
     half_pixel: Any  # the writer of `_fxc_half_pixel` (None: not read)
-    alpha_ref: Any   # the writer of `_fxc_alpha_ref` (None: no alpha test)
+    alpha_ref: Any  # the writer of `_fxc_alpha_ref` (None: no alpha test)
 
     def __init__(self) -> None:
         self.vaos: dict = {}
@@ -73,7 +82,7 @@ class DrawProgram:
 
 
 class Program(DrawProgram):
-    """A linked ModernGL program of a pass program `pp` (fxc.backends.glsl.PassProgram)."""
+    """A linked ModernGL program of a pass program `pp` (fxc.back.glsl.PassProgram)."""
 
     def __init__(self, prog: Any, pp: Any) -> None:
         super().__init__()

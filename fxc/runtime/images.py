@@ -36,6 +36,7 @@ decompression-bomb guard stays on: `load_image` sets ``Image.MAX_IMAGE_PIXELS`` 
 ``max_size ** 2`` only while it opens and decodes a file (under a lock) and restores it
 afterwards; the other readers check the size in the file's header before decoding.
 """
+
 from __future__ import annotations
 
 import functools
@@ -51,9 +52,16 @@ from PIL import Image, ImageDraw, ImageFont
 from .errors import ImageError  # (raised here; its home is errors.py, which dds shares)
 
 __all__ = [
-    "ImageError", "load_image", "load_texture", "resolve_resource", "find_resource", "checker", "to_rgba8",
+    "ImageError",
+    "load_image",
+    "load_texture",
+    "resolve_resource",
+    "find_resource",
+    "checker",
+    "to_rgba8",
     "save_png",
-    "save_image", "contact_sheet",
+    "save_image",
+    "contact_sheet",
 ]
 
 
@@ -63,8 +71,25 @@ __all__ = [
 
 # Raster formats load_image lets Pillow try (names as in PIL.Image.OPEN).  MPO: Pillow opens
 # many camera JPEGs as MPO.  PPM also reads PGM/PBM and the float PFM.
-_READ_FORMATS = ("PNG", "JPEG", "MPO", "BMP", "DIB", "TGA", "GIF", "TIFF", "PPM",
-                 "WEBP", "PCX", "SGI", "PSD", "ICO", "JPEG2000", "QOI", "AVIF")
+_READ_FORMATS = (
+    "PNG",
+    "JPEG",
+    "MPO",
+    "BMP",
+    "DIB",
+    "TGA",
+    "GIF",
+    "TIFF",
+    "PPM",
+    "WEBP",
+    "PCX",
+    "SGI",
+    "PSD",
+    "ICO",
+    "JPEG2000",
+    "QOI",
+    "AVIF",
+)
 
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _PIL_GUARD = threading.Lock()
@@ -92,8 +117,7 @@ def _check_size(path, width: int, height: int, max_size: int) -> None:
     if width <= 0 or height <= 0:
         raise ImageError(path, f"image has zero size ({width}x{height})")
     if width > max_size or height > max_size:
-        raise ImageError(path, f"image is {width}x{height}, over the limit of {max_size} "
-                               "texels a side")
+        raise ImageError(path, f"image is {width}x{height}, over the limit of {max_size} texels a side")
 
 
 def load_image(path, max_size: int = 16384) -> np.ndarray:
@@ -101,6 +125,7 @@ def load_image(path, max_size: int = 16384) -> np.ndarray:
     level 0 of `load_texture`; of a cube map its first face (+X), of a volume its first slice
     (what D3DX loads into a 2D texture)."""
     from .texdata import first_image
+
     return first_image(load_texture(path, max_size))
 
 
@@ -121,6 +146,7 @@ def load_texture(path, max_size: int = 16384):
     decompression bomb -- raises `ImageError`, never another exception type.
     """
     from .texdata import TextureData, from_image
+
     spath = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
     if max_size < 1:
         raise ValueError(f"max_size must be positive, got {max_size}")
@@ -133,6 +159,7 @@ def load_texture(path, max_size: int = 16384):
             head = f.read(33)
             if head[:4] == b"DDS ":
                 from .dds import decode_dds
+
                 f.seek(0)
                 return decode_dds(f.read(), spath, max_size)
             if _is_png16(head):
@@ -155,8 +182,7 @@ def load_texture(path, max_size: int = 16384):
     except Image.UnidentifiedImageError:
         raise ImageError(spath, "not an image file in a format that can be read") from None
     except (Image.DecompressionBombError, Image.DecompressionBombWarning) as e:
-        raise ImageError(spath, f"image too large (over the limit of {max_size} texels a side;"
-                                f" {e})") from None
+        raise ImageError(spath, f"image too large (over the limit of {max_size} texels a side; {e})") from None
     except MemoryError:
         raise ImageError(spath, "out of memory decoding the image") from None
     except Exception as e:  # noqa: BLE001 -- the decoders raise many types for bad data
@@ -221,8 +247,7 @@ def _pil_to_float(im: Image.Image) -> np.ndarray:
         # 32-bit integer: what Pillow (older versions) gives for 16-bit grey PNG/PGM; the
         # 16-bit scale applies, larger values come out above 1.
         raw = np.asarray(im, dtype=np.int32)
-        return _grey((raw.astype(np.float64) / 65535.0).astype(np.float32),
-                     _colour_key_alpha(im, raw))
+        return _grey((raw.astype(np.float64) / 65535.0).astype(np.float32), _colour_key_alpha(im, raw))
     if mode == "1":
         return _grey(_u8(im.convert("L")))
     if mode == "L":
@@ -250,11 +275,17 @@ def _pil_to_float(im: Image.Image) -> np.ndarray:
 
 # ---- 16-bit PNG, Radiance HDR, OpenEXR: through imagecodecs / OpenEXR ----------------------
 
+
 def _is_png16(head: bytes) -> bool:
     """A PNG whose IHDR says 16 bits per sample in colour type 0, 2, 4 or 6 (Pillow would
     reduce RGB/RGBA/LA at 16 bits to 8)."""
-    return (len(head) >= 29 and head[:8] == _PNG_SIGNATURE and head[12:16] == b"IHDR"
-            and head[24] == 16 and head[25] in (0, 2, 4, 6))
+    return (
+        len(head) >= 29
+        and head[:8] == _PNG_SIGNATURE
+        and head[12:16] == b"IHDR"
+        and head[24] == 16
+        and head[25] in (0, 2, 4, 6)
+    )
 
 
 def _decode_png16(data: bytes, path, max_size: int) -> np.ndarray:
@@ -263,6 +294,7 @@ def _decode_png16(data: bytes, path, max_size: int) -> np.ndarray:
     import io
 
     import imagecodecs
+
     with _pixel_guard(max_size):
         im = Image.open(io.BytesIO(data), formats=("PNG",))
         _check_size(path, im.width, im.height, max_size)
@@ -297,19 +329,23 @@ def _decode_hdr(data: bytes, path, max_size: int) -> np.ndarray:
     headers are not applied), alpha 1.  Standard orientation ``-Y H +X W`` (top row first) and
     ``+Y H +X W`` (bottom row first) are read; others are refused."""
     import imagecodecs
+
     end = data.find(b"\n\n")
     if end < 0:
         raise ImageError(path, "truncated Radiance HDR header")
     eol = data.find(b"\n", end + 2)
-    res = data[end + 2:eol if eol >= 0 else len(data)].split()
+    res = data[end + 2 : eol if eol >= 0 else len(data)].split()
     if len(res) != 4 or res[0] not in (b"-Y", b"+Y") or res[2] != b"+X" or not (res[1].isdigit() and res[3].isdigit()):
-        raise ImageError(path, "unsupported Radiance HDR orientation "
-                               f"{b' '.join(res).decode('latin-1')!r} (fxc reads -Y H +X W and +Y H +X W)")
+        raise ImageError(
+            path,
+            "unsupported Radiance HDR orientation "
+            f"{b' '.join(res).decode('latin-1')!r} (fxc reads -Y H +X W and +Y H +X W)",
+        )
     height, width = int(res[1]), int(res[3])
     _check_size(path, width, height, max_size)
     flip = res[0] == b"+Y"
     if flip:  # imagecodecs reads the standard orientation only: rows come bottom first
-        data = data[:end + 2] + b"-Y" + data[end + 4:]
+        data = data[: end + 2] + b"-Y" + data[end + 4 :]
     rgb = np.asarray(imagecodecs.rgbe_decode(data), np.float32)
     if rgb.shape != (height, width, 3):
         raise ImageError(path, f"cannot decode image: Radiance HDR data is {rgb.shape}, header says {width}x{height}")
@@ -320,6 +356,7 @@ def _decode_exr(path, max_size: int) -> tuple[np.ndarray, str]:
     """OpenEXR (first part, level 0): R, G, B, A channels (A missing -> 1), or Y (grey);
     half and float kept as they are (NaN, Inf and negative values included)."""
     import OpenEXR
+
     with OpenEXR.File(path, header_only=True) as f:
         (x0, y0), (x1, y1) = (tuple(int(v) for v in p) for p in f.header()["dataWindow"])
     _check_size(path, x1 - x0 + 1, y1 - y0 + 1, max_size)
@@ -343,12 +380,13 @@ def _decode_exr(path, max_size: int) -> tuple[np.ndarray, str]:
 # Resource names
 # --------------------------------------------------------------------------------------------
 
+
 def _split_name(name: str) -> tuple[bool, list[str]]:
     """-> (absolute, components).  Backslashes and slashes both separate; drive letters and
     UNC prefixes make the name absolute (a path from another machine)."""
     s = name.replace("\\", "/")
     absolute = False
-    if len(s) >= 2 and s[1] == ":" and s[0].isalpha():        # C:/... or C:...
+    if len(s) >= 2 and s[1] == ":" and s[0].isalpha():  # C:/... or C:...
         s = s[2:]
         absolute = True
     if s.startswith("/"):
@@ -409,6 +447,7 @@ def find_resource(name: str, effect_dir, search_dirs=(), allowed=None) -> tuple[
     A candidate outside is passed over, as `#include` passes over one, so a Windows path's
     tail inside the root still resolves."""
     from ..source import inside_folders
+
     refused = None
     for found in _resource_candidates(name, effect_dir, search_dirs):
         if allowed is None or inside_folders(found, allowed):
@@ -445,7 +484,7 @@ def _resource_candidates(name, effect_dir, search_dirs):
         if not unc and os.name == "nt":
             root = drive + "\\"
         elif not unc and not drive:
-            root = "/"                          # a POSIX absolute path
+            root = "/"  # a POSIX absolute path
         if root is not None:
             found = _walk(root, parts)
             if found:
@@ -467,6 +506,7 @@ def _resource_candidates(name, effect_dir, search_dirs):
 # Placeholder
 # --------------------------------------------------------------------------------------------
 
+
 def _colour4(c) -> np.ndarray:
     v = [float(x) for x in c]
     if len(v) == 3:
@@ -476,8 +516,9 @@ def _colour4(c) -> np.ndarray:
     return np.asarray(v, np.float32)
 
 
-def checker(width: int = 64, height: int = 64, squares: int = 8,
-            colors=((1.0, 0.0, 1.0, 1.0), (0.0, 0.0, 0.0, 1.0))) -> np.ndarray:
+def checker(
+    width: int = 64, height: int = 64, squares: int = 8, colors=((1.0, 0.0, 1.0, 1.0), (0.0, 0.0, 0.0, 1.0))
+) -> np.ndarray:
     """The placeholder for a missing texture: a (height, width, 4) float32 checkerboard.
 
     Squares are ``max(1, min(width, height) // squares)`` texels a side (so `squares` of them
@@ -498,6 +539,7 @@ def checker(width: int = 64, height: int = 64, squares: int = 8,
 # --------------------------------------------------------------------------------------------
 # Writing
 # --------------------------------------------------------------------------------------------
+
 
 def _as_rgba(img) -> np.ndarray:
     """(h, w), (h, w, 1), (h, w, 3) or (h, w, 4) float -> (h, w, 4) (grey replicated, alpha 1)."""
@@ -521,7 +563,7 @@ def _to_unorm(img, bits: int) -> np.ndarray:
     if a.dtype.kind != "f":
         raise TypeError(f"expected a float array, got dtype {a.dtype}")
     scale = float((1 << bits) - 1)
-    x = a.astype(np.float64)                          # exact product for float32 input
+    x = a.astype(np.float64)  # exact product for float32 input
     x = np.where(np.isnan(x), 0.0, np.clip(x, 0.0, 1.0))
     return np.floor(x * scale + 0.5).astype(np.uint8 if bits == 8 else np.uint16)
 
@@ -537,6 +579,7 @@ def _encode_png16(samples: np.ndarray) -> bytes:
     """(h, w, C) uint16 (C = 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA) -> 16-bit PNG file bytes
     (libpng through imagecodecs)."""
     import imagecodecs
+
     return bytes(imagecodecs.png_encode(np.ascontiguousarray(samples, np.uint16), level=6))
 
 
@@ -572,6 +615,7 @@ def save_png(path, img: np.ndarray, bits: int = 8, text: dict | None = None) -> 
     info = None
     if text:
         from PIL.PngImagePlugin import PngInfo
+
         info = PngInfo()
         for k, v in text.items():
             info.add_itxt(str(k), str(v))
@@ -581,8 +625,17 @@ def save_png(path, img: np.ndarray, bits: int = 8, text: dict | None = None) -> 
         raise ImageError(spath, f"cannot write: {e.strerror or e}") from None
 
 
-_PIL_WRITE = {".jpg": "JPEG", ".jpeg": "JPEG", ".bmp": "BMP", ".tga": "TGA", ".tif": "TIFF",
-              ".tiff": "TIFF", ".webp": "WEBP", ".gif": "GIF", ".ppm": "PPM"}
+_PIL_WRITE = {
+    ".jpg": "JPEG",
+    ".jpeg": "JPEG",
+    ".bmp": "BMP",
+    ".tga": "TGA",
+    ".tif": "TIFF",
+    ".tiff": "TIFF",
+    ".webp": "WEBP",
+    ".gif": "GIF",
+    ".ppm": "PPM",
+}
 
 
 def save_image(path, img: np.ndarray) -> None:
@@ -606,8 +659,10 @@ def save_image(path, img: np.ndarray) -> None:
         return
     fmt = _PIL_WRITE.get(ext)
     if fmt is None:
-        raise ImageError(spath, f"unknown image extension {ext or '(none)'!r} (use .png, .npy, "
-                                + ", ".join(sorted(_PIL_WRITE)) + ")")
+        raise ImageError(
+            spath,
+            f"unknown image extension {ext or '(none)'!r} (use .png, .npy, " + ", ".join(sorted(_PIL_WRITE)) + ")",
+        )
     im = Image.fromarray(to_rgba8(rgba), "RGBA")
     kwargs = {}
     if fmt in ("JPEG", "BMP", "GIF", "PPM"):
@@ -618,7 +673,7 @@ def save_image(path, img: np.ndarray) -> None:
         im.save(spath, format=fmt, **kwargs)
     except OSError as e:
         raise ImageError(spath, f"cannot write: {e.strerror or e}") from None
-    except (KeyError, ValueError) as e:                 # encoder not built into this Pillow
+    except (KeyError, ValueError) as e:  # encoder not built into this Pillow
         raise ImageError(spath, f"cannot write {fmt}: {e}") from None
 
 
@@ -626,13 +681,14 @@ def save_image(path, img: np.ndarray) -> None:
 # Contact sheet
 # --------------------------------------------------------------------------------------------
 
+
 @functools.lru_cache(maxsize=1)
 def _font():
     return ImageFont.load_default()
 
 
 def _fit_label(draw: ImageDraw.ImageDraw, font, text: str, width: int) -> str:
-    text = " ".join(str(text).split())                # newlines / tabs -> spaces
+    text = " ".join(str(text).split())  # newlines / tabs -> spaces
     if not isinstance(font, ImageFont.FreeTypeFont):  # the bitmap font is Latin-1 only
         text = text.encode("latin-1", "replace").decode("latin-1")
     if draw.textlength(text, font=font) <= width:
@@ -645,9 +701,15 @@ def _fit_label(draw: ImageDraw.ImageDraw, font, text: str, width: int) -> str:
 MARK_COLOUR = (0.55, 0.08, 0.08, 1.0)  # the label strip of a marked cell (placeholder textures)
 
 
-def contact_sheet(images, labels, columns: int = 4, cell: int = 256,
-                  label_height: int = 20,
-                  background=(0.12, 0.12, 0.12, 1.0), marked=None) -> np.ndarray:
+def contact_sheet(
+    images,
+    labels,
+    columns: int = 4,
+    cell: int = 256,
+    label_height: int = 20,
+    background=(0.12, 0.12, 0.12, 1.0),
+    marked=None,
+) -> np.ndarray:
     """Tile images into one (H, W, 4) float32 image for the gallery.
 
     Each image is scaled to fit a `cell` x `cell` square keeping its aspect (Pillow LANCZOS
@@ -683,8 +745,7 @@ def contact_sheet(images, labels, columns: int = 4, cell: int = 256,
             scale = min(cell / w, cell / h)
             size = (max(1, min(cell, round(w * scale))), max(1, min(cell, round(h * scale))))
             if size != (w, h):
-                rgb = rgb.resize(size, Image.Resampling.LANCZOS if scale < 1
-                                 else Image.Resampling.NEAREST)
+                rgb = rgb.resize(size, Image.Resampling.LANCZOS if scale < 1 else Image.Resampling.NEAREST)
             sheet.paste(rgb, (x0 + (cell - size[0]) // 2, y0 + (cell - size[1]) // 2))
         if label_height > 0 and label:
             # Drawn on its own strip so that text never spills into a neighbouring cell.

@@ -63,6 +63,7 @@ or out-of-range indices; faces with fewer than 3 corners), `path: message` for t
 whole (no faces, cannot read).  Limits: files over 200 MB and meshes over 20 million vertices
 are refused.
 """
+
 from __future__ import annotations
 
 import inspect
@@ -86,26 +87,33 @@ class MeshError(Exception):
 # The mesh
 
 
-_SEMANTIC_FIELDS = {"POSITION": "positions", "NORMAL": "normals", "TEXCOORD": "texcoords",
-                    "TANGENT": "tangents", "BINORMAL": "binormals", "COLOR": "colors"}
+_SEMANTIC_FIELDS = {
+    "POSITION": "positions",
+    "NORMAL": "normals",
+    "TEXCOORD": "texcoords",
+    "TANGENT": "tangents",
+    "BINORMAL": "binormals",
+    "COLOR": "colors",
+}
 _SEMANTIC = re.compile(r"([A-Z_]+?)(\d*)")
 
 
 @dataclass(eq=False)  # arrays do not compare to a bool: identity is the only sane equality
 class Mesh:
     name: str
-    positions: np.ndarray   # (N, 3) float32
-    normals: np.ndarray     # (N, 3) float32, unit length
-    texcoords: np.ndarray   # (N, 2) float32, D3D (0, 0) top-left
-    tangents: np.ndarray    # (N, 3) float32, unit, orthogonal to the normal
-    binormals: np.ndarray   # (N, 3) float32, unit, orthogonal to normal and tangent
-    indices: np.ndarray     # (M, 3) uint32 triangles, front faces by the winding rule
+    positions: np.ndarray  # (N, 3) float32
+    normals: np.ndarray  # (N, 3) float32, unit length
+    texcoords: np.ndarray  # (N, 2) float32, D3D (0, 0) top-left
+    tangents: np.ndarray  # (N, 3) float32, unit, orthogonal to the normal
+    binormals: np.ndarray  # (N, 3) float32, unit, orthogonal to normal and tangent
+    indices: np.ndarray  # (M, 3) uint32 triangles, front faces by the winding rule
     colors: np.ndarray | None = None  # (N, 4) float32 or None (white when asked for)
 
     def __post_init__(self):
         # The runtime uploads these buffers as they are: pin the dtype, shape and layout here.
         def floats(array, width):
             return np.ascontiguousarray(np.asarray(array, dtype=np.float32).reshape(-1, width))
+
         self.positions = floats(self.positions, 3)
         self.normals = floats(self.normals, 3)
         self.texcoords = floats(self.texcoords, 2)
@@ -113,8 +121,7 @@ class Mesh:
         self.binormals = floats(self.binormals, 3)
         if self.colors is not None:
             self.colors = floats(self.colors, 4)
-        self.indices = np.ascontiguousarray(
-            np.asarray(self.indices, dtype=np.uint32).reshape(-1, 3))
+        self.indices = np.ascontiguousarray(np.asarray(self.indices, dtype=np.uint32).reshape(-1, 3))
 
     def attribute(self, semantic: str) -> np.ndarray | None:
         """The array an HLSL vertex input with this semantic reads, case-insensitive, index 0
@@ -208,8 +215,9 @@ def _drop_degenerate(positions, triangles):
 def _built(name, positions, normals, texcoords, du, dv, triangles):
     normals = _normalized(normals, np.tile([0.0, 1.0, 0.0], (len(normals), 1)))
     tangents, binormals = _tangent_frame(normals, du, dv)
-    return Mesh(name, positions, normals, texcoords, tangents, binormals, triangles,
-                colors=np.ones((len(positions), 4)))
+    return Mesh(
+        name, positions, normals, texcoords, tangents, binormals, triangles, colors=np.ones((len(positions), 4))
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -260,12 +268,12 @@ def _sphere(segments=64, rings=32, radius=1.0):
     cp, sp = (np.broadcast_to(x, u.shape) for x in _angles(segments))
     theta = np.pi * v
     ct, st = np.cos(theta), np.sin(theta)
-    ct[0], st[0], ct[-1], st[-1] = 1.0, 0.0, -1.0, 0.0   # exact poles: their rows coincide
+    ct[0], st[0], ct[-1], st[-1] = 1.0, 0.0, -1.0, 0.0  # exact poles: their rows coincide
     # Longitude phi = 2 pi u with the point (-sin phi, ., cos phi): u = 0.5 faces the viewer
     # and dP/du points right (+x) there, so the texture reads unmirrored from outside.
     normals = np.stack([-st * sp, ct, st * cp], -1).reshape(-1, 3)
-    du = np.stack([-cp, np.zeros_like(cp), -sp], -1).reshape(-1, 3)   # the limit at the poles too
-    dv = np.stack([-ct * sp, -st, ct * cp], -1).reshape(-1, 3)        # d(normal)/d(theta)
+    du = np.stack([-cp, np.zeros_like(cp), -sp], -1).reshape(-1, 3)  # the limit at the poles too
+    dv = np.stack([-ct * sp, -st, ct * cp], -1).reshape(-1, 3)  # d(normal)/d(theta)
     positions = radius * normals
     texcoords = np.stack([u, v], -1).reshape(-1, 2)
     triangles = _drop_degenerate(positions, _grid_triangles(segments, rings))
@@ -284,7 +292,7 @@ def _torus(major=0.7, minor=0.3, segments=64, sides=32):
     cp, sp = (np.broadcast_to(x, u.shape) for x in _angles(segments))
     ct, st = (np.broadcast_to(x[:, None], u.shape) for x in _angles(sides))
     zero = np.zeros_like(cp)
-    radial = np.stack([-sp, zero, cp], -1)              # the major circle, as the sphere's u
+    radial = np.stack([-sp, zero, cp], -1)  # the major circle, as the sphere's u
     up = np.array([0.0, 1.0, 0.0])
     # Around the tube: the outer equator first, then down (-y): keeps N = cross(T, B).
     normals = ct[..., None] * radial - st[..., None] * up
@@ -293,8 +301,15 @@ def _torus(major=0.7, minor=0.3, segments=64, sides=32):
     dv = -st[..., None] * radial - ct[..., None] * up
     texcoords = np.stack([u, v], -1)
     triangles = _grid_triangles(segments, sides)
-    return _built("torus", positions.reshape(-1, 3), normals.reshape(-1, 3),
-                  texcoords.reshape(-1, 2), du.reshape(-1, 3), dv.reshape(-1, 3), triangles)
+    return _built(
+        "torus",
+        positions.reshape(-1, 3),
+        normals.reshape(-1, 3),
+        texcoords.reshape(-1, 2),
+        du.reshape(-1, 3),
+        dv.reshape(-1, 3),
+        triangles,
+    )
 
 
 def _plane(size=2.0, divisions=1):
@@ -306,9 +321,15 @@ def _plane(size=2.0, divisions=1):
     # u along +x, v along -z: cross(+x, -z) = +y, the side that faces up.
     positions = np.stack([size * u - half, np.zeros_like(u), half - size * v], -1).reshape(-1, 3)
     n = len(positions)
-    return _built("plane", positions, np.tile([0.0, 1.0, 0.0], (n, 1)),
-                  np.stack([u, v], -1).reshape(-1, 2), np.tile([1.0, 0.0, 0.0], (n, 1)),
-                  np.tile([0.0, 0.0, -1.0], (n, 1)), _grid_triangles(divisions, divisions))
+    return _built(
+        "plane",
+        positions,
+        np.tile([0.0, 1.0, 0.0], (n, 1)),
+        np.stack([u, v], -1).reshape(-1, 2),
+        np.tile([1.0, 0.0, 0.0], (n, 1)),
+        np.tile([0.0, 0.0, -1.0], (n, 1)),
+        _grid_triangles(divisions, divisions),
+    )
 
 
 def _quad():
@@ -316,24 +337,32 @@ def _quad():
     texcoords = [(0, 0), (1, 0), (0, 1), (1, 1)]
     # cross(b - a, c - a) is (0, 0, -4) for both: toward the viewer, like the normal.
     triangles = [(0, 1, 2), (2, 1, 3)]
-    return _built("quad", np.array(positions, float), np.tile([0.0, 0.0, -1.0], (4, 1)),
-                  np.array(texcoords, float), np.tile([1.0, 0.0, 0.0], (4, 1)),
-                  np.tile([0.0, -1.0, 0.0], (4, 1)), triangles)
+    return _built(
+        "quad",
+        np.array(positions, float),
+        np.tile([0.0, 0.0, -1.0], (4, 1)),
+        np.array(texcoords, float),
+        np.tile([1.0, 0.0, 0.0], (4, 1)),
+        np.tile([0.0, -1.0, 0.0], (4, 1)),
+        triangles,
+    )
 
 
 # Cube faces as (normal, dP/du, dP/dv), each with normal = cross(du, dv): seen from outside every
 # face's texture is unmirrored, v running down the sides.
-_CUBE_FACES = (((0, 0, -1), (1, 0, 0), (0, -1, 0)),    # front, toward the viewer
-               ((0, 0, 1), (-1, 0, 0), (0, -1, 0)),    # back
-               ((1, 0, 0), (0, 0, 1), (0, -1, 0)),     # right
-               ((-1, 0, 0), (0, 0, -1), (0, -1, 0)),   # left
-               ((0, 1, 0), (1, 0, 0), (0, 0, -1)),     # top
-               ((0, -1, 0), (1, 0, 0), (0, 0, 1)))     # bottom
+_CUBE_FACES = (
+    ((0, 0, -1), (1, 0, 0), (0, -1, 0)),  # front, toward the viewer
+    ((0, 0, 1), (-1, 0, 0), (0, -1, 0)),  # back
+    ((1, 0, 0), (0, 0, 1), (0, -1, 0)),  # right
+    ((-1, 0, 0), (0, 0, -1), (0, -1, 0)),  # left
+    ((0, 1, 0), (1, 0, 0), (0, 0, -1)),  # top
+    ((0, -1, 0), (1, 0, 0), (0, 0, 1)),
+)  # bottom
 
 
 def _cube(size=2.0):
     half = _length("cube", "size", size) / 2.0
-    corners = np.array([(0, 0), (1, 0), (0, 1), (1, 1)], float)   # (u, v), as the quad
+    corners = np.array([(0, 0), (1, 0), (0, 1), (1, 1)], float)  # (u, v), as the quad
     positions, normals, texcoords, du, dv, triangles = [], [], [], [], [], []
     for face, (n, t, b) in enumerate(_CUBE_FACES):
         n, t, b = (np.array(x, float) for x in (n, t, b))
@@ -345,8 +374,9 @@ def _cube(size=2.0):
         texcoords.append(corners)
         first = 4 * face
         triangles += [(first, first + 1, first + 2), (first + 2, first + 1, first + 3)]
-    return _built("cube", np.array(positions), np.array(normals), np.concatenate(texcoords),
-                  np.array(du), np.array(dv), triangles)
+    return _built(
+        "cube", np.array(positions), np.array(normals), np.concatenate(texcoords), np.array(du), np.array(dv), triangles
+    )
 
 
 # The Utah teapot: Newell's patch data (public domain), z up as in his table, rewritten compactly.
@@ -355,26 +385,36 @@ def _cube(size=2.0):
 # it sweeps four quarter turns, each quarter circle a cubic arc whose handles are 0.56 x radius
 # (Newell's table has 0.45 for the 0.8 ring of the knob).
 _TEAPOT_PROFILES = (
-    ((0.0, 3.15), (0.8, 3.15), (0.0, 2.85), (0.2, 2.7)),                # knob
-    ((0.2, 2.7), (0.4, 2.55), (1.3, 2.55), (1.3, 2.4)),                 # lid
-    ((1.4, 2.4), (1.3375, 2.53125), (1.4375, 2.53125), (1.5, 2.4)),     # rim, inside to outside
-    ((1.5, 2.4), (1.75, 1.875), (2.0, 1.35), (2.0, 0.9)),               # upper body
-    ((2.0, 0.9), (2.0, 0.45), (1.5, 0.225), (1.5, 0.15)),               # lower body
-    ((1.5, 0.15), (1.5, 0.075), (1.425, 0.0), (0.0, 0.0)),              # bottom, to the centre
+    ((0.0, 3.15), (0.8, 3.15), (0.0, 2.85), (0.2, 2.7)),  # knob
+    ((0.2, 2.7), (0.4, 2.55), (1.3, 2.55), (1.3, 2.4)),  # lid
+    ((1.4, 2.4), (1.3375, 2.53125), (1.4375, 2.53125), (1.5, 2.4)),  # rim, inside to outside
+    ((1.5, 2.4), (1.75, 1.875), (2.0, 1.35), (2.0, 0.9)),  # upper body
+    ((2.0, 0.9), (2.0, 0.45), (1.5, 0.225), (1.5, 0.15)),  # lower body
+    ((1.5, 0.15), (1.5, 0.075), (1.425, 0.0), (0.0, 0.0)),  # bottom, to the centre
 )
 _CIRCLE_HANDLE = {0.8: 0.45}
 # The other 8 are the handle and the spout, two rows of two patches each, mirror images across
 # the y = 0 plane.  Each control row of the y <= 0 half runs across the tube: (xa, 0, za),
 # (xa, -w, za), (xb, -w, zb), (xb, 0, zb), written (xa, za, xb, zb, w); rows 0-3 are the first
 # patch, rows 3-6 the second.
-_TEAPOT_HANDLE = ((-1.6, 2.025, -1.5, 2.25, 0.3), (-2.3, 2.025, -2.5, 2.25, 0.3),
-                  (-2.7, 2.025, -3.0, 2.25, 0.3), (-2.7, 1.8, -3.0, 1.8, 0.3),
-                  (-2.7, 1.575, -3.0, 1.35, 0.3), (-2.5, 1.125, -2.65, 0.9375, 0.3),
-                  (-2.0, 0.9, -1.9, 0.6, 0.3))
-_TEAPOT_SPOUT = ((1.7, 1.425, 1.7, 0.6, 0.66), (2.6, 1.425, 3.1, 0.825, 0.66),
-                 (2.3, 2.1, 2.4, 2.025, 0.25), (2.7, 2.4, 3.3, 2.4, 0.25),
-                 (2.8, 2.475, 3.525, 2.49375, 0.25), (2.9, 2.475, 3.45, 2.5125, 0.15),
-                 (2.8, 2.4, 3.2, 2.4, 0.15))
+_TEAPOT_HANDLE = (
+    (-1.6, 2.025, -1.5, 2.25, 0.3),
+    (-2.3, 2.025, -2.5, 2.25, 0.3),
+    (-2.7, 2.025, -3.0, 2.25, 0.3),
+    (-2.7, 1.8, -3.0, 1.8, 0.3),
+    (-2.7, 1.575, -3.0, 1.35, 0.3),
+    (-2.5, 1.125, -2.65, 0.9375, 0.3),
+    (-2.0, 0.9, -1.9, 0.6, 0.3),
+)
+_TEAPOT_SPOUT = (
+    (1.7, 1.425, 1.7, 0.6, 0.66),
+    (2.6, 1.425, 3.1, 0.825, 0.66),
+    (2.3, 2.1, 2.4, 2.025, 0.25),
+    (2.7, 2.4, 3.3, 2.4, 0.25),
+    (2.8, 2.475, 3.525, 2.49375, 0.25),
+    (2.9, 2.475, 3.45, 2.5125, 0.15),
+    (2.8, 2.4, 3.2, 2.4, 0.15),
+)
 
 
 def _teapot_patches():
@@ -384,7 +424,7 @@ def _teapot_patches():
     quarter = [np.array(d, float) for d in ((0, 1), (-1, 0), (0, -1), (1, 0))]
     for band, profile in enumerate(_TEAPOT_PROFILES):
         for q in range(4):
-            e0, e1 = quarter[q], quarter[(q + 1) % 4]   # e1 is also the direction of turning at e0
+            e0, e1 = quarter[q], quarter[(q + 1) % 4]  # e1 is also the direction of turning at e0
             rows = []
             for r, h in profile:
                 c = _CIRCLE_HANDLE.get(r, 0.56 * r)
@@ -394,7 +434,7 @@ def _teapot_patches():
     for table in (_TEAPOT_HANDLE, _TEAPOT_SPOUT):
         for row in range(2):
             half = []
-            for xa, za, xb, zb, w in table[3 * row:3 * row + 4]:
+            for xa, za, xb, zb, w in table[3 * row : 3 * row + 4]:
                 half.append([(xa, 0.0, za), (xa, -w, za), (xb, -w, zb), (xb, 0.0, zb)])
             half = np.array(half)
             # Newell (x, y, z) -> ours (x, z, -y), a rotation, so orientation is kept; across
@@ -408,7 +448,7 @@ def _teapot_patches():
 def _bernstein(t):
     t = np.asarray(t, float)[:, None]
     s = 1.0 - t
-    value = np.hstack([s ** 3, 3 * s * s * t, 3 * s * t * t, t ** 3])
+    value = np.hstack([s**3, 3 * s * s * t, 3 * s * t * t, t**3])
     slope = np.hstack([-3 * s * s, 3 * s * s - 6 * s * t, 6 * s * t - 3 * t * t, 3 * t * t])
     return value, slope
 
@@ -452,12 +492,25 @@ def _teapot(subdivisions=8):
     positions = positions - (low + high) / 2.0
     positions /= np.linalg.norm(positions, axis=1).max()
     triangles = _drop_degenerate(positions, np.concatenate(parts["tri"]))
-    return _built("teapot", positions, np.concatenate(parts["n"]), np.concatenate(parts["uv"]),
-                  np.concatenate(parts["du"]), np.concatenate(parts["dv"]), triangles)
+    return _built(
+        "teapot",
+        positions,
+        np.concatenate(parts["n"]),
+        np.concatenate(parts["uv"]),
+        np.concatenate(parts["du"]),
+        np.concatenate(parts["dv"]),
+        triangles,
+    )
 
 
-_BUILDERS: dict[str, Callable[..., Mesh]] = {"sphere": _sphere, "torus": _torus, "plane": _plane, "quad": _quad,
-             "cube": _cube, "teapot": _teapot}
+_BUILDERS: dict[str, Callable[..., Mesh]] = {
+    "sphere": _sphere,
+    "torus": _torus,
+    "plane": _plane,
+    "quad": _quad,
+    "cube": _cube,
+    "teapot": _teapot,
+}
 BUILTIN = tuple(_BUILDERS)
 
 
@@ -501,12 +554,12 @@ def _at(path, lines, start, token, field=0):
 
 _FLOAT32_MAX = float(np.finfo(np.float32).max)
 _ELEMENTS = (("face", "vertices"), ("texcoord", "texcoords"), ("normal", "normals"))
-_NUMBER_COUNTS = {"v": (3, 7), "vt": (1, 3), "vn": (3, 3)}   # v may carry w or a colour
+_NUMBER_COUNTS = {"v": (3, 7), "vt": (1, 3), "vn": (3, 3)}  # v may carry w or a colour
 
 
 def load_obj(path: str) -> Mesh:
     """A Wavefront OBJ file as a Mesh in our conventions (see the module doc)."""
-    if not isinstance(path, (str, os.PathLike)):    # an int would be read as a descriptor
+    if not isinstance(path, (str, os.PathLike)):  # an int would be read as a descriptor
         raise MeshError(f"{path!r}: cannot read: not a path")
     path = os.fspath(path)
     try:
@@ -525,15 +578,15 @@ def load_obj(path: str) -> Mesh:
 
 def _parse_obj(text, path, name):
     lines = text.split("\n")
-    underscores = "_" in text   # float() and int() take '1_0': only then look for it per word
+    underscores = "_" in text  # float() and int() take '1_0': only then look for it per word
     positions, texcoords, normals = [], [], []
-    faces = []                  # per face "v/vt/vn ...": 1-based, 0 where absent
-    sizes, starts = [], []      # corners and first line per face
+    faces = []  # per face "v/vt/vn ...": 1-based, 0 where absent
+    sizes, starts = [], []  # corners and first line per face
     pending, start = [], 1
-    for number, line in enumerate(lines + [""], 1):    # the extra line ends a last '\\'
+    for number, line in enumerate(lines + [""], 1):  # the extra line ends a last '\\'
         cut = line.find("#")
         words = (line[:cut] if cut >= 0 else line).split()
-        if words and words[-1].endswith("\\"):         # continued on the next line
+        if words and words[-1].endswith("\\"):  # continued on the next line
             if not pending:
                 start = number
             words[-1] = words[-1][:-1]
@@ -551,13 +604,11 @@ def _parse_obj(text, path, name):
             least, most = _NUMBER_COUNTS[keyword]
             if not least <= len(values) <= most:
                 wanted = f"{least}" if least == most else f"{least} to {most}"
-                raise MeshError(f"{_at(path, lines, start, 0)}: '{keyword}' takes {wanted} "
-                                f"numbers, not {len(values)}")
+                raise MeshError(f"{_at(path, lines, start, 0)}: '{keyword}' takes {wanted} numbers, not {len(values)}")
             if keyword == "v":
                 positions.append(values[:3])
                 if len(positions) > MAX_VERTICES:
-                    raise MeshError(f"{_at(path, lines, start, 0)}: more than {MAX_VERTICES} "
-                                    "vertices")
+                    raise MeshError(f"{_at(path, lines, start, 0)}: more than {MAX_VERTICES} vertices")
             elif keyword == "vt":
                 texcoords.append((values + [0.0])[:2])
             else:
@@ -565,14 +616,14 @@ def _parse_obj(text, path, name):
         elif keyword == "f":
             corners = words[1:]
             if len(corners) < 3:
-                raise MeshError(f"{_at(path, lines, start, 0)}: a face needs at least 3 "
-                                f"vertices, not {len(corners)}")
+                raise MeshError(f"{_at(path, lines, start, 0)}: a face needs at least 3 vertices, not {len(corners)}")
             text = _face_fast(corners)
-            if text is None:        # relative indices, or an error: corner by corner
+            if text is None:  # relative indices, or an error: corner by corner
                 counts = (len(positions), len(texcoords), len(normals))
                 text = " ".join(
                     "/".join(map(str, _face_corner(word, counts, path, lines, start, k)))
-                    for k, word in enumerate(corners, 1))
+                    for k, word in enumerate(corners, 1)
+                )
             faces.append(text)
             sizes.append(len(corners))
             starts.append(start)
@@ -581,7 +632,7 @@ def _parse_obj(text, path, name):
         raise MeshError(f"{path}: no faces")
     # All the indices in one C call; the text holds unsigned decimal integers only.
     corners = np.fromstring(" ".join(faces).replace("/", " "), dtype=np.int64, sep=" ")
-    corners = corners.reshape(-1, 3) - 1        # absent: -1
+    corners = corners.reshape(-1, 3) - 1  # absent: -1
     # Positive indices may point forward, so they are checked against the whole file's counts.
     for field, count in enumerate((len(positions), len(texcoords), len(normals))):
         bad = np.flatnonzero(corners[:, field] >= count)
@@ -590,11 +641,19 @@ def _parse_obj(text, path, name):
             face = int(np.searchsorted(np.cumsum(sizes), corner, side="right"))
             k = corner - (sum(sizes[:face])) + 1
             what, plural = _ELEMENTS[field]
-            raise MeshError(f"{_at(path, lines, starts[face], k, field)}: bad {what} index "
-                            f"{corners[corner, field] + 1} (the file has {count} {plural})")
-    return _obj_mesh(path, name, np.array(positions, float).reshape(-1, 3),
-                     np.array(texcoords, float).reshape(-1, 2),
-                     np.array(normals, float).reshape(-1, 3), corners, _fans(np.array(sizes)))
+            raise MeshError(
+                f"{_at(path, lines, starts[face], k, field)}: bad {what} index "
+                f"{corners[corner, field] + 1} (the file has {count} {plural})"
+            )
+    return _obj_mesh(
+        path,
+        name,
+        np.array(positions, float).reshape(-1, 3),
+        np.array(texcoords, float).reshape(-1, 2),
+        np.array(normals, float).reshape(-1, 3),
+        corners,
+        _fans(np.array(sizes)),
+    )
 
 
 def _numbers(words, underscores, path, lines, start):
@@ -603,8 +662,11 @@ def _numbers(words, underscores, path, lines, start):
     try:
         values = list(map(float, words[1:]))
         # A nan or inf makes the sum nan or inf (min and max would let a nan through).
-        if not values or (math.isfinite(sum(values)) and max(map(abs, values)) <= _FLOAT32_MAX
-                          and not (underscores and any("_" in w for w in words))):
+        if not values or (
+            math.isfinite(sum(values))
+            and max(map(abs, values)) <= _FLOAT32_MAX
+            and not (underscores and any("_" in w for w in words))
+        ):
             return values
     except ValueError:
         pass
@@ -615,7 +677,7 @@ def _numbers(words, underscores, path, lines, start):
             x = math.nan
         if "_" in word or not math.isfinite(x):
             raise MeshError(f"{_at(path, lines, start, k)}: bad number '{word}'")
-        if abs(x) > _FLOAT32_MAX:   # would be inf in the float32 vertex buffer
+        if abs(x) > _FLOAT32_MAX:  # would be inf in the float32 vertex buffer
             raise MeshError(f"{_at(path, lines, start, k)}: bad number '{word}' (beyond float32)")
     return [float(word) for word in words[1:]]
 
@@ -624,12 +686,15 @@ def _numbers(words, underscores, path, lines, start):
 # to "v/vt/vn ..." with 0 where absent), by that form: v, v/vt, v//vn, v/vt/vn.  The pattern
 # takes only positive indices that fit in int64.
 _INDEX = r"0*[1-9][0-9]{0,17}"
-_FACE_FORMS = {form: (re.compile(rf"{corner}(?: {corner})*".replace("N", _INDEX)), rewrite)
-               for form, corner, rewrite in (
-                   (0, "N", lambda s: s.replace(" ", "/0/0 ") + "/0/0"),
-                   (1, "N/N", lambda s: s.replace(" ", "/0 ") + "/0"),
-                   ("//", "N//N", lambda s: s.replace("//", "/0/")),
-                   (2, "N/N/N", lambda s: s))}
+_FACE_FORMS = {
+    form: (re.compile(rf"{corner}(?: {corner})*".replace("N", _INDEX)), rewrite)
+    for form, corner, rewrite in (
+        (0, "N", lambda s: s.replace(" ", "/0/0 ") + "/0/0"),
+        (1, "N/N", lambda s: s.replace(" ", "/0 ") + "/0"),
+        ("//", "N//N", lambda s: s.replace("//", "/0/")),
+        (2, "N/N/N", lambda s: s),
+    )
+}
 
 
 def _face_fast(corners):
@@ -649,12 +714,11 @@ def _face_corner(word, counts, path, lines, start, k):
     against the counts so far; MeshError for anything else."""
     parts = word.split("/")
     if len(parts) > 3 or not parts[0]:
-        raise MeshError(f"{_at(path, lines, start, k)}: bad face vertex '{word}' "
-                        "(expected v, v/vt, v//vn or v/vt/vn)")
+        raise MeshError(f"{_at(path, lines, start, k)}: bad face vertex '{word}' (expected v, v/vt, v//vn or v/vt/vn)")
     out = [0, 0, 0]
     for field, text in enumerate(parts):
         if not text:
-            continue        # 'v//vn' (and a stray trailing '/')
+            continue  # 'v//vn' (and a stray trailing '/')
         what, plural = _ELEMENTS[field]
         try:
             index = int(text) if "_" not in text else None
@@ -663,11 +727,11 @@ def _face_corner(word, counts, path, lines, start, k):
         problem = None
         if index is None:
             problem = f"bad {what} index '{text}'"
-        elif abs(index) >= 1 << 62:     # no file has that many, and it must fit in int64
+        elif abs(index) >= 1 << 62:  # no file has that many, and it must fit in int64
             problem = f"bad {what} index {index} (too large)"
         elif index == 0:
             problem = f"bad {what} index 0 (OBJ indices start at 1)"
-        elif index < -counts[field]:    # relative: -1 is the latest one defined above
+        elif index < -counts[field]:  # relative: -1 is the latest one defined above
             problem = f"bad {what} index {index} (only {counts[field]} {plural} come before it)"
         if problem:
             raise MeshError(f"{_at(path, lines, start, k, field)}: {problem}")
@@ -688,8 +752,7 @@ def _fans(sizes):
 
 def _accumulate(index, values, count):
     """Sums rows of values into `count` bins by index."""
-    return np.stack([np.bincount(index, values[:, k], minlength=count)
-                     for k in range(values.shape[1])], 1)
+    return np.stack([np.bincount(index, values[:, k], minlength=count) for k in range(values.shape[1])], 1)
 
 
 def _obj_mesh(path, name, positions, texcoords, normals, corners, corner_triangles):
@@ -703,7 +766,7 @@ def _obj_mesh(path, name, positions, texcoords, normals, corners, corner_triangl
     if len(keys) > MAX_VERTICES:
         raise MeshError(f"{path}: {len(keys)} vertices is over the limit of {MAX_VERTICES}")
 
-    mirror = np.array([1.0, 1.0, -1.0])         # right-handed OBJ -> left-handed D3D
+    mirror = np.array([1.0, 1.0, -1.0])  # right-handed OBJ -> left-handed D3D
     p = positions[keys[:, 0]] * mirror
     uv = np.zeros((len(keys), 2))
     has_uv = keys[:, 1] >= 0
@@ -747,5 +810,4 @@ def get_mesh(spec: str, base_dir: str | None = None) -> Mesh:
     if key.lower().endswith(".obj"):
         path = key if base_dir is None or os.path.isabs(key) else os.path.join(base_dir, key)
         return load_obj(path)
-    raise MeshError(f"unknown mesh {spec!r}: expected one of {', '.join(BUILTIN)} "
-                    "or a path to an .obj file")
+    raise MeshError(f"unknown mesh {spec!r}: expected one of {', '.join(BUILTIN)} or a path to an .obj file")

@@ -8,6 +8,7 @@ kind registers its factory when imported (`register`), and `create` imports the 
 kind on first use.  The float64 shadow of `Runtime.render(..., reference=True)` is the kind
 "reference" (fxc/runtime/reference_run.py), so the executor never imports it.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -18,10 +19,10 @@ from typing import Any, Protocol
 class ExecutionView(Protocol):
     """What an observer may use of the running `Execution` (fxc/runtime/execute.py)."""
 
-    rt: Any        # the Runtime: `ctx` (ModernGL), `gl` (fxc.runtime.gl.GL)
-    effect: Any    # the Effect being rendered
-    tech: Any      # the technique running
-    values: dict   # parameter name -> flat float64 array, as uploaded
+    rt: Any  # the Runtime: `ctx` (ModernGL), `gl` (fxc.runtime.gl.GL)
+    effect: Any  # the Effect being rendered
+    tech: Any  # the technique running
+    values: dict  # parameter name -> flat float64 array, as uploaded
 
     def rt_program(self, tech: Any, ps: Any, alpha: Any) -> Any: ...
     def upload(self, prog: Any, w: int, h: int) -> None: ...

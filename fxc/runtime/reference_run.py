@@ -8,7 +8,7 @@ final image and for every colour render target the technique touched, the float6
 image, the GL image, and their max abs error, RMS error and PSNR, plus the time of each side
 (`ReferenceReport`).
 
-How each draw is computed in float64 (fxc/backends/reference.py evaluates the checked IR):
+How each draw is computed in float64 (fxc/back/reference.py evaluates the checked IR):
 * full-screen quads (`Draw=Buffer`, post-process passes): the vertex shader runs on the quad's
   vertices, and the triangles are rasterised here at D3D's sample positions -- integer pixel
   coordinates for SM1-3 vertex profiles (D3D9), pixel centres (x + 0.5) for SM4+ -- with
@@ -22,7 +22,7 @@ How each draw is computed in float64 (fxc/backends/reference.py evaluates the ch
   mip levels as stored, 2D, cube and volume textures), render targets from their shadow arrays,
   the missing-texture checker, the input image; a texture GL built the mips of gets its chain
   from `SampledTexture.from_image` (Mesa's glGenerateMipmap); sampled by the reference's own
-  filter and address rules (fxc/backends/reference_intrinsics.py);
+  filter and address rules (fxc/back/reference_intrinsics.py);
 * stores: UNORM targets clamp to [0, 1] and float targets keep the value (both D3D-defined);
   channels a format lacks read as the format's constants; no quantisation -- the reference is
   the exact result the target format would hold with infinite precision;
@@ -33,6 +33,7 @@ How each draw is computed in float64 (fxc/backends/reference.py evaluates the ch
   stencil, alpha test variants other than discard, another effect as ScriptExternal (its
   image is GL's), passes the reference backend cannot evaluate (FX5000).
 """
+
 from __future__ import annotations
 
 import re
@@ -41,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..sampler_desc import describe
+from ..effect.sampler_desc import describe
 from .globjects import Program, read_texture
 from .observer import ExecutionView, FrameObserver, register
 
@@ -52,20 +53,20 @@ class TargetError:
     size: tuple
     max_abs: float
     rms: float
-    psnr: float          # dB, peak 1.0; inf when identical
-    nan_gl: int          # NaN/Inf pixels in the GL image
-    nan_ref: int         # ... in the reference
+    psnr: float  # dB, peak 1.0; inf when identical
+    nan_gl: int  # NaN/Inf pixels in the GL image
+    nan_ref: int  # ... in the reference
     source: str = "reference"  # "reference" | "gl" (not modelled: took GL's image)
 
 
 @dataclass
 class ReferenceReport:
     technique: str
-    image: np.ndarray                  # float64 (h, w, 4), row 0 top
-    targets: dict                      # name -> float64 (h, w, 4)
-    errors: list                       # [TargetError]: "(final)" first, then targets by name
-    gl_time: float                     # median GL frame time, s
-    ref_time: float                    # reference time for one frame, s
+    image: np.ndarray  # float64 (h, w, 4), row 0 top
+    targets: dict  # name -> float64 (h, w, 4)
+    errors: list  # [TargetError]: "(final)" first, then targets by name
+    gl_time: float  # median GL frame time, s
+    ref_time: float  # reference time for one frame, s
     notes: list = field(default_factory=list)
 
     def table(self) -> str:
@@ -74,8 +75,10 @@ class ReferenceReport:
         for e in self.errors:
             ps = "inf" if e.psnr == float("inf") else f"{e.psnr:.1f}"
             extra = f"  non-finite gl {e.nan_gl} ref {e.nan_ref}" if (e.nan_gl or e.nan_ref) else ""
-            rows.append(f"{e.name:<24} {e.size[0]:>5}x{e.size[1]:<5} {e.max_abs:>10.3g} {e.rms:>10.3g} "
-                        f"{ps:>8}  {e.source}{extra}")
+            rows.append(
+                f"{e.name:<24} {e.size[0]:>5}x{e.size[1]:<5} {e.max_abs:>10.3g} {e.rms:>10.3g} "
+                f"{ps:>8}  {e.source}{extra}"
+            )
         rows.append(f"GL frame {self.gl_time * 1e3:.2f} ms; reference {self.ref_time * 1e3:.1f} ms")
         rows.extend(f"note: {n}" for n in self.notes)
         return "\n".join(rows)
@@ -92,10 +95,11 @@ def compare(name, gl: np.ndarray, ref: np.ndarray, source="reference") -> Target
     same = (~fin_g & ~fin_r) & ((np.isnan(gl) & np.isnan(ref)) | (gl == ref))
     diff = np.where(fin_g & fin_r, np.abs(gl - ref), np.where(same, 0.0, np.inf))
     mx = float(diff.max()) if diff.size else 0.0
-    rms = float(np.sqrt(np.mean(diff ** 2))) if diff.size else 0.0
+    rms = float(np.sqrt(np.mean(diff**2))) if diff.size else 0.0
     psnr = float("inf") if rms == 0 else (20 * np.log10(1.0 / rms) if np.isfinite(rms) else float("-inf"))
-    return TargetError(name, (w, h), mx, rms, psnr, int((~fin_g).any(axis=-1).sum()),
-                       int((~fin_r).any(axis=-1).sum()), source)
+    return TargetError(
+        name, (w, h), mx, rms, psnr, int((~fin_g).any(axis=-1).sum()), int((~fin_r).any(axis=-1).sum()), source
+    )
 
 
 # ----------------------------------------------------------------------------- formats
@@ -173,8 +177,20 @@ def rasterize(clip: np.ndarray, tris: np.ndarray, attrs: dict, size, d3d9: bool)
 
 # ----------------------------------------------------------------------------- capture
 _IN_DECL = re.compile(r"^\s*((?:(?:flat|smooth|noperspective|centroid|sample)\s+)*)in\s+(\w+)\s+(\w+)\s*;", re.M)
-_WIDTH = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "int": 1, "ivec2": 2, "ivec3": 3, "ivec4": 4,
-          "uint": 1, "uvec2": 2, "uvec3": 3, "uvec4": 4}
+_WIDTH = {
+    "float": 1,
+    "vec2": 2,
+    "vec3": 3,
+    "vec4": 4,
+    "int": 1,
+    "ivec2": 2,
+    "ivec3": 3,
+    "ivec4": 4,
+    "uint": 1,
+    "uvec2": 2,
+    "uvec3": 3,
+    "uvec4": 4,
+}
 
 
 def capture_outputs(pp) -> list:
@@ -182,8 +198,11 @@ def capture_outputs(pp) -> list:
     kind "coord" (gl_FragCoord xyz and 1/w), "value", "ddx", "ddy" or "ddxy" (the mixed
     difference dFdx(dFdy(v)) across the quad) of each varying."""
     by_name = {v["glsl_name"]: v["semantic"] for v in pp.reflection.get("varyings", [])}
-    decls = [(m.group(1), m.group(2), m.group(3)) for m in _IN_DECL.finditer(pp.fragment)
-             if m.group(3) in by_name and m.group(2) in _WIDTH]
+    decls = [
+        (m.group(1), m.group(2), m.group(3))
+        for m in _IN_DECL.finditer(pp.fragment)
+        if m.group(3) in by_name and m.group(2) in _WIDTH
+    ]
     outs = [("coord", "(coord)", "gl_FragCoord", "vec4")]
     for q, t, n in decls:
         outs.append(("value", by_name[n], n, t))
@@ -206,8 +225,12 @@ def capture_fragment(pp, outs) -> str:
             continue
         e = {"value": n, "ddx": f"dFdx({n})", "ddy": f"dFdy({n})", "ddxy": f"dFdx(dFdy({n}))"}[kind]
         k = _WIDTH[t]
-        pad = {1: f"vec4(float({e}), 0.0, 0.0, 0.0)", 2: f"vec4(vec2({e}), 0.0, 0.0)",
-               3: f"vec4(vec3({e}), 0.0)", 4: f"vec4({e})"}[k]
+        pad = {
+            1: f"vec4(float({e}), 0.0, 0.0, 0.0)",
+            2: f"vec4(vec2({e}), 0.0, 0.0)",
+            3: f"vec4(vec3({e}), 0.0)",
+            4: f"vec4({e})",
+        }[k]
         lines.append(f"    _fxc_cap{i} = {pad};")
     lines.append("}")
     return "\n".join(lines) + "\n"
@@ -235,25 +258,54 @@ def fill_helpers(value: np.ndarray, dx: np.ndarray, dy: np.ndarray, covered: np.
 
 
 # ----------------------------------------------------------------------------- the shadow
-_FACTORS = {"zero", "one", "srcalpha", "invsrcalpha", "srccolor", "invsrccolor", "destalpha",
-            "invdestalpha", "destcolor", "invdestcolor", "blendfactor", "invblendfactor"}
+_FACTORS = {
+    "zero",
+    "one",
+    "srcalpha",
+    "invsrcalpha",
+    "srccolor",
+    "invsrccolor",
+    "destalpha",
+    "invdestalpha",
+    "destcolor",
+    "invdestcolor",
+    "blendfactor",
+    "invblendfactor",
+}
 
 
 def _factor(name, src, dst, bf):
     a_s, a_d = src[..., 3:4], dst[..., 3:4]
-    return {"zero": 0.0, "one": 1.0, "srcalpha": a_s, "invsrcalpha": 1 - a_s, "srccolor": src,
-            "invsrccolor": 1 - src, "destalpha": a_d, "invdestalpha": 1 - a_d, "destcolor": dst,
-            "invdestcolor": 1 - dst, "blendfactor": bf, "invblendfactor": 1 - bf}[name]
+    return {
+        "zero": 0.0,
+        "one": 1.0,
+        "srcalpha": a_s,
+        "invsrcalpha": 1 - a_s,
+        "srccolor": src,
+        "invsrccolor": 1 - src,
+        "destalpha": a_d,
+        "invdestalpha": 1 - a_d,
+        "destcolor": dst,
+        "invdestcolor": 1 - dst,
+        "blendfactor": bf,
+        "invblendfactor": 1 - bf,
+    }[name]
 
 
 def _blend_op(op, a, b):
-    return {"add": a + b, "subtract": a - b, "revsubtract": b - a, "min": np.minimum(a, b),
-            "max": np.maximum(a, b)}[op]
+    return {"add": a + b, "subtract": a - b, "revsubtract": b - a, "min": np.minimum(a, b), "max": np.maximum(a, b)}[op]
 
 
-_ZF = {"never": lambda a, b: np.zeros_like(a, bool), "less": np.less, "equal": np.equal,
-       "lessequal": np.less_equal, "greater": np.greater, "notequal": np.not_equal,
-       "greaterequal": np.greater_equal, "always": lambda a, b: np.ones_like(a, bool)}
+_ZF = {
+    "never": lambda a, b: np.zeros_like(a, bool),
+    "less": np.less,
+    "equal": np.equal,
+    "lessequal": np.less_equal,
+    "greater": np.greater,
+    "notequal": np.not_equal,
+    "greaterequal": np.greater_equal,
+    "always": lambda a, b: np.ones_like(a, bool),
+}
 
 
 class Shadow(FrameObserver):
@@ -261,13 +313,13 @@ class Shadow(FrameObserver):
 
     def __init__(self, ex: ExecutionView) -> None:
         self.ex = ex
-        self.arrays: dict = {}     # id(_Texture) -> float64 (h, w, 4) colour or (h, w) depth
-        self.textures: dict = {}   # id(_Texture) -> _Texture (to name them in the report)
+        self.arrays: dict = {}  # id(_Texture) -> float64 (h, w, 4) colour or (h, w) depth
+        self.textures: dict = {}  # id(_Texture) -> _Texture (to name them in the report)
         self.gl_source: set = set()  # ids of targets whose content came from GL (not modelled)
-        self.passes: dict = {}     # (technique, pass, selection) -> ReferencePass | None
-        self.captures: dict = {}   # (technique, pass, alpha, selection) -> (Program, outs)
-        self.sampled: dict = {}    # cache of SampledTexture per (id(_Texture), desc, version)
-        self.version: dict = {}    # id(_Texture) -> bumped whenever its shadow array changes
+        self.passes: dict = {}  # (technique, pass, selection) -> ReferencePass | None
+        self.captures: dict = {}  # (technique, pass, alpha, selection) -> (Program, outs)
+        self.sampled: dict = {}  # cache of SampledTexture per (id(_Texture), desc, version)
+        self.version: dict = {}  # id(_Texture) -> bumped whenever its shadow array changes
         self.notes: list = []
         self.time = 0.0
 
@@ -329,13 +381,14 @@ class Shadow(FrameObserver):
         if nested or image is None:
             self.from_gl(colors, "the scene drawn by another effect (ScriptExternal) is GL's image")
             return
-        from ..backends.reference_intrinsics import SampledTexture
+        from ..back.reference_intrinsics import SampledTexture
+
         img = np.asarray(image, np.float64)
         if img.ndim == 2:
             img = img[:, :, None]
         if img.shape[2] < 4:
             pad = np.zeros(img.shape[:2] + (4,))
-            pad[..., :img.shape[2]] = img
+            pad[..., : img.shape[2]] = img
             if img.shape[2] == 1:
                 pad[..., 1] = pad[..., 2] = img[..., 0]
             pad[..., 3] = 1.0 if img.shape[2] != 2 else img[..., 1]
@@ -345,10 +398,15 @@ class Shadow(FrameObserver):
             if img.shape[1] == w and img.shape[0] == h:
                 v = img
             else:  # GL blits with LINEAR filtering at pixel centres
-                desc = describe([{"name": "MinFilter", "index": None, "value": "linear"},
-                                    {"name": "MagFilter", "index": None, "value": "linear"},
-                                    {"name": "AddressU", "index": None, "value": "clamp"},
-                                    {"name": "AddressV", "index": None, "value": "clamp"}], False)
+                desc = describe(
+                    [
+                        {"name": "MinFilter", "index": None, "value": "linear"},
+                        {"name": "MagFilter", "index": None, "value": "linear"},
+                        {"name": "AddressU", "index": None, "value": "clamp"},
+                        {"name": "AddressV", "index": None, "value": "clamp"},
+                    ],
+                    False,
+                )
                 st = SampledTexture.from_image(img, desc, "2D", mips=False)
                 u = (np.arange(w) + 0.5) / w
                 vv = (np.arange(h) + 0.5) / h
@@ -361,8 +419,9 @@ class Shadow(FrameObserver):
     def reference_pass(self, tech, p):
         key = (tech.name, p.name, p.selection)  # a shader-array pass: the variant drawn
         if key not in self.passes:
-            from ..backends.reference import compile_pass_reference
+            from ..back.reference import compile_pass_reference
             from ..diagnostics import Diagnostics
+
             d = Diagnostics(getattr(self.ex.effect, "unit", None))
             rp = compile_pass_reference(self.ex.effect, tech.name, p.name, d, select=dict(p.selection) or None)
             if rp is None:
@@ -389,8 +448,9 @@ class Shadow(FrameObserver):
         if state.stencil:
             self.from_gl(colors, f"pass '{tech.name}/{p.name}': stencil is not modelled; GL's image is used")
             return
-        if state.blend and not ({state.src_blend, state.dest_blend, state.src_blend_alpha,
-                                 state.dest_blend_alpha} <= _FACTORS):
+        if state.blend and not (
+            {state.src_blend, state.dest_blend, state.src_blend_alpha, state.dest_blend_alpha} <= _FACTORS
+        ):
             self.from_gl(colors, f"pass '{tech.name}/{p.name}': blend factors not modelled; GL's image is used")
             return
         w, h = size
@@ -433,12 +493,18 @@ class Shadow(FrameObserver):
 
                 def f(name, src=src, dst=dst, bf=bf):  # this iteration's arrays
                     return np.broadcast_to(_factor(name, src, dst, bf), src.shape)
+
                 sep = state.separate_alpha
-                rgb = _blend_op(state.blend_op, src[..., :3] * f(state.src_blend)[..., :3],
-                                dst[..., :3] * f(state.dest_blend)[..., :3])
-                alpha = _blend_op(state.blend_op_alpha if sep else state.blend_op,
-                                  src[..., 3] * f(state.src_blend_alpha if sep else state.src_blend)[..., 3],
-                                  dst[..., 3] * f(state.dest_blend_alpha if sep else state.dest_blend)[..., 3])
+                rgb = _blend_op(
+                    state.blend_op,
+                    src[..., :3] * f(state.src_blend)[..., :3],
+                    dst[..., :3] * f(state.dest_blend)[..., :3],
+                )
+                alpha = _blend_op(
+                    state.blend_op_alpha if sep else state.blend_op,
+                    src[..., 3] * f(state.src_blend_alpha if sep else state.src_blend)[..., 3],
+                    dst[..., 3] * f(state.dest_blend_alpha if sep else state.dest_blend)[..., 3],
+                )
                 src = np.concatenate([rgb, alpha[..., None]], -1)
             new = store(c.fmt, src)
             mask = state.color_write[i] if i < len(state.color_write) else 15
@@ -447,8 +513,9 @@ class Shadow(FrameObserver):
             self.set(c, np.where(sel, new, dst))
 
     def _quad_varyings(self, rp, p, values, size):
-        from ..effect import is_d3d9_profile
+        from ..effect.model import is_d3d9_profile
         from .meshes import get_mesh
+
         mesh = get_mesh("quad")
         attrs = {}
         for sem, idx, _ in rp.vertex_inputs:  # the evaluator pads (POSITION's w = 1) and truncates
@@ -470,15 +537,19 @@ class Shadow(FrameObserver):
         import moderngl
 
         from . import renderstate as RS
+
         key = (tech.name, p.name, state.alpha_variant, p.selection)
         cap = self.captures.get(key)
         if cap is None:
             prog = ex.rt_program(tech, p, state.alpha_variant)
             outs = capture_outputs(prog.pp)
-            chunks = [outs[i:i + 8] for i in range(0, len(outs), 8)]
-            progs = [Program(rt.ctx.program(vertex_shader=prog.pp.vertex,
-                                             fragment_shader=capture_fragment(prog.pp, c)), prog.pp)
-                     for c in chunks]
+            chunks = [outs[i : i + 8] for i in range(0, len(outs), 8)]
+            progs = [
+                Program(
+                    rt.ctx.program(vertex_shader=prog.pp.vertex, fragment_shader=capture_fragment(prog.pp, c)), prog.pp
+                )
+                for c in chunks
+            ]
             cap = self.captures[key] = list(zip(progs, chunks))
         w, h = size
         got = {}
@@ -505,6 +576,7 @@ class Shadow(FrameObserver):
                 dtex.release()
                 ex.forget_gl_state()
         from ..ir.lower import split_semantic
+
         coord = got[("coord", "(coord)")]
         covered = coord[..., 3] > 0
         vary = {}
@@ -553,7 +625,7 @@ class Shadow(FrameObserver):
             return
         py, px = np.nonzero(flag)
         k = len(py)
-        cy, cx = np.mgrid[0:2, 0:2 * k]
+        cy, cx = np.mgrid[0:2, 0 : 2 * k]
         blk = cx >> 1
         oy = cy - (py[blk] & 1)
         ox = (cx & 1) - (px[blk] & 1)
@@ -581,7 +653,8 @@ class Shadow(FrameObserver):
     def _textures(self, p, state):
         """SampledTexture per sampler (and texture) name the pass reads: the textures and
         sampler states GL binds for it (`Execution.texture` / `sampler_desc`)."""
-        from ..backends.reference_intrinsics import SampledTexture
+        from ..back.reference_intrinsics import SampledTexture
+
         ex = self.ex
         prog = ex.rt_program(ex.tech, p, state.alpha_variant)
         out = {}
@@ -631,8 +704,7 @@ class Shadow(FrameObserver):
                 continue
             ref = self.arrays[id(t)]
             targets[name] = ref
-            errors.append(compare(name, read_texture(t, t.size), ref,
-                                  "gl" if id(t) in self.gl_source else "reference"))
+            errors.append(compare(name, read_texture(t, t.size), ref, "gl" if id(t) in self.gl_source else "reference"))
         return ReferenceReport(tech.name, ref_img, targets, errors, gl_time, self.time, list(self.notes))
 
 

@@ -1,6 +1,6 @@
 """D3D9 / D3D10 pass states -> one GL state record, applied before each draw.
 
-Takes: a pass's `StateValue`s (fxc.effect; names canonical, enumerants lower-case or as their
+Takes: a pass's `StateValue`s (fxc.effect.model; names canonical, enumerants lower-case or as their
 D3D numbers, values maybe `{"param": name}`), the effect's D3D10 state objects, and a callback
 giving a parameter's current value.  Gives: `RenderState` (D3D9 device-state vocabulary,
 starting at D3D's defaults), `apply_pass_states` (set what a pass sets; the rest keeps its
@@ -18,42 +18,84 @@ everything else maps to GL state.  Accepted and not executed (FX4004 once per ef
 fixed-function lighting / texture stages, SRGBWriteEnable, depth bias, scissor, multisample
 and point-size states.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from .. import states as S
+from ..sema import states as S
 from . import gl as G
 
 # D3D9 blend factors -> GL
 BLEND_FACTORS = {
-    "zero": 0, "one": 1, "srccolor": 0x0300, "invsrccolor": 0x0301, "srcalpha": 0x0302,
-    "invsrcalpha": 0x0303, "destalpha": 0x0304, "invdestalpha": 0x0305, "destcolor": 0x0306,
-    "invdestcolor": 0x0307, "srcalphasat": 0x0308, "blendfactor": 0x8001, "invblendfactor": 0x8002,
-    "srccolor2": 0x88F9, "invsrccolor2": 0x88FA, "srcalpha2": 0x8589, "invsrcalpha2": 0x88FB,
+    "zero": 0,
+    "one": 1,
+    "srccolor": 0x0300,
+    "invsrccolor": 0x0301,
+    "srcalpha": 0x0302,
+    "invsrcalpha": 0x0303,
+    "destalpha": 0x0304,
+    "invdestalpha": 0x0305,
+    "destcolor": 0x0306,
+    "invdestcolor": 0x0307,
+    "srcalphasat": 0x0308,
+    "blendfactor": 0x8001,
+    "invblendfactor": 0x8002,
+    "srccolor2": 0x88F9,
+    "invsrccolor2": 0x88FA,
+    "srcalpha2": 0x8589,
+    "invsrcalpha2": 0x88FB,
 }
 BLEND_OPS = {"add": 0x8006, "subtract": 0x800A, "revsubtract": 0x800B, "min": 0x8007, "max": 0x8008}
-COMPARE = {"never": G.NEVER, "less": G.LESS, "equal": G.EQUAL, "lessequal": G.LEQUAL, "greater": G.GREATER,
-           "notequal": G.NOTEQUAL, "greaterequal": G.GEQUAL, "always": G.ALWAYS}
-MODERNGL_DEPTH_FUNC = {"never": "0", "less": "<", "equal": "==", "lessequal": "<=", "greater": ">",
-                       "notequal": "!=", "greaterequal": ">=", "always": "1"}
-STENCIL_OPS = {"keep": G.KEEP, "zero": G.ZERO, "replace": G.REPLACE, "incrsat": G.INCR, "decrsat": G.DECR,
-               "invert": G.INVERT, "incr": G.INCR_WRAP, "decr": G.DECR_WRAP}
+COMPARE = {
+    "never": G.NEVER,
+    "less": G.LESS,
+    "equal": G.EQUAL,
+    "lessequal": G.LEQUAL,
+    "greater": G.GREATER,
+    "notequal": G.NOTEQUAL,
+    "greaterequal": G.GEQUAL,
+    "always": G.ALWAYS,
+}
+MODERNGL_DEPTH_FUNC = {
+    "never": "0",
+    "less": "<",
+    "equal": "==",
+    "lessequal": "<=",
+    "greater": ">",
+    "notequal": "!=",
+    "greaterequal": ">=",
+    "always": "1",
+}
+STENCIL_OPS = {
+    "keep": G.KEEP,
+    "zero": G.ZERO,
+    "replace": G.REPLACE,
+    "incrsat": G.INCR,
+    "decrsat": G.DECR,
+    "invert": G.INVERT,
+    "incr": G.INCR_WRAP,
+    "decr": G.DECR_WRAP,
+}
 FILL = {"point": G.POINT, "wireframe": G.LINE, "solid": G.FILL}
 COLOR_BITS = {"red": 1, "green": 2, "blue": 4, "alpha": 8}
 
 # states known and deliberately not executed (the note names them once per effect)
-NOT_EXECUTED = {s.lower() for s in (
-    "ShadeMode LastPixel DitherEnable FogEnable SpecularEnable FogColor FogTableMode FogStart FogEnd FogDensity "
-    "RangeFogEnable Clipping Lighting Ambient FogVertexMode ColorVertex LocalViewer NormalizeNormals "
-    "DiffuseMaterialSource SpecularMaterialSource AmbientMaterialSource EmissiveMaterialSource VertexBlend "
-    "ClipPlaneEnable PointSize PointSize_Min PointSpriteEnable PointScaleEnable PointScale_A PointScale_B "
-    "PointScale_C MultiSampleAntialias MultiSampleMask PatchEdgeStyle DebugMonitorToken PointSize_Max "
-    "IndexedVertexBlendEnable TweenFactor PositionDegree NormalDegree ScissorTestEnable SlopeScaleDepthBias "
-    "AntialiasedLineEnable MinTessellationLevel MaxTessellationLevel AdaptiveTess_X AdaptiveTess_Y "
-    "AdaptiveTess_Z AdaptiveTess_W EnableAdaptiveTessellation SRGBWriteEnable DepthBias TextureFactor "
-    "DepthBiasClamp SlopeScaledDepthBias DepthClipEnable ScissorEnable MultisampleEnable "
-    "AntialiasedLineEnable AlphaToCoverageEnable").split()}
+NOT_EXECUTED = {
+    s.lower()
+    for s in (
+        "ShadeMode LastPixel DitherEnable FogEnable SpecularEnable FogColor FogTableMode FogStart FogEnd FogDensity "
+        "RangeFogEnable Clipping Lighting Ambient FogVertexMode ColorVertex LocalViewer NormalizeNormals "
+        "DiffuseMaterialSource SpecularMaterialSource AmbientMaterialSource EmissiveMaterialSource VertexBlend "
+        "ClipPlaneEnable PointSize PointSize_Min PointSpriteEnable PointScaleEnable PointScale_A PointScale_B "
+        "PointScale_C MultiSampleAntialias MultiSampleMask PatchEdgeStyle DebugMonitorToken PointSize_Max "
+        "IndexedVertexBlendEnable TweenFactor PositionDegree NormalDegree ScissorTestEnable SlopeScaleDepthBias "
+        "AntialiasedLineEnable MinTessellationLevel MaxTessellationLevel AdaptiveTess_X AdaptiveTess_Y "
+        "AdaptiveTess_Z AdaptiveTess_W EnableAdaptiveTessellation SRGBWriteEnable DepthBias TextureFactor "
+        "DepthBiasClamp SlopeScaledDepthBias DepthClipEnable ScissorEnable MultisampleEnable "
+        "AntialiasedLineEnable AlphaToCoverageEnable"
+    ).split()
+}
 
 
 @dataclass
@@ -63,8 +105,8 @@ class RenderState:
     z_enable: bool = True
     z_write: bool = True
     z_func: str = "lessequal"
-    cull: str = "ccw"            # none | cw | ccw: the winding that is culled (D3D9 meaning)
-    front_ccw: bool = False      # D3D10 FrontCounterClockwise: counter-clockwise faces are the front
+    cull: str = "ccw"  # none | cw | ccw: the winding that is culled (D3D9 meaning)
+    front_ccw: bool = False  # D3D10 FrontCounterClockwise: counter-clockwise faces are the front
     fill: str = "solid"
     blend: bool = False
     src_blend: str = "one"
@@ -131,7 +173,7 @@ def _enum(v) -> str:
 
 def _named(v, table: str) -> str:
     """An enumerant's name (lower case), also when given as its D3D number (`CullMode = 2;`, or
-    an int parameter: `ZFunc = gZFunc;`); numbering from fxc.states.ENUMS."""
+    an int parameter: `ZFunc = gZFunc;`); numbering from fxc.sema.states.ENUMS."""
     if isinstance(v, (list, tuple)) and len(v) == 1:
         v = v[0]
     n = None
@@ -196,7 +238,7 @@ def _set_d3d9(rs: RenderState, name: str, v) -> bool:
     elif n == "blendfactor":
         rs.blend_factor = _d3dcolor(v)
     elif n.startswith("colorwriteenable"):
-        i = int(n[len("colorwriteenable"):] or 0)
+        i = int(n[len("colorwriteenable") :] or 0)
         cw = list(rs.color_write)
         cw[i] = _color_mask(v)
         rs.color_write = tuple(cw)
@@ -238,12 +280,25 @@ def _set_d3d9(rs: RenderState, name: str, v) -> bool:
 
 
 # -- D3D10 state objects -------------------------------------------------------------------------
-_D10_BLEND = {"zero": "zero", "one": "one", "src_color": "srccolor", "inv_src_color": "invsrccolor",
-              "src_alpha": "srcalpha", "inv_src_alpha": "invsrcalpha", "dest_alpha": "destalpha",
-              "inv_dest_alpha": "invdestalpha", "dest_color": "destcolor", "inv_dest_color": "invdestcolor",
-              "src_alpha_sat": "srcalphasat", "blend_factor": "blendfactor", "inv_blend_factor": "invblendfactor",
-              "src1_color": "srccolor2", "inv_src1_color": "invsrccolor2",
-              "src1_alpha": "srcalpha2", "inv_src1_alpha": "invsrcalpha2"}
+_D10_BLEND = {
+    "zero": "zero",
+    "one": "one",
+    "src_color": "srccolor",
+    "inv_src_color": "invsrccolor",
+    "src_alpha": "srcalpha",
+    "inv_src_alpha": "invsrcalpha",
+    "dest_alpha": "destalpha",
+    "inv_dest_alpha": "invdestalpha",
+    "dest_color": "destcolor",
+    "inv_dest_color": "invdestcolor",
+    "src_alpha_sat": "srcalphasat",
+    "blend_factor": "blendfactor",
+    "inv_blend_factor": "invblendfactor",
+    "src1_color": "srccolor2",
+    "inv_src1_color": "invsrccolor2",
+    "src1_alpha": "srcalpha2",
+    "inv_src1_alpha": "invsrcalpha2",
+}
 _D10_CMP = {"less_equal": "lessequal", "not_equal": "notequal", "greater_equal": "greaterequal"}
 _D10_SOP = {"incr_sat": "incrsat", "decr_sat": "decrsat"}
 
@@ -270,9 +325,13 @@ def _set_d3d10(rs: RenderState, name: str, index, v, front_ccw: list) -> bool:
         rs.stencil_write_mask = _int(v) & 0xFF
     elif n.startswith("frontfacestencil") or n.startswith("backfacestencil"):
         front = n.startswith("front")
-        what = n[len("frontfacestencil") if front else len("backfacestencil"):]
-        attr = {"func": "stencil_func", "fail": "stencil_fail", "depthfail": "stencil_zfail",
-                "pass": "stencil_pass"}.get(what)
+        what = n[len("frontfacestencil") if front else len("backfacestencil") :]
+        attr = {
+            "func": "stencil_func",
+            "fail": "stencil_fail",
+            "depthfail": "stencil_zfail",
+            "pass": "stencil_pass",
+        }.get(what)
         if attr is None:
             return False
         val = _d10(v, _D10_CMP, "cmp10") if what == "func" else _d10(v, _D10_SOP, "stencilop10")
@@ -379,6 +438,7 @@ def apply_pass_states(rs: RenderState, states, state_objects: dict, value_of) ->
 def enable_flags(rs: RenderState) -> int:
     """The ModernGL `enable_only` flags of `rs`."""
     import moderngl
+
     flags = 0
     if rs.z_enable:
         flags |= moderngl.DEPTH_TEST
@@ -413,8 +473,12 @@ def apply_gl(ctx, gl: G.GL, rs: RenderState, color_count: int) -> None:
             sa, da, opa = rs.src_blend_alpha, rs.dest_blend_alpha, rs.blend_op_alpha
         else:
             sa, da, opa = src, dst, rs.blend_op
-        ctx.blend_func = (BLEND_FACTORS.get(src, 1), BLEND_FACTORS.get(dst, 0),
-                          BLEND_FACTORS.get(sa, 1), BLEND_FACTORS.get(da, 0))
+        ctx.blend_func = (
+            BLEND_FACTORS.get(src, 1),
+            BLEND_FACTORS.get(dst, 0),
+            BLEND_FACTORS.get(sa, 1),
+            BLEND_FACTORS.get(da, 0),
+        )
         ctx.blend_equation = (BLEND_OPS.get(rs.blend_op, 0x8006), BLEND_OPS.get(opa, 0x8006))
         gl.glBlendColor(*[float(x) for x in rs.blend_factor])
     gl.glPolygonMode(G.FRONT_AND_BACK, FILL.get(rs.fill, G.FILL))
@@ -425,12 +489,16 @@ def apply_gl(ctx, gl: G.GL, rs: RenderState, color_count: int) -> None:
     if rs.stencil:
         gl.glEnable(G.STENCIL_TEST)
         front = (rs.stencil_func, rs.stencil_fail, rs.stencil_zfail, rs.stencil_pass)
-        back = (rs.ccw_stencil_func, rs.ccw_stencil_fail, rs.ccw_stencil_zfail, rs.ccw_stencil_pass) \
-            if rs.two_sided else front
+        back = (
+            (rs.ccw_stencil_func, rs.ccw_stencil_fail, rs.ccw_stencil_zfail, rs.ccw_stencil_pass)
+            if rs.two_sided
+            else front
+        )
         for face, (fn, fail, zfail, zpass) in ((G.FRONT, front), (G.BACK, back)):
             gl.glStencilFuncSeparate(face, COMPARE.get(fn, G.ALWAYS), rs.stencil_ref & 0xFF, rs.stencil_mask & 0xFF)
-            gl.glStencilOpSeparate(face, STENCIL_OPS.get(fail, G.KEEP), STENCIL_OPS.get(zfail, G.KEEP),
-                                   STENCIL_OPS.get(zpass, G.KEEP))
+            gl.glStencilOpSeparate(
+                face, STENCIL_OPS.get(fail, G.KEEP), STENCIL_OPS.get(zfail, G.KEEP), STENCIL_OPS.get(zpass, G.KEEP)
+            )
         gl.glStencilMask(rs.stencil_write_mask & 0xFF)
     else:
         gl.glDisable(G.STENCIL_TEST)
@@ -448,7 +516,7 @@ def unmask_for_clear(gl: G.GL, color_count: int) -> None:
 def write_masks(rs: RenderState, color_count: int) -> tuple:
     """The write masks a draw with state `rs` into `color_count` colour targets needs (what
     apply_gl sets): (colour masks of the first max(1, color_count) targets, depth write)."""
-    return rs.color_write[:color_count or 1], rs.z_write
+    return rs.color_write[: color_count or 1], rs.z_write
 
 
 def all_masks(color_count: int) -> tuple:

@@ -29,6 +29,7 @@ Execution model (D3D9 effect semantics, README "Runtime"):
   (fxc/runtime/texture_fill.py) when first sampled and again only when a parameter the
   function reads has a new value; an API / command-line texture override replaces them.
 """
+
 from __future__ import annotations
 
 import time
@@ -90,6 +91,7 @@ class Frame(np.ndarray):
     def save(self, path: str) -> None:
         """PNG (RGBA8, D3D UNORM rounding), .npy (the float32 array), or any Pillow format."""
         from .images import save_image
+
         save_image(path, np.asarray(self))
 
 
@@ -111,6 +113,7 @@ def _current(method):
                 return method(self, *args, **kw)
             finally:
                 self._entered = False
+
     return wrapper
 
 
@@ -122,11 +125,20 @@ class Runtime(Caches):
     "rgba8" (D3D's A8R8G8B8 default), "rgba16f" or "rgba32f".  Call `release()` (or use it as
     a context manager) to free everything.  `safe_math=True` compiles every pass with the GLSL
     backend's guards for what HLSL leaves undefined (normalize of a zero vector -> 0,
-    pow(0, 0) -> 1; frac below 1, fmod of a huge quotient 0; `fxc.backends.glsl.compile_pass`)."""
+    pow(0, 0) -> 1; frac below 1, fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`)."""
 
-    def __init__(self, size=(512, 512), ctx=None, format: str = "rgba8", state_scope: str = "technique",
-                 background=(0.0, 0.0, 0.0, 1.0), backend: str = "glsl", safe_math: bool = False):
+    def __init__(
+        self,
+        size=(512, 512),
+        ctx=None,
+        format: str = "rgba8",
+        state_scope: str = "technique",
+        background=(0.0, 0.0, 0.0, 1.0),
+        backend: str = "glsl",
+        safe_math: bool = False,
+    ):
         import moderngl
+
         self._own = ctx is None
         self._entered = False
         if ctx is None:
@@ -134,8 +146,11 @@ class Runtime(Caches):
                 # (moderngl's stub types each **settings value as a dict)
                 ctx = moderngl.create_standalone_context(backend="egl")  # type: ignore[arg-type]
             except Exception as exc:  # noqa: BLE001 - becomes a diagnostic
-                raise runtime_error("FX4001", f"cannot create a headless OpenGL context through EGL: {exc} "
-                                       "(Debian: apt install libegl1 libgl1-mesa-dri libegl-mesa0)") from None
+                raise runtime_error(
+                    "FX4001",
+                    f"cannot create a headless OpenGL context through EGL: {exc} "
+                    "(Debian: apt install libegl1 libgl1-mesa-dri libegl-mesa0)",
+                ) from None
         self.ctx = ctx
         self.gl = G.GL.get()
         with ctx:
@@ -154,11 +169,15 @@ class Runtime(Caches):
         self.safe_math = bool(safe_math)
         if backend == "spirv":
             from .spirv_program import supported
+
             with ctx:
                 ok = supported(ctx)
             if not ok:
-                raise runtime_error("FX4001", "the spirv backend needs OpenGL 4.6 or GL_ARB_gl_spirv, which this "
-                                       f"context ({ctx.info.get('GL_RENDERER', '?')}) lacks; use backend='glsl'")
+                raise runtime_error(
+                    "FX4001",
+                    "the spirv backend needs OpenGL 4.6 or GL_ARB_gl_spirv, which this "
+                    f"context ({ctx.info.get('GL_RENDERER', '?')}) lacks; use backend='glsl'",
+                )
         if state_scope not in ("technique", "pass"):
             raise ValueError("state_scope must be 'technique' or 'pass'")
         self.format = format
@@ -176,8 +195,9 @@ class Runtime(Caches):
         if w < 1 or h < 1:
             raise runtime_error("FX4005", f"output size {w}x{h} must be at least 1x1")
         if w > self.max_texture_size or h > self.max_texture_size:
-            raise runtime_error("FX4005", f"output size {w}x{h} is over this GL's GL_MAX_TEXTURE_SIZE "
-                                   f"({self.max_texture_size})")
+            raise runtime_error(
+                "FX4005", f"output size {w}x{h} is over this GL's GL_MAX_TEXTURE_SIZE ({self.max_texture_size})"
+            )
         return w, h
 
     @property
@@ -198,9 +218,22 @@ class Runtime(Caches):
 
     # -- public API ------------------------------------------------------------------------
     @_current
-    def render(self, effect, technique: str | None = None, *, params: dict | None = None, scene=None,
-               mesh="sphere", input=None, textures: dict | None = None, frames: int = 1,
-               keep_targets: bool = False, size=None, reference: bool = False, strict: bool = False) -> Frame:
+    def render(
+        self,
+        effect,
+        technique: str | None = None,
+        *,
+        params: dict | None = None,
+        scene=None,
+        mesh="sphere",
+        input=None,
+        textures: dict | None = None,
+        frames: int = 1,
+        keep_targets: bool = False,
+        size=None,
+        reference: bool = False,
+        strict: bool = False,
+    ) -> Frame:
         """Render `technique` (default: what STANDARDSGLOBAL's Script selects, else the first
         valid technique) and return the default target as a `Frame`.
 
@@ -220,6 +253,7 @@ class Runtime(Caches):
         `ctx.finish()`, its wall time (`time.perf_counter`) into `frame.times` and the calling
         thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`."""
         from .scene import Scene
+
         if size is not None:
             self.size = size
         es = self._state(effect)
@@ -345,4 +379,3 @@ class Runtime(Caches):
 
     def __exit__(self, *exc):
         self.release()
-

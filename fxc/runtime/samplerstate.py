@@ -1,4 +1,4 @@
-"""GL sampler objects configured from a `SamplerDesc` (fxc/sampler_desc.py).
+"""GL sampler objects configured from a `SamplerDesc` (fxc/effect/sampler_desc.py).
 
 Takes: a `SamplerDesc` (the D3D sampler states of a sampler, described below the runtime so
 that the reference backend shares it), whether the bound texture has mip levels, and GL's
@@ -7,25 +7,45 @@ address modes, filters, border colour, LOD bias and range, anisotropy and compar
 enumerants.  MipFilter on a texture without mips samples level 0 (GL would call the texture
 incomplete and return black).
 """
+
 from __future__ import annotations
 
-from ..sampler_desc import SamplerDesc
+from ..effect.sampler_desc import SamplerDesc
 from . import gl as G
 
-ADDRESS = {"wrap": G.REPEAT, "mirror": G.MIRRORED_REPEAT, "clamp": G.CLAMP_TO_EDGE, "border": G.CLAMP_TO_BORDER,
-           "mirroronce": G.MIRROR_CLAMP_TO_EDGE, "mirror_once": G.MIRROR_CLAMP_TO_EDGE}
-COMPARE = {"never": G.NEVER, "less": G.LESS, "equal": G.EQUAL, "less_equal": G.LEQUAL, "lessequal": G.LEQUAL,
-           "greater": G.GREATER, "not_equal": G.NOTEQUAL, "notequal": G.NOTEQUAL, "greater_equal": G.GEQUAL,
-           "greaterequal": G.GEQUAL, "always": G.ALWAYS}
+ADDRESS = {
+    "wrap": G.REPEAT,
+    "mirror": G.MIRRORED_REPEAT,
+    "clamp": G.CLAMP_TO_EDGE,
+    "border": G.CLAMP_TO_BORDER,
+    "mirroronce": G.MIRROR_CLAMP_TO_EDGE,
+    "mirror_once": G.MIRROR_CLAMP_TO_EDGE,
+}
+COMPARE = {
+    "never": G.NEVER,
+    "less": G.LESS,
+    "equal": G.EQUAL,
+    "less_equal": G.LEQUAL,
+    "lessequal": G.LEQUAL,
+    "greater": G.GREATER,
+    "not_equal": G.NOTEQUAL,
+    "notequal": G.NOTEQUAL,
+    "greater_equal": G.GEQUAL,
+    "greaterequal": G.GEQUAL,
+    "always": G.ALWAYS,
+}
 
 
 def configure(gl: G.GL, sampler_glo: int, desc: SamplerDesc, has_mips: bool, max_aniso: float = 16.0) -> None:
     lin_min = desc.min_filter in ("linear", "anisotropic")
     lin_mag = desc.mag_filter in ("linear", "anisotropic")
     if has_mips and desc.uses_mips:
-        min_f = {(False, "point"): G.NEAREST_MIPMAP_NEAREST, (True, "point"): G.LINEAR_MIPMAP_NEAREST,
-                 (False, "linear"): G.NEAREST_MIPMAP_LINEAR, (True, "linear"): G.LINEAR_MIPMAP_LINEAR}[
-            (lin_min, desc.mip_filter)]
+        min_f = {
+            (False, "point"): G.NEAREST_MIPMAP_NEAREST,
+            (True, "point"): G.LINEAR_MIPMAP_NEAREST,
+            (False, "linear"): G.NEAREST_MIPMAP_LINEAR,
+            (True, "linear"): G.LINEAR_MIPMAP_LINEAR,
+        }[(lin_min, desc.mip_filter)]
     else:
         min_f = G.LINEAR if lin_min else G.NEAREST
     p = gl.glSamplerParameteri

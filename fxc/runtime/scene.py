@@ -3,7 +3,7 @@
 Takes: a `Scene` (a `Camera`, the object's `world` matrix, a list of `Light`s, the time), the
 viewport size in pixels and an optional `warn(code, message)` callback.  Gives: `Bindings`, the
 per-frame values that FX Composer / DXSAS semantics read (matrices cached per `Bindings`), and
-`bind_parameter(param, bindings)`, the value of one `fxc.effect.Parameter` from its semantic and
+`bind_parameter(param, bindings)`, the value of one `fxc.effect.model.Parameter` from its semantic and
 annotations, as a float64 numpy array shaped like its HLSL type: `()` for a scalar, `(n,)` for a
 vector, `(r, c)` for a matrix (the upper-left r x c block of the 4x4).  `None` means "not bound
 by the scene": the runtime keeps the effect default or the user's value.  numpy only.
@@ -82,6 +82,7 @@ Stability (no NaN or Inf is ever returned):
 * fov_y outside (0, pi) -> 45 degrees; aspect <= 0 or not finite -> 1; near <= 0 -> 0.1;
   far <= near -> 100, or near * 1000 when near >= 100.  All FX4006.
 """
+
 from __future__ import annotations
 
 import math
@@ -92,11 +93,31 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 __all__ = [
-    "Camera", "Light", "Scene", "Bindings", "bind_parameter", "is_scene_bound",
-    "look_at_lh", "perspective_fov_lh", "rotation_x", "rotation_y", "rotation_z", "scaling",
-    "translation", "SemanticSpec", "SEMANTIC_TABLE", "SEMANTICS", "lookup_semantic",
-    "semantics_markdown", "SINGULAR_COND", "MATRIX_BASES", "HostSemantic", "HOST_SEMANTICS",
-    "host_semantic", "unbound_host_semantic", "host_semantics_markdown",
+    "Camera",
+    "Light",
+    "Scene",
+    "Bindings",
+    "bind_parameter",
+    "is_scene_bound",
+    "look_at_lh",
+    "perspective_fov_lh",
+    "rotation_x",
+    "rotation_y",
+    "rotation_z",
+    "scaling",
+    "translation",
+    "SemanticSpec",
+    "SEMANTIC_TABLE",
+    "SEMANTICS",
+    "lookup_semantic",
+    "semantics_markdown",
+    "SINGULAR_COND",
+    "MATRIX_BASES",
+    "HostSemantic",
+    "HOST_SEMANTICS",
+    "host_semantic",
+    "unbound_host_semantic",
+    "host_semantics_markdown",
 ]
 
 Warn = Callable[[str, str], None]
@@ -176,16 +197,22 @@ def look_at_lh(eye, target, up, warn: Warn | None = None) -> np.ndarray:
     if not (up_n > 0.0 and float(np.linalg.norm(np.cross(up / up_n, z))) > 1e-6):
         new_up = next(np.array(c) for c in _UP_CANDIDATES if abs(float(np.dot(c, z))) < 0.9)
         if warn:
-            warn("FX4006", f"camera up {tuple(up.tolist())} is zero or parallel to the view "
-                           f"direction; using {tuple(new_up.tolist())}")
+            warn(
+                "FX4006",
+                f"camera up {tuple(up.tolist())} is zero or parallel to the view "
+                f"direction; using {tuple(new_up.tolist())}",
+            )
         up = new_up
     x = np.cross(up, z)
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
     m = np.eye(4)
     m[:3, 0], m[:3, 1], m[:3, 2] = x, y, z
-    m[3, :3] = (-float(np.dot(x, eye)) + 0.0, -float(np.dot(y, eye)) + 0.0,
-                -float(np.dot(z, eye)) + 0.0)  # + 0.0: no -0.0
+    m[3, :3] = (
+        -float(np.dot(x, eye)) + 0.0,
+        -float(np.dot(y, eye)) + 0.0,
+        -float(np.dot(z, eye)) + 0.0,
+    )  # + 0.0: no -0.0
     return m
 
 
@@ -228,8 +255,7 @@ def _fov(fov_y, warn: Warn | None, what: str = "camera") -> float:
     return f
 
 
-def perspective_fov_lh(fov_y: float, aspect: float, near: float, far: float,
-                       warn: Warn | None = None) -> np.ndarray:
+def perspective_fov_lh(fov_y: float, aspect: float, near: float, far: float, warn: Warn | None = None) -> np.ndarray:
     """D3DXMatrixPerspectiveFovLH: yScale = cot(fov_y / 2), xScale = yScale / aspect,
     [[xS,0,0,0],[0,yS,0,0],[0,0,f/(f-n),1],[0,0,-n*f/(f-n),0]]: z/w is 0 at near, 1 at far.
     Bad arguments are clamped (see the module docstring) with a FX4006 warning."""
@@ -242,8 +268,7 @@ def perspective_fov_lh(fov_y: float, aspect: float, near: float, far: float,
     ys = 1.0 / math.tan(fov_y / 2.0)
     xs = ys / float(aspect)
     q = far / (far - near)
-    return np.array([[xs, 0, 0, 0], [0, ys, 0, 0], [0, 0, q, 1], [0, 0, -near * q, 0]],
-                    dtype=np.float64)
+    return np.array([[xs, 0, 0, 0], [0, ys, 0, 0], [0, 0, q, 1], [0, 0, -near * q, 0]], dtype=np.float64)
 
 
 # ----------------------------------------------------------------------------- scene
@@ -278,10 +303,14 @@ class Camera:
     def sanitized(self, warn: Warn | None = None) -> Camera:
         """A copy with every non-finite / out-of-range field replaced by its default."""
         near, far = _clip_range(self.near, self.far, warn)
-        return Camera(_finite_vec3(self.eye, DEFAULT_EYE, warn, "camera eye"),
-                      _finite_vec3(self.target, DEFAULT_TARGET, warn, "camera target"),
-                      _finite_vec3(self.up, DEFAULT_UP, warn, "camera up"),
-                      _fov(self.fov_y, warn), near, far)
+        return Camera(
+            _finite_vec3(self.eye, DEFAULT_EYE, warn, "camera eye"),
+            _finite_vec3(self.target, DEFAULT_TARGET, warn, "camera target"),
+            _finite_vec3(self.up, DEFAULT_UP, warn, "camera up"),
+            _fov(self.fov_y, warn),
+            near,
+            far,
+        )
 
     def view(self, warn: Warn | None = None) -> np.ndarray:
         c = self.sanitized(warn)
@@ -337,9 +366,15 @@ class Light:
                 warn("FX4006", f"{what} direction is zero; pointing it at the origin")
             d = dflt
         near, far = _clip_range(self.near, self.far, warn, what)
-        return replace(self, position=pos, direction=_normalize(d),
-                       color=_finite_vec3(self.color, (1.0, 1.0, 1.0), warn, what + " colour"),
-                       cone_angle=_fov(self.cone_angle, warn, what), near=near, far=far)
+        return replace(
+            self,
+            position=pos,
+            direction=_normalize(d),
+            color=_finite_vec3(self.color, (1.0, 1.0, 1.0), warn, what + " colour"),
+            cone_angle=_fov(self.cone_angle, warn, what),
+            near=near,
+            far=far,
+        )
 
     def camera(self) -> Camera:
         """The light seen as a camera (shadow maps: `View < string Object = "SpotLight0"; >`):
@@ -349,8 +384,9 @@ class Light:
         if not np.any(d):
             d = np.array([0.0, 0.0, 1.0])
         up = (0.0, 1.0, 0.0) if abs(float(d[1])) < 0.99 else (0.0, 0.0, 1.0)
-        return Camera(_vec3(self.position).copy(), _vec3(self.position) + d, np.array(up),
-                      self.cone_angle, self.near, self.far)
+        return Camera(
+            _vec3(self.position).copy(), _vec3(self.position) + d, np.array(up), self.cone_angle, self.near, self.far
+        )
 
 
 _LIGHT_NAME = re.compile(r"^\s*(point|directional|dir|spot)?\s*light\s*(\d*)\s*$", re.IGNORECASE)
@@ -385,8 +421,7 @@ class Scene:
 
     def rotate(self, yaw: float, pitch: float = 0.0, roll: float = 0.0) -> Scene:
         """Turn the object about the world origin: world = world @ Ry(yaw) @ Rx(pitch) @ Rz(roll)."""
-        self.world = np.asarray(self.world, dtype=np.float64) @ rotation_y(yaw) @ rotation_x(pitch) \
-            @ rotation_z(roll)
+        self.world = np.asarray(self.world, dtype=np.float64) @ rotation_y(yaw) @ rotation_x(pitch) @ rotation_z(roll)
         return self
 
     def advance(self, dt: float) -> Scene:
@@ -409,36 +444,82 @@ class SemanticSpec:
 
 
 MATRIX_BASES = ("World", "View", "Projection", "WorldView", "ViewProjection", "WorldViewProjection")
-_MATRIX_OPS = (("", (), "{}"),
-               ("Inverse", ("I",), "inverse({})"),
-               ("Transpose", ("T",), "transpose({})"),
-               ("InverseTranspose", ("IT", "TransposeInverse"), "transpose(inverse({}))"))
-_COMPOSE = {"World": "W", "View": "V", "Projection": "P", "WorldView": "W @ V",
-            "ViewProjection": "V @ P", "WorldViewProjection": "W @ V @ P"}
+_MATRIX_OPS = (
+    ("", (), "{}"),
+    ("Inverse", ("I",), "inverse({})"),
+    ("Transpose", ("T",), "transpose({})"),
+    ("InverseTranspose", ("IT", "TransposeInverse"), "transpose(inverse({}))"),
+)
+_COMPOSE = {
+    "World": "W",
+    "View": "V",
+    "Projection": "P",
+    "WorldView": "W @ V",
+    "ViewProjection": "V @ P",
+    "WorldViewProjection": "W @ V @ P",
+}
 
 
 def _matrix_specs():
     for base in MATRIX_BASES:
         for op, short, text in _MATRIX_OPS:
-            yield SemanticSpec(base + op, tuple(base + s for s in short), "matrix", ("matrix",),
-                               False, text.format(_COMPOSE[base]) + "; float RxC: its upper-left block",
-                               (base, op.lower()))
+            yield SemanticSpec(
+                base + op,
+                tuple(base + s for s in short),
+                "matrix",
+                ("matrix",),
+                False,
+                text.format(_COMPOSE[base]) + "; float RxC: its upper-left block",
+                (base, op.lower()),
+            )
 
 
-SEMANTIC_TABLE: tuple[SemanticSpec, ...] = (*_matrix_specs(),
+SEMANTIC_TABLE: tuple[SemanticSpec, ...] = (
+    *_matrix_specs(),
     SemanticSpec("Time", (), "time", ((), (1,)), False, "scene.time in seconds"),
-    SemanticSpec("ElapsedTime", (), "elapsed", ((), (1,)), False,
-                 "scene.elapsed_time: seconds since the previous frame"),
-    SemanticSpec("ViewportPixelSize", ("ViewportSize",), "viewport", ((2,), (4,)), False,
-                 "float2 (w, h) in pixels; float4 (w, h, 1/w, 1/h)"),
-    SemanticSpec("CameraPosition", ("ViewPosition", "EyePosition"), "eye", ((3,), (4,)), False,
-                 "the eye in world space (or `Space`); float4 w = 1"),
-    SemanticSpec("Position", (), "position", ((3,), (4,)), True,
-                 "the Object light's position (`Space`: World/View/Object); float4 w = 1"),
-    SemanticSpec("Direction", (), "direction", ((3,), (4,)), True,
-                 "the Object light's unit direction, away from the light (`Space`); float4 w = 0"),
-    SemanticSpec("Diffuse", ("Color", "LightColor", "Specular"), "color", ((3,), (4,)), True,
-                 "the Object light's colour; float4 a = 1"),
+    SemanticSpec(
+        "ElapsedTime", (), "elapsed", ((), (1,)), False, "scene.elapsed_time: seconds since the previous frame"
+    ),
+    SemanticSpec(
+        "ViewportPixelSize",
+        ("ViewportSize",),
+        "viewport",
+        ((2,), (4,)),
+        False,
+        "float2 (w, h) in pixels; float4 (w, h, 1/w, 1/h)",
+    ),
+    SemanticSpec(
+        "CameraPosition",
+        ("ViewPosition", "EyePosition"),
+        "eye",
+        ((3,), (4,)),
+        False,
+        "the eye in world space (or `Space`); float4 w = 1",
+    ),
+    SemanticSpec(
+        "Position",
+        (),
+        "position",
+        ((3,), (4,)),
+        True,
+        "the Object light's position (`Space`: World/View/Object); float4 w = 1",
+    ),
+    SemanticSpec(
+        "Direction",
+        (),
+        "direction",
+        ((3,), (4,)),
+        True,
+        "the Object light's unit direction, away from the light (`Space`); float4 w = 0",
+    ),
+    SemanticSpec(
+        "Diffuse",
+        ("Color", "LightColor", "Specular"),
+        "color",
+        ((3,), (4,)),
+        True,
+        "the Object light's colour; float4 a = 1",
+    ),
 )
 
 
@@ -465,10 +546,14 @@ def semantics_markdown() -> str:
     """`SEMANTIC_TABLE` as a Markdown table (for the README)."""
     rows = ["| Semantic | Aliases | Types | Needs `Object` | Value |", "|---|---|---|---|---|"]
     for s in SEMANTIC_TABLE:
-        types = "float RxC" if s.shapes == ("matrix",) else ", ".join(
-            "float" if sh == () else f"float{sh[0]}" for sh in s.shapes if sh != (1,))
-        rows.append(f"| {s.name} | {', '.join(s.aliases) or '-'} | {types} | "
-                    f"{'yes' if s.needs_object else 'no'} | {s.value} |")
+        types = (
+            "float RxC"
+            if s.shapes == ("matrix",)
+            else ", ".join("float" if sh == () else f"float{sh[0]}" for sh in s.shapes if sh != (1,))
+        )
+        rows.append(
+            f"| {s.name} | {', '.join(s.aliases) or '-'} | {types} | {'yes' if s.needs_object else 'no'} | {s.value} |"
+        )
     return "\n".join(rows) + "\n"
 
 
@@ -516,69 +601,156 @@ class HostSemantic:
     beside the SAS ones).  To fxc's checker a semantic is a semantic (kept in the effect model
     and the reflection); this table says what the runtime makes of it."""
 
-    name: str            # as the host spells it (matched ignoring case)
-    applies_to: str      # "parameter" | "texture" | "vertex input"
-    obj: str | None      # counts only with this `string Object` annotation (else: any or none)
-    bound: bool          # fxc gives it a value (see `fxc`); False: the default stays, FX4011
-    host_meaning: str    # what the host puts there (no apostrophes: diagnostics quote names in them)
-    fxc: str             # what fxc does (README text)
+    name: str  # as the host spells it (matched ignoring case)
+    applies_to: str  # "parameter" | "texture" | "vertex input"
+    obj: str | None  # counts only with this `string Object` annotation (else: any or none)
+    bound: bool  # fxc gives it a value (see `fxc`); False: the default stays, FX4011
+    host_meaning: str  # what the host puts there (no apostrophes: diagnostics quote names in them)
+    fxc: str  # what fxc does (README text)
 
 
 _KEEPS = "keeps its default value"
 HOST_SEMANTICS: tuple[HostSemantic, ...] = (
-    HostSemantic("WORLD / VIEW / PROJECTION / WORLDVIEW / VIEWPROJECTION / WORLDVIEWPROJECTION (+ INVERSE, "
-                 "TRANSPOSE, INVERSETRANSPOSE)", "parameter", None, True, "the matrices of the model and the camera",
-                 "bound as the SAS semantics; `Object = \"Light\"`: the light's camera (shadow maps), "
-                 "`\"Camera\"`: the camera"),
-    HostSemantic("POSITION / DIRECTION", "parameter", "Light", True, "the MMD light",
-                 "the scene's first light (`Light0`): position, unit direction"),
-    HostSemantic("POSITION / DIRECTION", "parameter", "Camera", True, "the camera",
-                 "the eye position, the unit view direction"),
-    HostSemantic("DIFFUSE / SPECULAR", "parameter", "Light", True, "the colours of the MMD light",
-                 "the colour of the scene light (as FX Composer lights bind)"),
-    HostSemantic("AMBIENT", "parameter", "Light", False, "the ambient colour of the MMD light",
-                 f"not provided (fxc's lights have one colour, given to DIFFUSE / SPECULAR): {_KEEPS}"),
-    HostSemantic("VIEWPORTPIXELSIZE", "parameter", None, True, "the screen size in pixels",
-                 "the output (w, h); float4 adds (1/w, 1/h)"),
-    HostSemantic("TIME / ELAPSEDTIME", "parameter", None, True,
-                 "seconds; `bool SyncInEditMode` picks frame time or real time",
-                 "`Scene.time` / `elapsed_time` (`fxc render --time`); SyncInEditMode changes nothing: "
-                 "fxc has no edit mode"),
-    HostSemantic("_INDEX", "vertex input", None, True, "the number of the vertex in the model",
-                 "the vertex index (`gl_VertexID`), as SV_VertexID"),
-    HostSemantic("RENDERCOLORTARGET / RENDERDEPTHSTENCILTARGET", "texture", None, True, "render targets",
-                 "render targets (ViewPortRatio / Dimensions / Width+Height, Format, MipLevels)"),
-    HostSemantic("OFFSCREENRENDERTARGET", "texture", None, True,
-                 "a target MME renders the other objects of the scene into, each with the effect "
-                 "`DefaultEffect` assigns it, cleared to `ClearColor` / `ClearDepth`",
-                 "a colour render target sized like RENDERCOLORTARGET and filled with its `ClearColor` "
-                 "(default 0, 0, 0, 0): fxc's scene is this effect's one object, which such effects hide "
-                 "from their own offscreen view (`self = hide`), so nothing else is drawn into it; one "
-                 "FX4011 warning"),
-    HostSemantic("ANIMATEDTEXTURE", "texture", None, True, "an animated GIF / APNG played with the time",
-                 "the `ResourceName` file's first frame, a still image; one FX4011 warning"),
-    HostSemantic("CONTROLOBJECT", "parameter", None, False,
-                 "a value of another object (`name`, `item`): the position or matrix of a bone, the "
-                 "weight of a morph, the scale of an accessory, whether a model is shown", f"not provided: {_KEEPS}"),
-    *(HostSemantic(n, "parameter", "Geometry", False, f"the {what} of the model material", f"not provided: {_KEEPS}")
-      for n, what in (("DIFFUSE", "diffuse colour"), ("AMBIENT", "ambient colour"),
-                      ("EMISSIVE", "emissive colour"), ("SPECULAR", "specular colour"),
-                      ("SPECULARPOWER", "specular power"))),
-    *(HostSemantic(n, "parameter", None, False, what, f"not provided: {_KEEPS}")
-      for n, what in (("TOONCOLOR", "the toon colour of the material"), ("EDGECOLOR", "the edge colour of the model"),
-                      ("EDGEWIDTH", "the edge width of the model"), ("GROUNDSHADOWCOLOR", "the ground shadow colour"),
-                      ("ADDINGTEXTURE", "the added texture factor of a material morph"),
-                      ("MULTIPLYINGTEXTURE", "the texture factor of a material morph"),
-                      ("ADDINGSPHERETEXTURE", "the added sphere-map factor of a material morph"),
-                      ("MULTIPLYINGSPHERETEXTURE", "the sphere-map factor of a material morph"),
-                      ("MOUSEPOSITION", "the mouse position"), ("LEFTMOUSEDOWN", "the left mouse button"),
-                      ("MIDDLEMOUSEDOWN", "the middle mouse button"), ("RIGHTMOUSEDOWN", "the right mouse button"),
-                      ("TEXTUREVALUE", "texels of a texture read back into an array"))),
-    *(HostSemantic(n, "texture", None, False, f"the {what} of the model material",
-                   "not provided: the checker placeholder of a texture with nothing to load, with FX4011 "
-                   "in place of FX4002")
-      for n, what in (("MATERIALTEXTURE", "texture"), ("MATERIALSPHEREMAP", "sphere map"),
-                      ("MATERIALTOONTEXTURE", "toon texture"))),
+    HostSemantic(
+        "WORLD / VIEW / PROJECTION / WORLDVIEW / VIEWPROJECTION / WORLDVIEWPROJECTION (+ INVERSE, "
+        "TRANSPOSE, INVERSETRANSPOSE)",
+        "parameter",
+        None,
+        True,
+        "the matrices of the model and the camera",
+        'bound as the SAS semantics; `Object = "Light"`: the light\'s camera (shadow maps), `"Camera"`: the camera',
+    ),
+    HostSemantic(
+        "POSITION / DIRECTION",
+        "parameter",
+        "Light",
+        True,
+        "the MMD light",
+        "the scene's first light (`Light0`): position, unit direction",
+    ),
+    HostSemantic(
+        "POSITION / DIRECTION", "parameter", "Camera", True, "the camera", "the eye position, the unit view direction"
+    ),
+    HostSemantic(
+        "DIFFUSE / SPECULAR",
+        "parameter",
+        "Light",
+        True,
+        "the colours of the MMD light",
+        "the colour of the scene light (as FX Composer lights bind)",
+    ),
+    HostSemantic(
+        "AMBIENT",
+        "parameter",
+        "Light",
+        False,
+        "the ambient colour of the MMD light",
+        f"not provided (fxc's lights have one colour, given to DIFFUSE / SPECULAR): {_KEEPS}",
+    ),
+    HostSemantic(
+        "VIEWPORTPIXELSIZE",
+        "parameter",
+        None,
+        True,
+        "the screen size in pixels",
+        "the output (w, h); float4 adds (1/w, 1/h)",
+    ),
+    HostSemantic(
+        "TIME / ELAPSEDTIME",
+        "parameter",
+        None,
+        True,
+        "seconds; `bool SyncInEditMode` picks frame time or real time",
+        "`Scene.time` / `elapsed_time` (`fxc render --time`); SyncInEditMode changes nothing: fxc has no edit mode",
+    ),
+    HostSemantic(
+        "_INDEX",
+        "vertex input",
+        None,
+        True,
+        "the number of the vertex in the model",
+        "the vertex index (`gl_VertexID`), as SV_VertexID",
+    ),
+    HostSemantic(
+        "RENDERCOLORTARGET / RENDERDEPTHSTENCILTARGET",
+        "texture",
+        None,
+        True,
+        "render targets",
+        "render targets (ViewPortRatio / Dimensions / Width+Height, Format, MipLevels)",
+    ),
+    HostSemantic(
+        "OFFSCREENRENDERTARGET",
+        "texture",
+        None,
+        True,
+        "a target MME renders the other objects of the scene into, each with the effect "
+        "`DefaultEffect` assigns it, cleared to `ClearColor` / `ClearDepth`",
+        "a colour render target sized like RENDERCOLORTARGET and filled with its `ClearColor` "
+        "(default 0, 0, 0, 0): fxc's scene is this effect's one object, which such effects hide "
+        "from their own offscreen view (`self = hide`), so nothing else is drawn into it; one "
+        "FX4011 warning",
+    ),
+    HostSemantic(
+        "ANIMATEDTEXTURE",
+        "texture",
+        None,
+        True,
+        "an animated GIF / APNG played with the time",
+        "the `ResourceName` file's first frame, a still image; one FX4011 warning",
+    ),
+    HostSemantic(
+        "CONTROLOBJECT",
+        "parameter",
+        None,
+        False,
+        "a value of another object (`name`, `item`): the position or matrix of a bone, the "
+        "weight of a morph, the scale of an accessory, whether a model is shown",
+        f"not provided: {_KEEPS}",
+    ),
+    *(
+        HostSemantic(n, "parameter", "Geometry", False, f"the {what} of the model material", f"not provided: {_KEEPS}")
+        for n, what in (
+            ("DIFFUSE", "diffuse colour"),
+            ("AMBIENT", "ambient colour"),
+            ("EMISSIVE", "emissive colour"),
+            ("SPECULAR", "specular colour"),
+            ("SPECULARPOWER", "specular power"),
+        )
+    ),
+    *(
+        HostSemantic(n, "parameter", None, False, what, f"not provided: {_KEEPS}")
+        for n, what in (
+            ("TOONCOLOR", "the toon colour of the material"),
+            ("EDGECOLOR", "the edge colour of the model"),
+            ("EDGEWIDTH", "the edge width of the model"),
+            ("GROUNDSHADOWCOLOR", "the ground shadow colour"),
+            ("ADDINGTEXTURE", "the added texture factor of a material morph"),
+            ("MULTIPLYINGTEXTURE", "the texture factor of a material morph"),
+            ("ADDINGSPHERETEXTURE", "the added sphere-map factor of a material morph"),
+            ("MULTIPLYINGSPHERETEXTURE", "the sphere-map factor of a material morph"),
+            ("MOUSEPOSITION", "the mouse position"),
+            ("LEFTMOUSEDOWN", "the left mouse button"),
+            ("MIDDLEMOUSEDOWN", "the middle mouse button"),
+            ("RIGHTMOUSEDOWN", "the right mouse button"),
+            ("TEXTUREVALUE", "texels of a texture read back into an array"),
+        )
+    ),
+    *(
+        HostSemantic(
+            n,
+            "texture",
+            None,
+            False,
+            f"the {what} of the model material",
+            "not provided: the checker placeholder of a texture with nothing to load, with FX4011 in place of FX4002",
+        )
+        for n, what in (
+            ("MATERIALTEXTURE", "texture"),
+            ("MATERIALSPHEREMAP", "sphere map"),
+            ("MATERIALTOONTEXTURE", "toon texture"),
+        )
+    ),
 )
 
 
@@ -610,8 +782,7 @@ def host_semantic(semantic: str | None, obj: str | None = None) -> HostSemantic 
 def unbound_host_semantic(param) -> HostSemantic | None:
     """The host semantic of `param` (an effect Parameter or Texture with `.semantic`; the
     Object annotation read when it has annotations) when fxc does not provide its value."""
-    spec = host_semantic(getattr(param, "semantic", None),
-                         _object_of(param) if hasattr(param, "annotation") else None)
+    spec = host_semantic(getattr(param, "semantic", None), _object_of(param) if hasattr(param, "annotation") else None)
     return spec if spec is not None and not spec.bound else None
 
 
@@ -625,8 +796,15 @@ def host_semantics_markdown() -> str:
 
 # ----------------------------------------------------------------------------- bindings
 _CAMERA_OBJECTS = ("camera", "viewer", "eye")
-_SPACES = {"world": "world", "view": "view", "camera": "view", "eye": "view",
-           "object": "object", "model": "object", "local": "object"}
+_SPACES = {
+    "world": "world",
+    "view": "view",
+    "camera": "view",
+    "eye": "view",
+    "object": "object",
+    "model": "object",
+    "local": "object",
+}
 
 
 class Bindings:
@@ -725,8 +903,14 @@ class Bindings:
         if key not in self._cache:
             v, p = self._view_proj(light)
             w = self.world
-            self._cache[key] = {"world": w, "view": v, "projection": p, "worldview": w @ v,
-                                "viewprojection": v @ p, "worldviewprojection": w @ v @ p}[base]
+            self._cache[key] = {
+                "world": w,
+                "view": v,
+                "projection": p,
+                "worldview": w @ v,
+                "viewprojection": v @ p,
+                "worldviewprojection": w @ v @ p,
+            }[base]
         return self._cache[key]
 
     def _inverse(self, base: str, light: Light | None, label: str) -> np.ndarray:
@@ -736,8 +920,11 @@ class Bindings:
             s = np.linalg.svd(m, compute_uv=False)
             cond = float(s[0] / s[-1]) if s[-1] > 0 else math.inf
             if not (math.isfinite(cond) and cond <= SINGULAR_COND):
-                self.warn("FX4003", f"{label} is singular (condition number {cond:.3g}); "
-                                    f"{label}Inverse uses the pseudo-inverse", key)
+                self.warn(
+                    "FX4003",
+                    f"{label} is singular (condition number {cond:.3g}); {label}Inverse uses the pseudo-inverse",
+                    key,
+                )
                 inv = np.linalg.pinv(m, rcond=1.0 / SINGULAR_COND)
             else:
                 inv = np.linalg.inv(m)
@@ -791,8 +978,7 @@ def _space(param, bindings: Bindings) -> str:
         return "world"
     space = _SPACES.get(str(raw).strip().lower()) if isinstance(raw, str) else None
     if space is None:
-        bindings.warn("FX4006", f"parameter {param.name}: unknown Space {raw!r}; using World",
-                      ("space", param.name))
+        bindings.warn("FX4006", f"parameter {param.name}: unknown Space {raw!r}; using World", ("space", param.name))
         return "world"
     return space
 
@@ -819,9 +1005,11 @@ def bind_parameter(param, bindings: Bindings) -> np.ndarray | None:
         return None
     shape = _shape(param.type)
     if not _fits(spec, shape):
-        bindings.warn("FX4004", f"parameter {param.name}: type {param.type} does not take "
-                                f"semantic {param.semantic}; it keeps its value",
-                      ("type", param.name))
+        bindings.warn(
+            "FX4004",
+            f"parameter {param.name}: type {param.type} does not take semantic {param.semantic}; it keeps its value",
+            ("type", param.name),
+        )
         return None
     obj = _object_of(param)
     light: Light | None = None
@@ -832,8 +1020,11 @@ def bind_parameter(param, bindings: Bindings) -> np.ndarray | None:
 
     if kind == "matrix":
         if light is None and obj is not None and not is_camera and _LIGHT_NAME.match(obj):
-            bindings.warn("FX4007", f"parameter {param.name}: no light {obj!r} in the scene; "
-                                    "it keeps its value", ("object", param.name))
+            bindings.warn(
+                "FX4007",
+                f"parameter {param.name}: no light {obj!r} in the scene; it keeps its value",
+                ("object", param.name),
+            )
             return None
         assert shape is not None  # _fits checked it
         r, c = shape
@@ -846,8 +1037,7 @@ def bind_parameter(param, bindings: Bindings) -> np.ndarray | None:
         w, h = (float(x) for x in bindings.viewport)
         return np.array([w, h] if shape == (2,) else [w, h, 1.0 / w, 1.0 / h])
     if kind == "eye":
-        return _with_w(bindings.to_space(bindings.camera.eye, 1.0, _space(param, bindings)),
-                       shape, 1.0)
+        return _with_w(bindings.to_space(bindings.camera.eye, 1.0, _space(param, bindings)), shape, 1.0)
 
     # light semantics: need an Object annotation
     if obj is None:
@@ -859,12 +1049,18 @@ def bind_parameter(param, bindings: Bindings) -> np.ndarray | None:
         if kind == "direction":
             v = bindings.to_space(bindings.camera.direction, 0.0, _space(param, bindings))
             return _with_w(v, shape, 0.0)
-        bindings.warn("FX4007", f"parameter {param.name}: the camera has no {param.semantic}; "
-                                "it keeps its value", ("object", param.name))
+        bindings.warn(
+            "FX4007",
+            f"parameter {param.name}: the camera has no {param.semantic}; it keeps its value",
+            ("object", param.name),
+        )
         return None
     if light is None:
-        bindings.warn("FX4007", f"parameter {param.name}: no light {obj!r} in the scene; "
-                                "it keeps its value", ("object", param.name))
+        bindings.warn(
+            "FX4007",
+            f"parameter {param.name}: no light {obj!r} in the scene; it keeps its value",
+            ("object", param.name),
+        )
         return None
     if kind == "position":
         return _with_w(bindings.to_space(light.position, 1.0, _space(param, bindings)), shape, 1.0)

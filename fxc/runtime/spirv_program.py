@@ -1,6 +1,6 @@
 """SPIR-V programs on OpenGL (GL_ARB_gl_spirv / GL 4.6), for the runtime's `spirv` backend.
 
-Takes: a `SpirvPass` (fxc.backends.spirv: OpenGL-flavoured modules made by glslang from our GLSL
+Takes: a `SpirvPass` (fxc.back.spirv: OpenGL-flavoured modules made by glslang from our GLSL
 450, plus that GLSL's reflection).  Gives: `SpirvProgram`, with the interface the runtime's
 draw code uses for ModernGL programs: `uniforms` [(reflection, writer)], `half_pixel`,
 `alpha_ref`, `attributes`, `samplers`, `vaos`, `vertex_array(...)`, `release()`.
@@ -11,6 +11,7 @@ attributes by `location`.  Modules are loaded with glShaderBinary(GL_SHADER_BINA
 and glSpecializeShader(ARB), linked with glLinkProgram; draws bind the program and a raw VAO and
 unbind them afterwards, so ModernGL's own objects are unaffected.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -49,10 +50,15 @@ _SIGS = {
     "glEnableVertexAttribArray": (None, [_c.c_uint]),
     "glVertexAttribPointer": (None, [_c.c_uint, _c.c_int, _c.c_uint, _c.c_ubyte, _c.c_int, _P]),
     "glDrawElements": (None, [_c.c_uint, _c.c_int, _c.c_uint, _P]),
-    **{f"glProgramUniform{n}{k}v": (None, [_c.c_uint, _c.c_int, _c.c_int, _P])
-       for n in "1234" for k in ("f", "i", "ui")},
-    **{f"glProgramUniformMatrix{m}fv": (None, [_c.c_uint, _c.c_int, _c.c_int, _c.c_ubyte, _P])
-       for m in ("2", "3", "4", "2x3", "2x4", "3x2", "3x4", "4x2", "4x3")},
+    **{
+        f"glProgramUniform{n}{k}v": (None, [_c.c_uint, _c.c_int, _c.c_int, _P])
+        for n in "1234"
+        for k in ("f", "i", "ui")
+    },
+    **{
+        f"glProgramUniformMatrix{m}fv": (None, [_c.c_uint, _c.c_int, _c.c_int, _c.c_ubyte, _P])
+        for m in ("2", "3", "4", "2x3", "2x4", "3x2", "3x4", "4x2", "4x3")
+    },
 }
 
 
@@ -144,6 +150,7 @@ class _Vec:
     @value.setter
     def value(self, v):
         import struct
+
         vals = v if isinstance(v, (tuple, list)) else (v,)
         self.u.write(struct.pack(f"{len(vals)}f", *vals))
 
@@ -211,9 +218,11 @@ class SpirvProgram(DrawProgram):
             raise LinkError(f"link failed: {msg or 'no log'}")
         self.program = prog
         self.prog = _NoNames()
-        self.uniforms = [(u, _Uniform(raw, prog, u["location"], u["glsl_type"], u.get("array_size")))
-                         for u in refl["uniforms"] if u.get("location") is not None
-                         and not u["glsl_type"][:1].isupper() and u["glsl_type"] in _KNOWN]
+        self.uniforms = [
+            (u, _Uniform(raw, prog, u["location"], u["glsl_type"], u.get("array_size")))
+            for u in refl["uniforms"]
+            if u.get("location") is not None and not u["glsl_type"][:1].isupper() and u["glsl_type"] in _KNOWN
+        ]
         self.skipped = [u["name"] for u in refl["uniforms"] if u["glsl_type"] not in _KNOWN]
         self.samplers = refl["samplers"]
         self.attributes = list(refl["attributes"])
@@ -232,6 +241,33 @@ class SpirvProgram(DrawProgram):
         self.raw.glDeleteProgram(self.program)
 
 
-_KNOWN = {"float", "vec2", "vec3", "vec4", "int", "ivec2", "ivec3", "ivec4", "uint", "uvec2", "uvec3", "uvec4",
-          "bool", "bvec2", "bvec3", "bvec4", "mat2", "mat3", "mat4", "mat2x3", "mat2x4", "mat3x2", "mat3x4",
-          "mat4x2", "mat4x3", "mat2x2", "mat3x3", "mat4x4"}
+_KNOWN = {
+    "float",
+    "vec2",
+    "vec3",
+    "vec4",
+    "int",
+    "ivec2",
+    "ivec3",
+    "ivec4",
+    "uint",
+    "uvec2",
+    "uvec3",
+    "uvec4",
+    "bool",
+    "bvec2",
+    "bvec3",
+    "bvec4",
+    "mat2",
+    "mat3",
+    "mat4",
+    "mat2x3",
+    "mat2x4",
+    "mat3x2",
+    "mat3x4",
+    "mat4x2",
+    "mat4x3",
+    "mat2x2",
+    "mat3x3",
+    "mat4x4",
+}

@@ -34,6 +34,7 @@ Helpers: `full_chain_length`, `level_size`, `from_image`, `TextureData.size`,
 `TextureData.check`, `complete_chain`, `first_image`; `rgba` (an API image array as RGBA) and
 `SAMPLER_KIND` (the kind a GLSL sampler type reads).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -79,16 +80,20 @@ class TextureData:
         nd = _LEVEL_NDIM[self.kind]
         for i, a in enumerate(self.levels):
             if not isinstance(a, np.ndarray) or a.dtype != np.float32 or a.ndim != nd or a.shape[-1] != 4:
-                raise ValueError(f"{self.kind} level {i} must be float32 with {nd} axes ending in 4 (RGBA); "
-                                 f"got {getattr(a, 'dtype', type(a))} {getattr(a, 'shape', '')}")
+                raise ValueError(
+                    f"{self.kind} level {i} must be float32 with {nd} axes ending in 4 (RGBA); "
+                    f"got {getattr(a, 'dtype', type(a))} {getattr(a, 'shape', '')}"
+                )
             if self.kind == "cube" and (a.shape[0] != 6 or a.shape[1] != a.shape[2]):
                 raise ValueError(f"cube level {i} must be (6, s, s, 4); got {a.shape}")
         base = self.size
         if min(base) < 1:
             raise ValueError(f"texture size must be positive, got {base}")
         if len(self.levels) > self.full_levels:
-            raise ValueError(f"{len(self.levels)} levels for a {'x'.join(map(str, base))} texture "
-                             f"(a full chain has {self.full_levels})")
+            raise ValueError(
+                f"{len(self.levels)} levels for a {'x'.join(map(str, base))} texture "
+                f"(a full chain has {self.full_levels})"
+            )
         for i, a in enumerate(self.levels):
             want = level_size(base, i)
             got = TextureData(self.kind, [a]).size
@@ -129,10 +134,11 @@ def complete_chain(data: TextureData) -> TextureData:
     n = data.full_levels
     if not data.stored_mips or len(data.levels) >= n:
         return data
-    from ..backends.reference_intrinsics import build_mips
+    from ..back.reference_intrinsics import build_mips
+
     axes = (1, 2) if data.kind == "cube" else (0, 1) if data.kind == "2d" else (0, 1, 2)
     tail = build_mips(data.levels[-1].astype(np.float64), axes)[1:]
-    extra = [np.ascontiguousarray(a, np.float32) for a in tail[:n - len(data.levels)]]
+    extra = [np.ascontiguousarray(a, np.float32) for a in tail[: n - len(data.levels)]]
     return TextureData(data.kind, list(data.levels) + extra, True, data.source_format)
 
 

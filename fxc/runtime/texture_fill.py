@@ -1,6 +1,6 @@
 """D3DXFillTextureTX / D3DXFillVolumeTextureTX / D3DXFillCubeTextureTX on the CPU.
 
-Takes: an `fxc.effect.TextureShader` (the effect model's record of `texture T < string function
+Takes: an `fxc.effect.model.TextureShader` (the effect model's record of `texture T < string function
 = "f"; ... >`) and the current parameter values.  Gives: the texture's mip levels as float64
 RGBA arrays (row 0 at the top; 2D (h, w, 4), volume (d, h, w, 4), cube (6, s, s, 4) in D3D face
 order +X -X +Y -Y +Z -Z), stored as the texture's format holds them (`store_levels`).
@@ -19,7 +19,7 @@ compiled shader as the callback):
   in the texture's format: UNORM formats clamp to [0, 1] and round to nearest (D3DX's
   `v * (2^bits - 1) + 0.5` truncated; NaN gives 0), float formats round to half / float.
 
-The function runs on fxc's reference backend (`fxc.backends.reference.TextureShaderReference`),
+The function runs on fxc's reference backend (`fxc.back.reference.TextureShaderReference`),
 vectorised with one lane per texel, in D3DX's float32 arithmetic (every value rounded to
 float32 as it is made, as its tx_1_0 / preshader virtual machine keeps its registers; the
 inputs are float32 too): `(int)(0.57 * 100)` is 57 as on D3DX (float64 gives 56).  What can
@@ -27,6 +27,7 @@ still differ from D3DX: intrinsics (sin, exp, pow ...) are float64 results round
 D3DX has its own approximations, so a texel can differ by 1/255 where its value lies that close
 to a rounding step; `noise` is fxc's Perlin noise, not D3DX's table (see `perlin_noise`).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -97,8 +98,9 @@ def fill(ref, ts, uniforms: dict, kind: str | None = None) -> list[np.ndarray]:
 def _volume_slice(ref, w, h, d, uniforms) -> np.ndarray:
     pos, size = texel_inputs("2d", w, h)
     pos[:, 2], size[:, 2] = 0.5 / d, 1.0 / d
-    out = np.concatenate([ref.run(pos[a:a + CHUNK], size[a:a + CHUNK], uniforms)
-                          for a in range(0, pos.shape[0], CHUNK)])
+    out = np.concatenate(
+        [ref.run(pos[a : a + CHUNK], size[a : a + CHUNK], uniforms) for a in range(0, pos.shape[0], CHUNK)]
+    )
     return out.reshape(h, w, 4)
 
 

@@ -26,7 +26,7 @@ GUARDS = ("_fxc_safe_normalize(", "_fxc_safe_pow(", "_fxc_safe_frac(", "_fxc_fmo
 
 
 def guarded_calls(effect, technique) -> int:
-    from fxc.backends.glsl import compile_pass
+    from fxc.back.glsl import compile_pass
     n = 0
     for p in effect.technique(technique).passes:
         pp = compile_pass(effect, technique, p.name, "glsl330", safe_math=True)

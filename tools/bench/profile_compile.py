@@ -31,12 +31,12 @@ def mark(name):
     marks.append((name, time.perf_counter() - w0, time.process_time() - c0))
 import gc; gc.disable()  # as fxc.__main__ does for `compile`
 from fxc import compile as C
-from fxc.check import check
+from fxc.sema.check import check
 from fxc.diagnostics import Diagnostics
-from fxc.effect import build_effect
-from fxc.preprocess import preprocess
-from fxc.syntax.parser import parse
-mark("imports (fxc.compile and the front end)")
+from fxc.effect.model import build_effect
+from fxc.front.preprocess import preprocess
+from fxc.front.syntax.parser import parse
+mark("imports (fxc.app.compile and the front end)")
 d = Diagnostics()
 unit = preprocess(sys.argv[1], None, diagnostics=d)
 d.unit = unit

@@ -11,7 +11,7 @@ Items:
      (tools/bench/per_effect.py); the old single-stage comparison is its last row.
   2. `fxc compile effects/phong.fx` process wall time against `glslangValidator -D -V -S frag` on
      the same pixel shader as plain HLSL (tools/bench_data/phong_ps.hlsl), paired runs: cold
-     (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/cache.py).  The
+     (`FXC_NO_CACHE=1`, every stage runs) and warm (a compile-cache hit, fxc/app/cache.py).  The
      command is the installed `fxc` next to this interpreter (per_effect.fxc_command), and each
      run's CPU time (user + system, from wait4) is recorded beside its wall time: on two shared
      cores the CPU figure is the steadier one.

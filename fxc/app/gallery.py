@@ -1,0 +1,494 @@
+"""`fxc gallery`: every technique of every shipped effect, rendered into one folder.
+
+Takes: a folder of effect files (default: the shipped `effects/`), an output folder, a size, an
+optional selection (`EFFECT[:TECHNIQUE]`) and a frame count.  Gives: one PNG per render
+(`<effect>-<technique>-<mesh>[-<param>=<v>].png`), `contact_sheet.png` and a static
+`index.html` (no scripts, no external resources) in the output folder, progress lines on
+stderr, and an exit status (0, or 1 when any effect failed to load or render; the others are
+still rendered).  Nothing is written outside the output folder.
+
+What is rendered:
+* Effects are the `.fx` files of the folder and its subfolders (effect suites keep presets
+  in subfolders; `--only` takes a relative path or, when it is unique, a file name), and
+  techniques are discovered from them at run time, so new effects show up by themselves.
+* Object effects (the default; STANDARDSGLOBAL ScriptClass "object") on a sphere and a torus,
+  turned by `ROTATION` (yaw, pitch in degrees) so that the shape reads well.
+* Post-process effects (STANDARDSGLOBAL ScriptOrder "postprocess" or ScriptClass "scene") over
+  a rendered scene, drawn at `ScriptExternal=color` on a torus: the first of `INPUT_SCENES`
+  that loads (a colourful textured torus from multitexture.fx Terrain, else texture.fx Linear,
+  else phong.fx).
+* Parameter sweeps from `SWEEPS`, where the paper shows them (figure numbers of the paper);
+  rows whose effect or parameter does not exist are skipped with a note.
+* Each render runs one untimed warm-up frame (program compile, texture uploads), then
+  `frames` timed frames; progress lines and index.html give their median.
+* One `Runtime` serves the whole run; a render that fails (load errors, FX4xxx run-time errors,
+  an internal error) is reported with its diagnostics and the gallery goes on.
+* A render in which a texture read the checker placeholder (missing or unreadable file, no
+  ResourceName, a file of the wrong kind: `Frame.placeholders`) is labelled: its PNG carries an
+  iTXt chunk ``fxc-placeholder-textures`` (name: reason per line), its contact-sheet label
+  starts with ``[placeholder]`` on a dark red strip, and index.html marks its figure and names
+  the textures.  With `strict` such renders fail instead (as `fxc render --strict`).
+"""
+
+from __future__ import annotations
+
+import html
+import math
+import os
+import re
+import sys
+import time
+from dataclasses import dataclass, field
+
+MESHES = ("sphere", "torus")  # object effects
+SWEEP_MESH = "sphere"  # object-effect sweeps use one mesh
+SCENE_MESH = "torus"  # the mesh of the scene under post-process effects
+ROTATION = (30.0, -35.0)  # yaw, pitch (degrees) of the default Scene
+INPUT_SCENES = (("multitexture.fx", "Terrain"), ("texture.fx", "Linear"), ("phong.fx", None))
+COLUMNS = 6  # contact sheet columns
+
+
+@dataclass(frozen=True)
+class Sweep:
+    effect: str  # file name in the effects folder
+    technique: str | None  # None: every technique that uses the parameter
+    parameter: str
+    values: tuple
+    figure: str  # where the paper shows it
+
+
+SWEEPS = (
+    Sweep("procedural.fx", None, "freq", (1, 5, 15, 30), "Fig. 13"),
+    Sweep("toon.fx", "ToonEdges", "Tones", (1, 2, 3), "Fig. 32"),
+    Sweep("blur.fx", None, "BlurRepeats", (1, 4, 16), "Fig. 30"),
+    Sweep("color.fx", None, "Contrast", (0.5, 1.5, 3), "Fig. 23"),
+    Sweep("color.fx", None, "Brightness", (-0.2, 0.2), "Fig. 23"),
+)
+
+
+@dataclass
+class Job:
+    effect_file: str  # "toon.fx"
+    effect: object  # the Effect, or None when it failed to load
+    technique: str | None = None
+    mesh: str | None = None
+    params: dict = field(default_factory=dict)
+    figure: str = ""
+    post: bool = False
+    file: str = ""  # PNG name inside the output folder
+    time: float | None = None  # median seconds per frame
+    frames: int = 0
+    error: str = ""  # what went wrong (diagnostics text)
+    placeholders: dict = field(default_factory=dict)  # texture -> why it read the checker placeholder
+
+    @property
+    def stem(self) -> str:
+        return os.path.splitext(self.effect_file)[0]
+
+    @property
+    def params_text(self) -> str:
+        return " ".join(f"{k}={fmt_value(v)}" for k, v in self.params.items())
+
+    @property
+    def title(self) -> str:
+        """`blur.fx Separable torus BlurRepeats=4` (progress lines)."""
+        return " ".join(x for x in (self.effect_file, self.technique or "", self.mesh or "", self.params_text) if x)
+
+    @property
+    def label(self) -> str:
+        """`blur/Separable torus BlurRepeats=4` (contact sheet); `[placeholder] ...` when a
+        texture read the checker placeholder."""
+        head = f"{self.stem}/{self.technique}" if self.technique else self.stem
+        return " ".join(
+            x for x in ("[placeholder]" if self.placeholders else "", head, self.mesh or "", self.params_text) if x
+        )
+
+
+def fmt_value(v) -> str:
+    if isinstance(v, float) and v.is_integer():
+        return str(int(v))
+    return f"{v:g}" if isinstance(v, (int, float)) else str(v)
+
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9._=+-]")
+
+
+def file_name(job: Job) -> str:
+    parts = [job.stem, job.technique or "load"]
+    if job.mesh:
+        parts.append(job.mesh)
+    parts += [f"{k}={fmt_value(v)}" for k, v in job.params.items()]
+    return _UNSAFE.sub("_", "-".join(parts)) + ".png"
+
+
+def default_effects_dir() -> str:
+    """The checkout's effects/ folder next to the package, else the copy installed inside the
+    package (`fxc/effects`, from the wheel), else ./effects."""
+    pkg = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # .../fxc
+    for here in (os.path.join(os.path.dirname(pkg), "effects"), os.path.join(pkg, "effects")):
+        if os.path.isfile(os.path.join(here, "phong.fx")):
+            return here
+    return os.path.join(os.getcwd(), "effects")
+
+
+def effect_files(folder: str) -> list[str]:
+    """The `.fx` files under `folder`, recursively (effect suites keep presets in subfolders),
+    as '/'-separated paths relative to it, sorted case-insensitively; hidden folders skipped."""
+    out = []
+    for here, dirs, names in os.walk(folder):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+        rel = os.path.relpath(here, folder)
+        for n in names:
+            if n.lower().endswith(".fx") and os.path.isfile(os.path.join(here, n)):
+                out.append(n if rel == "." else f"{rel.replace(os.sep, '/')}/{n}")
+    return sorted(out, key=str.lower)
+
+
+def is_post_process(effect) -> bool:
+    sg = effect.standards_global
+    if sg is None:
+        return False
+    return (sg.script_order or "").strip().lower() == "postprocess" or (
+        sg.script_class or ""
+    ).strip().lower() == "scene"
+
+
+def uses(effect, technique: str, parameter: str) -> bool:
+    p = effect.parameter(parameter)
+    return p is not None and any(u == technique or u.startswith(technique + "/") for u in p.used_by)
+
+
+def _match_technique(effect, name: str) -> str | None:
+    names = [t.name for t in effect.techniques]
+    if name in names:
+        return name
+    low = [n for n in names if n.lower() == name.lower()]
+    return low[0] if low else None
+
+
+def _effect_key(name: str) -> str:
+    name = name.strip().lower()
+    return name if name.endswith(".fx") else name + ".fx"
+
+
+class Gallery:
+    def __init__(
+        self,
+        out_dir: str,
+        size=(256, 256),
+        only=(),
+        frames: int = 3,
+        effects_dir: str | None = None,
+        log=None,
+        caret: bool = True,
+        root=None,
+        strict: bool = False,
+    ):
+        self.out_dir = out_dir
+        self.size = tuple(size)
+        self.only = list(only)
+        self.frames = max(1, int(frames))
+        self.effects_dir = effects_dir or default_effects_dir()
+        self.log = log or sys.stderr
+        self.caret = caret
+        self.root = root  # confines what each effect may read (fxc gallery --root)
+        self.strict = strict
+        self.jobs: list[Job] = []
+        self.input_desc = ""
+
+    def say(self, text: str) -> None:
+        print(text, file=self.log, flush=True)
+
+    # -- planning -----------------------------------------------------------------------
+    def _load(self, path):
+        """(effect or None, diagnostics text)."""
+        from ..effect.load import run_frontend
+
+        r = run_frontend(path, root=self.root)
+        text = r.diagnostics.render(caret=self.caret)
+        if r.effect is None or r.diagnostics.has_errors:
+            return None, text or "error: the effect did not load"
+        return r.effect, text
+
+    def plan(self) -> int | None:
+        """Load the effects and list the renders; a usage error returns 2."""
+        if not os.path.isdir(self.effects_dir):
+            self.say(f"fxc gallery: no effects folder '{self.effects_dir}'")
+            return 2
+        files = effect_files(self.effects_dir)
+        wanted: dict[str, list[str]] = {}  # effect key -> techniques ([] = all)
+        for spec in self.only:
+            eff_name, _, tech = spec.partition(":")
+            key = _effect_key(eff_name)
+            if not any(f.lower() == key for f in files):  # a base name picks its one file
+                hits = [f for f in files if f.lower().rsplit("/", 1)[-1] == key]
+                key = hits[0].lower() if len(hits) == 1 else key
+            if not any(f.lower() == key for f in files):
+                self.say(
+                    f"fxc gallery: --only {spec}: no effect '{eff_name}' in {self.effects_dir} "
+                    f"(effects: {', '.join(files) or 'none'})"
+                )
+                return 2
+            lst = wanted.setdefault(key, [])
+            if tech.strip():
+                lst.append(tech.strip())
+            else:
+                wanted[key] = lst + ["*"]
+        if self.only:
+            files = [f for f in files if f.lower() in wanted]
+        chosen = {f.lower() for f in files}
+        # notes about sweep rows that cannot run, unless the folder has none of the paper's
+        # effects (another library: the sweeps are not about it)
+        papers = any(f.lower() == sw.effect.lower() for sw in SWEEPS for f in files)
+        for sw in SWEEPS:
+            if not papers or (self.only and sw.effect.lower() not in chosen):
+                continue
+            if not any(f.lower() == sw.effect.lower() for f in files):
+                self.say(f"note: sweep {sw.effect} {sw.parameter} ({sw.figure}) skipped: no effect {sw.effect}")
+        for f in files:
+            effect, text = self._load(os.path.join(self.effects_dir, *f.split("/")))
+            if effect is None:
+                self.jobs.append(Job(f, None, error=text))
+                continue
+            if text:
+                self.say(text)
+            techs = [t.name for t in effect.techniques]
+            sel = wanted.get(f.lower(), ["*"])
+            if "*" not in sel:
+                picked = []
+                for name in sel:
+                    m = _match_technique(effect, name)
+                    if m is None:
+                        self.say(
+                            f"fxc gallery: --only {os.path.splitext(f)[0]}:{name}: no technique "
+                            f"'{name}' in {f} (techniques: {', '.join(techs) or 'none'})"
+                        )
+                        return 2
+                    if m not in picked:
+                        picked.append(m)
+                techs = [t for t in techs if t in picked]
+            # a technique with no passes and no Script draws nothing (MikuMikuEffect's
+            # `MMDPass = "edge"` / "shadow" techniques that switch those draws off)
+            empty = [t.name for t in effect.techniques if t.name in techs and not t.passes and not t.script]
+            if empty:
+                self.say(f"note: {f}: {', '.join(empty)} draw nothing (no passes), not rendered")
+                techs = [t for t in techs if t not in empty]
+            post = is_post_process(effect)
+            for t in techs:
+                for mesh in (SCENE_MESH,) if post else MESHES:
+                    self.jobs.append(Job(f, effect, t, mesh, post=post))
+            for sw in SWEEPS:
+                if sw.effect.lower() != f.lower():
+                    continue
+                if effect.parameter(sw.parameter) is None:
+                    self.say(
+                        f"note: sweep {f} {sw.parameter} ({sw.figure}) skipped: {f} has no parameter {sw.parameter}"
+                    )
+                    continue
+                if sw.technique and effect.technique(sw.technique) is None:
+                    self.say(
+                        f"note: sweep {f} {sw.parameter} ({sw.figure}) skipped: {f} has no technique {sw.technique}"
+                    )
+                    continue
+                targets = [t for t in techs if (t == sw.technique if sw.technique else uses(effect, t, sw.parameter))]
+                for t in targets:
+                    for v in sw.values:
+                        self.jobs.append(
+                            Job(f, effect, t, SCENE_MESH if post else SWEEP_MESH, {sw.parameter: v}, sw.figure, post)
+                        )
+        seen: set[str] = set()
+        for j in self.jobs:
+            name = file_name(j)
+            base, n = name[:-4], 2
+            while name.lower() in seen:
+                name, n = f"{base}-{n}.png", n + 1
+            seen.add(name.lower())
+            j.file = name
+        return None
+
+    def _input_scene(self):
+        """(effect, technique) drawn under post-process effects, and its description."""
+        dirs = [self.effects_dir]
+        if os.path.abspath(default_effects_dir()) != os.path.abspath(self.effects_dir):
+            dirs.append(default_effects_dir())
+        for d in dirs:
+            for name, tech in INPUT_SCENES:
+                path = os.path.join(d, name)
+                if not os.path.isfile(path):
+                    continue
+                effect, _ = self._load(path)
+                if effect is None:
+                    continue
+                if tech and effect.technique(tech) is None:
+                    continue
+                return (effect, tech), f"{name} {tech or ''}".strip() + f" on a {SCENE_MESH}"
+        return None, "the runtime's test pattern"
+
+    # -- rendering ----------------------------------------------------------------------
+    def run(self) -> int:
+        status = self.plan()
+        if status is not None:
+            return status
+        t_start = time.perf_counter()
+        os.makedirs(self.out_dir, exist_ok=True)
+        n = len(self.jobs)
+        width = len(str(n))
+        from ..diagnostics import FxError
+        from ..runtime.images import contact_sheet, save_png
+        from ..runtime.runtime import Runtime
+        from ..runtime.scene import Scene
+
+        if any(j.post for j in self.jobs):
+            inp, self.input_desc = self._input_scene()
+        else:
+            inp = None
+        try:
+            rt = Runtime(size=self.size)
+        except FxError as exc:
+            for d in exc.diagnostics:
+                self.say(d.render(caret=self.caret))
+            return 1
+        images, labels, marks = [], [], []
+        try:
+            for k, job in enumerate(self.jobs, 1):
+                head = f"[{k:>{width}}/{n}] {job.title} ..."
+                if job.effect is None:
+                    self.say(f"{head} FAILED (did not load)")
+                    self.say(job.error)
+                    continue
+                scene = Scene()
+                scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
+                kw = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=inp if job.post else None)
+                try:
+                    # one untimed warm-up frame (GLSL compile and link, texture uploads), then
+                    # the timed frames
+                    warm = rt.render(job.effect, job.technique, strict=self.strict, **kw)
+                    frame = rt.render(job.effect, job.technique, frames=self.frames, **kw)
+                    job.placeholders = {**warm.placeholders, **frame.placeholders}
+                    text = (
+                        {"fxc-placeholder-textures": "\n".join(f"{k}: {v}" for k, v in job.placeholders.items())}
+                        if job.placeholders
+                        else None
+                    )
+                    save_png(os.path.join(self.out_dir, job.file), frame, text=text)
+                except FxError as exc:
+                    job.error = "\n".join(d.render(caret=self.caret) for d in exc.diagnostics)
+                except Exception as exc:  # noqa: BLE001 - reported, the gallery goes on
+                    if os.environ.get("FXC_DEBUG"):
+                        raise
+                    job.error = f"fxc: error FX9999: internal error in the runtime: {type(exc).__name__}: {exc}"
+                else:
+                    job.time, job.frames = frame.median_time, len(frame.times)
+                    self.say(f"{head} {job.time * 1000:.2f} ms")
+                    shown = []
+                    for d in list(warm.diagnostics) + list(frame.diagnostics):
+                        text = d.render(caret=self.caret)
+                        if text not in shown:
+                            shown.append(text)
+                            self.say(text)
+                    images.append(frame)
+                    labels.append(job.label)
+                    marks.append(bool(job.placeholders))
+                    continue
+                self.say(f"{head} FAILED")
+                self.say(job.error)
+                try:  # a failed effect's GL objects go, the runtime stays usable
+                    rt.release_effect(job.effect)
+                except Exception:  # noqa: BLE001
+                    pass
+        finally:
+            rt.release()
+        cell = max(128, min(256, max(self.size)))
+        save_png(
+            os.path.join(self.out_dir, "contact_sheet.png"),
+            contact_sheet(images, labels, columns=COLUMNS, cell=cell, marked=marks),
+        )
+        with open(os.path.join(self.out_dir, "index.html"), "w", encoding="utf-8") as fh:
+            fh.write(self.html())
+        failed = [j for j in self.jobs if j.error]
+        held = sum(1 for j in self.jobs if j.placeholders and not j.error)
+        self.say(
+            f"gallery: {n - len(failed)} of {n} rendered, {len(failed)} failed, "
+            + (f"{held} with placeholder textures, " if held else "")
+            + "into "
+            f"{self.out_dir} (contact_sheet.png, index.html) in {time.perf_counter() - t_start:.1f} s"
+        )
+        return 1 if failed else 0
+
+    # -- index.html ---------------------------------------------------------------------
+    def html(self) -> str:
+        e = html.escape
+        w, h = self.size
+        ok = [j for j in self.jobs if not j.error]
+        bad = [j for j in self.jobs if j.error]
+        out = [
+            "<!DOCTYPE html>",
+            '<html lang="en">',
+            "<head>",
+            '<meta charset="utf-8">',
+            "<title>fxc gallery</title>",
+            "<style>",
+            "body{font-family:sans-serif;background:#1e1e1e;color:#ddd;margin:1em}",
+            ".grid{display:flex;flex-wrap:wrap;gap:12px}",
+            f"figure{{margin:0;background:#2a2a2a;padding:6px;width:{max(w, 160)}px}}",
+            "figure img{display:block;image-rendering:pixelated}",
+            "figcaption{font-size:12px;line-height:1.4}",
+            ".failed{background:#4a1f1f}",
+            ".placeholder{outline:3px solid #8c1414}",
+            ".placeholder figcaption .ph{color:#f99}",
+            "pre{white-space:pre-wrap;font-size:11px}",
+            "a{color:#9cf}",
+            "</style>",
+            "</head>",
+            "<body>",
+            "<h1>fxc gallery</h1>",
+            f"<p>{len(ok)} of {len(self.jobs)} renders, {w}x{h} RGBA8, median frame time over "
+            f"{self.frames} frame(s) after one warm-up frame. Object effects are turned by "
+            f"yaw {fmt_value(ROTATION[0])}&deg;, "
+            f"pitch {fmt_value(ROTATION[1])}&deg;; post-process effects run over "
+            f"{e(self.input_desc or 'a rendered scene')}. "
+            f'<a href="contact_sheet.png">Contact sheet</a>.</p>',
+        ]
+        if bad:
+            out.append(f"<h2>Failures ({len(bad)})</h2>")
+        for j in bad:
+            out += [
+                '<figure class="failed">',
+                f"<figcaption><b>{e(j.effect_file)}</b> {e(j.technique or '(did not load)')}"
+                + (f"<br>mesh: {e(j.mesh)}" if j.mesh else "")
+                + (f"<br>{e(j.params_text)}" if j.params else "")
+                + "</figcaption>",
+                f"<pre>{e(j.error)}</pre>",
+                "</figure>",
+            ]
+        out.append('<div class="grid">')
+        for j in ok:
+            params = e(j.params_text) + (f" ({e(j.figure)})" if j.figure else "") if j.params else "defaults"
+            ph = "".join(
+                f'<br><span class="ph">placeholder texture {e(k)}: {e(v)}</span>' for k, v in j.placeholders.items()
+            )
+            out += [
+                '<figure class="placeholder">' if j.placeholders else "<figure>",
+                f'<img src="{e(j.file, quote=True)}" width="{w}" height="{h}" alt="{e(j.label, quote=True)}">',
+                f"<figcaption><b>{e(j.effect_file)}</b> &middot; {e(j.technique or '')}<br>"
+                f"mesh: {e(j.mesh or '-')}{' (input scene)' if j.post else ''}<br>"
+                f"parameters: {params}<br>"
+                f"{(j.time or 0.0) * 1000:.2f} ms (median of {j.frames}){ph}</figcaption>",
+                "</figure>",
+            ]
+        out += ["</div>", "</body>", "</html>", ""]
+        return "\n".join(out)
+
+
+def run_gallery(
+    out_dir="gallery",
+    size=(256, 256),
+    only=(),
+    frames=3,
+    effects_dir=None,
+    log=None,
+    caret=True,
+    root=None,
+    strict=False,
+) -> int:
+    return Gallery(out_dir, size, only, frames, effects_dir, log, caret, root, strict).run()

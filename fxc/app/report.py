@@ -1,0 +1,426 @@
+"""`fxc report`: numerical error against run time, for every shipped technique and quality knob.
+
+Takes: the shipped effects folder (or another), an output folder, the sizes to render at, an
+optional selection.  Gives: `accuracy.md` (a Markdown table per group: the GL render's max abs
+error, RMS error and PSNR against the float64 reference backend, with the GL frame time and the
+reference time), `accuracy.csv` (the same rows), and `error_vs_time.png` (RMS error against
+frame time, log-log; needs matplotlib, the optional extra `pip install 'fxc[plot]'` -- without
+it the plot is skipped with a note).  Nothing is written outside the output folder.
+
+Groups:
+* techniques -- every technique of every effect at each size (default 256x256, 512x512,
+  1920x1080), RGBA8 output.  Object effects draw the sphere turned like the gallery's; post
+  effects filter the runtime's test pattern (colour ramps, a disc, a checker band) given as
+  the ScriptExternal image, so the scene itself is exact.
+* output format -- the default target RGBA8 / RGBA16F / RGBA32F.
+* target format -- blur.fx `Repeated` (8 repeats) and bloom.fx `Bloom` with their intermediate
+  targets in A8R8G8B8 / A16B16G16R16F / A32B32G32R32F (the effects' `*_TARGET_FORMAT` macros),
+  RGBA32F output so the last store does not hide the difference.
+* blur taps -- blur.fx Box3x3, Gaussian3x3, Gaussian5x5 (9, 9, 25 taps), Separable (5 + 5).
+* blur repetitions -- blur.fx Repeated with BlurRepeats 1, 4, 16.
+* bloom downsample -- bloom.fx with BLOOM_DOWNSAMPLE 2, 4, 8 (targets 1/2, 1/4, 1/8 of the size).
+* bloom repeats -- bloom.fx BloomRepeats 1, 4, 16.
+* procedural filtering -- procedural.fx SquareWave vs SquareWaveFiltered at freq 15 and 30.
+  Against the reference of the same shader the unfiltered wave is exact (its aliasing is not a
+  numerical error), so these rows also give the error against the *ideal* image: the exact
+  unfiltered wave supersampled 4x4 per pixel (the box filter the filtered technique
+  approximates), columns `vs ideal`.
+Knob rows render at 512x512 (`--knob-size`).
+
+Frame times are the median of `frames` GL frames after a warm-up; the reference time is one
+frame of the float64 backend (numpy, single-threaded: it is not meant to be fast).
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import platform
+import sys
+import time
+from dataclasses import dataclass, field
+
+SIZES = ((256, 256), (512, 512), (1920, 1080))
+KNOB_SIZE = (512, 512)
+FORMATS = ("rgba8", "rgba16f", "rgba32f")
+TARGET_FORMATS = ("A8R8G8B8", "A16B16G16R16F", "A32B32G32R32F")
+
+
+@dataclass
+class Case:
+    group: str
+    effect_file: str
+    technique: str
+    size: tuple
+    format: str = "rgba8"
+    defines: dict = field(default_factory=dict)
+    params: dict = field(default_factory=dict)
+    knob: str = ""  # what the knob is set to, e.g. "BlurRepeats=4"
+
+
+@dataclass
+class Row:
+    case: Case
+    gl_ms: float = float("nan")
+    ref_s: float = float("nan")
+    max_abs: float = float("nan")
+    rms: float = float("nan")
+    psnr: float = float("nan")
+    worst: str = ""  # the intermediate target with the largest max abs error
+    worst_max: float = float("nan")
+    ideal_max: float = float("nan")  # procedural filtering: against the supersampled ideal
+    ideal_rms: float = float("nan")
+    notes: str = ""
+    error: str = ""
+
+
+def plan(effects_dir: str, sizes=SIZES, knob_size=KNOB_SIZE, only=(), knobs: bool = True, root=None) -> list[Case]:
+    from ..effect.load import run_frontend
+
+    cases: list[Case] = []
+    files = sorted(f for f in os.listdir(effects_dir) if f.lower().endswith(".fx"))
+    sel: dict = {}
+    for spec in only:
+        e, _, t = spec.partition(":")
+        e = e if e.endswith(".fx") else e + ".fx"
+        sel.setdefault(e, set())
+        if t:
+            sel[e].add(t)
+    for f in files:
+        if sel and f not in sel:
+            continue
+        r = run_frontend(os.path.join(effects_dir, f), root=root)
+        if r.effect is None or r.diagnostics.has_errors:
+            continue
+        for t in r.effect.techniques:
+            if sel.get(f) and t.name not in sel[f]:
+                continue
+            for size in sizes:
+                cases.append(Case("techniques", f, t.name, tuple(size)))
+    if not knobs:
+        return cases
+
+    def want(f, t):
+        return not sel or (f in sel and (not sel[f] or t in sel[f]))
+
+    ks = tuple(knob_size)
+    for fmt in FORMATS:
+        for f, t in (("color.fx", "BrightnessContrast"), ("blur.fx", "Gaussian5x5")):
+            if want(f, t):
+                cases.append(Case("output format", f, t, ks, fmt, knob=fmt))
+    for tf in TARGET_FORMATS:
+        if want("blur.fx", "Repeated"):
+            cases.append(
+                Case(
+                    "target format",
+                    "blur.fx",
+                    "Repeated",
+                    ks,
+                    "rgba32f",
+                    {"BLUR_TARGET_FORMAT": tf},
+                    {"BlurRepeats": 8},
+                    knob=tf,
+                )
+            )
+        if want("bloom.fx", "Bloom"):
+            cases.append(
+                Case("target format", "bloom.fx", "Bloom", ks, "rgba32f", {"BLOOM_TARGET_FORMAT": tf}, knob=tf)
+            )
+    for t in ("Box3x3", "Gaussian3x3", "Gaussian5x5", "Separable"):
+        if want("blur.fx", t):
+            cases.append(Case("blur taps", "blur.fx", t, ks, knob=t))
+    for n in (1, 4, 16):
+        if want("blur.fx", "Repeated"):
+            cases.append(
+                Case("blur repetitions", "blur.fx", "Repeated", ks, params={"BlurRepeats": n}, knob=f"BlurRepeats={n}")
+            )
+    for dn in (2, 4, 8):
+        if want("bloom.fx", "Bloom"):
+            cases.append(
+                Case("bloom downsample", "bloom.fx", "Bloom", ks, defines={"BLOOM_DOWNSAMPLE": str(dn)}, knob=f"1/{dn}")
+            )
+    for n in (1, 4, 16):
+        if want("bloom.fx", "Bloom"):
+            cases.append(
+                Case("bloom repeats", "bloom.fx", "Bloom", ks, params={"BloomRepeats": n}, knob=f"BloomRepeats={n}")
+            )
+    for t in ("SquareWave", "SquareWaveFiltered"):
+        for fq in (15, 30):
+            if want("procedural.fx", t):
+                cases.append(
+                    Case("procedural filtering", "procedural.fx", t, ks, params={"freq": fq}, knob=f"{t} freq={fq}")
+                )
+    return cases
+
+
+def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root=None) -> Row:
+    """Render one case with `reference=True` on a Runtime of its size and format (kept in
+    `rt_cache` across cases)."""
+    import math
+
+    from ..diagnostics import FxError
+    from ..effect.load import run_frontend
+    from ..runtime.runtime import Runtime, test_pattern
+    from ..runtime.scene import Scene
+    from .gallery import ROTATION, is_post_process
+
+    row = Row(case)
+    path = os.path.join(effects_dir, case.effect_file)
+    r = run_frontend(path, defines=case.defines, root=root)
+    if r.effect is None or r.diagnostics.has_errors:
+        row.error = r.diagnostics.render(caret=False)
+        return row
+    key = case.format
+    rt = rt_cache.get(key)
+    if rt is None:
+        rt = rt_cache[key] = Runtime(size=case.size, format=case.format)
+    rt.size = case.size
+    scene = Scene()
+    scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
+    post = is_post_process(r.effect)
+    inp = test_pattern(*case.size) if post else None
+    try:
+        rt.render(r.effect, case.technique, params=case.params, scene=scene, input=inp)  # warm-up
+        fr = rt.render(
+            r.effect, case.technique, params=case.params, scene=scene, input=inp, frames=max(2, frames), reference=True
+        )
+    except FxError as exc:
+        row.error = "; ".join(d.render(caret=False) for d in exc.diagnostics)
+        return row
+    rep = fr.reference
+    final = rep.errors[0]
+    row.gl_ms = rep.gl_time * 1e3
+    row.ref_s = rep.ref_time
+    row.max_abs, row.rms, row.psnr = final.max_abs, final.rms, final.psnr
+    inter = [e for e in rep.errors[1:]]
+    if inter:
+        w = max(inter, key=lambda e: e.max_abs)
+        row.worst, row.worst_max = w.name, w.max_abs
+    row.notes = "; ".join(rep.notes)
+    rt.release_effect(r.effect)
+    if case.group == "procedural filtering":
+        import numpy as np
+
+        ss = 4
+        w, h = case.size
+        rt.size = (w * ss, h * ss)
+        big = rt.render(r.effect, "SquareWave", params=case.params, scene=scene, reference=True)
+        rt.release_effect(r.effect)
+        rt.size = case.size
+        ideal = big.reference.image.reshape(h, ss, w, ss, 4).mean(axis=(1, 3))
+        d = np.abs(np.asarray(fr, np.float64) - ideal)
+        row.ideal_max, row.ideal_rms = float(d.max()), float(np.sqrt(np.mean(d**2)))
+    return row
+
+
+def _fmt(v, spec=".3g"):
+    if isinstance(v, float):
+        if v != v:
+            return "-"
+        if v == float("inf"):
+            return "inf"
+        return format(v, spec)
+    return str(v)
+
+
+def machine_line(ctx=None) -> str:
+    """CPU, Python and the GL renderer of `ctx` (a moderngl context the report rendered with)."""
+    renderer = ctx.info.get("GL_RENDERER", "?") if ctx is not None else "?"
+    return f"{platform.machine()}, {os.cpu_count()} CPUs, Python {platform.python_version()}, GL renderer {renderer}"
+
+
+def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> None:
+    lines = [
+        "# Numerical error against run time",
+        "",
+        f"Generated by `{command}` on {machine}.",
+        "",
+        "Error of the GL render (default target, read back as float32) against the float64 "
+        "reference backend evaluating the same checked IR (`fxc render --reference`). PSNR "
+        "with peak 1.0. GL ms: median frame time; reference s: one frame of the numpy backend. "
+        "`worst target`: the intermediate render target with the largest max abs error.",
+        "",
+    ]
+    groups: dict[str, list[Row]] = {}
+    for r in rows:
+        groups.setdefault(r.case.group, []).append(r)
+    for g, rs in groups.items():
+        if g == "procedural filtering":
+            lines += [
+                f"## {g}",
+                "",
+                "| technique | knob | size | max abs | RMS | vs ideal: max abs | vs ideal: RMS | GL ms |",
+                "|---|---|---|---:|---:|---:|---:|---:|",
+            ]
+            for r in rs:
+                c = r.case
+                lines.append(
+                    f"| {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {_fmt(r.max_abs)} "
+                    f"| {_fmt(r.rms)} | {_fmt(r.ideal_max)} | {_fmt(r.ideal_rms)} | {_fmt(r.gl_ms, '.2f')} |"
+                )
+            lines += ["", "`vs ideal`: against the exact unfiltered wave supersampled 4x4 per pixel.", ""]
+            continue
+        lines += [
+            f"## {g}",
+            "",
+            "| effect | technique | knob | size | format | max abs | RMS | PSNR dB | GL ms | reference s "
+            "| worst target (max abs) |",
+            "|---|---|---|---|---|---:|---:|---:|---:|---:|---|",
+        ]
+        for r in rs:
+            c = r.case
+            if r.error:
+                lines.append(
+                    f"| {c.effect_file} | {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {c.format} "
+                    f"| error: {r.error[:120]} | | | | | |"
+                )
+                continue
+            worst = f"{r.worst} ({_fmt(r.worst_max)})" if r.worst else ""
+            lines.append(
+                f"| {c.effect_file} | {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {c.format} "
+                f"| {_fmt(r.max_abs)} | {_fmt(r.rms)} | {_fmt(r.psnr, '.1f')} | {_fmt(r.gl_ms, '.2f')} "
+                f"| {_fmt(r.ref_s, '.2f')} | {worst} |"
+            )
+        lines.append("")
+    notes = sorted({n for r in rows for n in r.notes.split("; ") if n})
+    if notes:
+        lines += ["## Notes", ""] + [f"- {n}" for n in notes] + [""]
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines))
+
+
+def write_csv(rows: list[Row], path: str) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(
+            [
+                "group",
+                "effect",
+                "technique",
+                "knob",
+                "width",
+                "height",
+                "format",
+                "max_abs",
+                "rms",
+                "psnr",
+                "gl_ms",
+                "reference_s",
+                "worst_target",
+                "worst_max_abs",
+                "ideal_max_abs",
+                "ideal_rms",
+                "error",
+            ]
+        )
+        for r in rows:
+            c = r.case
+            w.writerow(
+                [
+                    c.group,
+                    c.effect_file,
+                    c.technique,
+                    c.knob,
+                    c.size[0],
+                    c.size[1],
+                    c.format,
+                    _fmt(r.max_abs, ".6g"),
+                    _fmt(r.rms, ".6g"),
+                    _fmt(r.psnr, ".3f"),
+                    _fmt(r.gl_ms, ".4f"),
+                    _fmt(r.ref_s, ".4f"),
+                    r.worst,
+                    _fmt(r.worst_max, ".6g"),
+                    _fmt(r.ideal_max, ".6g"),
+                    _fmt(r.ideal_rms, ".6g"),
+                    r.error[:200],
+                ]
+            )
+
+
+def write_plot(rows: list[Row], path: str) -> str | None:
+    """RMS error vs GL frame time, one marker per group; None when matplotlib is missing."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return "matplotlib is not installed (pip install 'fxc[plot]'): no plot"
+    fig, ax = plt.subplots(figsize=(9, 6), dpi=100)
+    groups: dict[str, list[Row]] = {}
+    for r in rows:
+        if not r.error and r.rms == r.rms and r.gl_ms == r.gl_ms:
+            groups.setdefault(r.case.group, []).append(r)
+    markers = "os^vD<>phx*"
+    for i, (g, rs) in enumerate(groups.items()):
+        ax.scatter(
+            [r.gl_ms for r in rs], [max(r.rms, 1e-9) for r in rs], label=g, marker=markers[i % len(markers)], alpha=0.75
+        )
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("GL frame time (ms, llvmpipe)")
+    ax.set_ylabel("RMS error vs float64 reference (exact rows at 1e-9)")
+    ax.axhline(1 / 255, color="grey", lw=0.8, ls="--")
+    ax.text(ax.get_xlim()[0], 1 / 255, " 1/255", va="bottom", color="grey")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, metadata={"Software": None})
+    plt.close(fig)
+    return None
+
+
+def main(
+    out_dir: str,
+    effects_dir: str | None = None,
+    sizes=SIZES,
+    knob_size=KNOB_SIZE,
+    only=(),
+    knobs: bool = True,
+    frames: int = 5,
+    log=None,
+    command: str = "fxc report",
+    root=None,
+) -> int:
+    from .gallery import default_effects_dir
+
+    log = log or sys.stderr
+    effects_dir = effects_dir or default_effects_dir()
+    cases = plan(effects_dir, sizes, knob_size, only, knobs, root)
+    if not cases:
+        print("fxc report: nothing to measure", file=log)
+        return 2
+    os.makedirs(out_dir, exist_ok=True)
+    rows: list[Row] = []
+    cache: dict = {}
+    t0 = time.perf_counter()
+    try:
+        for i, c in enumerate(cases, 1):
+            row = run_case(cache, effects_dir, c, frames, root)
+            rows.append(row)
+            what = (
+                f"error: {row.error[:100]}"
+                if row.error
+                else (
+                    f"max {_fmt(row.max_abs)} rms {_fmt(row.rms)} GL {_fmt(row.gl_ms, '.2f')} ms "
+                    f"ref {_fmt(row.ref_s, '.2f')} s"
+                )
+            )
+            print(
+                f"[{i}/{len(cases)}] {c.group}: {c.effect_file} {c.technique} {c.knob} "
+                f"{c.size[0]}x{c.size[1]} {c.format}: {what}",
+                file=log,
+                flush=True,
+            )
+        machine = machine_line(next(iter(cache.values())).ctx if cache else None)
+    finally:
+        for rt in cache.values():
+            rt.release()
+    write_markdown(rows, os.path.join(out_dir, "accuracy.md"), machine, command)
+    write_csv(rows, os.path.join(out_dir, "accuracy.csv"))
+    note = write_plot(rows, os.path.join(out_dir, "error_vs_time.png"))
+    if note:
+        print(f"fxc report: {note}", file=log)
+    print(f"fxc report: {len(rows)} rows in {time.perf_counter() - t0:.0f} s -> {out_dir}/accuracy.md", file=log)
+    return 1 if any(r.error for r in rows) else 0

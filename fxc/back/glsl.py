@@ -1,0 +1,779 @@
+"""GLSL 330 core / 450 core generation for one pass of an effect.
+
+Takes: an `Effect` (with its checked `Program`), a technique and pass name, a target
+("glsl330" | "glsl450" | "essl300").  Gives: a `PassProgram` with the vertex and fragment source, the
+reflection dict the runtime binds by, and the dead-code report.  Problems the backend cannot
+express become diagnostics (FX3xxx), never exceptions.
+
+Conventions (see README "GLSL backend"; DESIGN.md section 3):
+- HLSL `floatRxC` is GLSL `matRxC` (R columns, each an HLSL row): `M[i]` row i is `G[i]`;
+  `mul(v, M)` = `G * v`; `mul(M, v)` = `v * G`; `mul(A, B)` = `GB * GA`; constructors unchanged;
+  `_mRC` = `G[R][C]`.  Matrices with one row or column (and 1x1) become vectors (scalars).
+- half and double are emitted as float; int/bool matrices as float matrices.
+- Every implicit HLSL conversion is written out (splat, truncation, kind constructors).
+- 1D textures are W x 1 `sampler2D`s (ModernGL and ES have no 1D textures).  HLSL `static`
+  locals become module-scope variables (they keep their value across calls).  An effect
+  parameter a stage writes (D3D9 compatibility, SM1-3) stays a uniform; the stage's code works
+  on a module-scope copy `_fxc_w_<name>` that main() sets from the uniform before anything else.
+- glsl450: uniforms get `layout(location)` (by GLSL name, both stages alike) and samplers
+  `layout(binding)` (= the reflection's `unit`); glsl330 / essl300 leave both to the runtime.
+- Vertex shaders end with `gl_Position.y = -gl_Position.y` ("render upside down"); SM1-3
+  vertex shaders then add `gl_Position.xy += _fxc_half_pixel * gl_Position.w`, the runtime
+  setting `_fxc_half_pixel = (+1/W, +1/H)` for a W x H target (D3D9 pixel centres).
+- `Gather*` (2D): glsl450 `textureGather[Offset]`; glsl330 / essl300 (no textureGather) four
+  `texelFetch`es of level 0 clamped to the edge whatever the sampler's address mode.
+  `GatherCmp*` / `CalculateLevelOfDetail*` are still FX3001.
+
+Not dataclasses: the 2 record classes here are fxc.records classes (`==`, hash, repr and
+frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
+each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
+at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
+`fxc compile` went from 66 to 150 ms CPU).
+"""
+
+from __future__ import annotations
+
+from .. import types as T
+from ..diagnostics import Diagnostics
+from ..effect.model import is_d3d9_profile
+from ..ir import layout
+from ..ir import nodes as N
+from ..ir import reach as ir_reach
+from ..ir.lower import VERTEX_ID_SEMANTICS, LowerError, add_struct, lower_pass
+from ..ir.lower import vs_builtin_out as _vs_builtin_out
+from ..records import Record
+from ..sema.check import FunctionSymbol
+from .glsl_stage import (
+    _BINDING_MARK,
+    _T450,
+    _UNDERSCORES,
+    TARGETS,
+    BackendError,
+    StageGen,
+    _is_num,
+    _sampler_glsl,
+    _shadow_glsl,
+    ident,
+    norm,
+)
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
+
+# Fixed vertex attribute locations by semantic (the runtime uploads meshes by this table).
+ATTRIBUTE_LOCATIONS = {
+    ("POSITION", 0): 0,
+    ("NORMAL", 0): 1,
+    **{("TEXCOORD", i): 2 + i for i in range(8)},
+    ("TANGENT", 0): 10,
+    ("BINORMAL", 0): 11,
+    ("COLOR", 0): 12,
+    ("COLOR", 1): 13,
+    ("BLENDWEIGHT", 0): 14,
+    ("BLENDINDICES", 0): 15,
+}
+EXTRA_ATTRIBUTE_BASE = 16  # other vertex input semantics: 16, 17, ... in order of appearance
+
+
+# ----------------------------------------------------------------------------- records
+class PassProgram(Record):
+    # selection: shader-array elements compiled ({stage: index})
+    # variants: compile_effect: every combination
+    # record: technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
+    #   report: dict, diagnostics: list = [], statement_spans: list | None = None, selection: dict = {},
+    #   meta variants: list = []
+    # fmt: off
+    __slots__ = ('technique', 'pass_name', 'target', 'vertex', 'fragment', 'reflection', 'report', 'diagnostics',
+        'statement_spans', 'selection', 'variants')
+    _meta: tuple[str, ...] = ('variants',)
+
+    def __init__(self, technique: str, pass_name: str, target: str, vertex: str, fragment: str, reflection: dict,
+        report: dict, diagnostics: list | None = None, statement_spans: list | None = None,
+        selection: dict | None = None, variants: list | None = None) -> None:
+        (self.technique, self.pass_name, self.target, self.vertex, self.fragment, self.reflection, self.report,
+            self.diagnostics, self.statement_spans, self.selection, self.variants) = (technique, pass_name, target,
+            vertex, fragment, reflection, report, [] if diagnostics is None else diagnostics, statement_spans,
+            {} if selection is None else selection, [] if variants is None else variants)
+    # fmt: on
+    # end record
+
+    @property
+    def ok(self) -> bool:
+        return not any(d.severity == "error" for d in self.diagnostics)
+
+
+# ----------------------------------------------------------------------------- per pass
+class PassGen:
+    def __init__(
+        self,
+        effect,
+        tech,
+        ps,
+        target: str,
+        diags: Diagnostics,
+        alpha_test: str | None = None,
+        mark_statements: bool = False,
+        safe_math: bool = False,
+    ):
+        self.alpha_test = alpha_test
+        self.safe_math = bool(safe_math)  # StageGen._math_helper / _fmod: normalize, pow, frac, fmod guards
+        self.statement_spans: list | None = [] if mark_statements else None
+        self.effect = effect
+        self.prog = effect.program
+        self.tech, self.ps = tech, ps
+        self.target = target
+        self.d = diags
+        self.vs, self.fs = ps.shaders.get("vertex"), ps.shaders.get("pixel")
+        self.combined: dict = {}
+        self._fnames: dict = {}
+        self._kept: dict[int, tuple] = {}  # id(StructType) -> the fields the module's Structs keep
+
+    _ALPHA_OPS = {
+        "never": "never",
+        "less": "<",
+        "equal": "==",
+        "lessequal": "<=",
+        "greater": ">",
+        "notequal": "!=",
+        "greaterequal": ">=",
+    }
+
+    def alpha_test_op(self) -> str | None:
+        """The GLSL comparison of the emulated D3D9 alpha test, None when off or `always`."""
+        if self.alpha_test is None or self.fs is None:
+            return None
+        return self._ALPHA_OPS.get(self.alpha_test.lower().replace("_", ""))
+
+    def kept_fields(self, st: T.StructType) -> tuple:
+        """The fields the pass emits of struct `st` (every emitted struct is some stage's
+        `Struct`; another, e.g. a field no code accesses, keeps its first field)."""
+        kept = self._kept.get(id(st))
+        return kept if kept is not None else tuple(st.fields[:1])
+
+    def global_name(self, sym) -> str:
+        return ident(sym.name)
+
+    def func_name(self, f: FunctionSymbol) -> str:
+        n = self._fnames.get(f)
+        if n is None:
+            overloads = [g for g in self.prog.function(f.name) if g.defined]
+            n = ident(f.name)
+            if len(overloads) > 1:
+                n = f"{n}_{overloads.index(f) + 1}" if f in overloads else n
+                n = ident(n)
+            self._fnames[f] = n
+        return n
+
+    def combined_sampler(self, tex, samp, gen) -> str:
+        key = (tex.name, samp)
+        n = self.combined.get(key)
+        if n is None:
+            n = f"_fxc_{ident(tex.name)}" + (f"_{ident(samp)}" if samp else "")
+            n = _UNDERSCORES.sub("_", n) if not n.startswith("_fxc_") else "_fxc_" + _UNDERSCORES.sub("_", n[5:])
+            self.combined[key] = n
+        gen.combined[key] = n
+        return n
+
+    def generate(self):
+        self.module = mod = lower_pass(self.effect, self.tech, self.ps, self.d)
+        self._kept = {id(s.type): s.fields for s in ir_reach.emitted_structs(mod)}
+        self.varyings = {v.key: (v.location, v.leaf) for v in mod.varyings}
+        self.assign_locations()
+        vs = mod.stages[0]
+        vsrc, vrefl = self.stage_source(vs)
+        if self.fs is not None:
+            fsrc, frefl = self.stage_source(mod.stages[1])
+        else:
+            fsrc, frefl = self.null_fragment(), {"outputs": [{"semantic": "COLOR0", "location": 0}]}
+        names = [s["glsl_name"] for s in vrefl["samplers"] + frefl.get("samplers", [])]
+        vsrc, fsrc = self.fill_bindings([vsrc, fsrc], names)
+        return vsrc, fsrc, vrefl, frefl
+
+    def null_fragment(self):
+        lines = [self.version(), "", "layout(location = 0) out vec4 _fxc_o_COLOR0;"]
+        body = "vec4(1.0)"
+        if "COLOR0" in self.varyings:
+            loc, leaf = self.varyings["COLOR0"]
+            lines.append(self.varying_decl("in", leaf, loc))
+            body = self.gen_null_conv(leaf)
+        lines += ["", "void main()", "{", f"    _fxc_o_COLOR0 = {body};", "}", ""]
+        return "\n".join(lines)
+
+    def gen_null_conv(self, leaf):
+        g = StageGen(self, "pixel", None)
+        return g.conv(f"_fxc_v_{leaf.key}", leaf.type, T.Vector(T.FLOAT, 4))
+
+    def version(self):
+        if self.target == "essl300":  # GLSL ES 3.00: highp everywhere (D3D computes in fp32)
+            return (
+                "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
+                "precision highp sampler3D;\nprecision highp samplerCube;\nprecision highp sampler2DArray;\n"
+                "precision highp sampler2DShadow;\nprecision highp samplerCubeShadow;\n"
+                "precision highp sampler2DArrayShadow;"
+            )
+        return "#version 330 core" if self.target == "glsl330" else "#version 450 core"
+
+    def varying_decl(self, direction, leaf, loc) -> str:
+        g = StageGen(self, "", None)
+        t = norm(leaf.type)
+        q = []
+        if t.kind in (T.INT, T.UINT, T.BOOL) or "nointerpolation" in leaf.interp:
+            q.append("flat")
+        elif "noperspective" in leaf.interp and self.target != "essl300":  # ES has no noperspective
+            q.append("noperspective")
+        if "centroid" in leaf.interp and "flat" not in q:
+            q.append("centroid")
+        if t.kind == T.BOOL:
+            t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
+        lay = f"layout(location = {loc}) " if self.target in _T450 else ""
+        return f"{lay}{' '.join(q + [direction])} {g.tname(t)} _fxc_v_{leaf.key};"
+
+    def stage_source(self, sm: N.StageModule):
+        stage, ep = sm.stage, sm.entry
+        g = StageGen(self, stage, ep)
+        g.name_static_locals(sm.statics)
+        bodies = []
+        for f in sm.functions:
+            bodies += g.function(f) + [""]
+        protos = [g.proto(f) + ";" for f in sm.functions if f is not sm.entry_function]
+        main, io_decls, refl = self.main(g, sm)
+        uni = [v.symbol for v in sm.uniforms]
+        samplers = [v.symbol for v in sm.samplers if _sampler_base(v.type).dim not in ("State", "CmpState")]
+        statics = [gl for gl in sm.statics if gl.var.storage == "static"]
+        static_locals = [g.static_local(gl) for gl in sm.statics if gl.var.storage == "static_local"]
+        lines = [self.version(), ""]
+        bool_inits: list[str] = []
+        vk = self.target == "glsl450vk"
+        structs = [s.type for s in sm.structs]
+        if vk:  # every stage declares the whole block: the other stage's uniform structs too
+            extra = list(sm.structs)
+            for sym in self.block_syms:
+                add_struct(sym.type, self.kept_fields, extra)
+            structs = [s.type for s in extra]
+        for st in structs:
+            lines.append(f"struct {ident(st.sname)}")
+            lines.append("{")
+            for f in self.kept_fields(st):
+                lines.append(f"    {g.decl(f.type, ident(f.name))};")
+            lines.append("};")
+            lines.append("")
+        if vk:
+            # Vulkan has no free uniforms: every non-opaque uniform of the pass lives in one std140
+            # block at set 0, binding 0, declared alike in both stages (the same offsets)
+            members = [g.decl(sym.type, self.global_name(sym)) for sym in self.block_syms]
+            if is_d3d9_profile(self.vs.profile):
+                members.append("vec2 _fxc_half_pixel")
+            if self.alpha_test_op() is not None:
+                members.append("float _fxc_alpha_ref")
+            if members:
+                lines.append("layout(std140, set = 0, binding = 0) uniform _fxc_Globals")
+                lines.append("{")
+                lines += [f"    {m};" for m in members]
+                lines.append("};")
+        else:
+            for sym in uni:
+                name = self.global_name(sym)
+                if self.int_backed(sym):
+                    # OpenGL SPIR-V has no bool in externally visible storage: the uniform is an int
+                    # (what D3D stores in a register, too) and main() makes the bool the code reads
+                    lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(_int_type(sym.type), '_fxc_b_' + name)};")
+                    lines.append(f"{g.decl(sym.type, name)};")
+                    bool_inits.append(f"    {name} = {_to_bool(sym.type, '_fxc_b_' + name, g)};")
+                else:
+                    lines.append(f"{self.uniform_layout(sym)}uniform {g.decl(sym.type, name)};")
+        for sym in samplers:
+            name = self.global_name(sym)
+            lines.append(f"{self.binding_layout(name)}uniform {self.sampler_type(sym)} {name};")
+        for key in sorted(g.combined, key=_ckey):
+            name = g.combined[key]
+            lines.append(f"{self.binding_layout(name)}uniform {self.combined_type(key)} {name};")
+        for cs in sorted(g.level_uniforms):
+            lines.append(f"uniform int {g.level_uniforms[cs]};")
+        static_init = list(bool_inits)
+        for gl in sm.copies:
+            lines.append(f"{g.decl(gl.var.type, g.var_name(gl.var))};")
+            if gl.init is not None:  # always: the uniform it copies
+                static_init.append(f"    {g.var_name(gl.var)} = {g.expr(gl.init)};")
+        for gl in statics:
+            name = self.global_name(gl.var)
+            if gl.const and gl.init is not None:
+                lines.append(f"const {g.decl(gl.var.type, name)} = {g.expr(gl.init)};")
+                continue
+            lines.append(f"{g.decl(gl.var.type, name)};")
+            if gl.init is not None:
+                g.indent = 1
+                static_init.append(f"    {name} = {g.expr(gl.init)};")
+        for decl, init in static_locals:
+            lines.append(decl)
+            if init is not None:
+                static_init.append(init)
+        if stage == "vertex" and is_d3d9_profile(ep.profile) and not vk:
+            lines.append(f"{self.uniform_layout(None)}uniform vec2 _fxc_half_pixel;")
+        if stage == "pixel" and self.alpha_test_op() is not None and not vk:
+            loc = f"layout(location = {self.uniform_locs[None] + 1}) " if self.target == "glsl450" else ""
+            lines.append(f"{loc}uniform float _fxc_alpha_ref;")
+        if uni or samplers or g.combined or statics or static_locals or sm.copies:
+            lines.append("")
+        lines += io_decls
+        if io_decls:
+            lines.append("")
+        for name in sorted(g.helpers):
+            lines.append(g.helpers[name])
+        if g.helpers:
+            lines.append("")
+        if protos:
+            lines += protos + [""]
+        lines += bodies
+        lines += ["void main()", "{"] + static_init + main + ["}", ""]
+        refl["uniforms"] = [self.uniform_refl(g, s) for s in uni]
+        refl["samplers"] = [self.sampler_refl(s) for s in samplers] + [
+            self.combined_refl(k, g.combined[k]) for k in sorted(g.combined, key=_ckey)
+        ]
+        for sr in refl["samplers"]:
+            # glsl330 / essl300 GetDimensions(..., numberOfLevels): an int uniform the runtime
+            # sets to the bound texture's mip level count
+            sr["levels_uniform"] = g.level_uniforms.get(sr["glsl_name"])
+        return "\n".join(lines), refl
+
+    def sampler_type(self, sym: Any) -> str:
+        return _sampler_glsl(_sampler_base(sym.type).dim or self.module.sampler_dims.get(sym.name, "2D"))
+
+    # -- explicit locations (glsl450) --------------------------------------------------------
+    def assign_locations(self):
+        """glsl450: every non-opaque uniform the pass uses gets `layout(location = N)`, in
+        order of GLSL name, the same in both stages (a scalar, vector or matrix takes one
+        location, an array one per element, a struct one per emitted member); the runtime's
+        `_fxc_half_pixel` comes last.  Samplers get `layout(binding = N)` in order of GLSL name
+        (the reflection's `unit`), filled in once both stages are generated."""
+        self.uniform_locs: dict[str | None, int] = {}
+        used = {v.symbol for sm in self.module.stages for v in sm.uniforms}
+        syms = []
+        for sym in self.prog.globals.values():
+            base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+            if sym in used and (_is_num(base) or isinstance(base, T.StructType)):
+                syms.append(sym)
+        nxt = 0
+        self.block_syms = sorted(syms, key=self.global_name)  # glsl450vk: the uniform block's members
+        for sym in sorted(syms, key=self.global_name):
+            self.uniform_locs[sym.name] = nxt
+            nxt += self.loc_count(sym.type)
+        self.uniform_locs[None] = nxt
+
+    def loc_count(self, t) -> int:
+        if isinstance(t, T.Array):
+            if t.length is None:  # e.g. `float4 rows[];` in a tbuffer, never given a size
+                raise BackendError("FX3001", f"an unsized array ('{t.name()}') cannot be a uniform")
+            return t.length * self.loc_count(t.elem)
+        if isinstance(t, T.StructType):
+            return sum(self.loc_count(f.type) for f in self.kept_fields(t))
+        return 1
+
+    def uniform_layout(self, sym) -> str:
+        if self.target != "glsl450":
+            return ""
+        return f"layout(location = {self.uniform_locs[sym.name if sym is not None else None]}) "
+
+    def binding_layout(self, glsl_name) -> str:
+        if self.target == "glsl450vk":
+            return f"layout(set = 0, binding = \x00{glsl_name}\x00) "
+        return f"layout(binding = \x00{glsl_name}\x00) " if self.target == "glsl450" else ""
+
+    def fill_bindings(self, srcs, names):
+        first = 1 if self.target == "glsl450vk" else 0  # vk: binding 0 is the uniform block
+        units = {n: i + first for i, n in enumerate(sorted(set(names)))}
+        return [_BINDING_MARK.sub(lambda m: str(units[m.group(1)]), src) for src in srcs]
+
+    def int_backed(self, sym) -> bool:
+        """glsl450 bool / boolN uniforms are declared as int / ivecN (`_fxc_b_<name>`)."""
+        base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
+        return self.target == "glsl450" and isinstance(base, (T.Scalar, T.Vector)) and base.kind == T.BOOL
+
+    def uniform_refl(self, g: StageGen, s: Any) -> dict:
+        ib = self.int_backed(s)
+        base = s.type.elem if isinstance(s.type, T.Array) else s.type
+        return layout.uniform_record(
+            s,
+            ("_fxc_b_" if ib else "") + self.global_name(s),
+            g.tname(_int_type(base) if ib else base),
+            self.prog.matrix_packing.get(s.name),
+            self.uniform_locs.get(s.name) if self.target == "glsl450" else None,
+        )
+
+    def effect_sampler(self, name: str | None) -> Any:
+        """The effect model's record of sampler `name` (its states, its texture), or None."""
+        return next((x for x in self.effect.samplers if x.name == name), None) if name else None
+
+    def sampler_refl(self, s: Any) -> dict:
+        return layout.sampler_record(self.global_name(s), self.sampler_type(s), s.name, self.effect_sampler(s.name))
+
+    def is_comparison(self, samp) -> bool:
+        sym = self.prog.globals.get(samp) if samp else None
+        return sym is not None and sym.type == T.SamplerType("CmpState")
+
+    def combined_type(self, key) -> str:
+        dim = self.prog.globals[key[0]].type.dim
+        return _shadow_glsl(dim) if self.is_comparison(key[1]) else _sampler_glsl(dim)
+
+    def combined_refl(self, key: tuple, name: str) -> dict:
+        tex, samp = key
+        return layout.combined_record(
+            name, self.combined_type(key), tex, samp, self.effect_sampler(samp), self.is_comparison(samp)
+        )
+
+    # -- main wrapper ---------------------------------------------------------------------
+    def main(self, g: StageGen, sm: N.StageModule):
+        stage, ep = sm.stage, sm.entry
+        ins, outs = _group(ep, sm.inputs, True), sm.outputs
+        f = ep.symbol
+        body, decls = [], []
+        refl: dict = {"attributes": [], "outputs": []}
+        extra_loc = EXTRA_ATTRIBUTE_BASE
+        args = {}
+        for i, p in enumerate(f.params):
+            if p.is_uniform:
+                continue
+            local = f"_fxc_p{i}"
+            args[i] = local
+            body.append(f"    {g.decl(p.type, local)};")
+        attr_seen = {}
+        for i, lv in ins:
+            if not lv and not isinstance(f.params[i].type, T.StructType):
+                continue
+            p = f.params[i]
+            if isinstance(p.type, T.StructType):
+                body.append(f"    {args[i]} = {g.zero(p.type)};")
+            for leaf in lv:
+                dst = args[i] + _path(leaf.path)
+                if stage == "vertex":
+                    src = _vs_builtin_in(leaf)
+                    if src is not None and self.target == "glsl450vk":  # Vulkan GLSL spellings
+                        src = (
+                            {"gl_VertexID": "gl_VertexIndex", "gl_InstanceID": "gl_InstanceIndex"}.get(src[0], src[0]),
+                            src[1],
+                        )
+                    if src is None:
+                        key = (leaf.sem, leaf.index)
+                        if key not in attr_seen:
+                            loc = ATTRIBUTE_LOCATIONS.get(key)
+                            if loc is None:
+                                loc = extra_loc
+                                extra_loc += 1
+                            t = norm(leaf.type)
+                            if t.kind == T.BOOL:
+                                t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
+                            name = f"_fxc_a_{leaf.key}"
+                            attr_seen[key] = (name, t)
+                            decls.append(f"layout(location = {loc}) in {g.tname(t)} {name};")
+                            refl["attributes"].append(
+                                {"semantic": leaf.key, "location": loc, "glsl_name": name, "type": g.tname(t)}
+                            )
+                        name, t = attr_seen[key]
+                        body.append(f"    {dst} = {g.conv(name, t, leaf.type)};")
+                    else:
+                        body.append(f"    {dst} = {g.conv(src[0], src[1], leaf.type)};")
+                else:
+                    bi = _ps_builtin_in(leaf, ep.profile)
+                    if bi is not None:
+                        body.append(f"    {dst} = {g.conv(bi[0], bi[1], leaf.type)};")
+                    elif leaf.key in self.varyings:
+                        loc, wleaf = self.varyings[leaf.key]
+                        wt = norm(wleaf.type)
+                        if wt.kind == T.BOOL:
+                            wt = T.with_kind(wt, T.INT) if not isinstance(wt, T.Scalar) else T.INT_T
+                        body.append(f"    {dst} = {g.conv(f'_fxc_v_{leaf.key}', wt, leaf.type)};")
+                        decls.append(self.varying_decl("in", wleaf, loc))
+                    else:
+                        body.append(f"    {dst} = {g.zero(leaf.type)};")
+        call_args = ", ".join(args[i] for i in sorted(args))
+        fname = g.func_name(f)
+        if isinstance(f.ret, T.VoidType):
+            body.append(f"    {fname}({call_args});")
+        else:
+            body.append(f"    {g.decl(f.ret, '_fxc_r')} = {fname}({call_args});")
+        frag_out = set()
+        for leaf in outs:
+            if True:
+                src = ("_fxc_r" if leaf.param == "ret" else args[leaf.param]) + _path(leaf.path)
+                if stage == "vertex":
+                    if _vs_builtin_out(leaf):
+                        if leaf.sem in ("POSITION", "SV_POSITION"):
+                            body.append(f"    gl_Position = {g.conv(src, leaf.type, T.Vector(T.FLOAT, 4))};")
+                        elif leaf.sem == "PSIZE":
+                            body.append(f"    gl_PointSize = {g.conv(src, leaf.type, T.FLOAT_T)};")
+                        continue
+                    if leaf.key in self.varyings:
+                        loc, wleaf = self.varyings[leaf.key]
+                        if wleaf is not leaf:
+                            continue
+                        t = norm(leaf.type)
+                        dt = t if t.kind != T.BOOL else T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
+                        decls.append(self.varying_decl("out", leaf, loc))
+                        body.append(f"    _fxc_v_{leaf.key} = {g.conv(src, leaf.type, dt)};")
+                else:
+                    if leaf.sem in ("COLOR", "SV_TARGET"):
+                        if leaf.key in frag_out:
+                            continue
+                        frag_out.add(leaf.key)
+                        t = norm(leaf.type)
+                        ot = T.Vector(T.FLOAT, 4) if t.kind != T.FLOAT else t
+                        if isinstance(ot, T.Matrix):
+                            ot = T.Vector(T.FLOAT, 4)
+                        name = f"_fxc_o_{leaf.sem}{leaf.index}"
+                        decls.append(f"layout(location = {leaf.index}) out {g.tname(ot)} {name};")
+                        refl["outputs"].append(
+                            {"semantic": leaf.key, "location": leaf.index, "glsl_name": name, "type": g.tname(ot)}
+                        )
+                        body.append(f"    {name} = {g.conv(src, leaf.type, ot)};")
+                    elif leaf.sem in ("DEPTH", "SV_DEPTH"):
+                        body.append(f"    gl_FragDepth = {g.conv(src, leaf.type, T.FLOAT_T)};")
+                        refl["outputs"].append(
+                            {"semantic": "DEPTH", "location": None, "glsl_name": "gl_FragDepth", "type": "float"}
+                        )
+                    else:
+                        self.d.warning(
+                            "FX3004",
+                            f"pixel shader output semantic '{leaf.key}' is ignored",
+                            f.decl.name_span or f.decl.span,
+                        )
+        op = self.alpha_test_op() if stage == "pixel" else None
+        if op is not None and "COLOR0" in frag_out:
+            # D3D9 AlphaTestEnable: the fragment survives when `alpha AlphaFunc AlphaRef/255`
+            # (alpha as the target stores it: clamped to [0, 1])
+            body.append(
+                "    discard;"
+                if op == "never"
+                else f"    if (!(clamp(_fxc_o_COLOR0.a, 0.0, 1.0) {op} _fxc_alpha_ref)) discard;"
+            )
+        if stage == "vertex":
+            body.append("    gl_Position.y = -gl_Position.y;")
+            if is_d3d9_profile(ep.profile):
+                body.append("    gl_Position.xy += _fxc_half_pixel * gl_Position.w;")
+        decls = sorted(set(decls), key=decls.index)
+        return body, decls, refl
+
+
+def _sampler_base(t: Any) -> T.SamplerType:
+    """The sampler type of a sampler (or sampler array) variable."""
+    base = t.elem if isinstance(t, T.Array) else t
+    assert isinstance(base, T.SamplerType), base
+    return base
+
+
+def _int_type(t):
+    if isinstance(t, T.Array):
+        return T.Array(_int_type(t.elem), t.length)
+    return T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
+
+
+def _to_bool(t, src: str, g) -> str:
+    if isinstance(t, T.Array):
+        elems = ", ".join(_to_bool(t.elem, f"{src}[{i}]", g) for i in range(t.length or 0))
+        return f"{g.tname(t.elem)}[{t.length}]({elems})"
+    return f"{g.tname(t)}({src})"
+
+
+def _block_layout(pg: PassGen) -> dict:
+    """glsl450vk's uniform block: the pass's non-opaque uniforms by GLSL name, then the
+    runtime's `_fxc_half_pixel` / `_fxc_alpha_ref` where the pass has them."""
+    entries: list[tuple[str | None, str, T.Type]] = [(sym.name, pg.global_name(sym), sym.type) for sym in pg.block_syms]
+    if is_d3d9_profile(pg.vs.profile):
+        entries.append((None, "_fxc_half_pixel", T.Vector(T.FLOAT, 2)))
+    if pg.alpha_test_op() is not None:
+        entries.append((None, "_fxc_alpha_ref", T.FLOAT_T))
+    return layout.block_layout(entries, pg.kept_fields)
+
+
+def _group(ep, leaves, inputs: bool) -> list:
+    """Leaves grouped by parameter: [(index | "ret", [IOLeaf])], every parameter that has the
+    direction (inputs: in / inout, outputs: out / inout and the return value), leaves or not."""
+    f = ep.symbol
+    groups: list[tuple[Any, list]] = []
+    for i, p in enumerate(f.params):
+        if p.is_uniform:
+            continue
+        has = ("out" not in p.modifiers) if inputs else ("out" in p.modifiers or "inout" in p.modifiers)
+        if has:
+            groups.append((i, [lf for lf in leaves if lf.param == i]))
+    if not inputs and not isinstance(f.ret, T.VoidType):
+        groups.append(("ret", [lf for lf in leaves if lf.param == "ret"]))
+    return groups
+
+
+def _ckey(k):
+    return (k[0], k[1] or "")
+
+
+def _path(path) -> str:
+    s = ""
+    for p in path:
+        s += f"[{p}]" if isinstance(p, int) else f".{ident(p)}"
+    return s
+
+
+def _vs_builtin_in(leaf):
+    if leaf.sem in VERTEX_ID_SEMANTICS:
+        return ("gl_VertexID", T.INT_T)
+    if leaf.sem == "SV_INSTANCEID":
+        return ("gl_InstanceID", T.INT_T)
+    return None
+
+
+def _ps_builtin_in(leaf, profile):
+    if leaf.sem == "VPOS" or (leaf.sem == "POSITION" and leaf.index == 0):
+        if is_d3d9_profile(profile):  # D3D9: pixel centres at integer coordinates
+            return ("vec4(gl_FragCoord.xy - 0.5, gl_FragCoord.zw)", T.Vector(T.FLOAT, 4))
+        return ("gl_FragCoord", T.Vector(T.FLOAT, 4))
+    if leaf.sem == "SV_POSITION":
+        return ("gl_FragCoord", T.Vector(T.FLOAT, 4))
+    if leaf.sem == "VFACE":
+        return ("(gl_FrontFacing ? 1.0 : -1.0)", T.FLOAT_T)
+    if leaf.sem == "SV_ISFRONTFACE":
+        return ("gl_FrontFacing", T.BOOL_T)
+    return None
+
+
+# ----------------------------------------------------------------------------- API
+def compile_pass(
+    effect,
+    technique_name: str,
+    pass_name: str,
+    target: str = "glsl330",
+    diagnostics: Diagnostics | None = None,
+    alpha_test: str | None = None,
+    mark_statements: bool = False,
+    safe_math: bool = False,
+    select: dict | tuple | None = None,
+) -> PassProgram | None:
+    """GLSL for one pass, or None when it cannot be generated (the reason is a diagnostic in
+    `diagnostics`, and in the returned PassProgram's `diagnostics` when there is one).
+
+    `safe_math`: guard what HLSL leaves undefined (`normalize` of a zero vector -> 0,
+    `pow(0, 0)` -> 1) and keep `frac` below 1 and `fmod` of a quotient past 2^23 at 0, as HLSL
+    documents them (`StageGen._math_helper`, `StageGen._fmod`); every defined result stays as
+    it is.  Off, the output is unchanged by this option; on, the reflection says
+    `"safe_math": true`.
+
+    `alpha_test`: a D3D9 AlphaFunc name ("greater", ...) to emulate the fixed-function alpha
+    test with `discard` against the uniform `_fxc_alpha_ref` (AlphaRef / 255); the runtime
+    asks for this variant when the pass runs with AlphaTestEnable.
+
+    `select`: for a pass whose shader is an element of a shader array (`VertexShader =
+    (vsArray[CurNumBones]);`), the element per stage ({"vertex": 2}); without it the element
+    the parameters' defaults select.  The result's `selection` records the choice."""
+    if target not in TARGETS:
+        raise ValueError(f"unknown target {target!r} (expected one of {', '.join(TARGETS)})")
+    d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
+    found = effect.find_pass(technique_name, pass_name, d, select)
+    if found is None:
+        return None
+    tech, ps = found
+    before = len(d.items) if hasattr(d, "items") else 0
+    try:
+        pg = PassGen(effect, tech, ps, target, d, alpha_test, mark_statements, safe_math)
+        vsrc, fsrc, vrefl, frefl = pg.generate()
+    except (BackendError, LowerError) as exc:
+        span = exc.span
+        if span is None:  # no node at hand where it was raised: point at the pass's entry point
+            ep = ps.shaders.get("pixel") or ps.shaders.get("vertex")
+            decl = getattr(getattr(ep, "symbol", None), "decl", None)
+            span = getattr(decl, "name_span", None) or getattr(decl, "span", None)
+        d.error(exc.code, exc.message, span)
+        return None
+    except RecursionError:
+        d.error("FX3001", "shader code nested too deeply to translate")
+        return None
+    except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
+        import os
+
+        if os.environ.get("FXC_DEBUG"):
+            raise
+        d.error(
+            "FX9999",
+            f"internal compiler error in the GLSL backend: {type(exc).__name__}: {exc} "
+            "(FXC_DEBUG=1 shows the traceback)",
+        )
+        return None
+    uniforms, samplers = layout.merge_stages([vrefl, frefl], target)
+    half_pixel = is_d3d9_profile(pg.vs.profile)
+    refl = {
+        "technique": tech.name,
+        "pass": ps.name,
+        "target": target,
+        "vertex": {"function": pg.vs.function, "profile": pg.vs.profile},
+        "pixel": {"function": pg.fs.function, "profile": pg.fs.profile} if pg.fs else None,
+        "uniforms": uniforms,
+        "samplers": samplers,
+        "attributes": vrefl["attributes"],
+        "outputs": frefl["outputs"],
+        "varyings": [
+            {"semantic": k, "location": loc, "glsl_name": f"_fxc_v_{k}"}
+            for k, (loc, _) in sorted(pg.varyings.items(), key=lambda kv: kv[1][0])
+        ],
+        "half_pixel": {
+            "uniform": "_fxc_half_pixel",
+            "value": "(+1/width, +1/height)",
+            "location": pg.uniform_locs[None] if target == "glsl450" else None,
+        }
+        if half_pixel
+        else None,
+        "flip_y": True,
+        "alpha_test": {
+            "func": alpha_test,
+            "uniform": "_fxc_alpha_ref",
+            "location": pg.uniform_locs[None] + 1 if target == "glsl450" else None,
+        }
+        if pg.alpha_test_op() is not None
+        else None,
+    }
+    if target == "glsl450vk":
+        refl["block"] = _block_layout(pg)
+    if safe_math:
+        refl["safe_math"] = True
+    cpu = frozenset().union(
+        *(
+            t.texture_shader.symbols
+            for t in effect.textures
+            if t.texture_shader is not None and t.texture_shader.symbols
+        )
+    )
+    report = ir_reach.left_out(pg.prog, pg.module, cpu)
+    items = d.items[before:] if hasattr(d, "items") else []
+    out = PassProgram(tech.name, ps.name, target, vsrc, fsrc, refl, report, list(items), selection=dict(ps.selection))
+    out.statement_spans = pg.statement_spans  # mark_statements: marker N -> the HLSL statement's span
+    return out
+
+
+def compile_effect(
+    effect,
+    target: str = "glsl330",
+    technique: str | None = None,
+    diagnostics: Diagnostics | None = None,
+    safe_math: bool = False,
+) -> dict:
+    """{(technique, pass): PassProgram} for every pass (of one technique when given);
+    `safe_math` as in `compile_pass`.  A pass that selects its shaders from shader arrays is
+    compiled once per combination of elements: its entry is the combination the defaults
+    select, with every combination (itself included) in `variants`."""
+    d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
+    out = {}
+    techs = effect.techniques if technique is None else [t for t in effect.techniques if t.name == technique]
+    if technique is not None and not techs:
+        d.error("FX3005", f"no technique '{technique}'")
+    for t in techs:
+        for p in t.passes:
+            pp: PassProgram | None
+            if p.selectors:
+                compiled = [
+                    compile_pass(effect, t.name, p.name, target, d, safe_math=safe_math, select=c) for c in p.variants()
+                ]
+                variants = [v for v in compiled if v is not None]
+                if len(variants) < len(compiled):
+                    continue
+                pp = next(v for v in variants if v.selection == p.default_selection())
+                pp.variants = variants
+            else:
+                pp = compile_pass(effect, t.name, p.name, target, d, safe_math=safe_math)
+            if pp is not None:
+                out[(t.name, p.name)] = pp
+    return out

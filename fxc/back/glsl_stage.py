@@ -1,0 +1,1130 @@
+"""GLSL for one stage: the printer of the lowered IR's functions, expressions and statements.
+
+Takes: IR nodes of one `StageModule` (fxc/ir) and the pass generator (`fxc.back.glsl.PassGen`:
+names, kept struct fields, combined samplers, options).  Gives: GLSL text, and what the text
+needs at module scope (helper functions, combined samplers, mip-level uniforms).  The
+conventions (matrices, conversions, 1D textures, ...) are in fxc/back/glsl.py's docstring;
+each IR conversion chain prints as one `conv` of its innermost operand to its type.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .. import types as T
+from .._lazy import lazy_compile
+from ..ir import nodes as N
+from ..ir.lower import CONVERSIONS, walk
+from ..ir.lower import calc_kind as _kind
+from ..ir.lower import flat_size as _flat_size
+from ..sema.check import FunctionSymbol
+from ..sema.intrinsics import Resolution
+
+TYPE_CHECKING = False  # typing stays off the run-time path (~4.7 ms to import); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
+
+TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")
+_T450 = ("glsl450", "glsl450vk")  # GLSL 4.50 features (textureGather, textureQueryLevels, explicit locations)
+
+_KEYWORDS = set(
+    """
+attribute const uniform varying layout centroid flat smooth noperspective patch sample break continue do
+for while switch case default if else subroutine in out inout float double int void bool true false
+invariant precise discard return mat2 mat3 mat4 dmat2 dmat3 dmat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4
+mat4x2 mat4x3 mat4x4 dmat2x2 dmat2x3 dmat2x4 dmat3x2 dmat3x3 dmat3x4 dmat4x2 dmat4x3 dmat4x4 vec2 vec3 vec4
+ivec2 ivec3 ivec4 bvec2 bvec3 bvec4 dvec2 dvec3 dvec4 uint uvec2 uvec3 uvec4 lowp mediump highp precision
+sampler1D sampler2D sampler3D samplerCube sampler1DShadow sampler2DShadow samplerCubeShadow sampler1DArray
+sampler2DArray sampler1DArrayShadow sampler2DArrayShadow isampler1D isampler2D isampler3D isamplerCube
+isampler1DArray isampler2DArray usampler1D usampler2D usampler3D usamplerCube usampler1DArray usampler2DArray
+sampler2DRect sampler2DRectShadow isampler2DRect usampler2DRect samplerBuffer isamplerBuffer usamplerBuffer
+sampler2DMS isampler2DMS usampler2DMS sampler2DMSArray isampler2DMSArray usampler2DMSArray samplerCubeArray
+samplerCubeArrayShadow isamplerCubeArray usamplerCubeArray image1D image2D image3D imageCube struct
+common partition active asm class union enum typedef template this resource goto inline noinline public
+static extern external interface long short half fixed unsigned superp input output hvec2 hvec3 hvec4
+fvec2 fvec3 fvec4 sampler3DRect filter sizeof cast namespace using buffer shared coherent volatile restrict
+readonly writeonly atomic_uint main packed row_major iimage1D iimage2D iimage3D iimageCube uimage1D uimage2D
+uimage3D uimageCube image1DArray image2DArray iimage1DArray iimage2DArray uimage1DArray uimage2DArray
+image2DRect iimage2DRect uimage2DRect imageBuffer iimageBuffer uimageBuffer image2DMS iimage2DMS uimage2DMS
+image2DMSArray iimage2DMSArray uimage2DMSArray imageCubeArray iimageCubeArray uimageCubeArray
+samplerExternalOES sampler2DMSArray isampler2DMSArray usampler2DMSArray dvec2 dvec3 dvec4
+radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2 log2 sqrt
+inversesqrt abs sign floor trunc round roundEven ceil fract mod min max clamp mix step smoothstep isnan
+isinf floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat fma frexp ldexp length distance dot
+cross normalize faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse
+lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not textureSize texture
+textureProj textureLod textureOffset texelFetch texelFetchOffset textureProjOffset textureLodOffset
+textureProjLod textureProjLodOffset textureGrad textureGradOffset textureProjGrad textureProjGradOffset
+textureGather textureGatherOffset textureQueryLevels textureQueryLod dFdx dFdy dFdxCoarse dFdyCoarse
+dFdxFine dFdyFine fwidth noise1 noise2 noise3 noise4 bitCount findLSB findMSB bitfieldReverse
+bitfieldExtract bitfieldInsert packHalf2x16 unpackHalf2x16 EmitVertex EndPrimitive
+""".split()
+)
+
+
+_UNDERSCORES = lazy_compile(r"_{2,}")
+_TEX_CALL = lazy_compile(r"tex(1D|2D|3D|CUBE)(|bias|grad|lod|proj)$")
+_BINDING_MARK = lazy_compile("\x00([^\x00]*)\x00")
+
+
+def ident(name: str) -> str:
+    """A GLSL-safe spelling of an HLSL identifier: reserved words get a `_h` suffix, and so do
+    names that already end in `_h` (which keeps the mapping one-to-one: `input` -> `input_h`,
+    `input_h` -> `input_h_h`)."""
+    n = name
+    if n in _KEYWORDS or n.startswith("gl_") or n.startswith("_fxc") or n.endswith("_h"):
+        n = n + "_h"
+    if "__" in n:
+        n = _UNDERSCORES.sub(lambda m: "_" + "x" * (len(m.group(0)) - 1) + "_", n)
+    return n
+
+
+class BackendError(Exception):
+    def __init__(self, code, message, span=None):
+        super().__init__(message)
+        self.code, self.message, self.span = code, message, span
+
+
+def _is_num(t) -> bool:
+    return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
+
+
+def norm(t):
+    """Canonical shape of a numeric type as emitted: 1-component types are scalars, one-row /
+    one-column matrices vectors; half/double are float."""
+    if isinstance(t, T.Scalar):
+        return T.Scalar(_kind(t.k))
+    if isinstance(t, T.Vector):
+        return T.Scalar(_kind(t.k)) if t.n == 1 else T.Vector(_kind(t.k), t.n)
+    if isinstance(t, T.Matrix):
+        if t.rows == 1 and t.cols == 1:
+            return T.Scalar(_kind(t.k))
+        if t.rows == 1 or t.cols == 1:
+            return T.Vector(_kind(t.k), t.rows * t.cols)
+        return T.Matrix(T.FLOAT, t.rows, t.cols)
+    return t
+
+
+_VEC_PREFIX = {T.FLOAT: "vec", T.INT: "ivec", T.UINT: "uvec", T.BOOL: "bvec"}
+
+
+def _sampler_glsl(dim: str) -> str:
+    # 1D textures are emulated with W x 1 2D textures (ModernGL and GLSL ES have no 1D
+    # textures): coordinates become (u, 0.5), texel coordinates (x, 0).
+    return {
+        "1D": "sampler2D",
+        "2D": "sampler2D",
+        "3D": "sampler3D",
+        "CUBE": "samplerCube",
+        "2DArray": "sampler2DArray",
+        "1DArray": "sampler2DArray",
+        "CUBEArray": "samplerCubeArray",
+        "2DMS": "sampler2DMS",
+    }.get(dim or "2D", "sampler2D")
+
+
+def _shadow_glsl(dim: str) -> str:
+    """The GLSL type of a texture sampled through a SamplerComparisonState (SampleCmp*)."""
+    return {"2D": "sampler2DShadow", "CUBE": "samplerCubeShadow", "2DArray": "sampler2DArrayShadow"}.get(
+        dim or "2D", "sampler2DShadow"
+    )
+
+
+# ----------------------------------------------------------------------------- the generator
+class StageGen:
+    """Emits one stage.  Bodies are generated first (discovering helpers, samplers), the
+    header is assembled afterwards."""
+
+    def __init__(self, pg: Any, stage: str, entry: Any) -> None:
+        self.pg = pg
+        self.stage = stage
+        self.entry = entry
+        self.prog = pg.prog
+        self.target = pg.target
+        self.helpers: dict[str, str] = {}
+        self.combined: dict[tuple, str] = {}  # (texture, sampler|None) -> glsl name
+        self.level_uniforms: dict = {}  # combined sampler -> uniform holding its mip level count
+        self.static_names: dict = {}  # hoisted static local Var -> its module-scope name
+        self.indent = 1
+
+    # -- types ----------------------------------------------------------------------------
+    def tname(self, t) -> str:
+        t = norm(t)
+        if isinstance(t, T.Scalar):
+            return t.k
+        if isinstance(t, T.Vector):
+            return f"{_VEC_PREFIX[t.k]}{t.n}"
+        if isinstance(t, T.Matrix):
+            return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
+        if isinstance(t, T.StructType):
+            return ident(t.sname)
+        if isinstance(t, T.Array):
+            return self.tname(t.elem) + f"[{t.length}]"
+        if isinstance(t, T.SamplerType):
+            return _sampler_glsl(t.dim)
+        raise BackendError("FX3001", f"type '{t.name()}' cannot be used in GLSL")
+
+    def decl(self, t, name: str) -> str:
+        dims = ""
+        while isinstance(t, T.Array):
+            dims += f"[{t.length}]"
+            t = t.elem
+        return f"{self.tname(t)} {name}{dims}"
+
+    # -- literals -------------------------------------------------------------------------
+    @staticmethod
+    def flit(v: float) -> str:
+        v = float(v)
+        if math.isnan(v):
+            return "(0.0 / 0.0)"
+        if math.isinf(v):
+            return "(1.0 / 0.0)" if v > 0 else "(-1.0 / 0.0)"
+        s = repr(v)
+        if "e" not in s and "." not in s:
+            s += ".0"
+        if "e" in s and "." not in s.split("e")[0]:
+            a, b = s.split("e")
+            s = a + ".0e" + b
+        return s
+
+    def scalar_lit(self, v, kind) -> str:
+        kind = _kind(kind)
+        if kind == T.BOOL:
+            return "true" if v else "false"
+        if kind == T.INT:
+            v = int(v)
+            return str(v) if v >= 0 else f"({v})" if v > -(2**31) else "(-2147483647 - 1)"
+        if kind == T.UINT:
+            return f"{int(v) & 0xFFFFFFFF}u"
+        return self.flit(v) if float(v) >= 0 or math.isnan(float(v)) else f"({self.flit(v)})"
+
+    def const_value(self, t, values) -> str:
+        """A constructor expression for a folded constant (flat component list)."""
+        it = iter(values)
+        return self._const(t, it)
+
+    def _const(self, t, it) -> str:
+        if isinstance(t, T.Array):
+            return f"{self.tname(t)}(" + ", ".join(self._const(t.elem, it) for _ in range(t.length or 0)) + ")"
+        if isinstance(t, T.StructType):
+            parts = []
+            for f in t.fields:
+                s = self._const(f.type, it)
+                if f in self.pg.kept_fields(t):
+                    parts.append(s)
+            return f"{self.tname(t)}(" + ", ".join(parts) + ")"
+        nt = norm(t)
+        comps = [self.scalar_lit(next(it), nt.kind) for _ in range(t.size)]
+        if isinstance(nt, T.Scalar):
+            return comps[0]
+        return f"{self.tname(nt)}(" + ", ".join(comps) + ")"
+
+    def zero(self, t) -> str:
+        if isinstance(t, (T.Array, T.StructType)) or _is_num(t):
+            return self.const_value(t, [0] * max(1, _flat_size(t)))
+        raise BackendError("FX3001", f"cannot zero-initialise '{t.name()}'")
+
+    # -- conversions ----------------------------------------------------------------------
+    def conv(self, text: str, src, dst) -> str:
+        if src is None or dst is None or isinstance(src, T.ErrorType) or isinstance(dst, T.ErrorType):
+            return text
+        if not (_is_num(src) and _is_num(dst)):
+            return text
+        s, d = norm(src), norm(dst)
+        if s == d:
+            return text
+        dn = self.tname(d)
+        if isinstance(s, T.Scalar):
+            if isinstance(d, T.Scalar):
+                return f"{dn}({text})"
+            if isinstance(d, T.Vector):
+                return f"{dn}({text})"
+            col = self.tname(T.Vector(T.FLOAT, d.cols))
+            x = text if s.k == T.FLOAT else f"float({text})"
+            return f"{dn}(" + ", ".join([f"{col}({x})"] * d.rows) + ")"
+        if isinstance(d, T.Scalar):
+            first = f"{text}[0][0]" if isinstance(s, T.Matrix) else f"{text}.x"
+            return first if s.k == d.k else f"{dn}({first})"
+        if isinstance(s, T.Vector) and isinstance(d, T.Vector):
+            if d.n < s.n:
+                text = f"{text}." + "xyzw"[: d.n]
+            elif d.n > s.n:
+                pad = ", ".join([self.scalar_lit(0, d.k)] * (d.n - s.n - 1) + [self.scalar_lit(1, d.k)])
+                return f"{dn}({text}, {pad})"
+            return text if s.k == d.k else f"{dn}({text})"
+        if isinstance(s, T.Matrix) and isinstance(d, T.Matrix):
+            return f"{dn}({text})"
+        if isinstance(s, T.Vector) and isinstance(d, T.Matrix):
+            return f"{dn}({text})"  # same component count: GLSL columns = HLSL rows, in order
+        if isinstance(s, T.Matrix) and isinstance(d, T.Vector):
+            parts = ", ".join(f"{text}[{i}]" for i in range(s.rows))
+            v = f"{self.tname(T.Vector(T.FLOAT, s.rows * s.cols))}({parts})"
+            return self.conv(v, T.Vector(T.FLOAT, s.rows * s.cols), d)
+        return f"{dn}({text})"
+
+    def expr_of_chain(self, e: Any) -> N.Expr:
+        """The operand one implicit conversion converts: `lower.coerce` builds, outermost first,
+        Splat [Convert] [Reshape] or Convert [Truncate | Pad | Reshape] or one shape node; a
+        node past that (a second cast: `(float)(int)x`) or an array cast starts another."""
+        if not isinstance(e, CONVERSIONS) or _array_reshape(e):
+            return e
+        if isinstance(e, N.Splat):
+            e = e.operand
+            if isinstance(e, N.Convert):
+                e = e.operand
+            if isinstance(e, N.Reshape) and not _array_reshape(e):
+                e = e.operand
+            return e
+        if isinstance(e, N.Convert):
+            e = e.operand
+            if isinstance(e, (N.Truncate, N.Pad, N.Reshape)) and not _array_reshape(e):
+                e = e.operand
+            return e
+        return e.operand
+
+    def helper(self, name: str, code: str) -> str:
+        self.helpers.setdefault(name, code)
+        return name
+
+    # -- names ----------------------------------------------------------------------------
+    def var_name(self, v: N.Var) -> str:
+        if v.storage == "copy":
+            return "_fxc_w_" + self.pg.global_name(v.origin)
+        if v.storage == "static_local":
+            return self.static_names[v]
+        if v.storage in ("uniform", "static", "sampler", "texture"):
+            return self.pg.global_name(v)
+        return ident(v.name)
+
+    def func_name(self, f: FunctionSymbol) -> str:
+        return self.pg.func_name(f)
+
+    # -- expressions ----------------------------------------------------------------------
+    def expr(self, e: N.Expr) -> str:
+        m = getattr(self, "_x_" + type(e).__name__, None)
+        if m is None:
+            raise BackendError("FX3001", f"{type(e).__name__} is not supported in shader code", e.span)
+        return m(e)  # type: ignore[no-any-return]
+
+    def _conversion(self, e: N.Expr) -> str:
+        if isinstance(e, N.Reshape) and _array_reshape(e):
+            src, dst = e.operand.type, e.type
+            if isinstance(src, T.Array) and isinstance(dst, T.Array):
+                return self.expr(e.operand)
+            return self.array_cast(e.operand, src, dst)
+        inner = self.expr_of_chain(e)
+        return self.conv(self.expr(inner), inner.type, e.type)
+
+    _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion
+
+    def operand(self, e: N.Expr) -> str:
+        """An operand of a GLSL binary operator: a scalar splatted to a vector stays a scalar
+        (GLSL applies vector-scalar arithmetic component-wise)."""
+        inner = self.expr_of_chain(e)
+        if inner is not e and isinstance(norm(inner.type), T.Scalar) and isinstance(norm(e.type), T.Vector):
+            return self.conv(self.expr(inner), inner.type, T.Scalar(e.type.kind))
+        return self.expr(e)
+
+    def _x_Const(self, e: N.Const) -> str:
+        return self.const_value(e.type, e.values)
+
+    def _x_VarRef(self, e: N.VarRef) -> str:
+        v = e.var
+        if v.storage == "texture":
+            raise BackendError("FX3001", f"texture object '{v.name}' can only be used through its methods", e.span)
+        return self.var_name(v)
+
+    def _x_IncDec(self, e: N.IncDec) -> str:
+        return f"{e.op}{self.expr(e.target)}" if e.prefix else f"{self.expr(e.target)}{e.op}"
+
+    def _x_Unary(self, e: N.Unary) -> str:
+        x = self.expr(e.operand)
+        if e.op == "!":
+            return f"(!{x})" if isinstance(norm(e.type), T.Scalar) else f"not({x})"
+        return f"({e.op}{x})"
+
+    def _x_Binary(self, e: N.Binary) -> str:
+        op, t = e.op, e.type
+        if op in ("<", ">", "<=", ">=", "==", "!="):
+            a, b = self.expr(e.left), self.expr(e.right)
+            if isinstance(norm(t), T.Scalar):
+                return f"({a} {op} {b})"
+            fn = {
+                "<": "lessThan",
+                ">": "greaterThan",
+                "<=": "lessThanEqual",
+                ">=": "greaterThanEqual",
+                "==": "equal",
+                "!=": "notEqual",
+            }[op]
+            return f"{fn}({a}, {b})"
+        if op in ("&&", "||"):
+            a, b = self.expr(e.left), self.expr(e.right)
+            if isinstance(norm(t), T.Scalar):
+                return f"({a} {op} {b})"
+            # component-wise on vectors: each side to bool first (x != 0, as HLSL), then as
+            # 0/1 bits, since GLSL's && and || take scalars only
+            u = self.tname(T.with_kind(t, T.UINT))
+            bop = "&" if op == "&&" else "|"
+            return f"{self.tname(t)}({u}({a}) {bop} {u}({b}))"
+        if op in ("<<", ">>"):
+            return f"({self.expr(e.left)} {op} {self.operand(e.right)})"
+        kind = _kind(t.kind)
+        nt = norm(t)
+        if op == "%":
+            if kind == T.FLOAT:
+                return f"{self._fmod()}({self.expr(e.left)}, {self.expr(e.right)})"
+            if kind == T.INT:
+                return f"{self._imod(nt)}({self.expr(e.left)}, {self.expr(e.right)})"
+        a, b = self.operand(e.left), self.operand(e.right)
+        if (
+            op == "*"
+            and isinstance(nt, T.Matrix)
+            and isinstance(norm(self.expr_of_chain(e.left).type), T.Matrix)
+            and isinstance(norm(self.expr_of_chain(e.right).type), T.Matrix)
+        ):
+            return f"matrixCompMult({a}, {b})"
+        return f"({a} {op} {b})"
+
+    def _fmod(self) -> str:
+        for n in (1, 2, 3, 4):
+            ty = "float" if n == 1 else f"vec{n}"
+            if self.pg.safe_math:  # see _math_helper: 0 where a finite a over a non-zero b has |q| >= 2^23
+                if n == 1:
+                    zero = "abs(q) >= 8388608.0 && abs(a) <= 3.40282347e38 && b != 0.0"
+                    pick = f"({zero}) ? 0.0 : a - b * trunc(q)"
+                else:
+                    zero = (
+                        f"bvec{n}({ty}(greaterThanEqual(abs(q), {ty}(8388608.0))) * "
+                        f"{ty}(lessThanEqual(abs(a), {ty}(3.40282347e38))) * {ty}(notEqual(b, {ty}(0.0))))"
+                    )
+                    pick = f"mix(a - b * trunc(q), {ty}(0.0), {zero})"
+                self.helpers.setdefault(
+                    f"_fxc_fmod{n}", f"{ty} _fxc_fmod({ty} a, {ty} b) {{ {ty} q = a / b; return {pick}; }}"
+                )
+                continue
+            self.helpers.setdefault(
+                f"_fxc_fmod{n}", f"{ty} _fxc_fmod({ty} a, {ty} b) {{ return a - b * trunc(a / b); }}"
+            )
+        return "_fxc_fmod"
+
+    def _imod(self, t) -> str:
+        n = 1 if isinstance(t, T.Scalar) else t.n
+        ty = "int" if n == 1 else f"ivec{n}"
+        self.helpers.setdefault(f"_fxc_imod{n}", f"{ty} _fxc_imod({ty} a, {ty} b) {{ return a - b * (a / b); }}")
+        return "_fxc_imod"
+
+    def _math_helper(self, name: str, ret, args) -> str | None:
+        """`smoothstep`, and with `safe_math` `normalize`, `pow` and `frac`, as helper calls
+        (None: the plain GLSL built-in; `fmod`'s safe variant is in `_fmod`).  Float scalars
+        and vectors only.
+
+        smoothstep(a, b, x) is HLSL's formula t = saturate((x - a) / (b - a)), t*t*(3 - 2t),
+        with equal edges selected explicitly (HLSL: 0 below, 1 above; at x == a 0, what the
+        formula's saturate(0/0) gives on D3D10+): GLSL leaves a >= b undefined and Mesa folds
+        b - a of one value to 0 and returns values outside [0, 1] (2.0 on llvmpipe).
+
+        safe_math guards only what HLSL leaves undefined, and keeps the driver's built-in for
+        every other argument (same bits): normalize(v) with dot(v, v) == 0 (a zero vector,
+        or one so short that its squared length flushes to 0) is the zero vector (D3D9's
+        `nrm` reference gives 0; D3D10+ hardware NaN; GLSL undefined), and pow(x, y) with
+        x == 0 and y == 0 is 1 (HLSL: "0, 1 or NaN depending on the GPU"; llvmpipe gives 0;
+        1 is the limit of x^0 and IEEE 754's pow).  Everything HLSL defines is left alone:
+        pow of x < 0 (NaN), rsqrt(0) (+inf), x / 0 (+-inf) and 0 / 0 (NaN, IEEE as D3D10
+        requires).
+
+        safe_math also keeps two results inside the range HLSL documents for them where
+        float32 rounding takes the plain formula out of it: frac(x) is below 1 (x - floor(x)
+        rounds to 1.0 for a tiny negative x; 1 - 2^-24 instead), and fmod(a, b) = a - b *
+        trunc(a / b) is 0 where |a / b| >= 2^23 (the quotient has no fraction bits left, as
+        D3D's own y * frac(x / y) expansion gives; plain: up to one ulp of a, or +-inf when
+        the quotient overflows); b == 0 and a non-finite a stay NaN (`_fmod`)."""
+        if not isinstance(ret, (T.Scalar, T.Vector)) or ret.kind != T.FLOAT:
+            return None
+        n = 1 if isinstance(ret, T.Scalar) else ret.n
+        ty = "float" if n == 1 else f"vec{n}"
+        safe = self.pg.safe_math
+        if name == "smoothstep":
+            sel = (
+                "(a == b) ? float(x > a) : t * t * (3.0 - 2.0 * t)"
+                if n == 1
+                else f"mix(t * t * (3.0 - 2.0 * t), {ty}(greaterThan(x, a)), equal(a, b))"
+            )
+            self.helper(
+                f"_fxc_smoothstep{n}",
+                f"{ty} _fxc_smoothstep({ty} a, {ty} b, {ty} x) {{ "
+                f"{ty} t = clamp((x - a) / (b - a), 0.0, 1.0); return {sel}; }}",
+            )
+            return f"_fxc_smoothstep({', '.join(args)})"
+        if not safe:
+            return None
+        if name == "normalize":
+            zero = "0.0" if n == 1 else f"{ty}(0.0)"
+            self.helper(
+                f"_fxc_safe_normalize{n}",
+                f"{ty} _fxc_safe_normalize({ty} v) {{ return dot(v, v) == 0.0 ? {zero} : normalize(v); }}",
+            )
+            return f"_fxc_safe_normalize({args[0]})"
+        if name == "frac":
+            body = "f == 1.0 ? 0.99999994 : f" if n == 1 else f"mix(f, {ty}(0.99999994), equal(f, {ty}(1.0)))"
+            self.helper(f"_fxc_safe_frac{n}", f"{ty} _fxc_safe_frac({ty} x) {{ {ty} f = fract(x); return {body}; }}")
+            return f"_fxc_safe_frac({args[0]})"
+        if name == "pow":
+            body = (
+                "(x == 0.0 && y == 0.0) ? 1.0 : pow(x, y)"
+                if n == 1
+                else f"mix(pow(x, y), {ty}(1.0), equal(abs(x) + abs(y), {ty}(0.0)))"
+            )
+            self.helper(f"_fxc_safe_pow{n}", f"{ty} _fxc_safe_pow({ty} x, {ty} y) {{ return {body}; }}")
+            return f"_fxc_safe_pow({args[0]}, {args[1]})"
+        return None
+
+    def _x_Assign(self, e: N.Assign) -> str:
+        tt = e.target.type
+        target = self.expr(e.target)
+        if e.op == "=":
+            return f"{target} = {self.expr(e.value)}"
+        op = e.op[:-1]
+        nt = norm(tt)
+        kind = _kind(tt.kind)
+        if op == "%" and kind in (T.FLOAT, T.INT):
+            fn = self._fmod() if kind == T.FLOAT else self._imod(nt)
+            return f"{target} = {fn}({target}, {self.expr(e.value)})"
+        if op == "*" and isinstance(nt, T.Matrix) and isinstance(norm(self.expr_of_chain(e.value).type), T.Matrix):
+            return f"{target} = matrixCompMult({target}, {self.expr(e.value)})"
+        if op in ("<<", ">>"):
+            return f"{target} {e.op} {self.operand(e.value)}"
+        if kind in (T.INT, T.UINT) and _kind(e.compute.kind) == T.FLOAT:
+            # HLSL (as C): `i *= 1.5` is `i = i * 1.5` computed in float, then truncated
+            return f"{target} = {self.tname(nt)}({self.tname(norm(e.compute))}({target}) {op} {self.operand(e.value)})"
+        return f"{target} {e.op} {self.operand(e.value)}"
+
+    def _x_Select(self, e: N.Select) -> str:
+        t = e.type
+        a, b = self.expr(e.then), self.expr(e.otherwise)
+        nt = norm(t)
+        c = self.expr(e.cond)
+        if isinstance(norm(e.cond.type), T.Scalar) or not _is_num(t):
+            return f"({c} ? {a} : {b})"
+        if isinstance(nt, T.Vector) and nt.k == T.FLOAT:
+            return f"mix({b}, {a}, {c})"  # selects per component; both sides evaluated (as HLSL)
+        if isinstance(nt, T.Vector):
+            ty, bt = self.tname(nt), f"bvec{nt.n}"
+            comps = ", ".join(f"c[{i}] ? a[{i}] : b[{i}]" for i in range(nt.n))
+            self.helpers.setdefault(
+                f"_fxc_select_{ty}", f"{ty} _fxc_select({bt} c, {ty} a, {ty} b) {{ return {ty}({comps}); }}"
+            )
+            return f"_fxc_select({c}, {a}, {b})"
+        raise BackendError("FX3001", "component-wise ?: on matrices is not supported", e.span)
+
+    def _x_Sequence(self, e: N.Sequence) -> str:
+        return "(" + ", ".join(self.expr(x) for x in e.items) + ")"
+
+    def _components(self, v: str, t: Any) -> list[tuple[str, Any]]:
+        """GLSL expressions for the scalar components of `v` (of HLSL type `t`) in HLSL order."""
+        n = norm(t)
+        if isinstance(n, T.Scalar):
+            return [(v, n)]
+        if isinstance(n, T.Vector):
+            return [(f"{v}[{i}]", T.Scalar(n.k)) for i in range(n.n)]
+        if isinstance(n, T.Matrix):  # GLSL column r is HLSL row r
+            return [(f"{v}[{r}][{c}]", T.Scalar(n.k)) for r in range(n.rows) for c in range(n.cols)]
+        if isinstance(t, T.Array):
+            return [c for j in range(t.length or 0) for c in self._components(f"{v}[{j}]", t.elem)]
+        raise BackendError("FX3001", f"components of '{t.name()}'")
+
+    def array_cast(self, operand: N.Expr, src: Any, dst: Any) -> str:
+        """`(int[4])v` / `(float4)arr`: a helper function that rebuilds the value from the
+        operand's components, each converted (the checker allows equal component counts)."""
+        comps = self._components("v", src)
+        if isinstance(dst, T.Array):
+            out = []
+            for j in range(dst.length or 0):
+                et = norm(dst.elem)
+                part = comps[j * et.size : (j + 1) * et.size]
+                args = ", ".join(self.conv(c, ct, T.Scalar(et.k)) for c, ct in part)
+                out.append(args if isinstance(et, T.Scalar) else f"{self.tname(et)}({args})")
+        else:
+            out = [self.conv(c, ct, T.Scalar(norm(dst).k)) for c, ct in comps]
+        body = f"{self.tname(dst)}({', '.join(out)})"
+        mangle = lambda t: self.tname(t).replace("[", "_").replace("]", "")  # noqa: E731
+        name = f"_fxc_as_{mangle(dst)}_from_{mangle(src)}"
+        self.helper(name, f"{self.tname(dst)} {name}({self.decl(src, 'v')}) {{ return {body}; }}")
+        return f"{name}({self.expr(operand)})"
+
+    def _x_Constructor(self, e: N.Constructor) -> str:
+        t = norm(e.type)
+        return f"{self.tname(t)}(" + ", ".join(self._ctor_arg(a) for a in e.args) + ")"
+
+    def _ctor_arg(self, a: N.Expr) -> str:
+        at = norm(a.type)
+        if isinstance(at, T.Matrix):  # HLSL order = GLSL column-major order of our mapping
+            return ", ".join(f"{self.expr(a)}[{i}]" for i in range(at.rows))
+        return self.expr(a)
+
+    def _x_Aggregate(self, e: N.Aggregate) -> str:
+        t = e.type
+        if isinstance(t, T.StructType):
+            kept = self.pg.kept_fields(t)
+            parts = [self.expr(x) for f, x in zip(t.fields, e.items) if f in kept]
+            return f"{self.tname(t)}(" + ", ".join(parts) + ")"
+        return f"{self.tname(t)}(" + ", ".join(self.expr(x) for x in e.items) + ")"
+
+    def _x_Field(self, e: N.Field) -> str:
+        return f"{self.expr(e.base)}.{ident(e.name)}"
+
+    def _x_MatrixSwizzle(self, e: N.MatrixSwizzle) -> str:
+        ot = e.base.type
+        obj = self.expr(e.base)
+        n_ot = norm(ot)
+        sw = e.elements
+        if isinstance(n_ot, T.Matrix):
+            comps = [f"{obj}[{r}][{c}]" for r, c in sw]
+        elif isinstance(n_ot, T.Scalar):
+            comps = [obj for _ in sw]
+        else:
+            comps = [f"{obj}.{'xyzw'[r * ot.cols + c]}" for r, c in sw]
+        if len(comps) == 1:
+            return comps[0]
+        return f"{self.tname(norm(e.type))}(" + ", ".join(comps) + ")"
+
+    def _x_Swizzle(self, e: N.Swizzle) -> str:
+        obj = self.expr(e.base)
+        sw = e.components
+        if isinstance(norm(e.base.type), T.Scalar):
+            if len(sw) == 1:
+                return obj
+            return f"{self.tname(norm(e.type))}({obj})"
+        return f"{obj}." + "".join("xyzw"[i] for i in sw)
+
+    def _x_Index(self, e: N.Index) -> str:
+        if isinstance(norm(e.base.type), T.Scalar):
+            return self.expr(e.base)
+        return f"{self.expr(e.base)}[{self.expr(e.index)}]"
+
+    def _x_Call(self, e: N.Call) -> str:
+        return f"{self.func_name(e.callee.symbol)}(" + ", ".join(self.expr(a) for a in e.args) + ")"
+
+    def _x_IntrinsicCall(self, e: N.IntrinsicCall) -> str:
+        return self.intrinsic(e, e.resolution)
+
+    def _x_TextureCall(self, e: N.TextureCall) -> str:
+        return self.method(e, e.resolution)
+
+    # -- intrinsics -----------------------------------------------------------------------
+    def intrinsic(self, e: N.IntrinsicCall, r: Resolution) -> str:
+        name = e.name
+        ps = r.params
+        args = [self.expr(a) for a in e.args]
+        ret = norm(r.ret)
+        a0 = args[0] if args else ""
+        simple = {
+            "abs": "abs",
+            "acos": "acos",
+            "asin": "asin",
+            "atan": "atan",
+            "ceil": "ceil",
+            "cos": "cos",
+            "cosh": "cosh",
+            "degrees": "degrees",
+            "exp": "exp",
+            "exp2": "exp2",
+            "floor": "floor",
+            "log": "log",
+            "log2": "log2",
+            "radians": "radians",
+            "round": "round",
+            "sin": "sin",
+            "sinh": "sinh",
+            "sqrt": "sqrt",
+            "tan": "tan",
+            "tanh": "tanh",
+            "trunc": "trunc",
+            "normalize": "normalize",
+            "length": "length",
+            "distance": "distance",
+            "cross": "cross",
+            "reflect": "reflect",
+            "refract": "refract",
+            "faceforward": "faceforward",
+            "pow": "pow",
+            "min": "min",
+            "max": "max",
+            "clamp": "clamp",
+            "step": "step",
+            "smoothstep": "smoothstep",
+            "lerp": "mix",
+            "frac": "fract",
+            "rsqrt": "inversesqrt",
+            "atan2": "atan",
+            "ddx": "dFdx",
+            "ddy": "dFdy",
+            "fwidth": "fwidth",
+            "determinant": "determinant",
+            "transpose": "transpose",
+            "isnan": "isnan",
+            "isinf": "isinf",
+            "modf": "modf",
+            "frexp": "frexp",
+            "countbits": "bitCount",
+            "firstbithigh": "findMSB",
+            "firstbitlow": "findLSB",
+            "reversebits": "bitfieldReverse",
+        }
+        if name in ("ddx_coarse", "ddy_coarse", "ddx_fine", "ddy_fine"):
+            base = "dFdx" if name.startswith("ddx") else "dFdy"
+            if self.target in _T450:
+                base += "Coarse" if name.endswith("coarse") else "Fine"
+            return f"{base}({a0})"
+        if name in ("abs", "min", "max", "clamp") and ret.kind == T.BOOL:
+            raise BackendError("FX3001", f"'{name}' on bool values is not supported", e.span)
+        if name in ("smoothstep", "normalize", "pow", "frac"):
+            guarded = self._math_helper(name, ret, args)
+            if guarded is not None:
+                return guarded
+        if name in simple:
+            return f"{simple[name]}(" + ", ".join(args) + ")"
+        if name == "saturate":
+            z, o = ("0.0", "1.0")
+            return f"clamp({a0}, {z}, {o})"
+        if name == "rcp":
+            return f"(1.0 / {a0})"
+        if name == "fmod":
+            if isinstance(ret, T.Matrix):
+                raise BackendError("FX3001", "fmod on matrices is not supported", e.span)
+            return f"{self._fmod()}({args[0]}, {args[1]})"
+        if name == "log10":
+            return f"(log2({a0}) * 0.30102999566398120)"
+        if name == "ldexp":
+            return f"({args[0]} * exp2({args[1]}))"
+        if name == "mad":
+            return (
+                f"({args[0]} * {args[1]} + {args[2]})"
+                if not isinstance(ret, T.Matrix)
+                else f"(matrixCompMult({args[0]}, {args[1]}) + {args[2]})"
+            )
+        if name == "sign":
+            return self.conv(f"sign({a0})", T.with_kind(ps[0].type, _kind(ps[0].type.kind)), r.ret)
+        if name == "dot":
+            if isinstance(norm(ps[0].type), T.Scalar):
+                return f"({args[0]} * {args[1]})"
+            if ps[0].type.kind in (T.INT, T.UINT):
+                n = ps[0].type.size  # an int vector's components
+                return "(" + " + ".join(f"{args[0]}[{i}] * {args[1]}[{i}]" for i in range(n)) + ")"
+            return f"dot({args[0]}, {args[1]})"
+        if name in ("all", "any"):
+            pt = norm(ps[0].type)
+            if isinstance(pt, T.Scalar):
+                return self.conv(a0, pt, T.BOOL_T)
+            if isinstance(pt, T.Matrix):
+                raise BackendError("FX3001", f"'{name}' on a matrix is not supported", e.span)
+            return f"{name}({self.conv(a0, pt, T.with_kind(pt, T.BOOL))})"
+        if name == "isfinite":
+            return (
+                f"not(isnan({a0}) || isinf({a0}))"
+                if not isinstance(ret, T.Scalar)
+                else f"(!(isnan({a0}) || isinf({a0})))"
+            )
+        if name == "mul":
+            return self.mul(e, r, args)
+        if name == "clip":
+            pt = norm(ps[0].type)
+            if isinstance(pt, T.Scalar):
+                return f"if ({a0} < 0.0) discard"
+            return f"if (any(lessThan({a0}, {self.tname(pt)}(0.0)))) discard"
+        if name == "sincos":
+            return f"{args[1]} = sin({a0}), {args[2]} = cos({a0})"
+        if name == "lit":
+            self.helpers.setdefault(
+                "_fxc_lit",
+                "vec4 _fxc_lit(float n_dot_l, float n_dot_h, float m) {\n"
+                "    return vec4(1.0, max(n_dot_l, 0.0), (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : "
+                "pow(n_dot_h, m), 1.0);\n}",
+            )
+            return f"_fxc_lit({', '.join(args)})"
+        if name == "dst":
+            return f"vec4(1.0, {args[0]}.y * {args[1]}.y, {args[0]}.z, {args[1]}.w)"
+        if name == "noise":
+            return "0.0"
+        if name in ("asfloat", "asint", "asuint") and len(args) == 1:
+            src = _kind(ps[0].type.kind)
+            if name == "asfloat":
+                fn = {T.INT: "intBitsToFloat", T.UINT: "uintBitsToFloat"}.get(src)
+            elif name == "asint":
+                fn = {T.FLOAT: "floatBitsToInt"}.get(src) or (self.tname(ret) if src != T.INT else "")
+            else:
+                fn = {T.FLOAT: "floatBitsToUint"}.get(src) or (self.tname(ret) if src != T.UINT else "")
+            return f"{fn}({a0})" if fn else a0
+        if name == "D3DCOLORtoUBYTE4":
+            return f"ivec4({a0}.zyxw * 255.001953)"
+        if name.startswith("tex"):
+            return self.tex(e, name, args)
+        raise BackendError("FX3001", f"intrinsic '{name}' is not supported by the GLSL backend", e.span)
+
+    def mul(self, e, r, args) -> str:
+        a, b = norm(r.params[0].type), norm(r.params[1].type)
+        if isinstance(a, T.Scalar) or isinstance(b, T.Scalar):
+            return f"({args[0]} * {args[1]})"
+        if isinstance(a, T.Vector) and isinstance(b, T.Vector):
+            ra, rb = r.params[0].type, r.params[1].type
+            if isinstance(ra, T.Matrix) or isinstance(rb, T.Matrix):
+                # a 1xN / Nx1 matrix took part: outer or inner product by the HLSL shapes
+                if isinstance(ra, T.Matrix) and ra.cols == 1 and isinstance(rb, T.Matrix) and rb.rows == 1:
+                    return f"outerProduct({args[1]}, {args[0]})"
+            if a.kind in (T.INT, T.UINT):
+                return "(" + " + ".join(f"{args[0]}[{i}] * {args[1]}[{i}]" for i in range(a.n)) + ")"
+            return f"dot({args[0]}, {args[1]})"
+        if a.kind != T.FLOAT or b.kind != T.FLOAT:
+            raise BackendError("FX3001", "mul on integer matrices is not supported", e.span)
+        if isinstance(a, T.Vector):  # mul(v, M) = G * v
+            return f"({args[1]} * {args[0]})"
+        if isinstance(b, T.Vector):  # mul(M, v) = v * G
+            return f"({args[1]} * {args[0]})"
+        return f"({args[1]} * {args[0]})"  # mul(A, B) = GB * GA
+
+    def sampler_of(self, a: N.Expr) -> str:
+        if isinstance(a, N.VarRef):
+            return self.var_name(a.var)
+        raise BackendError("FX3001", "a sampler argument must name a sampler", a.span)
+
+    def tex(self, e, name, args) -> str:
+        s = self.sampler_of(e.args[0])
+        m = _TEX_CALL.match(name)
+        if not m:
+            raise BackendError("FX3001", f"intrinsic '{name}' is not supported", e.span)
+        dim, kind = m.groups()
+        if len(args) == 4 and kind == "":
+            kind = "grad"
+        st = _sampler_glsl(dim)
+        if dim == "1D":  # emulated: a W x 1 sampler2D read at v = 0.5
+            if kind == "":
+                return f"texture({s}, vec2({args[1]}, 0.5))"
+            if kind == "grad":
+                return f"textureGrad({s}, vec2({args[1]}, 0.5), vec2({args[2]}, 0.0), vec2({args[3]}, 0.0))"
+            body = {
+                "bias": "texture(s, vec2(c.x, 0.5), c.w)",
+                "lod": "textureLod(s, vec2(c.x, 0.5), c.w)",
+                "proj": "texture(s, vec2(c.x / c.w, 0.5))",
+            }[kind]
+        else:
+            n = {"2D": 2, "3D": 3, "CUBE": 3}[dim]
+            sw = "xyzw"[:n]
+            if kind == "":
+                return f"texture({s}, {args[1]})"
+            if kind == "grad":
+                return f"textureGrad({s}, {args[1]}, {args[2]}, {args[3]})"
+            if kind == "proj" and dim != "2D":
+                body = f"texture(s, c.{sw} / c.w)" if dim == "3D" else "texture(s, c.xyz)"
+            else:
+                body = {
+                    "bias": f"texture(s, c.{sw}, c.w)",
+                    "lod": f"textureLod(s, c.{sw}, c.w)",
+                    "proj": "textureProj(s, c)",
+                }[kind]
+        fn = f"_fxc_tex{dim}{kind}"
+        self.helper(fn, f"vec4 {fn}({st} s, vec4 c) {{ return {body}; }}")
+        return f"{fn}({s}, {args[1]})"
+
+    def method(self, e: N.TextureCall, r: Resolution) -> str:
+        tex = e.texture.symbol
+        ps = r.params
+        m = e.method
+        samp = e.sampler.name if e.sampler is not None else None
+        rest = list(zip(e.args, ps[1:] if samp is not None else ps))
+        if m.startswith("GatherCmp") or m.startswith("CalculateLevelOfDetail"):
+            raise BackendError("FX3001", f"texture method '{m}' is not supported by the GLSL backend yet", e.span)
+        dim = tex.type.dim or "2D"
+        if m.startswith("SampleCmp"):
+            return self.sample_cmp(e, tex, samp, m, dim, rest)
+        if m.startswith("Gather"):
+            return self.gather(e, tex, samp, m, dim, rest)
+        cs = self.pg.combined_sampler(tex, samp if m.startswith("Sample") else None, self)
+        args = [self.expr(a) for a, p in rest]
+        if dim in ("1D", "1DArray") and m.startswith("Sample"):  # emulated with 2D textures
+            c = f"vec2({args[0]}, 0.5)" if dim == "1D" else f"_fxc_c1da({args[0]})"
+            if dim == "1DArray":
+                self.helper("_fxc_c1da", "vec3 _fxc_c1da(vec2 c) { return vec3(c.x, 0.5, c.y); }")
+            args[0] = c
+            if m == "SampleGrad":
+                args[1], args[2] = f"vec2({args[1]}, 0.0)", f"vec2({args[2]}, 0.0)"
+            off = {"Sample": 1, "SampleLevel": 2, "SampleBias": 2, "SampleGrad": 3}.get(m)
+            if off is not None and len(args) > off:
+                args[off] = f"ivec2({args[off]}, 0)"
+        if m == "Sample":
+            if len(args) >= 2:
+                return f"textureOffset({cs}, {args[0]}, {args[1]})"
+            return f"texture({cs}, {args[0]})"
+        if m == "SampleLevel":
+            if len(args) == 3:
+                return f"textureLodOffset({cs}, {args[0]}, {args[1]}, {args[2]})"
+            return f"textureLod({cs}, {args[0]}, {args[1]})"
+        if m == "SampleBias":
+            if len(args) == 3:
+                return f"textureOffset({cs}, {args[0]}, {args[2]}, {args[1]})"
+            return f"texture({cs}, {args[0]}, {args[1]})"
+        if m == "SampleGrad":
+            if len(args) == 4:
+                return f"textureGradOffset({cs}, {args[0]}, {args[1]}, {args[2]}, {args[3]})"
+            return f"textureGrad({cs}, {args[0]}, {args[1]}, {args[2]})"
+        if m == "Load":
+            n = {"1D": 1, "2D": 2, "3D": 3, "1DArray": 2, "2DArray": 3}.get(dim, 2)
+            st = _sampler_glsl(dim)
+            coord = {"1D": "ivec2(l.x, 0)", "1DArray": "ivec3(l.x, 0, l.y)"}.get(dim, f"l.{'xyzw'[:n]}")
+            lod = f"l.{'xyzw'[n]}"
+            if len(args) == 2:  # the offset must stay a constant expression: inline
+                lc = coord.replace("l.", f"{args[0]}.") if dim in ("1D", "1DArray") else f"{args[0]}.{'xyzw'[:n]}"
+                ofs = f"ivec2({args[1]}, 0)" if dim in ("1D", "1DArray") else args[1]
+                return f"texelFetchOffset({cs}, {lc}, {args[0]}.{'xyzw'[n]}, {ofs})"
+            fn = self.helper(
+                f"_fxc_load{dim}",
+                f"vec4 _fxc_load{dim}({st} s, ivec{n + 1} l) {{ return texelFetch(s, {coord}, {lod}); }}",
+            )
+            return f"{fn}({cs}, {args[0]})"
+        if m == "GetDimensions":
+            outs = [(a, p) for a, p in rest if p.out]
+            ins = [x for (a, p), x in zip(rest, args) if not p.out]
+            mip = f"int({ins[0]})" if ins else "0"
+            size = f"textureSize({cs}, {mip})"
+            parts = []
+            comps = "xzw" if dim == "1DArray" else "xyzw"
+            for i, (a, p) in enumerate(outs):
+                if p.name == "numberOfLevels":
+                    if self.target in _T450:
+                        v = f"textureQueryLevels({cs})"
+                    else:  # no textureQueryLevels before GLSL 4.30 / in ES 3.00: the runtime sets it
+                        v = f"_fxc_levels{cs[4:]}"
+                        self.level_uniforms[cs] = v
+                    parts.append(f"{self.expr(a)} = {self.conv(v, T.INT_T, a.type)}")
+                elif p.name == "samples":
+                    parts.append(f"{self.expr(a)} = {self.conv('1', T.INT_T, a.type)}")
+                else:
+                    v = f"{size}.{comps[i]}"
+                    parts.append(f"{self.expr(a)} = {self.conv(v, T.INT_T, a.type)}")
+            return ", ".join(parts)
+        raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
+
+    def sample_cmp(self, e, tex, samp, m, dim, rest) -> str:
+        """SampleCmp / SampleCmpLevelZero through a shadow sampler: the reference value goes in
+        the coordinate's last component and GL compares `ref <func> texel`, as D3D compares the
+        reference against the texel (the runtime sets GL_TEXTURE_COMPARE_FUNC from the
+        SamplerComparisonState's ComparisonFunc, reflected as `compare`)."""
+        if dim not in ("2D", "CUBE", "2DArray"):
+            raise BackendError("FX3001", f"'{m}' on a {tex.type.name()} is not supported", e.span)
+        cs = self.pg.combined_sampler(tex, samp, self)
+        args = [self.expr(a) for a, p in rest]
+        n = {"2D": 2, "CUBE": 3, "2DArray": 3}[dim]
+        coord = f"vec{n + 1}({args[0]}, {args[1]})"
+        offset = args[2] if len(args) > 2 else None
+        if m == "SampleCmp":
+            return f"textureOffset({cs}, {coord}, {offset})" if offset else f"texture({cs}, {coord})"
+        # SampleCmpLevelZero: mip 0 (textureLod has no cube/array shadow form: zero gradients)
+        if dim == "2D":
+            return f"textureLodOffset({cs}, {coord}, 0.0, {offset})" if offset else f"textureLod({cs}, {coord}, 0.0)"
+        z = f"vec{n}(0.0)" if dim == "CUBE" else "vec2(0.0)"
+        return f"textureGrad({cs}, {coord}, {z}, {z})"
+
+    def gather(self, e, tex, samp, m, dim, rest) -> str:
+        """Gather / GatherRed / GatherGreen / GatherBlue / GatherAlpha.  D3D and GL return the
+        same texel order: x = (i0, j1), y = (i1, j1), z = (i1, j0), w = (i0, j0), with
+        i0 = floor(u * W - 0.5), j0 = floor(v * H - 0.5), i1 = i0 + 1, j1 = j0 + 1; images are
+        uploaded first row first, so GL's j axis is D3D's v axis.  glsl450: `textureGather`
+        (which honours the sampler's address mode).  glsl330 / essl300 have no textureGather:
+        four `texelFetch`es of level 0, the quad clamped to the edge whatever the address mode."""
+        comp = {"Gather": 0, "GatherRed": 0, "GatherGreen": 1, "GatherBlue": 2, "GatherAlpha": 3}.get(m)
+        if comp is None:
+            raise BackendError("FX3001", f"texture method '{m}' is not supported", e.span)
+        args = [self.expr(a) for a, p in rest]
+        if self.target in _T450:
+            if dim not in ("2D", "2DArray", "CUBE", "CUBEArray"):
+                raise BackendError("FX3001", f"'{m}' on a {dim} texture is not supported", e.span)
+            cs = self.pg.combined_sampler(tex, samp, self)
+            if len(args) >= 2:
+                return f"textureGatherOffset({cs}, {args[0]}, {args[1]}, {comp})"
+            return f"textureGather({cs}, {args[0]}, {comp})"
+        if dim != "2D":
+            raise BackendError("FX3001", f"'{m}' on a {dim} texture needs textureGather (glsl450)", e.span)
+        cs = self.pg.combined_sampler(tex, None, self)
+        fn = self.helper(
+            "_fxc_gather2D",
+            "vec4 _fxc_gather2D(sampler2D s, vec2 uv, ivec2 o, int c)\n{\n"
+            "    ivec2 hi = textureSize(s, 0) - 1;\n"
+            "    ivec2 p0 = ivec2(floor(uv * vec2(hi + 1) - 0.5)) + o;\n"
+            "    ivec2 a = clamp(p0, ivec2(0), hi), b = clamp(p0 + 1, ivec2(0), hi);\n"
+            "    return vec4(texelFetch(s, ivec2(a.x, b.y), 0)[c], texelFetch(s, b, 0)[c],\n"
+            "                texelFetch(s, ivec2(b.x, a.y), 0)[c], texelFetch(s, a, 0)[c]);\n}",
+        )
+        off = args[1] if len(args) >= 2 else "ivec2(0)"
+        return f"{fn}({cs}, {args[0]}, {off}, {comp})"
+
+    # -- statements -----------------------------------------------------------------------
+    def line(self, out: list, text: str) -> None:
+        out.append("    " * self.indent + text)
+
+    def block(self, stmts: list, out: list) -> None:
+        for s in stmts:
+            self.stmt(s, out)
+
+    def stmt(self, s: N.Stmt, out: list) -> None:
+        start = len(out)
+        self._stmt(s, out)
+        spans = self.pg.statement_spans
+        if spans is not None and len(out) > start and s.span is not None:
+            # a marker comment on the statement's first GLSL line (same line count as unmarked
+            # output): a driver error at line N maps back to the HLSL statement
+            out[start] += f" /*@fxc:{len(spans)}*/"
+            spans.append(s.span)
+
+    def _stmt(self, s: N.Stmt, out: list) -> None:  # noqa: C901 - one case per statement
+        if isinstance(s, N.Block):
+            self.line(out, "{")
+            self.indent += 1
+            self.block(s.stmts, out)
+            self.indent -= 1
+            self.line(out, "}")
+        elif isinstance(s, N.Declare):
+            for text in self.local_decls(s.locals):
+                self.line(out, text + ";")
+        elif isinstance(s, N.ExprStmt):
+            if s.expr is not None:
+                self.line(out, self.expr_stmt(s.expr) + ";")
+        elif isinstance(s, N.If):
+            self.line(out, f"if ({self.expr(s.cond)})")
+            self.sub(s.then, out)
+            if s.otherwise is not None:
+                self.line(out, "else")
+                self.sub(s.otherwise, out)
+        elif isinstance(s, N.For):
+            pre: list[str] = []
+            init = ""
+            if isinstance(s.init, N.Declare):
+                ds = self.local_decls(s.init.locals)
+                if len(ds) == 1:
+                    init = ds[0]
+                else:
+                    pre = ds
+            elif isinstance(s.init, N.ExprStmt) and s.init.expr is not None:
+                init = self.expr_stmt(s.init.expr)
+            cond = self.expr(s.cond) if s.cond is not None else ""
+            step = self.expr(s.step) if s.step is not None else ""
+            if pre:
+                self.line(out, "{")
+                self.indent += 1
+                for p in pre:
+                    self.line(out, p + ";")
+            self.line(out, f"for ({init}; {cond}; {step})")
+            self.sub(s.body, out)
+            if pre:
+                self.indent -= 1
+                self.line(out, "}")
+        elif isinstance(s, N.While):
+            self.line(out, f"while ({self.expr(s.cond)})")
+            self.sub(s.body, out)
+        elif isinstance(s, N.DoWhile):
+            self.line(out, "do")
+            self.sub(s.body, out)
+            self.line(out, f"while ({self.expr(s.cond)});")
+        elif isinstance(s, N.Switch):
+            kind = s.selector.type.kind
+            self.line(out, f"switch ({self.expr(s.selector)})")
+            self.line(out, "{")
+            for case in s.cases:
+                for lab in case.labels:
+                    self.line(out, "default:" if lab is None else f"case {self.scalar_lit(lab, kind)}:")
+                self.indent += 1
+                if case.body:
+                    self.line(out, "{")
+                    self.indent += 1
+                    self.block(case.body, out)
+                    self.indent -= 1
+                    self.line(out, "}")
+                self.indent -= 1
+            self.line(out, "}")
+        elif isinstance(s, N.Return):
+            self.line(out, "return;" if s.value is None else f"return {self.expr(s.value)};")
+        elif isinstance(s, N.Break):
+            self.line(out, "break;")
+        elif isinstance(s, N.Continue):
+            self.line(out, "continue;")
+        elif isinstance(s, N.Discard):
+            self.line(out, "discard;")
+
+    def sub(self, s: N.Stmt, out: list) -> None:
+        if isinstance(s, N.Block):
+            self.stmt(s, out)
+            return
+        self.line(out, "{")
+        self.indent += 1
+        self.stmt(s, out)
+        self.indent -= 1
+        self.line(out, "}")
+
+    def expr_stmt(self, e: N.Expr) -> str:
+        return self.expr(e)
+
+    def local_decls(self, locals_: list) -> list[str]:
+        out = []
+        for loc in locals_:
+            t = loc.var.type
+            if isinstance(t, (T.SamplerType, T.TextureType)):
+                raise BackendError("FX3001", "local sampler/texture variables are not supported", loc.span)
+            text = self.decl(t, ident(loc.var.name))
+            if loc.init is not None:
+                text += " = " + self.expr(loc.init)
+            out.append(("const " if loc.const else "") + text)
+        return out
+
+    # -- module scope -----------------------------------------------------------------------
+    def name_static_locals(self, statics: list) -> None:
+        """`_fxc_s_<function>_<name>` (numbered on a clash) for each hoisted static local."""
+        taken: set[str] = set()
+        for g in statics:
+            v = g.var
+            if v.storage != "static_local":
+                continue
+            base = f"_fxc_s_{self.func_name(v.function) if v.function else 'main'}_{ident(v.name)}"
+            name, k = base, 1
+            while name in taken:
+                k += 1
+                name = f"{base}_{k}"
+            taken.add(name)
+            self.static_names[v] = name
+
+    def static_local(self, g: N.Global) -> tuple[str, str | None]:
+        """A hoisted static local: (module-scope declaration, initialisation for main or None)."""
+        name = self.static_names[g.var]
+        t = g.var.type
+        text = self.decl(t, name)
+        if g.init is None:
+            return f"{text} = {self.zero(t)};", None
+        if g.const:
+            return f"{text} = {self.expr(g.init)};", None
+        for n in walk(g.init):
+            if isinstance(n, N.VarRef) and n.var.storage in ("local", "param"):
+                raise BackendError(
+                    "FX3001", f"the initializer of static local '{g.var.name}' reads local '{n.var.name}'", g.span
+                )
+        return f"{text};", f"    {name} = {self.expr(g.init)};"
+
+    # -- functions ------------------------------------------------------------------------
+    def proto(self, f: N.Function) -> str:
+        ps = []
+        for v, mode in zip(f.params, f.modes):
+            q = "" if mode == "in" else mode + " "
+            if isinstance(v.type, T.TextureType):
+                raise BackendError("FX3001", f"texture parameter '{v.name}' is not supported", v.span)
+            ps.append(q + self.decl(v.type, ident(v.name)))
+        ret = "void" if isinstance(f.ret, T.VoidType) else self.tname(f.ret)
+        return f"{ret} {self.func_name(f.symbol)}({', '.join(ps)})"
+
+    def function(self, f: N.Function) -> list[str]:
+        out = [self.proto(f), "{"]
+        self.indent = 1
+        for loc in f.bindings:  # the entry point's bound uniform arguments
+            self.line(out, self.local_decls([loc])[0] + ";")
+        self.block(f.body.stmts, out)
+        out.append("}")
+        return out
+
+
+def _array_reshape(e: N.Expr) -> bool:
+    return isinstance(e, N.Reshape) and (isinstance(e.type, T.Array) or isinstance(e.operand.type, T.Array))
