@@ -1,1 +1,6 @@
-"""fxc.app"""
+"""The application layer: what users run.
+
+Takes: command lines and files.  Gives: `cli` (the `fxc` command), `compile` (outputs and
+manifest.json), `cache` (the compile cache), `gallery`, `info` (the `fxc info` text), `report`
+(`fxc report`: error against run time).  The only layer that may import every other.
+"""
