@@ -6,11 +6,8 @@ unit, kept on every AST node), `Location` (file, line, column, macro-expansion c
 only when a diagnostic is printed, and `SourceMap`, the preprocessor's record of where every
 byte of its output came from.
 
-Not dataclasses: the 5 record classes here are fxc.records classes (`==`, hash, repr and
-frozenness there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from
-each `# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create
-at import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
-`fxc compile` went from 66 to 150 ms CPU).
+Records: the 5 record classes here are fxc.records classes, their `__slots__` and
+`__init__` written in place by tools/build_nodes.py (why not dataclasses: fxc/records.py).
 """
 
 from __future__ import annotations

@@ -7,11 +7,8 @@ preprocessed `Unit`, the AST, the checked `Program`, the `Effect` model and ever
 Nothing here raises for bad input: an unexpected internal failure becomes an "internal
 compiler error" diagnostic (set FXC_DEBUG=1 to let the Python exception through).
 
-Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
-there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
-`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
-import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
-`fxc compile` went from 66 to 150 ms CPU).
+Records: the record class here is an fxc.records class, its `__slots__` and `__init__`
+written in place by tools/build_nodes.py (why not a dataclass: fxc/records.py).
 """
 
 from __future__ import annotations

@@ -7,11 +7,8 @@ None for numeric/any, whether it takes an index), `enum_value(info, value)` /
 `enum_by_number(table, n)`.
 Names are matched case-insensitively, as D3D's effect compiler does.
 
-Not a dataclass: the record class here is an fxc.records class (`==`, hash, repr and frozenness
-there) whose `__slots__` and `__init__` tools/build_nodes.py writes in place, from its
-`# record: fields` line down to `# end record`: a stdlib dataclass costs ~0.5 ms to create at
-import (it exec()s generated code) and the compile path had ~110 of them (issue 15: a cold
-`fxc compile` went from 66 to 150 ms CPU).
+Records: the record class here is an fxc.records class, its `__slots__` and `__init__`
+written in place by tools/build_nodes.py (why not a dataclass: fxc/records.py).
 """
 
 from __future__ import annotations

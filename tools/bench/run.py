@@ -82,18 +82,7 @@ def _env(cache_dir: Path, cache: bool) -> dict:
     return env
 
 
-def run_timed(cmd, env=None) -> tuple[float, float]:
-    """(wall seconds, CPU seconds: user + system of the child) of one run of `cmd`."""
-    t0 = time.perf_counter()
-    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=ROOT, env=env)
-    _, status, usage = os.wait4(p.pid, 0)
-    wall = time.perf_counter() - t0
-    err = p.stderr.read()
-    p.stderr.close()
-    p.returncode = os.waitstatus_to_exitcode(status)
-    if p.returncode != 0:
-        raise SystemExit(f"{' '.join(cmd)} failed ({p.returncode}): {err.decode(errors='replace')[-2000:]}")
-    return wall, usage.ru_utime + usage.ru_stime
+run_timed = per_effect.timed  # (wall s, CPU s of the child) of one run; exits on failure
 
 
 def paired(runs: int) -> dict:
