@@ -17,6 +17,7 @@ Records: the 2 record classes here are fxc.records classes, their `__slots__` an
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable
 
 from ._lazy import lazy_compile
@@ -257,6 +258,19 @@ class Diagnostics:
 
     def warning(self, code: str, message: str, at=None, notes: Iterable[Note] = (), length=None):
         return self.add("warning", code, message, at, notes, length)
+
+    def internal_error(self, exc: BaseException, where: str = "", at=None):
+        """FX9999 for an exception that is fxc's bug, not the input's (call it in the `except`):
+        the user never sees a traceback; with FXC_DEBUG=1 the exception propagates instead."""
+        if os.environ.get("FXC_DEBUG"):
+            raise exc
+        place = f" in {where}" if where else ""
+        return self.error(
+            "FX9999",
+            f"internal compiler error{place}: {type(exc).__name__}: {exc} "
+            "(please report this with the input file; FXC_DEBUG=1 shows the traceback)",
+            at,
+        )
 
     def note(self, message: str, at=None) -> Note:
         loc, _ = self._loc(at)

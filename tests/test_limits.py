@@ -278,3 +278,32 @@ def test_too_many_passes_is_a_located_error():
     errs = [d for d in r.diagnostics.items if d.severity == "error"]
     assert [d.code for d in errs] == ["FX1005"] and errs[0].loc is not None and "1100 passes" in errs[0].message
     assert len(r.effect.techniques[0].passes) == 1024
+
+
+def _broken_glsl(monkeypatch):
+    from fxc.back import glsl
+
+    def boom(*a, **k):
+        raise ZeroDivisionError("planted")
+
+    monkeypatch.setattr(glsl.PassGen, "generate", boom)
+
+
+def test_an_internal_error_is_one_fx9999_diagnostic_in_every_layer(monkeypatch):
+    """fxc's own bugs reach the user as FX9999 through one rule (Diagnostics.internal_error):
+    the layer named, the exception, no traceback; FXC_DEBUG=1 lets the exception through."""
+    from fxc.back.glsl import compile_effect
+    from fxc.diagnostics import Diagnostics
+    from fxc.effect.load import run_frontend
+
+    r = run_frontend("effects/phong.fx")
+    _broken_glsl(monkeypatch)
+    monkeypatch.delenv("FXC_DEBUG", raising=False)
+    d = Diagnostics(r.unit)
+    compile_effect(r.effect, "glsl330", diagnostics=d)
+    errs = [x for x in d.items if x.code == "FX9999"]
+    assert errs and all("in the GLSL backend: ZeroDivisionError: planted" in x.message for x in errs)
+    assert all("please report this with the input file; FXC_DEBUG=1 shows the traceback" in x.message for x in errs)
+    monkeypatch.setenv("FXC_DEBUG", "1")
+    with pytest.raises(ZeroDivisionError):
+        compile_effect(r.effect, "glsl330", diagnostics=Diagnostics(r.unit))

@@ -394,7 +394,6 @@ def _compile_from_cache(args):
 
 
 def cmd_compile(args) -> int:
-    import os
 
     target = _compile_target(args)
     spirv = target in _SPIRV_TARGETS
@@ -447,9 +446,7 @@ def cmd_compile(args) -> int:
                 r.effect, target, args.technique, diagnostics=r.diagnostics, safe_math=args.safe_math
             )
     except Exception as exc:  # noqa: BLE001 - never a traceback
-        if os.environ.get("FXC_DEBUG"):
-            raise
-        r.diagnostics.error("FX9999", f"internal compiler error: {type(exc).__name__}: {exc}", None)
+        r.diagnostics.internal_error(exc)
         progs = {}
     files = None
     if not r.diagnostics.has_errors:

@@ -681,15 +681,7 @@ def compile_pass(
         d.error("FX3001", "shader code nested too deeply to translate")
         return None
     except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
-        import os
-
-        if os.environ.get("FXC_DEBUG"):
-            raise
-        d.error(
-            "FX9999",
-            f"internal compiler error in the GLSL backend: {type(exc).__name__}: {exc} "
-            "(FXC_DEBUG=1 shows the traceback)",
-        )
+        d.internal_error(exc, "the GLSL backend")
         return None
     uniforms, samplers = layout.merge_stages([vrefl, frefl], target)
     half_pixel = is_d3d9_profile(pg.vs.profile)

@@ -113,7 +113,6 @@ Semantics and documented choices:
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -1564,14 +1563,8 @@ def _guarded(d: Diagnostics, where: Any, suffix: str, build: Callable[[], Any]) 
         return build()
     except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
         what = _unsupported(exc)
-        if what is None and os.environ.get("FXC_DEBUG"):
-            raise
         if what is None:
-            d.error(
-                "FX9999",
-                f"internal compiler error in the reference backend: {type(exc).__name__}: {exc} "
-                "(FXC_DEBUG=1 shows the traceback)",
-            )
+            d.internal_error(exc, "the reference backend")
         else:
             d.error("FX5000", f"reference backend: {what}{suffix}", getattr(exc, "span", None) or where)
     return None

@@ -102,14 +102,7 @@ def _run(path, text, defines, include_dirs, stop_after, root=None) -> FrontEndRe
     except RecursionError:
         diags.error("X3000", "input nested too deeply to compile", None)
     except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
-        if os.environ.get("FXC_DEBUG"):
-            raise
-        diags.error(
-            "FX9999",
-            f"internal compiler error: {type(exc).__name__}: {exc} "
-            "(please report this with the input file; FXC_DEBUG=1 shows the traceback)",
-            None,
-        )
+        diags.internal_error(exc)
     return FrontEndResult(unit, ast, prog, eff, diags)
 
 
