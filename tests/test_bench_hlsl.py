@@ -74,3 +74,13 @@ def test_per_effect_bench_runs():
     cells = rows[1].split(" | ")
     assert cells[1] == "4"  # pass stages: Phong/p0 and BlinnPhong/p0, a VS and a PS each
     assert cells[8] == "3"  # distinct stages: LightingVS, LightingPS, BlinnPS (the shared VS once)
+
+
+def test_compile_profile_runs():
+    """tools/bench/profile_compile.py (the phases of one cold compile) imports the compile path
+    by its module names: it must follow the package layout."""
+    p = subprocess.run([sys.executable, str(ROOT / "tools" / "bench" / "profile_compile.py"), "effects/texture.fx"],
+                       capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert p.returncode == 0, p.stderr[-3000:]
+    phases = [ln.split(" | ")[0] for ln in p.stdout.splitlines() if ln.startswith("| ")]
+    assert "| parse" in phases and "| GLSL backend (every pass)" in phases, p.stdout

@@ -30,7 +30,7 @@ marks = []
 def mark(name):
     marks.append((name, time.perf_counter() - w0, time.process_time() - c0))
 import gc; gc.disable()  # as fxc.__main__ does for `compile`
-from fxc import compile as C
+from fxc.app import compile as C
 from fxc.sema.check import check
 from fxc.diagnostics import Diagnostics
 from fxc.effect.model import build_effect
