@@ -305,6 +305,16 @@ def generate(out_dir: str = DEFAULT_OUT) -> list:
     return written
 
 
-if __name__ == "__main__":
-    for p in generate(sys.argv[1] if len(sys.argv) > 1 else DEFAULT_OUT):
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description="Write the effect library's generated media (DDS, HDR, EXR).")
+    ap.add_argument("out_dir", nargs="?", default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
+    args = ap.parse_args(argv)
+    for p in generate(args.out_dir):
         print(f"{p}: {os.path.getsize(p)} bytes")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
