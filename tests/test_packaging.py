@@ -45,3 +45,30 @@ def test_wheel_contains_grammar_and_parses_from_it(tmp_path):
             "import fxc; e = fxc.load(d + '/bump.fx'); print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, env=env)
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr[-3000:]
+
+
+def test_build_makes_sdist_and_wheel_without_warnings(tmp_path):
+    """`python -m build` (offline: --no-isolation, the test venv's setuptools) makes an sdist and a
+    wheel with the SPDX licence, the LICENSE file and every package declared: setuptools prints no
+    warning (a package it would ignore, a deprecated licence table)."""
+    out = tmp_path / "dist"
+    # (without PYTHONDONTWRITEBYTECODE, whose "byte-compiling is disabled" notes are not the package's)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    p = subprocess.run([sys.executable, "-m", "build", "--no-isolation", "--outdir", str(out), str(ROOT)],
+                       capture_output=True, text=True, cwd=tmp_path, env=env)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+    log = p.stdout + p.stderr
+    assert "warning" not in log.lower(), log[-3000:]
+    sdist = next(out.glob("fxc-*.tar.gz"))
+    whl = next(out.glob("fxc-*.whl"))
+    import tarfile
+
+    with tarfile.open(sdist) as t:
+        names = {n.split("/", 1)[1] for n in t.getnames() if "/" in n}
+    for need in ("LICENSE", "pyproject.toml", "README.md", "grammar/fx.lark", "effects/include/Quad.fxh",
+                 "effects/media/brick.png", "fxc/front/syntax/fx_tables.py"):
+        assert need in names, need
+    with zipfile.ZipFile(whl) as z:
+        meta = z.read("fxc-0.1.0.dist-info/METADATA").decode()
+        assert "License-Expression: MIT" in meta, meta[:800]
+        assert "fxc-0.1.0.dist-info/licenses/LICENSE" in z.namelist()
