@@ -440,6 +440,12 @@ def with_kind(t: Type, kind: str) -> Type:
     return t
 
 
+def is_numeric(t: Type | None) -> bool:
+    """A scalar, vector or matrix (what arithmetic, conversions and swizzles apply to); None
+    (a value whose type is unknown) is not."""
+    return isinstance(t, (Scalar, Vector, Matrix))
+
+
 def is_sampler(t: Type) -> bool:
     return isinstance(t, SamplerType)
 

@@ -47,7 +47,6 @@ from .glsl_stage import (
     TARGETS,
     BackendError,
     StageGen,
-    _is_num,
     _sampler_glsl,
     _shadow_glsl,
     ident,
@@ -348,7 +347,7 @@ class PassGen:
         syms = []
         for sym in self.prog.globals.values():
             base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-            if sym in used and (_is_num(base) or isinstance(base, T.StructType)):
+            if sym in used and (T.is_numeric(base) or isinstance(base, T.StructType)):
                 syms.append(sym)
         nxt = 0
         self.block_syms = sorted(syms, key=self.global_name)  # glsl450vk: the uniform block's members

@@ -85,10 +85,6 @@ class BackendError(Exception):
         self.code, self.message, self.span = code, message, span
 
 
-def _is_num(t) -> bool:
-    return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
-
-
 def norm(t):
     """Canonical shape of a numeric type as emitted: 1-component types are scalars, one-row /
     one-column matrices vectors; half/double are float."""
@@ -220,7 +216,7 @@ class StageGen:
         return f"{self.tname(nt)}(" + ", ".join(comps) + ")"
 
     def zero(self, t) -> str:
-        if isinstance(t, (T.Array, T.StructType)) or _is_num(t):
+        if isinstance(t, (T.Array, T.StructType)) or T.is_numeric(t):
             return self.const_value(t, [0] * max(1, _flat_size(t)))
         raise BackendError("FX3001", f"cannot zero-initialise '{t.name()}'")
 
@@ -228,7 +224,7 @@ class StageGen:
     def conv(self, text: str, src, dst) -> str:
         if src is None or dst is None or isinstance(src, T.ErrorType) or isinstance(dst, T.ErrorType):
             return text
-        if not (_is_num(src) and _is_num(dst)):
+        if not (T.is_numeric(src) and T.is_numeric(dst)):
             return text
         s, d = norm(src), norm(dst)
         if s == d:
@@ -504,7 +500,7 @@ class StageGen:
         a, b = self.expr(e.then), self.expr(e.otherwise)
         nt = norm(t)
         c = self.expr(e.cond)
-        if isinstance(norm(e.cond.type), T.Scalar) or not _is_num(t):
+        if isinstance(norm(e.cond.type), T.Scalar) or not T.is_numeric(t):
             return f"({c} ? {a} : {b})"
         if isinstance(nt, T.Vector) and nt.k == T.FLOAT:
             return f"mix({b}, {a}, {c})"  # selects per component; both sides evaluated (as HLSL)

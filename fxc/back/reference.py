@@ -168,10 +168,6 @@ def base_kind(k) -> str:
     return T.FLOAT if k in _FLOAT_KINDS else k
 
 
-def _is_num(t) -> bool:
-    return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
-
-
 def _leaf(t):
     while isinstance(t, T.Array):
         t = t.elem
@@ -180,7 +176,7 @@ def _leaf(t):
 
 def _is_np(t) -> bool:
     """Whether values of `t` are one numpy array (numeric, or arrays of numeric)."""
-    return _is_num(_leaf(t))
+    return T.is_numeric(_leaf(t))
 
 
 def shape_of(t) -> tuple:
@@ -320,7 +316,7 @@ def _from_spec(spec, t, n):
 
 def _components(v, t, out):
     """The scalar components of a value in HLSL order: [(kind, (N,) array)]."""
-    if _is_num(t):
+    if T.is_numeric(t):
         flat = np.asarray(v).reshape(v.shape[0], -1)
         out.extend((t.kind, flat[:, i]) for i in range(flat.shape[1]))
     elif isinstance(t, T.Array):
@@ -334,7 +330,7 @@ def _components(v, t, out):
 
 def _build(t, it, n):
     """A value of `t` from an iterator of components (brace initialisers, casts to structs)."""
-    if _is_num(t):
+    if T.is_numeric(t):
         comps = [to_kind(next(it)[1], t.kind) for _ in range(t.size)]
         if isinstance(t, T.Scalar):
             return comps[0]
@@ -353,7 +349,7 @@ class _Fallback:
 
     @staticmethod
     def ret(v, res):
-        if _is_num(res.ret):
+        if T.is_numeric(res.ret):
             k = base_kind(res.ret.kind)
             v = np.asarray(v)
             if k == T.FLOAT:
@@ -603,7 +599,7 @@ def convert_value(v, src, dst):
 def _const_value(values, t, n):
     """A Const's value for n lanes: ints wrap to the kind (0xFFFFFFFF as int is -1), floats
     convert as D3D does (ftoi); a struct's components are its fields in order."""
-    if _is_num(t) and base_kind(t.kind) in (T.INT, T.UINT) and all(isinstance(x, int) for x in values):
+    if T.is_numeric(t) and base_kind(t.kind) in (T.INT, T.UINT) and all(isinstance(x, int) for x in values):
         a = wrap_int(np.asarray([int(x) & 0xFFFFFFFF for x in values], np.int64), t.kind)
         if len(values) == 1 and t.size > 1:
             a = np.repeat(a, t.size)
@@ -1325,7 +1321,7 @@ class ReferencePass(_Scope):
             if key in attrs:
                 return _input_value(attrs[key], leaf, n)
             if leaf.sem in VERTEX_ID_SEMANTICS:
-                return to_kind(np.arange(n), leaf.type.kind) if _is_num(leaf.type) else None
+                return to_kind(np.arange(n), leaf.type.kind) if T.is_numeric(leaf.type) else None
             return None
 
         out = {}
@@ -1388,7 +1384,7 @@ class ReferencePass(_Scope):
 
         outputs, depth = {}, None
         for leaf, v in _run_stage(ev, fs, value_for)[1]:
-            if v is None or not _is_num(leaf.type):
+            if v is None or not T.is_numeric(leaf.type):
                 continue
             if leaf.sem in ("COLOR", "SV_TARGET"):
                 key = ("COLOR", leaf.index)
@@ -1404,7 +1400,7 @@ def _input_value(a, leaf, n):
     components, converted by value; fewer are padded with 0, and a 4-component POSITION gets
     w = 1 (D3D9's default for a missing w)."""
     t = leaf.type
-    if not _is_num(t):
+    if not T.is_numeric(t):
         return None
     a = np.asarray(a, np.float64).reshape(n, -1)
     k = t.size
@@ -1467,7 +1463,7 @@ class TextureShaderReference(_Scope):
             a = inputs.get(leaf.sem)
             return (
                 None
-                if a is None or not _is_num(leaf.type)
+                if a is None or not T.is_numeric(leaf.type)
                 else to_kind(a[:, : leaf.type.size], leaf.type.kind).reshape((n,) + shape_of(leaf.type))
             )
 

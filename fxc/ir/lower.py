@@ -41,10 +41,6 @@ class LowerError(Exception):
 
 
 # ----------------------------------------------------------------------------- types
-def _is_num(t: Any) -> bool:
-    return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
-
-
 def calc_kind(k: str | None) -> str:
     """The kind arithmetic is computed in: half and double are float (D3D9, the GLSL targets)."""
     return T.FLOAT if k in (T.HALF, T.DOUBLE, None) else str(k)
@@ -52,7 +48,7 @@ def calc_kind(k: str | None) -> str:
 
 def is_scalar_like(t: Any) -> bool:
     """One component: a scalar, float1, float1x1."""
-    return _is_num(t) and t.size == 1
+    return T.is_numeric(t) and t.size == 1
 
 
 def is_line(t: Any) -> bool:
@@ -74,7 +70,7 @@ def coerce(x: N.Expr, dst: Any) -> N.Expr:
     src = x.type
     if src is None or dst is None or isinstance(src, T.ErrorType) or isinstance(dst, T.ErrorType):
         return x
-    if not (_is_num(src) and _is_num(dst)) or src == dst:
+    if not (T.is_numeric(src) and T.is_numeric(dst)) or src == dst:
         return x
     span = x.span
     if src.size == 1 and dst.size > 1:
@@ -373,7 +369,7 @@ class StageLowerer:
         if (
             op in "+-*/"
             and kind in (T.INT, T.UINT)
-            and _is_num(vt)
+            and T.is_numeric(vt)
             and calc_kind(vt.kind) == T.FLOAT
             and not isinstance(tt, T.Matrix)
         ):
@@ -394,7 +390,7 @@ class StageLowerer:
     def _x_Conditional(self, e: A.Conditional) -> N.Expr:
         t = e.type
         a, b = self.cexpr(e.then, t), self.cexpr(e.otherwise, t)
-        if is_scalar_like(e.cond.type) or not _is_num(t):
+        if is_scalar_like(e.cond.type) or not T.is_numeric(t):
             c = self.cexpr(e.cond, T.BOOL_T)
         else:
             c = self.cexpr(e.cond, T.with_kind(t, T.BOOL))
@@ -565,7 +561,7 @@ class StageLowerer:
                 self.static_local(dcl, sym)
                 continue
             var = self.var_of(sym)
-            const = bool(sym.const and sym.value is not None and _is_num(t))
+            const = bool(sym.const and sym.value is not None and T.is_numeric(t))
             init: N.Expr | None = None
             if dcl.init is not None:
                 if const:
@@ -588,7 +584,7 @@ class StageLowerer:
         const = True
         if dcl.init is not None:
             c = Values().fold_init(dcl.init, t)
-            if c is not None and (_is_num(t) or isinstance(t, T.Array) and _is_num(t.elem)):
+            if c is not None and (T.is_numeric(t) or isinstance(t, T.Array) and T.is_numeric(t.elem)):
                 init = N.Const(tuple(c.values), type=t, span=dcl.init.span)
             else:
                 const = False
@@ -598,7 +594,7 @@ class StageLowerer:
     def static_global(self, sym: VarSymbol) -> N.Global:
         var = self.global_var(sym)
         init = sym.declarator.init if isinstance(sym.declarator, A.Declarator) else None
-        if sym.const and sym.value is not None and (_is_num(sym.type) or isinstance(sym.type, T.Array)):
+        if sym.const and sym.value is not None and (T.is_numeric(sym.type) or isinstance(sym.type, T.Array)):
             return N.Global(var, N.Const(tuple(sym.value.values), type=sym.type), True, span=sym.span)
         if init is None:
             return N.Global(var, None, False, span=sym.span)
@@ -635,7 +631,7 @@ class _CompStream:
         if self.i < len(self.items):
             x, used = self.items[self.i]
             ty = x.type
-            if used == 0 and _is_num(ty) and ty.size == t.size and (_same_shape(ty, t) or ty.size == 1):
+            if used == 0 and T.is_numeric(ty) and ty.size == t.size and (_same_shape(ty, t) or ty.size == 1):
                 self.i += 1
                 return coerce(x, t)
         return None

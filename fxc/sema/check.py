@@ -204,10 +204,6 @@ _BITWISE = ("<<", ">>", "&", "|", "^")
 _OUT_MODS = ("out", "inout")
 
 
-def _is_numeric(t):
-    return isinstance(t, (T.Scalar, T.Vector, T.Matrix))
-
-
 def _is_scalarish(t):
     return isinstance(t, T.Scalar) or (isinstance(t, (T.Vector, T.Matrix)) and t.size == 1)
 
@@ -226,7 +222,7 @@ class Values:
         """(allowed, truncates)."""
         if isinstance(src, T.ErrorType) or isinstance(dst, T.ErrorType) or src == dst:
             return True, False
-        if _is_numeric(src) and _is_numeric(dst):
+        if T.is_numeric(src) and T.is_numeric(dst):
             if _is_scalarish(src):
                 return True, False
             if isinstance(dst, T.Scalar):
@@ -281,7 +277,7 @@ class Values:
             return None
         if isinstance(t, T.StringType):
             return c if isinstance(c.type, T.StringType) else None
-        if _is_numeric(t) and _is_numeric(c.type):
+        if T.is_numeric(t) and T.is_numeric(c.type):
             return CE.convert(c, t)
         if c.type == t:
             return c
@@ -357,7 +353,7 @@ class Values:
             if c is None or a is None or b is None:
                 return None
             a, b = CE.convert(a, t), CE.convert(b, t)
-            cb = CE.convert(c, T.with_kind(t, T.BOOL)) if _is_numeric(t) else c
+            cb = CE.convert(c, T.with_kind(t, T.BOOL)) if T.is_numeric(t) else c
             if a is None or b is None or cb is None:
                 return None
             return Const(t, tuple(x if k else y for k, x, y in zip(cb.values, a.values, b.values)))
@@ -406,7 +402,7 @@ class Values:
             args = [a for a in folded if a is not None]
             if len(args) != len(folded):
                 return None
-            if fn is not None and _is_numeric(t):
+            if fn is not None and T.is_numeric(t):
                 convs = [
                     CE.convert(a, T.with_kind(t, T.numeric_kind(a.type if t.kind in (T.INT, T.UINT) else t)))
                     for a in args
@@ -852,7 +848,7 @@ class Checker(Values):
                 it = self.check_expr(item)
                 if isinstance(it, T.ErrorType):
                     return
-                if not (_is_numeric(it) or isinstance(it, (T.StructType, T.Array, T.StringType))):
+                if not (T.is_numeric(it) or isinstance(it, (T.StructType, T.Array, T.StringType))):
                     self.err("X3017", f"'{it.name()}' cannot be used in an initializer list", item.span)
                     return
                 total += max(1, it.size)
@@ -887,7 +883,7 @@ class Checker(Values):
                 self.coerce(p.default, dt, pt)
                 default = self.fold(p.default)
                 if default is not None:
-                    default = CE.convert(default, pt) if _is_numeric(pt) else default
+                    default = CE.convert(default, pt) if T.is_numeric(pt) else default
             mods = tuple(p.modifiers)
             params.append(ParamInfo(p.name, pt, mods, p.semantic, default, p.default is not None, p.span))
         self.pop()
@@ -1049,7 +1045,7 @@ class Checker(Values):
 
     def condition(self, e: A.Expr):
         t = self.check_expr(e)
-        if not isinstance(t, T.ErrorType) and not _is_numeric(t):
+        if not isinstance(t, T.ErrorType) and not T.is_numeric(t):
             self.err("X3017", f"cannot convert from '{t.name()}' to 'bool'", e.span)
         elif isinstance(t, (T.Vector, T.Matrix)) and t.size > 1:
             self.warn("X3206", f"implicit truncation of vector type ('{t.name()}' to 'bool')", e.span)
@@ -1133,7 +1129,7 @@ class Checker(Values):
         t = self.check_expr(e.operand)
         if isinstance(t, T.ErrorType):
             return t
-        if not _is_numeric(t):
+        if not T.is_numeric(t):
             self.err("X3022", f"scalar, vector, or matrix expected with unary '{e.op}', not '{t.name()}'", e.span)
             return T.ERROR
         if e.op in ("++", "--"):
@@ -1156,7 +1152,7 @@ class Checker(Values):
         t = self.check_expr(e.operand)
         if isinstance(t, T.ErrorType):
             return t
-        if not _is_numeric(t):
+        if not T.is_numeric(t):
             self.err("X3022", f"scalar, vector, or matrix expected with '{e.op}'", e.span)
             return T.ERROR
         self.lvalue(e.operand, f"'{e.op}'")
@@ -1194,8 +1190,8 @@ class Checker(Values):
         b = self.check_expr(e.right)
         if isinstance(a, T.ErrorType) or isinstance(b, T.ErrorType):
             return T.ERROR
-        if not _is_numeric(a) or not _is_numeric(b):
-            bad = a if not _is_numeric(a) else b
+        if not T.is_numeric(a) or not T.is_numeric(b):
+            bad = a if not T.is_numeric(a) else b
             self.err("X3022", f"scalar, vector, or matrix expected with '{e.op}', not '{bad.name()}'", e.span)
             return T.ERROR
         shape = self.binary_shape(a, b, e)
@@ -1228,7 +1224,7 @@ class Checker(Values):
             return tt
         if e.op != "=":
             op = e.op[:-1]
-            if not _is_numeric(tt) or not _is_numeric(vt):
+            if not T.is_numeric(tt) or not T.is_numeric(vt):
                 self.err("X3022", f"scalar, vector, or matrix expected with '{e.op}'", e.span)
                 return T.ERROR
             if op in _BITWISE and (tt.kind not in (T.INT, T.UINT) or vt.kind not in (T.INT, T.UINT, T.BOOL)):
@@ -1331,10 +1327,10 @@ class Checker(Values):
         b = self.check_expr(e.otherwise)
         if any(isinstance(x, T.ErrorType) for x in (c, a, b)):
             return T.ERROR
-        if not _is_numeric(c):
+        if not T.is_numeric(c):
             self.err("X3017", f"cannot convert from '{c.name()}' to 'bool'", e.cond.span)
             return T.ERROR
-        if _is_numeric(a) and _is_numeric(b):
+        if T.is_numeric(a) and T.is_numeric(b):
             shape = self.binary_shape(a, b, e)
             if shape is None:
                 self.err("X3020", f"type mismatch between '{a.name()}' and '{b.name()}' in '?:'", e.span)
@@ -1388,12 +1384,12 @@ class Checker(Values):
         args = [self.check_expr(a) for a in e.args]
         if isinstance(dst, T.ErrorType) or any(isinstance(a, T.ErrorType) for a in args):
             return dst
-        if not _is_numeric(dst):
+        if not T.is_numeric(dst):
             self.err("X3037", f"constructors only defined for numeric base types, not '{dst.name()}'", e.span)
             return T.ERROR
         total = 0
         for a, at in zip(e.args, args):
-            if not _is_numeric(at):
+            if not T.is_numeric(at):
                 self.err("X3017", f"cannot convert from '{at.name()}' to '{dst.name()}'", a.span)
                 return T.ERROR
             total += at.size
