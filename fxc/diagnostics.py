@@ -141,30 +141,94 @@ class Diagnostic(Record):
         line, col = self.loc.line_col
         return f"{self.loc.path}({line},{col})"
 
-    def headline(self) -> str:
+    def headline(self, color: bool = False) -> str:
         code = f" {self.code}" if self.code else ""
-        return f"{self.where()}: {self.severity}{code}: {self.message}"
+        return _styled_line(f"{self.where()}: ", self.severity, f"{self.severity}{code}:", f" {self.message}", color)
 
-    def render(self, caret: bool = True) -> str:
-        out = [self.headline()]
+    def render(self, caret: bool = True, color: bool = False) -> str:
+        """The diagnostic's text: headline, source line and caret (`caret`), macro-expansion
+        notes and notes.  `color`: ANSI colours as clang prints them (see `_STYLE`); off by
+        default, the command line turns it on for a terminal (`use_color`)."""
+        out = [self.headline(color)]
         if caret and self.loc is not None:
-            out.extend(_caret_lines(self.loc, self.length))
+            lines = _caret_lines(self.loc, self.length)
+            if lines and color:  # the marks coloured, not the indent before them
+                marks = lines[1].lstrip()
+                lines[1] = lines[1][: len(lines[1]) - len(marks)] + _sgr("caret", marks)
+            out.extend(lines)
         for exp in self.loc.expansions if self.loc else ():
             where = ""
             if exp.defined_at is not None:
                 line, col = exp.defined_at.line_col
                 where = f"{exp.defined_at.path}({line},{col}): "
-            out.append(f"{where}note: in expansion of macro '{exp.macro}'")
+            out.append(_styled_line(where, "note", "note:", f" in expansion of macro '{exp.macro}'", color))
         for n in self.notes:
+            where = ""
             if n.loc is not None:
                 line, col = n.loc.line_col
-                out.append(f"{n.loc.path}({line},{col}): note: {n.message}")
-            else:
-                out.append(f"note: {n.message}")
+                where = f"{n.loc.path}({line},{col}): "
+            out.append(_styled_line(where, "note", "note:", f" {n.message}", color))
         return "\n".join(out)
 
     def __str__(self) -> str:
         return self.headline()
+
+
+# -- colour (clang's: bold location and message, red error, magenta warning, cyan note (gcc's:
+# clang's bold black disappears on a dark terminal), green caret) --------------------------
+_STYLE = {"bold": "1", "error": "1;31", "warning": "1;35", "note": "1;36", "caret": "1;32"}
+
+
+def _sgr(style: str, text: str) -> str:
+    return f"\x1b[{_STYLE[style]}m{text}\x1b[0m" if text else text
+
+
+def _styled_line(where: str, severity: str, label: str, message: str, color: bool) -> str:
+    """`where` `label` `message` ("x.fx(3,12): " "error X3004:" " undeclared ..."), styled
+    by severity when `color`."""
+    if not color:
+        return f"{where}{label}{message}"
+    return _sgr("bold", where) + _sgr(severity if severity in _STYLE else "bold", label) + _sgr("bold", message)
+
+
+def use_color(mode: str = "auto", stream=None, environ=None) -> bool:
+    """Whether diagnostics written to `stream` are coloured: mode "always" / "never", or
+    "auto": off when NO_COLOR is set to anything non-empty (https://no-color.org), on when
+    FORCE_COLOR is (https://force-color.org), else on for a terminal whose TERM is not "dumb".
+    NO_COLOR wins over FORCE_COLOR; an explicit always / never wins over both."""
+    if mode == "always":
+        return True
+    if mode == "never":
+        return False
+    env = os.environ if environ is None else environ
+    if env.get("NO_COLOR"):
+        return False
+    if env.get("FORCE_COLOR"):
+        return True
+    try:
+        tty = stream is not None and stream.isatty()
+    except (AttributeError, ValueError):  # a closed or odd stream
+        tty = False
+    return tty and env.get("TERM") != "dumb"
+
+
+def did_you_mean(name: str, names: Iterable[str], what: str, shown: int = 24) -> str:
+    """The tail of a message about an unknown `name`: "did you mean 'Phong'? techniques:
+    Phong, BlinnPhong" (the closest name by `difflib.get_close_matches`, case-insensitively,
+    when one is close enough; then the valid names, the first `shown` of them);
+    "techniques: none" when there are none.
+    `what` is the plural noun of the list ("techniques", "parameters")."""
+    import difflib
+
+    valid = list(dict.fromkeys(names))
+    if not valid:
+        return f"{what}: none"
+    by_lower: dict[str, str] = {}
+    for n in valid:
+        by_lower.setdefault(n.lower(), n)
+    close = difflib.get_close_matches(name.lower(), list(by_lower), n=1, cutoff=0.6)
+    listed = ", ".join(valid[:shown]) + (f", ... ({len(valid) - shown} more)" if len(valid) > shown else "")
+    return (f"did you mean '{by_lower[close[0]]}'? " if close else "") + f"{what}: {listed}"
 
 
 CARET_WIDTH = 160  # a longer source line is shown as a window around the column
@@ -305,8 +369,8 @@ class Diagnostics:
 
         return sorted(self.items, key=key)
 
-    def render(self, caret: bool = True) -> str:
-        return "\n".join(d.render(caret) for d in self.sorted())
+    def render(self, caret: bool = True, color: bool = False) -> str:
+        return "\n".join(d.render(caret, color) for d in self.sorted())
 
     def raise_if_errors(self) -> None:
         if self.has_errors:

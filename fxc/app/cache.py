@@ -193,11 +193,8 @@ def store(d: str | None, k: str, deps: list | None, outputs: list, stdout: str |
 
 
 def write_files(out_dir: str, outputs: list) -> None:
-    """Write cached outputs (relative path, bytes) under `out_dir`."""
-    for rel, data in outputs:
-        path = os.path.join(out_dir, rel)
-        parent = os.path.dirname(path)
-        if parent:
-            os.makedirs(parent, exist_ok=True)
-        with open(path, "wb") as f:
-            f.write(data)
+    """Write cached outputs (relative path, bytes) under `out_dir` as a compile writes them
+    (`outputs.write_tree`; a name leaving `out_dir` is refused)."""
+    from .outputs import write_tree
+
+    write_tree(out_dir, [(rel, data) for rel, data in outputs], last="manifest.json")

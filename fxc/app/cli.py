@@ -1,17 +1,14 @@
 """The `fxc` command line.
 
-Takes: argv.  Gives: exit codes (0 clean, 1 diagnostics with errors, 2 usage) and text on
-stdout/stderr; never a Python traceback for bad input.
+Takes: argv.  Gives: exit codes (0 clean, 1 diagnostics with errors or an output that cannot
+be written, 2 usage) and text on stdout/stderr; never a Python traceback for bad input.
 
-    fxc check FILE... [-D NAME[=V]] [-I DIR] [--root DIR]     (--root and -D/-I: every command)
-    fxc info FILE [--json] [-D ..] [-I ..]
-    fxc compile FILE [-t glsl330|glsl450|essl300|glsl450vk|spirv|spirv-vk] [--technique T] [-o DIR]
-                [--report] [--safe-math] [--no-cache] [-D ..] [-I ..]
-    fxc render FILE [--technique T] [--size WxH] [--mesh NAME|PATH.obj] [--input IMAGE]
-               [--scene OTHER.fx] [--set NAME=V[,V...]]... [--texture NAME=PATH]...
-               [--format rgba8|rgba16f|rgba32f] [-o OUT.png] [--raw OUT.npy] [--frames N] [--reference] [--safe-math]
-               [--strict]
-    fxc gallery [-o DIR] [--size WxH] [--only EFFECT[:TECHNIQUE]]... [--frames N] [--effects DIR] [--strict]
+The synopsis is README.md's "Command line" (tests/test_cli_usage.py keeps it and these parsers
+equal).  Bad option values (`--size 0x0`, `--frames 0`, `--set X`) are argparse usage errors
+(exit 2, `usage: ...`), by the `type=` functions below; an unknown subcommand, target,
+technique or parameter says which names there are and which are close (`did_you_mean`).
+Paths on the command line are relative to the working folder; outputs go through
+`outputs` (whole files or none; `fxc: error: cannot write 'PATH': REASON`).
 """
 
 from __future__ import annotations
@@ -61,6 +58,100 @@ class _ArgumentParser(argparse.ArgumentParser):
         super().__init__(**kw)
 
 
+# -- option values: each `type=` function raises ArgumentTypeError, which argparse prints as a
+# usage error (exit 2) ---------------------------------------------------------------------
+def _size(text: str) -> tuple[int, int]:
+    """WxH (also W*H), both at least 1."""
+    parts = text.lower().replace("*", "x").split("x")
+    if len(parts) != 2 or not all(p.strip().isdigit() for p in parts):
+        raise argparse.ArgumentTypeError(f"'{text}' is not WxH (e.g. 640x480)")
+    w, h = int(parts[0]), int(parts[1])
+    if w < 1 or h < 1:
+        raise argparse.ArgumentTypeError(f"'{text}': width and height must be at least 1")
+    return w, h
+
+
+def _sizes(text: str) -> list[tuple[int, int]]:
+    items = [x for x in text.split(",") if x.strip()]
+    if not items:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a list of WxH sizes")
+    return [_size(x.strip()) for x in items]
+
+
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1 (got {n})")
+    return n
+
+
+def _finite(text: str) -> float:
+    import math
+
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a finite number")
+    return v
+
+
+def _angles(text: str) -> list[float]:
+    """YAW[,PITCH[,ROLL]] in degrees."""
+    items = text.split(",")
+    if not 1 <= len(items) <= 3:
+        raise argparse.ArgumentTypeError(f"'{text}' is not YAW[,PITCH] (degrees)")
+    return [_finite(x) for x in items]
+
+
+def _named_numbers(text: str) -> tuple[str, list[float]]:
+    """--set NAME=V[,V...]: the name and the numbers (NAME= alone: no numbers)."""
+    name, eq, value = text.partition("=")
+    if not eq or not name.strip():
+        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=V[,V...]")
+    try:
+        return name.strip(), [float(v) for v in value.split(",")] if value.strip() else []
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{name.strip()}: '{value}' is not a number list") from None
+
+
+def _named_path(text: str) -> tuple[str, str]:
+    """--texture NAME=PATH."""
+    name, eq, path = text.partition("=")
+    if not eq or not name.strip() or not path:
+        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=PATH")
+    return name.strip(), path
+
+
+def _target(text: str) -> str:
+    """A compile target; fxc.exe profiles (fx_2_0, ...) mean the default."""
+    t = text.lower()
+    if t.startswith("fx_"):
+        return "glsl330"
+    if t not in _GLSL_TARGETS and t not in _SPIRV_TARGETS:
+        from ..diagnostics import did_you_mean
+
+        raise argparse.ArgumentTypeError(
+            f"unknown target '{text}' ({did_you_mean(text, (*_GLSL_TARGETS, *_SPIRV_TARGETS), 'targets')})"
+        )
+    return t
+
+
+def _color_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--color",
+        default="auto",
+        choices=["auto", "always", "never"],
+        metavar="WHEN",
+        help="colour the diagnostics: auto (default: when stderr is a terminal, unless NO_COLOR is set; "
+        "FORCE_COLOR forces it), always or never",
+    )
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]", help="define a preprocessor macro"
@@ -74,6 +165,7 @@ def _common(p: argparse.ArgumentParser) -> None:
         help="add a folder to the #include search path",
     )
     p.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
+    _color_option(p)
     _root_option(p)
 
 
@@ -105,28 +197,42 @@ def _normalise_fxc_spellings(argv: list[str]) -> list[str]:
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The parser of every subcommand; with `command`, only that subcommand's options are added
     (the others still show in `fxc --help`): building all of them is ~9 ms of a short run."""
-    ap = _ArgumentParser(prog="fxc", description="HLSL effect (.fx) compiler: check, inspect, compile.")
+    from .. import __version__
+
+    ap = _ArgumentParser(prog="fxc", description="HLSL effect (.fx) compiler: check, inspect, compile, render.")
+    ap.add_argument("--version", action="version", version=f"fxc {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
-    c = sub.add_parser("check", help="preprocess, parse and type-check effect files")
+    # each `help` is one line of `fxc --help`; the `description` says more in `fxc CMD --help`
+    c = sub.add_parser(
+        "check",
+        help="preprocess, parse and type-check effect files",
+        description="Preprocess, parse and type-check effect files; exit 0 when none has an error.",
+    )
     if command in (None, "check"):
         c.add_argument("files", nargs="+", metavar="FILE")
         _common(c)
-    i = sub.add_parser("info", help="print the effect model (techniques, passes, parameters, scripts)")
+    i = sub.add_parser(
+        "info",
+        help="print the effect model (techniques, parameters, scripts)",
+        description="Print the effect model: parameters, textures, samplers, techniques, passes, Scripts.",
+    )
     if command in (None, "info"):
         i.add_argument("file", metavar="FILE")
         i.add_argument("--json", action="store_true", help="machine-readable JSON")
         _common(i)
     k = sub.add_parser(
         "compile",
-        help="compile every pass to GLSL (DIR/<technique>/<pass>.vert|.frag, manifest.json) "
-        "or SPIR-V (<pass>.vert.spv|.frag.spv + .spvasm)",
+        help="compile every pass to GLSL or SPIR-V files and a manifest",
+        description="Compile every pass to GLSL (DIR/<technique>/<pass>.vert|.frag, manifest.json) "
+        "or SPIR-V (<pass>.vert.spv|.frag.spv + .spvasm).",
     )
     if command in (None, "compile"):
-        k.add_argument("file", metavar="FILE")
+        k.add_argument("files", nargs="+", metavar="FILE")
         k.add_argument(
             "-t",
             "--target",
             default="glsl330",
+            type=_target,
             metavar="TARGET",
             help="glsl330 (default), glsl450, essl300, glsl450vk, spirv (OpenGL SPIR-V via glslang, "
             "validated with spirv-val) or spirv-vk (Vulkan SPIR-V); fxc profiles like fx_2_0 mean "
@@ -138,7 +244,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "--out",
             default=None,
             metavar="DIR",
-            help="output folder (default: FILE's name + .glsl, or + .spirv / .spirv-vk)",
+            help="output folder (default: ./NAME.glsl, or ./NAME.spirv / ./NAME.spirv-vk, NAME being FILE's "
+            "name without .fx, in the working folder); with several files, the folder those go into",
         )
         k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
         k.add_argument(
@@ -154,11 +261,16 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "$XDG_CACHE_HOME/fxc, else ~/.cache/fxc; FXC_NO_CACHE=1 also turns it off)",
         )
         _common(k)
-    r = sub.add_parser("render", help="render a technique on ModernGL (headless EGL) into an image")
+    r = sub.add_parser(
+        "render",
+        help="render a technique on ModernGL (headless EGL) into an image",
+        description="Render a technique (its Script) on ModernGL with a headless EGL context; "
+        "print the median frame time and write the image.",
+    )
     if command in (None, "render"):
         r.add_argument("file", metavar="FILE")
         r.add_argument("--technique", default=None, help="technique (default: what STANDARDSGLOBAL selects)")
-        r.add_argument("--size", default="512x512", metavar="WxH", help="output size (default 512x512)")
+        r.add_argument("--size", default=(512, 512), type=_size, metavar="WxH", help="output size (default 512x512)")
         r.add_argument(
             "--mesh",
             default="sphere",
@@ -177,6 +289,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             dest="sets",
             action="append",
             default=[],
+            type=_named_numbers,
             metavar="NAME=V[,V...]",
             help="set a parameter (repeatable)",
         )
@@ -185,6 +298,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             dest="textures",
             action="append",
             default=[],
+            type=_named_path,
             metavar="NAME=PATH",
             help="use an image file for a texture parameter (repeatable)",
         )
@@ -194,17 +308,19 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             choices=["rgba8", "rgba16f", "rgba32f"],
             help="format of the default target (default rgba8)",
         )
-        r.add_argument("--rotate", default=None, metavar="YAW[,PITCH]", help="turn the object (degrees)")
+        r.add_argument("--rotate", default=None, type=_angles, metavar="YAW[,PITCH]", help="turn the object (degrees)")
         r.add_argument(
             "--backend",
             default="glsl",
             choices=["glsl", "spirv"],
             help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv; needs glslang-tools)",
         )
-        r.add_argument("--time", type=float, default=0.0, help="the Time semantic, seconds (default 0)")
+        r.add_argument("--time", type=_finite, default=0.0, metavar="S", help="the Time semantic, seconds (default 0)")
         r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
         r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
-        r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
+        r.add_argument(
+            "--frames", type=_positive_int, default=1, metavar="N", help="render N frames, print the median time"
+        )
         r.add_argument(
             "--safe-math",
             action="store_true",
@@ -225,11 +341,13 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         _common(r)
     g = sub.add_parser(
         "gallery",
-        help="render every technique of every shipped effect into a folder (PNGs, contact_sheet.png, index.html)",
+        help="render every technique of the shipped effects into a folder",
+        description="Render every technique of every shipped effect (or --effects DIR) into a folder: "
+        "PNGs, contact_sheet.png, index.html.",
     )
     if command in (None, "gallery"):
         g.add_argument("-o", "--out", default="gallery", metavar="DIR", help="output folder (default gallery/)")
-        g.add_argument("--size", default="256x256", metavar="WxH", help="image size (default 256x256)")
+        g.add_argument("--size", default=(256, 256), type=_size, metavar="WxH", help="image size (default 256x256)")
         g.add_argument(
             "--only",
             action="append",
@@ -239,7 +357,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--frames",
-            type=int,
+            type=_positive_int,
             default=3,
             metavar="N",
             help="frames per render; the median frame time is shown (default 3)",
@@ -256,18 +374,26 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         )
     q = sub.add_parser(
         "report",
-        help="numerical error against run time of every shipped technique and quality "
-        "knob (accuracy.md, accuracy.csv, error_vs_time.png)",
+        help="numerical error against run time of every technique and knob",
+        description="Numerical error against the float64 reference, and run time, of every shipped "
+        "technique and quality knob: accuracy.md, accuracy.csv, error_vs_time.png.",
     )
     if command in (None, "report"):
         q.add_argument("-o", "--out", default="accuracy", metavar="DIR", help="output folder (default accuracy/)")
         q.add_argument(
             "--sizes",
-            default="256x256,512x512,1920x1080",
+            default=[(256, 256), (512, 512), (1920, 1080)],
+            type=_sizes,
             metavar="WxH[,WxH...]",
             help="sizes of the per-technique rows (default 256x256,512x512,1920x1080)",
         )
-        q.add_argument("--knob-size", default="512x512", metavar="WxH", help="size of the knob rows (default 512x512)")
+        q.add_argument(
+            "--knob-size",
+            default=(512, 512),
+            type=_size,
+            metavar="WxH",
+            help="size of the knob rows (default 512x512)",
+        )
         q.add_argument(
             "--only",
             action="append",
@@ -276,7 +402,9 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             help="only this effect or technique (repeatable)",
         )
         q.add_argument("--no-knobs", action="store_true", help="only the per-technique rows")
-        q.add_argument("--frames", type=int, default=5, metavar="N", help="timed GL frames per row (default 5)")
+        q.add_argument(
+            "--frames", type=_positive_int, default=5, metavar="N", help="timed GL frames per row (default 5)"
+        )
         q.add_argument(
             "--effects", default=None, metavar="DIR", help="folder of .fx files (default: the shipped effects/)"
         )
@@ -284,21 +412,57 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return ap
 
 
-def _emit(diags, caret: bool) -> None:
-    text = diags.render(caret=caret)
+class UsageError(Exception):
+    """A usage error found after parsing (two files that would write the same folder):
+    `main` prints it as argparse prints its own (usage line, exit 2)."""
+
+
+def _use_color(args) -> bool:
+    from ..diagnostics import use_color
+
+    return use_color(getattr(args, "color", "never"), sys.stderr)
+
+
+def _progress(total: int, label: str):
+    """A progress line on stderr for `total` items when stderr is a terminal, else None."""
+    if total < 2:  # one item: no line (and progress stays off a single compile's imports)
+        return None
+    from .progress import progress_for
+
+    return progress_for(total, sys.stderr, label)
+
+
+def _batch_line(label: str):
+    """A progress line on stderr, its count set by the batch as it goes, when stderr is a
+    terminal; else None."""
+    from .progress import Progress, is_terminal
+
+    return Progress(0, sys.stderr, label) if is_terminal(sys.stderr) else None
+
+
+def _emit(diags, caret: bool, color: bool = False, log=None) -> None:
+    text = diags.render(caret=caret, color=color)
     if text:
-        print(text, file=sys.stderr)
+        print(text, file=log or sys.stderr)
 
 
 def cmd_check(args) -> int:
     from ..effect.load import run_frontend
 
+    color = _use_color(args)
+    bar = _progress(len(args.files), "check")
     status = 0
-    for f in args.files:
-        r = run_frontend(f, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
-        _emit(r.diagnostics, not args.no_caret)
-        if r.diagnostics.has_errors:
-            status = 1
+    try:
+        for n, f in enumerate(args.files, 1):
+            if bar is not None:
+                bar.update(n, len(args.files), f)
+            r = run_frontend(f, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+            _emit(r.diagnostics, not args.no_caret, color, bar)
+            if r.diagnostics.has_errors:
+                status = 1
+    finally:
+        if bar is not None:
+            bar.close()
     return status
 
 
@@ -307,7 +471,7 @@ def cmd_info(args) -> int:
     from .info import format_effect
 
     r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
-    _emit(r.diagnostics, not args.no_caret)
+    _emit(r.diagnostics, not args.no_caret, _use_color(args))
     if r.effect is None:
         return 1
     if args.json:
@@ -325,7 +489,6 @@ _SPIRV_TARGETS = ("spirv", "spirv-vk")
 
 def _tools_fingerprint() -> tuple:
     """What the SPIR-V outputs also depend on: the glslang / spirv-val / spirv-dis found."""
-    import os
     import shutil
 
     out = []
@@ -339,7 +502,7 @@ def _tools_fingerprint() -> tuple:
     return tuple(out)
 
 
-def _compile_cache_key(args, target: str) -> str:
+def _compile_cache_key(args, file: str, target: str) -> str:
     from . import cache
 
     opts: tuple = (
@@ -354,85 +517,68 @@ def _compile_cache_key(args, target: str) -> str:
     if getattr(args, "safe_math", False):  # appended only when on: the default keys stay as they were
         opts += ("safe_math",)
     if args.root is not None:  # what may be included depends on it (realpath: a moved symlink)
-        import os
-
         opts += (("root", os.path.realpath(args.root)),)
-    return cache.key(args.file, opts)
+    return cache.key(file, opts)
 
 
-def _compile_target(args) -> str:
-    target = args.target.lower()
-    return "glsl330" if target.startswith("fx_") else target
+def _compile_folder_name(file: str, target: str) -> str:
+    """FILE's name without .fx, plus .glsl (GLSL targets) or .spirv / .spirv-vk."""
+    stem = os.path.splitext(os.path.basename(file))[0]
+    return stem + ("." + target if target in _SPIRV_TARGETS else ".glsl")
 
 
-def _compile_out(args, target: str) -> str:
-    import os
+def _compile_outs(args, target: str) -> list[tuple[str, str]]:
+    """(file, output folder) of each FILE.  As a compiler writes `./NAME.o`, the default is a
+    folder in the working folder, not beside the source (which may be read-only, or shared);
+    `-o DIR` is the folder of one file, or the folder the folders of several files go into."""
+    if len(args.files) == 1 and args.out:
+        return [(args.files[0], args.out)]
+    outs = [(f, os.path.join(args.out or "", _compile_folder_name(f, target))) for f in args.files]
+    seen: dict[str, str] = {}
+    for f, out in outs:
+        key = os.path.normcase(os.path.normpath(out))
+        if key in seen and os.path.realpath(seen[key]) != os.path.realpath(f):
+            raise UsageError(f"'{seen[key]}' and '{f}' would both be written into '{out}' (compile them apart with -o)")
+        seen[key] = f
+    return outs
 
-    return args.out or os.path.splitext(args.file)[0] + ("." + target if target in _SPIRV_TARGETS else ".glsl")
 
-
-def _compile_from_cache(args):
+def _compile_from_cache(args, out: str, cdir: str, key: str, color: bool, log):
     """0 after replaying a cached identical compile (outputs written, messages printed), or
-    None when there is no usable entry (cache off, unwritable, miss, changed sources)."""
-    target = _compile_target(args)
-    if args.no_cache or (target not in _GLSL_TARGETS and target not in _SPIRV_TARGETS):
-        return None
+    None when there is no usable entry (miss, changed sources; warnings to be coloured)."""
     from . import cache
 
-    cdir = cache.cache_dir()
-    if cdir is None:
-        return None
-    hit = cache.lookup(cdir, _compile_cache_key(args, target))
+    hit = cache.lookup(cdir, key)
     if hit is None:
         return None
     if hit["stderr"]:
-        print(hit["stderr"], file=sys.stderr)
-    cache.write_files(_compile_out(args, target), hit["outputs"])
+        if color:  # the entry holds plain text: compile again for coloured diagnostics
+            return None
+        print(hit["stderr"], file=log)
+    cache.write_files(out, hit["outputs"])
     if hit["stdout"] is not None:
         print(hit["stdout"])
     return 0
 
 
-def cmd_compile(args) -> int:
-
-    target = _compile_target(args)
+def _compile_one(args, file: str, out: str, target: str, color: bool, log) -> int:
     spirv = target in _SPIRV_TARGETS
-    out = _compile_out(args, target)
     cdir = ckey = None
-    if not args.no_cache and (target in _GLSL_TARGETS or spirv):
-        rc = _compile_from_cache(args)
-        if rc is not None:
-            return rc
+    if not args.no_cache:
         from . import cache
 
         cdir = cache.cache_dir()
-        ckey = _compile_cache_key(args, target) if cdir is not None else None
+        if cdir is not None:
+            ckey = _compile_cache_key(args, file, target)
+            rc = _compile_from_cache(args, out, cdir, ckey, color, log)
+            if rc is not None:
+                return rc
     from ..effect.load import run_frontend
-    from .compile import (
-        SPIRV_TARGETS,
-        TARGETS,
-        compile_effect,
-        format_report,
-        render_outputs,
-        render_spirv_outputs,
-        write_files,
-    )
+    from .compile import SPIRV_TARGETS, compile_effect, format_report, render_outputs, render_spirv_outputs, write_files
 
-    if target not in TARGETS and target not in SPIRV_TARGETS:
-        print(
-            f"fxc compile: unknown target '{args.target}' (use {', '.join((*TARGETS, *SPIRV_TARGETS))})",
-            file=sys.stderr,
-        )
-        return 2
-    if spirv:  # before the front end: no glslang is the one thing to say
-        from ..back.spirv import MISSING_GLSLANG, glslang_path
-
-        if glslang_path() is None:
-            print(f"fxc: error FX3006: {MISSING_GLSLANG}", file=sys.stderr)
-            return 1
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
     if r.effect is None or r.diagnostics.has_errors:
-        _emit(r.diagnostics, not args.no_caret)
+        _emit(r.diagnostics, not args.no_caret, color, log)
         return 1
     try:
         if spirv:
@@ -461,7 +607,7 @@ def cmd_compile(args) -> int:
             files = render_outputs(r.effect, progs, target)
     err_text = r.diagnostics.render(caret=not args.no_caret)
     if err_text:
-        print(err_text, file=sys.stderr)
+        print(r.diagnostics.render(caret=not args.no_caret, color=True) if color else err_text, file=log)
     if r.diagnostics.has_errors:
         return 1
     assert files is not None  # written unless there were errors
@@ -476,46 +622,68 @@ def cmd_compile(args) -> int:
     return 0
 
 
-def _parse_size(text: str) -> tuple[int, int] | None:
-    parts = text.lower().replace("*", "x").split("x")
-    if len(parts) != 2 or not all(p.strip().isdigit() for p in parts):
-        return None
-    return int(parts[0]), int(parts[1])
+def cmd_compile(args) -> int:
+    target = args.target
+    outs = _compile_outs(args, target)
+    if target in _SPIRV_TARGETS:  # before the front end: no glslang is the one thing to say
+        from ..back.spirv import MISSING_GLSLANG, glslang_path
+
+        if glslang_path() is None:
+            print(f"fxc: error FX3006: {MISSING_GLSLANG}", file=sys.stderr)
+            return 1
+    color = _use_color(args)
+    say_where = len(outs) > 1 or not args.out  # fxc chose the folder: say which
+    bar = _progress(len(outs), "compile")
+    log = bar or sys.stderr
+    status = 0
+    try:
+        for n, (file, out) in enumerate(outs, 1):
+            if bar is not None:
+                bar.update(n, len(outs), file)
+            rc = _compile_one(args, file, out, target, color, log)
+            if rc == 0 and say_where and bar is None:
+                print(f"{file}: wrote {os.path.join(out, '')} (manifest.json)", file=log)
+            status = max(status, rc)
+    finally:
+        if bar is not None:
+            bar.close()
+    if bar is not None and say_where:
+        print(f"compile: {len(outs)} files into {os.path.join(args.out or '.', '')}", file=sys.stderr)
+    return status
+
+
+def _readable(path: str) -> str | None:
+    """None when `path` is a file that can be read, else why not (strerror)."""
+    try:
+        with open(path, "rb"):
+            return None
+    except OSError as exc:
+        return exc.strerror or str(exc)
 
 
 def cmd_render(args) -> int:
-    import os
-
     from ..diagnostics import FxError
 
-    size = _parse_size(args.size)
-    if size is None:
-        print(f"fxc render: bad --size '{args.size}' (expected WxH, e.g. 640x480)", file=sys.stderr)
-        return 2
-    params, textures = {}, {}
-    for item in args.sets:
-        name, eq, value = item.partition("=")
-        if not eq or not name.strip():
-            print(f"fxc render: bad --set '{item}' (expected NAME=V[,V...])", file=sys.stderr)
-            return 2
-        try:
-            params[name.strip()] = [float(v) for v in value.split(",")] if value.strip() else []
-        except ValueError:
-            print(f"fxc render: --set {name}: '{value}' is not a number list", file=sys.stderr)
-            return 2
-    for item in args.textures:
-        name, eq, path = item.partition("=")
-        if not eq:
-            print(f"fxc render: bad --texture '{item}' (expected NAME=PATH)", file=sys.stderr)
-            return 2
-        textures[name.strip()] = path
+    size = args.size
+    params = dict(args.sets)
+    textures = dict(args.textures)
+    # files the user named: relative to the working folder, and there (a missing --texture is
+    # an error here, not a placeholder: the user asked for that file)
+    inputs = [(f"--texture {name}", path) for name, path in args.textures]
+    if args.input:
+        inputs.append(("--input", args.input))
+    bad = [(opt, path, why) for opt, path in inputs if (why := _readable(path)) is not None]
+    for opt, path, why in bad:
+        print(f"fxc: error FX4010: {opt}: cannot read '{path}': {why}", file=sys.stderr)
+    if bad:
+        return 1
     from ..effect.load import run_frontend
 
+    color = _use_color(args)
     r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    _emit(r.diagnostics, not args.no_caret, color)
     if r.effect is None or r.diagnostics.has_errors:
-        _emit(r.diagnostics, not args.no_caret)
         return 1
-    _emit(r.diagnostics, not args.no_caret)
     try:
         import math
 
@@ -524,19 +692,14 @@ def cmd_render(args) -> int:
 
         scene = Scene()
         if args.rotate:
-            try:
-                ang = [math.radians(float(v)) for v in args.rotate.split(",")]
-            except ValueError:
-                print(f"fxc render: bad --rotate '{args.rotate}'", file=sys.stderr)
-                return 2
-            scene.rotate(*ang[:3])
+            scene.rotate(*[math.radians(v) for v in args.rotate])
         scene.time = args.time
         inp = args.input
         with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
                 sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
-                _emit(sr.diagnostics, not args.no_caret)
+                _emit(sr.diagnostics, not args.no_caret, color)
                 if sr.effect is None or sr.diagnostics.has_errors:
                     return 1
                 inp = (sr.effect, stech or None)
@@ -553,22 +716,15 @@ def cmd_render(args) -> int:
                 strict=args.strict,
             )
             for d in frame.diagnostics:
-                print(d.render(caret=not args.no_caret), file=sys.stderr)
-            for path in (args.out, args.raw):  # the folder of an output path the user gave
-                if path and os.path.dirname(path):
-                    os.makedirs(os.path.dirname(path), exist_ok=True)
-            if args.out:
-                from ..runtime.images import ImageError
+                print(d.render(caret=not args.no_caret, color=color), file=sys.stderr)
+            from . import outputs
 
-                try:
-                    frame.save(args.out)
-                except ImageError as exc:
-                    print(f"fxc: error FX4010: cannot write {args.out}: {exc}", file=sys.stderr)
-                    return 1
+            if args.out:
+                outputs.write_with(args.out, frame.save)
             if args.raw:
                 import numpy as np
 
-                np.save(args.raw, np.asarray(frame, np.float32))
+                outputs.write_with(args.raw, lambda tmp: np.save(tmp, np.asarray(frame, np.float32)))
             if frame.reference is not None:
                 print(frame.reference.table())
             written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
@@ -579,9 +735,13 @@ def cmd_render(args) -> int:
             )
     except FxError as exc:
         for d in exc.diagnostics:
-            print(d.render(caret=not args.no_caret), file=sys.stderr)
+            print(d.render(caret=not args.no_caret, color=color), file=sys.stderr)
         return 1
     except Exception as exc:  # noqa: BLE001 - never a traceback
+        from .outputs import OutputError
+
+        if isinstance(exc, OutputError):
+            raise  # main prints it
         if os.environ.get("FXC_DEBUG"):
             raise
         print(
@@ -594,53 +754,78 @@ def cmd_render(args) -> int:
 
 
 def cmd_gallery(args) -> int:
-    size = _parse_size(args.size)
-    if size is None or min(size) < 1:
-        print(f"fxc gallery: bad --size '{args.size}' (expected WxH, e.g. 256x256)", file=sys.stderr)
-        return 2
-    if args.frames < 1:
-        print(f"fxc gallery: --frames must be at least 1 (got {args.frames})", file=sys.stderr)
-        return 2
     from .gallery import run_gallery
 
-    return run_gallery(
-        args.out,
-        size,
-        args.only,
-        args.frames,
-        args.effects,
-        caret=not args.no_caret,
-        root=args.root,
-        strict=args.strict,
-    )
+    bar = _batch_line("gallery")  # on a terminal the line replaces the per-render lines
+    try:
+        return run_gallery(
+            args.out,
+            args.size,
+            args.only,
+            args.frames,
+            args.effects,
+            log=bar,
+            caret=not args.no_caret,
+            root=args.root,
+            strict=args.strict,
+            progress=None if bar is None else bar.update,
+        )
+    finally:
+        if bar is not None:
+            bar.close()
 
 
 def cmd_report(args) -> int:
-    sizes = [_parse_size(x) for x in args.sizes.split(",") if x.strip()]
-    ks = _parse_size(args.knob_size)
-    if not sizes or any(x is None or min(x) < 1 for x in sizes) or ks is None or min(ks) < 1:
-        print(
-            f"fxc report: bad --sizes '{args.sizes}' / --knob-size '{args.knob_size}' (expected WxH)", file=sys.stderr
-        )
-        return 2
-    if args.frames < 1:
-        print(f"fxc report: --frames must be at least 1 (got {args.frames})", file=sys.stderr)
-        return 2
     from .report import main as report_main
 
+    bar = _batch_line("report")
     cmd = "fxc report" + (f" -o {args.out}" if args.out != "accuracy" else "")
-    return report_main(
-        args.out, args.effects, sizes, ks, args.only, not args.no_knobs, args.frames, command=cmd, root=args.root
-    )
+    try:
+        return report_main(
+            args.out,
+            args.effects,
+            args.sizes,
+            args.knob_size,
+            args.only,
+            not args.no_knobs,
+            args.frames,
+            log=bar,
+            command=cmd,
+            root=args.root,
+            progress=None if bar is None else bar.update,
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+COMMANDS = ("check", "info", "compile", "render", "gallery", "report")
+
+
+def _command_of(argv: list[str]) -> str | None:
+    """The subcommand argv names (its first word that is not an option), or None."""
+    for a in argv:
+        if a == "--":
+            return None
+        if not a.startswith("-"):
+            return a
+    return None
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = _normalise_fxc_spellings(list(sys.argv[1:] if argv is None else argv))
-    ap = build_parser(argv[0] if argv and not argv[0].startswith("-") else None)
+    command = _command_of(argv)
+    ap = build_parser(command if command in COMMANDS else None)
+    if command is not None and command not in COMMANDS:
+        from ..diagnostics import did_you_mean
+
+        ap.error(f"unknown command '{command}' ({did_you_mean(command, COMMANDS, 'commands')})")
     args = ap.parse_args(argv)
     if args.command is None:
         ap.print_help()
         return 2
+    from .outputs import OutputError
+
     try:
         return {
             "check": cmd_check,
@@ -650,10 +835,17 @@ def main(argv: list[str] | None = None) -> int:
             "gallery": cmd_gallery,
             "report": cmd_report,
         }[args.command](args)
+    except UsageError as exc:
+        sub = next(a for a in ap._actions if isinstance(a, argparse._SubParsersAction))
+        sub.choices[args.command].error(str(exc))
+    except OutputError as exc:
+        print(f"fxc: error: {exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:
         return 0
+    return 2  # not reached: error() exits
 
 
 def run() -> None:

@@ -19,7 +19,6 @@ cannot be asked by name.
 from __future__ import annotations
 
 import json
-import os
 import re
 
 from ..back.glsl import TARGETS, compile_effect, compile_pass  # noqa: F401 - re-exported
@@ -143,14 +142,11 @@ def render_outputs(effect, programs: dict, target: str) -> list[tuple[str, bytes
 
 
 def write_files(out_dir: str, files: list[tuple[str, bytes]]) -> str:
-    """Write (relative path, bytes) pairs under `out_dir`; returns the manifest path."""
-    os.makedirs(out_dir, exist_ok=True)
-    for rel, data in files:
-        path = os.path.join(out_dir, rel)
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, "wb") as f:
-            f.write(data)
-    return os.path.join(out_dir, "manifest.json")
+    """Write (relative path, bytes) pairs under `out_dir`, manifest.json last (`outputs.write_tree`:
+    whole or not at all; `OutputError` when it cannot be); returns the manifest path."""
+    from .outputs import write_tree
+
+    return write_tree(out_dir, files, last="manifest.json")
 
 
 def write_outputs(effect, programs: dict, target: str, out_dir: str) -> str:

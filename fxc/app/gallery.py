@@ -40,6 +40,8 @@ import sys
 import time
 from dataclasses import dataclass, field
 
+from . import outputs
+
 MESHES = ("sphere", "torus")  # object effects
 SWEEP_MESH = "sphere"  # object-effect sweeps use one mesh
 SCENE_MESH = "torus"  # the mesh of the scene under post-process effects
@@ -183,6 +185,7 @@ class Gallery:
         caret: bool = True,
         root=None,
         strict: bool = False,
+        progress=None,
     ):
         self.out_dir = out_dir
         self.size = tuple(size)
@@ -193,6 +196,7 @@ class Gallery:
         self.caret = caret
         self.root = root  # confines what each effect may read (fxc gallery --root)
         self.strict = strict
+        self.progress = progress  # progress(k, n, title) as render k of n starts; it replaces the per-render lines
         self.jobs: list[Job] = []
         self.input_desc = ""
 
@@ -330,7 +334,7 @@ class Gallery:
         if status is not None:
             return status
         t_start = time.perf_counter()
-        os.makedirs(self.out_dir, exist_ok=True)
+        outputs.make_dir(self.out_dir)
         n = len(self.jobs)
         width = len(str(n))
         from ..diagnostics import FxError
@@ -352,6 +356,8 @@ class Gallery:
         try:
             for k, job in enumerate(self.jobs, 1):
                 head = f"[{k:>{width}}/{n}] {job.title} ..."
+                if self.progress is not None:
+                    self.progress(k, n, job.title)
                 if job.effect is None:
                     self.say(f"{head} FAILED (did not load)")
                     self.say(job.error)
@@ -370,7 +376,10 @@ class Gallery:
                         if job.placeholders
                         else None
                     )
-                    save_png(os.path.join(self.out_dir, job.file), frame, text=text)
+                    with outputs.staged(os.path.join(self.out_dir, job.file)) as tmp:
+                        save_png(tmp, frame, text=text)
+                except outputs.OutputError:
+                    raise  # the folder cannot take the gallery: stop
                 except FxError as exc:
                     job.error = "\n".join(d.render(caret=self.caret) for d in exc.diagnostics)
                 except Exception as exc:  # noqa: BLE001 - reported, the gallery goes on
@@ -379,7 +388,8 @@ class Gallery:
                     job.error = f"fxc: error FX9999: internal error in the runtime: {type(exc).__name__}: {exc}"
                 else:
                     job.time, job.frames = frame.median_time, len(frame.times)
-                    self.say(f"{head} {job.time * 1000:.2f} ms")
+                    if self.progress is None:
+                        self.say(f"{head} {job.time * 1000:.2f} ms")
                     shown = []
                     for d in list(warm.diagnostics) + list(frame.diagnostics):
                         text = d.render(caret=self.caret)
@@ -399,12 +409,9 @@ class Gallery:
         finally:
             rt.release()
         cell = max(128, min(256, max(self.size)))
-        save_png(
-            os.path.join(self.out_dir, "contact_sheet.png"),
-            contact_sheet(images, labels, columns=COLUMNS, cell=cell, marked=marks),
-        )
-        with open(os.path.join(self.out_dir, "index.html"), "w", encoding="utf-8") as fh:
-            fh.write(self.html())
+        sheet = contact_sheet(images, labels, columns=COLUMNS, cell=cell, marked=marks)
+        outputs.write_with(os.path.join(self.out_dir, "contact_sheet.png"), lambda tmp: save_png(tmp, sheet))
+        outputs.write_text(os.path.join(self.out_dir, "index.html"), self.html())
         failed = [j for j in self.jobs if j.error]
         held = sum(1 for j in self.jobs if j.placeholders and not j.error)
         self.say(
@@ -490,5 +497,6 @@ def run_gallery(
     caret=True,
     root=None,
     strict=False,
+    progress=None,
 ) -> int:
-    return Gallery(out_dir, size, only, frames, effects_dir, log, caret, root, strict).run()
+    return Gallery(out_dir, size, only, frames, effects_dir, log, caret, root, strict, progress).run()

@@ -40,6 +40,8 @@ import sys
 import time
 from dataclasses import dataclass, field
 
+from . import outputs
+
 SIZES = ((256, 256), (512, 512), (1920, 1080))
 KNOB_SIZE = (512, 512)
 FORMATS = ("rgba8", "rgba16f", "rgba32f")
@@ -366,7 +368,7 @@ def write_plot(rows: list[Row], path: str) -> str | None:
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, metadata={"Software": None})
+    outputs.write_with(path, lambda tmp: fig.savefig(tmp, metadata={"Software": None}))
     plt.close(fig)
     return None
 
@@ -382,7 +384,10 @@ def main(
     log=None,
     command: str = "fxc report",
     root=None,
+    progress=None,
 ) -> int:
+    """`progress(k, n, what)` as row k of n starts: it replaces the per-row lines (a row with
+    an error is still printed)."""
     from .gallery import default_effects_dir
 
     log = log or sys.stderr
@@ -391,12 +396,14 @@ def main(
     if not cases:
         print("fxc report: nothing to measure", file=log)
         return 2
-    os.makedirs(out_dir, exist_ok=True)
+    outputs.make_dir(out_dir)
     rows: list[Row] = []
     cache: dict = {}
     t0 = time.perf_counter()
     try:
         for i, c in enumerate(cases, 1):
+            if progress is not None:
+                progress(i, len(cases), f"{c.effect_file} {c.technique} {c.knob}".rstrip())
             row = run_case(cache, effects_dir, c, frames, root)
             rows.append(row)
             what = (
@@ -407,6 +414,8 @@ def main(
                     f"ref {_fmt(row.ref_s, '.2f')} s"
                 )
             )
+            if progress is not None and not row.error:
+                continue
             print(
                 f"[{i}/{len(cases)}] {c.group}: {c.effect_file} {c.technique} {c.knob} "
                 f"{c.size[0]}x{c.size[1]} {c.format}: {what}",
@@ -417,8 +426,10 @@ def main(
     finally:
         for rt in cache.values():
             rt.release()
-    write_markdown(rows, os.path.join(out_dir, "accuracy.md"), machine, command)
-    write_csv(rows, os.path.join(out_dir, "accuracy.csv"))
+    with outputs.staged(os.path.join(out_dir, "accuracy.md")) as tmp:
+        write_markdown(rows, tmp, machine, command)
+    with outputs.staged(os.path.join(out_dir, "accuracy.csv")) as tmp:
+        write_csv(rows, tmp)
     note = write_plot(rows, os.path.join(out_dir, "error_vs_time.png"))
     if note:
         print(f"fxc report: {note}", file=log)

@@ -31,7 +31,7 @@ Records: the 2 record classes here are fxc.records classes, their `__slots__` an
 from __future__ import annotations
 
 from .. import types as T
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, did_you_mean
 from ..effect.model import is_d3d9_profile
 from ..ir import layout
 from ..ir import nodes as N
@@ -748,7 +748,9 @@ def compile_effect(
     out = {}
     techs = effect.techniques if technique is None else [t for t in effect.techniques if t.name == technique]
     if technique is not None and not techs:
-        d.error("FX3005", f"no technique '{technique}'")
+        d.error(
+            "FX3005", f"no technique '{technique}' ({did_you_mean(technique, effect.technique_names(), 'techniques')})"
+        )
     for t in techs:
         for p in t.passes:
             pp: PassProgram | None

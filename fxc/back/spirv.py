@@ -29,7 +29,7 @@ import shutil
 import subprocess
 from dataclasses import dataclass, field
 
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, did_you_mean
 from .glsl import PassProgram, compile_pass, ident
 
 FLAVOURS = ("opengl", "vulkan")
@@ -310,7 +310,9 @@ def compile_effect_spirv(
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     techs = effect.techniques if technique is None else [t for t in effect.techniques if t.name == technique]
     if technique is not None and not techs:
-        d.error("FX3005", f"no technique '{technique}'")
+        d.error(
+            "FX3005", f"no technique '{technique}' ({did_you_mean(technique, effect.technique_names(), 'techniques')})"
+        )
     glsl = []  # every pass program; a shader-array pass has one per combination of elements
     for t in techs:
         for p in t.passes:

@@ -28,7 +28,7 @@ import re
 
 from .. import types as T
 from .._lazy import lazy_compile
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, did_you_mean
 from ..front.syntax import ast as A
 from ..records import Record
 from ..sema import states as S
@@ -383,17 +383,28 @@ class Effect(Record):
     def technique(self, name: str) -> TechniqueModel | None:
         return next((t for t in self.techniques if t.name == name), None)
 
+    def technique_names(self) -> list[str]:
+        return [t.name for t in self.techniques]
+
     def find_pass(self, technique_name: str, pass_name: str, d: Diagnostics, select=None):
         """(technique, pass) by name, or None after an FX3005 in `d` (shared by the backends).
         `select` ({stage: element}) picks shader-array elements (`PassModel.variant`); a pass
         with shader-array selectors without it gets the elements its defaults select."""
         tech = self.technique(technique_name)
         if tech is None:
-            d.error("FX3005", f"no technique '{technique_name}'")
+            d.error(
+                "FX3005",
+                f"no technique '{technique_name}' "
+                f"({did_you_mean(technique_name, self.technique_names(), 'techniques')})",
+            )
             return None
         ps = next((p for p in tech.passes if p.name == pass_name), None)
         if ps is None:
-            d.error("FX3005", f"technique '{technique_name}' has no pass '{pass_name}'")
+            d.error(
+                "FX3005",
+                f"technique '{technique_name}' has no pass '{pass_name}' "
+                f"({did_you_mean(pass_name, (p.name for p in tech.passes), 'passes')})",
+            )
             return None
         if ps.selectors:
             choice = dict(ps.default_selection())

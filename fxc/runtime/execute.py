@@ -16,7 +16,7 @@ import os
 
 import numpy as np
 
-from ..diagnostics import Diagnostic, Diagnostics, FxError
+from ..diagnostics import Diagnostic, Diagnostics, FxError, did_you_mean
 from ..effect.sampler_desc import SamplerDesc, describe
 from ..front.syntax.printer import print_expr
 from ..source import Location
@@ -86,14 +86,16 @@ class Execution:
             raise runtime_error(
                 "FX4007",
                 f"effect has no texture parameter '{name}' "
-                f"(textures: {', '.join(t.name for t in self.effect.textures) or 'none'})",
+                f"({did_you_mean(name, (t.name for t in self.effect.textures), 'textures')})",
             )
         self.overrides[name] = v
 
     def set_param(self, name, v):
         p = self.effect.parameter(name)
         if p is None:
-            raise runtime_error("FX4007", f"effect has no parameter '{name}'")
+            raise runtime_error(
+                "FX4007", f"effect has no parameter '{name}' ({did_you_mean(name, self.settable(), 'parameters')})"
+            )
         if any(t.name == name for t in self.effect.textures):
             self._texture_override(name, v)
             return
@@ -112,6 +114,11 @@ class Execution:
             self.es.warn("FX4006", f"parameter '{name}' is given a non-finite value {arr.tolist()}", name)
         self.values[name] = arr
         self.user.add(name)
+
+    def settable(self) -> list[str]:
+        """The parameters `set_param` takes, in declaration order: numbers and textures."""
+        textures = {t.name for t in self.effect.textures if not t.render_target}
+        return [p.name for p in self.effect.parameters if p.name in self.es.defaults or p.name in textures]
 
     def bind_scene(self):
         from .scene import Bindings, bind_parameter, is_scene_bound
@@ -248,7 +255,7 @@ class Execution:
             if t is None:
                 raise runtime_error(
                     "FX4007",
-                    f"no technique '{name}' (techniques: {', '.join(x.name for x in eff.techniques) or 'none'})",
+                    f"no technique '{name}' ({did_you_mean(name, (x.name for x in eff.techniques), 'techniques')})",
                 )
             self.check_runnable(t, raise_=True)
             return t
