@@ -238,7 +238,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "validated with spirv-val) or spirv-vk (Vulkan SPIR-V); fxc profiles like fx_2_0 mean "
             "the default",
         )
-        k.add_argument("--technique", default=None, help="only this technique")
+        k.add_argument("--technique", default=None, metavar="T", help="only this technique")
         k.add_argument(
             "-o",
             "--out",
@@ -269,7 +269,9 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     )
     if command in (None, "render"):
         r.add_argument("file", metavar="FILE")
-        r.add_argument("--technique", default=None, help="technique (default: what STANDARDSGLOBAL selects)")
+        r.add_argument(
+            "--technique", default=None, metavar="T", help="technique (default: what STANDARDSGLOBAL selects)"
+        )
         r.add_argument("--size", default=(512, 512), type=_size, metavar="WxH", help="output size (default 512x512)")
         r.add_argument(
             "--mesh",

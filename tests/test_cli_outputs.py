@@ -1,0 +1,267 @@
+"""Where the commands write and read: outputs through fxc/app/outputs.py (one line
+`fxc: error: cannot write 'PATH': REASON`, exit 1, for a path the file system refuses; whole
+files or none, the manifest last), `fxc compile` into the working folder, paths on the
+command line relative to the working folder, a missing --texture / --input file an error."""
+from __future__ import annotations
+
+import errno
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, gl_runtime
+from fxc.app import outputs
+
+PHONG = str(ROOT / "effects" / "phong.fx")
+TEXTURE = str(ROOT / "effects" / "texture.fx")
+GLOW = str(ROOT / "tests" / "in" / "nvidia_glow.fx")
+
+
+def fxc_cli(*args, cwd=ROOT):
+    env = {k: v for k, v in os.environ.items() if k != "FXC_DEBUG"}
+    env.update({"PYTHONPATH": str(ROOT), "FXC_NO_CACHE": "1"})
+    return subprocess.run([sys.executable, "-m", "fxc", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd, env=env)
+
+
+@pytest.fixture(scope="module")
+def gl():
+    gl_runtime(size=(8, 8)).release()
+
+
+def unwritable_folder(tmp_path) -> str:
+    """A folder nobody may create files in: a chmod 0555 folder, or (as root, whom modes do
+    not stop) a sysfs folder, which refuses new files to everyone."""
+    if os.geteuid() != 0:
+        d = tmp_path / "readonly"
+        d.mkdir()
+        d.chmod(0o555)
+        return str(d)
+    assert os.path.isdir("/sys/fs"), "a Linux /sys is needed to test an unwritable folder as root"
+    return "/sys/fs"
+
+
+def one_error_line(p, path: str, reason: str | None = None):
+    assert p.returncode == 1, (p.returncode, p.stderr)
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1, p.stderr
+    assert lines[0].startswith(f"fxc: error: cannot write '{path}': "), p.stderr
+    if reason:
+        assert lines[0].endswith(reason), p.stderr
+    assert "Traceback" not in p.stderr and "FX9999" not in p.stderr
+
+
+def _bad_places(tmp_path):
+    afile = tmp_path / "afile"
+    afile.write_text("in the way")
+    ro = unwritable_folder(tmp_path)
+    return [
+        (str(afile), str(afile), os.strerror(errno.ENOTDIR)),  # a file where the folder goes
+        (str(afile / "sub"), str(afile), os.strerror(errno.ENOTDIR)),  # under a file
+        ("/proc/fxc-out", "/proc/fxc-out", None),
+        (os.path.join(ro, "fxc-out"), os.path.join(ro, "fxc-out"), None),
+    ]
+
+
+def test_compile_output_folder_the_file_system_refuses(tmp_path):
+    for out, named, reason in _bad_places(tmp_path):
+        p = fxc_cli("compile", PHONG, "-o", out)
+        one_error_line(p, named, reason)
+    assert (tmp_path / "afile").read_text() == "in the way"
+
+
+def test_compile_several_files_into_a_refused_folder(tmp_path):
+    (tmp_path / "afile").write_text("x")
+    p = fxc_cli("compile", PHONG, TEXTURE, "-o", tmp_path / "afile")
+    one_error_line(p, str(tmp_path / "afile"), os.strerror(errno.ENOTDIR))
+
+
+def test_gallery_and_report_folders_the_file_system_refuses(tmp_path):
+    for out, named, reason in _bad_places(tmp_path):
+        p = fxc_cli("gallery", "-o", out, "--only", "phong", "--size", "8x8", "--frames", "1")
+        one_error_line(p, named, reason)
+        p = fxc_cli("report", "-o", out, "--only", "phong:Phong", "--sizes", "8x8", "--no-knobs", "--frames", "1")
+        one_error_line(p, named, reason)
+
+
+def test_render_outputs_the_file_system_refuses(tmp_path, gl):
+    for out, named, reason in _bad_places(tmp_path):
+        one_error_line(fxc_cli("render", PHONG, "--size", "8x8", "-o", out + "/x.png"), named, reason)
+        one_error_line(fxc_cli("render", PHONG, "--size", "8x8", "--raw", out + "/x.npy"), named, reason)
+    p = fxc_cli("render", PHONG, "--size", "8x8", "-o", tmp_path / "x.xyz")  # not an image type
+    one_error_line(p, str(tmp_path / "x.xyz"))
+    assert "unknown image extension" in p.stderr and not list(tmp_path.glob("*x.xyz*"))
+
+
+def test_render_writes_into_made_folders_whole(tmp_path, gl):
+    p = fxc_cli("render", PHONG, "--size", "8x8", "-o", tmp_path / "a" / "b" / "p.png", "--raw", tmp_path / "r.npy")
+    assert p.returncode == 0, p.stderr
+    assert np.load(tmp_path / "r.npy").shape == (8, 8, 4)
+    assert sorted(os.listdir(tmp_path / "a" / "b")) == ["p.png"]  # no temporaries left
+
+
+# ----------------------------------------------------------------------------- outputs.py
+FILES = [("T/p0.vert", b"vertex"), ("manifest.json", b"{}"), ("T/p0.frag", b"fragment")]
+
+
+def _listing(root):
+    return sorted(os.path.relpath(os.path.join(d, f), root) for d, _, fs in os.walk(root) for f in fs)
+
+
+def test_write_tree_renames_the_manifest_last(tmp_path, monkeypatch):
+    order = []
+    real = os.replace
+    monkeypatch.setattr(outputs.os, "replace", lambda a, b: (order.append(os.path.basename(b)), real(a, b)))
+    assert outputs.write_tree(str(tmp_path / "o"), FILES) == str(tmp_path / "o" / "manifest.json")
+    assert order == ["p0.vert", "p0.frag", "manifest.json"]
+    assert _listing(tmp_path / "o") == ["T/p0.frag", "T/p0.vert", "manifest.json"]
+    assert (tmp_path / "o" / "T" / "p0.frag").read_bytes() == b"fragment"
+
+
+def test_a_full_disk_leaves_the_previous_outputs_and_no_partial_file(tmp_path, monkeypatch):
+    out = tmp_path / "o"
+    outputs.write_tree(str(out), [("T/p0.vert", b"old vertex"), ("manifest.json", b"old")])
+    calls = []
+    real = os.write
+
+    def full(fd, data):
+        calls.append(len(data))
+        if len(calls) == 2:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return real(fd, data)
+    monkeypatch.setattr(outputs.os, "write", full)
+    with pytest.raises(outputs.OutputError) as ei:
+        outputs.write_tree(str(out), FILES + [("U/p1.vert", b"new folder")])
+    assert str(ei.value) == f"cannot write '{out / 'T' / 'p0.frag'}': No space left on device"
+    assert _listing(out) == ["T/p0.vert", "manifest.json"]  # no temporaries, no half files
+    assert (out / "T" / "p0.vert").read_bytes() == b"old vertex" and (out / "manifest.json").read_bytes() == b"old"
+
+
+def test_a_failed_tree_removes_the_folders_it_made(tmp_path, monkeypatch):
+    (tmp_path / "o").mkdir()
+    (tmp_path / "o" / "T").write_text("a file where a folder goes")
+    with pytest.raises(outputs.OutputError) as ei:
+        outputs.write_tree(str(tmp_path / "o"), [("Z/a", b"1"), ("T/p0.vert", b"2")])
+    assert ei.value.path == str(tmp_path / "o" / "T") and ei.value.reason == os.strerror(errno.ENOTDIR)
+    assert _listing(tmp_path / "o") == ["T"] and not (tmp_path / "o" / "Z").exists()  # Z/ made, removed
+
+    def failing(fd, data):
+        raise OSError(errno.EIO, os.strerror(errno.EIO))
+    monkeypatch.setattr(outputs.os, "write", failing)
+    with pytest.raises(outputs.OutputError, match="Input/output error"):
+        outputs.write_tree(str(tmp_path / "new" / "deeper"), FILES)
+    assert sorted(os.listdir(tmp_path)) == ["o"]  # new/deeper/T made by the write, all removed
+
+
+def test_write_tree_refuses_names_outside_the_folder(tmp_path):
+    for rel in ("../escape.txt", "a/../../escape.txt", str(tmp_path / "abs.txt")):
+        with pytest.raises(outputs.OutputError, match="leaves the output folder"):
+            outputs.write_tree(str(tmp_path / "o"), [(rel, b"x")])
+    assert not (tmp_path / "escape.txt").exists() and not (tmp_path / "abs.txt").exists()
+
+
+def test_staged_writer_errors(tmp_path):
+    from fxc.runtime.errors import ImageError
+
+    target = tmp_path / "x.png"
+    with pytest.raises(ValueError):
+        with outputs.staged(str(target)) as tmp:
+            assert tmp.endswith(".png") and os.path.dirname(tmp) == str(tmp_path)
+            open(tmp, "wb").write(b"half")
+            raise ValueError("the writer broke")
+    assert not list(tmp_path.iterdir())
+    with pytest.raises(outputs.OutputError) as ei:  # fxc's image writer failing on the temporary file
+        with outputs.staged(str(target)) as tmp:
+            raise ImageError(tmp, "cannot write: No space left on device")
+    assert str(ei.value) == f"cannot write '{target}': No space left on device" and not list(tmp_path.iterdir())
+    (tmp_path / "d.png").mkdir()
+    with pytest.raises(outputs.OutputError, match="Is a directory"):
+        outputs.write_file(str(tmp_path / "d.png"), b"x")
+    outputs.write_text(str(tmp_path / "new" / "t.txt"), "text")
+    assert (tmp_path / "new" / "t.txt").read_text() == "text"
+
+
+# ----------------------------------------------------------------------------- the working folder
+def _copy_effect(folder, name="phong.fx"):
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / name).write_text((ROOT / "effects" / "phong.fx").read_text())
+    return folder / name
+
+
+def test_compile_without_o_writes_into_the_working_folder_and_says_so(tmp_path):
+    src = _copy_effect(tmp_path / "src")
+    work = tmp_path / "work"
+    work.mkdir()
+    p = fxc_cli("compile", src, cwd=work)
+    assert p.returncode == 0, p.stderr
+    man = json.loads((work / "phong.glsl" / "manifest.json").read_text())
+    assert {x["technique"] for x in man["passes"]} == {"Phong", "BlinnPhong"}
+    assert sorted(os.listdir(tmp_path / "src")) == ["phong.fx"]  # nothing beside the source
+    assert f"{src}: wrote {os.path.join('phong.glsl', '')} (manifest.json)" in p.stderr, p.stderr
+    p = fxc_cli("compile", src, "-t", "essl300", "-o", "given", cwd=work)  # -o: the user said where
+    assert p.returncode == 0 and p.stderr == "" and (work / "given" / "manifest.json").is_file()
+
+
+def test_compile_of_several_files(tmp_path):
+    a = _copy_effect(tmp_path / "src", "a.fx")
+    b = _copy_effect(tmp_path / "src", "b.fx")
+    p = fxc_cli("compile", a, b, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "a.glsl" / "manifest.json").is_file() and (tmp_path / "b.glsl" / "manifest.json").is_file()
+    p = fxc_cli("compile", a, b, "-o", "out", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert sorted(os.listdir(tmp_path / "out")) == ["a.glsl", "b.glsl"]
+    bad = tmp_path / "src" / "bad.fx"
+    bad.write_text("float4 PS() : COLOR { return nope; }\n")
+    p = fxc_cli("compile", a, bad, b, "-o", "out2", cwd=tmp_path)
+    assert p.returncode == 1 and "X3004" in p.stderr
+    assert sorted(os.listdir(tmp_path / "out2")) == ["a.glsl", "b.glsl"]  # the others still compiled
+
+
+def test_paths_are_relative_to_the_working_folder(tmp_path, gl):
+    """--texture, --input, --mesh and --scene name files from the working folder, not from the
+    effect's folder (files of the same names there hold something else)."""
+    from PIL import Image
+
+    work, elsewhere = tmp_path / "work", tmp_path / "fx"
+    work.mkdir()
+    elsewhere.mkdir()
+
+    def solid(path, rgb):
+        Image.fromarray(np.full((4, 4, 4), (*rgb, 255), np.uint8)).save(path)
+    solid(work / "t.png", (255, 0, 0))
+    solid(elsewhere / "t.png", (0, 0, 255))
+    for f in ("texture.fx",):
+        (elsewhere / f).write_text((ROOT / "effects" / f).read_text())
+    p = fxc_cli("render", "../fx/texture.fx", "--size", "16x16", "--texture", "tex1=t.png", "--raw", "t.npy",
+                cwd=work)
+    assert p.returncode == 0, p.stderr
+    a = np.load(work / "t.npy")
+    lit = a[..., :3].max(axis=2) > 0.05
+    assert lit.any() and (a[lit][:, 0] > a[lit][:, 2]).all()  # the working folder's red texture
+    p = fxc_cli("render", GLOW, "--size", "16x16", "--input", "t.png", "--set", "Glow=0", "--raw", "g.npy", cwd=work)
+    assert p.returncode == 0, p.stderr
+    assert np.allclose(np.load(work / "g.npy")[..., :3], [1, 0, 0], atol=1 / 255)
+    (work / "tri.obj").write_text("v -1 -1 0\nv 3 -1 0\nv -1 3 0\nf 1 2 3\n")
+    (work / "scene.fx").write_text((ROOT / "effects" / "phong.fx").read_text())
+    p = fxc_cli("render", GLOW, "--size", "16x16", "--scene", "scene.fx:BlinnPhong", "--mesh", "tri.obj",
+                "--raw", "s.npy", cwd=work)
+    assert p.returncode == 0, p.stderr
+    assert np.load(work / "s.npy")[..., :3].max() > 0.05
+
+
+def test_missing_texture_or_input_file_is_an_error(tmp_path):
+    p = fxc_cli("render", TEXTURE, "--texture", "tex1=nope.png", "-o", "x.png", cwd=tmp_path)
+    assert p.returncode == 1 and p.stderr.strip() == \
+        "fxc: error FX4010: --texture tex1: cannot read 'nope.png': No such file or directory", p.stderr
+    p = fxc_cli("render", GLOW, "--input", "nope.png", "--texture", f"tex1={tmp_path}", "-o", "x.png", cwd=tmp_path)
+    assert p.returncode == 1
+    assert p.stderr.strip().splitlines() == [
+        f"fxc: error FX4010: --texture tex1: cannot read '{tmp_path}': Is a directory",
+        "fxc: error FX4010: --input: cannot read 'nope.png': No such file or directory",
+    ], p.stderr
+    assert not list(tmp_path.iterdir())
