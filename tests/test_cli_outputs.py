@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, gl_runtime
-from fxc.app import outputs
 
 PHONG = str(ROOT / "effects" / "phong.fx")
 TEXTURE = str(ROOT / "effects" / "texture.fx")
@@ -95,13 +94,9 @@ def test_render_outputs_the_file_system_refuses(tmp_path, gl):
     p = fxc_cli("render", PHONG, "--size", "8x8", "-o", tmp_path / "x.xyz")  # not an image type
     one_error_line(p, str(tmp_path / "x.xyz"))
     assert "unknown image extension" in p.stderr and not list(tmp_path.glob("*x.xyz*"))
-
-
-def test_render_writes_into_made_folders_whole(tmp_path, gl):
     p = fxc_cli("render", PHONG, "--size", "8x8", "-o", tmp_path / "a" / "b" / "p.png", "--raw", tmp_path / "r.npy")
-    assert p.returncode == 0, p.stderr
-    assert np.load(tmp_path / "r.npy").shape == (8, 8, 4)
-    assert sorted(os.listdir(tmp_path / "a" / "b")) == ["p.png"]  # no temporaries left
+    assert p.returncode == 0, p.stderr  # folders made, the files whole, no temporaries left
+    assert np.load(tmp_path / "r.npy").shape == (8, 8, 4) and sorted(os.listdir(tmp_path / "a" / "b")) == ["p.png"]
 
 
 # ----------------------------------------------------------------------------- outputs.py
@@ -113,6 +108,8 @@ def _listing(root):
 
 
 def test_write_tree_renames_the_manifest_last(tmp_path, monkeypatch):
+    from fxc.app import outputs
+
     order = []
     real = os.replace
     monkeypatch.setattr(outputs.os, "replace", lambda a, b: (order.append(os.path.basename(b)), real(a, b)))
@@ -123,6 +120,8 @@ def test_write_tree_renames_the_manifest_last(tmp_path, monkeypatch):
 
 
 def test_a_full_disk_leaves_the_previous_outputs_and_no_partial_file(tmp_path, monkeypatch):
+    from fxc.app import outputs
+
     out = tmp_path / "o"
     outputs.write_tree(str(out), [("T/p0.vert", b"old vertex"), ("manifest.json", b"old")])
     calls = []
@@ -142,6 +141,8 @@ def test_a_full_disk_leaves_the_previous_outputs_and_no_partial_file(tmp_path, m
 
 
 def test_a_failed_tree_removes_the_folders_it_made(tmp_path, monkeypatch):
+    from fxc.app import outputs
+
     (tmp_path / "o").mkdir()
     (tmp_path / "o" / "T").write_text("a file where a folder goes")
     with pytest.raises(outputs.OutputError) as ei:
@@ -158,6 +159,8 @@ def test_a_failed_tree_removes_the_folders_it_made(tmp_path, monkeypatch):
 
 
 def test_write_tree_refuses_names_outside_the_folder(tmp_path):
+    from fxc.app import outputs
+
     for rel in ("../escape.txt", "a/../../escape.txt", str(tmp_path / "abs.txt")):
         with pytest.raises(outputs.OutputError, match="leaves the output folder"):
             outputs.write_tree(str(tmp_path / "o"), [(rel, b"x")])
@@ -165,6 +168,8 @@ def test_write_tree_refuses_names_outside_the_folder(tmp_path):
 
 
 def test_staged_writer_errors(tmp_path):
+    from fxc.app import outputs
+
     from fxc.runtime.errors import ImageError
 
     target = tmp_path / "x.png"

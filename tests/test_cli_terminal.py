@@ -13,8 +13,6 @@ import sys
 import pytest
 
 from conftest import ROOT, gl_runtime
-from fxc.app.progress import Progress, progress_for
-from fxc.diagnostics import use_color
 from fxc.effect.load import run_frontend
 
 BAD = "float4 PS() : COLOR\n{\n    return colour;\n    float2 t = float4(1, 2, 3, 4);\n}\n"
@@ -83,6 +81,8 @@ class _Stream(io.StringIO):
     ("never", True, {"FORCE_COLOR": "1"}, False),
 ])
 def test_use_color(mode, tty, env, want):
+    from fxc.diagnostics import use_color
+
     assert use_color(mode, _Stream(tty), {"TERM": "xterm", **env}) is want
 
 
@@ -121,6 +121,8 @@ def test_colour_in_compile_and_info(bad):
 
 # ----------------------------------------------------------------------------- progress
 def test_progress_line_unit():
+    from fxc.app.progress import Progress, progress_for
+
     s = _Stream(True)
     bar = progress_for(3, s, "check")
     assert bar is not None and progress_for(3, _Stream(False)) is None and progress_for(1, _Stream(True)) is None
