@@ -169,7 +169,6 @@ def test_write_tree_refuses_names_outside_the_folder(tmp_path):
 
 def test_staged_writer_errors(tmp_path):
     from fxc.app import outputs
-
     from fxc.runtime.errors import ImageError
 
     target = tmp_path / "x.png"
