@@ -220,7 +220,14 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "--reference",
             action="store_true",
             help="also run the frame on the float64 reference backend and print, per target, max abs "
-            "error, RMS error and PSNR of the GL render, and the time of each",
+            "error, RMS error and PSNR of the GL render, and the time of each; with -o x.png also "
+            "write the error heat map x.error.png (full scale 4/255)",
+        )
+        r.add_argument(
+            "--keep-targets",
+            default=None,
+            metavar="DIR",
+            help="write every intermediate render target into DIR as NAME.png (RGBA8) and NAME.npy (float32)",
         )
         _common(r)
     g = sub.add_parser(
@@ -551,6 +558,7 @@ def cmd_render(args) -> int:
                 frames=args.frames,
                 reference=args.reference,
                 strict=args.strict,
+                keep_targets=args.keep_targets is not None,
             )
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret), file=sys.stderr)
@@ -571,6 +579,18 @@ def cmd_render(args) -> int:
                 np.save(args.raw, np.asarray(frame, np.float32))
             if frame.reference is not None:
                 print(frame.reference.table())
+            from .render_outputs import error_map_path, write_error_map, write_targets
+            from .writefile import OutputError
+
+            try:
+                if frame.reference is not None and args.out:
+                    print(write_error_map(error_map_path(args.out), frame))
+                if args.keep_targets is not None:
+                    kept = write_targets(args.keep_targets, frame.targets)
+                    print(f"targets: {len(kept) // 2} into {args.keep_targets} (NAME.png RGBA8, NAME.npy float32)")
+            except OutputError as exc:
+                print(f"fxc: error: {exc}", file=sys.stderr)
+                return 1
             written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
             print(
                 f"{os.path.basename(args.file)}: technique {frame.technique}, {size[0]}x{size[1]} {args.format}, "

@@ -84,16 +84,25 @@ class ReferenceReport:
         return "\n".join(rows)
 
 
+def channel_errors(gl: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """|GL - reference| per channel, float64.  Non-finite values: a NaN or Inf in both at the
+    same place counts as agreement (0); anywhere else the error is infinite (so NaN never
+    passes a tolerance)."""
+    gl = np.asarray(gl, np.float64)
+    ref = np.asarray(ref, np.float64)
+    fin_g, fin_r = np.isfinite(gl), np.isfinite(ref)
+    same = (~fin_g & ~fin_r) & ((np.isnan(gl) & np.isnan(ref)) | (gl == ref))
+    with np.errstate(invalid="ignore"):
+        return np.where(fin_g & fin_r, np.abs(gl - ref), np.where(same, 0.0, np.inf))
+
+
 def compare(name, gl: np.ndarray, ref: np.ndarray, source="reference") -> TargetError:
-    """Errors of a GL image against the reference.  Non-finite pixels: a NaN or Inf in both at
-    the same place counts as agreement; anywhere else the pixel's error is infinite (so NaN
-    never passes a tolerance)."""
+    """Errors of a GL image against the reference (per channel by `channel_errors`)."""
     gl = np.asarray(gl, np.float64)
     ref = np.asarray(ref, np.float64)
     h, w = ref.shape[:2]
     fin_g, fin_r = np.isfinite(gl), np.isfinite(ref)
-    same = (~fin_g & ~fin_r) & ((np.isnan(gl) & np.isnan(ref)) | (gl == ref))
-    diff = np.where(fin_g & fin_r, np.abs(gl - ref), np.where(same, 0.0, np.inf))
+    diff = channel_errors(gl, ref)
     mx = float(diff.max()) if diff.size else 0.0
     rms = float(np.sqrt(np.mean(diff**2))) if diff.size else 0.0
     psnr = float("inf") if rms == 0 else (20 * np.log10(1.0 / rms) if np.isfinite(rms) else float("-inf"))

@@ -1,0 +1,97 @@
+"""What `fxc render` writes besides the image: the error heat map and the kept render targets.
+
+Takes: a rendered `fxc.runtime.runtime.Frame` (with `frame.reference` from `reference=True`,
+`frame.targets` from `keep_targets=True`) and the paths the user gave.  Gives:
+
+* `--reference` with `-o x.png`: `x.error.png` beside it (`error_map_path`), the same size
+  as the render, row 0 at the top: each pixel is the largest over R, G, B, A of |GL -
+  float64 reference| of the final image (`fxc.runtime.reference_run.channel_errors`: a NaN or
+  Inf in one image only is an infinite error), on the colour scale `heat_colours` below,
+  whose full scale is `ERROR_FULL_SCALE` = 4/255 (four steps of an 8-bit target): black 0,
+  red at a third of full scale, yellow at two thirds, white at full scale and above, blue
+  where only one image is non-finite.  The scale is also written into the PNG (iTXt chunk
+  ``fxc-error-scale``) and printed.  An RGBA8 render differs from the unrounded reference by
+  up to 0.5/255 where it is exact, which shows as dark red (at most 0.375 of red).
+* `--keep-targets DIR`: every colour render target the technique touched, as `DIR/NAME.png`
+  (the RGBA8 view: clamped to [0, 1] and rounded, alpha as stored) and `DIR/NAME.npy` (float32
+  (h, w, 4), exactly what a sampler reads, missing channels as the format's constants);
+  row 0 at the top as in the render.
+
+Files go through `fxc.app.writefile.write_output` (`OutputError` on failure).
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+ERROR_FULL_SCALE = 4.0 / 255.0
+NONFINITE_COLOUR = (0.0, 0.5, 1.0)  # a NaN / Inf in one image only
+SCALE_TEXT = (
+    "per pixel max over RGBA of |GL - float64 reference|; black 0, red 1/3, yellow 2/3, white >= full "
+    "scale {full}; blue: NaN/Inf in one image only"
+)
+
+
+def error_map_path(out: str) -> str:
+    """`x.png` -> `x.error.png` (also `x.npy`, `x.jpg` ... -> `x.error.png`)."""
+    return os.path.splitext(out)[0] + ".error.png"
+
+
+def pixel_errors(gl, ref) -> np.ndarray:
+    """(h, w) float64: the largest channel error of each pixel (infinite: non-finite mismatch)."""
+    from ..runtime.reference_run import channel_errors
+
+    return channel_errors(gl, ref).max(axis=-1)
+
+
+def heat_colours(err: np.ndarray, full_scale: float = ERROR_FULL_SCALE) -> np.ndarray:
+    """(h, w) errors -> (h, w, 4) float32 RGBA on the "hot" scale: with t = err / full_scale
+    clamped to [0, 1], R = 3t, G = 3t - 1, B = 3t - 2 (each clamped to [0, 1]); alpha 1."""
+    err = np.asarray(err, np.float64)
+    bad = ~np.isfinite(err)
+    t = np.clip(np.where(bad, 0.0, err) / full_scale, 0.0, 1.0)
+    out = np.ones(err.shape + (4,), np.float32)
+    for k in range(3):
+        out[..., k] = np.clip(3.0 * t - k, 0.0, 1.0)
+    out[bad, :3] = NONFINITE_COLOUR
+    return out
+
+
+def _fraction_of_255(v: float) -> str:
+    return f"{v * 255:.3g}/255"
+
+
+def write_error_map(path: str, frame, full_scale: float = ERROR_FULL_SCALE) -> str:
+    """Write the heat map of `frame` (rendered with reference=True) to `path`; returns the line
+    `fxc render` prints (the scale and where the largest error is)."""
+    from ..runtime.images import save_png
+    from .writefile import write_output
+
+    rep = frame.reference
+    err = pixel_errors(np.asarray(frame), rep.image)
+    scale = SCALE_TEXT.format(full=_fraction_of_255(full_scale))
+    worst = float(err.max()) if err.size else 0.0
+    y, x = np.unravel_index(int(np.argmax(err)), err.shape) if err.size else (0, 0)
+    text = {"fxc-error-scale": scale, "fxc-error-max": f"{worst!r} at x={x} y={y}"}
+    write_output(path, lambda tmp: save_png(tmp, heat_colours(err, full_scale), text=text))
+    where = f"{_fraction_of_255(worst)} at ({x}, {y})" if np.isfinite(worst) else f"non-finite at ({x}, {y})"
+    return f"error map: {path} ({scale}); largest {where}"
+
+
+def write_targets(folder: str, targets: dict) -> list[str]:
+    """`NAME.png` and `NAME.npy` for each target of `targets` (name -> float32 (h, w, 4));
+    returns the paths written."""
+    from ..runtime.images import save_png
+    from .writefile import ensure_folder, write_output
+
+    ensure_folder(folder)
+    written = []
+    for name in sorted(targets):
+        arr = np.ascontiguousarray(targets[name], np.float32)
+        png, npy = os.path.join(folder, name + ".png"), os.path.join(folder, name + ".npy")
+        write_output(png, lambda tmp, a=arr: save_png(tmp, a))
+        write_output(npy, lambda tmp, a=arr: np.save(tmp, a))
+        written += [png, npy]
+    return written
