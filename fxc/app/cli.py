@@ -115,6 +115,15 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     if command in (None, "info"):
         i.add_argument("file", metavar="FILE")
         i.add_argument("--json", action="store_true", help="machine-readable JSON")
+        i.add_argument(
+            "--graph",
+            nargs="?",
+            const="-",
+            default=None,
+            metavar="OUT.svg|OUT.png",
+            help="print the passes and render targets each technique's Script runs, or draw them into OUT",
+        )
+        i.add_argument("--technique", default=None, help="with --graph: only this technique")
         _common(i)
     k = sub.add_parser(
         "compile",
@@ -317,6 +326,12 @@ def cmd_info(args) -> int:
     _emit(r.diagnostics, not args.no_caret)
     if r.effect is None:
         return 1
+    if args.graph is not None:
+        from .info import graph_command
+
+        return graph_command(r.effect, args.graph, args.technique, json_too=args.json) or (
+            1 if r.diagnostics.has_errors else 0
+        )
     if args.json:
         import json
 

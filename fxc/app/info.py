@@ -104,3 +104,38 @@ def format_effect(eff) -> str:
                     + " ".join(f"{v.name}{'' if v.index is None else f'[{v.index}]'}={_v(v.value)}" for v in p.states)
                 )
     return "\n".join(L)
+
+
+def graph_command(eff, out: str, technique: str | None, json_too: bool = False) -> int:
+    """`fxc info --graph [OUT]`: print the graph (`out` is "-") or draw it into OUT.svg / OUT.png;
+    returns 0, 1 (an output that cannot be written, a technique that does not exist) or 2 (usage)."""
+    import os
+    import sys
+
+    from . import script_graph as sg
+    from .writefile import OutputError, write_output
+
+    if json_too:
+        print("fxc info: --graph and --json do not go together", file=sys.stderr)
+        return 2
+    ext = os.path.splitext(out)[1].lower() if out != "-" else ""
+    if out != "-" and ext not in (".svg", ".png"):
+        print(f"fxc info: --graph {out}: the picture is .svg or .png", file=sys.stderr)
+        return 2
+    if technique is not None and eff.technique(technique) is None:
+        names = ", ".join(t.name for t in eff.techniques) or "none"
+        print(f"fxc: error: no technique '{technique}' in {eff.path} (techniques: {names})", file=sys.stderr)
+        return 1
+    if out == "-":
+        print(sg.format_graph(eff, technique))
+        return 0
+    try:
+        if ext == ".svg":
+            write_output(out, sg.graph_svg(eff, technique))
+        else:
+            write_output(out, lambda tmp: sg.graph_png(eff, tmp, technique))
+    except OutputError as exc:
+        print(f"fxc: error: {exc}", file=sys.stderr)
+        return 1
+    print(f"graph: {out}")
+    return 0

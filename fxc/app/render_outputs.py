@@ -91,7 +91,14 @@ def write_targets(folder: str, targets: dict) -> list[str]:
     for name in sorted(targets):
         arr = np.ascontiguousarray(targets[name], np.float32)
         png, npy = os.path.join(folder, name + ".png"), os.path.join(folder, name + ".npy")
-        write_output(png, lambda tmp, a=arr: save_png(tmp, a))
-        write_output(npy, lambda tmp, a=arr: np.save(tmp, a))
+
+        def as_png(tmp: str, a: np.ndarray = arr) -> None:
+            save_png(tmp, a)
+
+        def as_npy(tmp: str, a: np.ndarray = arr) -> None:
+            np.save(tmp, a)
+
+        write_output(png, as_png)
+        write_output(npy, as_npy)
         written += [png, npy]
     return written
