@@ -91,7 +91,7 @@ def test_gallery_toon_and_phong(tmp_path):
     expected |= {"phong-Phong-sphere.png", "phong-Phong-torus.png"}
     pngs = {f for f in os.listdir(out) if f.endswith(".png")} - {"contact_sheet.png"}
     assert pngs == expected
-    assert set(os.listdir(out)) == expected | {"contact_sheet.png", "index.html"}
+    assert set(os.listdir(out)) == expected | {"contact_sheet.png", "index.html", "gallery.json"}
     imgs = {f: load_png(out / f) for f in expected}
     for f, img in imgs.items():
         assert img.shape == (40, 48, 4), f
@@ -130,8 +130,9 @@ def test_gallery_toon_and_phong(tmp_path):
     assert 'href="contact_sheet.png"' in text
     body = " ".join(p.text)
     assert body.count(" ms (median of 2)") == len(expected)
+    assert "Tones: 1 / 2 / 3 (Fig. 32)" in body          # the knob row's heading
     for n in (1, 2, 3):
-        assert f"Tones={n} (Fig. 32)" in body
+        assert f"<b>Tones={n}</b>" in text
     for word in ("toon.fx", "phong.fx", "ToonEdges", "Toon2", "mesh: torus", "mesh: sphere"):
         assert word in body
     assert "BlinnPhong" not in text
@@ -191,7 +192,7 @@ def test_gallery_errors_are_reported_and_the_rest_renders(tmp_path):
     assert files == {"phong-Phong-sphere.png", "phong-Phong-torus.png", "phong-BlinnPhong-sphere.png",
                      "phong-BlinnPhong-torus.png", "color-Shift-torus.png",
                      "color-Shift-torus-Brightness=-0.2.png", "color-Shift-torus-Brightness=0.2.png",
-                     "contact_sheet.png", "index.html"}
+                     "contact_sheet.png", "index.html", "gallery.json"}
     # sweep rows without their effect or parameter are skipped with a note
     assert "note: sweep procedural.fx freq (Fig. 13) skipped: no effect procedural.fx" in err
     assert "note: sweep color.fx Contrast (Fig. 23) skipped: color.fx has no parameter Contrast" in err

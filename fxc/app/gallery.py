@@ -59,11 +59,39 @@ class Sweep:
 
 SWEEPS = (
     Sweep("procedural.fx", None, "freq", (1, 5, 15, 30), "Fig. 13"),
+    Sweep("bloom.fx", "Bloom", "BloomThreshold", (0.3, 0.5, 0.7, 0.9), "Fig. 31"),
     Sweep("toon.fx", "ToonEdges", "Tones", (1, 2, 3), "Fig. 32"),
     Sweep("blur.fx", None, "BlurRepeats", (1, 4, 16), "Fig. 30"),
     Sweep("color.fx", None, "Contrast", (0.5, 1.5, 3), "Fig. 23"),
     Sweep("color.fx", None, "Brightness", (-0.2, 0.2), "Fig. 23"),
 )
+
+
+@dataclass(frozen=True)
+class InputScene:
+    """The scene a post-process effect runs over instead of `INPUT_SCENES`' first: rendered
+    once (a gallery image of its own, shown in the effect's section) and given as the input."""
+
+    effect: str  # file name in the effects folder
+    technique: str
+    mesh: str
+    params: tuple  # ((name, value), ...)
+    why: str
+
+
+# bloom needs highlights past its threshold (0.5): a lit torus with a bright light (1.6) and
+# a strong, broad specular (Ks 1, shininess 24) has white highlights on a dark background,
+# where the default textured scene is too dim to glow
+INPUT_SCENE_FOR = {
+    "bloom.fx": InputScene(
+        "phong.fx",
+        "BlinnPhong",
+        SCENE_MESH,
+        (("lightColor", (1.6, 1.6, 1.6)), ("materialKs", 1.0), ("materialShininess", 24.0)),
+        "a bright light: highlights past the threshold",
+    ),
+}
+MANIFEST = "gallery.json"  # what the gallery wrote into the folder (name -> SHA-256)
 
 
 @dataclass
@@ -80,6 +108,36 @@ class Job:
     frames: int = 0
     error: str = ""  # what went wrong (diagnostics text)
     placeholders: dict = field(default_factory=dict)  # texture -> why it read the checker placeholder
+    input_for: str = ""  # an input scene: the effect file it is drawn under (INPUT_SCENE_FOR)
+    why: str = ""  # an input scene: why this scene
+
+    @property
+    def group(self) -> str:
+        """The effect whose section of index.html shows it."""
+        return self.input_for or self.effect_file
+
+    def shown_params(self) -> dict:
+        """The tweakable parameters the technique uses (UIName or a UIWidget other than
+        "None"; no textures, samplers or host semantics), with the values it ran with."""
+        out: dict = {}
+        if self.effect is None or self.technique is None:
+            return out
+        eff = self.effect
+        for p in eff.parameters:
+            if p.name in self.params:
+                out[p.name] = self.params[p.name]
+                continue
+            widget = str(p.annotation("UIWidget", "") or "").lower()
+            tweakable = widget != "none" and (p.annotation("UIName") is not None or widget != "")
+            if (
+                tweakable
+                and not p.semantic
+                and p.default is not None
+                and not _is_resource(p.type)
+                and uses(eff, self.technique, p.name)
+            ):
+                out[p.name] = p.default
+        return out
 
     @property
     def stem(self) -> str:
@@ -92,21 +150,33 @@ class Job:
     @property
     def title(self) -> str:
         """`blur.fx Separable torus BlurRepeats=4` (progress lines)."""
-        return " ".join(x for x in (self.effect_file, self.technique or "", self.mesh or "", self.params_text) if x)
+        text = " ".join(x for x in (self.effect_file, self.technique or "", self.mesh or "", self.params_text) if x)
+        return f"{text} (input scene of {self.input_for})" if self.input_for else text
 
     @property
     def label(self) -> str:
         """`blur/Separable torus BlurRepeats=4` (contact sheet); `[placeholder] ...` when a
         texture read the checker placeholder."""
         head = f"{self.stem}/{self.technique}" if self.technique else self.stem
+        if self.input_for:
+            head = f"{os.path.splitext(self.input_for)[0]} input: {head}"
         return " ".join(
             x for x in ("[placeholder]" if self.placeholders else "", head, self.mesh or "", self.params_text) if x
         )
 
 
+def _is_resource(type_name: str) -> bool:
+    t = str(type_name).lower()
+    return t.startswith(("texture", "sampler")) or t in ("string", "vertexshader", "pixelshader")
+
+
 def fmt_value(v) -> str:
+    if isinstance(v, bool):
+        return str(v).lower()
     if isinstance(v, float) and v.is_integer():
         return str(int(v))
+    if isinstance(v, (list, tuple)):
+        return ",".join(fmt_value(x) for x in v)
     return f"{v:g}" if isinstance(v, (int, float)) else str(v)
 
 
@@ -114,6 +184,9 @@ _UNSAFE = re.compile(r"[^A-Za-z0-9._=+-]")
 
 
 def file_name(job: Job) -> str:
+    if job.input_for:  # bloom-scene-phong-BlinnPhong-torus.png
+        stem = os.path.splitext(job.input_for)[0]
+        return _UNSAFE.sub("_", "-".join([stem, "scene", job.stem, job.technique or "", job.mesh or ""])) + ".png"
     parts = [job.stem, job.technique or "load"]
     if job.mesh:
         parts.append(job.mesh)
@@ -195,6 +268,7 @@ class Gallery:
         self.strict = strict
         self.jobs: list[Job] = []
         self.input_desc = ""
+        self.written: dict[str, str] = {}  # file name -> SHA-256 of what this run wrote
 
     def say(self, text: str) -> None:
         print(text, file=self.log, flush=True)
@@ -274,6 +348,9 @@ class Gallery:
                 self.say(f"note: {f}: {', '.join(empty)} draw nothing (no passes), not rendered")
                 techs = [t for t in techs if t not in empty]
             post = is_post_process(effect)
+            scene_job = self._input_scene_job(f) if post and techs else None
+            if scene_job is not None:
+                self.jobs.append(scene_job)
             for t in techs:
                 for mesh in (SCENE_MESH,) if post else MESHES:
                     self.jobs.append(Job(f, effect, t, mesh, post=post))
@@ -306,6 +383,29 @@ class Gallery:
             j.file = name
         return None
 
+    def _input_scene_job(self, f: str) -> Job | None:
+        """The render of `INPUT_SCENE_FOR[f]`, when its effect loads from the effects folder
+        (else the shipped one) and has the technique; None otherwise (the default scene)."""
+        spec = INPUT_SCENE_FOR.get(f.lower())
+        if spec is None:
+            return None
+        for d in dict.fromkeys([self.effects_dir, default_effects_dir()]):
+            path = os.path.join(d, spec.effect)
+            if os.path.isfile(path):
+                effect, _ = self._load(path)
+                if effect is not None and effect.technique(spec.technique) is not None:
+                    return Job(
+                        spec.effect,
+                        effect,
+                        spec.technique,
+                        spec.mesh,
+                        dict(spec.params),
+                        input_for=f,
+                        why=spec.why,
+                    )
+        self.say(f"note: {f}: its input scene {spec.effect} {spec.technique} did not load; the default scene is used")
+        return None
+
     def _input_scene(self):
         """(effect, technique) drawn under post-process effects, and its description."""
         dirs = [self.effects_dir]
@@ -324,13 +424,89 @@ class Gallery:
                 return (effect, tech), f"{name} {tech or ''}".strip() + f" on a {SCENE_MESH}"
         return None, "the runtime's test pattern"
 
-    # -- rendering ----------------------------------------------------------------------
     def run(self) -> int:
         status = self.plan()
         if status is not None:
             return status
+        from .writefile import OutputError, ensure_folder
+
+        try:
+            ensure_folder(self.out_dir)
+        except OutputError as exc:
+            self.say(f"fxc: error: {exc}")
+            return 1
+        self.remove_previous()
+        try:
+            return self._render_all()
+        except OutputError as exc:
+            self.say(f"fxc: error: {exc}")
+            return 1
+        finally:
+            try:
+                self.write_manifest()
+            except OutputError as exc:
+                self.say(f"fxc: error: {exc}")
+
+    # -- what the gallery wrote: gallery.json ---------------------------------------------------
+    def _write(self, name: str, content) -> None:
+        """Write `name` into the output folder (`content` as for `write_output`) and record it
+        in the manifest with its SHA-256, so that the next run removes only what this one made."""
+        import hashlib
+
+        from .writefile import write_output
+
+        path = os.path.join(self.out_dir, name)
+        write_output(path, content)
+        with open(path, "rb") as f:
+            self.written[name] = hashlib.sha256(f.read()).hexdigest()
+
+    def write_manifest(self) -> None:
+        import json
+
+        from .writefile import write_output
+
+        doc = {"generator": "fxc gallery", "files": dict(sorted(self.written.items()))}
+        write_output(os.path.join(self.out_dir, MANIFEST), json.dumps(doc, indent=1) + "\n")
+
+    def remove_previous(self) -> None:
+        """Delete the files the previous run wrote into the folder (its gallery.json lists them
+        with their SHA-256): only plain files directly in the folder whose content is still what
+        the gallery wrote, so a user's own files (and gallery files the user changed) stay."""
+        import hashlib
+        import json
+
+        path = os.path.join(self.out_dir, MANIFEST)
+        try:
+            with open(path, encoding="utf-8") as f:
+                files = json.load(f).get("files", {})
+            if not isinstance(files, dict):
+                raise ValueError("no file list")
+        except FileNotFoundError:
+            return
+        except (OSError, ValueError, AttributeError) as exc:
+            self.say(f"note: {path} is unreadable ({exc}): files of a previous run are not removed")
+            return
+        removed = 0
+        for name, digest in sorted(files.items()):
+            if not isinstance(name, str) or name in ("", ".", "..") or os.path.basename(name) != name or "/" in name:
+                continue
+            p = os.path.join(self.out_dir, name)
+            if os.path.islink(p) or not os.path.isfile(p):
+                continue
+            try:
+                with open(p, "rb") as f:
+                    if hashlib.sha256(f.read()).hexdigest() != digest:
+                        continue  # changed since the gallery wrote it: the user's now
+                os.unlink(p)
+                removed += 1
+            except OSError:
+                continue
+        if removed:
+            self.say(f"gallery: removed {removed} file(s) of the previous run from {self.out_dir}")
+
+    # -- rendering ----------------------------------------------------------------------
+    def _render_all(self) -> int:
         t_start = time.perf_counter()
-        os.makedirs(self.out_dir, exist_ok=True)
         n = len(self.jobs)
         width = len(str(n))
         from ..diagnostics import FxError
@@ -338,10 +514,11 @@ class Gallery:
         from ..runtime.runtime import Runtime
         from ..runtime.scene import Scene
 
-        if any(j.post for j in self.jobs):
+        if any(j.post and not j.input_for for j in self.jobs):
             inp, self.input_desc = self._input_scene()
         else:
             inp = None
+        inputs: dict = {}  # effect file -> the Frame of its own input scene (INPUT_SCENE_FOR)
         try:
             rt = Runtime(size=self.size)
         except FxError as exc:
@@ -358,7 +535,8 @@ class Gallery:
                     continue
                 scene = Scene()
                 scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
-                kw = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=inp if job.post else None)
+                job_input = inputs.get(job.effect_file, inp) if job.post else None
+                kw = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=job_input)
                 try:
                     # one untimed warm-up frame (GLSL compile and link, texture uploads), then
                     # the timed frames
@@ -370,15 +548,19 @@ class Gallery:
                         if job.placeholders
                         else None
                     )
-                    save_png(os.path.join(self.out_dir, job.file), frame, text=text)
+                    self._write(job.file, lambda tmp, fr=frame, tx=text: save_png(tmp, fr, text=tx))
                 except FxError as exc:
                     job.error = "\n".join(d.render(caret=self.caret) for d in exc.diagnostics)
                 except Exception as exc:  # noqa: BLE001 - reported, the gallery goes on
-                    if os.environ.get("FXC_DEBUG"):
+                    from .writefile import OutputError
+
+                    if isinstance(exc, OutputError) or os.environ.get("FXC_DEBUG"):
                         raise
                     job.error = f"fxc: error FX9999: internal error in the runtime: {type(exc).__name__}: {exc}"
                 else:
                     job.time, job.frames = frame.median_time, len(frame.times)
+                    if job.input_for:
+                        inputs[job.input_for] = frame
                     self.say(f"{head} {job.time * 1000:.2f} ms")
                     shown = []
                     for d in list(warm.diagnostics) + list(frame.diagnostics):
@@ -399,12 +581,9 @@ class Gallery:
         finally:
             rt.release()
         cell = max(128, min(256, max(self.size)))
-        save_png(
-            os.path.join(self.out_dir, "contact_sheet.png"),
-            contact_sheet(images, labels, columns=COLUMNS, cell=cell, marked=marks),
-        )
-        with open(os.path.join(self.out_dir, "index.html"), "w", encoding="utf-8") as fh:
-            fh.write(self.html())
+        sheet = contact_sheet(images, labels, columns=COLUMNS, cell=cell, marked=marks)
+        self._write("contact_sheet.png", lambda tmp: save_png(tmp, sheet))
+        self._write("index.html", self.html())
         failed = [j for j in self.jobs if j.error]
         held = sum(1 for j in self.jobs if j.placeholders and not j.error)
         self.say(
@@ -416,11 +595,47 @@ class Gallery:
         return 1 if failed else 0
 
     # -- index.html ---------------------------------------------------------------------
+    def _figure(self, j: Job) -> list[str]:
+        e = html.escape
+        w, h = self.size
+        swept = set(j.params) if not j.input_for else set()
+        shown = j.shown_params()
+        params = (
+            ", ".join(
+                (f"<b>{e(k)}={e(fmt_value(v))}</b>" if k in swept else f"{e(k)}={e(fmt_value(v))}")
+                for k, v in shown.items()
+            )
+            or "(none)"
+        )
+        ph = "".join(
+            f'<br><span class="ph">placeholder texture {e(k)}: {e(v)}</span>' for k, v in j.placeholders.items()
+        )
+        head = (
+            f"input scene: <b>{e(j.effect_file)}</b> &middot; {e(j.technique or '')}"
+            if j.input_for
+            else f"<b>{e(j.technique or '')}</b>" + (f" &middot; {e(j.figure)}" if j.figure else "")
+        )
+        return [
+            '<figure class="placeholder">' if j.placeholders else "<figure>",
+            f'<img src="{e(j.file, quote=True)}" width="{w}" height="{h}" alt="{e(j.label, quote=True)}">',
+            f"<figcaption>{head}<br>"
+            f"mesh: {e(j.mesh or '-')}{' (input scene)' if j.post else ''}<br>"
+            f'<span class="params">parameters: {params}</span><br>'
+            f"{(j.time or 0.0) * 1000:.2f} ms (median of {j.frames}){ph}</figcaption>",
+            "</figure>",
+        ]
+
     def html(self) -> str:
+        """The page: a section per effect (its input scene first, when it has its own), in it a
+        heading per technique with its renders, then a row per parameter sweep (the knob's
+        values side by side); every image with the parameters it ran with and its frame time."""
         e = html.escape
         w, h = self.size
         ok = [j for j in self.jobs if not j.error]
         bad = [j for j in self.jobs if j.error]
+        groups: dict[str, list[Job]] = {}
+        for j in ok:
+            groups.setdefault(j.group, []).append(j)
         out = [
             "<!DOCTYPE html>",
             '<html lang="en">',
@@ -433,9 +648,12 @@ class Gallery:
             f"figure{{margin:0;background:#2a2a2a;padding:6px;width:{max(w, 160)}px}}",
             "figure img{display:block;image-rendering:pixelated}",
             "figcaption{font-size:12px;line-height:1.4}",
+            "h2{border-top:1px solid #444;padding-top:.5em}",
+            "h3,h4{margin:.8em 0 .4em}",
             ".failed{background:#4a1f1f}",
             ".placeholder{outline:3px solid #8c1414}",
             ".placeholder figcaption .ph{color:#f99}",
+            ".params{color:#aaa}",
             "pre{white-space:pre-wrap;font-size:11px}",
             "a{color:#9cf}",
             "</style>",
@@ -446,11 +664,19 @@ class Gallery:
             f"{self.frames} frame(s) after one warm-up frame. Object effects are turned by "
             f"yaw {fmt_value(ROTATION[0])}&deg;, "
             f"pitch {fmt_value(ROTATION[1])}&deg;; post-process effects run over "
-            f"{e(self.input_desc or 'a rendered scene')}. "
+            f"{e(self.input_desc or 'a rendered scene')} unless their section shows their own input scene. "
+            "Parameters: the technique's tweakable parameters with the values used (a sweep's in bold). "
             f'<a href="contact_sheet.png">Contact sheet</a>.</p>',
         ]
+        if groups:
+            out.append(
+                "<p>Effects: "
+                + " &middot; ".join(f'<a href="#{e(_anchor(g), quote=True)}">{e(g)}</a>' for g in groups)
+                + "</p>"
+            )
         if bad:
             out.append(f"<h2>Failures ({len(bad)})</h2>")
+            out.append('<div class="grid">')
         for j in bad:
             out += [
                 '<figure class="failed">',
@@ -461,23 +687,48 @@ class Gallery:
                 f"<pre>{e(j.error)}</pre>",
                 "</figure>",
             ]
-        out.append('<div class="grid">')
-        for j in ok:
-            params = e(j.params_text) + (f" ({e(j.figure)})" if j.figure else "") if j.params else "defaults"
-            ph = "".join(
-                f'<br><span class="ph">placeholder texture {e(k)}: {e(v)}</span>' for k, v in j.placeholders.items()
-            )
-            out += [
-                '<figure class="placeholder">' if j.placeholders else "<figure>",
-                f'<img src="{e(j.file, quote=True)}" width="{w}" height="{h}" alt="{e(j.label, quote=True)}">',
-                f"<figcaption><b>{e(j.effect_file)}</b> &middot; {e(j.technique or '')}<br>"
-                f"mesh: {e(j.mesh or '-')}{' (input scene)' if j.post else ''}<br>"
-                f"parameters: {params}<br>"
-                f"{(j.time or 0.0) * 1000:.2f} ms (median of {j.frames}){ph}</figcaption>",
-                "</figure>",
-            ]
-        out += ["</div>", "</body>", "</html>", ""]
+        if bad:
+            out.append("</div>")
+        for g, jobs in groups.items():
+            out.append(f'<section id="{e(_anchor(g), quote=True)}">')
+            out.append(f"<h2>{e(g)}</h2>")
+            scenes = [j for j in jobs if j.input_for]
+            if scenes:
+                out.append(f"<p>Drawn over its own input scene ({e(scenes[0].why)}):</p>")
+                out.append('<div class="grid">')
+                for j in scenes:
+                    out += self._figure(j)
+                out.append("</div>")
+            techs: dict[str, list[Job]] = {}
+            for j in jobs:
+                if not j.input_for:
+                    techs.setdefault(j.technique or "", []).append(j)
+            for t, tjobs in techs.items():
+                out.append(f"<h3>{e(t)}</h3>")
+                plain = [j for j in tjobs if not j.params]
+                if plain:
+                    out.append('<div class="grid">')
+                    for j in plain:
+                        out += self._figure(j)
+                    out.append("</div>")
+                rows: dict[tuple, list[Job]] = {}
+                for j in tjobs:
+                    if j.params:
+                        rows.setdefault((tuple(j.params), j.figure), []).append(j)
+                for (names, fig), rjobs in rows.items():
+                    values = " / ".join(fmt_value(j.params[names[0]]) for j in rjobs)
+                    out.append(f"<h4>{e(', '.join(names))}: {e(values)}{f' ({e(fig)})' if fig else ''}</h4>")
+                    out.append('<div class="grid knobs">')
+                    for j in rjobs:
+                        out += self._figure(j)
+                    out.append("</div>")
+            out.append("</section>")
+        out += ["</body>", "</html>", ""]
         return "\n".join(out)
+
+
+def _anchor(name: str) -> str:
+    return "e-" + _UNSAFE.sub("-", name.replace("/", "-"))
 
 
 def run_gallery(
