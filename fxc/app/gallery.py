@@ -40,6 +40,10 @@ import sys
 import time
 from dataclasses import dataclass, field
 
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
+
 MESHES = ("sphere", "torus")  # object effects
 SWEEP_MESH = "sphere"  # object-effect sweeps use one mesh
 SCENE_MESH = "torus"  # the mesh of the scene under post-process effects
@@ -122,7 +126,7 @@ class Job:
         out: dict = {}
         if self.effect is None or self.technique is None:
             return out
-        eff = self.effect
+        eff: Any = self.effect  # an fxc.effect.model.Effect (the field is typed object: None when it failed to load)
         for p in eff.parameters:
             if p.name in self.params:
                 out[p.name] = self.params[p.name]
