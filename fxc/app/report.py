@@ -4,8 +4,11 @@ Takes: the shipped effects folder (or another), an output folder, the sizes to r
 optional selection.  Gives: `accuracy.md` (a Markdown table per group: the GL render's max abs
 error, RMS error and PSNR against the float64 reference backend, with the GL frame time and the
 reference time), `accuracy.csv` (the same rows), and `error_vs_time.png` (RMS error against
-frame time, log-log; needs matplotlib, the optional extra `pip install 'fxc[plot]'` -- without
-it the plot is skipped with a note).  Nothing is written outside the output folder.
+frame time, log-log, every point labelled with its technique and knob, a technique's sizes joined
+by a line and labelled at the largest; exact rows -- RMS 0, which a log axis cannot show -- are
+hollow markers on a dotted floor line a decade below the smallest non-zero error, as
+accuracy.md says; needs matplotlib, the optional extra `pip install 'fxc[plot]'` -- without it
+the plot is skipped with a note).  Nothing is written outside the output folder.
 
 Groups:
 * techniques -- every technique of every effect at each size (default 256x256, 512x512,
@@ -223,6 +226,10 @@ def _fmt(v, spec=".3g"):
     return str(v)
 
 
+def _fmt_max(v) -> str:
+    return "0 (exact)" if v == 0 else _fmt(v)
+
+
 def machine_line(ctx=None) -> str:
     """CPU, Python and the GL renderer of `ctx` (a moderngl context the report rendered with)."""
     renderer = ctx.info.get("GL_RENDERER", "?") if ctx is not None else "?"
@@ -240,6 +247,8 @@ def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> No
         "with peak 1.0. GL ms: median frame time; reference s: one frame of the numpy backend. "
         "`worst target`: the intermediate render target with the largest max abs error.",
         "",
+        exact_note(rows),
+        "",
     ]
     groups: dict[str, list[Row]] = {}
     for r in rows:
@@ -255,7 +264,7 @@ def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> No
             for r in rs:
                 c = r.case
                 lines.append(
-                    f"| {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {_fmt(r.max_abs)} "
+                    f"| {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {_fmt_max(r.max_abs)} "
                     f"| {_fmt(r.rms)} | {_fmt(r.ideal_max)} | {_fmt(r.ideal_rms)} | {_fmt(r.gl_ms, '.2f')} |"
                 )
             lines += ["", "`vs ideal`: against the exact unfiltered wave supersampled 4x4 per pixel.", ""]
@@ -278,7 +287,7 @@ def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> No
             worst = f"{r.worst} ({_fmt(r.worst_max)})" if r.worst else ""
             lines.append(
                 f"| {c.effect_file} | {c.technique} | {c.knob} | {c.size[0]}x{c.size[1]} | {c.format} "
-                f"| {_fmt(r.max_abs)} | {_fmt(r.rms)} | {_fmt(r.psnr, '.1f')} | {_fmt(r.gl_ms, '.2f')} "
+                f"| {_fmt_max(r.max_abs)} | {_fmt(r.rms)} | {_fmt(r.psnr, '.1f')} | {_fmt(r.gl_ms, '.2f')} "
                 f"| {_fmt(r.ref_s, '.2f')} | {worst} |"
             )
         lines.append("")
@@ -338,8 +347,123 @@ def write_csv(rows: list[Row], path: str) -> None:
             )
 
 
+def exact_floor(rows: list[Row]) -> float:
+    """Where the plot's log axis shows exact rows (RMS 0): the decade below the smallest
+    non-zero RMS error (1e-6 when there is none)."""
+    import math
+
+    nonzero = [r.rms for r in rows if not r.error and r.rms == r.rms and r.rms > 0]
+    if not nonzero:
+        return 1e-6
+    return 10.0 ** (math.floor(math.log10(min(nonzero))) - 1)
+
+
+def exact_note(rows: list[Row]) -> str:
+    """The sentence accuracy.md and the plot give about exact rows."""
+    return (
+        "Exact rows (RMS 0: the GL render equals the float64 reference in every pixel, e.g. an RGBA8 "
+        "image whose values are all k/255, as the unfiltered square wave and the point-sampled "
+        "checker) have max abs `0 (exact)` and PSNR inf; a log axis has no 0, so "
+        f"`error_vs_time.png` draws them with hollow markers on the dotted line at {exact_floor(rows):g}."
+    )
+
+
+def point_label(row: Row) -> str:
+    """The plot's label of a row: the technique and its knob (`Repeated BlurRepeats=4`, `Bloom
+    1/4`); a technique row is labelled once, at its largest size, by `plot_points`."""
+    c = row.case
+    if not c.knob:
+        return c.technique
+    return c.knob if c.technique in c.knob else f"{c.technique} {c.knob}"
+
+
+def plot_points(rows: list[Row]) -> list[dict]:
+    """What the plot draws, one dict per row that has a time and an error: x (GL ms), y (RMS,
+    `exact_floor` for exact rows), group, exact, label ('' for the smaller sizes of a technique
+    row, which are joined to the labelled largest size by a line), series (the technique rows'
+    (effect, technique), else None)."""
+    floor = exact_floor(rows)
+    ok = [r for r in rows if not r.error and r.rms == r.rms and r.gl_ms == r.gl_ms]
+    largest: dict = {}
+    for r in ok:
+        if r.case.group == "techniques":
+            key = (r.case.effect_file, r.case.technique)
+            if (
+                key not in largest
+                or r.case.size[0] * r.case.size[1] > largest[key].case.size[0] * largest[key].case.size[1]
+            ):
+                largest[key] = r
+    out = []
+    for r in ok:
+        tech = r.case.group == "techniques"
+        series = (r.case.effect_file, r.case.technique) if tech else None
+        out.append(
+            {
+                "x": r.gl_ms,
+                "y": r.rms if r.rms > 0 else floor,
+                "group": r.case.group,
+                "exact": r.rms == 0,
+                "label": point_label(r) if (series is None or largest[series] is r) else "",
+                "series": series,
+            }
+        )
+    return out
+
+
+def _place_labels(ax, fig, points: list[dict], fontsize: float) -> None:
+    """Put each label next to its point where it overlaps no label or marker placed before
+    (greedy over eight positions around the point; the first one when none is free)."""
+    px = fig.dpi / 72.0
+    frame = ax.bbox  # labels stay inside the axes
+    boxes = []
+    for p in points:
+        x, y = ax.transData.transform((p["x"], p["y"]))
+        boxes.append((x - 4 * px, y - 4 * px, x + 4 * px, y + 4 * px))
+    spots = [
+        (5, 2, "left"),
+        (5, -9, "left"),
+        (-5, 2, "right"),
+        (-5, -9, "right"),
+        (0, 7, "center"),
+        (0, -15, "center"),
+        (9, -3, "left"),
+        (-9, -3, "right"),
+    ]
+    for p in points:
+        if not p["label"]:
+            continue
+        x, y = ax.transData.transform((p["x"], p["y"]))
+        w, h = len(p["label"]) * fontsize * 0.55 * px, fontsize * px
+        chosen = None
+        for dx, dy, ha in spots:
+            x0 = x + dx * px - (w if ha == "right" else w / 2 if ha == "center" else 0)
+            y0 = y + dy * px
+            box = (x0, y0, x0 + w, y0 + h)
+            inside = frame.x0 <= box[0] and box[2] <= frame.x1 and frame.y0 <= box[1] and box[3] <= frame.y1
+            if inside and not any(box[0] < b[2] and b[0] < box[2] and box[1] < b[3] and b[1] < box[3] for b in boxes):
+                chosen = (dx, dy, ha, box)
+                break
+        if chosen is None:
+            dx, dy, ha = spots[0]
+            chosen = (dx, dy, ha, (x, y, x + w, y + h))
+        dx, dy, ha, box = chosen
+        boxes.append(box)
+        ax.annotate(
+            p["label"],
+            (p["x"], p["y"]),
+            xytext=(dx, dy),
+            textcoords="offset points",
+            ha=ha,
+            va="bottom",
+            fontsize=fontsize,
+            color="#333333",
+        )
+
+
 def write_plot(rows: list[Row], path: str) -> str | None:
-    """RMS error vs GL frame time, one marker per group; None when matplotlib is missing."""
+    """RMS error vs GL frame time, log-log, one marker per group, every point labelled with its
+    technique and knob (a technique row's sizes joined by a line, labelled at the largest),
+    exact rows hollow on a dotted floor line; None, or a note when matplotlib is missing."""
     try:
         import matplotlib
 
@@ -347,25 +471,63 @@ def write_plot(rows: list[Row], path: str) -> str | None:
         import matplotlib.pyplot as plt
     except ImportError:
         return "matplotlib is not installed (pip install 'fxc[plot]'): no plot"
-    fig, ax = plt.subplots(figsize=(9, 6), dpi=100)
-    groups: dict[str, list[Row]] = {}
-    for r in rows:
-        if not r.error and r.rms == r.rms and r.gl_ms == r.gl_ms:
-            groups.setdefault(r.case.group, []).append(r)
+    points = plot_points(rows)
+    floor = exact_floor(rows)
+    fig, ax = plt.subplots(figsize=(13, 8.5), dpi=100)
+    groups: dict[str, list[dict]] = {}
+    for p in points:
+        groups.setdefault(p["group"], []).append(p)
     markers = "os^vD<>phx*"
-    for i, (g, rs) in enumerate(groups.items()):
-        ax.scatter(
-            [r.gl_ms for r in rs], [max(r.rms, 1e-9) for r in rs], label=g, marker=markers[i % len(markers)], alpha=0.75
-        )
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, (g, ps) in enumerate(groups.items()):
+        colour, marker = colours[i % len(colours)], markers[i % len(markers)]
+        series: dict = {}
+        for p in ps:
+            if p["series"] is not None:
+                series.setdefault(p["series"], []).append(p)
+        for line in series.values():
+            if len(line) > 1:
+                line.sort(key=lambda p: p["x"])
+                ax.plot([p["x"] for p in line], [p["y"] for p in line], color=colour, lw=0.6, alpha=0.5)
+        solid = [p for p in ps if not p["exact"]]
+        hollow = [p for p in ps if p["exact"]]
+        ax.scatter([p["x"] for p in solid], [p["y"] for p in solid], label=g, marker=marker, color=colour, alpha=0.8)
+        if hollow:
+            ax.scatter(
+                [p["x"] for p in hollow],
+                [p["y"] for p in hollow],
+                marker=marker,
+                facecolors="none",
+                edgecolors=colour,
+                linewidths=1.2,
+                label=g if not solid else None,
+            )
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("GL frame time (ms, llvmpipe)")
-    ax.set_ylabel("RMS error vs float64 reference (exact rows at 1e-9)")
+    ax.set_ylabel("RMS error vs float64 reference")
+    ax.set_title(
+        "fxc report: error against frame time (labels: technique and knob; a technique's sizes joined)", fontsize=10
+    )
     ax.axhline(1 / 255, color="grey", lw=0.8, ls="--")
-    ax.text(ax.get_xlim()[0], 1 / 255, " 1/255", va="bottom", color="grey")
-    ax.legend(fontsize=8)
+    ax.axhline(floor, color="grey", lw=0.8, ls=":")
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(min(lo, floor / 3), hi)
+    x0 = ax.get_xlim()[0]
+    ax.text(x0, 1 / 255, " 1/255", va="bottom", color="grey", fontsize=8)
+    ax.text(
+        ax.get_xlim()[1],
+        floor,
+        f"exact (RMS 0), drawn hollow at {floor:g} ",
+        va="bottom",
+        ha="right",
+        color="grey",
+        fontsize=8,
+    )
     ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     fig.tight_layout()
+    _place_labels(ax, fig, points, 6.5)
     fig.savefig(path, metadata={"Software": None})
     plt.close(fig)
     return None
