@@ -61,3 +61,13 @@ def test_plot_png(tmp_path):
     im = Image.open(tmp_path / "p.png")
     assert im.format == "PNG" and im.size == (1300, 850)
     assert os.path.getsize(tmp_path / "p.png") > 10000
+
+
+def test_unwritable_output_folder_is_one_line(tmp_path):
+    import io
+    (tmp_path / "afile").write_text("")
+    log = io.StringIO()
+    rc = R.main(str(tmp_path / "afile" / "acc"), None, [(16, 16)], (16, 16), ["color.fx:GreyYIQ"], knobs=False,
+                frames=1, log=log)
+    assert rc == 1
+    assert log.getvalue().strip() == f"fxc: error: cannot write '{tmp_path / 'afile' / 'acc'}': Not a directory"

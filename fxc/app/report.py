@@ -294,12 +294,17 @@ def write_markdown(rows: list[Row], path: str, machine: str, command: str) -> No
     notes = sorted({n for r in rows for n in r.notes.split("; ") if n})
     if notes:
         lines += ["## Notes", ""] + [f"- {n}" for n in notes] + [""]
-    with open(path, "w", encoding="utf-8") as f:
-        f.write("\n".join(lines))
+    from .writefile import write_output
+
+    write_output(path, "\n".join(lines))
 
 
 def write_csv(rows: list[Row], path: str) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as f:
+    import io
+
+    from .writefile import write_output
+
+    with io.StringIO(newline="") as f:
         w = csv.writer(f)
         w.writerow(
             [
@@ -345,6 +350,7 @@ def write_csv(rows: list[Row], path: str) -> None:
                     r.error[:200],
                 ]
             )
+        write_output(path, f.getvalue())
 
 
 def exact_floor(rows: list[Row]) -> float:
@@ -528,8 +534,12 @@ def write_plot(rows: list[Row], path: str) -> str | None:
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     fig.tight_layout()
     _place_labels(ax, fig, points, 6.5)
-    fig.savefig(path, metadata={"Software": None})
-    plt.close(fig)
+    from .writefile import write_output
+
+    try:
+        write_output(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
+    finally:
+        plt.close(fig)
     return None
 
 
@@ -553,7 +563,13 @@ def main(
     if not cases:
         print("fxc report: nothing to measure", file=log)
         return 2
-    os.makedirs(out_dir, exist_ok=True)
+    from .writefile import OutputError, ensure_folder
+
+    try:
+        ensure_folder(out_dir)
+    except OutputError as exc:
+        print(f"fxc: error: {exc}", file=log)
+        return 1
     rows: list[Row] = []
     cache: dict = {}
     t0 = time.perf_counter()
@@ -579,9 +595,13 @@ def main(
     finally:
         for rt in cache.values():
             rt.release()
-    write_markdown(rows, os.path.join(out_dir, "accuracy.md"), machine, command)
-    write_csv(rows, os.path.join(out_dir, "accuracy.csv"))
-    note = write_plot(rows, os.path.join(out_dir, "error_vs_time.png"))
+    try:
+        write_markdown(rows, os.path.join(out_dir, "accuracy.md"), machine, command)
+        write_csv(rows, os.path.join(out_dir, "accuracy.csv"))
+        note = write_plot(rows, os.path.join(out_dir, "error_vs_time.png"))
+    except OutputError as exc:
+        print(f"fxc: error: {exc}", file=log)
+        return 1
     if note:
         print(f"fxc report: {note}", file=log)
     print(f"fxc report: {len(rows)} rows in {time.perf_counter() - t0:.0f} s -> {out_dir}/accuracy.md", file=log)
