@@ -12,9 +12,9 @@ import re
 import shutil
 
 import numpy as np
+from test_gallery import check_html, egl_or_skip, gallery, load_png
 
 from effects_util import EFFECTS
-from test_gallery import check_html, egl_or_skip, gallery, load_png
 
 
 def _files(d):

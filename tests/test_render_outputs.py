@@ -13,8 +13,14 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, gl_runtime, missing_tool
-from fxc.app.render_outputs import (ERROR_FULL_SCALE, error_map_path, heat_colours, pixel_errors,
-                                    write_error_map, write_targets)
+from fxc.app.render_outputs import (
+    ERROR_FULL_SCALE,
+    error_map_path,
+    heat_colours,
+    pixel_errors,
+    write_error_map,
+    write_targets,
+)
 from fxc.app.writefile import OutputError, write_output
 from fxc.runtime.images import load_image, to_rgba8
 
