@@ -5,7 +5,13 @@ optional selection (`EFFECT[:TECHNIQUE]`) and a frame count.  Gives: one PNG per
 (`<effect>-<technique>-<mesh>[-<param>=<v>].png`), `contact_sheet.png` and a static
 `index.html` (no scripts, no external resources) in the output folder, progress lines on
 stderr, and an exit status (0, or 1 when any effect failed to load or render; the others are
-still rendered).  Nothing is written outside the output folder.
+still rendered).  Nothing is written outside the output folder.  `gallery.json` in the folder
+lists every file the run wrote with its SHA-256; the next run first deletes those files (plain
+files directly in the folder whose content is unchanged), so images of techniques that no longer
+exist do not linger, and nothing else: a user's own files, and gallery files the user changed,
+stay.  index.html: a section per effect (its input scene first, when it has its own), a heading
+per technique, each sweep as a row of its values side by side; every image with the technique's
+tweakable parameters and the values used, and its median frame time.
 
 What is rendered:
 * Effects are the `.fx` files of the folder and its subfolders (effect suites keep presets
@@ -17,6 +23,9 @@ What is rendered:
   a rendered scene, drawn at `ScriptExternal=color` on a torus: the first of `INPUT_SCENES`
   that loads (a colourful textured torus from multitexture.fx Terrain, else texture.fx Linear,
   else phong.fx).
+* A post-process effect listed in `INPUT_SCENE_FOR` runs over a scene of its own instead,
+  rendered first as an image of its own (bloom.fx: phong.fx BlinnPhong on a torus with a bright
+  light, whose highlights pass the bloom threshold).
 * Parameter sweeps from `SWEEPS`, where the paper shows them (figure numbers of the paper);
   rows whose effect or parameter does not exist are skipped with a note.
 * Each render runs one untimed warm-up frame (program compile, texture uploads), then
