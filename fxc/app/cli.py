@@ -219,6 +219,15 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     if command in (None, "info"):
         i.add_argument("file", metavar="FILE")
         i.add_argument("--json", action="store_true", help="machine-readable JSON")
+        i.add_argument(
+            "--graph",
+            nargs="?",
+            const="-",
+            default=None,
+            metavar="OUT.svg|OUT.png",
+            help="print the passes and render targets each technique's Script runs, or draw them into OUT",
+        )
+        i.add_argument("--technique", default=None, help="with --graph: only this technique")
         _common(i)
     k = sub.add_parser(
         "compile",
@@ -338,7 +347,14 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "--reference",
             action="store_true",
             help="also run the frame on the float64 reference backend and print, per target, max abs "
-            "error, RMS error and PSNR of the GL render, and the time of each",
+            "error, RMS error and PSNR of the GL render, and the time of each; with -o x.png also "
+            "write the error heat map x.error.png (full scale 4/255)",
+        )
+        r.add_argument(
+            "--keep-targets",
+            default=None,
+            metavar="DIR",
+            help="write every intermediate render target into DIR as NAME.png (RGBA8) and NAME.npy (float32)",
         )
         _common(r)
     g = sub.add_parser(
@@ -476,6 +492,12 @@ def cmd_info(args) -> int:
     _emit(r.diagnostics, not args.no_caret, _use_color(args))
     if r.effect is None:
         return 1
+    if args.graph is not None:
+        from .info import graph_command
+
+        return graph_command(r.effect, args.graph, args.technique, json_too=args.json) or (
+            1 if r.diagnostics.has_errors else 0
+        )
     if args.json:
         import json
 
@@ -716,6 +738,7 @@ def cmd_render(args) -> int:
                 frames=args.frames,
                 reference=args.reference,
                 strict=args.strict,
+                keep_targets=args.keep_targets is not None,
             )
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret, color=color), file=sys.stderr)
@@ -729,6 +752,18 @@ def cmd_render(args) -> int:
                 outputs.write_with(args.raw, lambda tmp: np.save(tmp, np.asarray(frame, np.float32)))
             if frame.reference is not None:
                 print(frame.reference.table())
+            from .outputs import OutputError
+            from .render_outputs import error_map_path, write_error_map, write_targets
+
+            try:
+                if frame.reference is not None and args.out:
+                    print(write_error_map(error_map_path(args.out), frame))
+                if args.keep_targets is not None:
+                    kept = write_targets(args.keep_targets, frame.targets)
+                    print(f"targets: {len(kept) // 2} into {args.keep_targets} (NAME.png RGBA8, NAME.npy float32)")
+            except OutputError as exc:
+                print(f"fxc: error: {exc}", file=sys.stderr)
+                return 1
             written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
             print(
                 f"{os.path.basename(args.file)}: technique {frame.technique}, {size[0]}x{size[1]} {args.format}, "

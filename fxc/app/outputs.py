@@ -195,6 +195,16 @@ class staged:
             raise OutputError(self.path, reason.removeprefix("cannot write: ")) from None
 
 
+def write_output(path: str, content: bytes | str | Callable[[str], object]) -> None:
+    """Write one output: bytes, text (UTF-8), or a writer called with the temporary path."""
+    if callable(content):
+        write_with(path, content)
+    elif isinstance(content, str):
+        write_text(path, content)
+    else:
+        write_file(path, content)
+
+
 def write_with(path: str, writer: Callable[[str], object]) -> None:
     """`writer(tmp)` writes the file; it lands at `path` whole (see `staged`)."""
     with staged(path) as tmp:
