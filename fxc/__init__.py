@@ -7,36 +7,69 @@ the stages that need them (`fxc.Runtime`, `fxc.Scene` ... load on first use).
     effect = fxc.load("effects/phong.fx")
     with fxc.Runtime(size=(512, 512)) as rt:
         rt.render(effect, "Phong").save("phong.png")
+
+The package's face: `load`, `Effect` (what load returns), `FxError` (what load and the runtime
+raise, carrying every diagnostic), `Runtime`, `Frame`, `Scene`, `Camera`, `Light`, `Mesh`,
+`__version__`.
 """
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # (at run time `Effect` comes lazily, like the runtime's names)
+    from .effect.model import Effect
 
 __version__ = "0.1.0"
 
-_RUNTIME_NAMES = {
-    "Runtime": "runtime",
-    "Frame": "runtime",
-    "Scene": "scene",
-    "Camera": "scene",
-    "Light": "scene",
-    "Mesh": "meshes",
+# name -> the module that defines it, imported on first use (numpy / moderngl stay off `import fxc`)
+_LAZY = {
+    "Effect": "fxc.effect.model",
+    "FxError": "fxc.diagnostics",
+    "Runtime": "fxc.runtime.runtime",
+    "Frame": "fxc.runtime.runtime",
+    "Scene": "fxc.runtime.scene",
+    "Camera": "fxc.runtime.scene",
+    "Light": "fxc.runtime.scene",
+    "Mesh": "fxc.runtime.meshes",
 }
 
+__all__ = ["__version__", "load", *_LAZY]
 
-def load(path, defines=None, include_dirs=(), text=None, root=None):
+
+def load(
+    path: str | os.PathLike | None,
+    defines: Mapping[str, str] | None = None,
+    include_dirs: Sequence[str | os.PathLike] = (),
+    text: str | None = None,
+    root: str | os.PathLike | None = None,
+) -> Effect:
     """The effect model of an .fx file (parameters by name and semantic, annotations, defaults,
-    techniques and passes), or `fxc.diagnostics.FxError` carrying every diagnostic.  `#include`
+    techniques and passes), or `fxc.FxError` carrying every diagnostic.  `#include`
     searches the includer's folder, each folder up the include chain, then `include_dirs`.
+    With `text`, the source is `text` (`path` names it in diagnostics, or None).
     With `root` (a folder; for effects you do not trust) the effect may only read files inside
     `root` and `include_dirs`: an include elsewhere is error FX1507, a texture file elsewhere
     is refused at render time (warning FX1507, checker placeholder)."""
     from .effect.load import load_effect
 
-    return load_effect(path, text, defines=defines, include_dirs=include_dirs, root=root)
+    where = None if path is None else os.fspath(path)
+    return load_effect(where, text, defines=defines, include_dirs=include_dirs, root=root)
 
 
-def __getattr__(name):
-    mod = _RUNTIME_NAMES.get(name)
+def __getattr__(name: str):
+    mod = _LAZY.get(name)
     if mod is None:
         raise AttributeError(f"module 'fxc' has no attribute {name!r}")
     import importlib
 
-    return getattr(importlib.import_module(f"fxc.runtime.{mod}"), name)
+    value = getattr(importlib.import_module(mod), name)
+    if name == "Effect":  # `load`'s return annotation resolves (typing.get_type_hints) once it is known
+        globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

@@ -67,6 +67,16 @@ def gl_runtime(**kw):
         missing_tool(f"no EGL OpenGL context ({exc})", "CI must provide Mesa EGL")
 
 
+def gl_context():
+    """An application's own ModernGL context (headless EGL), as a program embedding fxc makes
+    it; skip locally, fail under CI, without one."""
+    import moderngl
+    try:
+        return moderngl.create_standalone_context(backend="egl")
+    except Exception as exc:  # noqa: BLE001
+        missing_tool(f"no EGL OpenGL context ({exc})", "CI must provide Mesa EGL")
+
+
 def compare_snapshot(path: Path, actual: str, update: bool) -> None:
     if update:
         path.parent.mkdir(parents=True, exist_ok=True)

@@ -309,9 +309,10 @@ void main() {
 """
 _BLIT_FS = """#version 330 core
 uniform sampler2D src;
+uniform bool flip;  // read GL's row order: an application's texture, or into an application's target
 in vec2 uv;
 layout(location = 0) out vec4 color;
-void main() { color = texture(src, uv); }
+void main() { color = texture(src, flip ? vec2(uv.x, 1.0 - uv.y) : uv); }
 """
 
 
@@ -345,7 +346,7 @@ class Caches:
         # have bound textures (ModernGL binds one to create, write or configure a texture)
         self._unit_tex: dict = {}
         self._unit_samp: dict = {}
-        self._blit: tuple | None = None  # (program, vertex array) of blit()
+        self._blit: tuple | None = None  # (program, vertex array, [flip uniform's value]) of blit()
         self._inputs: dict = {}  # id(array) -> Texture (inputs blitted at ScriptExternal)
         self._placeholders: dict = {}
         self._scratch: dict = {}  # size -> the target that fills an empty MRT slot
@@ -518,26 +519,49 @@ class Caches:
         if self._blit is None:
             prog = self.ctx.program(vertex_shader=_BLIT_VS, fragment_shader=_BLIT_FS)
             prog["src"].value = 0
+            prog["flip"].value = False
             vao = self.ctx.vertex_array(prog, [])
-            self._blit = (prog, vao)
+            self._blit = (prog, vao, [False])
         return self._blit
 
-    def blit(self, src: Texture, linear: bool) -> None:
-        """Draw `src` over the bound framebuffer's viewport (no depth, no blend)."""
-        prog, vao = self._blitter()
-        if self._applied is None or RS.enable_flags(self._applied):  # else depth, cull and blend are off
-            self.ctx.enable_only(0)
-            self._applied = None
+    def blit(self, src: Texture, linear: bool, flip: bool = False) -> None:
+        """Draw `src` over the bound framebuffer's viewport (no depth, no blend); `flip`:
+        rows reversed (D3D's row order into GL's, for an application's target)."""
         if src.linear is not linear:  # ModernGL binds the texture to set its filter
             src.tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR) if linear else (self.ctx.NEAREST, self.ctx.NEAREST)
             src.linear = linear
             self._forget_units()
-        if self._unit_samp.get(0) is not _NO_SAMPLER:  # the texture's own filter, no sampler object
-            self.ctx.clear_samplers(0, 1)
-            self._unit_samp[0] = _NO_SAMPLER
-        if self._unit_tex.get(0) is not src.tex:
-            src.tex.use(0)
-            self._unit_tex[0] = src.tex
+        self._blit_draw(src.tex, _NO_SAMPLER, flip)  # the texture's own filter, no sampler object
+
+    def blit_foreign(self, tex, linear: bool) -> None:
+        """Draw an application's moderngl texture over the bound framebuffer's viewport, rows
+        reversed (GL's row 0 is the bottom of its picture, fxc's the top), through a sampler
+        object of fxc's (clamped; linear or point) so that the texture's own parameters stay
+        as the application set them."""
+        key = ("foreign", linear)
+        s = self._samplers.get(key)
+        if s is None:
+            f = self.ctx.LINEAR if linear else self.ctx.NEAREST
+            s = self._samplers[key] = self.ctx.sampler(filter=(f, f), repeat_x=False, repeat_y=False)
+        self._blit_draw(tex, s, True)
+
+    def _blit_draw(self, tex, sampler, flip: bool) -> None:
+        prog, vao, flipped = self._blitter()
+        if self._applied is None or RS.enable_flags(self._applied):  # else depth, cull and blend are off
+            self.ctx.enable_only(0)
+            self._applied = None
+        if self._unit_samp.get(0) is not sampler:
+            if sampler is _NO_SAMPLER:
+                self.ctx.clear_samplers(0, 1)
+            else:
+                sampler.use(0)
+            self._unit_samp[0] = sampler
+        if self._unit_tex.get(0) is not tex:
+            tex.use(0)
+            self._unit_tex[0] = tex
+        if flipped[0] is not flip:
+            prog["flip"].value = flip
+            flipped[0] = flip
         vao.render(mode=self.ctx.TRIANGLE_STRIP, vertices=4)
 
     def _unmask_for_clear(self, color_count) -> None:

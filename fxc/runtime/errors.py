@@ -24,3 +24,11 @@ class ImageError(Exception):
 
 def runtime_error(code: str, message: str) -> FxError:
     return FxError([Diagnostic("error", code, message, None)])
+
+
+class ArgumentError(FxError, ValueError):
+    """A bad value given to the API: a ValueError carrying its diagnostic."""
+
+
+def argument_error(code: str, message: str) -> ArgumentError:
+    return ArgumentError([Diagnostic("error", code, message, None)])

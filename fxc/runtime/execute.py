@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 import os
 
+import moderngl
 import numpy as np
 
 from ..diagnostics import Diagnostic, Diagnostics, FxError
@@ -23,11 +24,12 @@ from ..source import Location
 from . import formats as F
 from . import renderstate as RS
 from .caches import Caches, EffectState
-from .errors import runtime_error
+from .errors import argument_error, runtime_error
 from .globjects import DrawProgram, Program, Texture
+from .images import api_image, api_texture, check_api_image
 from .observer import FrameObserver
 from .script import command_text, pick
-from .texdata import SAMPLER_KIND, rgba
+from .texdata import SAMPLER_KIND
 
 TARGET = "glsl330"  # what the runtime compiles to (core 3.3 runs on every desktop GL context)
 MAX_TARGET_BYTES = 4 << 30  # refuse render-target sets beyond this (FX4005)
@@ -51,6 +53,8 @@ class Execution:
             if isinstance(src, Effect)
             else None
         )
+        if self.input_effect is None and input_ is not None:
+            check_api_image(input_, "input")  # a TypeError now, not in the middle of a frame
         self.input_tex = None
         self.input_img = None
         self._quad = self._geometry = None  # (key, mesh entry) of the full-screen quad / the mesh
@@ -83,31 +87,32 @@ class Execution:
     # -- parameters ------------------------------------------------------------------------
     def _texture_override(self, name, v):
         if not any(t.name == name for t in self.effect.textures):
-            raise runtime_error(
+            raise argument_error(
                 "FX4007",
                 f"effect has no texture parameter '{name}' "
                 f"(textures: {', '.join(t.name for t in self.effect.textures) or 'none'})",
             )
+        check_api_image(v, f"texture '{name}'", texture=True)
         self.overrides[name] = v
 
     def set_param(self, name, v):
         p = self.effect.parameter(name)
         if p is None:
-            raise runtime_error("FX4007", f"effect has no parameter '{name}'")
+            raise argument_error("FX4007", f"effect has no parameter '{name}'")
         if any(t.name == name for t in self.effect.textures):
             self._texture_override(name, v)
             return
         if name not in self.es.defaults:
-            raise runtime_error("FX4006", f"parameter '{name}' ({p.type}) cannot be set from a value")
+            raise argument_error("FX4006", f"parameter '{name}' ({p.type}) cannot be set from a value")
         want = self.es.defaults[name].size
         try:
             arr = np.asarray(v, np.float64).ravel()
         except (TypeError, ValueError):
-            raise runtime_error("FX4006", f"parameter '{name}' ({p.type}) takes numbers, not {v!r}") from None
+            raise argument_error("FX4006", f"parameter '{name}' ({p.type}) takes numbers, not {v!r}") from None
         if arr.size == 1 and want > 1:
             arr = np.full(want, arr[0])  # a scalar splats, as in HLSL
         if arr.size != want:
-            raise runtime_error("FX4006", f"parameter '{name}' is {p.type} ({want} values); got {arr.size}")
+            raise argument_error("FX4006", f"parameter '{name}' is {p.type} ({want} values); got {arr.size}")
         if not np.all(np.isfinite(arr)):
             self.es.warn("FX4006", f"parameter '{name}' is given a non-finite value {arr.tolist()}", name)
         self.values[name] = arr
@@ -246,7 +251,7 @@ class Execution:
         if name is not None:
             t = eff.technique(name)
             if t is None:
-                raise runtime_error(
+                raise argument_error(
                     "FX4007",
                     f"no technique '{name}' (techniques: {', '.join(x.name for x in eff.techniques) or 'none'})",
                 )
@@ -627,6 +632,16 @@ class Execution:
                 self.observer.external(_real(self.bound()[0]), None, nested=True)
             return
         src = self.input
+        if isinstance(src, moderngl.Texture):  # the application's: drawn on the GPU, rows reversed
+            check_api_image(src, "input")
+            colors, _, size = self.use_targets()
+            for c in colors:
+                c.dirty = True
+            self.rt.blit_foreign(src, linear=tuple(src.size) != tuple(size))
+            if self.observer is not None:
+                self.observer.external(_real(colors), self._input_image(src))
+                self.forget_gl_state()  # reading the texture back bound it
+            return
         if self.input_tex is None:  # uploaded once per render: the caller may change the array
             self.input_img = self._input_image(src)
             self.input_tex = self.rt.input_texture(self.input_img)
@@ -646,14 +661,12 @@ class Execution:
                 "no input image or scene given: a test pattern is drawn at ScriptExternal=color",
             )
             return test_pattern(*self.rt.size)
-        if isinstance(src, (str, os.PathLike)):
-            from .images import ImageError, load_image
+        from .images import ImageError
 
-            try:
-                return load_image(os.fspath(src))
-            except ImageError as exc:
-                raise runtime_error("FX4010", str(exc)) from None
-        return np.asarray(src, np.float32)
+        try:
+            return api_image(src, "input")
+        except ImageError as exc:
+            raise runtime_error("FX4010", str(exc)) from None
 
     def forget_gl_state(self) -> None:
         """After GL calls made outside the executor (an observer's own renders): what is bound,
@@ -1102,24 +1115,18 @@ class Execution:
         return None
 
     def _load(self, v, name, want):
-        """An override or a file -> TextureData, or None (placeholder, with a warning)."""
-        from .texdata import TextureData
+        """An override or a file -> TextureData (fxc/runtime/images.py: `api_texture`), or
+        None (placeholder, with a warning)."""
+        from .images import ImageError
 
-        if isinstance(v, TextureData):
-            return v
-        if isinstance(v, (str, os.PathLike)):
-            from .images import ImageError, load_texture
-
-            try:
-                return load_texture(os.fspath(v))
-            except ImageError as exc:
-                self._placeholder(name, f"texture '{name}': {exc}; a checker placeholder is used")
-                return None
-        a = np.asarray(v, np.float32)
-        if a.ndim == 4:  # (6, s, s, c) faces for a cube sampler, else (d, h, w, c) slices
-            kind = "cube" if want == "cube" and a.shape[0] == 6 and a.shape[1] == a.shape[2] else "3d"
-            return TextureData(kind, [np.ascontiguousarray(np.stack([rgba(x) for x in a]), np.float32)])
-        return TextureData("2d", [np.ascontiguousarray(rgba(a), np.float32)])
+        try:
+            data = api_texture(v, f"texture '{name}'", want)
+        except ImageError as exc:
+            self._placeholder(name, f"texture '{name}': {exc}; a checker placeholder is used")
+            return None
+        if isinstance(v, moderngl.Texture):
+            self.rt._forget_units()  # reading the application's texture back bound it
+        return data
 
     def note_ignored(self):
         for n in sorted(self.state.ignored):

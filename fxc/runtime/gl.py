@@ -3,8 +3,10 @@
 Takes: a current GL context (ModernGL's, or a window's).  Gives: `GL`, a small object with the
 entry points the runtime needs beyond ModernGL: stencil state, clip control (D3D's [0, 1] depth
 range), sampler wrap modes (mirror, border), polygon mode, blend colour, raw clears of colour /
-depth / stencil, framebuffers with a packed depth-stencil attachment, and the mip levels of
-2D, cube and volume textures (ModernGL writes level 0 only of cube and volume textures).
+depth / stencil, framebuffers with a packed depth-stencil attachment, the mip levels of
+2D, cube and volume textures (ModernGL writes level 0 only of cube and volume textures), and
+the glGet / bind / enable calls that save and restore an application's state on a context fxc
+does not own (fxc/runtime/glstate.py).
 
 Entry points are looked up in libOpenGL (glvnd), then libGL, then through eglGetProcAddress;
 a missing one is None and the caller degrades (and says so) instead of crashing.
@@ -87,6 +89,40 @@ _SIGS = {
     "glCheckFramebufferStatus": (_c.c_uint, [_c.c_uint]),
     "glDrawBuffers": (None, [_c.c_int, _c.POINTER(_c.c_uint)]),
     "glReadBuffer": (None, [_c.c_uint]),
+    # what fxc/runtime/glstate.py saves and restores on a context fxc does not own
+    "glGetFloatv": (None, [_c.c_uint, _c.POINTER(_c.c_float)]),
+    "glGetDoublev": (None, [_c.c_uint, _c.POINTER(_c.c_double)]),
+    "glGetIntegeri_v": (None, [_c.c_uint, _c.c_uint, _c.POINTER(_c.c_int)]),
+    "glGetBooleani_v": (None, [_c.c_uint, _c.c_uint, _c.POINTER(_c.c_ubyte)]),
+    "glGetBooleanv": (None, [_c.c_uint, _c.POINTER(_c.c_ubyte)]),
+    "glIsEnabled": (_c.c_ubyte, [_c.c_uint]),
+    "glIsEnabledi": (_c.c_ubyte, [_c.c_uint, _c.c_uint]),
+    "glEnablei": (None, [_c.c_uint, _c.c_uint]),
+    "glDisablei": (None, [_c.c_uint, _c.c_uint]),
+    "glActiveTexture": (None, [_c.c_uint]),
+    "glBindSampler": (None, [_c.c_uint, _c.c_uint]),
+    "glUseProgram": (None, [_c.c_uint]),
+    "glBindVertexArray": (None, [_c.c_uint]),
+    "glBindBuffer": (None, [_c.c_uint, _c.c_uint]),
+    "glViewport": (None, [_c.c_int] * 4),
+    "glScissor": (None, [_c.c_int] * 4),
+    "glDepthFunc": (None, [_c.c_uint]),
+    "glDepthRange": (None, [_c.c_double, _c.c_double]),
+    "glCullFace": (None, [_c.c_uint]),
+    "glFrontFace": (None, [_c.c_uint]),
+    "glProvokingVertex": (None, [_c.c_uint]),
+    "glLogicOp": (None, [_c.c_uint]),
+    "glBlendFuncSeparate": (None, [_c.c_uint] * 4),
+    "glBlendFuncSeparatei": (None, [_c.c_uint] * 5),
+    "glBlendEquationSeparate": (None, [_c.c_uint] * 2),
+    "glBlendEquationSeparatei": (None, [_c.c_uint] * 3),
+    "glStencilMaskSeparate": (None, [_c.c_uint, _c.c_uint]),
+    "glClearColor": (None, [_c.c_float] * 4),
+    "glClearDepth": (None, [_c.c_double]),
+    "glClearStencil": (None, [_c.c_int]),
+    "glPointSize": (None, [_c.c_float]),
+    "glLineWidth": (None, [_c.c_float]),
+    "glPolygonOffset": (None, [_c.c_float, _c.c_float]),
 }
 
 

@@ -35,6 +35,23 @@ OpenEXR -> the OpenEXR bindings; everything else -> Pillow, restricted to raster
 decompression-bomb guard stays on: `load_image` sets ``Image.MAX_IMAGE_PIXELS`` to
 ``max_size ** 2`` only while it opens and decodes a file (under a lock) and restores it
 afterwards; the other readers check the size in the file's header before decoding.
+
+Images given through the API (`input=`, `textures=`, a texture parameter in `params=`) have
+their one home here: `api_image` (-> a float32 image, channels last) and `api_texture` (->
+`TextureData`) take, and scale by type (`ACCEPTED` says it to the user; `check_api_image`
+raises its TypeError before a render starts):
+* float arrays (float16/32/64): as they are (colours in [0, 1], HDR values kept);
+* uint8 arrays / 255, uint16 arrays / 65535 (what an 8- or 16-bit image file holds);
+* PIL images, as a file of that mode loads (`from_pil`);
+* paths (str or os.PathLike): the file (`load_texture`: DDS cube maps and volumes too);
+* moderngl textures (2D, level 0, read back; `moderngl_texture_image`): the picture as the
+  application draws it with its own uv, GL's row 0 at the bottom, so the rows are reversed
+  into D3D's order (row 0 the top); missing channels read as GL samples them (green / blue 0,
+  alpha 1);
+* `TextureData` records (`api_texture` only), as they are.
+Arrays are (h, w), (h, w, 1..4) (grey, grey + alpha, RGB, RGBA: `texdata.rgba`), or for a
+cube / volume sampler (6, s, s, c) faces / (d, h, w, c) slices.  Anything else (int, bool or
+complex arrays, lists, numbers) is a TypeError naming what is accepted.
 """
 
 from __future__ import annotations
@@ -50,6 +67,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from .errors import ImageError  # (raised here; its home is errors.py, which dds shares)
+from .texdata import TextureData, rgba
 
 __all__ = [
     "ImageError",
@@ -234,6 +252,12 @@ def _colour_key_alpha(im: Image.Image, raw: np.ndarray) -> np.ndarray | None:
             return None
         hit = np.all(raw == np.asarray(key, dtype=raw.dtype), axis=2)
     return np.where(hit, np.float32(0.0), np.float32(1.0))
+
+
+def from_pil(im: Image.Image) -> np.ndarray:
+    """A PIL image (any mode) -> (h, w, 4) float32 RGBA, row 0 the top row, as a file of that
+    mode loads (8-bit modes / 255, 16-bit / 65535, grey replicated, colour-keyed alpha)."""
+    return _pil_to_float(im)
 
 
 def _pil_to_float(im: Image.Image) -> np.ndarray:
@@ -759,3 +783,98 @@ def contact_sheet(
                 sdraw.text((tx, ty), text, font=font, fill=(230, 230, 230, 255))
             sheet.paste(strip, (x0, y0 + cell))
     return np.asarray(sheet, dtype=np.uint8).astype(np.float32) / _F255
+
+
+# ----------------------------------------------------------------------------- images given through the API
+
+ACCEPTED = (
+    "a float array (values as they are), a uint8 array (/ 255), a uint16 array (/ 65535), "
+    "a PIL image, a path (str or os.PathLike), or a moderngl.Texture"
+)
+
+
+def _not_accepted(value, what: str) -> TypeError:
+    kind = f"a {value.dtype} array" if isinstance(value, np.ndarray) else f"a {type(value).__name__}"
+    return TypeError(f"{what}: {kind} is not an image; give {ACCEPTED}")
+
+
+def _scaled(a: np.ndarray, what: str) -> np.ndarray:
+    """A numpy image as float32, scaled by its dtype (module docstring)."""
+    if a.dtype == np.uint8:
+        return a.astype(np.float32) / np.float32(255)
+    if a.dtype == np.uint16:
+        return (a.astype(np.float64) / 65535.0).astype(np.float32)
+    if a.dtype.kind == "f":
+        return a.astype(np.float32, copy=False)
+    raise _not_accepted(a, what)
+
+
+def _is_moderngl_texture(value) -> bool:  # (this module does not import moderngl)
+    return type(value).__module__.split(".")[0] == "moderngl" and type(value).__name__ == "Texture"
+
+
+_MODERNGL_DTYPES = {"f1": (np.uint8, 255.0), "nu1": (np.uint8, 255.0), "nu2": (np.uint16, 65535.0),
+                    "f2": (np.float16, None), "f4": (np.float32, None)}  # fmt: skip
+
+
+def moderngl_texture_image(tex, what: str) -> np.ndarray:
+    """Level 0 of a moderngl 2D texture (read back; its context current) -> (h, w, 4) float32,
+    row 0 the top of the picture as the application draws it (GL's last row)."""
+    dtype = getattr(tex, "dtype", None)
+    if getattr(tex, "depth", False) or getattr(tex, "samples", 0) or dtype not in _MODERNGL_DTYPES:
+        kind = "a depth" if getattr(tex, "depth", False) else "a multisampled" if tex.samples else f"a '{dtype}'"
+        raise TypeError(f"{what}: {kind} moderngl texture cannot be read as an image (colour, f1/f2/f4/nu1/nu2)")
+    np_type, top = _MODERNGL_DTYPES[dtype]
+    w, h = tex.size
+    c = tex.components
+    raw = np.frombuffer(tex.read(), np_type).reshape(h, w, c)[::-1].astype(np.float32)
+    if top is not None:
+        raw /= np.float32(top)
+    out = np.zeros((h, w, 4), np.float32)
+    out[..., 3] = 1.0  # what GL samples for channels the texture lacks: (r, 0, 0, 1) ...
+    out[..., :c] = raw
+    return out
+
+
+def check_api_image(value, what: str, texture: bool = False) -> None:
+    """The TypeError `api_image` (`texture`: `api_texture`) would raise for `value`, raised
+    now, before a render starts."""
+    if isinstance(value, np.ndarray):
+        if value.dtype in (np.uint8, np.uint16) or value.dtype.kind == "f":
+            return
+    elif isinstance(value, (str, os.PathLike)) or _is_moderngl_texture(value):
+        return
+    elif texture and isinstance(value, TextureData):
+        return
+    elif isinstance(value, Image.Image):
+        return
+    raise _not_accepted(value, what)
+
+
+def api_image(value, what: str = "input") -> np.ndarray:
+    """An image given through the API -> float32 with the channels last (the shape as given;
+    `texdata.rgba` makes it RGBA).  Paths load as `load_image` does (ImageError if unreadable)."""
+    if isinstance(value, np.ndarray):
+        return _scaled(value, what)
+    if isinstance(value, (str, os.PathLike)):
+        return load_image(os.fspath(value))
+    if _is_moderngl_texture(value):
+        return moderngl_texture_image(value, what)
+    if isinstance(value, Image.Image):
+        return from_pil(value)
+    raise _not_accepted(value, what)
+
+
+def api_texture(value, what: str, want: str = "2d") -> TextureData:
+    """A texture given through the API (`textures=`, a texture parameter in `params=`) ->
+    `TextureData` of the kind the sampler reads (`want`: 4-D arrays are cube faces for a cube
+    sampler, else volume slices).  Paths load as `load_texture` does (ImageError)."""
+    if isinstance(value, TextureData):
+        return value
+    if isinstance(value, (str, os.PathLike)):
+        return load_texture(os.fspath(value))
+    a = api_image(value, what)
+    if a.ndim == 4:
+        kind = "cube" if want == "cube" and a.shape[0] == 6 and a.shape[1] == a.shape[2] else "3d"
+        return TextureData(kind, [np.ascontiguousarray(np.stack([rgba(x) for x in a]), np.float32)])
+    return TextureData("2d", [np.ascontiguousarray(rgba(a), np.float32)])

@@ -32,25 +32,41 @@ Execution model (D3D9 effect semantics, README "Runtime"):
 
 from __future__ import annotations
 
+import contextlib
+import operator
+import os
 import time
+from collections.abc import Iterator, Mapping
+from typing import Any
 
+import moderngl
 import numpy as np
+from PIL import Image
 
 from ..diagnostics import Diagnostic, Diagnostics, FxError
+from ..effect.model import Effect
 from . import formats as F
 from . import gl as G
+from . import glstate
 from .caches import Caches
-from .errors import runtime_error
+from .errors import argument_error, runtime_error
 from .execute import Execution, test_pattern
 from .globjects import read_texture
+from .meshes import Mesh
 from .observer import create as create_observer
+from .scene import Scene
 
-__all__ = ["Frame", "Runtime", "test_pattern"]
+__all__ = ["Frame", "FrameInfo", "ImageLike", "Runtime", "test_pattern"]
+
+# what `input=` / `textures=` take (fxc/runtime/images.py: api_image, api_texture)
+ImageLike = np.ndarray | Image.Image | str | os.PathLike | moderngl.Texture
 
 
 # ----------------------------------------------------------------------------- the result
 class Frame(np.ndarray):
-    """A rendered image: float32 (h, w, 4) RGBA, row 0 at the top.
+    """A rendered image: float32 (h, w, 4) RGBA, row 0 at the top (D3D's orientation, as
+    image files and PIL store it: the opposite of moderngl's `fbo.read()`, whose first row is
+    GL's bottom row).  `to_uint8()` / `to_pil()` / `save()` convert it.
 
     `technique`, `times` (wall-clock seconds per frame, `time.perf_counter`, up to and
     including `ctx.finish()`), `cpu_times` (the CPU seconds the rendering thread spent over the
@@ -88,59 +104,134 @@ class Frame(np.ndarray):
     def median_time(self) -> float:
         return float(np.median(self.times)) if self.times else 0.0
 
-    def save(self, path: str) -> None:
+    def save(self, path: str | os.PathLike) -> None:
         """PNG (RGBA8, D3D UNORM rounding), .npy (the float32 array), or any Pillow format."""
         from .images import save_image
 
-        save_image(path, np.asarray(self))
+        save_image(os.fspath(path), np.asarray(self))
+
+    def to_uint8(self) -> np.ndarray:
+        """(h, w, 4) uint8, row 0 at the top, rounded as an RGBA8 target stores a float:
+        round(clamp(x, 0, 1) * 255), halves up, NaN -> 0 (D3D's FLOAT -> UNORM rule)."""
+        from .images import to_rgba8
+
+        return to_rgba8(np.asarray(self))
+
+    def to_pil(self) -> Image.Image:
+        """A PIL RGBA image (8 bits a channel, `to_uint8`; its top row is row 0)."""
+        return Image.fromarray(self.to_uint8(), "RGBA")
+
+
+class FrameInfo:
+    """What `render(..., target=...)` returns: a Frame's record without its pixels (they went
+    into the application's texture or framebuffer, never through the CPU).  `technique`,
+    `times`, `cpu_times`, `targets`, `diagnostics`, `reference`, `placeholders`, `median_time`
+    as on a `Frame`; `target` is what was rendered into, and `read()` reads it back as a
+    `Frame` (row 0 at the top) when pixels are wanted after all."""
+
+    def __init__(self, runtime: Runtime, target, frame_args: dict) -> None:
+        self.runtime, self.target = runtime, target
+        self.technique: str | None = frame_args["technique"]
+        self.times: list[float] = list(frame_args["times"])
+        self.cpu_times: list[float] = list(frame_args["cpu_times"])
+        self.targets: dict[str, np.ndarray] = dict(frame_args["targets"])
+        self.diagnostics: list[Diagnostic] = list(frame_args["diagnostics"])
+        self.reference: Any = None
+        self.placeholders: dict[str, str] = {}
+
+    @property
+    def median_time(self) -> float:
+        return float(np.median(self.times)) if self.times else 0.0
+
+    def read(self) -> Frame:
+        """The target's pixels now, as a Frame (GL's rows reversed: row 0 at the top)."""
+        from .images import moderngl_texture_image
+
+        with self.runtime.bound():
+            t = self.target
+            tex = t if isinstance(t, moderngl.Texture) else next(iter(t.color_attachments), None)
+            if isinstance(tex, moderngl.Texture):
+                img = moderngl_texture_image(tex, "target")
+            else:  # a renderbuffer or a window's framebuffer
+                w, h = t.size
+                img = np.frombuffer(t.read(components=4, dtype="f4"), np.float32).reshape(h, w, 4)[::-1]
+        f = Frame(img, self.technique, self.times, self.targets, self.diagnostics, self.cpu_times)
+        f.reference, f.placeholders = self.reference, dict(self.placeholders)
+        return f
 
 
 # ----------------------------------------------------------------------------- the runtime
 def _current(method):
-    """Run a Runtime method with its context current (several contexts may live in one
-    process: another Runtime, a window); the previous one is current again afterwards."""
+    """Run a Runtime method inside `Runtime.bound()`: its context current, an application's
+    GL state saved and restored around it (several contexts may live in one process: another
+    Runtime, a window)."""
     import functools
 
     @functools.wraps(method)
     def wrapper(self, *args, **kw):
-        if self.ctx is None:
-            raise runtime_error("FX4001", "this Runtime has been released")
-        if self._entered:  # already current (a nested call): leaving must not un-current it
+        with self.bound():
             return method(self, *args, **kw)
-        with self.ctx:
-            self._entered = True
-            try:
-                return method(self, *args, **kw)
-            finally:
-                self._entered = False
 
     return wrapper
+
+
+def _size_arg(size, what: str = "size") -> tuple[int, int]:
+    """(width, height) as two positive ints, else TypeError (not two integers) / ValueError."""
+    if isinstance(size, (str, bytes)):
+        raise TypeError(f"{what} must be (width, height), two integers such as (256, 256); got the string {size!r}")
+    try:
+        w, h = size
+        if isinstance(w, bool) or isinstance(h, bool):
+            raise TypeError
+        w, h = operator.index(w), operator.index(h)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what} must be (width, height), two integers such as (256, 256); got {size!r}") from None
+    if w < 1 or h < 1:
+        raise argument_error("FX4005", f"{what} {w}x{h}: an output must be at least 1x1")
+    return w, h
 
 
 class Runtime(Caches):
     """Owns (or wraps) a ModernGL context and every GL object made for the effects it runs.
 
     `Runtime(size=(w, h))` creates a headless EGL context (Mesa llvmpipe where there is no
-    GPU); `Runtime(ctx=window_ctx)` wraps an existing one.  `format` is the back buffer's:
-    "rgba8" (D3D's A8R8G8B8 default), "rgba16f" or "rgba32f".  Call `release()` (or use it as
-    a context manager) to free everything.  `safe_math=True` compiles every pass with the GLSL
-    backend's guards for what HLSL leaves undefined (normalize of a zero vector -> 0,
-    pow(0, 0) -> 1; frac below 1, fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`)."""
+    GPU); `Runtime(ctx=app_ctx)` works inside an application's own ModernGL context (a
+    window's, or one it made), leaving it as it found it: see `bound()`.  `format` is the back
+    buffer's: "rgba8" (D3D's A8R8G8B8 default), "rgba16f" or "rgba32f".  Call `release()` (or
+    use it as a context manager) to free everything fxc made (a context passed in stays the
+    application's).  `safe_math=True` compiles every pass with the GLSL backend's guards for
+    what HLSL leaves undefined (normalize of a zero vector -> 0, pow(0, 0) -> 1; frac below 1,
+    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).
+
+    Wrong arguments are TypeErrors (a size that is not two integers, a ctx that is not a
+    moderngl.Context) or ValueErrors (a size below 1x1, an unknown format or backend); the
+    ValueErrors are also `FxError`s carrying an FX4xxx diagnostic (the command line prints them)."""
 
     def __init__(
         self,
-        size=(512, 512),
-        ctx=None,
+        size: tuple[int, int] = (512, 512),
+        ctx: moderngl.Context | None = None,
         format: str = "rgba8",
         state_scope: str = "technique",
-        background=(0.0, 0.0, 0.0, 1.0),
+        background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
         backend: str = "glsl",
         safe_math: bool = False,
-    ):
-        import moderngl
-
+    ) -> None:
+        self._size = _size_arg(size)
+        if ctx is not None and not isinstance(ctx, moderngl.Context):
+            raise TypeError(
+                f"ctx must be a moderngl.Context (moderngl.create_context() in a window, or "
+                f"moderngl.create_standalone_context()), not {type(ctx).__name__} {ctx!r}"
+            )
+        if format not in F.OUTPUT_FORMATS:
+            raise argument_error("FX4006", f"unknown output format '{format}' (expected rgba8, rgba16f or rgba32f)")
+        if backend not in ("glsl", "spirv"):
+            raise argument_error("FX4006", f"unknown backend '{backend}' (expected glsl or spirv)")
+        if state_scope not in ("technique", "pass"):
+            raise ValueError("state_scope must be 'technique' or 'pass'")
         self._own = ctx is None
-        self._entered = False
+        self._depth = 0  # nesting of bound()
+        was = glstate.egl_current()  # made current again afterwards (creating a context makes it current)
         if ctx is None:
             try:
                 # (moderngl's stub types each **settings value as a dict)
@@ -153,16 +244,18 @@ class Runtime(Caches):
                 ) from None
         self.ctx = ctx
         self.gl = G.GL.get()
-        with ctx:
-            if self.gl.glClipControl is not None:
-                # D3D's clip-space depth range [0, w]: the same depth values, no remapping
+        try:
+            ctx.__enter__()
+            self._egl_context = (glstate.egl_current() or (None,) * 4)[3]  # None: not an EGL context
+            if self._own and self.gl.glClipControl is not None:
+                # D3D's clip-space depth range [0, w]: the same depth values, no remapping (on an
+                # application's context, bound() sets it and puts the application's back)
                 self.gl.glClipControl(G.LOWER_LEFT, G.ZERO_TO_ONE)
             self.max_texture_size = int(ctx.info.get("GL_MAX_TEXTURE_SIZE", 8192))
             self.max_anisotropy = float(getattr(ctx, "max_anisotropy", 16.0) or 1.0)
-        if format not in F.OUTPUT_FORMATS:
-            raise runtime_error("FX4006", f"unknown output format '{format}' (expected rgba8, rgba16f or rgba32f)")
-        if backend not in ("glsl", "spirv"):
-            raise runtime_error("FX4006", f"unknown backend '{backend}' (expected glsl or spirv)")
+        finally:
+            ctx.__exit__(None, None, None)
+            glstate.make_current(was)
         self.backend = backend
         # compile every pass with the GLSL backend's safe_math guards (normalize(0) -> 0,
         # pow(0, 0) -> 1, ...); part of the program cache key, so it may be switched between renders
@@ -170,7 +263,7 @@ class Runtime(Caches):
         if backend == "spirv":
             from .spirv_program import supported
 
-            with ctx:
+            with self.bound():
                 ok = supported(ctx)
             if not ok:
                 raise runtime_error(
@@ -178,24 +271,66 @@ class Runtime(Caches):
                     "the spirv backend needs OpenGL 4.6 or GL_ARB_gl_spirv, which this "
                     f"context ({ctx.info.get('GL_RENDERER', '?')}) lacks; use backend='glsl'",
                 )
-        if state_scope not in ("technique", "pass"):
-            raise ValueError("state_scope must be 'technique' or 'pass'")
         self.format = format
         self.state_scope = state_scope
         self.background = tuple(float(x) for x in background)
-        self._size = self._check_size(size)
+        self._size = self._check_size(self._size)
         super().__init__()
+
+    # -- the context -------------------------------------------------------------------------
+    @contextlib.contextmanager
+    def bound(self) -> Iterator[Runtime]:
+        """A scope in which the Runtime's context is current and fxc may change GL state.
+
+        Every call that touches GL (`render`, `read_target`, `release`, ...) runs in one; enter
+        it yourself to batch several renders into one save and restore.  On leaving, the
+        context that was current before is current again (by EGL, GLX or WGL; glcontext's own
+        EGL exit would leave none current).  On an application's context (`ctx=`), entering
+        saves every GL state fxc may change and sets what fxc's renders assume (D3D's [0, 1]
+        clip depth, no scissor, sRGB, depth clamp, pixel-store offsets ...: fxc/runtime/glstate.py);
+        leaving restores the application's values, ModernGL's record of them (`ctx.fbo`,
+        `ctx.viewport`, front and cull face) included.  The application must not draw inside the
+        scope (its state is not in place there)."""
+        if self.ctx is None:
+            raise runtime_error("FX4001", "this Runtime has been released")
+        if self._depth:  # nested: the outer scope restores
+            self._depth += 1
+            try:
+                yield self
+            finally:
+                self._depth -= 1
+            return
+        was = glstate.egl_current()
+        enter = was is None or self._egl_context is None or was[3] != self._egl_context
+        ctx = self.ctx
+        if enter:
+            ctx.__enter__()
+        saved = None
+        try:
+            if not self._own:
+                saved = glstate.save(self.gl, ctx)
+                glstate.prepare(self.gl, ctx, saved)
+                self._bound = self._applied = self._gl_masks = None  # GL holds the application's state
+                self._forget_units()
+            self._depth = 1
+            yield self
+        finally:
+            self._depth = 0
+            try:
+                if saved is not None:
+                    glstate.restore(self.gl, ctx, saved)
+                    self._bound = self._applied = self._gl_masks = None
+                    self._forget_units()
+            finally:
+                if enter:
+                    ctx.__exit__(None, None, None)
+                glstate.make_current(was)
 
     # -- sizes ---------------------------------------------------------------------------
     def _check_size(self, size) -> tuple[int, int]:
-        try:
-            w, h = (int(size[0]), int(size[1]))
-        except (TypeError, ValueError, IndexError):
-            raise runtime_error("FX4006", f"bad output size {size!r} (expected (width, height))") from None
-        if w < 1 or h < 1:
-            raise runtime_error("FX4005", f"output size {w}x{h} must be at least 1x1")
+        w, h = _size_arg(size)
         if w > self.max_texture_size or h > self.max_texture_size:
-            raise runtime_error(
+            raise argument_error(
                 "FX4005", f"output size {w}x{h} is over this GL's GL_MAX_TEXTURE_SIZE ({self.max_texture_size})"
             )
         return w, h
@@ -220,48 +355,79 @@ class Runtime(Caches):
     @_current
     def render(
         self,
-        effect,
+        effect: Effect,
         technique: str | None = None,
         *,
-        params: dict | None = None,
-        scene=None,
-        mesh="sphere",
-        input=None,
-        textures: dict | None = None,
+        params: Mapping[str, Any] | None = None,
+        scene: Scene | None = None,
+        mesh: str | os.PathLike | Mesh = "sphere",
+        input: ImageLike | Frame | Effect | tuple[Effect, str | None] | None = None,
+        textures: Mapping[str, ImageLike] | None = None,
         frames: int = 1,
         keep_targets: bool = False,
-        size=None,
+        size: tuple[int, int] | None = None,
         reference: bool = False,
         strict: bool = False,
-    ) -> Frame:
+        target: moderngl.Texture | moderngl.Framebuffer | None = None,
+    ) -> Frame | FrameInfo:
         """Render `technique` (default: what STANDARDSGLOBAL's Script selects, else the first
-        valid technique) and return the default target as a `Frame`.
+        valid technique) and return the default target as a `Frame` (row 0 at the top).
 
-        `params`: parameter name -> value (numbers, sequences, numpy arrays; a texture
-        parameter takes an image array or a file path).  `scene`: a `fxc.runtime.scene.Scene`
-        (camera, lights, world matrix, time).  `mesh`: a built-in mesh name, an .obj path or a
-        `Mesh`.  `input`: for post-process effects, what `ScriptExternal=color` draws: an image
-        (array (h, w, 3|4), a path, a Frame), or another Effect (or `(effect, technique)`)
-        rendered with the same scene and mesh.  `textures`: name -> image / path overrides.
+        `effect`: what `fxc.load(path)` returns.  `params`: parameter name -> value (numbers,
+        sequences, numpy arrays; a texture parameter takes an image as `textures` does).
+        `scene`: a `fxc.Scene` (camera, lights, world matrix, time).  `mesh`: a built-in mesh
+        name, an .obj path or a `Mesh`.  `input`: for post-process effects, what
+        `ScriptExternal=color` draws: an image (below; a Frame is a float array), or another
+        Effect (or `(effect, technique)`) rendered with the same scene and mesh.  `textures`:
+        texture name -> image, overriding the effect's file.  An image is a float array (as it
+        is), a uint8 array (/ 255), a uint16 array (/ 65535), (h, w) or (h, w, 1..4), a PIL
+        image, a path, or a moderngl.Texture of the caller's context, taken as the application
+        draws it (GL's row 0 the bottom of the picture; `input=` reads it on the GPU); anything
+        else is a TypeError (fxc/runtime/images.py: api_image).
         `keep_targets`: also read every colour render target into `frame.targets`.
         `reference`: also run the last frame on the float64 reference backend and put the
         errors of every target into `frame.reference` (fxc/runtime/reference_run.py).
         `strict`: a texture that reads the checker placeholder (missing file, ...) is an error
         (FX4002, FxError) instead of a warning (`fxc render --strict`).
+        `target`: a moderngl.Texture or Framebuffer (colour attachment 0) of this Runtime's
+        context to render into instead of reading pixels back: the output is drawn there in
+        GL's orientation (the application drawing it with its own uv, (0, 0) bottom-left,
+        sees it upright), at the target's size (`size` defaults to it), and a `FrameInfo`
+        (the Frame's record without pixels; `.read()` on request) is returned.
 
         `frames`: how many times to render it; each frame is timed from its start to the end of
         `ctx.finish()`, its wall time (`time.perf_counter`) into `frame.times` and the calling
-        thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`."""
-        from .scene import Scene
+        thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`.
 
+        Wrong arguments: an effect that is not an Effect (a path: call fxc.load) or an image of
+        another type is a TypeError; an unknown technique, parameter or texture, a bad value,
+        `frames` below 1 or a size below 1x1 a ValueError that is also an FxError."""
+        if not isinstance(effect, Effect):
+            if isinstance(effect, (str, os.PathLike)):
+                raise TypeError(
+                    f"render() takes an Effect, not the path {os.fspath(effect)!r}: "
+                    f"call fxc.load({os.fspath(effect)!r}) and pass what it returns"
+                )
+            raise TypeError(f"render() takes an Effect (what fxc.load(path) returns), not {type(effect).__name__}")
+        if technique is not None and not isinstance(technique, str):
+            raise TypeError(f"technique must be a name (str) or None, not {type(technique).__name__}")
+        if isinstance(frames, bool) or not isinstance(frames, int):
+            raise TypeError(f"frames must be an int, not {type(frames).__name__}")
+        if frames < 1:
+            raise argument_error("FX4006", f"frames must be at least 1, not {frames}")
+        for name, m in (("params", params), ("textures", textures)):
+            if m is not None and not isinstance(m, Mapping):
+                raise TypeError(f"{name} must be a mapping of names to values, not {type(m).__name__}")
+        out = self._output_target(target)
+        if size is None and out is not None:
+            size = out[1]
         if size is not None:
             self.size = size
         es = self._state(effect)
         before = len(es.diags.items)
         scene = scene if scene is not None else Scene()
-        run = Execution(self, es, params or {}, scene, mesh, input, textures or {})
+        run = Execution(self, es, dict(params or {}), scene, mesh, input, dict(textures or {}))
         tech = run.pick_technique(technique)
-        frames = max(1, int(frames))
         times, cpu_times = [], []
         clock, cpu_clock = time.perf_counter, time.thread_time
         for i in range(frames):
@@ -269,6 +435,8 @@ class Runtime(Caches):
                 run.observer = create_observer("reference", run)
             t0, c0 = clock(), cpu_clock()
             run.frame(tech)
+            if out is not None:
+                self._deliver(out[0])
             self.ctx.finish()
             c1, t1 = cpu_clock(), clock()
             times.append(t1 - t0)
@@ -283,7 +451,7 @@ class Runtime(Caches):
                 errors += d.items
             raise FxError(errors)
         back = self._backbuffer()[0]
-        img = read_texture(back, self.size)
+        img = read_texture(back, self.size) if out is None or reference else None
         report = None
         if reference and run.observer is not None:
             gl_time = float(np.median(times[:-1] if len(times) > 1 else times))
@@ -293,16 +461,66 @@ class Runtime(Caches):
             for name, t in es.textures.items():
                 if t.kind == "color":
                     targets[name] = read_texture(t, t.size)
-        frame = Frame(img, tech.name, times, targets, es.diags.items[before:], cpu_times)
-        frame.reference = report
-        frame.placeholders = dict(run.placeholders)
-        return frame
+        record = {
+            "technique": tech.name,
+            "times": times,
+            "targets": targets,
+            "diagnostics": es.diags.items[before:],
+            "cpu_times": cpu_times,
+        }
+        result: Frame | FrameInfo = FrameInfo(self, target, record) if out is not None else Frame(img, **record)
+        result.reference = report
+        result.placeholders = dict(run.placeholders)
+        return result
 
-    def diagnostics(self, effect) -> list[Diagnostic]:
+    def _output_target(self, target) -> tuple[Any, tuple[int, int]] | None:
+        """(GL framebuffer to draw into: (raw name, made here), size) of `render(target=)`."""
+        if target is None:
+            return None
+        if isinstance(target, moderngl.Framebuffer):
+            w, h = target.size
+            return (target.glo, False), (int(w), int(h))
+        if not isinstance(target, moderngl.Texture):
+            raise TypeError(
+                f"target must be a moderngl.Texture or moderngl.Framebuffer of this Runtime's context, "
+                f"not {type(target).__name__}"
+            )
+        if target.depth:
+            raise argument_error("FX4005", "target: a depth texture cannot take a colour image")
+        if target.dtype not in ("f1", "f2", "f4", "nu1", "nu2"):
+            raise argument_error("FX4005", f"target: a '{target.dtype}' (integer) texture cannot take a colour image")
+        raw, status = self.gl.framebuffer([target.glo], None)
+        if status != G.FRAMEBUFFER_COMPLETE:
+            self.gl.delete_framebuffer(raw)
+            raise argument_error(
+                "FX4005", f"target: the texture does not make a complete framebuffer (GL 0x{status:x})"
+            )
+        w, h = target.size
+        return (raw, True), (int(w), int(h))
+
+    def _deliver(self, fb) -> None:
+        """Draw the back buffer into the application's framebuffer `fb` ((raw name, made
+        here)), rows reversed into GL's order; a framebuffer made here is deleted after."""
+        raw, made = fb
+        gl = self.gl
+        gl.glBindFramebuffer(G.FRAMEBUFFER, raw)
+        self._bound = self._gl_masks = None
+        gl.glViewport(0, 0, *self.size)
+        for cap in (glstate.SCISSOR_TEST, glstate.STENCIL_TEST):
+            gl.glDisable(cap)
+        gl.glPolygonMode(G.FRONT_AND_BACK, G.FILL)
+        gl.glColorMaski(0, 1, 1, 1, 1)
+        self._applied = None  # stencil and fill mode are no longer the applied state's
+        self.blit(self._backbuffer()[0], linear=False, flip=True)
+        if made:
+            gl.glBindFramebuffer(G.FRAMEBUFFER, 0)
+            gl.delete_framebuffer(raw)
+
+    def diagnostics(self, effect: Effect) -> list[Diagnostic]:
         """Everything the runtime reported for `effect` so far."""
         return list(self._state(effect).diags.items)
 
-    def allocated_targets(self, effect) -> dict[str, tuple[int, int]]:
+    def allocated_targets(self, effect: Effect) -> dict[str, tuple[int, int]]:
         """Render targets of `effect` that exist now, with their sizes."""
         es = self._state(effect)
         return {n: t.size for n, t in es.textures.items() if t.kind in ("color", "depth")}
@@ -315,15 +533,32 @@ class Runtime(Caches):
         return []
 
     @_current
-    def read_target(self, effect, name: str) -> np.ndarray:
+    def read_target(self, effect: Effect, name: str) -> np.ndarray:
+        """Colour render target `name` of `effect` as float32 (h, w, 4), row 0 at the top."""
+        t = self._color_target(effect, name)
+        return read_texture(t, t.size)
+
+    def target_texture(self, effect: Effect, name: str) -> moderngl.Texture:
+        """Colour render target `name` of `effect` as the moderngl.Texture fxc renders into (no
+        copy; valid until the target is made again: a new output size, `release_effect`).  Its
+        texel row 0 is the top of the image (D3D's v = 0, fxc's orientation): an application
+        sampling it with GL's uv sees it upside down, and flips v (or renders with `target=`)."""
+        if self.ctx is None:
+            raise runtime_error("FX4001", "this Runtime has been released")
+        return self._color_target(effect, name).tex
+
+    def _color_target(self, effect, name: str):
         es = self._state(effect)
         t = es.textures.get(name)
         if t is None or t.kind != "color":
-            raise runtime_error("FX4007", f"no allocated colour render target '{name}'")
-        return read_texture(t, t.size)
+            have = sorted(n for n, x in es.textures.items() if x.kind == "color")
+            raise argument_error(
+                "FX4007", f"no allocated colour render target '{name}' (allocated: {', '.join(have) or 'none'})"
+            )
+        return t
 
     @_current
-    def release_effect(self, effect) -> None:
+    def release_effect(self, effect: Effect) -> None:
         es = self._effects.pop(id(effect), None)
         if es is None:
             return
@@ -338,10 +573,13 @@ class Runtime(Caches):
         """Free every GL object this Runtime made (and the context, when it made that too)."""
         if self.ctx is None:
             return
-        with self.ctx:
+        with self.bound():
             self._release_all()
         if self._own:
+            was = glstate.egl_current()
             self.ctx.release()
+            if was is not None and was[3] != self._egl_context:
+                glstate.make_current(was)
         self.ctx = None
 
     def _release_all(self) -> None:
@@ -374,8 +612,8 @@ class Runtime(Caches):
             self._blit[1].release()
             self._blit = None
 
-    def __enter__(self):
+    def __enter__(self) -> Runtime:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc) -> None:
         self.release()

@@ -33,6 +33,9 @@ The record (plain, no GL in it):
 Helpers: `full_chain_length`, `level_size`, `from_image`, `TextureData.size`,
 `TextureData.check`, `complete_chain`, `first_image`; `rgba` (an API image array as RGBA) and
 `SAMPLER_KIND` (the kind a GLSL sampler type reads).
+
+Images given through the API (`input=`, `textures=`) become `TextureData` in
+`images.api_texture` (its one home, with `images.api_image`).
 """
 
 from __future__ import annotations
