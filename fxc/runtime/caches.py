@@ -24,6 +24,7 @@ from ..diagnostics import Diagnostics, FxError
 from ..effect.sampler_desc import SamplerDesc
 from . import formats as F
 from . import gl as G
+from . import glstate
 from . import renderstate as RS
 from .errors import runtime_error
 from .globjects import Texture
@@ -346,6 +347,7 @@ class Caches:
         # have bound textures (ModernGL binds one to create, write or configure a texture)
         self._unit_tex: dict = {}
         self._unit_samp: dict = {}
+        self._borrowed: glstate.Saved | None = None  # an application's GL state, while Runtime.bound() holds it
         self._blit: tuple | None = None  # (program, vertex array, [flip uniform's value]) of blit()
         self._inputs: dict = {}  # id(array) -> Texture (inputs blitted at ScriptExternal)
         self._placeholders: dict = {}
@@ -468,6 +470,8 @@ class Caches:
         self._unit_samp.clear()
 
     def _bind_unit(self, unit: int, sampler, tex) -> None:
+        if self._borrowed is not None and unit not in self._borrowed.unit_set:
+            glstate.save_unit(self.gl, self._borrowed, unit)  # an application's unit not saved up front
         if self._unit_samp.get(unit) is not sampler:
             sampler.use(unit)
             self._unit_samp[unit] = sampler

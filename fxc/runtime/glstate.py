@@ -16,7 +16,7 @@ equations (every draw buffer) and blend colour, colour write masks, the current 
 vertex array, the array / pixel pack / pixel unpack buffer bindings, pixel store alignment,
 the active texture unit and the 2D / cube / 3D textures and sampler objects of every unit
 ModernGL reports (fxc's samplers use units 0..n-1 of a pass; ModernGL binds the textures it
-creates or writes on its `default_texture_unit`, the last one); ModernGL's own record of the
+creates or writes on its `default_texture_unit`, the last one: `texture_units`); ModernGL's own record of the
 bound framebuffer (`ctx.fbo`, what `ctx.viewport` and `ctx.clear` use), front face and cull
 face.  Clear values, point size and line width, polygon offset, provoking vertex, logic op and
 the capabilities below are saved too (cheap, and ModernGL setters may touch them).
@@ -136,32 +136,44 @@ class Saved:
         self.caps: dict[int, bool] = {}
         self.blend: list = []  # per draw buffer: (enabled, funcs, equations, colour mask)
         self.units: list = []  # [(unit, {target: texture}, sampler)]
+        self.unit_set: set[int] = set()
+        self.indexed = False  # blend state per draw buffer (GL 4.0)
         self.active = TEXTURE0
         self.clip: tuple | None = None
         self.moderngl: dict[str, Any] = {}
 
 
-def _ints(gl: G.GL, pnames) -> list[int]:
-    out = []
-    for p, n in pnames:
-        a = (_c.c_int * max(4, n))()
-        gl.glGetIntegerv(p, a)
-        out += a[:n]
-    return out
+class _Reader:
+    """glGet into buffers made once per `save` (ctypes arrays cost more than the calls)."""
 
+    def __init__(self, gl: G.GL) -> None:
+        self.gl = gl
+        self.i = (_c.c_int * 16)()
+        self.f = (_c.c_float * 4)()
+        self.d = (_c.c_double * 4)()
+        self.b = (_c.c_ubyte * 4)()
 
-def _floats(gl: G.GL, pnames, double: bool = False) -> list[float]:
-    out = []
-    for p, n in pnames:
-        if double:
-            d = (_c.c_double * 4)()
-            gl.glGetDoublev(p, d)
-            out += d[:n]
-        else:
-            f = (_c.c_float * 4)()
-            gl.glGetFloatv(p, f)
-            out += f[:n]
-    return out
+    def ints(self, pnames) -> list[int]:
+        out: list[int] = []
+        for p, n in pnames:
+            self.gl.glGetIntegerv(p, self.i)
+            out += self.i[:n]
+        return out
+
+    def int(self, pname: int) -> int:
+        self.gl.glGetIntegerv(pname, self.i)
+        return self.i[0]
+
+    def floats(self, pnames, double: bool = False) -> list[float]:
+        out: list[float] = []
+        for p, n in pnames:
+            if double:
+                self.gl.glGetDoublev(p, self.d)
+                out += self.d[:n]
+            else:
+                self.gl.glGetFloatv(p, self.f)
+                out += self.f[:n]
+        return out
 
 
 def _version(ctx) -> int:
@@ -173,54 +185,65 @@ def _default_caps(ctx) -> dict[int, bool]:
     return {**CAPS_DEFAULT, **(CAPS_DEFAULT_40 if v >= 400 else {}), **(CAPS_DEFAULT_43 if v >= 430 else {})}
 
 
+def _default_unit(ctx) -> int:
+    """The unit ModernGL binds a texture on to create, write, read or configure it (its last)."""
+    u = getattr(ctx, "default_texture_unit", None)
+    return u if isinstance(u, int) and u >= 0 else int(getattr(ctx, "max_texture_units", 16) or 16) - 1
+
+
 def texture_units(ctx) -> list[int]:
-    """The texture units fxc (and ModernGL on its behalf) may bind: every unit ModernGL counts
-    (fxc's samplers take units 0..n-1; ModernGL's default_texture_unit is among them)."""
+    """The texture units saved up front: 0..15 (fxc's samplers take units 0..n-1 of a pass;
+    D3D9 has 16 samplers) and ModernGL's default unit, where `prepare` also leaves the active
+    unit (the raw binds of gl.py land there).  A higher unit is saved when fxc first binds it
+    (`save_unit`, from `Caches._bind_unit`)."""
     n = int(getattr(ctx, "max_texture_units", 16) or 16)
-    units = set(range(n))
-    default = getattr(ctx, "default_texture_unit", None)
-    if isinstance(default, int) and default >= 0:
-        units.add(default)
-    return sorted(units)
+    return sorted(set(range(min(16, n))) | {_default_unit(ctx)})
+
+
+def save_unit(gl: G.GL, s: Saved, unit: int) -> None:
+    """Add texture unit `unit` (its 2D, cube and 3D textures and sampler object) to `s`; leaves
+    it the active unit."""
+    if unit in s.unit_set:
+        return
+    r = _Reader(gl)
+    gl.glActiveTexture(TEXTURE0 + unit)
+    s.units.append((unit, {target: r.int(q) for target, q in UNIT_BINDINGS}, r.int(SAMPLER_BINDING)))
+    s.unit_set.add(unit)
 
 
 def save(gl: G.GL, ctx) -> Saved:
     """Read everything fxc's renders may change on `ctx` (current)."""
     s = Saved()
+    r = _Reader(gl)
     for pnames, setter in _INTS:
-        s.values.append((setter, _ints(gl, pnames)))
+        s.values.append((setter, r.ints(pnames)))
     for pnames, setter in _FLOATS:
-        s.values.append((setter, _floats(gl, pnames)))
+        s.values.append((setter, r.floats(pnames)))
     for pnames, setter in _DOUBLES:
-        s.values.append((setter, _floats(gl, pnames, double=True)))
+        s.values.append((setter, r.floats(pnames, double=True)))
     for p in PIXEL_STORE:
-        s.values.append((lambda g, v, p=p: g.glPixelStorei(p, v[0]), _ints(gl, ((p, 1),))))
+        s.values.append((lambda g, v, p=p: g.glPixelStorei(p, v[0]), [r.int(p)]))
     if _version(ctx) >= 450 and gl.glClipControl is not None:
-        s.clip = tuple(_ints(gl, _CLIP_CONTROL))
+        s.clip = tuple(r.ints(_CLIP_CONTROL))
     for cap in (*CAPS_SET, *_default_caps(ctx)):
         s.caps[cap] = bool(gl.glIsEnabled(cap))
-    indexed = _version(ctx) >= 400 and gl.glBlendFuncSeparatei is not None
-    n = _ints(gl, ((MAX_DRAW_BUFFERS, 1),))[0] if indexed else 1
-    for i in range(max(1, n)):
-        if indexed:
-            a = (_c.c_int * 4)()
+    s.indexed = _version(ctx) >= 400 and gl.glBlendFuncSeparatei is not None
+    for i in range(max(1, r.int(MAX_DRAW_BUFFERS)) if s.indexed else 1):
+        if s.indexed:
             funcs = []
             for q in BLEND_FUNC_QUERIES + BLEND_EQUATION_QUERIES:
-                gl.glGetIntegeri_v(q, i, a)
-                funcs.append(a[0])
-            m = (_c.c_ubyte * 4)()
-            gl.glGetBooleani_v(COLOR_WRITEMASK, i, m)
-            s.blend.append((bool(gl.glIsEnabledi(BLEND, i)), funcs[:4], funcs[4:], tuple(m)))
+                gl.glGetIntegeri_v(q, i, r.i)
+                funcs.append(r.i[0])
+            gl.glGetBooleani_v(COLOR_WRITEMASK, i, r.b)
+            on = bool(gl.glIsEnabledi(BLEND, i))
         else:
-            funcs = _ints(gl, [(q, 1) for q in BLEND_FUNC_QUERIES + BLEND_EQUATION_QUERIES])
-            m = (_c.c_ubyte * 4)()
-            gl.glGetBooleanv(COLOR_WRITEMASK, m)
-            s.blend.append((bool(gl.glIsEnabled(BLEND)), funcs[:4], funcs[4:], tuple(m)))
-    s.active = _ints(gl, ((ACTIVE_TEXTURE, 1),))[0]
+            funcs = [r.int(q) for q in BLEND_FUNC_QUERIES + BLEND_EQUATION_QUERIES]
+            gl.glGetBooleanv(COLOR_WRITEMASK, r.b)
+            on = bool(gl.glIsEnabled(BLEND))
+        s.blend.append((on, funcs[:4], funcs[4:], tuple(r.b)))
+    s.active = r.int(ACTIVE_TEXTURE)
     for u in texture_units(ctx):
-        gl.glActiveTexture(TEXTURE0 + u)
-        bound = {target: _ints(gl, ((q, 1),))[0] for target, q in UNIT_BINDINGS}
-        s.units.append((u, bound, _ints(gl, ((SAMPLER_BINDING, 1),))[0]))
+        save_unit(gl, s, u)
     gl.glActiveTexture(s.active)
     mgl = getattr(ctx, "mglo", None)
     s.moderngl = {
@@ -249,6 +272,7 @@ def prepare(gl: G.GL, ctx, s: Saved) -> None:
         gl.glProvokingVertex(LAST_VERTEX_CONVENTION)
     if s.clip is not None:
         gl.glClipControl(G.LOWER_LEFT, G.ZERO_TO_ONE)
+    gl.glActiveTexture(TEXTURE0 + _default_unit(ctx))  # where the raw binds of gl.py land: a saved unit
 
 
 def restore(gl: G.GL, ctx, s: Saved) -> None:
@@ -272,9 +296,8 @@ def restore(gl: G.GL, ctx, s: Saved) -> None:
     gl.glActiveTexture(s.active)
     for cap, on in s.caps.items():
         (gl.glEnable if on else gl.glDisable)(cap)
-    indexed = len(s.blend) > 1 or (gl.glBlendFuncSeparatei is not None and _version(ctx) >= 400)
     for i, (on, funcs, eqs, mask) in enumerate(s.blend):
-        if indexed:
+        if s.indexed:
             (gl.glEnablei if on else gl.glDisablei)(BLEND, i)
             gl.glBlendFuncSeparatei(i, *funcs)
             gl.glBlendEquationSeparatei(i, *eqs)

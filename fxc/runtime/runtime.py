@@ -308,7 +308,7 @@ class Runtime(Caches):
         saved = None
         try:
             if not self._own:
-                saved = glstate.save(self.gl, ctx)
+                saved = self._borrowed = glstate.save(self.gl, ctx)
                 glstate.prepare(self.gl, ctx, saved)
                 self._bound = self._applied = self._gl_masks = None  # GL holds the application's state
                 self._forget_units()
@@ -318,6 +318,7 @@ class Runtime(Caches):
             self._depth = 0
             try:
                 if saved is not None:
+                    self._borrowed = None
                     glstate.restore(self.gl, ctx, saved)
                     self._bound = self._applied = self._gl_masks = None
                     self._forget_units()
