@@ -573,3 +573,29 @@ def test_wrong_arguments_are_clear_errors(app_ctx, rt):
         rt.render(eff, frames=0)
     with pytest.raises(TypeError, match="ctx"):
         fxc.Runtime(ctx="egl")
+
+
+MANY = "".join(f"Texture2D T{i};\n" for i in range(18)) + """
+SamplerState S { Filter = MIN_MAG_MIP_POINT; AddressU = Clamp; AddressV = Clamp; };
+struct VO { float4 Pos : SV_Position; float2 UV : TEXCOORD0; };
+VO VS(float3 p : POSITION, float2 uv : TEXCOORD0) { VO o; o.Pos = float4(p.xy * 2, 0.5, 1); o.UV = uv; return o; }
+float4 PS(VO i) : SV_Target { return (""" + " + ".join(f"T{i}.Sample(S, i.UV)" for i in range(18)) + """) / 18; }
+technique10 Main { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }
+"""
+
+
+def test_units_past_the_sixteenth_are_saved_when_fxc_first_binds_them(app_ctx):
+    """A D3D10 pass with 18 textures binds units 0..17; the application's textures on units 16
+    and 17 are back afterwards (units past 0..15 are saved when fxc first binds them)."""
+    raw = _Raw()
+    mine = [app_ctx.texture((1, 1), 4, bytes([i, 0, 0, 255])) for i in range(3)]
+    mine[0].use(16)
+    mine[1].use(17)
+    mine[2].use(3)
+    state = gl_state(raw, app_ctx)
+    with fxc.Runtime(size=(4, 4), ctx=app_ctx) as rt:
+        eff = fxc.load(None, text=MANY)
+        grey = np.full((2, 2, 4), 0.5, np.float32)
+        f = rt.render(eff, mesh="quad", textures={f"T{i}": grey for i in range(18)})
+        assert np.allclose(np.asarray(f)[1:3, 1:3], 0.5, atol=1 / 255)
+        assert changed(state, gl_state(raw, app_ctx)) == {}
