@@ -39,6 +39,7 @@ import re
 import sys
 import time
 from dataclasses import dataclass, field
+from typing import Any
 
 MESHES = ("sphere", "torus")  # object effects
 SWEEP_MESH = "sphere"  # object-effect sweeps use one mesh
@@ -69,7 +70,7 @@ SWEEPS = (
 @dataclass
 class Job:
     effect_file: str  # "toon.fx"
-    effect: object  # the Effect, or None when it failed to load
+    effect: Any  # the Effect, or None when it failed to load
     technique: str | None = None
     mesh: str | None = None
     params: dict = field(default_factory=dict)
@@ -358,7 +359,7 @@ class Gallery:
                     continue
                 scene = Scene()
                 scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
-                kw = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=inp if job.post else None)
+                kw: dict = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=inp if job.post else None)
                 try:
                     # one untimed warm-up frame (GLSL compile and link, texture uploads), then
                     # the timed frames

@@ -37,7 +37,7 @@ import operator
 import os
 import time
 from collections.abc import Iterator, Mapping
-from typing import Any
+from typing import Any, overload
 
 import moderngl
 import numpy as np
@@ -353,6 +353,44 @@ class Runtime(Caches):
                     es.textures.pop(name).release(self.gl)
 
     # -- public API ------------------------------------------------------------------------
+    @overload
+    def render(
+        self,
+        effect: Effect,
+        technique: str | None = None,
+        *,
+        params: Mapping[str, Any] | None = None,
+        scene: Scene | None = None,
+        mesh: str | os.PathLike | Mesh = "sphere",
+        input: ImageLike | Frame | Effect | tuple[Effect, str | None] | None = None,
+        textures: Mapping[str, ImageLike] | None = None,
+        frames: int = 1,
+        keep_targets: bool = False,
+        size: tuple[int, int] | None = None,
+        reference: bool = False,
+        strict: bool = False,
+        target: None = None,
+    ) -> Frame: ...
+
+    @overload
+    def render(
+        self,
+        effect: Effect,
+        technique: str | None = None,
+        *,
+        params: Mapping[str, Any] | None = None,
+        scene: Scene | None = None,
+        mesh: str | os.PathLike | Mesh = "sphere",
+        input: ImageLike | Frame | Effect | tuple[Effect, str | None] | None = None,
+        textures: Mapping[str, ImageLike] | None = None,
+        frames: int = 1,
+        keep_targets: bool = False,
+        size: tuple[int, int] | None = None,
+        reference: bool = False,
+        strict: bool = False,
+        target: moderngl.Texture | moderngl.Framebuffer,
+    ) -> FrameInfo: ...
+
     @_current
     def render(
         self,
