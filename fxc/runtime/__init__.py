@@ -11,7 +11,11 @@ Modules (one concept each):
 - `texdata`: `TextureData`, the in-memory texture (2D, cube, volume; its mip levels) every
   producer hands the uploader.
 - `dds`: DDS files as D3DX loads them (faces, slices, stored mips, BC1-7, DXGI and D3D9 formats).
-- `images`: texture files (Pillow, imagecodecs, OpenEXR, `dds`), placeholders, PNG output.
+- `images`: texture files (Pillow, imagecodecs, OpenEXR, `dds`), placeholders, PNG output,
+  and images given through the API (`api_image` / `api_texture`: arrays by dtype, PIL images,
+  paths, moderngl textures).
+- `glstate`: an application's GL state on a context fxc borrows (`Runtime(ctx=)`), saved,
+  set to what fxc assumes and restored; which EGL context is current.
 - `globjects`: the GL objects the runtime owns (`Texture`, `Program`) and `read_texture`.
 - `observer`: `FrameObserver`, the frame events the executor reports, and the registry of
   observer kinds ("reference": `reference_run.Shadow`, the float64 shadow of a render).
@@ -20,7 +24,8 @@ Modules (one concept each):
 - `caches`: what a Runtime keeps between renders (`EffectState` per effect; `Caches`, its GL
   objects and what GL has bound now).
 - `execute`: `Execution`, one render: targets, clears, states, programs, draws, observer calls.
-- `runtime`: the API: `Runtime`, `Frame`, `test_pattern`.
+- `runtime`: the API: `Runtime` (`bound()`, `render(target=)`, `target_texture`), `Frame`,
+  `FrameInfo`, `test_pattern`.
 
 numpy and moderngl are imported here, never on the compile path.
 """

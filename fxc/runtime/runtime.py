@@ -260,22 +260,26 @@ class Runtime(Caches):
         # compile every pass with the GLSL backend's safe_math guards (normalize(0) -> 0,
         # pow(0, 0) -> 1, ...); part of the program cache key, so it may be switched between renders
         self.safe_math = bool(safe_math)
-        if backend == "spirv":
-            from .spirv_program import supported
-
-            with self.bound():
-                ok = supported(ctx)
-            if not ok:
-                raise runtime_error(
-                    "FX4001",
-                    "the spirv backend needs OpenGL 4.6 or GL_ARB_gl_spirv, which this "
-                    f"context ({ctx.info.get('GL_RENDERER', '?')}) lacks; use backend='glsl'",
-                )
         self.format = format
         self.state_scope = state_scope
         self.background = tuple(float(x) for x in background)
-        self._size = self._check_size(self._size)
         super().__init__()
+        try:
+            self._size = self._check_size(self._size)
+            if backend == "spirv":
+                from .spirv_program import supported
+
+                with self.bound():
+                    ok = supported(ctx)
+                if not ok:
+                    raise runtime_error(
+                        "FX4001",
+                        "the spirv backend needs OpenGL 4.6 or GL_ARB_gl_spirv, which this "
+                        f"context ({ctx.info.get('GL_RENDERER', '?')}) lacks; use backend='glsl'",
+                    )
+        except FxError:
+            self.release()  # (a context fxc made goes with it)
+            raise
 
     # -- the context -------------------------------------------------------------------------
     @contextlib.contextmanager
