@@ -407,6 +407,9 @@ def test_target_framebuffer_and_size_follows_the_target(app_ctx):
         info = rt.render(eff, input=img, target=fbo)
         assert rt.size == (10, 4)
         assert np.array_equal(gl_rows(col, "f4")[::-1], img)
+        assert np.array_equal(np.asarray(info.read()), img)
+        rb = app_ctx.framebuffer(color_attachments=[app_ctx.renderbuffer((10, 4), 4, dtype="f4")])
+        assert np.array_equal(np.asarray(rt.render(eff, input=img, target=rb).read()), img)
         with pytest.raises(TypeError, match="moderngl"):
             rt.render(eff, input=img, target=np.zeros((4, 10, 4)))
         with pytest.raises(ValueError, match="depth"):
