@@ -110,7 +110,7 @@ MANIFEST = "gallery.json"  # what the gallery wrote into the folder (name -> SHA
 @dataclass
 class Job:
     effect_file: str  # "toon.fx"
-    effect: object  # the Effect, or None when it failed to load
+    effect: Any  # the Effect, or None when it failed to load
     technique: str | None = None
     mesh: str | None = None
     params: dict = field(default_factory=dict)
@@ -553,7 +553,7 @@ class Gallery:
                 scene = Scene()
                 scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
                 job_input = inputs.get(job.effect_file, inp) if job.post else None
-                kw = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=job_input)
+                kw: dict = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=job_input)
                 try:
                     # one untimed warm-up frame (GLSL compile and link, texture uploads), then
                     # the timed frames
