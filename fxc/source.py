@@ -1,6 +1,7 @@
 """Source files, spans and locations.
 
-Takes: file paths / text / bytes.  Gives: `decode_source` (a file's bytes as text),
+Takes: file paths / text / bytes.  Gives: `read_source_file` (a source file's bytes: a regular
+file only, at most `max_bytes`), `decode_source` (a file's bytes as text),
 `SourceFile` (text + line table), `Span` (offsets into the preprocessed text of one translation
 unit, kept on every AST node), `Location` (file, line, column, macro-expansion chain) computed
 only when a diagnostic is printed, and `SourceMap`, the preprocessor's record of where every
@@ -25,6 +26,59 @@ from .records import FrozenRecord, Record
 # line or escapes a string's closing quote; the reverse mistake only garbles comment and
 # string text: no cp932 trail byte is a quote, `*`, `/` or newline.
 LEGACY_ENCODINGS = ("cp932", "cp1252", "latin-1")
+
+
+# The most source one compile reads (the main file and every include, together), unless the
+# caller says otherwise (--max-source-bytes, API max_source_bytes=).  Real effects are far
+# smaller (the largest FX Composer / DirectX SDK / MikuMikuEffect files are a few hundred KB
+# with their includes); the preprocessor's output is capped at 16 million characters anyway,
+# and parsing that much takes minutes and GBs: a bigger source is refused before it is read.
+DEFAULT_MAX_SOURCE_BYTES = 16 << 20  # 16 MiB
+
+
+def read_source_file(path, max_bytes: int | None = DEFAULT_MAX_SOURCE_BYTES) -> bytes:
+    """The bytes of the source file `path`, read safely: only a regular file (a directory, FIFO,
+    socket or device such as /dev/zero is refused without waiting for a writer or reading a
+    byte) and at most `max_bytes` (None: no cap).  Raises OSError, its `strerror` the reason
+    for a diagnostic; `errno.EFBIG` when the file is over `max_bytes`.  The one home for
+    reading effect source, used for the main file, every #include and the compile cache."""
+    import errno
+    import os
+    import stat
+
+    # O_NONBLOCK: opening a FIFO with no writer returns at once (and is then refused)
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(fd)  # of what was opened: no window for a swap after a check by name
+        if not stat.S_ISREG(st.st_mode):
+            raise OSError(errno.EINVAL, f"not a regular file ({_file_kind(st.st_mode)})")
+        if max_bytes is not None and st.st_size > max_bytes:
+            raise OSError(errno.EFBIG, over_source_limit(max_bytes, st.st_size))
+        data = f.read() if max_bytes is None else f.read(max_bytes + 1)
+        if max_bytes is not None and len(data) > max_bytes:
+            raise OSError(errno.EFBIG, over_source_limit(max_bytes))  # it grew while read
+        return data
+
+
+def _file_kind(mode: int) -> str:
+    import stat
+
+    for test, kind in (
+        (stat.S_ISDIR, "a directory"),
+        (stat.S_ISFIFO, "a FIFO"),
+        (stat.S_ISCHR, "a character device"),
+        (stat.S_ISBLK, "a block device"),
+        (stat.S_ISSOCK, "a socket"),
+    ):
+        if test(mode):
+            return kind
+    return "not a plain file"
+
+
+def over_source_limit(limit: int, size: int | None = None, unit: str = "bytes") -> str:
+    """'N bytes, over the source size limit of M bytes (--max-source-bytes, ...)'."""
+    have = "" if size is None else f"{size:,} {unit}, "
+    return f"{have}over the source size limit of {limit:,} bytes (--max-source-bytes, max_source_bytes=)"
 
 
 def decode_source(data: bytes) -> tuple[str | None, str]:
@@ -242,17 +296,20 @@ class Pragma(FrozenRecord):
 
 
 class Unit(Record):
-    """A preprocessed translation unit: the text the parser sees and where it came from."""
+    """A preprocessed translation unit: the text the parser sees and where it came from;
+    `truncated` when a limit (output or expansion too large) stopped the preprocessor part-way:
+    the text is then not worth parsing."""
 
     # record: text: str, source_map: SourceMap, main_file: SourceFile, files: list[SourceFile] = [],
-    #   pragmas: list[Pragma] = []
+    #   pragmas: list[Pragma] = [], truncated: bool = False
     # fmt: off
-    __slots__ = ('text', 'source_map', 'main_file', 'files', 'pragmas')
+    __slots__ = ('text', 'source_map', 'main_file', 'files', 'pragmas', 'truncated')
 
     def __init__(self, text: str, source_map: SourceMap, main_file: SourceFile,
-        files: list[SourceFile] | None = None, pragmas: list[Pragma] | None = None) -> None:
-        (self.text, self.source_map, self.main_file, self.files, self.pragmas) = (text, source_map, main_file,
-            [] if files is None else files, [] if pragmas is None else pragmas)
+        files: list[SourceFile] | None = None, pragmas: list[Pragma] | None = None,
+        truncated: bool = False) -> None:
+        (self.text, self.source_map, self.main_file, self.files, self.pragmas, self.truncated) = (text, source_map,
+            main_file, [] if files is None else files, [] if pragmas is None else pragmas, truncated)
     # fmt: on
     # end record
 

@@ -108,7 +108,7 @@ def test_macro_invocations_count_as_work_in_a_big_file(monkeypatch):
 
 
 def test_output_size_default():
-    u, d = pp("float x;\n" * 2_100_000)  # 18.9 million characters
+    u, d = pp("float x;\n" * 2_100_000, max_source_bytes=None)  # 18.9 million characters (over the source cap)
     x = assert_located(d.items, "X1519", "output too large")
     assert "16000000" in x.message
 

@@ -74,6 +74,13 @@ def _common(p: argparse.ArgumentParser) -> None:
         help="add a folder to the #include search path",
     )
     p.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
+    p.add_argument(
+        "--max-source-bytes",
+        type=int,
+        default=16 << 20,
+        metavar="N",
+        help="refuse more source than N bytes, main file and includes together (default 16 MiB)",
+    )
     _root_option(p)
 
 
@@ -295,7 +302,13 @@ def cmd_check(args) -> int:
 
     status = 0
     for f in args.files:
-        r = run_frontend(f, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+        r = run_frontend(
+            f,
+            defines=args.defines,
+            include_dirs=args.include_dirs,
+            root=args.root,
+            max_source_bytes=args.max_source_bytes,
+        )
         _emit(r.diagnostics, not args.no_caret)
         if r.diagnostics.has_errors:
             status = 1
@@ -306,7 +319,13 @@ def cmd_info(args) -> int:
     from ..effect.load import run_frontend
     from .info import format_effect
 
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(
+        args.file,
+        defines=args.defines,
+        include_dirs=args.include_dirs,
+        root=args.root,
+        max_source_bytes=args.max_source_bytes,
+    )
     _emit(r.diagnostics, not args.no_caret)
     if r.effect is None:
         return 1
@@ -353,6 +372,8 @@ def _compile_cache_key(args, target: str) -> str:
     )
     if getattr(args, "safe_math", False):  # appended only when on: the default keys stay as they were
         opts += ("safe_math",)
+    if args.max_source_bytes != 16 << 20:  # a larger cap may admit what the default refused
+        opts += (("max_source_bytes", args.max_source_bytes),)
     if args.root is not None:  # what may be included depends on it (realpath: a moved symlink)
         import os
 
@@ -430,7 +451,13 @@ def cmd_compile(args) -> int:
         if glslang_path() is None:
             print(f"fxc: error FX3006: {MISSING_GLSLANG}", file=sys.stderr)
             return 1
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(
+        args.file,
+        defines=args.defines,
+        include_dirs=args.include_dirs,
+        root=args.root,
+        max_source_bytes=args.max_source_bytes,
+    )
     if r.effect is None or r.diagnostics.has_errors:
         _emit(r.diagnostics, not args.no_caret)
         return 1
@@ -511,7 +538,13 @@ def cmd_render(args) -> int:
         textures[name.strip()] = path
     from ..effect.load import run_frontend
 
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(
+        args.file,
+        defines=args.defines,
+        include_dirs=args.include_dirs,
+        root=args.root,
+        max_source_bytes=args.max_source_bytes,
+    )
     if r.effect is None or r.diagnostics.has_errors:
         _emit(r.diagnostics, not args.no_caret)
         return 1
@@ -535,7 +568,13 @@ def cmd_render(args) -> int:
         with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
-                sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+                sr = run_frontend(
+                    spath,
+                    defines=args.defines,
+                    include_dirs=args.include_dirs,
+                    root=args.root,
+                    max_source_bytes=args.max_source_bytes,
+                )
                 _emit(sr.diagnostics, not args.no_caret)
                 if sr.effect is None or sr.diagnostics.has_errors:
                     return 1

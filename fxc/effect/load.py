@@ -18,7 +18,7 @@ import os
 
 from ..diagnostics import Diagnostics, FxError
 from ..records import Record
-from ..source import Unit
+from ..source import DEFAULT_MAX_SOURCE_BYTES, Unit
 
 TYPE_CHECKING = False  # typing stays off the run-time path; mypy reads the block below
 if TYPE_CHECKING:
@@ -53,33 +53,44 @@ def run_frontend(
     include_dirs=(),
     stop_after: str = "effect",
     root=None,
+    max_source_bytes: int | None = DEFAULT_MAX_SOURCE_BYTES,
 ) -> FrontEndResult:
     """`stop_after`: "preprocess", "parse", "check" or "effect".  `root`: a folder; when given,
     includes (and, at render time, texture files) outside it and `include_dirs` are refused
-    (FX1507)."""
+    (FX1507).  `max_source_bytes`: the most bytes of source read, main file and includes
+    together (default 16 MiB, None: no cap; X1519 past it); the main file must be a regular
+    file (X1507 for a directory, FIFO or device, refused before reading)."""
     # The front end allocates millions of small, long-lived objects (tokens, AST nodes) and
     # frees almost nothing: the cyclic GC's full collections over that growing heap made the
     # 100k-line case superlinear. Pause it for the compile; cycles are collected afterwards.
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return _run(path, text, defines, include_dirs, stop_after, root)
+        return _run(path, text, defines, include_dirs, stop_after, root, max_source_bytes)
     finally:
         if was_enabled:
             gc.enable()
 
 
-def _run(path, text, defines, include_dirs, stop_after, root=None) -> FrontEndResult:
+def _run(path, text, defines, include_dirs, stop_after, root=None, max_source_bytes=None) -> FrontEndResult:
     from ..front.preprocess import preprocess
 
     diags = Diagnostics()
     unit = ast = prog = eff = None
     try:
         include_dirs = [os.fspath(d) for d in include_dirs]
-        unit = preprocess(path, text, defines=defines, include_dirs=include_dirs, diagnostics=diags, root=root)
+        unit = preprocess(
+            path,
+            text,
+            defines=defines,
+            include_dirs=include_dirs,
+            diagnostics=diags,
+            root=root,
+            max_source_bytes=max_source_bytes,
+        )
         diags.unit = unit
         diags.stage = 1
-        if stop_after == "preprocess":
+        if stop_after == "preprocess" or unit.truncated:  # a cut-off text: parsing it is slow and says nothing
             return FrontEndResult(unit, None, None, None, diags)
         from ..front.syntax.parser import parse
 
@@ -106,9 +117,19 @@ def _run(path, text, defines, include_dirs, stop_after, root=None) -> FrontEndRe
     return FrontEndResult(unit, ast, prog, eff, diags)
 
 
-def load_effect(path: str | None = None, text=None, *, defines=None, include_dirs=(), root=None):
+def load_effect(
+    path: str | None = None,
+    text=None,
+    *,
+    defines=None,
+    include_dirs=(),
+    root=None,
+    max_source_bytes: int | None = DEFAULT_MAX_SOURCE_BYTES,
+):
     """The effect model of a file, or `FxError` carrying every diagnostic."""
-    r = run_frontend(path, text, defines=defines, include_dirs=include_dirs, root=root)
+    r = run_frontend(
+        path, text, defines=defines, include_dirs=include_dirs, root=root, max_source_bytes=max_source_bytes
+    )
     if r.diagnostics.has_errors or r.effect is None:
         raise FxError(r.diagnostics.sorted())
     r.effect.diagnostics = r.diagnostics

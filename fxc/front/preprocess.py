@@ -75,6 +75,7 @@ limits (restored afterwards).
 
 from __future__ import annotations
 
+import errno
 import os
 import re
 import sys
@@ -82,6 +83,7 @@ import sys
 from .._lazy import lazy_compile
 from ..diagnostics import Diagnostics, Note
 from ..source import (
+    DEFAULT_MAX_SOURCE_BYTES,
     Expansion,
     Location,
     Pragma,
@@ -91,6 +93,8 @@ from ..source import (
     Unit,
     decode_source,
     inside_folders,
+    over_source_limit,
+    read_source_file,
     real_folder,
 )
 
@@ -615,6 +619,7 @@ class _Preprocessor:
         max_expansion_depth,
         max_output_chars,
         root=None,
+        max_source_bytes=DEFAULT_MAX_SOURCE_BYTES,
     ):
         self.diags = diagnostics
         self.include_dirs = [os.fspath(d) for d in include_dirs or ()]
@@ -625,6 +630,10 @@ class _Preprocessor:
         self.max_inc = max_include_depth
         self.max_exp = max_expansion_depth
         self.max_out = max_output_chars
+        # bytes of source files the unit may still read (main file and includes together)
+        self.max_src = max_source_bytes
+        self.src_left = max_source_bytes
+        self.truncated = False  # a limit stopped preprocessing part-way (_Abort)
         # Tokens macro substitution may make: a base allowance plus WORK_PER_CHAR per character
         # of source read, at most max_output_chars/8 in all.  Real effects make a few tokens
         # per source character; an exponential macro in a small file is stopped within a second.
@@ -682,15 +691,19 @@ class _Preprocessor:
                 main = SourceFile(name, "")
                 self._err("X1507", "failed to open source file: no input given", Location(main, 0))
             else:
-                try:
-                    with open(path, "rb") as fh:
-                        data = fh.read()
-                except (OSError, ValueError) as e:
-                    main = SourceFile(name, "")
-                    self._err("X1507", f"failed to open source file: '{name}'", Location(main, 0), [_reason(e)])
+                data = self._read(path, name, None)
+                if data is None:
+                    main = self.files[-1]
                 else:
                     main = self._make_file(name, data)
                     key = _file_key(path)
+        elif self.max_src is not None and len(text) > self.max_src:  # (a str: its characters)
+            main = SourceFile(name, "")
+            self._err(
+                "X1519",
+                f"source too large: {over_source_limit(self.max_src, len(text), 'characters')}",
+                Location(main, 0),
+            )
         else:
             main = self._make_file(name, text)
             key = _file_key(path) if path is not None else "<input>"
@@ -706,7 +719,7 @@ class _Preprocessor:
             if key is not None and main.text:
                 self._process(main, key, None)
         except _Abort:
-            pass
+            self.truncated = True
         except RecursionError:
             self._err("X1519", "preprocessing nested too deeply", Location(main, 0))
         finally:
@@ -715,7 +728,12 @@ class _Preprocessor:
         # end of output maps to the end of the main file (for "unexpected end of input")
         self.map.add(Segment(self.n, main, len(main.text)))
         return Unit(
-            text="".join(self.chunks), source_map=self.map, main_file=main, files=self.files, pragmas=self.pragmas
+            text="".join(self.chunks),
+            source_map=self.map,
+            main_file=main,
+            files=self.files,
+            pragmas=self.pragmas,
+            truncated=self.truncated,
         )
 
     def _predefine(self, defines):
@@ -744,6 +762,30 @@ class _Preprocessor:
             self._define(toks, Tok(PUNCT, "#", False, 0, cmd, start), api=True)
 
     # -- files -----------------------------------------------------------------------------
+    def _read(self, path: str, name: str, at: Location | None) -> bytes | None:
+        """The bytes of a source file (`fxc.source.read_source_file`: a regular file, within
+        what is left of the source budget), or None after an error at `at` -- the #include;
+        None for the main file, whose error goes at its start (an empty SourceFile stands for it)."""
+        try:
+            data = read_source_file(path, self.src_left)
+        except (OSError, ValueError) as e:
+            reason = getattr(e, "strerror", None) or str(e)
+            main = at is None
+            if at is None:
+                at = Location(SourceFile(name, ""), 0)
+                self.files.append(at.file)
+            if getattr(e, "errno", None) != errno.EFBIG:
+                self._err("X1507", f"failed to open source file: '{name}': {reason}", at)
+            elif main:
+                self._err("X1519", f"source file too large: {reason}", at)  # (the location names it)
+            else:
+                total = "the source files read would be more than " + over_source_limit(self.max_src)
+                self._err("X1519", f"#include '{name}' is too large: {total}", at)
+            return None
+        if self.src_left is not None:
+            self.src_left -= len(data)
+        return data
+
     def _make_file(self, path: str, data) -> SourceFile:
         """Decode a file; a binary one gets FX9000 and empty text."""
         if isinstance(data, (bytes, bytearray)):
@@ -1846,11 +1888,8 @@ class _Preprocessor:
     def _load(self, full: str, fname: str, key: str, at: Location) -> SourceFile | None:
         if key in self.cache:
             return self.cache[key]
-        try:
-            with open(full, "rb") as fh:
-                data = fh.read()
-        except (OSError, ValueError) as e:
-            self._err("X1507", f"failed to open source file: '{fname}'", at, [_reason(e)])
+        data = self._read(full, fname, at)
+        if data is None:
             self.cache[key] = None
             return None
         sf = self._make_file(os.path.normpath(full), data)
@@ -1973,10 +2012,6 @@ def _guard_name(kind: str, toks: list[Tok]) -> str | None:
     return None
 
 
-def _reason(e: Exception) -> Note:
-    return Note(str(getattr(e, "strerror", None) or e))
-
-
 _ESCAPED = lazy_compile(r"\\(.)")
 
 
@@ -2008,6 +2043,7 @@ def preprocess(
     max_expansion_depth: int = 200,
     max_output_chars: int = 16_000_000,
     root=None,
+    max_source_bytes: int | None = DEFAULT_MAX_SOURCE_BYTES,
 ) -> Unit:
     """Preprocess one translation unit.
 
@@ -2022,5 +2058,7 @@ def preprocess(
     symlinks resolved: anything else is error FX1507 at the `#include` (for effects that are
     not trusted; the main file itself is the caller's choice and is not checked).
     """
-    pp = _Preprocessor(diagnostics, include_dirs, max_include_depth, max_expansion_depth, max_output_chars, root)
+    pp = _Preprocessor(
+        diagnostics, include_dirs, max_include_depth, max_expansion_depth, max_output_chars, root, max_source_bytes
+    )
     return pp.run(path, text, defines)
