@@ -31,6 +31,9 @@ What it does
   `#pragma once` and whole-file include guards are honoured (a guarded file is not even
   rescanned); any other re-entry into a file being included is include cycle X1505 with a
   note per step of the chain.
+* Files, the main one and includes alike, are read by `fxc.source.read_source_file`: a
+  regular file only (a directory, FIFO or device is X1507, refused before a byte is read).
+  When a limit cuts the output short (X1519 too large), `Unit.truncated` is set.
 * Files are decoded by `fxc.source.decode_source`: UTF-8 (BOM stripped; UTF-16 with a BOM is
   accepted), else Shift-JIS (cp932), else Windows-1252, else latin-1, silently, so comments
   and strings may hold any bytes; `\\r\\n` line endings work.  A file with NUL bytes or many
@@ -62,7 +65,8 @@ expression, X1509 unbalanced conditionals, X1510 #warning / case-mismatched incl
 deep or too large (by default more than 64 nested includes, 200 nested macro expansions or
 16 million characters of output; macro substitution may make at most 300k tokens plus 1 per
 source character read, and never more than max_output_chars/8, each invocation counting as
-one more token, which stops exponential expansions within a second), FX9000 not text, FX1507
+one more token, which stops exponential expansions within a second; 16 MiB of source files
+read, the main file and its includes together: `max_source_bytes`), FX9000 not text, FX1507
 #include outside the root folder and the include dirs (only with a `root`, see
 `preprocess`).  `#pragma once` is obeyed, not recorded in `Unit.pragmas`.
 
