@@ -24,6 +24,14 @@ truncated or garbled entry fails the checksum, is ignored and rewritten by the c
 follows.  Writers write a temporary file in the cache folder and `os.replace` it into place,
 so concurrent compiles of the same effect never see a half-written entry.  Only successful
 compiles are stored.
+
+Trust.  The checksum is not a signature: whoever can write the folder can forge an entry.  So
+the folder is made 0700 (entries 0600), and one owned by another user or writable by group or
+others is not used at all (warning FX9001, once; ccache and pip do the same).  An entry stores
+output *names* relative to `-o`; one naming anything else (an absolute path, a `..`, a name
+that resolves outside `-o` through a symlink) is corrupt: warning FX9001, recompiled.  The
+source files an entry depends on are re-read with `fxc.source.read_source_file` (regular
+files only: a forged entry naming a FIFO or /dev/zero cannot make a lookup hang).
 """
 
 from __future__ import annotations
@@ -46,7 +54,13 @@ _SUM = 32  # blake2b digest size
 
 
 def cache_dir() -> str | None:
-    """The cache folder, or None when the cache is off (`FXC_NO_CACHE=1`)."""
+    """The cache folder (created 0700 when missing), or None when the cache is off
+    (`FXC_NO_CACHE=1`), cannot be made, or is not private (FX9001, `_private`)."""
+    d = _configured_dir()
+    return d if d is not None and _private(d) else None
+
+
+def _configured_dir() -> str | None:
     env = os.environ
     if env.get("FXC_NO_CACHE", "") not in ("", "0"):
         return None
@@ -57,6 +71,60 @@ def cache_dir() -> str | None:
     if x:
         return os.path.join(x, "fxc")
     return os.path.join(os.path.expanduser("~"), ".cache", "fxc")
+
+
+_WARNED: set[str] = set()
+
+
+def _warn(message: str) -> None:
+    """An unlocated warning FX9001 on stderr, once per process and message."""
+    if message not in _WARNED:
+        _WARNED.add(message)
+        print(f"fxc: warning FX9001: {message}", file=sys.stderr)
+
+
+def _private(d: str) -> bool:
+    """Make `d` (0700) if missing; is it a folder only this user can write?  A folder owned by
+    someone else, or writable by group or others, could hold forged entries: it is ignored
+    with a warning.  One that cannot be made or read means no cache, silently."""
+    try:
+        os.makedirs(d, mode=0o700, exist_ok=True)
+        st = os.stat(d)
+    except (OSError, ValueError):
+        return False
+    import stat
+
+    if not stat.S_ISDIR(st.st_mode):
+        return False
+    why = None
+    if hasattr(os, "geteuid") and st.st_uid != os.geteuid():
+        why = f"it is owned by another user (uid {st.st_uid})"
+    elif os.name == "posix" and st.st_mode & 0o022:
+        why = f"it is writable by group or others (mode {stat.S_IMODE(st.st_mode):04o})"
+    if why:
+        _warn(f"compile cache folder '{d}' not used: {why}; make it yours with mode 0700, or set FXC_CACHE_DIR")
+        return False
+    return True
+
+
+def output_names_ok(out_dir: str | None, outputs) -> bool:
+    """Are `outputs` (name, bytes) pairs whose names stay inside the output folder?  Each name is
+    relative (not absolute, no drive), its components neither empty, `.` nor `..`, and, with
+    `out_dir`, it resolves (symlinks followed) inside `out_dir`."""
+    from ..source import inside_folders, real_folder
+
+    real_out = real_folder(out_dir) if out_dir is not None else None
+    for item in outputs:
+        if not (isinstance(item, tuple) and len(item) == 2 and isinstance(item[1], bytes)):
+            return False
+        rel = item[0]
+        if not isinstance(rel, str) or not rel or "\0" in rel or "\\" in rel or ":" in rel:
+            return False
+        if os.path.isabs(rel) or any(part in ("", ".", "..") for part in rel.split("/")):
+            return False
+        if real_out is not None and not inside_folders(os.path.join(out_dir, rel), [real_out]):
+            return False
+    return True
 
 
 _FINGERPRINT: bytes | None = None
@@ -105,9 +173,10 @@ def _entry_path(d: str, k: str) -> str:
     return os.path.join(d, k[:2], k[2:] + ".fxcc")
 
 
-def lookup(d: str | None, k: str):
-    """The stored result (dict with "outputs", "stdout", "stderr") when the entry is intact
-    and every source file it depends on is unchanged, else None."""
+def lookup(d: str | None, k: str, out_dir: str | None = None):
+    """The stored result (dict with "outputs", "stdout", "stderr") when the entry is intact,
+    every source file it depends on is unchanged and every output name stays inside `out_dir`
+    (`output_names_ok`; else FX9001: corrupt), else None."""
     if d is None:
         return None
     try:
@@ -120,12 +189,19 @@ def lookup(d: str | None, k: str):
         return None  # truncated / garbled: ignore (the compile that follows rewrites it)
     try:
         entry = marshal.loads(data[n + _SUM :])
-        deps = entry["deps"]
-        for path, h in deps:
-            with open(path, "rb") as f:
-                if _digest(f.read()) != h:
-                    return None
-        entry["outputs"], entry["stdout"], entry["stderr"]  # noqa: B018 - shape check
+        from ..source import read_source_file
+
+        outputs = entry["outputs"]
+        entry["stdout"], entry["stderr"]  # noqa: B018 - shape check
+        if not output_names_ok(out_dir, outputs):
+            _warn(
+                f"compile cache entry '{_entry_path(d, k)}' is corrupt (names a file outside the output folder); "
+                "recompiling"
+            )
+            return None
+        for path, h in entry["deps"]:
+            if _digest(read_source_file(path, None)) != h:
+                return None
     except Exception:  # noqa: BLE001 - anything odd is a miss
         return None
     return entry
@@ -142,12 +218,12 @@ def dependencies(unit) -> list | None:
         if path in seen or path.startswith("<"):
             continue
         seen.add(path)
+        from ..source import decode_source, read_source_file
+
         try:
-            with open(path, "rb") as f:
-                data = f.read()
+            data = read_source_file(path, None)
         except (OSError, ValueError):
             return None
-        from ..source import decode_source
 
         text = decode_source(data)[0]
         if text != sf.text:
@@ -172,9 +248,9 @@ def store(d: str | None, k: str, deps: list | None, outputs: list, stdout: str |
     final = _entry_path(d, k)
     tmp = None
     try:
-        os.makedirs(os.path.dirname(final), exist_ok=True)
+        os.makedirs(os.path.dirname(final), mode=0o700, exist_ok=True)
         tmp = f"{final}.{os.getpid()}.{os.urandom(4).hex()}.tmp"
-        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
         try:
             view = memoryview(data)
             while view:
@@ -192,8 +268,11 @@ def store(d: str | None, k: str, deps: list | None, outputs: list, stdout: str |
         return False
 
 
-def write_files(out_dir: str, outputs: list) -> None:
-    """Write cached outputs (relative path, bytes) under `out_dir`."""
+def write_files(out_dir: str, outputs: list) -> bool:
+    """Write cached outputs (relative path, bytes) under `out_dir`; False, writing nothing, when
+    a name would leave it (`lookup` checked them; checked again just before writing)."""
+    if not output_names_ok(out_dir, outputs):
+        return False
     for rel, data in outputs:
         path = os.path.join(out_dir, rel)
         parent = os.path.dirname(path)
@@ -201,3 +280,4 @@ def write_files(out_dir: str, outputs: list) -> None:
             os.makedirs(parent, exist_ok=True)
         with open(path, "wb") as f:
             f.write(data)
+    return True

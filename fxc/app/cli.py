@@ -403,12 +403,13 @@ def _compile_from_cache(args):
     cdir = cache.cache_dir()
     if cdir is None:
         return None
-    hit = cache.lookup(cdir, _compile_cache_key(args, target))
+    hit = cache.lookup(cdir, _compile_cache_key(args, target), _compile_out(args, target))
     if hit is None:
+        return None
+    if not cache.write_files(_compile_out(args, target), hit["outputs"]):
         return None
     if hit["stderr"]:
         print(hit["stderr"], file=sys.stderr)
-    cache.write_files(_compile_out(args, target), hit["outputs"])
     if hit["stdout"] is not None:
         print(hit["stdout"])
     return 0
