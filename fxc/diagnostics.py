@@ -32,11 +32,11 @@ CODES = {
     "X1503": "macro redefinition",
     "X1504": "bad macro invocation",
     "X1505": "include cycle",
-    "X1507": "failed to open source file",
+    "X1507": "failed to open source file (missing, unreadable, or not a regular file: a directory, FIFO, device)",
     "X1508": "bad #if expression",
     "X1509": "unterminated conditional / stray directive",
     "X1510": "#warning / case-mismatched include",
-    "X1519": "too many nested includes or macro expansions",
+    "X1519": "too many nested includes or macro expansions; source or preprocessed output too large",
     "FX1507": "under --root / root=: an #include or texture file outside the root folder and the -I folders",
     # front end (fxc's own codes)
     "X3000": "syntax error",
@@ -104,9 +104,12 @@ CODES = {
     "FX4010": "bad mesh or image input",
     "FX4011": "a MikuMikuEffect semantic fxc does not (fully) provide: the parameter keeps its default, "
     "a material texture is a placeholder, an offscreen target holds its ClearColor",
+    "FX4012": "a frame would run more passes than the limit (max_passes_per_frame= / --max-passes)",
+    "FX4013": "render stopped at a pass boundary: its time limit ran out (timeout= / --timeout)",
     "FX5000": "reference backend: construct not supported",
     "FX5001": "reference backend: loop iteration cap reached",
     "FX9000": "input is not text",
+    "FX9001": "compile cache not used: its folder is not private, or an entry names a file outside -o",
     "FX9999": "internal compiler error",
 }
 
