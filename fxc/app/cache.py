@@ -122,7 +122,7 @@ def output_names_ok(out_dir: str | None, outputs) -> bool:
             return False
         if os.path.isabs(rel) or any(part in ("", ".", "..") for part in rel.split("/")):
             return False
-        if real_out is not None and not inside_folders(os.path.join(out_dir, rel), [real_out]):
+        if out_dir is not None and real_out is not None and not inside_folders(os.path.join(out_dir, rel), [real_out]):
             return False
     return True
 

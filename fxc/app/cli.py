@@ -213,6 +213,21 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
         r.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, print the median time")
         r.add_argument(
+            "--max-passes",
+            type=int,
+            default=100_000,
+            metavar="N",
+            help="refuse a frame of more than N passes, counted from the Script's loops before it runs "
+            "(FX4012; default 100000)",
+        )
+        r.add_argument(
+            "--timeout",
+            type=float,
+            default=None,
+            metavar="SECONDS",
+            help="stop the render at the first pass boundary after SECONDS and exit 1 (FX4013)",
+        )
+        r.add_argument(
             "--safe-math",
             action="store_true",
             help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
@@ -566,7 +581,13 @@ def cmd_render(args) -> int:
             scene.rotate(*ang[:3])
         scene.time = args.time
         inp = args.input
-        with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
+        with Runtime(
+            size=size,
+            format=args.format,
+            backend=args.backend,
+            safe_math=args.safe_math,
+            max_passes_per_frame=args.max_passes,
+        ) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
                 sr = run_frontend(
@@ -591,6 +612,7 @@ def cmd_render(args) -> int:
                 frames=args.frames,
                 reference=args.reference,
                 strict=args.strict,
+                timeout=args.timeout,
             )
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret), file=sys.stderr)

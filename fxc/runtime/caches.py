@@ -326,6 +326,7 @@ class Caches:
     background: tuple
     backend: str
     safe_math: bool
+    max_passes_per_frame: int
     max_texture_size: int
     max_anisotropy: float
     _size: tuple[int, int]

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 
 import numpy as np
 
@@ -26,13 +27,28 @@ from .caches import Caches, EffectState
 from .errors import runtime_error
 from .globjects import DrawProgram, Program, Texture
 from .observer import FrameObserver
-from .script import command_text, pick
+from .script import command_text, frame_cost, pick
 from .texdata import SAMPLER_KIND, rgba
 
 TARGET = "glsl330"  # what the runtime compiles to (core 3.3 runs on every desktop GL context)
 MAX_TARGET_BYTES = 4 << 30  # refuse render-target sets beyond this (FX4005)
+SYNC_INTERVAL = 0.01  # seconds between GL queue drains while a render has a time limit
 D3D10_SAMPLER_TYPES = {"SamplerState", "SamplerComparisonState"}
 TRIANGLES = 0x0004
+
+
+class _Meter:
+    """The work of one render, shared by the executions of an effect and of the scene effects
+    it draws at ScriptExternal: passes run in the frame now running (against `limit`) and the
+    time limit (`deadline`, `time.monotonic`), both checked at every pass boundary."""
+
+    __slots__ = ("limit", "passes", "frame", "timeout", "deadline", "synced")
+
+    def __init__(self, limit: int):
+        self.limit, self.passes, self.frame = limit, 0, 0
+        self.timeout: float | None = None
+        self.deadline: float | None = None
+        self.synced = 0.0  # when the GL queue was last waited for (time limit only)
 
 
 class Execution:
@@ -63,6 +79,8 @@ class Execution:
         self._first_frame = True
         self.fresh: set = set()  # texture overrides uploaded during this render
         self.parent = parent
+        self.meter = parent.meter if parent is not None else _Meter(rt.max_passes_per_frame)
+        self._costed = None  # the technique whose frame cost was checked (check_frame_cost)
         self.values: dict[str, np.ndarray] = dict(es.defaults)
         self.observer: FrameObserver | None = None  # the float64 shadow while a reference frame runs
         self.overrides: dict = {}  # texture name -> the image or path given for it
@@ -360,9 +378,59 @@ class Execution:
         es.diags.items.extend(d.warnings)  # the backend's warnings (FX3009 ...), once per program
         return es.programs[key]
 
+    # -- the work budget ----------------------------------------------------------------------
+    def set_timeout(self, seconds: float | None) -> None:
+        """Stop the render (FX4013) at the first pass boundary `seconds` from now (None: never)."""
+        m = self.meter
+        m.timeout = None if seconds is None else float(seconds)
+        m.deadline = None if seconds is None else time.monotonic() + float(seconds)
+
+    def check_frame_cost(self, tech) -> None:
+        """FX4012, before anything runs, when one frame of `tech` would run more passes than
+        the limit (`fxc.runtime.script.frame_cost`), located at the heaviest loop nest."""
+        if self._costed is tech:
+            return
+        cost = frame_cost(tech, self.es.passes_of(tech), self.values)
+        if cost.passes > self.meter.limit:
+            c = cost.outer
+            loc = c.span if c is not None and isinstance(c.span, Location) else None
+            n = len(c.name) if c is not None else 1
+            raise FxError([Diagnostic("error", "FX4012", cost.message(self.meter.limit), loc, n)])
+        self._costed = tech
+
+    def pass_boundary(self) -> None:
+        """Before each draw (a pass, a `Draw=`, a ScriptExternal): count it against the frame's
+        pass limit (what `frame_cost` could not foresee: a scene effect's own passes) and stop
+        when the render's time limit has run out."""
+        m = self.meter
+        m.passes += 1
+        if m.passes > m.limit:
+            raise runtime_error(
+                "FX4012",
+                f"frame stopped after {m.limit:,} passes (with the scene effect drawn at ScriptExternal) "
+                f"> limit {m.limit:,} (Runtime(max_passes_per_frame=), fxc render --max-passes)",
+            )
+        if m.deadline is None:
+            return
+        now = time.monotonic()
+        if now - m.synced > SYNC_INTERVAL:
+            # GL queues draws: without a wait, the passes submitted before the deadline can be
+            # many seconds of GPU (llvmpipe) work after it; so the queue is drained now and then
+            self.rt.ctx.finish()
+            m.synced = now = time.monotonic()
+        if now > m.deadline:
+            raise runtime_error(
+                "FX4013",
+                f"render stopped: its time limit of {m.timeout:g} s ran out (frame {m.frame}, "
+                f"after {m.passes - 1:,} passes of it; timeout=, fxc render --timeout)",
+            )
+
     # -- a frame -----------------------------------------------------------------------------
     def frame(self, tech):
         rt = self.rt
+        self.check_frame_cost(tech)
+        self.meter.passes = 0
+        self.meter.frame += 1
         if self._back is None or self._fb_gen != rt._fb_gen:
             back = rt._backbuffer()
             self._back = (back, rt._framebuffer([back[0]], back[1]))
@@ -621,6 +689,7 @@ class Execution:
 
     # -- ScriptExternal ----------------------------------------------------------------------
     def external(self):
+        self.pass_boundary()
         if self.input_effect is not None:
             self.nested(*self.input_effect)
             if self.observer is not None:
@@ -694,6 +763,7 @@ class Execution:
         if what == "scene":
             self.external()
             return
+        self.pass_boundary()
         rt, state = self.rt, self.state
         pv = self.selection(p)  # a shader-array pass: the variant its index selects now
         if pv is None:

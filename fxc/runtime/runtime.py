@@ -44,6 +44,7 @@ from .errors import runtime_error
 from .execute import Execution, test_pattern
 from .globjects import read_texture
 from .observer import create as create_observer
+from .script import MAX_PASSES_PER_FRAME
 
 __all__ = ["Frame", "Runtime", "test_pattern"]
 
@@ -125,7 +126,9 @@ class Runtime(Caches):
     "rgba8" (D3D's A8R8G8B8 default), "rgba16f" or "rgba32f".  Call `release()` (or use it as
     a context manager) to free everything.  `safe_math=True` compiles every pass with the GLSL
     backend's guards for what HLSL leaves undefined (normalize of a zero vector -> 0,
-    pow(0, 0) -> 1; frac below 1, fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`)."""
+    pow(0, 0) -> 1; frac below 1, fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).
+    `max_passes_per_frame`: a frame that would run more passes is refused before it runs
+    (FX4012, counted from the Script's loops; default 100,000)."""
 
     def __init__(
         self,
@@ -136,6 +139,7 @@ class Runtime(Caches):
         background=(0.0, 0.0, 0.0, 1.0),
         backend: str = "glsl",
         safe_math: bool = False,
+        max_passes_per_frame: int = MAX_PASSES_PER_FRAME,
     ):
         import moderngl
 
@@ -180,6 +184,9 @@ class Runtime(Caches):
                 )
         if state_scope not in ("technique", "pass"):
             raise ValueError("state_scope must be 'technique' or 'pass'")
+        if not max_passes_per_frame >= 1:
+            raise runtime_error("FX4006", f"max_passes_per_frame must be at least 1 (got {max_passes_per_frame})")
+        self.max_passes_per_frame = int(max_passes_per_frame)  # FX4012 past it (fxc.runtime.script)
         self.format = format
         self.state_scope = state_scope
         self.background = tuple(float(x) for x in background)
@@ -233,6 +240,7 @@ class Runtime(Caches):
         size=None,
         reference: bool = False,
         strict: bool = False,
+        timeout: float | None = None,
     ) -> Frame:
         """Render `technique` (default: what STANDARDSGLOBAL's Script selects, else the first
         valid technique) and return the default target as a `Frame`.
@@ -251,7 +259,8 @@ class Runtime(Caches):
 
         `frames`: how many times to render it; each frame is timed from its start to the end of
         `ctx.finish()`, its wall time (`time.perf_counter`) into `frame.times` and the calling
-        thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`."""
+        thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`.
+        `timeout`: seconds; the render stops at the first pass boundary after them (FX4013)."""
         from .scene import Scene
 
         if size is not None:
@@ -260,6 +269,7 @@ class Runtime(Caches):
         before = len(es.diags.items)
         scene = scene if scene is not None else Scene()
         run = Execution(self, es, params or {}, scene, mesh, input, textures or {})
+        run.set_timeout(timeout)
         tech = run.pick_technique(technique)
         frames = max(1, int(frames))
         times, cpu_times = [], []

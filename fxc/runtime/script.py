@@ -6,6 +6,8 @@ operation per command, called by the executor (fxc/runtime/execute.py) as
 `op(run, ps, loops, i)`; `command_text`, the command as a warning quotes it; `pick`, the choice
 of a conditional command.  The operations call only the execution's methods (targets, clears,
 passes, draws, loop values, `skip` for the FX4008 warning): this module knows no GL.
+`frame_cost`, the passes a technique's Scripts will run in one frame, counted from their
+loops before anything runs (the FX4012 pass budget).
 """
 
 from __future__ import annotations
@@ -15,6 +17,12 @@ import numpy as np
 from .errors import runtime_error
 
 MAX_LOOP_ITERATIONS = 4096  # per LoopByCount; larger counts from parameters are refused (FX4008)
+# Passes one frame may run (Runtime(max_passes_per_frame=), fxc render --max-passes): nested
+# LoopByCounts multiply (four loops of 50 are 6.25 million passes), so the per-loop cap alone
+# bounds nothing.  Real Scripts run tens of passes a frame (a blur repeated BlurRepeats times);
+# 100,000 leaves room for a 4096-iteration loop of 24 passes, and at ~0.1-1 ms a pass on
+# llvmpipe it is seconds to minutes of work, not hours.
+MAX_PASSES_PER_FRAME = 100_000
 
 
 # A Script is compiled once per effect into one operation per command, called as
@@ -182,3 +190,151 @@ def _after_loop_end(commands, k) -> int:
         i += 1
         depth += {"LoopByCount": 1, "LoopEnd": -1}.get(commands[i].name, 0)
     return i + 1
+
+
+# ----------------------------------------------------------------------------- the pass budget
+class FrameCost:
+    """What one frame of a technique will run, counted before it runs: `passes` (a pass drawn,
+    a `Draw=` of a pass Script, a `ScriptExternal`; a loop iteration that draws nothing counts
+    as one, so empty loops are bounded too), and the heaviest loop nest: `loops` (the counts,
+    outermost first), `heaviest` (the passes it runs) and `outer` (its outermost LoopByCount)."""
+
+    __slots__ = ("passes", "loops", "heaviest", "outer")
+
+    def __init__(self, passes=0, loops=(), heaviest=0, outer=None):
+        self.passes, self.loops, self.heaviest, self.outer = passes, list(loops), heaviest, outer
+
+    def message(self, limit: int) -> str:
+        """'LoopByCount 50 x 50 x 50 x 50 = 6,250,000 passes > limit 100,000 (...)'."""
+        k = self.loops
+        if k:
+            if len(k) <= 8:
+                shown = " x ".join(f"{n:,}" for n in k)
+            else:
+                shown = " x ".join(f"{n:,}" for n in k[:3]) + f" x ... ({len(k):,} nested loops)"
+            what = f"LoopByCount {shown} = {_count(self.heaviest)} passes"
+            if self.passes != self.heaviest:
+                what += f", {_count(self.passes)} in the frame"
+        else:
+            what = f"the Script runs {_count(self.passes)} passes"
+        return f"{what} > limit {limit:,} (Runtime(max_passes_per_frame=), fxc render --max-passes)"
+
+
+def _count(n: int) -> str:
+    if n < 10**15:
+        return f"{n:,}"
+    import math
+
+    return f"about 10^{int(math.log10(n))}"
+
+
+def frame_cost(tech, passes: dict, values: dict) -> FrameCost:
+    """The passes one frame of `tech` runs (`FrameCost`), from its Script (or its pass list)
+    and its passes' Scripts, with loop counts read from `values` as the executor reads them:
+    an unusable or zero count runs its body once / not at all, one over MAX_LOOP_ITERATIONS
+    nothing (the executor stops there with FX4008), a count that is an enclosing loop's
+    LoopGetIndex / LoopGetCount parameter its largest value.  Iterative: any nesting depth."""
+
+    def pass_cost(p) -> FrameCost:
+        if p is None:
+            return FrameCost()
+        if not p.script:
+            return FrameCost(1, (), 1)
+        return _script_cost(p.script, {"Draw", "ScriptExternal"}, None, values)
+
+    if not tech.script:
+        total = FrameCost()
+        for p in tech.passes:
+            c = pass_cost(p)
+            total.passes += c.passes
+            if c.heaviest > total.heaviest:
+                total.loops, total.heaviest, total.outer = c.loops, c.heaviest, c.outer
+        return total
+    return _script_cost(tech.script, {"ScriptExternal"}, lambda c: pass_cost(passes.get(_chosen(c, values))), values)
+
+
+def _chosen(c, values) -> str:
+    return c.value if not c.is_conditional else pick(c, values.get(c.selector), lambda reason: None)
+
+
+def _script_cost(commands, unit_commands, pass_cost, values) -> FrameCost:
+    """The cost of one Script: `unit_commands` cost one pass each; `Pass=` costs
+    `pass_cost(command)` (a technique Script)."""
+    matched = set()  # LoopByCounts that have their LoopEnd (an unmatched loop runs its body once)
+    opened: list[int] = []
+    for k, c in enumerate(commands):
+        if c.name == "LoopByCount":
+            opened.append(k)
+        elif c.name == "LoopEnd" and opened:
+            matched.add(opened.pop())
+    loop_values: dict = {}  # LoopGetIndex / LoopGetCount parameter -> its largest value so far
+    stack: list[list] = []  # per open loop: [count, command, passes of one iteration, product of counts]
+    counts: list[int] = []  # the open loops' counts, outermost first
+    out = FrameCost()
+
+    def add(cost: int, inner: list, inner_outer) -> None:
+        if stack:
+            stack[-1][2] += cost
+        else:
+            out.passes += cost
+        whole = cost * (stack[-1][3] if stack else 1)
+        if whole > out.heaviest:
+            out.heaviest, out.loops = whole, counts + list(inner)
+            out.outer = stack[0][1] if stack else inner_outer
+
+    def close() -> None:
+        n, c, body, _ = stack.pop()
+        counts.pop()
+        if body == 0 and n > 0:  # iterations that draw nothing still cost one each
+            add(n, [n], c)
+        elif stack:
+            stack[-1][2] += n * body
+        else:
+            out.passes += n * body
+
+    for k, c in enumerate(commands):
+        name = c.name
+        if name == "LoopByCount":
+            n = _loop_count(c, values, loop_values)
+            if k not in matched:
+                n = min(n, 1)
+            prod = (stack[-1][3] if stack else 1) * n
+            stack.append([n, c, 0, prod])
+            counts.append(n)
+        elif name == "LoopEnd":
+            if stack:
+                close()
+        elif name in ("LoopGetIndex", "LoopGetCount") and stack and not c.problem:
+            n = stack[-1][0]
+            v = n - 1 if name == "LoopGetIndex" else n
+            loop_values[c.value] = max(loop_values.get(c.value, v), v)
+        elif c.problem or c.ignored:
+            continue
+        elif name in unit_commands:
+            add(1, [], None)
+        elif name == "Pass" and pass_cost is not None:
+            inner = pass_cost(c)
+            if inner.passes:
+                add(inner.passes, inner.loops, inner.outer)
+    while stack:  # loops left open at the end ran their body once (or not at all)
+        close()
+    return out
+
+
+def _loop_count(c, values, loop_values) -> int:
+    """The iterations the executor will run for LoopByCount `c` (see `frame_cost`)."""
+    if c.problem:
+        return 1
+    v = loop_values.get(c.value)
+    if v is None:
+        arr = values.get(c.value)
+        if arr is not None:
+            v = float(arr[0])
+        else:
+            try:
+                v = float(int(c.value))
+            except ValueError:
+                return 1  # skipped with a warning: its body runs once
+    if not np.isfinite(v) or v > MAX_LOOP_ITERATIONS:
+        return 0  # the executor stops there (FX4008)
+    return max(0, int(v))
