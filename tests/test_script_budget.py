@@ -177,6 +177,10 @@ def test_runtime_limit_and_timeout_in_the_api():
             rt.render(eff, frames=10 ** 9, timeout=0.2)
         assert [d.code for d in e.value.diagnostics] == ["FX4013"]
         assert rt.render(eff, frames=2, timeout=60).shape == (4, 4, 4)  # the runtime goes on working
+        for bad in (-1, float("nan")):
+            with pytest.raises(FxError) as e:
+                rt.render(eff, timeout=bad)
+            assert e.value.diagnostics[0].code == "FX4006"
     finally:
         rt.release()
     with pytest.raises(FxError) as e:

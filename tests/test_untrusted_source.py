@@ -30,9 +30,16 @@ TIMEOUT = 30  # seconds: generous for a loaded machine; the old code ran for min
 CLEAN = (ROOT / "effects" / "phong.fx").read_text()
 
 
-def fxc_cli(*args, timeout=TIMEOUT, cwd=ROOT, env=None):
-    e = dict(os.environ, **(env or {}))
+def child_env(**extra) -> dict:
+    """This checkout's fxc in a child, whatever its working folder."""
+    e = dict(os.environ, **extra)
+    e["PYTHONPATH"] = str(ROOT) + os.pathsep + e.get("PYTHONPATH", "")
     e.pop("FXC_DEBUG", None)
+    return e
+
+
+def fxc_cli(*args, timeout=TIMEOUT, cwd=ROOT, env=None):
+    e = child_env(**(env or {}))
     return subprocess.run([sys.executable, "-m", "fxc", *args], capture_output=True, text=True, cwd=cwd,
                           env=e, timeout=timeout)
 
@@ -43,7 +50,7 @@ def peak_rss_mb(*args, timeout=TIMEOUT) -> tuple[subprocess.CompletedProcess, fl
             "p = subprocess.run([sys.executable, '-m', 'fxc', *sys.argv[1:]], capture_output=True, text=True)\n"
             "print(json.dumps([p.returncode, p.stderr, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss]))\n")
     w = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True, cwd=ROOT,
-                       timeout=timeout)
+                       env=child_env(), timeout=timeout)
     rc, err, kb = json.loads(w.stdout)
     return subprocess.CompletedProcess(args, rc, "", err), kb / 1024
 
@@ -86,7 +93,7 @@ def test_api_load_refuses_what_is_not_a_file(tmp_path, fifo):
             "except fxc.diagnostics.FxError as e:\n    print(e.diagnostics[0].code, e.diagnostics[0].message)\n")
     for kind, (path, what) in not_files(tmp_path, fifo).items():
         p = subprocess.run([sys.executable, "-c", code, str(path)], capture_output=True, text=True, cwd=tmp_path,
-                           timeout=TIMEOUT)
+                           env=child_env(), timeout=TIMEOUT)
         assert p.stdout.startswith("X1507 failed to open source file") and what in p.stdout, (kind, p.stdout, p.stderr)
 
 

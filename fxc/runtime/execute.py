@@ -381,6 +381,8 @@ class Execution:
     # -- the work budget ----------------------------------------------------------------------
     def set_timeout(self, seconds: float | None) -> None:
         """Stop the render (FX4013) at the first pass boundary `seconds` from now (None: never)."""
+        if seconds is not None and not float(seconds) >= 0:  # (NaN too)
+            raise runtime_error("FX4006", f"timeout must be a number of seconds, at least 0 (got {seconds})")
         m = self.meter
         m.timeout = None if seconds is None else float(seconds)
         m.deadline = None if seconds is None else time.monotonic() + float(seconds)
