@@ -269,15 +269,12 @@ def store(d: str | None, k: str, deps: list | None, outputs: list, stdout: str |
 
 
 def write_files(out_dir: str, outputs: list) -> bool:
-    """Write cached outputs (relative path, bytes) under `out_dir`; False, writing nothing, when
-    a name would leave it (`lookup` checked them; checked again just before writing)."""
+    """Write cached outputs (relative path, bytes) under `out_dir` as a compile writes them
+    (`outputs.write_tree`); False, writing nothing, when a name would leave `out_dir`
+    (`lookup` checked them: checked again, symlinks too, just before writing)."""
     if not output_names_ok(out_dir, outputs):
         return False
-    for rel, data in outputs:
-        path = os.path.join(out_dir, rel)
-        parent = os.path.dirname(path)
-        if parent:
-            os.makedirs(parent, exist_ok=True)
-        with open(path, "wb") as f:
-            f.write(data)
+    from .outputs import write_tree
+
+    write_tree(out_dir, [(rel, data) for rel, data in outputs], last="manifest.json")
     return True

@@ -31,7 +31,7 @@ Records: the 2 record classes here are fxc.records classes, their `__slots__` an
 from __future__ import annotations
 
 from .. import types as T
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, did_you_mean
 from ..effect.model import is_d3d9_profile
 from ..ir import layout
 from ..ir import nodes as N
@@ -47,7 +47,6 @@ from .glsl_stage import (
     TARGETS,
     BackendError,
     StageGen,
-    _is_num,
     _sampler_glsl,
     _shadow_glsl,
     ident,
@@ -348,7 +347,7 @@ class PassGen:
         syms = []
         for sym in self.prog.globals.values():
             base = sym.type.elem if isinstance(sym.type, T.Array) else sym.type
-            if sym in used and (_is_num(base) or isinstance(base, T.StructType)):
+            if sym in used and (T.is_numeric(base) or isinstance(base, T.StructType)):
                 syms.append(sym)
         nxt = 0
         self.block_syms = sorted(syms, key=self.global_name)  # glsl450vk: the uniform block's members
@@ -748,7 +747,9 @@ def compile_effect(
     out = {}
     techs = effect.techniques if technique is None else [t for t in effect.techniques if t.name == technique]
     if technique is not None and not techs:
-        d.error("FX3005", f"no technique '{technique}'")
+        d.error(
+            "FX3005", f"no technique '{technique}' ({did_you_mean(technique, effect.technique_names(), 'techniques')})"
+        )
     for t in techs:
         for p in t.passes:
             pp: PassProgram | None
