@@ -45,6 +45,7 @@ def load(
     include_dirs: Sequence[str | os.PathLike] = (),
     text: str | None = None,
     root: str | os.PathLike | None = None,
+    max_source_bytes: int | None = 16 << 20,
 ) -> Effect:
     """The effect model of an .fx file (parameters by name and semantic, annotations, defaults,
     techniques and passes), or `fxc.FxError` carrying every diagnostic.  `#include`
@@ -52,11 +53,15 @@ def load(
     With `text`, the source is `text` (`path` names it in diagnostics, or None).
     With `root` (a folder; for effects you do not trust) the effect may only read files inside
     `root` and `include_dirs`: an include elsewhere is error FX1507, a texture file elsewhere
-    is refused at render time (warning FX1507, checker placeholder)."""
-    from .effect.load import load_effect
+    is refused at render time (warning FX1507, checker placeholder).  `max_source_bytes` caps
+    the source read, the file and its includes together (16 MiB; None: no cap; error X1519);
+    `path` must be a regular file (a directory, FIFO or device is error X1507, unread)."""
+    from .effect.load import load_effect  # (16 << 20: fxc.source.DEFAULT_MAX_SOURCE_BYTES)
 
     where = None if path is None else os.fspath(path)
-    return load_effect(where, text, defines=defines, include_dirs=include_dirs, root=root)
+    return load_effect(
+        where, text, defines=defines, include_dirs=include_dirs, root=root, max_source_bytes=max_source_bytes
+    )
 
 
 def __getattr__(name: str):

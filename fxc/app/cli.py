@@ -100,6 +100,13 @@ def _finite(text: str) -> float:
     return v
 
 
+def _seconds(text: str) -> float:
+    v = _finite(text)
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be at least 0 seconds (got {text})")
+    return v
+
+
 def _angles(text: str) -> list[float]:
     """YAW[,PITCH[,ROLL]] in degrees."""
     items = text.split(",")
@@ -165,6 +172,13 @@ def _common(p: argparse.ArgumentParser) -> None:
         help="add a folder to the #include search path",
     )
     p.add_argument("--no-caret", action="store_true", help="print diagnostics without the source line and caret")
+    p.add_argument(
+        "--max-source-bytes",
+        type=_positive_int,
+        default=16 << 20,
+        metavar="N",
+        help="refuse more source than N bytes, main file and includes together (default 16 MiB)",
+    )
     _color_option(p)
     _root_option(p)
 
@@ -333,6 +347,21 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "--frames", type=_positive_int, default=1, metavar="N", help="render N frames, print the median time"
         )
         r.add_argument(
+            "--max-passes",
+            type=_positive_int,
+            default=100_000,
+            metavar="N",
+            help="refuse a frame of more than N passes, counted from the Script's loops before it runs "
+            "(FX4012; default 100000)",
+        )
+        r.add_argument(
+            "--timeout",
+            type=_seconds,
+            default=None,
+            metavar="SECONDS",
+            help="stop the render at the first pass boundary after SECONDS and exit 1 (FX4013)",
+        )
+        r.add_argument(
             "--safe-math",
             action="store_true",
             help="guard what HLSL leaves undefined: normalize of a zero vector gives 0, pow(0, 0) gives 1; "
@@ -474,7 +503,13 @@ def cmd_check(args) -> int:
         for n, f in enumerate(args.files, 1):
             if bar is not None:
                 bar.update(n, len(args.files), f)
-            r = run_frontend(f, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+            r = run_frontend(
+                f,
+                defines=args.defines,
+                include_dirs=args.include_dirs,
+                root=args.root,
+                max_source_bytes=args.max_source_bytes,
+            )
             _emit(r.diagnostics, not args.no_caret, color, bar)
             if r.diagnostics.has_errors:
                 status = 1
@@ -488,7 +523,13 @@ def cmd_info(args) -> int:
     from ..effect.load import run_frontend
     from .info import format_effect
 
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(
+        args.file,
+        defines=args.defines,
+        include_dirs=args.include_dirs,
+        root=args.root,
+        max_source_bytes=args.max_source_bytes,
+    )
     _emit(r.diagnostics, not args.no_caret, _use_color(args))
     if r.effect is None:
         return 1
@@ -540,6 +581,8 @@ def _compile_cache_key(args, file: str, target: str) -> str:
     )
     if getattr(args, "safe_math", False):  # appended only when on: the default keys stay as they were
         opts += ("safe_math",)
+    if args.max_source_bytes != 16 << 20:  # a larger cap may admit what the default refused
+        opts += (("max_source_bytes", args.max_source_bytes),)
     if args.root is not None:  # what may be included depends on it (realpath: a moved symlink)
         opts += (("root", os.path.realpath(args.root)),)
     return cache.key(file, opts)
@@ -572,14 +615,15 @@ def _compile_from_cache(args, out: str, cdir: str, key: str, color: bool, log):
     None when there is no usable entry (miss, changed sources; warnings to be coloured)."""
     from . import cache
 
-    hit = cache.lookup(cdir, key)
+    hit = cache.lookup(cdir, key, out)
     if hit is None:
         return None
+    if hit["stderr"] and color:  # the entry holds plain text: compile again for coloured diagnostics
+        return None
+    if not cache.write_files(out, hit["outputs"]):  # (a name leaving `out`: nothing written)
+        return None
     if hit["stderr"]:
-        if color:  # the entry holds plain text: compile again for coloured diagnostics
-            return None
         print(hit["stderr"], file=log)
-    cache.write_files(out, hit["outputs"])
     if hit["stdout"] is not None:
         print(hit["stdout"])
     return 0
@@ -600,7 +644,13 @@ def _compile_one(args, file: str, out: str, target: str, color: bool, log) -> in
     from ..effect.load import run_frontend
     from .compile import SPIRV_TARGETS, compile_effect, format_report, render_outputs, render_spirv_outputs, write_files
 
-    r = run_frontend(file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(
+        file,
+        defines=args.defines,
+        include_dirs=args.include_dirs,
+        root=args.root,
+        max_source_bytes=args.max_source_bytes,
+    )
     if r.effect is None or r.diagnostics.has_errors:
         _emit(r.diagnostics, not args.no_caret, color, log)
         return 1
@@ -704,7 +754,13 @@ def cmd_render(args) -> int:
     from ..effect.load import run_frontend
 
     color = _use_color(args)
-    r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+    r = run_frontend(
+        args.file,
+        defines=args.defines,
+        include_dirs=args.include_dirs,
+        root=args.root,
+        max_source_bytes=args.max_source_bytes,
+    )
     _emit(r.diagnostics, not args.no_caret, color)
     if r.effect is None or r.diagnostics.has_errors:
         return 1
@@ -719,10 +775,22 @@ def cmd_render(args) -> int:
             scene.rotate(*[math.radians(v) for v in args.rotate])
         scene.time = args.time
         inp = args.input
-        with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
+        with Runtime(
+            size=size,
+            format=args.format,
+            backend=args.backend,
+            safe_math=args.safe_math,
+            max_passes_per_frame=args.max_passes,
+        ) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
-                sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
+                sr = run_frontend(
+                    spath,
+                    defines=args.defines,
+                    include_dirs=args.include_dirs,
+                    root=args.root,
+                    max_source_bytes=args.max_source_bytes,
+                )
                 _emit(sr.diagnostics, not args.no_caret, color)
                 if sr.effect is None or sr.diagnostics.has_errors:
                     return 1
@@ -739,6 +807,7 @@ def cmd_render(args) -> int:
                 reference=args.reference,
                 strict=args.strict,
                 keep_targets=args.keep_targets is not None,
+                timeout=args.timeout,
             )
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret, color=color), file=sys.stderr)
