@@ -88,6 +88,16 @@ def _positive_int(text: str) -> int:
     return n
 
 
+def _byte_count(text: str) -> int:
+    """N, NK, NM, NG (also KiB/MiB/GiB, KB/MB/GB: powers of 1024), at least 1 byte."""
+    t = text.strip().upper().removesuffix("B").removesuffix("I")
+    scale = 1 << (10 * (" KMGT".index(t[-1]))) if t and t[-1] in "KMGT" else 1
+    digits = t[:-1] if scale > 1 else t
+    if not digits.isdigit() or int(digits) * scale < 1:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a byte count (e.g. 512M, 2G)")
+    return int(digits) * scale
+
+
 def _finite(text: str) -> float:
     import math
 
@@ -176,6 +186,17 @@ def _root_option(p) -> None:
         metavar="DIR",
         help="confine the effect: #include and texture files only from DIR and the -I folders "
         "(FX1507), for effects you do not trust",
+    )
+
+
+def _budget_option(p) -> None:
+    p.add_argument(
+        "--max-texture-bytes",
+        default=None,
+        type=_byte_count,
+        metavar="N[K|M|G]",
+        help="texture memory budget: a texture file that would decode to more (float32 RGBA with mips) "
+        "is a checker placeholder, a render target over it an error (default 2G)",
     )
 
 
@@ -356,6 +377,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             metavar="DIR",
             help="write every intermediate render target into DIR as NAME.png (RGBA8) and NAME.npy (float32)",
         )
+        _budget_option(r)
         _common(r)
     g = sub.add_parser(
         "gallery",
@@ -390,6 +412,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             action="store_true",
             help="a render whose texture reads the checker placeholder fails (else it is labelled)",
         )
+        _budget_option(g)
     q = sub.add_parser(
         "report",
         help="numerical error against run time of every technique and knob",
@@ -427,6 +450,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "--effects", default=None, metavar="DIR", help="folder of .fx files (default: the shipped effects/)"
         )
         _root_option(q)
+        _budget_option(q)
     return ap
 
 
@@ -719,7 +743,12 @@ def cmd_render(args) -> int:
             scene.rotate(*[math.radians(v) for v in args.rotate])
         scene.time = args.time
         inp = args.input
-        with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
+        from ..runtime.texdata import DEFAULT_MAX_TEXTURE_BYTES
+
+        budget = args.max_texture_bytes or DEFAULT_MAX_TEXTURE_BYTES
+        with Runtime(
+            size=size, format=args.format, backend=args.backend, safe_math=args.safe_math, max_texture_bytes=budget
+        ) as rt:
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
                 sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
@@ -806,6 +835,7 @@ def cmd_gallery(args) -> int:
             root=args.root,
             strict=args.strict,
             progress=None if bar is None else bar.update,
+            max_texture_bytes=args.max_texture_bytes,
         )
     finally:
         if bar is not None:
@@ -830,6 +860,7 @@ def cmd_report(args) -> int:
             command=cmd,
             root=args.root,
             progress=None if bar is None else bar.update,
+            max_texture_bytes=args.max_texture_bytes,
         )
     finally:
         if bar is not None:

@@ -270,8 +270,10 @@ class Gallery:
         root=None,
         strict: bool = False,
         progress=None,
+        max_texture_bytes: int | None = None,
     ):
         self.out_dir = out_dir
+        self.max_texture_bytes = max_texture_bytes  # the Runtime's texture memory budget (None: its default)
         self.size = tuple(size)
         self.only = list(only)
         self.frames = max(1, int(frames))
@@ -535,7 +537,7 @@ class Gallery:
             inp = None
         inputs: dict = {}  # effect file -> the Frame of its own input scene (INPUT_SCENE_FOR)
         try:
-            rt = Runtime(size=self.size)
+            rt = Runtime(size=self.size, **budget_kwargs(self.max_texture_bytes))
         except FxError as exc:
             for d in exc.diagnostics:
                 self.say(d.render(caret=self.caret))
@@ -760,5 +762,14 @@ def run_gallery(
     root=None,
     strict=False,
     progress=None,
+    max_texture_bytes=None,
 ) -> int:
-    return Gallery(out_dir, size, only, frames, effects_dir, log, caret, root, strict, progress).run()
+    return Gallery(
+        out_dir, size, only, frames, effects_dir, log, caret, root, strict, progress, max_texture_bytes
+    ).run()
+
+
+def budget_kwargs(max_texture_bytes) -> dict:
+    """Runtime(**budget_kwargs(n)): the texture memory budget given (`--max-texture-bytes`), else
+    the Runtime's default."""
+    return {} if max_texture_bytes is None else {"max_texture_bytes": max_texture_bytes}

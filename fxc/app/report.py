@@ -156,7 +156,7 @@ def plan(effects_dir: str, sizes=SIZES, knob_size=KNOB_SIZE, only=(), knobs: boo
     return cases
 
 
-def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root=None) -> Row:
+def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root=None, max_texture_bytes=None) -> Row:
     """Render one case with `reference=True` on a Runtime of its size and format (kept in
     `rt_cache` across cases)."""
     import math
@@ -165,7 +165,7 @@ def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root
     from ..effect.load import run_frontend
     from ..runtime.runtime import Runtime, test_pattern
     from ..runtime.scene import Scene
-    from .gallery import ROTATION, is_post_process
+    from .gallery import ROTATION, budget_kwargs, is_post_process
 
     row = Row(case)
     path = os.path.join(effects_dir, case.effect_file)
@@ -176,7 +176,7 @@ def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root
     key = case.format
     rt = rt_cache.get(key)
     if rt is None:
-        rt = rt_cache[key] = Runtime(size=case.size, format=case.format)
+        rt = rt_cache[key] = Runtime(size=case.size, format=case.format, **budget_kwargs(max_texture_bytes))
     rt.size = case.size
     scene = Scene()
     scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
@@ -555,9 +555,11 @@ def main(
     command: str = "fxc report",
     root=None,
     progress=None,
+    max_texture_bytes=None,
 ) -> int:
     """`progress(k, n, what)` as row k of n starts: it replaces the per-row lines (a row with
-    an error is still printed)."""
+    an error is still printed).  `max_texture_bytes`: the Runtime's texture memory budget
+    (None: its default)."""
     from .gallery import default_effects_dir
 
     log = log or sys.stderr
@@ -580,7 +582,7 @@ def main(
         for i, c in enumerate(cases, 1):
             if progress is not None:
                 progress(i, len(cases), f"{c.effect_file} {c.technique} {c.knob}".rstrip())
-            row = run_case(cache, effects_dir, c, frames, root)
+            row = run_case(cache, effects_dir, c, frames, root, max_texture_bytes)
             rows.append(row)
             what = (
                 f"error: {row.error[:100]}"

@@ -30,7 +30,7 @@ from .errors import runtime_error
 from .globjects import Texture
 from .samplerstate import configure as configure_sampler
 from .script import compile_command
-from .texdata import SAMPLER_KIND, rgba
+from .texdata import HELD_TEXEL_BYTES, SAMPLER_KIND, chain_texels, rgba
 
 _NO_SAMPLER = "no sampler object"  # what Runtime._unit_samp holds for a unit cleared of samplers
 
@@ -290,13 +290,28 @@ def _state_objects_of(v):
             yield from _state_objects_of(x)
 
 
-def _is_8bit(a: np.ndarray) -> bool:
-    """Whether every value is k / 255 (to float32 precision): such images upload as RGBA8."""
-    f = np.asarray(a, np.float32)
-    if not np.all(np.isfinite(f)):
-        return False
-    as8 = np.rint(f.astype(np.float64) * 255.0)
-    return bool(np.all((as8 >= 0) & (as8 <= 255)) and np.all(np.abs(as8 / 255.0 - f) <= 1e-6))
+_FILL_BAND_BYTES = 16 << 20  # host memory of one band of rows written at a time (targets, 8-bit uploads)
+
+
+def _as_8bit(a: np.ndarray) -> tuple[np.ndarray, bool] | None:
+    """(uint8 codes, exact) when every value of float32 `a` is k / 255 (to float32 precision):
+    such images upload as RGBA8; `exact`: `a` holds exactly float32(k) / 255 (what the file
+    loaders give), so it is what GL holds.  None otherwise.  Converted a band at a time,
+    so the transient float64 copies stay small."""
+    out = np.empty(a.shape, np.uint8)
+    flat, codes = a.reshape(-1), out.reshape(-1)
+    step = max(1, _FILL_BAND_BYTES // 8)
+    exact = True
+    for i in range(0, flat.size, step):
+        f = flat[i : i + step]
+        if not np.all(np.isfinite(f)):
+            return None
+        as8 = np.rint(f.astype(np.float64) * 255.0)
+        if not (np.all((as8 >= 0) & (as8 <= 255)) and np.all(np.abs(as8 / 255.0 - f) <= 1e-6)):
+            return None
+        codes[i : i + step] = as8
+        exact = exact and bool(np.array_equal(codes[i : i + step].astype(np.float32) / np.float32(255), f))
+    return out, exact
 
 
 _BLIT_VS = """#version 330 core
@@ -329,6 +344,7 @@ class Caches:
     backend: str
     safe_math: bool
     max_texture_size: int
+    max_texture_bytes: int  # the texture memory budget (texdata.py)
     max_anisotropy: float
     _size: tuple[int, int]
 
@@ -385,23 +401,30 @@ class Caches:
 
     def _make_color(self, size, fmt, name, mips=False, fill=None) -> Texture:
         """A colour target, zero-filled, or filled with RGBA `fill` as glClear would write it
-        (the format's first channels, UNORM formats rounded)."""
+        (the format's first channels, UNORM formats rounded).  Written a band of rows at a
+        time: the host never holds a copy of the whole target."""
         self._forget_units()
         w, h = size
         dtype = {"f1": np.uint8, "nu2": np.uint16, "f2": np.float16, "f4": np.float32}[fmt.dtype]
-        data = np.zeros((h, w, fmt.components), dtype)
+        row = np.zeros((1, w, fmt.components), dtype)
         if fill is not None:
             c = np.asarray(fill, np.float64)[: fmt.components]
             if fmt.dtype in ("f1", "nu2"):
                 top = 255 if fmt.dtype == "f1" else 65535
                 c = np.round(np.clip(np.nan_to_num(c), 0, 1) * top)
-            data[...] = c.astype(dtype)
-        tex = self.ctx.texture((w, h), fmt.components, data.tobytes(), dtype=fmt.dtype)
+            row[...] = c.astype(dtype)
+        tex = self.ctx.texture((w, h), fmt.components, None, dtype=fmt.dtype)
+        rows = max(1, min(h, _FILL_BAND_BYTES // row.nbytes))
+        band = np.ascontiguousarray(np.broadcast_to(row, (rows, w, fmt.components)))
+        for y in range(0, h, rows):
+            n = min(rows, h - y)
+            tex.write(band[:n], viewport=(0, y, w, n))
         if fmt.swizzle != "RGBA":
             tex.swizzle = fmt.swizzle
         tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
         t = Texture(name, tex, size, fmt, "color", mips)
         t.level_count = max(w, h).bit_length() if mips else 1
+        t.nbytes = chain_texels("2d", size, mips) * fmt.texel_bytes
         if fill is not None:
             t.dirty = True  # its mips, if any, are built from the fill before first use
         return t
@@ -419,7 +442,9 @@ class Caches:
         self._forget_units()
         glo = self.gl.depth_stencil_texture(size[0], size[1], fmt.float_depth)
         tex = self.ctx.external_texture(glo, size, 1, 0, "f4")
-        return Texture(name, tex, size, fmt, "depth", False, depth_glo=glo)
+        t = Texture(name, tex, size, fmt, "depth", False, depth_glo=glo)
+        t.nbytes = size[0] * size[1] * fmt.texel_bytes
+        return t
 
     def _framebuffer(self, colors: list[Texture], depth: Texture | None) -> _Fbo:
         key = (tuple(c.glo for c in colors), depth.glo if depth else 0)
@@ -639,25 +664,32 @@ class Caches:
         self._forget_units()
         stored = mips and data.stored_mips and len(data.levels) > 1
         levels = list(complete_chain(data).levels) if stored else data.levels[:1]
-        eight = all(_is_8bit(a) for a in levels[: len(data.levels)])
-        if eight:  # an 8-bit file stays 8-bit, generated tail levels too (D3DX fills its own format)
-            raw = [
-                np.ascontiguousarray(np.clip(np.rint(a.astype(np.float64) * 255.0), 0, 255).astype(np.uint8))
-                for a in levels
-            ]
-            held = [np.ascontiguousarray(r.astype(np.float32) / np.float32(255)) for r in raw]
-        else:
+        raw, held = [], []
+        for i, a in enumerate(levels):
+            a = np.ascontiguousarray(a, np.float32)
+            if i < len(data.levels):
+                as8 = _as_8bit(a)
+                if as8 is None:
+                    break
+                code, exact = as8
+            else:  # a generated tail level of an 8-bit file stays 8-bit (D3DX fills its own format)
+                code = np.clip(np.rint(a.astype(np.float64) * 255.0), 0, 255).astype(np.uint8)
+                exact = False
+            raw.append(code)
+            held.append(a if exact else code.astype(np.float32) / np.float32(255))
+        eight = len(raw) == len(levels)
+        if not eight:
             raw = held = [np.ascontiguousarray(a, np.float32) for a in levels]
         dtype = "f1" if eight else "f4"
         kind = data.kind
         if kind == "cube":
-            tex = self.ctx.texture_cube(size, 4, raw[0].tobytes(), dtype=dtype)
+            tex = self.ctx.texture_cube(size, 4, raw[0], dtype=dtype)
             target = G.TEXTURE_CUBE_MAP
         elif kind == "3d":
-            tex = self.ctx.texture3d(size, 4, raw[0].tobytes(), dtype=dtype)
+            tex = self.ctx.texture3d(size, 4, raw[0], dtype=dtype)
             target = G.TEXTURE_3D
         else:
-            tex = self.ctx.texture(size, 4, raw[0].tobytes(), dtype=dtype)
+            tex = self.ctx.texture(size, 4, raw[0], dtype=dtype)
             target = G.TEXTURE_2D
         if len(raw) > 1:
             self.gl.texture_levels(target, tex.glo, raw, eight)
@@ -668,4 +700,5 @@ class Caches:
         t.tex_kind = kind
         t.level_count = data.full_levels if mips else 1
         t.data = TextureData(kind, held, len(held) > 1, data.source_format)
+        t.nbytes = chain_texels(kind, size) * HELD_TEXEL_BYTES
         return t

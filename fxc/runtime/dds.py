@@ -39,6 +39,7 @@ What is read:
 from __future__ import annotations
 
 import struct
+from typing import NamedTuple
 
 import numpy as np
 
@@ -337,8 +338,21 @@ def _pixel_format(path, pf) -> _Fmt:
     return _named(name, f)
 
 
-def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
-    """A .dds file's bytes -> TextureData (module docstring); ImageError on anything wrong."""
+class Header(NamedTuple):
+    """What a DDS header says: kind ("2d" | "cube" | "3d"), size ((w, h) or (w, h, d)), the
+    mip levels stored, the pixel format and where the data starts."""
+
+    kind: str
+    size: tuple
+    stored: int
+    fmt: _Fmt
+    offset: int
+
+
+def read_header(data: bytes, path, max_size: int = 16384) -> Header:
+    """The header of a .dds file (its first 148 bytes suffice), checked (magic, sizes,
+    format, the `max_size` limit); ImageError on anything wrong.  Nothing is decoded: the
+    caller checks its memory budget before reading the rest."""
     if len(data) < 128 or data[:4] != MAGIC:
         raise ImageError(path, "truncated DDS header" if data[:4] == MAGIC else "not a DDS file")
     size, flags, height, width, _pitch, depth, mips = struct.unpack_from("<7I", data, 4)
@@ -389,6 +403,14 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
     stored = mips if flags & _DDSD_MIPMAPCOUNT and mips > 0 else 1
     if stored > _MAX_LEVELS:
         raise ImageError(path, f"corrupt DDS header ({stored} mip levels)")
+    return Header(kind, (width, height, depth) if kind == "3d" else (width, height), stored, fmt, offset)
+
+
+def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
+    """A .dds file's bytes -> TextureData (module docstring); ImageError on anything wrong."""
+    kind, _, stored, fmt, offset = hdr = read_header(data, path, max_size)
+    width, height = hdr.size[0], hdr.size[1]
+    depth = hdr.size[2] if kind == "3d" else 1
     full = full_chain_length(width, height, depth)
     read = min(stored, full)
 
@@ -410,23 +432,23 @@ def decode_dds(data: bytes, path, max_size: int = 16384) -> TextureData:
 
     pos = offset
     levels = []
+    # faces and slices are decoded into their level's array (no second copy by np.stack)
     if kind == "cube":
-        faces: list[list] = [[] for _ in range(6)]
+        levels = [np.empty((6, dims(i)[1], dims(i)[0], 4), np.float32) for i in range(read)]
         for f in range(6):
             for i in range(stored):
                 w, h, _ = dims(i)
                 buf, pos = surface(pos, w, h, f"face {f} level {i}")
                 if i < read:
-                    faces[f].append(decode(buf, w, h))
-        levels = [np.stack([faces[f][i] for f in range(6)]) for i in range(read)]
+                    levels[i][f] = decode(buf, w, h)
     elif kind == "3d":
         for i in range(read):
             w, h, d = dims(i)
-            slices = []
+            level = np.empty((d, h, w, 4), np.float32)
             for z in range(d):
                 buf, pos = surface(pos, w, h, f"level {i} slice {z}")
-                slices.append(decode(buf, w, h))
-            levels.append(np.stack(slices))
+                level[z] = decode(buf, w, h)
+            levels.append(level)
     else:
         for i in range(read):
             w, h, _ = dims(i)

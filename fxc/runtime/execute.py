@@ -29,10 +29,9 @@ from .globjects import DrawProgram, Program, Texture
 from .images import api_image, api_texture, check_api_image
 from .observer import FrameObserver
 from .script import command_text, pick
-from .texdata import SAMPLER_KIND
+from .texdata import BUDGET_HINT, SAMPLER_KIND, bytes_text, chain_texels, target_budget_error
 
 TARGET = "glsl330"  # what the runtime compiles to (core 3.3 runs on every desktop GL context)
-MAX_TARGET_BYTES = 4 << 30  # refuse render-target sets beyond this (FX4005)
 D3D10_SAMPLER_TYPES = {"SamplerState", "SamplerComparisonState"}
 TRIANGLES = 0x0004
 
@@ -505,13 +504,20 @@ class Execution:
                 f"render target '{name}' would be {size[0]}x{size[1]}, over "
                 f"GL_MAX_TEXTURE_SIZE ({rt.max_texture_size})",
             )
-        have = sum(x.size[0] * x.size[1] * 16 for x in es.textures.values())
-        if have + size[0] * size[1] * 16 > MAX_TARGET_BYTES:
+        # the texture memory budget, before anything is allocated (texdata.py)
+        mips = not fmt.depth and tx.mip_levels is not None and (tx.mip_levels == 0 or tx.mip_levels > 1)
+        why = target_budget_error(name, fmt, size, mips, rt.max_texture_bytes)
+        if why is not None:
+            raise self._located("FX4005", name, why)
+        need = chain_texels("2d", size, mips) * fmt.texel_bytes
+        left = self._effect_bytes_left()
+        if need > left:
             raise self._located(
                 "FX4005",
                 name,
-                f"render target '{name}' ({size[0]}x{size[1]}) would take the effect's "
-                f"targets over {MAX_TARGET_BYTES >> 30} GiB",
+                f"render target '{name}' ({size[0]}x{size[1]} {fmt.name}, {bytes_text(need)}) would take the "
+                f"effect's textures and targets over {bytes_text(2 * rt.max_texture_bytes)} (twice the texture "
+                f"memory budget, {BUDGET_HINT})",
             )
         fill = None
         if (tx.semantic or "").upper() == "OFFSCREENRENDERTARGET":
@@ -526,10 +532,14 @@ class Execution:
         if fmt.depth:
             t = rt._make_depth(size, fmt, name)
         else:
-            mips = tx.mip_levels is not None and (tx.mip_levels == 0 or tx.mip_levels > 1)
             t = rt._make_color(size, fmt, name, mips, fill)
         es.textures[name] = t
         return t
+
+    def _effect_bytes_left(self) -> int:
+        """What one effect's textures and targets may still take: twice the texture memory
+        budget, less what they hold now (a ScriptExternal scene's effect counts its own)."""
+        return 2 * self.rt.max_texture_bytes - sum(x.nbytes for x in self.es.textures.values())
 
     def _located(self, code, name, message) -> FxError:
         """An error at the declaration of effect parameter `name` (a texture, a target ...)."""
@@ -1126,8 +1136,16 @@ class Execution:
         None (placeholder, with a warning)."""
         from .images import ImageError
 
+        budget = self.rt.max_texture_bytes
+        left = self._effect_bytes_left()
+        limit = None
+        if left < budget:
+            limit = (
+                f"the {bytes_text(max(0, left))} left of the effect's texture memory "
+                f"({bytes_text(2 * budget)}, twice the texture memory budget)"
+            )
         try:
-            data = api_texture(v, f"texture '{name}'", want)
+            data = api_texture(v, f"texture '{name}'", want, max(1, min(budget, left)), limit)
         except ImageError as exc:
             self._placeholder(name, f"texture '{name}': {exc}; a checker placeholder is used")
             return None

@@ -29,6 +29,13 @@ class TargetFormat:
     def bits(self) -> int:
         return {"f1": 8, "nu1": 8, "nu2": 16, "f2": 16, "f4": 32}[self.dtype]
 
+    @property
+    def texel_bytes(self) -> int:
+        """Bytes GL stores a texel in (a packed depth-stencil: 24/8 or 32F/8 + padding)."""
+        if self.depth:
+            return 8 if self.float_depth else 4
+        return self.components * self.bits // 8
+
 
 def _f(name, comps, dtype, swizzle="RGBA", **kw):
     return name, TargetFormat(name, comps, dtype, swizzle, **kw)

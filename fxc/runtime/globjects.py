@@ -39,6 +39,7 @@ class Texture:
         self.tex_kind = "2d"  # "2d" | "cube" | "3d" (texdata.KINDS)
         self.level_count = 1  # mip levels GL holds (or builds: `mips`)
         self.key: Any = None  # what a file / override / texture-shader texture was made from (Execution.texture)
+        self.nbytes = 0  # what it counts against the texture memory budget (fxc/runtime/texdata.py)
 
     @property
     def glo(self) -> int:

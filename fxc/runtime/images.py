@@ -67,7 +67,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from .errors import ImageError  # (raised here; its home is errors.py, which dds shares)
-from .texdata import TextureData, rgba
+from .texdata import DEFAULT_MAX_TEXTURE_BYTES, TextureData, rgba
 
 __all__ = [
     "ImageError",
@@ -114,15 +114,18 @@ _PIL_GUARD = threading.Lock()
 
 
 @contextmanager
-def _pixel_guard(max_size: int):
-    """Pillow's bomb guard at max_size**2 pixels for the duration, its warning made an error.
+def _pixel_guard(max_pixels: int | None):
+    """Pillow's bomb guard at `max_pixels` for the duration (None: off), its warning made an
+    error.
 
-    Pillow reads the module global at each check (on open, and on load for some formats), so
-    it is set around open + decode and restored; the lock keeps concurrent loads consistent.
+    Pillow reads the module global at each check (on open, and on load for some formats: an
+    ICO's embedded PNG), so it is set around each step and restored; the lock keeps
+    concurrent loads consistent.  `load_texture` opens with the guard off (fxc's own size and
+    budget checks, on the header, come first and name the sizes) and decodes with it on.
     """
     with _PIL_GUARD:
         old = Image.MAX_IMAGE_PIXELS
-        Image.MAX_IMAGE_PIXELS = max(1, max_size * max_size)
+        Image.MAX_IMAGE_PIXELS = None if max_pixels is None else max(1, max_pixels)
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("error", Image.DecompressionBombWarning)
@@ -138,16 +141,52 @@ def _check_size(path, width: int, height: int, max_size: int) -> None:
         raise ImageError(path, f"image is {width}x{height}, over the limit of {max_size} texels a side")
 
 
-def load_image(path, max_size: int = 16384) -> np.ndarray:
+def _check_budget(path, kind: str, size: tuple, stored_as: str, max_bytes: int, limit: str | None) -> None:
+    """The texture memory budget (texdata.file_budget_error), from the header."""
+    from .texdata import file_budget_error
+
+    why = file_budget_error(kind, size, stored_as, max_bytes, limit)
+    if why is not None:
+        raise ImageError(path, why)
+
+
+def _budget_pixels(max_size: int, max_bytes: int) -> int:
+    """The most texels of level 0 a 2D file may decode to: the side limit squared, or fewer
+    under the budget (level 0 and its chain, 16 bytes a texel: 4/3 of level 0)."""
+    from .texdata import HELD_TEXEL_BYTES
+
+    return max(1, min(max_size * max_size, max_bytes * 3 // (4 * HELD_TEXEL_BYTES)))
+
+
+_MODE_TEXT = {
+    "1": "1-bit grey",
+    "L": "grey",
+    "LA": "grey + alpha",
+    "La": "grey + alpha",
+    "P": "palette",
+    "PA": "palette + alpha",
+    "RGB": "RGB8",
+    "RGBA": "RGBA8",
+    "RGBa": "RGBA8",
+    "RGBX": "RGB8",
+    "I;16": "16-bit grey",
+    "I": "32-bit grey",
+    "F": "float grey",
+}
+
+
+def load_image(path, max_size: int = 16384, max_bytes: int = DEFAULT_MAX_TEXTURE_BYTES) -> np.ndarray:
     """Read a texture file -> (h, w, 4) float32 RGBA, row 0 the top row (module conventions):
     level 0 of `load_texture`; of a cube map its first face (+X), of a volume its first slice
     (what D3DX loads into a 2D texture)."""
     from .texdata import first_image
 
-    return first_image(load_texture(path, max_size))
+    return first_image(load_texture(path, max_size, max_bytes))
 
 
-def load_texture(path, max_size: int = 16384):
+def load_texture(
+    path, max_size: int = 16384, max_bytes: int = DEFAULT_MAX_TEXTURE_BYTES, budget_text: str | None = None
+):
     """Read a texture file -> `TextureData` (fxc/runtime/texdata.py).
 
     DDS files give their kind (2d, cube, 3d), every stored mip level and their format (see
@@ -156,56 +195,82 @@ def load_texture(path, max_size: int = 16384):
     PSD, ICO, QOI, JPEG 2000 and AVIF (as far as Pillow has them built in), Radiance .hdr and
     OpenEXR .exr (float RGB(A), range kept).
 
-    `max_size` (texels a side; for volumes also w * h * d <= max_size**2) also bounds memory:
-    the result takes 16 bytes a texel.
+    `max_size` (texels a side; for volumes also w * h * d <= max_size**2) and `max_bytes` (the
+    texture memory budget: the result as float32 RGBA with its full mip chain,
+    `texdata.file_budget_error`) are checked on the file's header, before anything is decoded.
+    `budget_text` says what `max_bytes` is in the message when it is not the budget itself.
+    Only a regular file is read (not a FIFO or a device).
 
     Any problem with the file -- missing, a directory, unreadable, not an image, an unsupported
-    variant, truncated or corrupt, zero width/height, wider or taller than `max_size`, a
-    decompression bomb -- raises `ImageError`, never another exception type.
+    variant, truncated or corrupt, zero width/height, wider or taller than `max_size`, over
+    `max_bytes`, a decompression bomb -- raises `ImageError`, never another exception type.
     """
-    from .texdata import TextureData, from_image
+    from .texdata import TextureData
 
     spath = os.fspath(path) if isinstance(path, os.PathLike) else str(path)
     if max_size < 1:
         raise ValueError(f"max_size must be positive, got {max_size}")
+    if max_bytes < 1:
+        raise ValueError(f"max_bytes must be positive, got {max_bytes}")
     if not os.path.exists(spath):
         raise ImageError(spath, "no such file")
     if os.path.isdir(spath):
         raise ImageError(spath, "is a directory, not an image file")
+    if not os.path.isfile(spath):
+        raise ImageError(spath, "is not a regular file")
     try:
         with open(spath, "rb") as f:
-            head = f.read(33)
+            head = f.read(148)
             if head[:4] == b"DDS ":
-                from .dds import decode_dds
+                from .dds import decode_dds, read_header
 
+                hdr = read_header(head, spath, max_size)
+                _check_budget(spath, hdr.kind, hdr.size, f"DDS {hdr.fmt.name}", max_bytes, budget_text)
                 f.seek(0)
                 return decode_dds(f.read(), spath, max_size)
             if _is_png16(head):
                 f.seek(0)
-                return from_image(_decode_png16(f.read(), spath, max_size), source_format="PNG16")
+                return _as_texture(_decode_png16(f.read(), spath, max_size, max_bytes, budget_text), "PNG16")
             if head.startswith(_HDR_SIGNATURES):
                 f.seek(0)
-                return from_image(_decode_hdr(f.read(), spath, max_size), source_format="RGBE")
+                return _as_texture(_decode_hdr(f.read(), spath, max_size, max_bytes, budget_text), "RGBE")
             if head[:4] == _EXR_MAGIC:
-                img, what = _decode_exr(spath, max_size)
-                return from_image(img, source_format=what)
+                img, what = _decode_exr(spath, max_size, max_bytes, budget_text)
+                return _as_texture(img, what)
             f.seek(0)
-            with _pixel_guard(max_size):
+            with _pixel_guard(None):  # the header only: fxc's checks name the sizes
                 im = Image.open(f, formats=_available_formats())
-                _check_size(spath, im.width, im.height, max_size)
+            stored = f"{_MODE_TEXT.get(im.mode, im.mode)} {im.format}"
+            _check_size(spath, im.width, im.height, max_size)
+            _check_budget(spath, "2d", im.size, stored, max_bytes, budget_text)
+            with _pixel_guard(_budget_pixels(max_size, max_bytes)):
                 im.load()
-            return TextureData("2d", [np.ascontiguousarray(_pil_to_float(im), np.float32)], False, im.format)
+            # a decoder may find another size than its header said (an ICO's embedded PNG)
+            _check_size(spath, im.width, im.height, max_size)
+            _check_budget(spath, "2d", im.size, stored, max_bytes, budget_text)
+            return TextureData("2d", [_pil_to_float(im)], False, im.format)
     except ImageError:
         raise
     except Image.UnidentifiedImageError:
         raise ImageError(spath, "not an image file in a format that can be read") from None
-    except (Image.DecompressionBombError, Image.DecompressionBombWarning) as e:
-        raise ImageError(spath, f"image too large (over the limit of {max_size} texels a side; {e})") from None
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning):
+        raise ImageError(
+            spath,
+            f"image decodes to more texels than its header says, over the limit "
+            f"({max_size} texels a side, texture memory budget {max_bytes} bytes)",
+        ) from None
     except MemoryError:
         raise ImageError(spath, "out of memory decoding the image") from None
     except Exception as e:  # noqa: BLE001 -- the decoders raise many types for bad data
         reason = str(e) or type(e).__name__
         raise ImageError(spath, f"cannot decode image: {reason}") from e
+
+
+def _as_texture(img: np.ndarray, source_format: str):
+    """One 2D level, the (h, w, 4) float32 image itself (no copy)."""
+    from .texdata import TextureData
+
+    return TextureData("2d", [np.ascontiguousarray(img, np.float32)], False, source_format).check()
 
 
 def _available_formats() -> tuple[str, ...]:
@@ -234,10 +299,6 @@ _F255 = np.float32(255.0)
 _F65535 = np.float32(65535.0)
 
 
-def _u8(a) -> np.ndarray:
-    return np.asarray(a, dtype=np.uint8).astype(np.float32) / _F255
-
-
 def _colour_key_alpha(im: Image.Image, raw: np.ndarray) -> np.ndarray | None:
     """Alpha from a colour key (PNG tRNS on grey / RGB images): 0 where the texel equals it."""
     key = im.info.get("transparency")
@@ -260,41 +321,53 @@ def from_pil(im: Image.Image) -> np.ndarray:
     return _pil_to_float(im)
 
 
+def _unorm_rgba(raw: np.ndarray, scale: np.float32, key_alpha: np.ndarray | None = None) -> np.ndarray:
+    """Integer samples (h, w) grey, (h, w, 2) grey + alpha, (h, w, 3) RGB, (h, w, 4) RGBA ->
+    (h, w, 4) float32 k / scale, written into one array and divided in place (the same
+    float32 quotient as converting first: peak memory is the result, not three copies)."""
+    if raw.ndim == 2:
+        raw = raw[..., None]
+    c = raw.shape[2]
+    out = np.empty(raw.shape[:2] + (4,), np.float32)
+    out[..., :3] = raw[..., :1] if c <= 2 else raw[..., :3]
+    if c in (2, 4):
+        out[..., 3] = raw[..., -1]
+        out /= scale
+    else:
+        out[..., :3] /= scale
+        out[..., 3] = 1.0 if key_alpha is None else key_alpha
+    return out
+
+
 def _pil_to_float(im: Image.Image) -> np.ndarray:
     mode = im.mode
     if mode == "F":
         return _grey(np.asarray(im, dtype=np.float32))
     if mode.startswith("I;16"):
         raw = np.asarray(im)
-        return _grey(raw.astype(np.float32) / _F65535, _colour_key_alpha(im, raw))
+        return _unorm_rgba(raw, _F65535, _colour_key_alpha(im, raw))
     if mode == "I":
         # 32-bit integer: what Pillow (older versions) gives for 16-bit grey PNG/PGM; the
         # 16-bit scale applies, larger values come out above 1.
         raw = np.asarray(im, dtype=np.int32)
         return _grey((raw.astype(np.float64) / 65535.0).astype(np.float32), _colour_key_alpha(im, raw))
     if mode == "1":
-        return _grey(_u8(im.convert("L")))
-    if mode == "L":
+        return _unorm_rgba(np.asarray(im.convert("L"), dtype=np.uint8), _F255)
+    if mode in ("L", "RGB"):
         raw = np.asarray(im, dtype=np.uint8)
-        return _grey(raw.astype(np.float32) / _F255, _colour_key_alpha(im, raw))
-    if mode == "LA":
-        raw = np.asarray(im, dtype=np.uint8).astype(np.float32) / _F255
-        return _grey(raw[..., 0], raw[..., 1])
-    if mode == "RGB":
-        raw = np.asarray(im, dtype=np.uint8)
-        return _rgb(raw.astype(np.float32) / _F255, _colour_key_alpha(im, raw))
-    if mode == "RGBA":
-        return np.ascontiguousarray(_u8(im))
+        return _unorm_rgba(raw, _F255, _colour_key_alpha(im, raw))
+    if mode in ("LA", "RGBA"):
+        return _unorm_rgba(np.asarray(im, dtype=np.uint8), _F255)
     if mode == "RGBX":
-        return _rgb(_u8(im)[..., :3])
+        return _unorm_rgba(np.asarray(im, dtype=np.uint8)[..., :3], _F255)
     if mode in ("P", "PA", "RGBa", "La"):
         # Palette (with tRNS / GIF transparency) and premultiplied modes: Pillow expands.
         src = im.convert("LA") if mode == "La" else im
         if src.mode == "LA":
             return _pil_to_float(src)
-        return np.ascontiguousarray(_u8(src.convert("RGBA")))
+        return _unorm_rgba(np.asarray(src.convert("RGBA"), dtype=np.uint8), _F255)
     # CMYK, YCbCr, LAB, HSV, ...: Pillow's conversion to RGB.
-    return _rgb(_u8(im.convert("RGB")))
+    return _unorm_rgba(np.asarray(im.convert("RGB"), dtype=np.uint8), _F255)
 
 
 # ---- 16-bit PNG, Radiance HDR, OpenEXR: through imagecodecs / OpenEXR ----------------------
@@ -312,43 +385,37 @@ def _is_png16(head: bytes) -> bool:
     )
 
 
-def _decode_png16(data: bytes, path, max_size: int) -> np.ndarray:
-    """libpng (imagecodecs) keeps all 16 bits; Pillow reads the header first (size limit, the
-    tRNS colour key, which libpng leaves to the caller)."""
+def _decode_png16(data: bytes, path, max_size: int, max_bytes: int, budget_text: str | None) -> np.ndarray:
+    """libpng (imagecodecs) keeps all 16 bits; Pillow reads the header first (size limit,
+    budget, the tRNS colour key, which libpng leaves to the caller)."""
     import io
 
     import imagecodecs
 
-    with _pixel_guard(max_size):
+    with _pixel_guard(None):
         im = Image.open(io.BytesIO(data), formats=("PNG",))
-        _check_size(path, im.width, im.height, max_size)
         key = im.info.get("transparency")
+    _check_size(path, im.width, im.height, max_size)
+    _check_budget(path, "2d", im.size, "16-bit PNG", max_bytes, budget_text)
     samples = np.asarray(imagecodecs.png_decode(data))
     if samples.dtype != np.uint16 or samples.shape[:2] != (im.height, im.width):
         raise ImageError(path, f"cannot decode image: unexpected 16-bit PNG data {samples.dtype} {samples.shape}")
     if samples.ndim == 2:
         samples = samples[..., None]
-    v = samples.astype(np.float32) / _F65535
     channels = samples.shape[2]
     key_alpha = None
     if key is not None and channels in (1, 3):
         want = np.asarray(key if isinstance(key, tuple) else (key,), np.int64)
         if want.size == channels:
             key_alpha = np.where(np.all(samples == want, axis=2), np.float32(0), np.float32(1))
-    if channels == 1:
-        return _grey(v[..., 0], key_alpha)
-    if channels == 2:
-        return _grey(v[..., 0], v[..., 1])
-    if channels == 3:
-        return _rgb(v, key_alpha)
-    return np.ascontiguousarray(v)
+    return _unorm_rgba(samples, _F65535, key_alpha)
 
 
 _HDR_SIGNATURES = (b"#?RADIANCE", b"#?RGBE")
 _EXR_MAGIC = b"\x76\x2f\x31\x01"
 
 
-def _decode_hdr(data: bytes, path, max_size: int) -> np.ndarray:
+def _decode_hdr(data: bytes, path, max_size: int, max_bytes: int, budget_text: str | None) -> np.ndarray:
     """Radiance RGBE (.hdr) through imagecodecs: float RGB as stored (EXPOSURE and colour
     headers are not applied), alpha 1.  Standard orientation ``-Y H +X W`` (top row first) and
     ``+Y H +X W`` (bottom row first) are read; others are refused."""
@@ -367,6 +434,7 @@ def _decode_hdr(data: bytes, path, max_size: int) -> np.ndarray:
         )
     height, width = int(res[1]), int(res[3])
     _check_size(path, width, height, max_size)
+    _check_budget(path, "2d", (width, height), "Radiance RGBE", max_bytes, budget_text)
     flip = res[0] == b"+Y"
     if flip:  # imagecodecs reads the standard orientation only: rows come bottom first
         data = data[: end + 2] + b"-Y" + data[end + 4 :]
@@ -376,7 +444,7 @@ def _decode_hdr(data: bytes, path, max_size: int) -> np.ndarray:
     return _rgb(rgb[::-1] if flip else rgb)
 
 
-def _decode_exr(path, max_size: int) -> tuple[np.ndarray, str]:
+def _decode_exr(path, max_size: int, max_bytes: int, budget_text: str | None) -> tuple[np.ndarray, str]:
     """OpenEXR (first part, level 0): R, G, B, A channels (A missing -> 1), or Y (grey);
     half and float kept as they are (NaN, Inf and negative values included)."""
     import OpenEXR
@@ -384,6 +452,7 @@ def _decode_exr(path, max_size: int) -> tuple[np.ndarray, str]:
     with OpenEXR.File(path, header_only=True) as f:
         (x0, y0), (x1, y1) = (tuple(int(v) for v in p) for p in f.header()["dataWindow"])
     _check_size(path, x1 - x0 + 1, y1 - y0 + 1, max_size)
+    _check_budget(path, "2d", (x1 - x0 + 1, y1 - y0 + 1), "OpenEXR", max_bytes, budget_text)
     with OpenEXR.File(path, separate_channels=True) as f:  # the pixels live while it is open
         ch = f.channels()
         if any(c.xSampling != 1 or c.ySampling != 1 for c in ch.values()):
@@ -394,7 +463,9 @@ def _decode_exr(path, max_size: int) -> tuple[np.ndarray, str]:
     r, g, b, a, y = (planes.get(n) for n in "RGBAY")
     what = "EXR " + "/".join("half" if k == "float16" else k for k in kinds)
     if r is not None and g is not None and b is not None:
-        return _rgb(np.stack([r, g, b], -1), a), what
+        out = _grey(r, a)  # (one RGBA array, written channel by channel)
+        out[..., 1], out[..., 2] = g, b
+        return out, what
     if y is not None:
         return _grey(y, a), what
     raise ImageError(path, f"OpenEXR file has no R, G, B or Y channels (channels: {', '.join(names) or 'none'})")
@@ -865,14 +936,17 @@ def api_image(value, what: str = "input") -> np.ndarray:
     raise _not_accepted(value, what)
 
 
-def api_texture(value, what: str, want: str = "2d") -> TextureData:
+def api_texture(
+    value, what: str, want: str = "2d", max_bytes: int = DEFAULT_MAX_TEXTURE_BYTES, budget_text: str | None = None
+) -> TextureData:
     """A texture given through the API (`textures=`, a texture parameter in `params=`) ->
     `TextureData` of the kind the sampler reads (`want`: 4-D arrays are cube faces for a cube
-    sampler, else volume slices).  Paths load as `load_texture` does (ImageError)."""
+    sampler, else volume slices).  Paths load as `load_texture` does (ImageError), under the
+    texture memory budget `max_bytes`; arrays and images are the caller's, already in memory."""
     if isinstance(value, TextureData):
         return value
     if isinstance(value, (str, os.PathLike)):
-        return load_texture(os.fspath(value))
+        return load_texture(os.fspath(value), max_bytes=max_bytes, budget_text=budget_text)
     a = api_image(value, what)
     if a.ndim == 4:
         kind = "cube" if want == "cube" and a.shape[0] == 6 and a.shape[1] == a.shape[2] else "3d"

@@ -55,6 +55,7 @@ from .globjects import read_texture
 from .meshes import Mesh
 from .observer import create as create_observer
 from .scene import Scene
+from .texdata import DEFAULT_MAX_TEXTURE_BYTES, check_budget_arg
 
 __all__ = ["Frame", "FrameInfo", "ImageLike", "Runtime", "test_pattern"]
 
@@ -201,7 +202,12 @@ class Runtime(Caches):
     use it as a context manager) to free everything fxc made (a context passed in stays the
     application's).  `safe_math=True` compiles every pass with the GLSL backend's guards for
     what HLSL leaves undefined (normalize of a zero vector -> 0, pow(0, 0) -> 1; frac below 1,
-    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).
+    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).  `max_texture_bytes` is the
+    texture memory budget (default 2 GiB, fxc/runtime/texdata.py): a texture file that would
+    decode to more (as float32 RGBA with its mip chain) reads the checker placeholder with a
+    warning FX4002 naming the sizes, checked on its header before decoding; a render target
+    over it (in its format's bytes) is error FX4005 before it is allocated; and one effect's
+    textures and targets together stay within twice it.
 
     Wrong arguments are TypeErrors (a size that is not two integers, a ctx that is not a
     moderngl.Context) or ValueErrors (a size below 1x1, an unknown format or backend); the
@@ -216,8 +222,13 @@ class Runtime(Caches):
         background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
         backend: str = "glsl",
         safe_math: bool = False,
+        max_texture_bytes: int = DEFAULT_MAX_TEXTURE_BYTES,
     ) -> None:
         self._size = _size_arg(size)
+        try:
+            budget = check_budget_arg(max_texture_bytes)
+        except ValueError as exc:
+            raise argument_error("FX4006", str(exc)) from None
         if ctx is not None and not isinstance(ctx, moderngl.Context):
             raise TypeError(
                 f"ctx must be a moderngl.Context (moderngl.create_context() in a window, or "
@@ -257,6 +268,7 @@ class Runtime(Caches):
             ctx.__exit__(None, None, None)
             glstate.make_current(was)
         self.backend = backend
+        self.max_texture_bytes = budget  # (texdata: each texture; all of one effect's, twice it)
         # compile every pass with the GLSL backend's safe_math guards (normalize(0) -> 0,
         # pow(0, 0) -> 1, ...); part of the program cache key, so it may be switched between renders
         self.safe_math = bool(safe_math)

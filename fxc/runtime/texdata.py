@@ -34,6 +34,17 @@ Helpers: `full_chain_length`, `level_size`, `from_image`, `TextureData.size`,
 `TextureData.check`, `complete_chain`, `first_image`; `rgba` (an API image array as RGBA) and
 `SAMPLER_KIND` (the kind a GLSL sampler type reads).
 
+The texture memory budget (`Runtime(max_texture_bytes=)`, `--max-texture-bytes`; default
+`DEFAULT_MAX_TEXTURE_BYTES`, 2 GiB) bounds each texture fxc makes, checked from a file's
+header or a target's declaration before anything is decoded or allocated:
+* a texture file: as this record holds it, float32 RGBA (16 bytes a texel), every face / slice,
+  with its full mip chain (D3DX's default for a loaded texture; an incomplete stored chain is
+  completed) -- `file_budget_error`;
+* a render target: in its format's bytes a texel, with its mips when it has them --
+  `target_budget_error` (fxc/runtime/execute.py).
+The default lets every texture D3D9 hardware took through (8192x8192 with its chain: 1.3 GiB)
+and refuses what only a hostile or broken file asks for (16000x16000: 5.1 GiB).
+
 Images given through the API (`input=`, `textures=`) become `TextureData` in
 `images.api_texture` (its one home, with `images.api_image`).
 """
@@ -103,6 +114,75 @@ class TextureData:
             if got != want:
                 raise ValueError(f"level {i} is {'x'.join(map(str, got))}, expected {'x'.join(map(str, want))}")
         return self
+
+
+DEFAULT_MAX_TEXTURE_BYTES = 2 << 30
+HELD_TEXEL_BYTES = 16  # float32 RGBA, as `levels` hold every texel
+BUDGET_HINT = "--max-texture-bytes, Runtime(max_texture_bytes=)"
+
+
+def chain_texels(kind: str, size: tuple, mips: bool = True) -> int:
+    """Texels of a texture whose level 0 is `size` ((w, h); (w, h, d) for 3d), every face of a
+    cube, with the full mip chain (`mips`) or level 0 only."""
+    n = full_chain_length(*size) if mips else 1
+    total = 0
+    for i in range(n):
+        t = 1
+        for s in level_size(size, i):
+            t *= s
+        total += t
+    return total * (6 if kind == "cube" else 1)
+
+
+def bytes_text(n: int) -> str:
+    """A byte count for a message: '512 MiB', '3.8 GiB', '900 bytes'."""
+    for unit, shift in (("TiB", 40), ("GiB", 30), ("MiB", 20), ("KiB", 10)):
+        if n >= 1 << shift:
+            v = n / (1 << shift)
+            return f"{v:.0f} {unit}" if v == int(v) or v >= 100 else f"{v:.1f} {unit}"
+    return f"{n} bytes"
+
+
+def size_text(kind: str, size: tuple) -> str:
+    """'16000x16000', '6 faces of 512x512', '256x256x64'."""
+    dims = "x".join(str(int(s)) for s in size)
+    return f"6 faces of {dims}" if kind == "cube" else dims
+
+
+def file_budget_error(kind: str, size: tuple, stored_as: str, max_bytes: int, limit: str | None = None) -> str | None:
+    """Why a texture file of this header is not decoded (over `max_bytes`, module docstring),
+    or None.  `stored_as` names its format ('RGBA8 PNG', 'DDS DXT1 (BC1)'); `limit` says what
+    `max_bytes` is when it is not the budget itself (what is left of an effect's)."""
+    level0 = chain_texels(kind, size, False) * HELD_TEXEL_BYTES
+    total = chain_texels(kind, size) * HELD_TEXEL_BYTES
+    if total <= max_bytes:
+        return None
+    return (
+        f"would decode to {size_text(kind, size)} {stored_as} = {bytes_text(level0)} as float32 RGBA "
+        f"({bytes_text(total)} with mips), over {limit or 'the texture memory budget of ' + bytes_text(max_bytes)} "
+        f"({BUDGET_HINT})"
+    )
+
+
+def target_budget_error(name: str, fmt, size: tuple, mips: bool, max_bytes: int) -> str | None:
+    """Why render target `name` (a `formats.TargetFormat`, (w, h)) is not allocated, or None."""
+    n = chain_texels("2d", size, mips) * fmt.texel_bytes
+    if n <= max_bytes:
+        return None
+    return (
+        f"render target '{name}' would be {size_text('2d', size)} {fmt.name} = {bytes_text(n)}"
+        + (" with mips" if mips else "")
+        + f", over the texture memory budget of {bytes_text(max_bytes)} ({BUDGET_HINT})"
+    )
+
+
+def check_budget_arg(max_bytes) -> int:
+    """`max_texture_bytes` as given -> int (a positive whole number of bytes)."""
+    if isinstance(max_bytes, bool) or not isinstance(max_bytes, (int, np.integer)):
+        raise TypeError(f"max_texture_bytes must be a whole number of bytes, not {type(max_bytes).__name__}")
+    if max_bytes < 1:
+        raise ValueError(f"max_texture_bytes must be positive, got {max_bytes}")
+    return int(max_bytes)
 
 
 def full_chain_length(*size) -> int:
