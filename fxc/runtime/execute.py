@@ -516,8 +516,8 @@ class Execution:
                 "FX4005",
                 name,
                 f"render target '{name}' ({size[0]}x{size[1]} {fmt.name}, {bytes_text(need)}) would take the "
-                f"effect's textures and targets over {bytes_text(2 * rt.max_texture_bytes)} (twice the texture "
-                f"memory budget, {BUDGET_HINT})",
+                f"textures and targets of this effect over {bytes_text(2 * rt.max_texture_bytes)} (twice the "
+                f"texture memory budget, {BUDGET_HINT})",
             )
         fill = None
         if (tx.semantic or "").upper() == "OFFSCREENRENDERTARGET":
@@ -1141,8 +1141,8 @@ class Execution:
         limit = None
         if left < budget:
             limit = (
-                f"the {bytes_text(max(0, left))} left of the effect's texture memory "
-                f"({bytes_text(2 * budget)}, twice the texture memory budget)"
+                f"the {bytes_text(max(0, left))} left to this effect (its textures and targets together: "
+                f"{bytes_text(2 * budget)}, twice the texture memory budget)"
             )
         try:
             data = api_texture(v, f"texture '{name}'", want, max(1, min(budget, left)), limit)

@@ -139,7 +139,7 @@ def bytes_text(n: int) -> str:
     for unit, shift in (("TiB", 40), ("GiB", 30), ("MiB", 20), ("KiB", 10)):
         if n >= 1 << shift:
             v = n / (1 << shift)
-            return f"{v:.0f} {unit}" if v == int(v) or v >= 100 else f"{v:.1f} {unit}"
+            return f"{v:.0f} {unit}" if v >= 100 else f"{v:.1f}".removesuffix(".0") + f" {unit}"
     return f"{n} bytes"
 
 
