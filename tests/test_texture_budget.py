@@ -25,7 +25,6 @@ import pytest
 
 from conftest import ROOT, gl_runtime, missing_tool
 from fxc.runtime.images import ImageError, load_texture, save_png
-from fxc.runtime.texdata import DEFAULT_MAX_TEXTURE_BYTES, chain_texels
 
 PEAK_BOUND = 1 << 30  # the child's resident memory, bytes
 AS_LIMIT = 4 << 30  # the child's address space: a regression fails (MemoryError) instead of eating the machine
@@ -206,6 +205,7 @@ def test_byte_count_spellings():
 
 # ----------------------------------------------------------------------------- in process
 def test_load_texture_checks_the_header_against_the_budget(tmp_path):
+    from fxc.runtime.texdata import chain_texels
     p = tmp_path / "a.png"
     save_png(str(p), np.ones((64, 64, 4)))
     need = chain_texels("2d", (64, 64)) * 16  # 87376 bytes: 64 KiB of level 0 and its chain
@@ -231,6 +231,7 @@ def test_load_texture_checks_the_header_against_the_budget(tmp_path):
 
 def test_default_budget_takes_the_largest_d3d9_textures():
     """8192x8192 with its chain (1.33 GiB as float32 RGBA) is in; 16000x16000 is out."""
+    from fxc.runtime.texdata import DEFAULT_MAX_TEXTURE_BYTES, chain_texels
     assert DEFAULT_MAX_TEXTURE_BYTES == 2 << 30
     assert chain_texels("2d", (8192, 8192)) * 16 <= DEFAULT_MAX_TEXTURE_BYTES
     assert chain_texels("cube", (4096, 4096)) * 16 <= DEFAULT_MAX_TEXTURE_BYTES
