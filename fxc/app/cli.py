@@ -59,11 +59,36 @@ class _ArgumentParser(argparse.ArgumentParser):
 
 
 # -- option values: each `type=` function raises ArgumentTypeError, which argparse prints as a
-# usage error (exit 2) ---------------------------------------------------------------------
+# usage error (exit 2).  Numbers are HLSL literals, as in an effect file (the grammar's FLOAT and
+# INT tokens: fxc.front.syntax.builder.number_literal): 2, 0x1F, 017, 3u, 0.5, .5, 1., 1e3, 2.5f,
+# with a sign and blanks around allowed; not Python's 1_0, inf, nan or 0x1.8p3 -----------------
+_NUMBER_FORMS = "a number as HLSL writes one: 2, 0x1F, 0.5, .5, 1e3, 2.5f"
+
+
+def _literal(text: str) -> int | float:
+    from ..front.syntax.builder import number_literal
+
+    t = text.strip()
+    sign = -1 if t[:1] == "-" else 1
+    if t[:1] in ("-", "+"):
+        t = t[1:]
+    v = number_literal(t) if t else None
+    if v is None:
+        raise argparse.ArgumentTypeError(f"'{text}' is not {_NUMBER_FORMS}")
+    return sign * v
+
+
+def _whole(text: str) -> int:
+    v = _literal(text)
+    if not isinstance(v, int):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number")
+    return v
+
+
 def _size(text: str) -> tuple[int, int]:
-    """WxH (also W*H), both at least 1."""
-    parts = text.lower().replace("*", "x").split("x")
-    if len(parts) != 2 or not all(p.strip().isdigit() for p in parts):
+    """WxH (also W*H), both decimal and at least 1."""
+    parts = [p.strip() for p in text.lower().replace("*", "x").split("x")]
+    if len(parts) != 2 or not all(p.isascii() and p.isdigit() for p in parts):
         raise argparse.ArgumentTypeError(f"'{text}' is not WxH (e.g. 640x480)")
     w, h = int(parts[0]), int(parts[1])
     if w < 1 or h < 1:
@@ -79,24 +104,24 @@ def _sizes(text: str) -> list[tuple[int, int]]:
 
 
 def _positive_int(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    n = _whole(text)
     if n < 1:
         raise argparse.ArgumentTypeError(f"must be at least 1 (got {n})")
     return n
 
 
 def _finite(text: str) -> float:
+    """A number that is finite as a float (the shader's type: within +-3.4e38)."""
     import math
+    import struct
 
+    v = float(_literal(text))
     try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+        struct.pack("<f", v)  # OverflowError past float's range (after rounding)
+    except OverflowError:
+        v = math.inf
     if not math.isfinite(v):
-        raise argparse.ArgumentTypeError(f"'{text}' is not a finite number")
+        raise argparse.ArgumentTypeError(f"'{text}' is not a finite number (a float is within +-3.4e38)")
     return v
 
 
@@ -108,15 +133,21 @@ def _angles(text: str) -> list[float]:
     return [_finite(x) for x in items]
 
 
-def _named_numbers(text: str) -> tuple[str, list[float]]:
-    """--set NAME=V[,V...]: the name and the numbers (NAME= alone: no numbers)."""
+def _named_numbers(text: str) -> tuple[str, list[int | float]]:
+    """--set NAME=V[,V...]: the name and the numbers (NAME= alone: no numbers).  A value past
+    float's range is the runtime's to warn about (FX4006), as one from the API."""
     name, eq, value = text.partition("=")
     if not eq or not name.strip():
         raise argparse.ArgumentTypeError(f"'{text}' is not NAME=V[,V...]")
-    try:
-        return name.strip(), [float(v) for v in value.split(",")] if value.strip() else []
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{name.strip()}: '{value}' is not a number list") from None
+    if not value.strip():
+        return name.strip(), []
+    values = []
+    for item in value.split(","):
+        try:
+            values.append(_literal(item))
+        except argparse.ArgumentTypeError:
+            raise argparse.ArgumentTypeError(f"{name.strip()}: '{item}' is not {_NUMBER_FORMS}") from None
+    return name.strip(), values
 
 
 def _named_path(text: str) -> tuple[str, str]:
@@ -640,9 +671,10 @@ def _compile_one(args, file: str, out: str, target: str, color: bool, log) -> in
     if out_text is not None:
         print(out_text)
     if ckey is not None:
-        from . import cache
+        from . import cache, interrupts
 
-        cache.store(cdir, ckey, cache.dependencies(r.unit), files, out_text, err_text)
+        with interrupts.deferred():  # a signal waits for the entry to be whole (it is quick)
+            cache.store(cdir, ckey, cache.dependencies(r.unit), files, out_text, err_text)
     return 0
 
 
@@ -685,6 +717,24 @@ def _readable(path: str) -> str | None:
         return exc.strerror or str(exc)
 
 
+def _check_render_outputs(args) -> None:
+    """OutputError for an output of `fxc render` that cannot be written whatever the render
+    gives: an unknown image extension for -o, a file where a folder goes."""
+    from .outputs import OutputError, check_writable
+
+    if args.out:
+        from ..runtime.images import unknown_image_extension
+
+        why = unknown_image_extension(args.out)
+        if why is not None:
+            raise OutputError(args.out, why)
+    for path in (args.out, args.raw):
+        if path:
+            check_writable(path)
+    if args.keep_targets is not None:
+        check_writable(args.keep_targets, folder=True)
+
+
 def cmd_render(args) -> int:
     from ..diagnostics import FxError
 
@@ -701,7 +751,9 @@ def cmd_render(args) -> int:
         print(f"fxc: error FX4010: {opt}: cannot read '{path}': {why}", file=sys.stderr)
     if bad:
         return 1
+    _check_render_outputs(args)  # before the render: a long render must not be lost to a typo
     from ..effect.load import run_frontend
+    from . import interrupts
 
     color = _use_color(args)
     r = run_frontend(args.file, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
@@ -720,6 +772,7 @@ def cmd_render(args) -> int:
         scene.time = args.time
         inp = args.input
         with Runtime(size=size, format=args.format, backend=args.backend, safe_math=args.safe_math) as rt:
+            rt.stop_check = interrupts.check  # SIGINT / SIGTERM stop the render at a pass boundary
             if args.scene:
                 spath, _, stech = args.scene.partition(":") if not os.path.exists(args.scene) else (args.scene, "", "")
                 sr = run_frontend(spath, defines=args.defines, include_dirs=args.include_dirs, root=args.root)
@@ -727,19 +780,20 @@ def cmd_render(args) -> int:
                 if sr.effect is None or sr.diagnostics.has_errors:
                     return 1
                 inp = (sr.effect, stech or None)
-            frame = rt.render(
-                r.effect,
-                args.technique,
-                params=params,
-                textures=textures,
-                scene=scene,
-                mesh=args.mesh,
-                input=inp,
-                frames=args.frames,
-                reference=args.reference,
-                strict=args.strict,
-                keep_targets=args.keep_targets is not None,
-            )
+            with interrupts.deferred():
+                frame = rt.render(
+                    r.effect,
+                    args.technique,
+                    params=params,
+                    textures=textures,
+                    scene=scene,
+                    mesh=args.mesh,
+                    input=inp,
+                    frames=args.frames,
+                    reference=args.reference,
+                    strict=args.strict,
+                    keep_targets=args.keep_targets is not None,
+                )
             for d in frame.diagnostics:
                 print(d.render(caret=not args.no_caret, color=color), file=sys.stderr)
             from . import outputs
@@ -749,7 +803,11 @@ def cmd_render(args) -> int:
             if args.raw:
                 import numpy as np
 
-                outputs.write_with(args.raw, lambda tmp: np.save(tmp, np.asarray(frame, np.float32)))
+                def raw(tmp: str) -> None:
+                    with open(tmp, "wb") as f:  # a file, not a name: numpy.save adds .npy to a name without it
+                        np.save(f, np.asarray(frame, np.float32))
+
+                outputs.write_with(args.raw, raw)
             if frame.reference is not None:
                 print(frame.reference.table())
             from .outputs import OutputError
@@ -861,24 +919,30 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         ap.print_help()
         return 2
+    from .interrupts import Interrupted, handling
     from .outputs import OutputError
 
     try:
-        return {
-            "check": cmd_check,
-            "info": cmd_info,
-            "compile": cmd_compile,
-            "render": cmd_render,
-            "gallery": cmd_gallery,
-            "report": cmd_report,
-        }[args.command](args)
+        with handling():  # SIGINT / SIGTERM: Interrupted (fxc/app/interrupts.py)
+            return {
+                "check": cmd_check,
+                "info": cmd_info,
+                "compile": cmd_compile,
+                "render": cmd_render,
+                "gallery": cmd_gallery,
+                "report": cmd_report,
+            }[args.command](args)
     except UsageError as exc:
         sub = next(a for a in ap._actions if isinstance(a, argparse._SubParsersAction))
         sub.choices[args.command].error(str(exc))
     except OutputError as exc:
         print(f"fxc: error: {exc}", file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
+    except Interrupted as exc:  # the outputs' temporaries are gone by now
+        print("fxc: interrupted", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:  # (no handler: not the main thread)
+        print("fxc: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return 0

@@ -6,11 +6,14 @@ optional selection (`EFFECT[:TECHNIQUE]`) and a frame count.  Gives: one PNG per
 `index.html` (no scripts, no external resources) in the output folder, progress lines on
 stderr, and an exit status (0, or 1 when any effect failed to load or render; the others are
 still rendered).  Nothing is written outside the output folder.  `gallery.json` in the folder
-lists every file the run wrote with its SHA-256; the next run first deletes those files (plain
-files directly in the folder whose content is unchanged), so images of techniques that no longer
+lists every file the run wrote with its SHA-256 (rewritten as each file is complete, before
+it takes its name: a run killed at any moment leaves no image of its own unlisted, and every
+image under its final name whole); the next run first deletes those files (plain files
+directly in the folder whose content is unchanged), so images of techniques that no longer
 exist do not linger, and nothing else: a user's own files, and gallery files the user changed,
-stay.  index.html: a section per effect (its input scene first, when it has its own), a heading
-per technique, each sweep as a row of its values side by side; every image with the technique's
+stay.  SIGINT / SIGTERM stop the run at the next pass boundary (fxc.app.interrupts).
+index.html: a section per effect (its input scene first, when it has its own), a heading per
+technique, each sweep as a row of its values side by side; every image with the technique's
 tweakable parameters and the values used, and its median frame time.
 
 What is rendered:
@@ -443,37 +446,36 @@ class Gallery:
         status = self.plan()
         if status is not None:
             return status
-        from .outputs import OutputError, make_dir
+        from .outputs import OutputError, make_dir, remove_folders
 
+        made: list[str] = []
         try:
-            make_dir(self.out_dir)
-        except OutputError as exc:
-            self.say(f"fxc: error: {exc}")
-            return 1
-        self.remove_previous()
-        try:
+            make_dir(self.out_dir, made)
+            self.remove_previous()
             return self._render_all()
         except OutputError as exc:
             self.say(f"fxc: error: {exc}")
             return 1
         finally:
-            try:
-                self.write_manifest()
-            except OutputError as exc:
-                self.say(f"fxc: error: {exc}")
+            remove_folders(made)  # only while still empty: nothing could be written
 
     # -- what the gallery wrote: gallery.json ---------------------------------------------------
     def _write(self, name: str, content) -> None:
         """Write `name` into the output folder (`content` as for `write_output`) and record it
-        in the manifest with its SHA-256, so that the next run removes only what this one made."""
+        in the manifest with its SHA-256, so that the next run removes only what this one made.
+        The manifest is rewritten as each file is complete, before the file is renamed into
+        place: a run killed at any moment leaves no file of its own unlisted (a listed file may
+        be missing, or older: its digest differs, and the next run leaves it)."""
         import hashlib
 
         from .outputs import write_output
 
-        path = os.path.join(self.out_dir, name)
-        write_output(path, content)
-        with open(path, "rb") as f:
-            self.written[name] = hashlib.sha256(f.read()).hexdigest()
+        def ready(tmp: str) -> None:
+            with open(tmp, "rb") as f:
+                self.written[name] = hashlib.sha256(f.read()).hexdigest()
+            self.write_manifest()
+
+        write_output(os.path.join(self.out_dir, name), content, ready)
 
     def write_manifest(self) -> None:
         import json
@@ -534,12 +536,15 @@ class Gallery:
         else:
             inp = None
         inputs: dict = {}  # effect file -> the Frame of its own input scene (INPUT_SCENE_FOR)
+        from . import interrupts
+
         try:
             rt = Runtime(size=self.size)
         except FxError as exc:
             for d in exc.diagnostics:
                 self.say(d.render(caret=self.caret))
             return 1
+        rt.stop_check = interrupts.check  # SIGINT / SIGTERM stop a render at a pass boundary
         images, labels, marks = [], [], []
         try:
             for k, job in enumerate(self.jobs, 1):
@@ -557,8 +562,9 @@ class Gallery:
                 try:
                     # one untimed warm-up frame (GLSL compile and link, texture uploads), then
                     # the timed frames
-                    warm = rt.render(job.effect, job.technique, strict=self.strict, **kw)
-                    frame = rt.render(job.effect, job.technique, frames=self.frames, **kw)
+                    with interrupts.deferred():
+                        warm = rt.render(job.effect, job.technique, strict=self.strict, **kw)
+                        frame = rt.render(job.effect, job.technique, frames=self.frames, **kw)
                     job.placeholders = {**warm.placeholders, **frame.placeholders}
                     text = (
                         {"fxc-placeholder-textures": "\n".join(f"{k}: {v}" for k, v in job.placeholders.items())}

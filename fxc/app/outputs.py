@@ -12,14 +12,19 @@ the final name (`os.replace`, atomic within a folder).  A tree of files (`write_
 compile`) is staged whole before the first rename, the manifest renamed last: a full disk, an
 unwritable folder or a file in the way leaves the previous outputs as they were, and a killed
 process leaves at most hidden temporaries, never a truncated file under a final name or a
-manifest naming files that are not there.  On an error the temporaries and the folders this
-call made are removed.  No fsync: this is about interrupted and failed writes, not power loss.
+manifest naming files that are not there.  On an error (and on `KeyboardInterrupt` or fxc's
+`Interrupted`, SIGINT / SIGTERM) the temporaries and the folders this call made are removed.
+A process killed outright (SIGKILL, a crash) cannot remove its temporaries: the first write of
+a later fxc into the same folder removes them (`remove_stale`: names of the temporary pattern
+whose process id is no running process).  No fsync: this is about interrupted and failed
+writes, not power loss.
 """
 
 from __future__ import annotations
 
 import errno
 import os
+import re
 
 TYPE_CHECKING = False
 if TYPE_CHECKING:
@@ -62,13 +67,54 @@ def make_dir(path: str, made: list[str] | None = None) -> None:
 
 
 _counter = 0
+_TEMPORARY = re.compile(r"\..+\.fxc-tmp-([0-9]+)-[0-9]+(?:\.[^.]*)?\Z", re.DOTALL)  # as _temporary names them
+_swept: set[str] = set()  # folders remove_stale has looked at in this process
+
+
+def _running(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, ValueError):
+        return pid > 0  # a process of another user (or an id no process can have)
+    return True
+
+
+def remove_stale(folder: str) -> list[str]:
+    """Remove the temporaries of killed fxc processes from `folder` (plain files named as
+    `_temporary` names them, whose process id no running process has); returns their names.
+    A process id reused by another process keeps its files until that one ends."""
+    removed: list[str] = []
+    try:
+        entries = list(os.scandir(folder or "."))
+    except OSError:
+        return removed
+    for e in entries:
+        m = _TEMPORARY.match(e.name)
+        if m is None or _running(int(m.group(1))):
+            continue
+        try:
+            if e.is_file(follow_symlinks=False):
+                os.unlink(e.path)
+                removed.append(e.name)
+        except OSError:
+            pass
+    return removed
 
 
 def _temporary(path: str) -> tuple[str, int]:
-    """A new temporary file beside `path` (same extension): (its path, an open descriptor)."""
+    """A new temporary file beside `path` (same extension): (its path, an open descriptor).
+    The first in a folder removes the stale temporaries there (`remove_stale`)."""
     global _counter
     folder, name = os.path.split(path)
     ext = os.path.splitext(name)[1]
+    key = os.path.abspath(folder or ".")
+    if key not in _swept:
+        _swept.add(key)
+        remove_stale(folder)
     while True:
         _counter += 1
         tmp = os.path.join(folder, f".{name}.fxc-tmp-{os.getpid()}-{_counter}{ext}")
@@ -100,6 +146,25 @@ def _write_all(fd: int, data: bytes) -> None:
     view = memoryview(data)
     while view:
         view = view[os.write(fd, view) :]
+
+
+def check_writable(path: str, folder: bool = False) -> None:
+    """`OutputError` now, before the work, when `path` surely cannot be written: a file (not a
+    folder) where one of its folders goes, or a folder where the file (`folder` False) goes.
+    Nothing is made; what only the write itself can tell (permissions, a full disk) it tells."""
+    path = os.fspath(path)
+    if not folder:
+        _check_target(path)
+    elif os.path.exists(path) and not os.path.isdir(path):
+        raise OutputError(path, os.strerror(errno.ENOTDIR))
+    here = os.path.dirname(os.path.normpath(path)) if path else ""
+    while here and not os.path.isdir(here):
+        if os.path.lexists(here):
+            raise OutputError(here, os.strerror(errno.ENOTDIR))
+        up = os.path.dirname(here)
+        if up == here:
+            break
+        here = up
 
 
 def _check_target(path: str) -> None:
@@ -145,9 +210,9 @@ def write_tree(out_dir: str, files: list[tuple[str, bytes]], last: str = "manife
     return os.path.join(out_dir, last)
 
 
-def write_file(path: str, data: bytes) -> None:
+def write_file(path: str, data: bytes, ready: Callable[[str], object] | None = None) -> None:
     """Write one file (its folder made if needed) through a temporary file beside it."""
-    with staged(path) as tmp:
+    with staged(path, ready) as tmp:
         with open(tmp, "wb") as f:
             f.write(data)
 
@@ -158,15 +223,18 @@ def write_text(path: str, text: str) -> None:
 
 class staged:
     """`with staged(path) as tmp: writer(tmp)`: `tmp` is a new empty file beside `path` with
-    the same extension (for writers that take a path: Pillow, numpy.save, matplotlib); on
-    success it is renamed to `path`, on an exception removed, and an OSError - or an error of
-    fxc's image writer about `tmp` (`fxc.runtime.errors.ImageError`: `.path`, `.reason`) -
-    becomes an `OutputError` naming `path`.  The folder of `path` is made when missing."""
+    the same extension (for writers that take a path: Pillow, matplotlib; numpy.save appends
+    .npy to a name without it, so give it an open file); on success `ready(tmp)` (when given:
+    the file is complete, not yet in place) and it is renamed to `path`, on an exception
+    removed, and an OSError - or an error of fxc's image writer about `tmp`
+    (`fxc.runtime.errors.ImageError`: `.path`, `.reason`) - becomes an `OutputError` naming
+    `path`.  The folder of `path` is made when missing."""
 
-    def __init__(self, path: str):
+    def __init__(self, path: str, ready: Callable[[str], object] | None = None):
         self.path = os.fspath(path)
         self.tmp = ""
         self.made: list[str] = []
+        self.ready = ready
 
     def __enter__(self) -> str:
         try:
@@ -182,10 +250,16 @@ class staged:
     def __exit__(self, kind, exc, tb) -> None:
         if exc is None:
             try:
+                if self.ready is not None:
+                    self.ready(self.tmp)
                 os.replace(self.tmp, self.path)
                 return
             except OSError as e:
                 exc = e
+            except BaseException:
+                _remove([self.tmp])
+                _remove_dirs(self.made)
+                raise
         _remove([self.tmp])
         _remove_dirs(self.made)
         if isinstance(exc, OSError):
@@ -195,17 +269,26 @@ class staged:
             raise OutputError(self.path, reason.removeprefix("cannot write: ")) from None
 
 
-def write_output(path: str, content: bytes | str | Callable[[str], object]) -> None:
-    """Write one output: bytes, text (UTF-8), or a writer called with the temporary path."""
+def write_output(
+    path: str, content: bytes | str | Callable[[str], object], ready: Callable[[str], object] | None = None
+) -> None:
+    """Write one output: bytes, text (UTF-8), or a writer called with the temporary path;
+    `ready(tmp)` as in `staged`."""
+    if isinstance(content, str):
+        content = content.encode("utf-8")
     if callable(content):
-        write_with(path, content)
-    elif isinstance(content, str):
-        write_text(path, content)
+        write_with(path, content, ready)
     else:
-        write_file(path, content)
+        write_file(path, content, ready)
 
 
-def write_with(path: str, writer: Callable[[str], object]) -> None:
+def write_with(path: str, writer: Callable[[str], object], ready: Callable[[str], object] | None = None) -> None:
     """`writer(tmp)` writes the file; it lands at `path` whole (see `staged`)."""
-    with staged(path) as tmp:
+    with staged(path, ready) as tmp:
         writer(tmp)
+
+
+def remove_folders(made: list[str]) -> None:
+    """Remove the folders `make_dir` made (innermost first) that are still empty: after a
+    command wrote nothing into them."""
+    _remove_dirs(made)

@@ -174,19 +174,29 @@ def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root
         row.error = r.diagnostics.render(caret=False)
         return row
     key = case.format
+    from . import interrupts
+
     rt = rt_cache.get(key)
     if rt is None:
         rt = rt_cache[key] = Runtime(size=case.size, format=case.format)
+        rt.stop_check = interrupts.check  # SIGINT / SIGTERM stop a render at a pass boundary
     rt.size = case.size
     scene = Scene()
     scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
     post = is_post_process(r.effect)
     inp = test_pattern(*case.size) if post else None
     try:
-        rt.render(r.effect, case.technique, params=case.params, scene=scene, input=inp)  # warm-up
-        fr = rt.render(
-            r.effect, case.technique, params=case.params, scene=scene, input=inp, frames=max(2, frames), reference=True
-        )
+        with interrupts.deferred():
+            rt.render(r.effect, case.technique, params=case.params, scene=scene, input=inp)  # warm-up
+            fr = rt.render(
+                r.effect,
+                case.technique,
+                params=case.params,
+                scene=scene,
+                input=inp,
+                frames=max(2, frames),
+                reference=True,
+            )
     except FxError as exc:
         row.error = "; ".join(d.render(caret=False) for d in exc.diagnostics)
         return row
@@ -207,7 +217,8 @@ def run_case(rt_cache: dict, effects_dir: str, case: Case, frames: int = 5, root
         ss = 4
         w, h = case.size
         rt.size = (w * ss, h * ss)
-        big = rt.render(r.effect, "SquareWave", params=case.params, scene=scene, reference=True)
+        with interrupts.deferred():
+            big = rt.render(r.effect, "SquareWave", params=case.params, scene=scene, reference=True)
         rt.release_effect(r.effect)
         rt.size = case.size
         ideal = big.reference.image.reshape(h, ss, w, ss, 4).mean(axis=(1, 3))
@@ -566,13 +577,23 @@ def main(
     if not cases:
         print("fxc report: nothing to measure", file=log)
         return 2
-    from .outputs import OutputError, make_dir
+    from .outputs import OutputError, make_dir, remove_folders
 
+    made: list[str] = []
     try:
-        make_dir(out_dir)
+        make_dir(out_dir, made)
     except OutputError as exc:
         print(f"fxc: error: {exc}", file=log)
         return 1
+    try:
+        return _measure(out_dir, effects_dir, cases, frames, log, command, root, progress)
+    finally:
+        remove_folders(made)  # only while still empty: interrupted, or nothing could be written
+
+
+def _measure(out_dir, effects_dir, cases, frames, log, command, root, progress) -> int:
+    from .outputs import OutputError
+
     rows: list[Row] = []
     cache: dict = {}
     t0 = time.perf_counter()

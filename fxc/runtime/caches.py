@@ -331,6 +331,7 @@ class Caches:
     max_texture_size: int
     max_anisotropy: float
     _size: tuple[int, int]
+    stop_check: Any  # called at every pass boundary, or None (Runtime's docstring)
 
     def __init__(self) -> None:
         self._effects: dict[int, EffectState] = {}

@@ -115,8 +115,12 @@ class Execution:
             arr = np.full(want, arr[0])  # a scalar splats, as in HLSL
         if arr.size != want:
             raise argument_error("FX4006", f"parameter '{name}' is {p.type} ({want} values); got {arr.size}")
-        if not np.all(np.isfinite(arr)):
-            self.es.warn("FX4006", f"parameter '{name}' is given a non-finite value {arr.tolist()}", name)
+        with np.errstate(over="ignore"):  # as the shader reads it: a float past its range is infinite
+            stored = arr.astype(np.float32)
+        if not np.all(np.isfinite(stored)):
+            past = "" if not np.all(np.isfinite(arr)) else f" ({arr.tolist()} is past float's range)"
+            arr = np.where(np.isfinite(stored), arr, stored)  # +-inf: the upload's cast has nothing to overflow
+            self.es.warn("FX4006", f"parameter '{name}' is given a non-finite value {arr.tolist()}{past}", name)
         self.values[name] = arr
         self.user.add(name)
 
@@ -633,6 +637,7 @@ class Execution:
 
     # -- ScriptExternal ----------------------------------------------------------------------
     def external(self):
+        self.pass_boundary()
         if self.input_effect is not None:
             self.nested(*self.input_effect)
             if self.observer is not None:
@@ -708,12 +713,20 @@ class Execution:
         else:
             self.draw(p, "buffer" if self.postprocess else "geometry")
 
+    def pass_boundary(self) -> None:
+        """Before each draw (a pass, a `Draw=`, a ScriptExternal): where a render may be
+        stopped (`Runtime.stop_check`: what it raises ends the render between two draws)."""
+        stop = self.rt.stop_check
+        if stop is not None:
+            stop()
+
     def draw(self, p, what):
         if p is None:
             return
         if what == "scene":
             self.external()
             return
+        self.pass_boundary()
         rt, state = self.rt, self.state
         pv = self.selection(p)  # a shader-array pass: the variant its index selects now
         if pv is None:
@@ -812,11 +825,11 @@ class Execution:
             if written.get(glsl) is v:  # value arrays are replaced, never changed in place
                 continue
             flat = v if v.size == want else np.resize(v, want)
-            data = (
-                np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes()
-                if dt is not np.float32
-                else flat.astype(np.float32).tobytes()
-            )
+            if dt is np.float32:
+                data = flat.astype(np.float32).tobytes()
+            else:
+                with np.errstate(invalid="ignore"):  # past the integer's range: numpy's value, no warning
+                    data = np.nan_to_num(flat, nan=0.0, posinf=3.4e38, neginf=-3.4e38).astype(dt).tobytes()
             if prog.last.get(glsl) != data:
                 uni.write(data)
                 prog.last[glsl] = data

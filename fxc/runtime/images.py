@@ -79,6 +79,7 @@ __all__ = [
     "to_rgba8",
     "save_png",
     "save_image",
+    "unknown_image_extension",
     "contact_sheet",
 ]
 
@@ -662,6 +663,15 @@ _PIL_WRITE = {
 }
 
 
+def unknown_image_extension(path: str) -> str | None:
+    """Why `save_image` cannot write `path` by its extension, or None when it can (checked by
+    `fxc render -o` before it renders)."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext in (".png", ".npy") or ext in _PIL_WRITE:
+        return None
+    return f"unknown image extension {ext or '(none)'!r} (use .png, .npy, " + ", ".join(sorted(_PIL_WRITE)) + ")"
+
+
 def save_image(path, img: np.ndarray) -> None:
     """Write an image by the path's extension: ``.png`` 8-bit RGBA (`save_png`); ``.npy`` the
     float32 (h, w, 4) array itself (numpy.save, row 0 top); ``.jpg``/``.jpeg`` 8-bit RGB (alpha
@@ -683,10 +693,7 @@ def save_image(path, img: np.ndarray) -> None:
         return
     fmt = _PIL_WRITE.get(ext)
     if fmt is None:
-        raise ImageError(
-            spath,
-            f"unknown image extension {ext or '(none)'!r} (use .png, .npy, " + ", ".join(sorted(_PIL_WRITE)) + ")",
-        )
+        raise ImageError(spath, str(unknown_image_extension(spath)))
     im = Image.fromarray(to_rgba8(rgba), "RGBA")
     kwargs = {}
     if fmt in ("JPEG", "BMP", "GIF", "PPM"):

@@ -36,7 +36,7 @@ import contextlib
 import operator
 import os
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any, overload
 
 import moderngl
@@ -203,6 +203,11 @@ class Runtime(Caches):
     what HLSL leaves undefined (normalize of a zero vector -> 0, pow(0, 0) -> 1; frac below 1,
     fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).
 
+    `stop_check` (an attribute, default None): a callable the renders call at every pass
+    boundary (before each draw and each ScriptExternal); what it raises ends the render there,
+    between two GL draws (fxc's command line raises `fxc.app.interrupts.Interrupted` after
+    SIGINT / SIGTERM; an application can stop a long render from a cancel button the same way).
+
     Wrong arguments are TypeErrors (a size that is not two integers, a ctx that is not a
     moderngl.Context) or ValueErrors (a size below 1x1, an unknown format or backend); the
     ValueErrors are also `FxError`s carrying an FX4xxx diagnostic (the command line prints them)."""
@@ -263,6 +268,7 @@ class Runtime(Caches):
         self.format = format
         self.state_scope = state_scope
         self.background = tuple(float(x) for x in background)
+        self.stop_check: Callable[[], object] | None = None  # called at every pass boundary (above)
         super().__init__()
         try:
             self._size = self._check_size(self._size)

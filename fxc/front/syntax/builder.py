@@ -142,6 +142,29 @@ def _float_value(text: str) -> tuple[float, str]:
     return float(text), ""
 
 
+_NUMBER_RX: list = []  # the grammar's FLOAT and INT terminals, compiled on first use
+
+
+def number_literal(text: str) -> int | float | None:
+    """The value of `text` read as one HLSL numeric literal (the grammar's FLOAT or INT token,
+    converted as the parser converts it): an int for `10`, `0x1F`, `017` (octal), `3u`, `2L`;
+    a float for `1.5`, `1.`, `.5`, `1e3`, `2.5f`, `1.0h`, `1.0lf` (its decimal value, float64).
+    None when it is not one: `1_0`, `0x1.8p3`, `inf`, `nan`, `+1`, ` 1`, an integer of more
+    than 100 digits (the parser's "too large")."""
+    if not _NUMBER_RX:
+        import re
+
+        from .fx_tables import REGEXPS
+
+        _NUMBER_RX.extend(re.compile(REGEXPS[t]) for t in ("FLOAT", "INT"))
+    floats, ints = _NUMBER_RX
+    if floats.fullmatch(text):
+        return _float_value(text)[0]
+    if ints.fullmatch(text) and len(text) <= 100:
+        return _int_value(text)[0]
+    return None
+
+
 class _Builder:
     """The parser's callbacks: one method per grammar rule/alias (the rule names and `-> alias`
     names of fx.lark), each gets the children (tokens and earlier results) and returns an AST
