@@ -269,3 +269,210 @@ def test_missing_texture_or_input_file_is_an_error(tmp_path):
         "fxc: error FX4010: --input: cannot read 'nope.png': No such file or directory",
     ], p.stderr
     assert not list(tmp_path.iterdir())
+
+
+# ----------------------------------------------------------------------------- killed, full disk
+def _popen(*args, cwd=ROOT, **kw):
+    env = {k: v for k, v in os.environ.items() if k != "FXC_DEBUG"}
+    env.update({"PYTHONPATH": str(ROOT), "FXC_NO_CACHE": "1"})
+    return subprocess.Popen([sys.executable, "-m", "fxc", *map(str, args)], cwd=cwd, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+
+
+def _temporaries(folder):
+    return sorted(n for n in os.listdir(folder) if ".fxc-tmp-" in n)
+
+
+def _gallery_is_whole(out):
+    """Every image under its final name decodes to the end and gallery.json lists it with its
+    SHA-256 (hidden temporaries aside)."""
+    import hashlib
+
+    from PIL import Image
+
+    if not out.exists():
+        return 0
+    listed = {}
+    if (out / "gallery.json").exists():  # renamed into place: whole whenever it is there
+        listed = json.loads((out / "gallery.json").read_text())["files"]
+    pngs = [n for n in os.listdir(out) if n.endswith(".png") and not n.startswith(".")]
+    for n in pngs:
+        with Image.open(out / n) as im:
+            im.load()  # a truncated PNG raises here
+        assert listed.get(n) == hashlib.sha256((out / n).read_bytes()).hexdigest(), (n, sorted(listed))
+    return len(pngs)
+
+
+def test_gallery_killed_at_any_moment_leaves_only_whole_listed_images(tmp_path, gl):
+    """SIGKILL after t seconds, t spread over a whole run (stratified, seeded): never a truncated
+    PNG under its final name, never one gallery.json does not list; the hidden temporaries a
+    killed process cannot remove are removed by the next run into the folder."""
+    import random
+    import time
+
+    out = tmp_path / "g"
+
+    def args(i):  # two sizes by turns: each run's images differ from the last run's
+        return ["gallery", "-o", out, "--only", "phong", "--only", "toon", "--size", f"{40 + 8 * (i % 2)}x48",
+                "--frames", "1"]
+    t0 = time.monotonic()
+    p = fxc_cli(*args(0))
+    whole = time.monotonic() - t0
+    assert p.returncode == 0, p.stderr
+    expected = _gallery_is_whole(out)
+    assert expected >= 5 and _temporaries(out) == []
+    rng = random.Random(20)
+    kills = 6
+    for i in range(kills):  # after t seconds, t stratified over a whole run's time
+        proc = _popen(*args(i + 1))
+        time.sleep(whole * (i + rng.random()) / kills)
+        proc.kill()
+        proc.communicate(timeout=60)
+        _gallery_is_whole(out)
+    for i in range(1, expected, 3):  # and 0-30 ms after the i-th render's line: while images are written
+        proc = _popen(*args(i))
+        for _ in range(i):
+            proc.stderr.readline()
+        time.sleep(rng.random() * 0.03)
+        proc.kill()
+        proc.communicate(timeout=60)
+        _gallery_is_whole(out)
+    p = fxc_cli(*args(0))
+    assert p.returncode == 0, p.stderr
+    assert _gallery_is_whole(out) == expected and _temporaries(out) == []  # the stale ones removed
+
+
+def test_stale_temporaries_of_dead_processes_are_removed_by_the_next_write(tmp_path):
+    from fxc.app import outputs
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    pid = int(dead.stdout)
+    (tmp_path / f".x.png.fxc-tmp-{pid}-3.png").write_bytes(b"half")  # a killed fxc's
+    (tmp_path / f".manifest.json.fxc-tmp-{pid}-1.json").write_bytes(b"{")
+    (tmp_path / f".y.png.fxc-tmp-{os.getppid()}-1.png").write_bytes(b"live")  # a running process's: kept
+    (tmp_path / "mine.fxc-tmp-1-1.png").write_bytes(b"not the pattern")  # the user's
+    outputs._swept.discard(os.path.abspath(tmp_path))
+    outputs.write_file(str(tmp_path / "z.txt"), b"z")
+    assert sorted(os.listdir(tmp_path)) == [f".y.png.fxc-tmp-{os.getppid()}-1.png", "mine.fxc-tmp-1-1.png", "z.txt"]
+
+
+def _fill(folder):
+    """Fill the file system of `folder` to the last byte."""
+    with open(folder / "filler", "wb", buffering=0) as f:
+        for chunk in (4096, 1):
+            try:
+                while f.write(b"\0" * chunk):
+                    pass
+            except OSError as exc:
+                assert exc.errno == errno.ENOSPC
+
+
+def _snapshot(folder):
+    return {os.path.relpath(os.path.join(d, f), folder): open(os.path.join(d, f), "rb").read()
+            for d, _, fs in os.walk(folder) for f in fs}
+
+
+def _full_disk_leaves_old_outputs(p, out, before, reason):
+    assert p.returncode == 1, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"fxc: error: cannot write '{out}") and \
+        lines[0].endswith(f"': {reason}"), p.stderr
+    assert _snapshot(out) == before  # the old files as they were: no 0-byte file, no temporaries
+
+
+def test_compile_onto_a_full_disk_tmpfs(tmp_path, gl):
+    """A 64 KiB tmpfs filled up: the old outputs stay, no new folder or file stays, one line.
+    (Needs mount -t tmpfs, i.e. root with CAP_SYS_ADMIN; the RLIMIT_FSIZE test below runs
+    everywhere.)"""
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    m = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(disk)], capture_output=True, text=True)
+    if m.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here ({m.stderr.strip() or m.returncode}); the RLIMIT_FSIZE test covers it")
+    try:
+        out = disk / "out"
+        assert fxc_cli("compile", PHONG, "-o", out).returncode == 0
+        before = _snapshot(out)
+        _fill(disk)
+        enospc = os.strerror(errno.ENOSPC)
+        _full_disk_leaves_old_outputs(fxc_cli("compile", PHONG, "-t", "glsl450", "-o", out), out, before, enospc)
+        p = fxc_cli("compile", PHONG, "-o", disk / "new" / "deeper")  # (mkdir may succeed, a file not)
+        lines = p.stderr.strip().splitlines()
+        assert p.returncode == 1 and len(lines) == 1 and lines[0].startswith(
+            f"fxc: error: cannot write '{disk / 'new' / 'deeper'}") and lines[0].endswith(enospc), p.stderr
+        assert not (disk / "new").exists()  # the folders it made, removed
+        p = fxc_cli("gallery", "-o", disk / "g", "--only", "phong", "--size", "8x8", "--frames", "1")
+        assert p.returncode == 1 and p.stderr.strip().splitlines()[-1].endswith(enospc), p.stderr
+        assert sum("error" in line for line in p.stderr.splitlines()) == 1 and not (disk / "g").exists()
+        p = fxc_cli("render", PHONG, "--size", "8x8", "-o", disk / "x.png", "--raw", disk / "x.npy")
+        assert p.returncode == 1 and p.stderr.strip().endswith(enospc), p.stderr
+        assert sorted(os.listdir(disk)) == ["filler", "out"]
+    finally:
+        subprocess.run(["umount", str(disk)])
+
+
+def _file_size_limit(limit):
+    def preexec():
+        import resource
+        import signal
+
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past the limit fails (EFBIG)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+    return preexec
+
+
+def test_compile_past_the_file_size_limit(tmp_path):
+    """ENOSPC's twin that needs no mount: RLIMIT_FSIZE in the child makes a write past the limit
+    fail (EFBIG, "File too large"): the old outputs stay whole, no 0-byte p0.vert, no manifest."""
+    out = tmp_path / "out"
+    assert fxc_cli("compile", PHONG, "-o", out).returncode == 0
+    before = _snapshot(out)
+    env = {k: v for k, v in os.environ.items() if k != "FXC_DEBUG"}
+    env.update({"PYTHONPATH": str(ROOT), "FXC_NO_CACHE": "1", "PYTHONDONTWRITEBYTECODE": "1"})
+    for limit in (0, 600, 4000):  # the first file, a later pass, the manifest (15 KB)
+        p = subprocess.run([sys.executable, "-m", "fxc", "compile", PHONG, "-t", "glsl450", "-o", str(out)],
+                           capture_output=True, text=True, env=env, cwd=ROOT, preexec_fn=_file_size_limit(limit))
+        _full_disk_leaves_old_outputs(p, out, before, os.strerror(errno.EFBIG))
+    p = subprocess.run([sys.executable, "-m", "fxc", "compile", PHONG, "-o", str(tmp_path / "new")],
+                       capture_output=True, text=True, env=env, cwd=ROOT, preexec_fn=_file_size_limit(4000))
+    one_error_line(p, str(tmp_path / "new" / "manifest.json"), os.strerror(errno.EFBIG))
+    assert sorted(os.listdir(tmp_path)) == ["out"]  # new/ and its technique folders removed
+
+
+# ----------------------------------------------------------------------------- every output flag
+def test_render_outputs_are_checked_before_rendering(tmp_path):
+    """-o with an unknown extension (or none), -o / --raw under a file, --keep-targets on a file:
+    one line, exit 1, before the 100,000 frames (the subprocess limit would stop them)."""
+    afile = tmp_path / "afile"
+    afile.write_text("in the way")
+    long = ["--size", "8x8", "--frames", "100000"]
+    cases = [
+        (["-o", tmp_path / "x.xyz"], str(tmp_path / "x.xyz"), "unknown image extension '.xyz'"),
+        (["-o", afile], str(afile), "unknown image extension '(none)'"),
+        (["-o", afile / "x.png"], str(afile), os.strerror(errno.ENOTDIR)),
+        (["--raw", afile / "sub" / "x.npy"], str(afile), os.strerror(errno.ENOTDIR)),
+        (["--keep-targets", afile], str(afile), os.strerror(errno.ENOTDIR)),
+        (["--raw", tmp_path], str(tmp_path), os.strerror(errno.EISDIR)),
+    ]
+    for opts, named, reason in cases:
+        p = subprocess.run([sys.executable, "-m", "fxc", "render", PHONG, *long, *map(str, opts)],
+                           capture_output=True, text=True, timeout=60, cwd=ROOT,
+                           env={**os.environ, "PYTHONPATH": str(ROOT)})
+        one_error_line(p, named)
+        assert reason in p.stderr, p.stderr
+    assert afile.read_text() == "in the way" and sorted(os.listdir(tmp_path)) == ["afile"]
+
+
+def test_raw_onto_an_existing_file_without_extension(tmp_path, gl):
+    """--raw NAME (no .npy): NAME itself holds the array (numpy.save appends .npy to a bare name:
+    the old code left NAME empty and a stray temporary beside it)."""
+    (tmp_path / "raw").write_text("old")
+    p = fxc_cli("render", PHONG, "--size", "8x8", "--raw", tmp_path / "raw")
+    assert p.returncode == 0, p.stderr
+    assert np.load(tmp_path / "raw").shape == (8, 8, 4) and os.listdir(tmp_path) == ["raw"]
+
+
+def test_info_graph_output_the_file_system_refuses(tmp_path):
+    for out, named, reason in _bad_places(tmp_path):
+        for ext in (".svg", ".png"):
+            one_error_line(fxc_cli("info", PHONG, "--graph", out + "/g" + ext), named, reason)
