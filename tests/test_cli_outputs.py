@@ -453,14 +453,16 @@ def test_render_outputs_are_checked_before_rendering(tmp_path):
         (["--raw", afile / "sub" / "x.npy"], str(afile), os.strerror(errno.ENOTDIR)),
         (["--keep-targets", afile], str(afile), os.strerror(errno.ENOTDIR)),
         (["--raw", tmp_path], str(tmp_path), os.strerror(errno.EISDIR)),
+        (["--reference", "-o", tmp_path / "e.png"], str(tmp_path / "e.error.png"), os.strerror(errno.EISDIR)),
     ]
+    (tmp_path / "e.error.png").mkdir()  # where the error map goes
     for opts, named, reason in cases:
         p = subprocess.run([sys.executable, "-m", "fxc", "render", PHONG, *long, *map(str, opts)],
                            capture_output=True, text=True, timeout=60, cwd=ROOT,
                            env={**os.environ, "PYTHONPATH": str(ROOT)})
         one_error_line(p, named)
         assert reason in p.stderr, p.stderr
-    assert afile.read_text() == "in the way" and sorted(os.listdir(tmp_path)) == ["afile"]
+    assert afile.read_text() == "in the way" and sorted(os.listdir(tmp_path)) == ["afile", "e.error.png"]
 
 
 def test_raw_onto_an_existing_file_without_extension(tmp_path, gl):

@@ -1,14 +1,17 @@
 """The `fxc` command line.
 
 Takes: argv.  Gives: exit codes (0 clean, 1 diagnostics with errors or an output that cannot
-be written, 2 usage) and text on stdout/stderr; never a Python traceback for bad input.
+be written, 2 usage, 130 / 143 stopped by SIGINT / SIGTERM: `fxc: interrupted`, partial
+outputs removed, fxc/app/interrupts.py) and text on stdout/stderr; never a Python traceback
+for bad input.
 
 The synopsis is README.md's "Command line" (tests/test_cli_usage.py keeps it and these parsers
-equal).  Bad option values (`--size 0x0`, `--frames 0`, `--set X`) are argparse usage errors
-(exit 2, `usage: ...`), by the `type=` functions below; an unknown subcommand, target,
-technique or parameter says which names there are and which are close (`did_you_mean`).
-Paths on the command line are relative to the working folder; outputs go through
-`outputs` (whole files or none; `fxc: error: cannot write 'PATH': REASON`).
+equal).  Bad option values (`--size 0x0`, `--frames 0`, `--set X`, `--set X=1_0`) are argparse
+usage errors (exit 2, `usage: ...`), by the `type=` functions below (numbers are HLSL literals);
+an unknown subcommand, target, technique or parameter says which names there are and which are
+close (`did_you_mean`).  Paths on the command line are relative to the working folder; outputs
+go through `outputs` (whole files or none; `fxc: error: cannot write 'PATH': REASON`), those of
+`fxc render` checked before it renders.
 """
 
 from __future__ import annotations
@@ -731,6 +734,10 @@ def _check_render_outputs(args) -> None:
     for path in (args.out, args.raw):
         if path:
             check_writable(path)
+    if args.out and args.reference:
+        from .render_outputs import error_map_path
+
+        check_writable(error_map_path(args.out))
     if args.keep_targets is not None:
         check_writable(args.keep_targets, folder=True)
 

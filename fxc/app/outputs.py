@@ -196,13 +196,16 @@ def write_tree(out_dir: str, files: list[tuple[str, bytes]], last: str = "manife
                 raise OutputError(final, _reason(exc, final)) from None
             finally:
                 os.close(fd)
-        for i, (tmp, final) in enumerate(staged):
-            try:
-                os.replace(tmp, final)
-            except OSError as exc:
-                _remove(t for t, _ in staged[i:])
-                staged = []
-                raise OutputError(final, _reason(exc, final)) from None
+        from .interrupts import deferred
+
+        with deferred():  # SIGINT / SIGTERM wait for the renames: never half the new files
+            for i, (tmp, final) in enumerate(staged):
+                try:
+                    os.replace(tmp, final)
+                except OSError as exc:
+                    _remove(t for t, _ in staged[i:])
+                    staged = []
+                    raise OutputError(final, _reason(exc, final)) from None
     except BaseException:  # KeyboardInterrupt too: nothing half-made stays
         _remove(t for t, _ in staged)
         _remove_dirs(made)
