@@ -55,6 +55,7 @@ from .globjects import read_texture
 from .meshes import Mesh
 from .observer import create as create_observer
 from .scene import Scene
+from .script import MAX_PASSES_PER_FRAME
 
 __all__ = ["Frame", "FrameInfo", "ImageLike", "Runtime", "test_pattern"]
 
@@ -201,7 +202,9 @@ class Runtime(Caches):
     use it as a context manager) to free everything fxc made (a context passed in stays the
     application's).  `safe_math=True` compiles every pass with the GLSL backend's guards for
     what HLSL leaves undefined (normalize of a zero vector -> 0, pow(0, 0) -> 1; frac below 1,
-    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).
+    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).  `max_passes_per_frame`: a frame
+    that would run more passes is refused before it runs (FX4012, counted from the Script's
+    loops; default 100,000).
 
     `stop_check` (an attribute, default None): a callable the renders call at every pass
     boundary (before each draw and each ScriptExternal); what it raises ends the render there,
@@ -221,6 +224,7 @@ class Runtime(Caches):
         background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
         backend: str = "glsl",
         safe_math: bool = False,
+        max_passes_per_frame: int = MAX_PASSES_PER_FRAME,
     ) -> None:
         self._size = _size_arg(size)
         if ctx is not None and not isinstance(ctx, moderngl.Context):
@@ -234,6 +238,11 @@ class Runtime(Caches):
             raise argument_error("FX4006", f"unknown backend '{backend}' (expected glsl or spirv)")
         if state_scope not in ("technique", "pass"):
             raise ValueError("state_scope must be 'technique' or 'pass'")
+        if not isinstance(max_passes_per_frame, int) or isinstance(max_passes_per_frame, bool):
+            raise TypeError(f"max_passes_per_frame must be an int, not {type(max_passes_per_frame).__name__}")
+        if max_passes_per_frame < 1:
+            raise argument_error("FX4006", f"max_passes_per_frame must be at least 1 (got {max_passes_per_frame})")
+        self.max_passes_per_frame = max_passes_per_frame  # FX4012 past it (fxc.runtime.script)
         self._own = ctx is None
         self._depth = 0  # nesting of bound()
         was = glstate.egl_current()  # made current again afterwards (creating a context makes it current)
@@ -380,6 +389,7 @@ class Runtime(Caches):
         reference: bool = False,
         strict: bool = False,
         target: None = None,
+        timeout: float | None = None,
     ) -> Frame: ...
 
     @overload
@@ -399,6 +409,7 @@ class Runtime(Caches):
         reference: bool = False,
         strict: bool = False,
         target: moderngl.Texture | moderngl.Framebuffer,
+        timeout: float | None = None,
     ) -> FrameInfo: ...
 
     @_current
@@ -418,6 +429,7 @@ class Runtime(Caches):
         reference: bool = False,
         strict: bool = False,
         target: moderngl.Texture | moderngl.Framebuffer | None = None,
+        timeout: float | None = None,
     ) -> Frame | FrameInfo:
         """Render `technique` (default: what STANDARDSGLOBAL's Script selects, else the first
         valid technique) and return the default target as a `Frame` (row 0 at the top).
@@ -447,6 +459,7 @@ class Runtime(Caches):
         `frames`: how many times to render it; each frame is timed from its start to the end of
         `ctx.finish()`, its wall time (`time.perf_counter`) into `frame.times` and the calling
         thread's CPU time over the same span (`time.thread_time`) into `frame.cpu_times`.
+        `timeout`: seconds; the render stops at the first pass boundary after them (FX4013).
 
         Wrong arguments: an effect that is not an Effect (a path: call fxc.load) or an image of
         another type is a TypeError; an unknown technique, parameter or texture, a bad value,
@@ -476,6 +489,7 @@ class Runtime(Caches):
         before = len(es.diags.items)
         scene = scene if scene is not None else Scene()
         run = Execution(self, es, dict(params or {}), scene, mesh, input, dict(textures or {}))
+        run.set_timeout(timeout)
         tech = run.pick_technique(technique)
         times, cpu_times = [], []
         clock, cpu_clock = time.perf_counter, time.thread_time
