@@ -31,16 +31,9 @@ def _terminal_columns() -> int:
     (and with it fnmatch, zlib, bz2, lzma: ~3.0 ms of every cold `fxc compile`, median of 15 fresh
     processes that import it after re, argparse and json) only when it is
     given no width, and every `add_argument` builds a formatter."""
-    try:
-        columns = int(os.environ["COLUMNS"])
-    except (KeyError, ValueError):
-        columns = 0
-    if columns <= 0:
-        try:
-            columns = os.get_terminal_size(sys.__stdout__.fileno()).columns  # type: ignore[union-attr]
-        except (AttributeError, ValueError, OSError):
-            columns = 0
-    return columns or 80
+    from .progress import terminal_columns
+
+    return terminal_columns(sys.__stdout__)
 
 
 class _HelpFormatter(argparse.HelpFormatter):

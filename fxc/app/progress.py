@@ -33,6 +33,21 @@ def is_terminal(stream) -> bool:
         return False
 
 
+def terminal_columns(stream) -> int:
+    """COLUMNS, else the width of the terminal `stream` writes to, else 80 (the rule of
+    `shutil.get_terminal_size()`, without importing shutil: see fxc/app/cli.py)."""
+    try:
+        columns = int(os.environ["COLUMNS"])
+    except (KeyError, ValueError):
+        columns = 0
+    if columns <= 0:
+        try:
+            columns = os.get_terminal_size(stream.fileno()).columns
+        except (AttributeError, ValueError, OSError):
+            columns = 0
+    return columns or 80
+
+
 class Progress:
     """The line; file-like (`write`, `flush`), so `print(text, file=progress)` puts `text`
     above it."""
@@ -48,17 +63,7 @@ class Progress:
         self._shown = False
 
     def _columns(self) -> int:
-        """COLUMNS, else the terminal's width, else 80 (as shutil.get_terminal_size)."""
-        try:
-            columns = int(os.environ["COLUMNS"])
-        except (KeyError, ValueError):
-            columns = 0
-        if columns <= 0:
-            try:
-                columns = os.get_terminal_size(self.stream.fileno()).columns
-            except (AttributeError, ValueError, OSError):
-                columns = 0
-        return columns or 80
+        return terminal_columns(self.stream)
 
     def line(self) -> str:
         """The progress line as it is drawn now (without the carriage return)."""
