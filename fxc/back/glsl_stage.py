@@ -313,11 +313,24 @@ class StageGen:
 
     _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion
 
-    def operand(self, e: N.Expr) -> str:
-        """An operand of a GLSL binary operator: a scalar splatted to a vector stays a scalar
-        (GLSL applies vector-scalar arithmetic component-wise)."""
+    def _splatted_scalar(self, e: N.Expr) -> N.Expr | None:
+        """The scalar an implicit or explicit splat to a vector or matrix spreads, or None."""
         inner = self.expr_of_chain(e)
-        if inner is not e and isinstance(norm(inner.type), T.Scalar) and isinstance(norm(e.type), T.Vector):
+        if (
+            inner is not e
+            and isinstance(norm(inner.type), T.Scalar)
+            and isinstance(norm(e.type), (T.Vector, T.Matrix))
+        ):
+            return inner
+        return None
+
+    def operand(self, e: N.Expr, other: N.Expr | None = None) -> str:
+        """An operand of a GLSL binary operator: a scalar splatted to a vector or a matrix stays
+        a scalar (GLSL applies vector-scalar and matrix-scalar arithmetic component-wise, while
+        `*` of two matrices is their linear-algebra product) -- unless `other`, the left
+        operand, is a splatted scalar too: one side keeps the vector type (`(float4)1 / 2`)."""
+        inner = self._splatted_scalar(e)
+        if inner is not None and (other is None or self._splatted_scalar(other) is None):
             return self.conv(self.expr(inner), inner.type, T.Scalar(e.type.kind))
         return self.expr(e)
 
@@ -372,7 +385,7 @@ class StageGen:
                 return f"{self._fmod()}({self.expr(e.left)}, {self.expr(e.right)})"
             if kind == T.INT:
                 return f"{self._imod(nt)}({self.expr(e.left)}, {self.expr(e.right)})"
-        a, b = self.operand(e.left), self.operand(e.right)
+        a, b = self.operand(e.left), self.operand(e.right, e.left)
         if (
             op == "*"
             and isinstance(nt, T.Matrix)
