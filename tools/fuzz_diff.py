@@ -75,6 +75,7 @@ fxc bug), `compile:<backend>` (the driver / glslang rejected generated GLSL, or 
 The summary gives cases, lanes compared and skipped, time, cases/s and findings by kind;
 `run()` is the same from Python (tests/test_fuzz_diff.py).  Exit status 1 when anything failed.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -82,7 +83,6 @@ import copy
 import itertools
 import math
 import multiprocessing as mp
-import os
 import random
 import sys
 import time
@@ -153,7 +153,7 @@ class Ty:
 
 
 F = Ty("float")
-I = Ty("int")
+IT = Ty("int")
 B = Ty("bool")
 
 
@@ -297,9 +297,30 @@ def case_function(c: Case, name: str) -> str:
 
 
 # ============================================================================ generator
-UNARY_F = ["abs", "sin", "cos", "exp", "exp2", "log", "log2", "sqrt", "rsqrt", "frac", "floor",
-           "ceil", "trunc", "round", "sign", "saturate", "atan", "asin", "acos", "degrees",
-           "radians", "neg"]
+UNARY_F = [
+    "abs",
+    "sin",
+    "cos",
+    "exp",
+    "exp2",
+    "log",
+    "log2",
+    "sqrt",
+    "rsqrt",
+    "frac",
+    "floor",
+    "ceil",
+    "trunc",
+    "round",
+    "sign",
+    "saturate",
+    "atan",
+    "asin",
+    "acos",
+    "degrees",
+    "radians",
+    "neg",
+]
 BINARY_F = ["min", "max", "pow", "fmod", "atan2", "step", "%"]
 
 
@@ -325,12 +346,12 @@ class Gen:
         if ty.kind == "float":
             return E("const", F, data=r.choice([0.0, 0.5, 1.0, 2.0, -1.0, 0.25]) if r.random() < 0.4 else dy(r))
         if ty.kind == "int":
-            return E("const", I, data=r.randint(-5, 7))
+            return E("const", IT, data=r.randint(-5, 7))
         return E("const", B, data=r.random() < 0.5)
 
     def input(self, n: int) -> E:
         r = self.r
-        sw = "".join(r.choice(SWZ) for _ in range(n)) if r.random() < 0.5 else "xyzw"[r.randint(0, 4 - n):][:n]
+        sw = "".join(r.choice(SWZ) for _ in range(n)) if r.random() < 0.5 else "xyzw"[r.randint(0, 4 - n) :][:n]
         return E("in", fv(n), data=(r.choice("xy"), sw))
 
     def leaf(self, ty: Ty) -> E:
@@ -338,8 +359,8 @@ class Gen:
         vars_ = [n for n, t in self.scope if t == ty]
         if vars_ and r.random() < 0.45:
             return E("var", ty, data=r.choice(vars_))
-        if ty == I and self.loopvars and r.random() < 0.5:
-            return E("loopvar", I, data=r.choice(self.loopvars))
+        if ty == IT and self.loopvars and r.random() < 0.5:
+            return E("loopvar", IT, data=r.choice(self.loopvars))
         if ty.kind == "float" and len(ty.shape) <= 1 and r.random() < 0.8:
             return self.input(ty.size)
         if ty.kind == "float" and len(ty.shape) == 2:
@@ -436,12 +457,20 @@ class Gen:
             f = r.choice(["lerp", "clamp", "smoothstep", "mad"])
             if f == "clamp":
                 lo = dy(r, -16, 8)
-                return E("call", ty, [self.expr(ty, sub), E("const", F, data=lo),
-                                      E("const", F, data=lo + r.randint(1, 16) / 8)], "clamp")
+                return E(
+                    "call",
+                    ty,
+                    [self.expr(ty, sub), E("const", F, data=lo), E("const", F, data=lo + r.randint(1, 16) / 8)],
+                    "clamp",
+                )
             if f == "smoothstep":
                 lo = dy(r, -16, 8)
-                return E("call", ty, [E("const", F, data=lo), E("const", F, data=lo + r.randint(2, 24) / 8),
-                                      self.expr(ty, sub)], "smoothstep")
+                return E(
+                    "call",
+                    ty,
+                    [E("const", F, data=lo), E("const", F, data=lo + r.randint(2, 24) / 8), self.expr(ty, sub)],
+                    "smoothstep",
+                )
             t = self.expr(ty if r.random() < 0.7 else F, sub) if f == "lerp" else self.expr(ty, sub)
             return E("call", ty, [self.expr(ty, sub), self.expr(ty, sub), t], f)
         if k == "sel":
@@ -459,7 +488,7 @@ class Gen:
                 return E("cast", ty, [self.expr(Ty("float", (2, 2)), sub)])  # reshape
             return E("cast", ty, [self.expr(F, sub)]) if n > 1 else self.leaf(ty)
         if k == "fromint":
-            return E("cast", ty, [self.expr(vec("int", n) if n <= 3 else I, sub)])
+            return E("cast", ty, [self.expr(vec("int", n) if n <= 3 else IT, sub)])
         if k == "frombool":
             return E("cast", ty, [self.bool_expr(B, sub)])
         if k in ("dot", "distance"):
@@ -507,7 +536,9 @@ class Gen:
             return E("bin", ty, [self.expr(ty, sub), self.expr(F, sub)][:: r.choice([1, -1])], r.choice("*+"))
         if k == "mul":
             m = r.randint(2, 4)
-            return E("call", ty, [self.expr(Ty("float", (rows, m)), sub), self.expr(Ty("float", (m, cols)), sub)], "mul")
+            return E(
+                "call", ty, [self.expr(Ty("float", (rows, m)), sub), self.expr(Ty("float", (m, cols)), sub)], "mul"
+            )
         if k == "transpose":
             return E("call", ty, [self.expr(Ty("float", (cols, rows)), sub)], "transpose")
         if k == "trunc" and (rows < 4 or cols < 4):
@@ -526,7 +557,7 @@ class Gen:
             return E("bin", ty, [self.expr(ty, sub), self.expr(ty, sub)], r.choice("+-*"))
         if k == "divc":
             c = r.choice([-3, -2, 2, 3, 4, 5, 7])
-            return E("bin", ty, [self.expr(ty, sub), E("const", I, data=c)], r.choice("/%"))
+            return E("bin", ty, [self.expr(ty, sub), E("const", IT, data=c)], r.choice("/%"))
         if k == "conv":
             n = ty.size
             a = self.expr(fv(n), sub)
@@ -536,8 +567,11 @@ class Gen:
         if k == "neg":
             return E("neg", ty, [self.expr(ty, sub)])
         if k == "minmax":
-            return E("call", ty, [self.expr(ty, sub), self.expr(ty, sub)], r.choice(["min", "max"])) \
-                if r.random() < 0.8 else E("call", ty, [self.expr(ty, sub)], "abs")
+            return (
+                E("call", ty, [self.expr(ty, sub), self.expr(ty, sub)], r.choice(["min", "max"]))
+                if r.random() < 0.8
+                else E("call", ty, [self.expr(ty, sub)], "abs")
+            )
         return E("sel", ty, [self.bool_expr(B, sub), self.expr(ty, sub), self.expr(ty, sub)])
 
     def bool_expr(self, ty: Ty, d: int) -> E:
@@ -548,7 +582,9 @@ class Gen:
         if d <= 0 and k in ("logic", "not", "anyall"):
             k = "cmp"
         if k == "cmp":
-            return E("cmp", ty, [self.expr(fv(n), sub), self.expr(fv(n), sub)], r.choice(["<", ">", "<=", ">=", "==", "!="]))
+            return E(
+                "cmp", ty, [self.expr(fv(n), sub), self.expr(fv(n), sub)], r.choice(["<", ">", "<=", ">=", "==", "!="])
+            )
         if k == "icmp":
             it = vec("int", min(n, 3)) if n <= 3 else None
             if it is None:
@@ -584,8 +620,8 @@ class Gen:
         if ty.kind == "float" and ty.shape and x < 0.25:
             return self.expr(F, d)  # splat
         if ty.kind == "float" and not ty.shape and x < 0.35:
-            return self.expr(I, d)  # int -> float
-        if ty == I and x < 0.3:
+            return self.expr(IT, d)  # int -> float
+        if ty == IT and x < 0.3:
             return self.expr(F, d)  # float -> int (truncates)
         if ty == B and x < 0.2:
             return self.expr(F, d)  # float -> bool (!= 0)
@@ -606,8 +642,15 @@ class Gen:
             return Assign(name, ty, sw, r.choice(["=", "+="]), self.expr(et, d))
         if inloop and ty.kind == "float" and len(ty.shape) <= 1:
             # bounded accumulation: v = v * c + e
-            e = E("bin", ty, [E("bin", ty, [E("var", ty, data=name), E("const", F, data=r.choice([0.5, -0.5, 0.75]))], "*"),
-                              self.expr(ty, d)], "+")
+            e = E(
+                "bin",
+                ty,
+                [
+                    E("bin", ty, [E("var", ty, data=name), E("const", F, data=r.choice([0.5, -0.5, 0.75]))], "*"),
+                    self.expr(ty, d),
+                ],
+                "+",
+            )
             return Assign(name, ty, None, "=", e)
         op = r.choice(["=", "=", "+=", "*="]) if ty.kind == "float" else "="
         if op == "*=":
@@ -619,7 +662,7 @@ class Gen:
         stmts: list = []
         depth = r.randint(2, 4)
         n_if = r.choice([0, 0, 1, 1, 2])
-        for k in range(r.randint(1, 4)):
+        for _ in range(r.randint(1, 4)):
             self.n += 1
             ty = self.decl_type()
             name = f"v{self.n}"
@@ -663,7 +706,9 @@ class Gen:
             if cand and r.random() < 0.7:
                 n, t = r.choice(cand)
                 v = E("var", t, data=n)
-                parts.append(v if t.size == m else E("swz", fv(m), [v], "".join(r.choice(SWZ[: t.size]) for _ in range(m))))
+                parts.append(
+                    v if t.size == m else E("swz", fv(m), [v], "".join(r.choice(SWZ[: t.size]) for _ in range(m)))
+                )
             else:
                 parts.append(self.expr(fv(m), d - 1))
             left -= m
@@ -755,9 +800,11 @@ def splat_to(v: V, shape: tuple) -> V:
         return v
     assert np.ndim(v.val) == 1, (np.shape(v.val), shape)
     n = len(v.val)
-    ex = (slice(None), ) + (None,) * len(shape)
-    return V(np.broadcast_to(v.val[ex], (n,) + shape).copy(),
-             np.broadcast_to(v.err[(slice(None),) + ex], (2, n) + shape).copy())
+    ex = (slice(None),) + (None,) * len(shape)
+    return V(
+        np.broadcast_to(v.val[ex], (n,) + shape).copy(),
+        np.broadcast_to(v.err[(slice(None),) + ex], (2, n) + shape).copy(),
+    )
 
 
 def to_kind(v: V, src: str, dst: str, cx: Ctx) -> V:
@@ -774,7 +821,7 @@ def to_kind(v: V, src: str, dst: str, cx: Ctx) -> V:
             return V(a.astype(np.int64))
         cx.mark(np.abs(a) >= MAX_INT_CONV)
         cx.unstable(np.trunc, a, v.err)
-        return V(np.trunc(np.clip(np.nan_to_num(a), -2.0**31, 2.0**31 - 1)).astype(np.int64))
+        return V(np.trunc(np.clip(np.nan_to_num(a), -(2.0**31), 2.0**31 - 1)).astype(np.int64))
     # -> bool
     if src == "float":
         cx.mark((v.err > 0) & (np.abs(a) <= v.err))
@@ -926,7 +973,9 @@ class Eval:
             v = self.arg(a, a.ty.with_kind(e.ty.kind))
             vals.append(v.val.reshape(n, -1))
             errs.append(v.err.reshape(2, n, -1))
-        return V(np.concatenate(vals, 1).reshape((n,) + e.ty.shape), np.concatenate(errs, 2).reshape((2, n) + e.ty.shape))
+        return V(
+            np.concatenate(vals, 1).reshape((n,) + e.ty.shape), np.concatenate(errs, 2).reshape((2, n) + e.ty.shape)
+        )
 
     def _swz(self, e: E) -> V:
         v = self.ev(e.args[0])
@@ -975,8 +1024,14 @@ class Eval:
         d = a.val - b.val
         ed = a.err + b.err
         self.cx.mark((ed > 0) & (np.abs(d) <= ed))
-        op = {"<": np.less, ">": np.greater, "<=": np.less_equal, ">=": np.greater_equal,
-              "==": np.equal, "!=": np.not_equal}[e.data]
+        op = {
+            "<": np.less,
+            ">": np.greater,
+            "<=": np.less_equal,
+            ">=": np.greater_equal,
+            "==": np.equal,
+            "!=": np.not_equal,
+        }[e.data]
         return V(op(a.val, b.val))
 
     def _bin(self, e: E) -> V:
@@ -988,7 +1043,7 @@ class Eval:
             if op in "+-*":
                 r = {"+": a.val + b.val, "-": a.val - b.val, "*": a.val * b.val}[op]
                 return V(wrap32(r))
-            self.cx.mark((b.val == 0) | ((a.val == -2**31) & (b.val == -1)))
+            self.cx.mark((b.val == 0) | ((a.val == -(2**31)) & (b.val == -1)))
             bb = np.where(b.val == 0, 1, b.val)
             q = np.sign(a.val) * np.sign(bb) * (np.abs(a.val) // np.abs(bb))
             return V(wrap32(q if op == "/" else a.val - bb * q))
@@ -1009,7 +1064,9 @@ class Eval:
         cx.unstable(np.trunc, q.val, q.err)
         t = np.trunc(q.val)
         v = np.fmod(a.val, np.where(b.val == 0, 1.0, b.val))
-        return V(v, a.err + np.abs(t) * b.err + 2 * col(U, v.ndim) * (np.abs(a.val) + np.abs(b.val * t)) + col(TINY, v.ndim))
+        return V(
+            v, a.err + np.abs(t) * b.err + 2 * col(U, v.ndim) * (np.abs(a.val) + np.abs(b.val * t)) + col(TINY, v.ndim)
+        )
 
     # -- intrinsics
     def _call(self, e: E) -> V:
@@ -1131,8 +1188,10 @@ class Eval:
             y = b.val * np.log2(x)
             inside = (x >= 0.5) & (x <= 2.0)
             elog = np.where(inside, col(LOG_ABS, nd) + 0 * x, 2 * col(LOG_ULP, nd) * col(U, nd) * np.abs(np.log2(x)))
-            own = np.abs(v) * (np.log(2) * np.abs(b.val) * elog
-                               + (2 * (col(EXP_ULP0, nd) + col(EXP_ULPX, nd) * np.abs(y)) + 1) * col(U, nd))
+            own = np.abs(v) * (
+                np.log(2) * np.abs(b.val) * elog
+                + (2 * (col(EXP_ULP0, nd) + col(EXP_ULPX, nd) * np.abs(y)) + 1) * col(U, nd)
+            )
             return V(v, corners(np.power, a, b) + own + col(TINY, nd))
         if f == "atan2":  # atan2(y = a, x = b)
             cx.mark((np.abs(b.val) <= b.err) & (np.abs(a.val) <= a.err))  # the origin
@@ -1148,9 +1207,14 @@ class Eval:
         if f == "lerp":  # a + t (b - a)
             t_ = c
             v = x + t_.val * (b.val - x)
-            e_ = (np.abs(1 - t_.val) * ex + np.abs(t_.val) * b.err + np.abs(b.val - x) * t_.err
-                  + t_.err * (ex + b.err) + 4 * col(U, nd) * (np.abs(x) + np.abs(b.val)) * (1 + np.abs(t_.val))
-                  + col(TINY, nd))
+            e_ = (
+                np.abs(1 - t_.val) * ex
+                + np.abs(t_.val) * b.err
+                + np.abs(b.val - x) * t_.err
+                + t_.err * (ex + b.err)
+                + 4 * col(U, nd) * (np.abs(x) + np.abs(b.val)) * (1 + np.abs(t_.val))
+                + col(TINY, nd)
+            )
             return V(v, e_)
         if f == "smoothstep":  # smoothstep(lo = a, hi = b, x = c)
             w = b.val - a.val
@@ -1196,16 +1260,22 @@ class Eval:
             if s.swz:
                 idx = [SWZ.index(c) for c in s.swz]
                 part_ty = vec(ty.kind, len(idx))
-                part = V(cur.val[:, idx[0]] if len(idx) == 1 else cur.val[:, idx],
-                         cur.err[:, :, idx[0]] if len(idx) == 1 else cur.err[:, :, idx])
+                part = V(
+                    cur.val[:, idx[0]] if len(idx) == 1 else cur.val[:, idx],
+                    cur.err[:, :, idx[0]] if len(idx) == 1 else cur.err[:, :, idx],
+                )
             else:
                 part_ty, part = ty, cur
             rhs = self.ev(s.expr)
             if s.op == "=":
                 new = convert(rhs, s.expr.ty, part_ty, cx)
             else:
-                tmp = E("bin", part_ty if s.expr.ty.kind == part_ty.kind or part_ty.kind == "float" else s.expr.ty,
-                        [E("var", part_ty, data="__lhs"), E("var", s.expr.ty, data="__rhs")], s.op[0])
+                tmp = E(
+                    "bin",
+                    part_ty if s.expr.ty.kind == part_ty.kind or part_ty.kind == "float" else s.expr.ty,
+                    [E("var", part_ty, data="__lhs"), E("var", s.expr.ty, data="__rhs")],
+                    s.op[0],
+                )
                 self.env["__lhs"], self.env["__rhs"] = (part, part_ty), (rhs, s.expr.ty)
                 new = convert(self.ev(tmp), tmp.ty, part_ty, cx)
             if s.swz:
@@ -1232,7 +1302,7 @@ class Eval:
             active = outer.copy()
             for i in range(s.n):
                 cx.mask = active
-                self.env[s.var] = (V(np.full(cx.n, i, np.int64)), I)
+                self.env[s.var] = (V(np.full(cx.n, i, np.int64)), IT)
                 for t in s.body:
                     if isinstance(t, Break):
                         c = self.arg(t.cond, t.cond.ty.with_kind("bool")).val
@@ -1282,12 +1352,20 @@ technique Main < string Script = "Pass=P;"; > { pass P < string Script = "Draw=B
 def effect_text(cases: list[Case], header: str = "") -> str:
     """One pixel shader: column k runs cases[k] on the lane of its row."""
     funcs = [case_function(c, f"case_{c.index}") for c in cases]
-    lines = ["float4 PS(float2 uv : TEXCOORD0) : COLOR0", "{",
-             "    float4 x = tex2D(XS, uv);", "    float4 y = tex2D(YS, uv);",
-             "    float c = floor(uv.x * VPS_.x);", "    float4 r = 0;"]
+    lines = [
+        "float4 PS(float2 uv : TEXCOORD0) : COLOR0",
+        "{",
+        "    float4 x = tex2D(XS, uv);",
+        "    float4 y = tex2D(YS, uv);",
+        "    float c = floor(uv.x * VPS_.x);",
+        "    float4 r = 0;",
+    ]
     for k, c in enumerate(cases):
-        lines.append(f"    {'if' if k == 0 else 'else if'} (c == {k}.0) r = case_{c.index}(x, y);" if k < 8 else
-                     f"    if (c == {k}.0) r = case_{c.index}(x, y);")
+        lines.append(
+            f"    {'if' if k == 0 else 'else if'} (c == {k}.0) r = case_{c.index}(x, y);"
+            if k < 8
+            else f"    if (c == {k}.0) r = case_{c.index}(x, y);"
+        )
     lines += ["    return r;", "}"]
     return header + HARNESS + "\n\n".join(funcs) + "\n\n" + "\n".join(lines) + "\n" + FOOTER
 
@@ -1373,8 +1451,16 @@ def compare(case: Case, imgs: dict[str, np.ndarray], column: int) -> list[Findin
         lanes = np.flatnonzero(over.any(axis=1) & ~skip)
         if len(lanes):
             i = int(lanes[0])
-            out.append(Finding(name, i, got[i].tolist(), val[i].tolist(), tol[i].tolist(),
-                               f"lane {i}: {name} {got[i].tolist()} exact {val[i].tolist()} tol {tol[i].tolist()}"))
+            out.append(
+                Finding(
+                    name,
+                    i,
+                    got[i].tolist(),
+                    val[i].tolist(),
+                    tol[i].tolist(),
+                    f"lane {i}: {name} {got[i].tolist()} exact {val[i].tolist()} tol {tol[i].tolist()}",
+                )
+            )
     return out
 
 
@@ -1441,6 +1527,7 @@ def _expr_roots(case: Case):
 
 def _expr_paths(case: Case):
     """Every expression node's path, pre-order (bigger subtrees first)."""
+
     def walk(e: E, p: tuple):
         yield p
         for j, a in enumerate(e.args):
@@ -1485,11 +1572,19 @@ def _names(case: Case) -> tuple[set, set]:
 def _simple(ty: Ty) -> list[E]:
     """Small same-typed replacements: constants and input swizzles."""
     if ty.kind == "float" and not ty.shape:
-        return [E("const", F, data=1.0), E("const", F, data=0.0), E("in", F, data=("x", "x")), E("in", F, data=("y", "x"))]
+        return [
+            E("const", F, data=1.0),
+            E("const", F, data=0.0),
+            E("in", F, data=("x", "x")),
+            E("in", F, data=("y", "x")),
+        ]
     if ty.kind == "float" and len(ty.shape) == 1:
         n = ty.size
-        return [E("in", ty, data=("x", "xyzw"[:n])), E("in", ty, data=("y", "xyzw"[:n])),
-                E("ctor", ty, [E("const", F, data=1.0)] * n)]
+        return [
+            E("in", ty, data=("x", "xyzw"[:n])),
+            E("in", ty, data=("y", "xyzw"[:n])),
+            E("ctor", ty, [E("const", F, data=1.0)] * n),
+        ]
     if ty.kind == "float":
         return [E("ctor", ty, [E("in", fv(1), data=("x", "x"))] * ty.size)]
     if not ty.shape:
@@ -1499,6 +1594,7 @@ def _simple(ty: Ty) -> list[E]:
 
 def reductions(case: Case):
     """Every one-step reduction of case (smaller cases, well-typed by construction)."""
+
     def variant(fn) -> Case | None:
         c = copy.deepcopy(case)
         fn(c)
@@ -1555,7 +1651,7 @@ def reduce_case(rs: Renderers, case: Case, keys: set, max_rounds: int = 60) -> C
         cands = [c for c in reductions(cur) if c is not None and size_of(c) < size_of(cur)]
         winner = None
         for k in range(0, len(cands), BATCH):
-            chunk = cands[k: k + BATCH]
+            chunk = cands[k : k + BATCH]
             for j, c in enumerate(chunk):
                 c.index = j
             res = check_cases(rs, chunk)
@@ -1580,9 +1676,17 @@ def saved_text(case: Case, finding: Finding, seed: int | None, note: str = "") -
 
     val, err, bad = evaluate(case)
     tol = GL_SAFETY * (err[0] + err[1]) + GL_ATOL
-    data = {"x": case.x.tolist(), "y": case.y.tolist(), "expect": val.tolist(), "tol": tol.tolist(),
-            "skip": [int(i) for i in np.flatnonzero(bad[0] | bad[1])]}
-    head = [f"// fuzz_diff: {finding.kind} disagreement" + (f" (seed {seed}, case {case.index})" if seed is not None else "")]
+    data = {
+        "x": case.x.tolist(),
+        "y": case.y.tolist(),
+        "expect": val.tolist(),
+        "tol": tol.tolist(),
+        "skip": [int(i) for i in np.flatnonzero(bad[0] | bad[1])],
+    }
+    head = [
+        f"// fuzz_diff: {finding.kind} disagreement"
+        + (f" (seed {seed}, case {case.index})" if seed is not None else "")
+    ]
     head += [f"// {line}" for line in (note or finding.detail).splitlines()[:6]]
     head.append("// FUZZ-DATA: " + json.dumps(data))
     c = copy.deepcopy(case)
@@ -1596,7 +1700,7 @@ def load_saved(path: Path) -> tuple[str, dict]:
     text = path.read_text(encoding="utf-8")
     for line in text.splitlines():
         if line.startswith("// FUZZ-DATA: "):
-            return text, json.loads(line[len("// FUZZ-DATA: "):])
+            return text, json.loads(line[len("// FUZZ-DATA: ") :])
     raise ValueError(f"{path}: no FUZZ-DATA line")
 
 
@@ -1613,7 +1717,11 @@ def check_saved(rs: Renderers, path: Path) -> list[str]:
     keep[data["skip"]] = False
     problems = []
     for name, rt in (("glsl", rs.gl), ("spirv", rs.sp)):
-        f = rt.render(eff, textures={"XTex": X, "YTex": Y}, size=(1, len(want)), reference=(name == "glsl"))
+        try:
+            f = rt.render(eff, textures={"XTex": X, "YTex": Y}, size=(1, len(want)), reference=(name == "glsl"))
+        except fxc.FxError as exc:
+            problems.append(f"{path.name}: {name}: {str(exc).splitlines()[0]}")
+            continue
         imgs = {name: np.asarray(f, np.float64)[:, 0]}
         if name == "glsl":
             imgs["reference"] = np.asarray(f.reference.image, np.float64)[:, 0]
@@ -1624,7 +1732,9 @@ def check_saved(rs: Renderers, path: Path) -> list[str]:
             bad = np.flatnonzero(over.any(axis=1) & keep)
             if len(bad):
                 i = int(bad[0])
-                problems.append(f"{path.name}: {k} lane {i}: {got[i].tolist()} expected {want[i].tolist()} tol {tol[i].tolist()}")
+                problems.append(
+                    f"{path.name}: {k} lane {i}: {got[i].tolist()} expected {want[i].tolist()} tol {tol[i].tolist()}"
+                )
     return problems
 
 
@@ -1642,8 +1752,10 @@ class Summary:
 
     def text(self) -> str:
         rate = self.cases / self.seconds if self.seconds else 0.0
-        lines = [f"fuzz_diff: {self.cases} cases, {self.compared}/{self.lanes} lanes compared "
-                 f"({100.0 * self.compared / max(self.lanes, 1):.1f} %), {self.seconds:.1f} s, {rate:.1f} cases/s"]
+        lines = [
+            f"fuzz_diff: {self.cases} cases, {self.compared}/{self.lanes} lanes compared "
+            f"({100.0 * self.compared / max(self.lanes, 1):.1f} %), {self.seconds:.1f} s, {rate:.1f} cases/s"
+        ]
         kinds = self.by_kind()
         lines.append("findings: " + (", ".join(f"{k} {n}" for k, n in sorted(kinds.items())) if kinds else "none"))
         for idx, f, _ in self.findings[:20]:
@@ -1684,9 +1796,22 @@ def _worker_batch(job: tuple) -> tuple:
     return count, lanes, compared, found
 
 
-def run(count: int, seed: int, jobs: int = 1, batch: int = BATCH, reduce: bool = True,
-        out: str | None = None, progress: bool = False) -> Summary:
+def run(
+    count: int,
+    seed: int,
+    jobs: int = 1,
+    batch: int = BATCH,
+    reduce: bool = True,
+    out: str | None = None,
+    progress: bool = False,
+    renderers: Renderers | None = None,
+) -> Summary:
+    """Cases [0, count) of seed; `renderers`: in-process runtimes to use (kept), else made here
+    (jobs 1, released at the end) or in each of `jobs` worker processes."""
+    global _RS
     t0 = time.perf_counter()
+    if renderers is not None:
+        jobs, _RS = 1, renderers
     jobs_list = [(seed, s, min(batch, count - s), reduce, out) for s in range(0, count, batch)]
     summ = Summary()
     if jobs <= 1:
@@ -1703,11 +1828,19 @@ def run(count: int, seed: int, jobs: int = 1, batch: int = BATCH, reduce: bool =
             summ.findings += found
             if progress:
                 el = time.perf_counter() - t0
-                print(f"  {summ.cases}/{count} cases, {el:.0f} s, {len(summ.findings)} findings", file=sys.stderr, flush=True)
+                print(
+                    f"  {summ.cases}/{count} cases, {el:.0f} s, {len(summ.findings)} findings",
+                    file=sys.stderr,
+                    flush=True,
+                )
     finally:
         if pool is not None:
             pool.close()
             pool.join()
+        elif _RS is not None and renderers is None:  # in-process: leave no GL context behind
+            _RS.release()
+        if pool is None:
+            _RS = None
     summ.findings.sort(key=lambda t: t[0])
     summ.seconds = time.perf_counter() - t0
     return summ
@@ -1729,8 +1862,10 @@ def main(argv=None) -> int:
         print(case_function(c, f"case_{a.show}"))
         val, err, bad = evaluate(c)
         for i in range(LANES):
-            print(f"lane {i}: x {c.x[i].tolist()} y {c.y[i].tolist()} -> {val[i].tolist()}"
-                  f"{' (not compared)' if bad[0, i] or bad[1, i] else ''}")
+            print(
+                f"lane {i}: x {c.x[i].tolist()} y {c.y[i].tolist()} -> {val[i].tolist()}"
+                f"{' (not compared)' if bad[0, i] or bad[1, i] else ''}"
+            )
         return 0
     if a.check is not None:
         rs = Renderers()

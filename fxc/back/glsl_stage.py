@@ -316,11 +316,7 @@ class StageGen:
     def _splatted_scalar(self, e: N.Expr) -> N.Expr | None:
         """The scalar an implicit or explicit splat to a vector or matrix spreads, or None."""
         inner = self.expr_of_chain(e)
-        if (
-            inner is not e
-            and isinstance(norm(inner.type), T.Scalar)
-            and isinstance(norm(e.type), (T.Vector, T.Matrix))
-        ):
+        if inner is not e and isinstance(norm(inner.type), T.Scalar) and isinstance(norm(e.type), (T.Vector, T.Matrix)):
             return inner
         return None
 
