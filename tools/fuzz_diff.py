@@ -83,6 +83,7 @@ import copy
 import itertools
 import math
 import multiprocessing as mp
+import os
 import random
 import sys
 import time
@@ -1766,34 +1767,153 @@ class Summary:
 _RS: Renderers | None = None
 
 
-def _worker_batch(job: tuple) -> tuple:
-    """Run one batch in a worker process: (indices, lanes, compared, [(index, Finding, text)])."""
+def _renderers() -> Renderers:
     global _RS
-    seed, start, count, reduce, out = job
     if _RS is None:
         _RS = Renderers()
-    cases = [make_case(seed, i) for i in range(start, start + count)]
-    res = check_cases(_RS, cases)
-    lanes, compared = comparable_lanes(cases)
-    found = []
+    return _RS
+
+
+def _report(rs: Renderers, seed: int, c: Case, fs: list[Finding], reduce: bool, out: str | None) -> list:
+    """[(index, Finding, reduced text)] of a failing case, reduced and written to `out`."""
+    text = None
+    if reduce:
+        keys = {failure_key(f) for f in fs}
+        small = reduce_case(rs, c, keys)
+        again = check_cases(rs, [small]).get(small.index, fs)
+        f0 = next((f for f in again if failure_key(f) in keys), fs[0])
+        text = saved_text(small, f0, seed)
+        _write_finding(out, f0.kind, seed, c.index, text)
+    return [(c.index, f, text) for f in fs]
+
+
+def _write_finding(out: str | None, kind: str, seed: int, index: int, text: str) -> None:
+    if out:
+        Path(out).mkdir(parents=True, exist_ok=True)
+        (Path(out) / f"{kind.replace(':', '-')}-s{seed}-c{index}.fx").write_text(text, encoding="utf-8")
+
+
+def _worker_cases(seed: int, indices: list, reduce: bool, out: str | None, trail: str | None = None) -> tuple:
+    """Check cases of seed (in batches of BATCH; one by one, each index written to the file
+    `trail` first, when a crash is being isolated): (count, lanes, compared, findings)."""
+    rs = _renderers()
+    cases = [make_case(seed, i) for i in indices]
+    found: list = []
+    if trail is None:
+        res = {}
+        for k in range(0, len(cases), BATCH):
+            res |= check_cases(rs, cases[k : k + BATCH])
+    else:
+        import faulthandler
+
+        log = open(trail, "a", encoding="utf-8")  # noqa: SIM115 - the fault handler writes here on a crash
+        faulthandler.enable(log)
+        res = {}
+        for c in cases:
+            log.write(f"case {c.index}\n")
+            log.flush()
+            res |= check_cases(rs, [c])
     for c in cases:
-        if c.index not in res:
-            continue
-        fs = res[c.index]
+        if c.index in res:
+            found += _report(rs, seed, c, res[c.index], reduce, out)
+    lanes, compared = comparable_lanes(cases)
+    return len(cases), lanes, compared, found
+
+
+def _try_candidates(cands: list, trail: str) -> None:
+    """Render candidates one by one, each index written to `trail` first (a crash reduction)."""
+    import faulthandler
+
+    rs = _renderers()
+    log = open(trail, "a", encoding="utf-8")  # noqa: SIM115
+    faulthandler.enable(log)
+    for k, c in enumerate(cands):
+        log.write(f"cand {k}\n")
+        log.flush()
+        check_cases(rs, [c])
+
+
+def _single_use(fn, *args):
+    """fn(*args) in a fresh worker process: (result, None), or (None, what the worker's trail
+    says) when the process died."""
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
+    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as ex:
+        try:
+            return ex.submit(fn, *args).result(), None
+        except BrokenProcessPool:
+            return None, "died"
+
+
+def _last(trail: str, tag: str) -> tuple[int | None, str]:
+    text = Path(trail).read_text(encoding="utf-8") if Path(trail).exists() else ""
+    nums = [int(line.split()[1]) for line in text.splitlines() if line.startswith(tag + " ")]
+    tail = text[text.rfind(f"{tag} ") :] if nums else text
+    return (nums[-1] if nums else None), tail
+
+
+def _crash_stage(tail: str) -> str:
+    """Which backend a worker died in, from its fault handler's Python stack."""
+    if "spirv_program" in tail or "back/spirv.py" in tail:
+        return "spirv"
+    if "reference" in tail:
+        return "reference"
+    return "glsl" if "runtime" in tail else "worker"
+
+
+def reduce_crash(case: Case, tmp: str, max_rounds: int = 40, max_seconds: float = 300.0) -> tuple[Case, str]:
+    """Greedy reduction of a case that kills its process: each round renders the one-step
+    reductions one by one in a fresh worker until one kills it (the winner)."""
+    cur, stage, t0 = case, "worker", time.perf_counter()
+    for _ in range(max_rounds):
+        if time.perf_counter() - t0 > max_seconds:
+            break
+        cands = [c for c in reductions(cur) if c is not None and size_of(c) < size_of(cur)][:200]
+        trail = os.path.join(tmp, f"reduce-{os.getpid()}-{time.monotonic_ns()}.txt")
+        _, died = _single_use(_try_candidates, cands, trail)
+        if died is None:
+            break
+        k, tail = _last(trail, "cand")
+        if k is None:
+            break
+        cur, stage = cands[k], _crash_stage(tail)
+    cur.index = case.index
+    return cur, stage
+
+
+def _isolate(seed: int, indices: list, reduce: bool, out: str | None, tmp: str) -> tuple:
+    """Re-run a batch whose worker died, one case at a time in fresh workers, until every case
+    has run or been found to kill its process (a `crash:<stage>` finding)."""
+    total = [0, 0, 0, []]
+    left = list(indices)
+    while left:
+        trail = os.path.join(tmp, f"isolate-{os.getpid()}-{time.monotonic_ns()}.txt")
+        res, died = _single_use(_worker_cases, seed, left, reduce, out, trail)
+        if died is None:
+            for j in range(3):
+                total[j] += res[j]
+            total[3] += res[3]
+            break
+        idx, tail = _last(trail, "case")
+        if idx is None:  # died before the first case: nothing to blame
+            raise RuntimeError(f"worker died before rendering anything:\n{tail[-2000:]}")
+        c = make_case(seed, idx)
+        stage = _crash_stage(tail)
         text = None
         if reduce:
-            keys = {failure_key(f) for f in fs}
-            small = reduce_case(_RS, c, keys)
-            again = check_cases(_RS, [small]).get(small.index, fs)
-            f0 = next((f for f in again if failure_key(f) in keys), fs[0])
-            text = saved_text(small, f0, seed)
-            if out:
-                Path(out).mkdir(parents=True, exist_ok=True)
-                safe = f0.kind.replace(":", "-")
-                (Path(out) / f"{safe}-s{seed}-c{c.index}.fx").write_text(text, encoding="utf-8")
-        for f in fs:
-            found.append((c.index, f, text))
-    return count, lanes, compared, found
+            small, stage = reduce_crash(c, tmp)
+            f = Finding(f"crash:{stage}", detail=f"the worker process died (stage {stage})")
+            text = saved_text(small, f, seed)
+            _write_finding(out, f.kind, seed, idx, text)
+        f = Finding(f"crash:{stage}", detail=f"the worker process died rendering case {idx} (stage {stage})")
+        total[3].append((idx, f, text))
+        lanes, compared = comparable_lanes([c])
+        total[0] += 1
+        total[1] += lanes
+        total[2] += compared
+        left = [i for i in left if i != idx]
+    return tuple(total)
 
 
 def run(
@@ -1806,41 +1926,62 @@ def run(
     progress: bool = False,
     renderers: Renderers | None = None,
 ) -> Summary:
-    """Cases [0, count) of seed; `renderers`: in-process runtimes to use (kept), else made here
-    (jobs 1, released at the end) or in each of `jobs` worker processes."""
+    """Cases [0, count) of seed.  `renderers`: check in this process with these runtimes (the
+    test suite's way: no crash isolation); otherwise batches run in `jobs` worker processes, and
+    a batch whose worker dies is re-run case by case in fresh workers to find the case."""
+    import tempfile
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
     global _RS
     t0 = time.perf_counter()
-    if renderers is not None:
-        jobs, _RS = 1, renderers
-    jobs_list = [(seed, s, min(batch, count - s), reduce, out) for s in range(0, count, batch)]
+    batches = [list(range(s, min(s + batch, count))) for s in range(0, count, batch)]
     summ = Summary()
-    if jobs <= 1:
-        results = map(_worker_batch, jobs_list)
-        pool = None
-    else:
-        pool = mp.get_context("spawn").Pool(jobs)
-        results = pool.imap_unordered(_worker_batch, jobs_list)
-    try:
-        for n, lanes, compared, found in results:
-            summ.cases += n
-            summ.lanes += lanes
-            summ.compared += compared
-            summ.findings += found
-            if progress:
-                el = time.perf_counter() - t0
-                print(
-                    f"  {summ.cases}/{count} cases, {el:.0f} s, {len(summ.findings)} findings",
-                    file=sys.stderr,
-                    flush=True,
-                )
-    finally:
-        if pool is not None:
-            pool.close()
-            pool.join()
-        elif _RS is not None and renderers is None:  # in-process: leave no GL context behind
-            _RS.release()
-        if pool is None:
+
+    def add(res) -> None:
+        summ.cases += res[0]
+        summ.lanes += res[1]
+        summ.compared += res[2]
+        summ.findings += res[3]
+        if progress:
+            el = time.perf_counter() - t0
+            print(
+                f"  {summ.cases}/{count} cases, {el:.0f} s, {len(summ.findings)} findings", file=sys.stderr, flush=True
+            )
+
+    if renderers is not None:
+        _RS = renderers
+        try:
+            for b in batches:
+                add(_worker_cases(seed, b, reduce, out))
+        finally:
             _RS = None
+    else:
+        with tempfile.TemporaryDirectory(prefix="fuzz-diff-") as tmp:
+            todo = list(batches)
+            while todo:
+                crashed = []
+                with ProcessPoolExecutor(jobs, mp_context=mp.get_context("spawn")) as ex:
+                    running = {}
+                    while todo or running:
+                        while todo and len(running) < jobs:
+                            b = todo.pop(0)
+                            running[ex.submit(_worker_cases, seed, b, reduce, out)] = b
+                        done, _ = wait(running, return_when=FIRST_COMPLETED)
+                        broken = False
+                        for fut in done:
+                            b = running.pop(fut)
+                            try:
+                                add(fut.result())
+                            except BrokenProcessPool:
+                                crashed.append(b)
+                                broken = True
+                        if broken:  # every batch in flight is suspect: the pool is gone
+                            crashed += list(running.values())
+                            running.clear()
+                            break
+                for b in crashed:
+                    add(_isolate(seed, b, reduce, out, tmp))
     summ.findings.sort(key=lambda t: t[0])
     summ.seconds = time.perf_counter() - t0
     return summ

@@ -385,9 +385,11 @@ class StageGen:
         if (
             op == "*"
             and isinstance(nt, T.Matrix)
-            and isinstance(norm(self.expr_of_chain(e.left).type), T.Matrix)
-            and isinstance(norm(self.expr_of_chain(e.right).type), T.Matrix)
+            and self._splatted_scalar(e.left) is None
+            and self._splatted_scalar(e.right) is None
         ):
+            # both operands are matrices in GLSL (none a splatted scalar, a reshaped float4 or a
+            # truncated matrix included), where `*` would be the linear-algebra product
             return f"matrixCompMult({a}, {b})"
         return f"({a} {op} {b})"
 
@@ -495,7 +497,7 @@ class StageGen:
         if op == "%" and kind in (T.FLOAT, T.INT):
             fn = self._fmod() if kind == T.FLOAT else self._imod(nt)
             return f"{target} = {fn}({target}, {self.expr(e.value)})"
-        if op == "*" and isinstance(nt, T.Matrix) and isinstance(norm(self.expr_of_chain(e.value).type), T.Matrix):
+        if op == "*" and isinstance(nt, T.Matrix) and self._splatted_scalar(e.value) is None:
             return f"{target} = matrixCompMult({target}, {self.expr(e.value)})"
         if op in ("<<", ">>"):
             return f"{target} {e.op} {self.operand(e.value)}"
@@ -785,6 +787,12 @@ class StageGen:
             return f"({args[1]} * {args[0]})"
         if isinstance(b, T.Vector):  # mul(M, v) = v * G
             return f"({args[1]} * {args[0]})"
+        ta, tb = (x if isinstance(x, N.IntrinsicCall) and x.name == "transpose" else None for x in e.args)
+        if ta is not None and tb is not None:
+            # mul(transpose(P), transpose(Q)) as transpose(GP * GQ): the same products summed in
+            # the same order, and Mesa 22's SPIR-V front end crashes (SIGSEGV in glLinkProgram)
+            # on GQ^T * GP^T of non-square matrices (found by tools/fuzz_diff.py)
+            return f"transpose({self.expr(ta.args[0])} * {self.expr(tb.args[0])})"
         return f"({args[1]} * {args[0]})"  # mul(A, B) = GB * GA
 
     def sampler_of(self, a: N.Expr) -> str:
