@@ -70,7 +70,13 @@ the exact (float64) values and the tolerance in its header, which is the form
 tests/in/fuzz/*.fx regressions take (tests/test_fuzz_diff.py renders them).  Kinds:
 `glsl` (GL image beyond tolerance), `spirv`, `reference` (fxc's reference backend against this
 evaluator), `reject:<code>` (fxc's front end rejected a generated case: a generator bug or an
-fxc bug), `compile:<backend>` (the driver / glslang rejected generated GLSL, or a render raised).
+fxc bug), `compile:<backend>:<code>` (the driver / glslang rejected generated GLSL, or a render
+raised), `crash:<stage>` (the worker process died: batches run in `--jobs` worker processes,
+and a batch whose worker dies is re-run case by case in fresh workers, each case's index
+written to a trail file first and the fault handler's stack after it, so the case and the
+stage are known; its reduction renders the candidates one by one in a fresh worker until one
+kills it).  A reduction keeps the kind and, for reject / compile findings, the first message's
+text, so another bug the reduction uncovers does not take over.
 
 The summary gives cases, lanes compared and skipped, time, cases/s and findings by kind;
 `run()` is the same from Python (tests/test_fuzz_diff.py).  Exit status 1 when anything failed.

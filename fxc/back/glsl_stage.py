@@ -640,7 +640,7 @@ class StageGen:
             "log": "log",
             "log2": "log2",
             "radians": "radians",
-            "round": "round",
+            "round": "roundEven",  # HLSL rounds halves to even; GLSL round() leaves them to the driver
             "sin": "sin",
             "sinh": "sinh",
             "sqrt": "sqrt",
