@@ -875,8 +875,20 @@ def vdiv(a: V, b: V, cx: Ctx) -> V:
     return V(v, e)
 
 
+_CX: list = []  # the evaluation in progress: composite operations report overflowing intermediates
+
+
+def _overflow(m: np.ndarray) -> None:
+    """Mark the lanes where an intermediate float32 value of a composite operation (the squares
+    in length, the products in dot, mul and determinant) would pass BIG."""
+    if _CX:
+        _CX[-1].mark(np.abs(m) > BIG)
+
+
 def vlen(a: V) -> V:
     n = a.val.shape[-1]
+    _overflow(a.val * a.val)
+    _overflow(np.sum(a.val * a.val, axis=-1))
     s = np.sqrt(np.sum(a.val * a.val, axis=-1))
     e = np.sqrt(np.sum(a.err * a.err, axis=-1)) + _u(s, n + 2 * SQRT_ULP) + np.sqrt(n * col(TINY, s.ndim))
     return V(s, e)
@@ -884,6 +896,7 @@ def vlen(a: V) -> V:
 
 def vdot(a: V, b: V) -> V:
     n = a.val.shape[-1]
+    _overflow(a.val * b.val)
     v = np.sum(a.val * b.val, axis=-1)
     e = np.sum(np.abs(a.val) * b.err + np.abs(b.val) * a.err + a.err * b.err, axis=-1)
     return V(v, e + n * col(U, v.ndim) * np.sum(np.abs(a.val * b.val), axis=-1) + n * col(TINY, v.ndim))
@@ -894,6 +907,7 @@ def vmatmul(a: V, b: V) -> V:
     k = a.val.shape[-1]
     v = a.val @ b.val
     aa, ab = np.abs(a.val), np.abs(b.val)
+    _overflow(np.max(aa, axis=-1, keepdims=True) * np.max(ab, axis=-2, keepdims=True))
     e = aa @ b.err + a.err @ ab + a.err @ b.err + k * col(U, v.ndim) * (aa @ ab) + k * col(TINY, v.ndim)
     return V(v, e)
 
@@ -934,6 +948,7 @@ def det_leibniz(m: V) -> V:
         t = V(m.val[:, 0, perm[0]], m.err[:, :, 0, perm[0]])
         for i in range(1, n):
             t = vmul(t, V(m.val[:, i, perm[i]], m.err[:, :, i, perm[i]]))
+            _overflow(t.val)
         v = v + sign * t.val
         e = e + t.err
     nf = math.factorial(n)
@@ -956,7 +971,9 @@ class Eval:
             v = getattr(self, "_" + e.op)(e)
         if e.ty.kind == "float":
             self.cx.mark(~np.isfinite(v.val) | (np.abs(np.nan_to_num(v.val, nan=BIG)) > BIG))
-            self.cx.mark(~np.isfinite(v.err))
+            # a bound past BIG means an intermediate float32 value overflowed somewhere (the
+            # squares inside length(), the products of determinant() and mul(), ...)
+            self.cx.mark(~np.isfinite(v.err) | (v.err > BIG))
         return v
 
     def _in(self, e: E) -> V:
@@ -1332,8 +1349,13 @@ class Eval:
 
 
 def evaluate(c: Case):
-    with np.errstate(all="ignore"):
-        return Eval(c).run(c)
+    ev = Eval(c)
+    _CX.append(ev.cx)
+    try:
+        with np.errstate(all="ignore"):
+            return ev.run(c)
+    finally:
+        _CX.pop()
 
 
 # ============================================================================ rendering
