@@ -64,19 +64,20 @@ its case by its column; a batch that fails to compile or render is bisected to i
 Findings and reduction.  Each failing case is reduced (delta debugging over the tree, greedily:
 drop a statement, replace a subexpression by a same-typed child, a constant or an input
 swizzle, shorten a loop; all one-step reductions of the current case are rendered as one batch
-and the first that still fails the same way wins) and written to `--out` (default
-`fuzz-diff-out/`) as `<kind>-<n>.fx`: a standalone effect of the same harness with the inputs,
-the exact (float64) values and the tolerance in its header, which is the form
-tests/in/fuzz/*.fx regressions take (tests/test_fuzz_diff.py renders them).  Kinds:
-`glsl` (GL image beyond tolerance), `spirv`, `reference` (fxc's reference backend against this
-evaluator), `reject:<code>` (fxc's front end rejected a generated case: a generator bug or an
-fxc bug), `compile:<backend>:<code>` (the driver / glslang rejected generated GLSL, or a render
-raised), `crash:<stage>` (the worker process died: batches run in `--jobs` worker processes,
-and a batch whose worker dies is re-run case by case in fresh workers, each case's index
-written to a trail file first and the fault handler's stack after it, so the case and the
-stage are known; its reduction renders the candidates one by one in a fresh worker until one
-kills it).  A reduction keeps the kind and, for reject / compile findings, the first message's
-text, so another bug the reduction uncovers does not take over.
+and the first that still fails the same way wins) and written to `--out DIR` (nothing is
+written without it) as `<kind>-s<seed>-c<case>.fx`: a standalone effect of the same harness
+with the inputs, the exact (float64) values and the tolerance in its header, the form the
+tests/in/fuzz/*.fx regressions take (tests/test_fuzz_diff.py renders them; `--check FILE...`
+does by hand).  Kinds: `glsl` (GL image beyond tolerance), `spirv`, `reference` (fxc's
+reference backend against this evaluator), `reject:<code>` (fxc's front end rejected a
+generated case: a generator bug or an fxc bug), `compile:<backend>:<code>` (the driver /
+glslang rejected generated GLSL, or a render raised), `crash:<stage>` (the worker process died:
+batches run in `--jobs` worker processes, and a batch whose worker dies is re-run case by case
+in fresh workers, each case's index written to a trail file first and the fault handler's
+stack after it, so the case and the stage are known; its reduction renders the candidates one
+by one in a fresh worker until one kills it).  A reduction keeps the kind and, for reject /
+compile findings, the first message's text, so another bug the reduction uncovers does not
+take over.
 
 The summary gives cases, lanes compared and skipped, time, cases/s and findings by kind;
 `run()` is the same from Python (tests/test_fuzz_diff.py).  Exit status 1 when anything failed.
@@ -2021,7 +2022,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--batch", type=int, default=BATCH)
-    ap.add_argument("--out", default="fuzz-diff-out", help="folder for reduced findings")
+    ap.add_argument("--out", default=None, help="folder for the reduced findings (none written without it)")
     ap.add_argument("--no-reduce", action="store_true")
     ap.add_argument("--show", type=int, default=None, help="print case SHOW of --seed and exit")
     ap.add_argument("--check", nargs="*", default=None, help="render saved cases (tests/in/fuzz/*.fx)")
