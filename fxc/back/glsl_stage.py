@@ -313,11 +313,20 @@ class StageGen:
 
     _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion
 
-    def operand(self, e: N.Expr) -> str:
-        """An operand of a GLSL binary operator: a scalar splatted to a vector stays a scalar
-        (GLSL applies vector-scalar arithmetic component-wise)."""
+    def _splatted_scalar(self, e: N.Expr) -> N.Expr | None:
+        """The scalar an implicit or explicit splat to a vector or matrix spreads, or None."""
         inner = self.expr_of_chain(e)
-        if inner is not e and isinstance(norm(inner.type), T.Scalar) and isinstance(norm(e.type), T.Vector):
+        if inner is not e and isinstance(norm(inner.type), T.Scalar) and isinstance(norm(e.type), (T.Vector, T.Matrix)):
+            return inner
+        return None
+
+    def operand(self, e: N.Expr, other: N.Expr | None = None) -> str:
+        """An operand of a GLSL binary operator: a scalar splatted to a vector or a matrix stays
+        a scalar (GLSL applies vector-scalar and matrix-scalar arithmetic component-wise, while
+        `*` of two matrices is their linear-algebra product) -- unless `other`, the left
+        operand, is a splatted scalar too: one side keeps the vector type (`(float4)1 / 2`)."""
+        inner = self._splatted_scalar(e)
+        if inner is not None and (other is None or self._splatted_scalar(other) is None):
             return self.conv(self.expr(inner), inner.type, T.Scalar(e.type.kind))
         return self.expr(e)
 
@@ -372,13 +381,15 @@ class StageGen:
                 return f"{self._fmod()}({self.expr(e.left)}, {self.expr(e.right)})"
             if kind == T.INT:
                 return f"{self._imod(nt)}({self.expr(e.left)}, {self.expr(e.right)})"
-        a, b = self.operand(e.left), self.operand(e.right)
+        a, b = self.operand(e.left), self.operand(e.right, e.left)
         if (
             op == "*"
             and isinstance(nt, T.Matrix)
-            and isinstance(norm(self.expr_of_chain(e.left).type), T.Matrix)
-            and isinstance(norm(self.expr_of_chain(e.right).type), T.Matrix)
+            and self._splatted_scalar(e.left) is None
+            and self._splatted_scalar(e.right) is None
         ):
+            # both operands are matrices in GLSL (none a splatted scalar, a reshaped float4 or a
+            # truncated matrix included), where `*` would be the linear-algebra product
             return f"matrixCompMult({a}, {b})"
         return f"({a} {op} {b})"
 
@@ -486,7 +497,7 @@ class StageGen:
         if op == "%" and kind in (T.FLOAT, T.INT):
             fn = self._fmod() if kind == T.FLOAT else self._imod(nt)
             return f"{target} = {fn}({target}, {self.expr(e.value)})"
-        if op == "*" and isinstance(nt, T.Matrix) and isinstance(norm(self.expr_of_chain(e.value).type), T.Matrix):
+        if op == "*" and isinstance(nt, T.Matrix) and self._splatted_scalar(e.value) is None:
             return f"{target} = matrixCompMult({target}, {self.expr(e.value)})"
         if op in ("<<", ">>"):
             return f"{target} {e.op} {self.operand(e.value)}"
@@ -629,7 +640,7 @@ class StageGen:
             "log": "log",
             "log2": "log2",
             "radians": "radians",
-            "round": "round",
+            "round": "roundEven",  # HLSL rounds halves to even; GLSL round() leaves them to the driver
             "sin": "sin",
             "sinh": "sinh",
             "sqrt": "sqrt",
@@ -776,6 +787,12 @@ class StageGen:
             return f"({args[1]} * {args[0]})"
         if isinstance(b, T.Vector):  # mul(M, v) = v * G
             return f"({args[1]} * {args[0]})"
+        ta, tb = (x if isinstance(x, N.IntrinsicCall) and x.name == "transpose" else None for x in e.args)
+        if ta is not None and tb is not None:
+            # mul(transpose(P), transpose(Q)) as transpose(GP * GQ): the same products summed in
+            # the same order, and Mesa 22's SPIR-V front end crashes (SIGSEGV in glLinkProgram)
+            # on GQ^T * GP^T of non-square matrices (found by tools/fuzz_diff.py)
+            return f"transpose({self.expr(ta.args[0])} * {self.expr(tb.args[0])})"
         return f"({args[1]} * {args[0]})"  # mul(A, B) = GB * GA
 
     def sampler_of(self, a: N.Expr) -> str:
