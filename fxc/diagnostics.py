@@ -76,6 +76,7 @@ CODES = {
     "FX1006": "bad annotation",
     "FX1007": "effect parameter assigned in a function (D3D9 compatibility: a per-invocation copy)",
     "FX1010": "texture shader (procedural texture annotations) cannot be used; a placeholder is drawn",
+    "FX1011": "a local variable larger than a shader's temporary registers (4096 float4)",
     "FX2001": "unknown SAS Script command",
     "FX2002": "bad SAS Script value",
     "FX2003": "SAS Script refers to something missing",

@@ -225,3 +225,20 @@ def test_sampler_comparison_state_and_sample_cmp():
                  " float b = D.SampleCmpLevelZero(C, uv, 0.5); }") == []
     assert codes("Texture2D<float> D; SamplerState S;\nvoid f(float2 uv) { float a = D.SampleCmp(S, uv, 0.5); }") \
         == ["X3013"]
+
+
+def test_local_larger_than_the_temporary_registers_is_fx1011():
+    """A local bigger than D3D's 4096 float4 temporaries is refused at its declaration (a
+    fuzzer found a zero-cast of one printing megabytes of GLSL); the limit itself is allowed."""
+    from fxc.front.syntax.parser import parse_text
+    from fxc.sema.check import check
+
+    def codes(src):
+        tu, d = parse_text(src)
+        check(tu, d)
+        return [x.code for x in d.items if x.severity == "error"]
+
+    ok = "float4 f() : COLOR { float4 a[4096]; a[0] = 1; return a[0]; }"
+    big = "float4 f() : COLOR { float4 a[4097]; a[0] = 1; return a[0]; }"
+    assert codes(ok) == []
+    assert codes(big) == ["FX1011"]

@@ -204,6 +204,9 @@ _BITWISE = ("<<", ">>", "&", "|", "^")
 _OUT_MODS = ("out", "inout")
 
 
+MAX_LOCAL_SCALARS = 4096 * 4  # D3D10+'s temporary registers (r# and x# together), as scalars
+
+
 def _is_scalarish(t):
     return isinstance(t, T.Scalar) or (isinstance(t, (T.Vector, T.Matrix)) and t.size == 1)
 
@@ -726,6 +729,16 @@ class Checker(Values):
             t = self.array_type(base, dcl.array_dims, dcl.init, dcl.span)
             if isinstance(base, T.VoidType):
                 self.err("X3000", f"'{dcl.name}': variables cannot be 'void'", dcl.span)
+                t = T.ERROR
+            if storage == "local" and t.size > MAX_LOCAL_SCALARS:
+                # D3D gives a shader 4096 float4 temporaries (indexable ones included); a bigger
+                # local cannot be compiled, and a constant of it would print megabytes of GLSL
+                self.err(
+                    "FX1011",
+                    f"'{dcl.name}': local variable of {t.size:,} scalars is larger than a shader's "
+                    f"temporary registers (4096 float4 = {MAX_LOCAL_SCALARS:,} scalars)",
+                    dcl.span,
+                )
                 t = T.ERROR
             sym = VarSymbol(dcl.name, t, storage, dcl.span, mods, is_const, None, dcl.semantic, vd, dcl, buffer)
             if dcl.init is not None:
