@@ -44,20 +44,32 @@ def read_source_file(path, max_bytes: int | None = DEFAULT_MAX_SOURCE_BYTES) -> 
     reading effect source, used for the main file, every #include and the compile cache."""
     import errno
     import os
-    import stat
 
-    # O_NONBLOCK: opening a FIFO with no writer returns at once (and is then refused)
-    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
-    with os.fdopen(fd, "rb") as f:
-        st = os.fstat(fd)  # of what was opened: no window for a swap after a check by name
-        if not stat.S_ISREG(st.st_mode):
-            raise OSError(errno.EINVAL, f"not a regular file ({_file_kind(st.st_mode)})")
+    with open_regular_file(path) as f:
+        st = os.fstat(f.fileno())
         if max_bytes is not None and st.st_size > max_bytes:
             raise OSError(errno.EFBIG, over_source_limit(max_bytes, st.st_size))
         data = f.read() if max_bytes is None else f.read(max_bytes + 1)
         if max_bytes is not None and len(data) > max_bytes:
             raise OSError(errno.EFBIG, over_source_limit(max_bytes))  # it grew while read
         return data
+
+
+def open_regular_file(path):
+    """`path` opened for reading in binary, if it is a regular file; else OSError (EINVAL, the
+    kind of file in its strerror) without waiting for a FIFO's writer or reading a byte."""
+    import errno
+    import os
+    import stat
+
+    # O_NONBLOCK: opening a FIFO with no writer returns at once (and is then refused)
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
+    f = os.fdopen(fd, "rb")
+    st = os.fstat(fd)  # of what was opened: no window for a swap after a check by name
+    if not stat.S_ISREG(st.st_mode):
+        f.close()
+        raise OSError(errno.EINVAL, f"not a regular file ({_file_kind(st.st_mode)})")
+    return f
 
 
 def _file_kind(mode: int) -> str:

@@ -271,6 +271,16 @@ def test_missing_texture_or_input_file_is_an_error(tmp_path):
     assert not list(tmp_path.iterdir())
 
 
+def test_fifo_texture_file_is_refused_not_waited_on(tmp_path):
+    os.mkfifo(tmp_path / "pipe.png")  # no writer: an open() of it would block for ever
+    p = subprocess.run([sys.executable, "-m", "fxc", "render", TEXTURE, "--texture", "tex1=pipe.png",
+                        "-o", "x.png"], capture_output=True, text=True, cwd=tmp_path, timeout=60,
+                       env={**{k: v for k, v in os.environ.items() if k != "FXC_DEBUG"},
+                            "PYTHONPATH": str(ROOT), "FXC_NO_CACHE": "1"})
+    assert p.returncode == 1 and p.stderr.strip() == \
+        "fxc: error FX4010: --texture tex1: cannot read 'pipe.png': not a regular file (a FIFO)", p.stderr
+
+
 # ----------------------------------------------------------------------------- killed, full disk
 def _popen(*args, cwd=ROOT, **kw):
     env = {k: v for k, v in os.environ.items() if k != "FXC_DEBUG"}

@@ -779,9 +779,16 @@ def cmd_compile(args) -> int:
 
 
 def _readable(path: str) -> str | None:
-    """None when `path` is a file that can be read, else why not (strerror)."""
+    """None when `path` is a regular file that can be read, else why not (strerror; a FIFO is
+    refused at once, not waited on)."""
+    import errno
+
+    from ..source import open_regular_file
+
+    if os.path.isdir(path):  # named as open() names it
+        return os.strerror(errno.EISDIR)
     try:
-        with open(path, "rb"):
+        with open_regular_file(path):
             return None
     except OSError as exc:
         return exc.strerror or str(exc)
