@@ -260,9 +260,25 @@ def _root_option(p) -> None:
     )
 
 
-def _scene_options(p: argparse.ArgumentParser, set_help: str) -> None:
-    """What `fxc render` and `fxc view` both take: the effect, its technique and the scene."""
-    p.add_argument("file", metavar="FILE")
+def _jobs_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "-j",
+        "--jobs",
+        type=_positive_int,
+        default=None,
+        metavar="N",
+        help="work on N files at a time, in worker processes (default: the CPU count; 1: one after "
+        "the other in this process); the output is printed in the files' order either way",
+    )
+
+
+def _scene_options(p: argparse.ArgumentParser, set_help: str, many: bool = False) -> None:
+    """What `fxc render` and `fxc view` both take: the effect (render: effects and folders),
+    its technique and the scene."""
+    if many:
+        p.add_argument("files", nargs="+", metavar="FILE", help="effect files, and folders of them (*.fx, recursively)")
+    else:
+        p.add_argument("file", metavar="FILE")
     p.add_argument("--technique", default=None, metavar="T", help="technique (default: what STANDARDSGLOBAL selects)")
     p.add_argument("--size", default=(512, 512), type=_size, metavar="WxH", help="output size (default 512x512)")
     p.add_argument(
@@ -344,7 +360,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         description="Preprocess, parse and type-check effect files; exit 0 when none has an error.",
     )
     if command in (None, "check"):
-        c.add_argument("files", nargs="+", metavar="FILE")
+        c.add_argument("files", nargs="+", metavar="FILE", help="effect files, and folders of them (*.fx, recursively)")
+        _jobs_option(c)
         _common(c)
     i = sub.add_parser(
         "info",
@@ -371,7 +388,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         "or SPIR-V (<pass>.vert.spv|.frag.spv + .spvasm).",
     )
     if command in (None, "compile"):
-        k.add_argument("files", nargs="+", metavar="FILE")
+        k.add_argument("files", nargs="+", metavar="FILE", help="effect files, and folders of them (*.fx, recursively)")
+        _jobs_option(k)
         k.add_argument(
             "-t",
             "--target",
@@ -389,7 +407,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             default=None,
             metavar="DIR",
             help="output folder (default: ./NAME.glsl, or ./NAME.spirv / ./NAME.spirv-vk, NAME being FILE's "
-            "name without .fx, in the working folder); with several files, the folder those go into",
+            "name without .fx, in the working folder); with several files or a folder, the folder those go "
+            "into (a folder's files keep their subfolders)",
         )
         k.add_argument("--report", action="store_true", help="print what dead-code elimination left out")
         k.add_argument(
@@ -412,7 +431,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         "print the median frame time and write the image.",
     )
     if command in (None, "render"):
-        _scene_options(r, set_help="set a parameter (repeatable)")
+        _scene_options(r, set_help="set a parameter (repeatable)", many=True)
+        _jobs_option(r)
         r.add_argument(
             "--format",
             default="rgba8",
@@ -427,8 +447,19 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv; needs glslang-tools)",
         )
         r.add_argument("--time", type=_finite, default=0.0, metavar="S", help="the Time semantic, seconds (default 0)")
-        r.add_argument("-o", "--out", default=None, metavar="OUT.png", help="write the image (PNG, RGBA8)")
-        r.add_argument("--raw", default=None, metavar="OUT.npy", help="write the float32 (h, w, 4) array")
+        r.add_argument(
+            "-o",
+            "--out",
+            default=None,
+            metavar="OUT.png",
+            help="write the image (PNG, RGBA8); with several files or a folder, a folder: DIR/NAME.png",
+        )
+        r.add_argument(
+            "--raw",
+            default=None,
+            metavar="OUT.npy",
+            help="write the float32 (h, w, 4) array; with several files or a folder, a folder: DIR/NAME.npy",
+        )
         r.add_argument(
             "--frames", type=_positive_int, default=1, metavar="N", help="render N frames, print the median time"
         )
@@ -624,30 +655,53 @@ def _emit(diags, caret: bool, color: bool = False, log=None) -> None:
         print(text, file=log or sys.stderr)
 
 
-def cmd_check(args) -> int:
-    from ..effect.load import run_frontend
+def _no_effects(folders: list[str]) -> None:
+    for d in folders:
+        print(f"fxc: error: '{d}' holds no .fx file", file=sys.stderr)
 
-    color = _use_color(args)
-    bar = _progress(len(args.files), "check")
-    status = 0
+
+def _failure(label: str, path: str, result: BaseException) -> str:
+    """The diagnostic of a job that raised (FXC_DEBUG: raised again, with its traceback)."""
+    from .batch import failure_text
+    from .pool import WorkerDied
+
+    if os.environ.get("FXC_DEBUG") and not isinstance(result, WorkerDied):
+        raise result
+    return failure_text(label, path, result)
+
+
+def cmd_check(args) -> int:
+    """Every FILE (a folder: its *.fx files) through the front end, on `--jobs` workers; each
+    file's diagnostics in the files' order; several files: the summary line on stdout."""
+    from . import batch
+    from .pool import run_pool
+
+    inputs, empty = batch.expand(args.files)
+    _no_effects(empty)
+    opts = batch.options(args)
+    files = [i.path for i in inputs]
+    bar = _progress(len(files), "check")
+    status = 1 if empty else 0
+    outcomes = []
     try:
-        for n, f in enumerate(args.files, 1):
+        results = run_pool(batch.check_job, [(f, opts) for f in files], args.jobs, preload=("fxc.effect.load",))
+        for n, ((f, _), result) in enumerate(results, 1):
             if bar is not None:
-                bar.update(n, len(args.files), f)
-            r = run_frontend(
-                f,
-                defines=args.defines,
-                include_dirs=args.include_dirs,
-                root=args.root,
-                max_source_bytes=args.max_source_bytes,
-                fx_profile=args.fx_profile,
-            )
-            _emit(r.diagnostics, not args.no_caret, color, bar)
-            if r.diagnostics.has_errors:
+                bar.update(n, len(files), f)
+            if isinstance(result, BaseException):
+                text, errors, warnings = _failure("check", f, result), True, False
+            else:
+                text, errors, warnings = result
+            if text:
+                print(text, file=bar or sys.stderr)
+            if errors:
                 status = 1
+            outcomes.append(batch.ERRORS if errors else batch.WARNINGS if warnings else batch.CLEAN)
     finally:
         if bar is not None:
             bar.close()
+    if batch.is_batch(args.files):
+        print(batch.summary("check", outcomes), flush=True)
     return status
 
 
@@ -729,13 +783,19 @@ def _compile_folder_name(file: str, target: str) -> str:
     return stem + ("." + target if target in _SPIRV_TARGETS else ".glsl")
 
 
-def _compile_outs(args, target: str) -> list[tuple[str, str]]:
-    """(file, output folder) of each FILE.  As a compiler writes `./NAME.o`, the default is a
-    folder in the working folder, not beside the source (which may be read-only, or shared);
-    `-o DIR` is the folder of one file, or the folder the folders of several files go into."""
-    if len(args.files) == 1 and args.out:
-        return [(args.files[0], args.out)]
-    outs = [(f, os.path.join(args.out or "", _compile_folder_name(f, target))) for f in args.files]
+def _compile_outs(args, target: str, inputs) -> list[tuple[str, str]]:
+    """(file, output folder) of each input (`batch.expand`).  As a compiler writes `./NAME.o`,
+    the default is a folder in the working folder, not beside the source (which may be
+    read-only, or shared); `-o DIR` is the folder of one FILE, or the folder the folders of
+    several files (or of a folder's files: their subfolders kept) go into."""
+    from .batch import is_batch
+
+    if not is_batch(args.files) and args.out:
+        return [(inputs[0].path, args.out)]
+    outs = [
+        (i.path, os.path.join(args.out or "", *i.name.split("/")[:-1], _compile_folder_name(i.name, target)))
+        for i in inputs
+    ]
     seen: dict[str, str] = {}
     for f, out in outs:
         key = os.path.normcase(os.path.normpath(out))
@@ -834,32 +894,63 @@ def _compile_one(args, file: str, out: str, target: str, color: bool, log) -> in
 
 
 def cmd_compile(args) -> int:
+    from . import batch
+
     target = args.target
-    outs = _compile_outs(args, target)
+    inputs, empty = batch.expand(args.files)
+    outs = _compile_outs(args, target, inputs)
     if target in _SPIRV_TARGETS:  # before the front end: no glslang is the one thing to say
         from ..back.spirv import MISSING_GLSLANG, glslang_path
 
         if glslang_path() is None:
             print(f"fxc: error FX3006: {MISSING_GLSLANG}", file=sys.stderr)
             return 1
+    _no_effects(empty)
     color = _use_color(args)
     say_where = len(outs) > 1 or not args.out  # fxc chose the folder: say which
+    many = batch.is_batch(args.files)
     bar = _progress(len(outs), "compile")
     log = bar or sys.stderr
-    status = 0
+    status = 1 if empty else 0
+    outcomes = []
     try:
-        for n, (file, out) in enumerate(outs, 1):
-            if bar is not None:
-                bar.update(n, len(outs), file)
-            rc = _compile_one(args, file, out, target, color, log)
-            if rc == 0 and say_where and bar is None:
-                print(f"{file}: wrote {os.path.join(out, '')} (manifest.json)", file=log)
-            status = max(status, rc)
+        if not many:  # one file: printed as it goes, in this process
+            for file, out in outs:
+                rc = _compile_one(args, file, out, target, color, log)
+                if rc == 0 and say_where:
+                    print(f"{file}: wrote {os.path.join(out, '')} (manifest.json)", file=log)
+                status = max(status, rc)
+        else:
+            from .outputs import OutputError
+            from .pool import run_pool
+
+            tasks = [(args, file, out, target, color) for file, out in outs]
+            results = run_pool(batch.compile_job, tasks, args.jobs, preload=("fxc.effect.load", "fxc.app.compile"))
+            for n, (task, result) in enumerate(results, 1):
+                file, out = task[1], task[2]
+                if bar is not None:
+                    bar.update(n, len(outs), file)
+                if isinstance(result, BaseException):
+                    rc, text, err, stop = 1, "", _failure("compile", file, result) + "\n", None
+                else:
+                    rc, text, err, stop = result
+                if err:
+                    log.write(err)
+                if text:
+                    sys.stdout.write(text)
+                if stop is not None:  # as with one file: the command stops, main says why
+                    raise OutputError(*stop)
+                if rc == 0 and say_where and bar is None:
+                    print(f"{file}: wrote {os.path.join(out, '')} (manifest.json)", file=log)
+                status = max(status, rc)
+                outcomes.append(batch.outcome(rc, err))
     finally:
         if bar is not None:
             bar.close()
     if bar is not None and say_where:
         print(f"compile: {len(outs)} files into {os.path.join(args.out or '.', '')}", file=sys.stderr)
+    if many:
+        print(batch.summary("compile", outcomes), flush=True)
     return status
 
 
@@ -914,6 +1005,95 @@ def _inputs_readable(args) -> bool:
 
 
 def cmd_render(args) -> int:
+    """One FILE: rendered here, as it always was; several, or a folder: `_render_batch`."""
+    from .batch import is_batch
+
+    if is_batch(args.files):
+        return _render_batch(args)
+    args.file = args.files[0]
+    return render_one(args)
+
+
+def _batch_path(option: str, path: str | None, ext: str, n: int) -> str | None:
+    """Why `path` (the -o / --raw of a render of `n` files) cannot be the folder their outputs
+    go into (an image name, an existing file), else None."""
+    if path is None:
+        return None
+    from ..runtime.images import unknown_image_extension
+
+    named = unknown_image_extension(path) is None if ext == ".png" else os.path.splitext(path)[1].lower() == ext
+    if named or os.path.isfile(path):
+        return (
+            f"{option} {path}: {n} files give {n} outputs; give a folder ({option} DIR writes DIR/NAME{ext}, "
+            "NAME being each file's name without .fx)"
+        )
+    return None
+
+
+def _render_batch(args) -> int:
+    """`fxc render` of several files (or a folder's): each rendered on its own, on `--jobs`
+    worker processes with a headless GL context each (never forked from a process holding
+    one: fxc.app.pool), into -o DIR/NAME.png, --raw DIR/NAME.npy, --keep-targets DIR/NAME/;
+    printed in the files' order, then the summary line."""
+    import copy
+
+    from . import batch
+    from .outputs import OutputError
+    from .pool import run_pool
+
+    inputs, empty = batch.expand(args.files)
+    for option, path, ext in (("-o", args.out, ".png"), ("--raw", args.raw, ".npy")):
+        why = _batch_path(option, path, ext, len(inputs))
+        if why is not None:
+            print(f"fxc: error: {why}", file=sys.stderr)
+            return 2
+    seen: dict[str, str] = {}
+    for i in inputs:
+        key = os.path.normcase(i.name)
+        if key in seen and (args.out or args.raw or args.keep_targets is not None):
+            raise UsageError(f"'{seen[key]}' and '{i.path}' would both be written as '{i.name}' (render them apart)")
+        seen[key] = i.path
+    _no_effects(empty)
+    if not _inputs_readable(args):
+        return 1
+    color = "always" if _use_color(args) else "never"  # (the worker's stderr is not the terminal)
+    tasks = []
+    for i in inputs:
+        one = copy.copy(args)
+        del one.files
+        one.file, one.color = i.path, color
+        parts = i.name.split("/")
+        if args.out:
+            one.out = os.path.join(args.out, *parts) + ".png"
+        if args.raw:
+            one.raw = os.path.join(args.raw, *parts) + ".npy"
+        if args.keep_targets is not None:
+            one.keep_targets = os.path.join(args.keep_targets, *parts)
+        _check_render_outputs(one)  # all of them before any render
+        tasks.append(one)
+    status = 1 if empty else 0
+    outcomes = []
+    for one, result in run_pool(batch.render_job, tasks, args.jobs, preload=("fxc.effect.load",)):
+        if isinstance(result, BaseException):
+            rc, text, err, stop = 1, "", _failure("render", one.file, result) + "\n", None
+        else:
+            rc, text, err, stop = result
+        if err:
+            sys.stderr.write(err)
+            sys.stderr.flush()
+        if text:
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        if stop is not None:  # as with one file: the command stops, main says why
+            raise OutputError(*stop)
+        status = max(status, rc)
+        outcomes.append(batch.outcome(rc, err))
+    print(batch.summary("render", outcomes), flush=True)
+    return status
+
+
+def render_one(args) -> int:
+    """`fxc render` of `args.file` (what a batch's job runs too)."""
     from ..diagnostics import FxError
 
     size = args.size
