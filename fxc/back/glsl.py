@@ -776,12 +776,31 @@ def compile_pass(
     `select`: for a pass whose shader is an element of a shader array (`VertexShader =
     (vsArray[CurNumBones]);`), the element per stage ({"vertex": 2}); without it the element
     the parameters' defaults select.  The result's `selection` records the choice."""
+    return compile_pass_gen(
+        effect, technique_name, pass_name, target, diagnostics, alpha_test, mark_statements, safe_math, select
+    )[0]
+
+
+def compile_pass_gen(
+    effect,
+    technique_name: str,
+    pass_name: str,
+    target: str = "glsl330",
+    diagnostics: Diagnostics | None = None,
+    alpha_test: str | None = None,
+    mark_statements: bool = False,
+    safe_math: bool = False,
+    select: dict | tuple | None = None,
+) -> tuple[PassProgram | None, PassGen | None]:
+    """`compile_pass`, and the PassGen that made it (its lowered module, names, locations and
+    kept struct fields: what the direct SPIR-V backend builds the same interface from); the
+    PassGen is None when the GLSL could not be generated."""
     if target not in TARGETS:
         raise ValueError(f"unknown target {target!r} (expected one of {', '.join(TARGETS)})")
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     found = effect.find_pass(technique_name, pass_name, d, select)
     if found is None:
-        return None
+        return None, None
     tech, ps = found
     before = len(d.items) if hasattr(d, "items") else 0
     try:
@@ -794,13 +813,13 @@ def compile_pass(
             decl = getattr(getattr(ep, "symbol", None), "decl", None)
             span = getattr(decl, "name_span", None) or getattr(decl, "span", None)
         d.error(exc.code, exc.message, span)
-        return None
+        return None, None
     except RecursionError:
         d.error("FX3001", "shader code nested too deeply to translate")
-        return None
+        return None, None
     except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
         d.internal_error(exc, "the GLSL backend")
-        return None
+        return None, None
     uniforms, samplers = layout.merge_stages([vrefl, frefl], target)
     half_pixel = is_d3d9_profile(pg.vs.profile)
     refl = {
@@ -848,7 +867,7 @@ def compile_pass(
     items = d.items[before:] if hasattr(d, "items") else []
     out = PassProgram(tech.name, ps.name, target, vsrc, fsrc, refl, report, list(items), selection=dict(ps.selection))
     out.statement_spans = pg.statement_spans  # mark_statements: marker N -> the HLSL statement's span
-    return out
+    return out, pg
 
 
 def compile_effect(

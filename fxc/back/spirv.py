@@ -254,6 +254,46 @@ def _finish(effect, pp: PassProgram, flavour: str, results: dict, d: Diagnostics
     return SpirvPass(pp.technique, pp.pass_name, flavour, results["vertex"], results["pixel"], pp.reflection, pp)
 
 
+VIAS = ("direct", "glslang")
+
+
+def _check_via(via: str) -> None:
+    if via not in VIAS:
+        raise ValueError(f"unknown SPIR-V route {via!r} (expected one of {', '.join(VIAS)})")
+
+
+def can_validate() -> bool:
+    """Whether spirv-val is installed (the direct backend still makes SPIR-V without it, and
+    says it was not validated)."""
+    return shutil.which("spirv-val") is not None
+
+
+def _effect_direct(effect, flavour: str, techs: list, d: Diagnostics, check: bool, safe_math: bool) -> dict:
+    """compile_effect_spirv through the direct backend: every pass, each shader-array pass once
+    per combination of elements (as the glslang route)."""
+    from .spirv_direct import compile_pass_direct
+
+    out: dict = {}
+    for t in techs:
+        for p in t.passes:
+            combos = p.variants()
+            sps = []
+            for c in combos:
+                sp = compile_pass_direct(effect, t.name, p.name, flavour, d, None, check, safe_math, c or None)
+                if sp is not None:
+                    sps.append(sp)
+            if not sps or len(sps) < len(combos):
+                continue
+            key = (t.name, p.name)
+            if p.selectors:
+                main = next((x for x in sps if x.glsl.selection == p.default_selection()), sps[0])
+                main.variants = sps
+                out[key] = main
+            else:
+                out[key] = sps[0]
+    return out
+
+
 def _check_flavour(flavour: str) -> None:
     if flavour not in FLAVOURS:
         raise ValueError(f"unknown SPIR-V flavour {flavour!r} (expected one of {', '.join(FLAVOURS)})")
@@ -280,11 +320,21 @@ def compile_pass_spirv(
     check: bool = True,
     safe_math: bool = False,
     select=None,
+    via: str = "direct",
 ) -> SpirvPass | None:
     """Both stages of one pass as SPIR-V, or None (the reason is a diagnostic: the GLSL
     backend's own, or FX3006 / FX3007 / FX3008).  `check=False` skips spirv-val; `safe_math`
-    and `select` (shader-array elements) as in `fxc.back.glsl.compile_pass`."""
+    and `select` (shader-array elements) as in `fxc.back.glsl.compile_pass`.  `via`: "direct"
+    (fxc/back/spirv_direct.py, from the IR) or "glslang" (our GLSL through glslangValidator,
+    the cross-check)."""
     _check_flavour(flavour)
+    _check_via(via)
+    if via == "direct":
+        from .spirv_direct import compile_pass_direct
+
+        return compile_pass_direct(
+            effect, technique, pass_name, flavour, diagnostics, alpha_test, check and can_validate(), safe_math, select
+        )
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     pp = compile_pass(
         effect, technique, pass_name, GLSL_TARGET[flavour], d, alpha_test, safe_math=safe_math, select=select
@@ -302,17 +352,21 @@ def compile_effect_spirv(
     diagnostics: Diagnostics | None = None,
     check: bool = True,
     safe_math: bool = False,
+    via: str = "direct",
 ) -> dict:
     """{(technique, pass): SpirvPass} for every pass (of one technique when given) that
     compiled; the others are diagnostics (added in pass order, whatever order the tools
-    finish in)."""
+    finish in).  `via` as in `compile_pass_spirv`."""
     _check_flavour(flavour)
+    _check_via(via)
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     techs = effect.techniques if technique is None else [t for t in effect.techniques if t.name == technique]
     if technique is not None and not techs:
         d.error(
             "FX3005", f"no technique '{technique}' ({did_you_mean(technique, effect.technique_names(), 'techniques')})"
         )
+    if via == "direct":
+        return _effect_direct(effect, flavour, techs, d, check and can_validate(), safe_math)
     glsl = []  # every pass program; a shader-array pass has one per combination of elements
     for t in techs:
         for p in t.passes:

@@ -1,0 +1,515 @@
+"""SPIR-V for one pass of an effect, straight from the IR (no glslang).
+
+Takes: an `Effect`, a technique and pass name, a flavour ("opengl": GL 4.5 with
+GL_ARB_gl_spirv, default-block uniforms at explicit locations; "vulkan": Vulkan 1.0, one std140
+uniform block at set 0, binding 0).  Gives: a `fxc.back.spirv.SpirvPass` whose modules are the
+direct backend's, with the same interface as glslang's modules of our GLSL (the reflection is
+the GLSL backend's, so the runtime binds either alike): the same uniform locations, sampler
+bindings, attribute / varying / output locations, the same `_fxc_half_pixel` and
+`_fxc_alpha_ref`, bools stored as ints (OpenGL) or uints (the Vulkan block).
+
+The interface decisions are the GLSL pass generator's (`fxc.back.glsl.PassGen`: names,
+locations, kept struct fields, combined samplers); the shader code comes from the IR through
+fxc/back/spirv_stage.py and spirv_intrinsics.py.  main() is the GLSL backend's main() in SPIR-V:
+inputs into the entry point's parameters, the call, the outputs, the D3D9 half-pixel offset and
+the y flip, the emulated alpha test.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .. import types as T
+from ..diagnostics import Diagnostics
+from ..effect.model import is_d3d9_profile
+from ..ir import nodes as N
+from ..ir.lower import LowerError
+from ..ir.lower import vs_builtin_out as _vs_builtin_out
+from .glsl import ATTRIBUTE_LOCATIONS, EXTRA_ATTRIBUTE_BASE, _group, _ps_builtin_in, _vs_builtin_in, compile_pass_gen
+from .glsl_stage import BackendError, _sampler_glsl, _shadow_glsl, ident, norm
+from .spirv_module import BUILTIN, DIM, EXECUTION_MODEL, Id, Module
+from .spirv_stage import Place, StageSpirv
+
+FLOAT4 = T.Vector(T.FLOAT, 4)
+_DIMS = {
+    "sampler2D": ("2D", False, False), "sampler3D": ("3D", False, False), "samplerCube": ("Cube", False, False),
+    "sampler2DArray": ("2D", True, False), "samplerCubeArray": ("Cube", True, False), "sampler2DMS": ("2D", False, True),
+    "sampler2DShadow": ("2D", False, False), "samplerCubeShadow": ("Cube", False, False),
+    "sampler2DArrayShadow": ("2D", True, False),
+}  # fmt: skip
+
+
+class PassStage(StageSpirv):
+    """One stage's module: the interface variables, the functions, main()."""
+
+    def __init__(self, m: Module, pg: Any, sm: N.StageModule, flavour: str, refl: dict) -> None:
+        super().__init__(m, pg, sm.stage, flavour)
+        self.sm = sm
+        self.refl = refl
+        self.vk = flavour == "vulkan"
+        self.bindings = {s["glsl_name"]: s.get("binding", s.get("unit")) for s in refl["samplers"]}
+        self.interface: list[Id] = []
+        self.ubo: Id | None = None
+        self.block_members: dict[str | None, int] = {}
+        self.si_types: dict[Id, Id] = {}  # loaded sampled-image value -> its type
+        self.combined_vars: dict[tuple, tuple[Id, Id]] = {}
+        self.combined: dict[tuple, str] = {}  # what PassGen.combined_sampler fills
+
+    # -- samplers ----------------------------------------------------------------------------
+    def sampled_image_type(self, glsl_type: str) -> Id:
+        m = self.m
+        dim, arrayed, ms = _DIMS.get(glsl_type, ("2D", False, False))
+        depth = 1 if glsl_type.endswith("Shadow") else 0
+        if dim == "Cube" and arrayed:
+            m.capability("SampledCubeArray")
+        img = m.type("OpTypeImage", m.float(), DIM[dim], depth, 1 if arrayed else 0, 1 if ms else 0, 1, 0)
+        return m.type("OpTypeSampledImage", img)
+
+    def sampler_var(self, glsl_name: str, glsl_type: str) -> tuple[Id, Id]:
+        sit = self.sampled_image_type(glsl_type)
+        var = self.m.global_variable(self.m.pointer("UniformConstant", sit), "UniformConstant", glsl_name)
+        binding = self.bindings.get(glsl_name)
+        if binding is not None:
+            if self.vk:
+                self.m.decorate(var, "DescriptorSet", 0)
+            self.m.decorate(var, "Binding", int(binding))
+        return var, sit
+
+    def combined_image(self, tex: Any, samp: str | None) -> Id:
+        name = self.pg.combined_sampler(tex, samp, self)
+        key = (tex.name, samp)
+        got = self.combined_vars.get(key)
+        if got is None:
+            gtype = self.pg.combined_type(key)
+            got = self.combined_vars[key] = self.sampler_var(name, gtype)
+        var, sit = got
+        v = self.op("OpLoad", sit, var)
+        self.si_types[v] = sit
+        return v
+
+    def sampler_type_of(self, si: Id) -> Id:
+        return self.si_types[si]
+
+    def _x_VarRef(self, e: N.VarRef) -> Id:
+        if e.var in self.samplers:
+            v = self.op("OpLoad", self.sampler_types[e.var], self.samplers[e.var])
+            self.si_types[v] = self.sampler_types[e.var]
+            return v
+        return super()._x_VarRef(e)
+
+    def place(self, e: N.Expr) -> Place | None:
+        if isinstance(e, N.VarRef):
+            p = self.places.get(e.var)
+            if p is not None and p.storage == "Uniform":  # a member of the Vulkan block
+                return self.chain(Place(self.ubo, "Uniform", None, "vk"), p.t, [self.m.const_int(int(p.ptr))])
+        return super().place(e)
+
+    # -- uniforms ------------------------------------------------------------------------------
+    def declare_uniforms(self) -> None:
+        m, pg, sm = self.m, self.pg, self.sm
+        if self.vk:
+            entries: list[tuple[str | None, Any]] = [(sym.name, sym.type) for sym in pg.block_syms]
+            names = [pg.global_name(sym) for sym in pg.block_syms]
+            if is_d3d9_profile(pg.vs.profile):
+                entries.append(("\x00half_pixel", T.Vector(T.FLOAT, 2)))
+                names.append("_fxc_half_pixel")
+            if pg.alpha_test_op() is not None:
+                entries.append(("\x00alpha_ref", T.FLOAT_T))
+                names.append("_fxc_alpha_ref")
+            if entries:
+                st = m.type("OpTypeStruct", *[self.sty(t, "vk") for _, t in entries], key=("block",))
+                m.name(st, "_fxc_Globals")
+                for i, n in enumerate(names):
+                    m.member_name(st, i, n)
+                m.decorate(st, "Block")
+                self.decorate_members(st, [t for _, t in entries])
+                self.ubo = m.global_variable(m.pointer("Uniform", st), "Uniform", "")
+                m.decorate(self.ubo, "DescriptorSet", 0)
+                m.decorate(self.ubo, "Binding", 0)
+                for i, (n, _) in enumerate(entries):
+                    self.block_members[n] = i
+            for v in sm.uniforms:
+                idx = self.block_members.get(v.symbol.name)
+                if idx is None:
+                    raise BackendError("FX3001", f"uniform '{v.name}' is not in the uniform block")
+                self.places[v] = Place(Id(idx), "Uniform", v.type, "vk")
+            return
+        for v in sm.uniforms:
+            sym = v.symbol
+            ib = pg.int_backed(sym) or pg.struct_int_backed(sym)
+            name = ("_fxc_b_" if ib else "") + pg.global_name(sym)
+            var = m.global_variable(m.pointer("UniformConstant", self.sty(v.type, "glu")), "UniformConstant", name)
+            m.decorate(var, "Location", pg.uniform_locs[sym.name])
+            self.places[v] = Place(var, "UniformConstant", v.type, "glu")
+
+    def runtime_uniform(self, key: str, name: str, t: Any, loc: int | None) -> Id:
+        """`_fxc_half_pixel` / `_fxc_alpha_ref`: a loaded value."""
+        if self.vk:
+            idx = self.block_members["\x00" + key]
+            p = self.chain(Place(self.ubo, "Uniform", None, "vk"), t, [self.m.const_int(idx)])
+            return self.load(p)
+        var = self.m.global_variable(self.m.pointer("UniformConstant", self.ty(t)), "UniformConstant", name)
+        if loc is not None:
+            self.m.decorate(var, "Location", loc)
+        return self.op("OpLoad", self.ty(t), var)
+
+    def declare_samplers(self) -> None:
+        for v in self.sm.samplers:
+            base = v.type.elem if isinstance(v.type, T.Array) else v.type
+            if base.dim in ("State", "CmpState"):
+                continue
+            gtype = self.pg.sampler_type(v.symbol)
+            var, sit = self.sampler_var(self.pg.global_name(v.symbol), gtype)
+            self.samplers[v] = var
+            self.sampler_types[v] = sit
+
+    def declare_privates(self) -> list:
+        """Statics, hoisted static locals and written parameters' copies: Private variables;
+        returns the initialisations main() runs first, in the GLSL backend's order."""
+        m = self.m
+        inits = []
+        for gl in self.sm.copies:
+            var = m.global_variable(self.ptr("Private", gl.var.type), "Private", "_fxc_w_" + self.pg.global_name(gl.var.origin))
+            self.places[gl.var] = Place(var, "Private", gl.var.type)
+            if gl.init is not None:
+                inits.append(gl)
+        names = {}
+        taken: set[str] = set()
+        for gl in self.sm.statics:
+            v = gl.var
+            if v.storage == "static_local":
+                base = f"_fxc_s_{self.pg.func_name(v.function.symbol) if v.function else 'main'}_{ident(v.name)}"
+                name, k = base, 1
+                while name in taken:
+                    k += 1
+                    name = f"{base}_{k}"
+                taken.add(name)
+                names[v] = name
+            else:
+                names[v] = self.pg.global_name(v)
+        for gl in self.sm.statics:
+            v = gl.var
+            init = None
+            if gl.init is not None and isinstance(gl.init, N.Const):
+                init = self.const(gl.init.type, gl.init.values) if gl.init.type == v.type else None
+            if gl.init is None:
+                init = self.zero_of(v.type)
+            var = m.global_variable(self.ptr("Private", v.type), "Private", names[v], init)
+            self.places[v] = Place(var, "Private", v.type)
+            if gl.init is not None and init is None:
+                inits.append(gl)
+        return inits
+
+    # -- the module ------------------------------------------------------------------------------
+    def build(self) -> None:
+        m, sm = self.m, self.sm
+        m.capability("Shader")
+        m.glsl_std()
+        m.memory_model.append(m.inst("OpMemoryModel", 0, 1))  # Logical GLSL450
+        self.declare_uniforms()
+        self.declare_samplers()
+        inits = self.declare_privates()
+        for f in sm.functions:
+            self.declare_function(f)
+        main_id = m.id()
+        m.name(main_id, "main")
+        # main() first (as glslang orders it), then the functions it calls
+        self.begin_main()
+        for gl in inits:
+            self.emit("OpStore", self.places[gl.var].ptr, self.value(gl.init))
+        self.main_body()
+        self.end_main(main_id)
+        for f in sm.functions:
+            self.function(f, self.pg.func_name(f.symbol))
+        model = "Vertex" if sm.stage == "vertex" else "Fragment"
+        m.entry_points.append(m.inst("OpEntryPoint", EXECUTION_MODEL[model], main_id, "main", *self.interface))
+        if model == "Fragment":
+            m.exec_modes.append(m.inst("OpExecutionMode", main_id, 7 if self.vk else 8))  # Origin Upper / Lower Left
+            if self.writes_depth:
+                m.exec_modes.append(m.inst("OpExecutionMode", main_id, 12))  # DepthReplacing
+
+    # -- I/O variables -----------------------------------------------------------------------------
+    def io_var(self, storage: str, t: Any, name: str, location: int | None = None, builtin: str | None = None,
+               interp: tuple = ()) -> Id:  # fmt: skip
+        var = self.m.global_variable(self.ptr(storage, t), storage, name)
+        if location is not None:
+            self.m.decorate(var, "Location", location)
+        if builtin is not None:
+            self.m.decorate(var, "BuiltIn", BUILTIN[builtin])
+        for q in interp:
+            self.m.decorate(var, q)
+        self.interface.append(var)
+        return var
+
+    def builtin(self, storage: str, name: str, t: Any) -> Id:
+        key = (storage, name)
+        got = self._builtins.get(key)
+        if got is None:
+            got = self._builtins[key] = self.io_var(storage, t, "gl_" + name, builtin=name)
+        return got
+
+    def varying_quals(self, leaf: Any, t: Any) -> tuple:
+        q = []
+        if t.kind in (T.INT, T.UINT, T.BOOL) or "nointerpolation" in leaf.interp:
+            q.append("Flat")
+        elif "noperspective" in leaf.interp:
+            q.append("NoPerspective")
+        if "centroid" in leaf.interp and "Flat" not in q:
+            q.append("Centroid")
+        return tuple(q)
+
+    def path_place(self, base: Place, path: tuple) -> Place:
+        p = base
+        for step in path:
+            if isinstance(step, int):
+                p = self.chain(p, p.t.elem, [self.m.const_int(step)])
+            else:
+                kept = list(self.pg.kept_fields(p.t))
+                idx = next(i for i, f in enumerate(kept) if f.name == step)
+                p = self.chain(p, kept[idx].type, [self.m.const_int(idx)])
+        return p
+
+    def main_body(self) -> None:  # noqa: C901 - the GLSL backend's main(), instruction by instruction
+        self._builtins: dict = {}
+        self.writes_depth = False
+        sm, pg = self.sm, self.pg
+        stage, ep = sm.stage, sm.entry
+        if ep is None:  # a NULL pixel shader
+            self.null_fragment()
+            return
+        f = ep.symbol
+        fn = sm.entry_function
+        ins, outs = _group(ep, sm.inputs, True), sm.outputs
+        params: dict[int, Place] = {}
+        for i, p in enumerate(f.params):
+            if p.is_uniform:
+                continue
+            params[i] = Place(self.local_var(p.type, f"_fxc_p{i}"), "Function", p.type)
+        extra_loc = EXTRA_ATTRIBUTE_BASE
+        attr_seen: dict = {}
+        for i, lv in ins:
+            for leaf in lv:
+                dst = self.path_place(params[i], leaf.path)
+                if stage == "vertex":
+                    src = _vs_builtin_in(leaf)
+                    if src is not None:
+                        bname = {"gl_VertexID": "VertexIndex" if self.vk else "VertexId",
+                                 "gl_InstanceID": "InstanceIndex" if self.vk else "InstanceId"}[src[0]]  # fmt: skip
+                        var = self.builtin("Input", bname, T.INT_T)
+                        val, vt = self.op("OpLoad", self.ty(T.INT_T), var), T.INT_T
+                    else:
+                        key = (leaf.sem, leaf.index)
+                        if key not in attr_seen:
+                            loc = ATTRIBUTE_LOCATIONS.get(key)
+                            if loc is None:
+                                loc = extra_loc
+                                extra_loc += 1
+                            t = norm(leaf.type)
+                            if t.kind == T.BOOL:
+                                t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
+                            attr_seen[key] = (self.io_var("Input", t, f"_fxc_a_{leaf.key}", loc), t)
+                        var, vt = attr_seen[key]
+                        val = self.op("OpLoad", self.ty(vt), var)
+                    self.emit("OpStore", dst.ptr, self.conv(val, vt, leaf.type))
+                else:
+                    val, vt = self.ps_builtin(leaf, ep.profile)
+                    if val is None and leaf.key in pg.varyings:
+                        loc, wleaf = pg.varyings[leaf.key]
+                        wt = norm(wleaf.type)
+                        if wt.kind == T.BOOL:
+                            wt = T.with_kind(wt, T.INT) if not isinstance(wt, T.Scalar) else T.INT_T
+                        var = self.varying_in(leaf.key, wleaf, wt, loc)
+                        val, vt = self.op("OpLoad", self.ty(wt), var), wt
+                    if val is None:
+                        self.emit("OpStore", dst.ptr, self.zero_of(leaf.type))
+                    else:
+                        self.emit("OpStore", dst.ptr, self.conv(val, vt, leaf.type))
+        call_args = [params[i].ptr for i in sorted(params)]
+        r = self.op("OpFunctionCall", self.ty(fn.ret), self.funcs[fn], *call_args)
+        ret_place = None
+        if not isinstance(fn.ret, T.VoidType):
+            ret_place = Place(self.local_var(fn.ret, "_fxc_r"), "Function", fn.ret)
+            self.emit("OpStore", ret_place.ptr, r)
+        frag_out: dict[str, tuple[Id, Any]] = {}
+        position = None
+        for leaf in outs:
+            base = ret_place if leaf.param == "ret" else params[leaf.param]
+            assert base is not None
+            val = self.load(self.path_place(base, leaf.path))
+            if stage == "vertex":
+                if _vs_builtin_out(leaf):
+                    if leaf.sem in ("POSITION", "SV_POSITION"):
+                        position = self.builtin("Output", "Position", FLOAT4)
+                        self.emit("OpStore", position, self.conv(val, leaf.type, FLOAT4))
+                    elif leaf.sem == "PSIZE":
+                        ps = self.builtin("Output", "PointSize", T.FLOAT_T)
+                        self.emit("OpStore", ps, self.conv(val, leaf.type, T.FLOAT_T))
+                    continue
+                if leaf.key in pg.varyings:
+                    loc, wleaf = pg.varyings[leaf.key]
+                    if wleaf is not leaf:
+                        continue
+                    t = norm(leaf.type)
+                    dt = t if t.kind != T.BOOL else T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
+                    var = self.io_var("Output", dt, f"_fxc_v_{leaf.key}", loc, interp=self.varying_quals(leaf, dt))
+                    self.emit("OpStore", var, self.conv(val, leaf.type, dt))
+            else:
+                if leaf.sem in ("COLOR", "SV_TARGET"):
+                    if leaf.key in frag_out:
+                        continue
+                    t = norm(leaf.type)
+                    ot = FLOAT4 if t.kind != T.FLOAT or isinstance(t, T.Matrix) else t
+                    var = self.io_var("Output", ot, f"_fxc_o_{leaf.sem}{leaf.index}", leaf.index)
+                    cv = self.conv(val, leaf.type, ot)
+                    self.emit("OpStore", var, cv)
+                    frag_out[leaf.key] = (var, ot)
+                elif leaf.sem in ("DEPTH", "SV_DEPTH"):
+                    var = self.builtin("Output", "FragDepth", T.FLOAT_T)
+                    self.writes_depth = True
+                    self.emit("OpStore", var, self.conv(val, leaf.type, T.FLOAT_T))
+        op = pg.alpha_test_op() if stage == "pixel" else None
+        if op is not None and "COLOR0" in frag_out:
+            self.alpha_test(op, *frag_out["COLOR0"])
+        if stage == "vertex":
+            if position is None:  # gl_Position unwritten: GLSL's main() flips it all the same
+                position = self.builtin("Output", "Position", FLOAT4)
+            f32 = self.m.float()
+            v4 = self.ty(FLOAT4)
+            pos = self.op("OpLoad", v4, position)
+            y = self.op("OpCompositeExtract", f32, pos, 1)
+            pos = self.op("OpCompositeInsert", v4, self.op("OpFNegate", f32, y), pos, 1)
+            if is_d3d9_profile(ep.profile):
+                hp = self.runtime_uniform("half_pixel", "_fxc_half_pixel", T.Vector(T.FLOAT, 2), self.refl_half_pixel_loc())
+                v2 = self.ty(T.Vector(T.FLOAT, 2))
+                w = self.op("OpCompositeExtract", f32, pos, 3)
+                xy = self.op("OpVectorShuffle", v2, pos, pos, 0, 1)
+                xy = self.op("OpFAdd", v2, xy, self.op("OpVectorTimesScalar", v2, hp, w))
+                pos = self.op("OpVectorShuffle", v4, xy, pos, 0, 1, 4, 5)
+            self.emit("OpStore", position, pos)
+
+    def refl_half_pixel_loc(self) -> int | None:
+        return None if self.vk else self.pg.uniform_locs[None]
+
+    def ps_builtin(self, leaf: Any, profile: str) -> tuple[Id | None, Any]:
+        bi = _ps_builtin_in(leaf, profile)
+        if bi is None:
+            return None, None
+        text = bi[0]
+        f32, v4 = self.m.float(), self.ty(FLOAT4)
+        if "gl_FragCoord" in text:
+            fc = self.op("OpLoad", v4, self.builtin("Input", "FragCoord", FLOAT4))
+            if text.startswith("vec4("):  # D3D9: pixel centres at integer coordinates
+                v2 = self.ty(T.Vector(T.FLOAT, 2))
+                xy = self.op("OpVectorShuffle", v2, fc, fc, 0, 1)
+                xy = self.op("OpFSub", v2, xy, self.fconst(0.5, 2))
+                fc = self.op("OpVectorShuffle", v4, xy, fc, 0, 1, 4, 5)
+            return fc, FLOAT4
+        ff = self.op("OpLoad", self.m.bool(), self.builtin("Input", "FrontFacing", T.BOOL_T))
+        if bi[1] == T.BOOL_T:
+            return ff, T.BOOL_T
+        return self.op("OpSelect", f32, ff, self.fconst(1.0), self.fconst(-1.0)), T.FLOAT_T
+
+    def varying_in(self, key: str, wleaf: Any, wt: Any, loc: int) -> Id:
+        got = self._builtins.get(("varying", key))
+        if got is None:
+            got = self.io_var("Input", wt, f"_fxc_v_{key}", loc, interp=self.varying_quals(wleaf, wt))
+            self._builtins[("varying", key)] = got
+        return got
+
+    def alpha_test(self, op: str, var: Id, ot: Any) -> None:
+        """D3D9 AlphaTestEnable: the fragment survives when `alpha AlphaFunc AlphaRef / 255`."""
+        kill, merge = self.m.id(), self.m.id()
+        if op == "never":
+            self.terminate("OpKill")
+            return
+        f32, bt = self.m.float(), self.m.bool()
+        ref = self.runtime_uniform("alpha_ref", "_fxc_alpha_ref", T.FLOAT_T, None if self.vk else self.pg.uniform_locs[None] + 1)
+        col = self.op("OpLoad", self.ty(ot), var)
+        a = self.op("OpCompositeExtract", f32, col, 3) if _count(ot) == 4 else col
+        a = self.ext("FClamp", f32, a, self.fconst(0.0), self.fconst(1.0))
+        cmp = {"<": "OpFOrdLessThan", "==": "OpFOrdEqual", "<=": "OpFOrdLessThanEqual", ">": "OpFOrdGreaterThan",
+               "!=": "OpFUnordNotEqual", ">=": "OpFOrdGreaterThanEqual"}[op]  # fmt: skip
+        keep = self.op(cmp, bt, a, ref)
+        self.emit("OpSelectionMerge", merge, 0)
+        self.terminate("OpBranchConditional", keep, merge, kill)
+        self.label(kill)
+        self.terminate("OpKill")
+        self.label(merge)
+
+    def null_fragment(self) -> None:
+        pg = self.pg
+        var = self.io_var("Output", FLOAT4, "_fxc_o_COLOR0", 0)
+        if "COLOR0" in pg.varyings:
+            loc, leaf = pg.varyings["COLOR0"]
+            wt = norm(leaf.type)
+            if wt.kind == T.BOOL:
+                wt = T.with_kind(wt, T.INT) if not isinstance(wt, T.Scalar) else T.INT_T
+            vin = self.varying_in("COLOR0", leaf, wt, loc)
+            val = self.conv(self.op("OpLoad", self.ty(wt), vin), wt, FLOAT4)
+        else:
+            val = self.fconst(1.0, 4)
+        self.emit("OpStore", var, val)
+
+
+def _count(t: Any) -> int:
+    t = norm(t)
+    return 1 if isinstance(t, T.Scalar) else t.n
+
+
+def stage_module(pg: Any, sm: N.StageModule | None, flavour: str, refl: dict) -> bytes:
+    """One stage's SPIR-V module (sm None: the NULL pixel shader)."""
+    m = Module()
+    if sm is None:
+        sm = N.StageModule("pixel", "", None, None, [], [], [], [], [], [], [], [], [], [])
+    ps = PassStage(m, pg, sm, flavour, refl)
+    ps.build()
+    return m.binary()
+
+
+def compile_pass_direct(
+    effect,
+    technique: str,
+    pass_name: str,
+    flavour: str = "opengl",
+    diagnostics: Diagnostics | None = None,
+    alpha_test: str | None = None,
+    check: bool = True,
+    safe_math: bool = False,
+    select=None,
+):
+    """Both stages of one pass as SPIR-V made here, or None (the reason is a diagnostic: the
+    GLSL backend's, FX3001 for code this backend cannot express, FX3008 from spirv-val)."""
+    from .spirv import GLSL_TARGET, SpirvError, SpirvPass, _check_flavour, validate
+
+    _check_flavour(flavour)
+    d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
+    pp, pg = compile_pass_gen(
+        effect, technique, pass_name, GLSL_TARGET[flavour], d, alpha_test, safe_math=safe_math, select=select
+    )
+    if pp is None or pg is None or not pp.ok:
+        return None
+    mod = pg.module
+    stages = {s.stage: s for s in mod.stages}
+    try:
+        vert = stage_module(pg, stages["vertex"], flavour, pp.reflection)
+        frag = stage_module(pg, stages.get("pixel"), flavour, pp.reflection)
+    except (BackendError, LowerError) as exc:
+        d.error(exc.code, exc.message, exc.span)
+        return None
+    except RecursionError:
+        d.error("FX3001", "shader code nested too deeply to translate")
+        return None
+    except Exception as exc:  # noqa: BLE001 - the user never sees a traceback
+        d.internal_error(exc, "the SPIR-V backend")
+        return None
+    if check:
+        for name, blob in (("vert", vert), ("frag", frag)):
+            try:
+                validate(blob, flavour)
+            except SpirvError as exc:
+                d.error(exc.code, f"spirv-val rejected the SPIR-V of {technique}/{pass_name} {name}: {exc.message}")
+                return None
+    return SpirvPass(pp.technique, pp.pass_name, flavour, vert, frag, pp.reflection, pp)
+
+
+__all__ = ["compile_pass_direct", "stage_module", "_sampler_glsl", "_shadow_glsl"]
