@@ -178,7 +178,7 @@ class PassStage(StageSpirv):
         for gl in self.sm.statics:
             v = gl.var
             if v.storage == "static_local":
-                base = f"_fxc_s_{self.pg.func_name(v.function.symbol) if v.function else 'main'}_{ident(v.name)}"
+                base = f"_fxc_s_{self.pg.func_name(v.function) if v.function else 'main'}_{ident(v.name)}"
                 name, k = base, 1
                 while name in taken:
                     k += 1

@@ -130,6 +130,8 @@ class StageSpirv:
     def repr_differs(self, t: Any, mode: str) -> bool:
         if mode == "plain":
             return False
+        if mode == "fmat":  # a row / element of an int or bool matrix: stored as floats
+            return T.is_numeric(t) and _kind(t.kind) != T.FLOAT and not isinstance(norm(t), T.Matrix)
         if mode == "vk" and isinstance(t, (T.Array, T.StructType)):
             return True
         return self.has_bool(t)
@@ -162,7 +164,7 @@ class StageSpirv:
                 if mode == "vk":
                     self.decorate_members(got, [f.type for f in fields])
             return got
-        k = T.INT if mode == "glu" else T.UINT
+        k = T.INT if mode == "glu" else T.FLOAT if mode == "fmat" else T.UINT
         return self.ty(_bool_like(norm(t), k))
 
     def decorate_members(self, struct_id: Id, types: list) -> None:
@@ -198,6 +200,8 @@ class StageSpirv:
             ]
             return self.op("OpCompositeConstruct", self.ty(t), *parts)
         nt = norm(t)
+        if mode == "fmat":
+            return self.kind_conv(v, _bool_like(nt, T.FLOAT), _kind(t.kind))
         zero = self.zero_of(_bool_like(nt, T.INT if mode == "glu" else T.UINT))
         return self.op("OpINotEqual", self.ty(nt), v, zero)
 
@@ -472,9 +476,12 @@ class StageSpirv:
         return None
 
     def chain(self, b: Place, t: Any, idx: list[Id]) -> Place:
-        tid = self.sty(t, b.mode)
+        mode = b.mode
+        if b.t is not None and isinstance(b.t, T.Matrix) and _kind(b.t.kind) != T.FLOAT:
+            mode = "fmat"  # into an int / bool matrix (a float matrix here)
+        tid = self.sty(t, mode)
         p = self.op("OpAccessChain", self.m.pointer(b.storage, tid), b.ptr, *idx)
-        return Place(p, b.storage, t, b.mode)
+        return Place(p, b.storage, t, mode)
 
     def load(self, p: Place) -> Id:
         v = self.op("OpLoad", self.sty(p.t, p.mode), p.ptr)
@@ -485,6 +492,8 @@ class StageSpirv:
         through an l-value path: variables, fields, elements, swizzles, matrix swizzles."""
         p = self.place(target)
         if p is not None:
+            if p.mode == "fmat" and self.repr_differs(p.t, "fmat"):
+                v = self.kind_conv(v, norm(p.t), T.FLOAT)
             self.emit("OpStore", p.ptr, v)
             return
         if isinstance(target, N.Swizzle):
@@ -875,6 +884,8 @@ class StageSpirv:
         if isinstance(nt, T.Scalar):
             return comps[0]
         if isinstance(nt, T.Vector):
+            if len(comps) == 1:  # float4(int4_value): the converted vector itself
+                return comps[0]
             return self.op("OpCompositeConstruct", self.ty(nt), *comps)
         col = self.ty(T.Vector(T.FLOAT, nt.cols))
         cols = [self.op("OpCompositeConstruct", col, *comps[r * nt.cols : (r + 1) * nt.cols]) for r in range(nt.rows)]
