@@ -514,11 +514,8 @@ def texture_method(g: Any, e: N.TextureCall, r: Any) -> Id:
     def const_offset(i: int) -> dict:
         if len(args) <= i:
             return {}
-        a = e.args[i] if samp is None else e.args[i]
-        off = args[i]
-        if dim in ("1D", "1DArray"):
-            off = g.op("OpCompositeConstruct", g.ty(T.Vector(T.INT, 2)), off, g.m.const_int(0))
-        return {"ConstOffset" if _is_const(a) else "Offset": off}
+        kind, off = _offset(g, e.args[i], args[i], dim in ("1D", "1DArray"))
+        return {kind: off}
 
     if dim in ("1D", "1DArray") and meth.startswith("Sample"):
         c = args[0]
@@ -579,10 +576,44 @@ def _texel_as(g: Any, v: Id, ret: Any) -> Id:
     return g.conv(v, T.Vector(T.FLOAT, 4), ret)
 
 
-def _is_const(a: Any) -> bool:
-    while isinstance(a, (N.Convert, N.Splat)) and not isinstance(a, N.Const):
-        a = a.operand
-    return isinstance(a, N.Const)
+def _folded(a: Any) -> list | None:
+    """The components of an offset known at compile time (SPIR-V's ConstOffset needs a
+    constant): a Const, a constructor / conversion / negation of them; else None."""
+    if isinstance(a, N.Const):
+        return list(a.values)
+    if isinstance(a, (N.Convert, N.Splat, N.Reshape)):
+        inner = _folded(a.operand)
+        if inner is None:
+            return None
+        vals = [int(v) for v in inner]
+        return vals * a.type.size if isinstance(a, N.Splat) else vals[: max(1, a.type.size)]
+    if isinstance(a, N.Constructor):
+        out: list = []
+        for x in a.args:
+            v = _folded(x)
+            if v is None:
+                return None
+            out += [int(c) for c in v]
+        return out
+    if isinstance(a, N.Unary) and a.op == "-":
+        v = _folded(a.operand)
+        return None if v is None else [-c for c in v]
+    return None
+
+
+def _offset(g: Any, a: Any, off: Id, one_d: bool) -> tuple[str, Id]:
+    """("ConstOffset", constant) when the offset folds, else ("Offset", the value) (which needs
+    ImageGatherExtended)."""
+    vals = _folded(a)
+    if vals is not None:
+        if one_d:
+            vals = [vals[0], 0]
+        t = T.Vector(T.INT, len(vals)) if len(vals) > 1 else T.INT_T
+        return "ConstOffset", g.const(t, vals)
+    g.m.capability("ImageGatherExtended")
+    if one_d:
+        off = g.op("OpCompositeConstruct", g.ty(T.Vector(T.INT, 2)), off, g.m.const_int(0))
+    return "Offset", off
 
 
 def _load(g: Any, e: Any, si: Id, dim: str, args: list) -> Id:
@@ -608,10 +639,8 @@ def _load(g: Any, e: Any, si: Id, dim: str, args: list) -> Id:
     mask = IMAGE_OPERANDS["Lod"]
     extra = [lod]
     if len(args) >= 2:
-        off = args[1]
-        if dim in ("1D", "1DArray"):
-            off = g.op("OpCompositeConstruct", g.ty(T.Vector(T.INT, 2)), off, g.m.const_int(0))
-        mask |= IMAGE_OPERANDS["ConstOffset"] if _is_const(e.args[1]) else IMAGE_OPERANDS["Offset"]
+        kind, off = _offset(g, e.args[1], args[1], dim in ("1D", "1DArray"))
+        mask |= IMAGE_OPERANDS[kind]
         extra.append(off)
     return g.op("OpImageFetch", v4, img, coord, mask, *extra)
 
