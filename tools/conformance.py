@@ -10,6 +10,7 @@ every case on every path; this script prints the same results for people:
     python tools/conformance.py -k round        # the cases whose topic/name contains "round"
     python tools/conformance.py --paths glsl    # one path (check, glsl, spirv, reference)
     python tools/conformance.py --readme        # rewrite the README's table from the case files
+    python tools/conformance.py -j 1            # in this process (default: one worker process per CPU)
 
 ## A case file
 Cases follow each other; a line `// ==== NAME` starts one, and `//` lines right after it are
@@ -400,6 +401,42 @@ def _summary(case: Case) -> str:
     return text.replace("|", "\\|")
 
 
+# ----------------------------------------------------------------------------- the pool's jobs
+_renderer: Renderer | None = None  # this process's (a worker's), made by its first render
+_cases: dict = {}  # id -> Case, this process's
+
+
+def release_renderer() -> None:
+    global _renderer
+    if _renderer is not None:
+        r, _renderer = _renderer, None
+        r.release()
+
+
+def run_case(job: tuple[str, tuple[str, ...]]) -> list[tuple[str, str | None]]:
+    """[(path, None or what went wrong)] of one case (by id) on `paths`, in a worker process
+    (fxc.app.pool) or in this one; the case files are read once per process."""
+    global _renderer
+    case_id, paths = job
+    if not _cases:
+        _cases.update((c.id, c) for c in all_cases())
+    c = _cases[case_id]
+    out = []
+    for p in paths:
+        if p not in c.paths:
+            continue
+        if p == "check":
+            out.append((p, check(c)))
+            continue
+        if _renderer is None:
+            from multiprocessing import util
+
+            _renderer = Renderer()
+            util.Finalize(_renderer, release_renderer, exitpriority=10)  # (a worker ends with os._exit)
+        out.append((p, _renderer.run(c, p)))
+    return out
+
+
 def readme_with_table(readme: str, cases: list[Case]) -> str:
     start, end = readme.index(TABLE_START), readme.index(TABLE_END)
     return readme[: start + len(TABLE_START)] + "\n\n" + table(cases) + "\n" + readme[end:]
@@ -410,6 +447,15 @@ def main(argv=None) -> int:
     ap.add_argument("-k", default="", help="only cases whose id (kind/topic/name) contains this")
     ap.add_argument("--paths", default=",".join(PATHS), help="comma-separated paths (default all)")
     ap.add_argument("--readme", action="store_true", help="rewrite the README's conformance table")
+    ap.add_argument(
+        "-j",
+        "--jobs",
+        type=int,
+        default=None,
+        metavar="N",
+        help="cases on N worker processes, each with its own EGL context (default: the CPU count; "
+        "1: in this process); the output is the same either way",
+    )
     args = ap.parse_args(argv)
     sys.path.insert(0, str(ROOT))
     cases = all_cases()
@@ -420,15 +466,16 @@ def main(argv=None) -> int:
         return 0
     paths = [p for p in args.paths.split(",") if p]
     chosen = [c for c in cases if args.k in c.id]
-    renderer = Renderer() if any(p in RENDER_PATHS for p in paths) else None
+    from fxc.app.pool import run_pool
+
     counts: dict = {}
     unexpected = 0
+    results = run_pool(run_case, [(c.id, tuple(paths)) for c in chosen], args.jobs, preload=("fxc.effect.load",))
     try:
-        for c in chosen:
-            for p in paths:
-                if p not in c.paths:
-                    continue
-                why = check(c) if p == "check" else renderer.run(c, p)
+        for c, ((_, _), found) in zip(chosen, results):
+            if isinstance(found, BaseException):  # (a worker that died: every path of the case fails)
+                found = [(p, f"{type(found).__name__}: {found}") for p in paths if p in c.paths]
+            for p, why in found:
                 n = counts.setdefault((c.kind, c.topic, p), [0, 0])
                 n[1] += 1
                 if why is None:
@@ -442,8 +489,8 @@ def main(argv=None) -> int:
                     tag = "deviation" if p in c.deviations else "FAIL"
                     print(f"{tag} {c.id} [{p}] ({c.path.relative_to(ROOT)}:{c.line}): {why}")
     finally:
-        if renderer is not None:
-            renderer.release()
+        results.close()
+        release_renderer()
     for (kind, topic, p), (ok, n) in sorted(counts.items()):
         print(f"{kind}/{topic:24s} {p:10s} {ok}/{n}")
     print(f"{len(chosen)} cases; {unexpected} results differ from the case files")

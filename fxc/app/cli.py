@@ -260,15 +260,15 @@ def _root_option(p) -> None:
     )
 
 
-def _jobs_option(p: argparse.ArgumentParser) -> None:
+def _jobs_option(p: argparse.ArgumentParser, what: str = "files") -> None:
     p.add_argument(
         "-j",
         "--jobs",
         type=_positive_int,
         default=None,
         metavar="N",
-        help="work on N files at a time, in worker processes (default: the CPU count; 1: one after "
-        "the other in this process); the output is printed in the files' order either way",
+        help=f"work on N {what} at a time, in worker processes (default: the CPU count; 1: one after "
+        f"the other in this process); the output is printed in the {what}' order either way",
     )
 
 
@@ -554,6 +554,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     )
     if command in (None, "gallery"):
         g.add_argument("-o", "--out", default="gallery", metavar="DIR", help="output folder (default gallery/)")
+        _jobs_option(g, "effects")
         g.add_argument("--size", default=(256, 256), type=_size, metavar="WxH", help="image size (default 256x256)")
         g.add_argument(
             "--only",
@@ -655,6 +656,24 @@ def _emit(diags, caret: bool, color: bool = False, log=None) -> None:
         print(text, file=log or sys.stderr)
 
 
+def _summary(text: str, bar) -> None:
+    """The summary line of a batch, on stdout (the command's result: diagnostics and progress
+    are stderr's); while a progress line is drawn on the terminal stdout also shows, above
+    that line, as the diagnostics are (printed after it, it would be cut into the line)."""
+    if bar is not None and _same_terminal():
+        print(text, file=bar)
+    else:
+        sys.stderr.flush()
+        print(text, flush=True)
+
+
+def _same_terminal() -> bool:
+    try:
+        return sys.stdout.isatty() and os.path.samestat(os.fstat(sys.stdout.fileno()), os.fstat(sys.stderr.fileno()))
+    except (AttributeError, OSError, ValueError):  # (a stream without a file descriptor)
+        return False
+
+
 def _no_effects(folders: list[str]) -> None:
     for d in folders:
         print(f"fxc: error: '{d}' holds no .fx file", file=sys.stderr)
@@ -697,11 +716,11 @@ def cmd_check(args) -> int:
             if errors:
                 status = 1
             outcomes.append(batch.ERRORS if errors else batch.WARNINGS if warnings else batch.CLEAN)
+        if batch.is_batch(args.files):
+            _summary(batch.summary("check", outcomes), bar)
     finally:
         if bar is not None:
             bar.close()
-    if batch.is_batch(args.files):
-        print(batch.summary("check", outcomes), flush=True)
     return status
 
 
@@ -944,13 +963,12 @@ def cmd_compile(args) -> int:
                     print(f"{file}: wrote {os.path.join(out, '')} (manifest.json)", file=log)
                 status = max(status, rc)
                 outcomes.append(batch.outcome(rc, err))
+            _summary(batch.summary("compile", outcomes), bar)
     finally:
         if bar is not None:
             bar.close()
     if bar is not None and say_where:
         print(f"compile: {len(outs)} files into {os.path.join(args.out or '.', '')}", file=sys.stderr)
-    if many:
-        print(batch.summary("compile", outcomes), flush=True)
     return status
 
 
@@ -1088,7 +1106,7 @@ def _render_batch(args) -> int:
             raise OutputError(*stop)
         status = max(status, rc)
         outcomes.append(batch.outcome(rc, err))
-    print(batch.summary("render", outcomes), flush=True)
+    _summary(batch.summary("render", outcomes), None)
     return status
 
 
@@ -1332,6 +1350,7 @@ def cmd_gallery(args) -> int:
             strict=args.strict,
             progress=None if bar is None else bar.update,
             max_texture_bytes=args.max_texture_bytes,
+            workers=args.jobs,
         )
     finally:
         if bar is not None:

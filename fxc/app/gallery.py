@@ -126,6 +126,7 @@ class Job:
     placeholders: dict = field(default_factory=dict)  # texture -> why it read the checker placeholder
     input_for: str = ""  # an input scene: the effect file it is drawn under (INPUT_SCENE_FOR)
     why: str = ""  # an input scene: why this scene
+    path: str = ""  # the effect file as it is opened (a worker loads it again from there)
 
     @property
     def group(self) -> str:
@@ -266,6 +267,7 @@ class Gallery:
         strict: bool = False,
         progress=None,
         max_texture_bytes: int | None = None,
+        workers: int | None = None,
     ):
         self.out_dir = out_dir
         self.max_texture_bytes = max_texture_bytes  # the Runtime's texture memory budget (None: its default)
@@ -277,7 +279,8 @@ class Gallery:
         self.caret = caret
         self.root = root  # confines what each effect may read (fxc gallery --root)
         self.strict = strict
-        self.progress = progress  # progress(k, n, title) as render k of n starts; it replaces the per-render lines
+        self.progress = progress  # progress(k, n, title) as render k of n is done; it replaces the per-render lines
+        self.workers = workers  # worker processes (fxc.app.pool; None: the CPU count, 1: this process)
         self.jobs: list[Job] = []
         self.input_desc = ""
         self.written: dict[str, str] = {}  # file name -> SHA-256 of what this run wrote
@@ -332,9 +335,10 @@ class Gallery:
             if not any(f.lower() == sw.effect.lower() for f in files):
                 self.say(f"note: sweep {sw.effect} {sw.parameter} ({sw.figure}) skipped: no effect {sw.effect}")
         for f in files:
-            effect, text = self._load(os.path.join(self.effects_dir, *f.split("/")))
+            path = os.path.join(self.effects_dir, *f.split("/"))
+            effect, text = self._load(path)
             if effect is None:
-                self.jobs.append(Job(f, None, error=text))
+                self.jobs.append(Job(f, None, error=text, path=path))
                 continue
             if text:
                 self.say(text)
@@ -365,7 +369,7 @@ class Gallery:
                 self.jobs.append(scene_job)
             for t in techs:
                 for mesh in (SCENE_MESH,) if post else MESHES:
-                    self.jobs.append(Job(f, effect, t, mesh, post=post))
+                    self.jobs.append(Job(f, effect, t, mesh, post=post, path=path))
             for sw in SWEEPS:
                 if sw.effect.lower() != f.lower():
                     continue
@@ -383,7 +387,16 @@ class Gallery:
                 for t in targets:
                     for v in sw.values:
                         self.jobs.append(
-                            Job(f, effect, t, SCENE_MESH if post else SWEEP_MESH, {sw.parameter: v}, sw.figure, post)
+                            Job(
+                                f,
+                                effect,
+                                t,
+                                SCENE_MESH if post else SWEEP_MESH,
+                                {sw.parameter: v},
+                                sw.figure,
+                                post,
+                                path=path,
+                            )
                         )
         seen: set[str] = set()
         for j in self.jobs:
@@ -414,12 +427,14 @@ class Gallery:
                         dict(spec.params),
                         input_for=f,
                         why=spec.why,
+                        path=path,
                     )
         self.say(f"note: {f}: its input scene {spec.effect} {spec.technique} did not load; the default scene is used")
         return None
 
     def _input_scene(self):
-        """(effect, technique) drawn under post-process effects, and its description."""
+        """(path, technique) of the scene drawn under post-process effects, and its
+        description (the effect is loaded where it is rendered)."""
         dirs = [self.effects_dir]
         if os.path.abspath(default_effects_dir()) != os.path.abspath(self.effects_dir):
             dirs.append(default_effects_dir())
@@ -433,7 +448,8 @@ class Gallery:
                     continue
                 if tech and effect.technique(tech) is None:
                     continue
-                return (effect, tech), f"{name} {tech or ''}".strip() + f" on a {SCENE_MESH}"
+                known_effects({(path, self.root): effect})
+                return (path, tech), f"{name} {tech or ''}".strip() + f" on a {SCENE_MESH}"
         return None, "the runtime's test pattern"
 
     def run(self) -> int:
@@ -516,88 +532,69 @@ class Gallery:
             self.say(f"gallery: removed {removed} file(s) of the previous run from {self.out_dir}")
 
     # -- rendering ----------------------------------------------------------------------
+    def _units(self, inp) -> list[dict]:
+        """The work of the run as pool jobs: one per section of index.html (an effect file and
+        the input scene of its own, which its renders read), in the run's order, each naming
+        its effect files by path (a worker loads them: effects do not travel between
+        processes)."""
+        units: list[dict] = []
+        for k, job in enumerate(self.jobs):
+            if not units or units[-1]["group"] != job.group:
+                units.append({**self._settings(inp), "group": job.group, "jobs": []})
+            units[-1]["jobs"].append(
+                (k, job.path if job.effect is not None else None, job.technique, job.mesh, job.params, job.post)
+            )
+            if job.input_for:
+                units[-1]["scene_of"] = k  # its frame is the input of the section's other renders
+        return units
+
+    def _settings(self, inp) -> dict:
+        return {
+            "size": self.size,
+            "frames": self.frames,
+            "strict": self.strict,
+            "root": self.root,
+            "caret": self.caret,
+            "max_texture_bytes": self.max_texture_bytes,
+            "input": inp,
+        }
+
     def _render_all(self) -> int:
         t_start = time.perf_counter()
         n = len(self.jobs)
         width = len(str(n))
-        from ..diagnostics import FxError
         from ..runtime.images import contact_sheet, save_png
-        from ..runtime.runtime import Runtime
-        from ..runtime.scene import Scene
+        from . import interrupts
+        from .pool import run_pool
 
         if any(j.post and not j.input_for for j in self.jobs):
             inp, self.input_desc = self._input_scene()
         else:
             inp = None
-        inputs: dict = {}  # effect file -> the Frame of its own input scene (INPUT_SCENE_FOR)
-        from . import interrupts
-
+        known_effects({(j.path, self.root): j.effect for j in self.jobs if j.effect is not None})  # (-j 1)
+        images: list = []
+        labels: list[str] = []
+        marks: list[bool] = []
+        results = run_pool(render_unit, self._units(inp), self.workers, preload=("fxc.effect.load",))
         try:
-            rt = Runtime(size=self.size, **budget_kwargs(self.max_texture_bytes))
-        except FxError as exc:
-            for d in exc.diagnostics:
-                self.say(d.render(caret=self.caret))
-            return 1
-        rt.stop_check = interrupts.check  # SIGINT / SIGTERM stop a render at a pass boundary
-        images, labels, marks = [], [], []
-        try:
-            for k, job in enumerate(self.jobs, 1):
-                head = f"[{k:>{width}}/{n}] {job.title} ..."
-                if self.progress is not None:
-                    self.progress(k, n, job.title)
-                if job.effect is None:
-                    self.say(f"{head} FAILED (did not load)")
-                    self.say(job.error)
-                    continue
-                scene = Scene()
-                scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
-                job_input = inputs.get(job.effect_file, inp) if job.post else None
-                kw: dict = dict(params=dict(job.params), scene=scene, mesh=job.mesh, input=job_input)
-                try:
-                    # one untimed warm-up frame (GLSL compile and link, texture uploads), then
-                    # the timed frames
-                    with interrupts.deferred():
-                        warm = rt.render(job.effect, job.technique, strict=self.strict, **kw)
-                        frame = rt.render(job.effect, job.technique, frames=self.frames, **kw)
-                    job.placeholders = {**warm.placeholders, **frame.placeholders}
-                    text = (
-                        {"fxc-placeholder-textures": "\n".join(f"{k}: {v}" for k, v in job.placeholders.items())}
-                        if job.placeholders
-                        else None
-                    )
-                    self._write(job.file, lambda tmp, fr=frame, tx=text: save_png(tmp, fr, text=tx))
-                except FxError as exc:
-                    job.error = "\n".join(d.render(caret=self.caret) for d in exc.diagnostics)
-                except Exception as exc:  # noqa: BLE001 - reported, the gallery goes on
-                    from .outputs import OutputError
+            for unit, result in results:
+                if isinstance(result, BaseException):  # the worker died, or an internal error
+                    from .batch import failure_text
 
-                    if isinstance(exc, OutputError) or os.environ.get("FXC_DEBUG"):
-                        raise
-                    job.error = f"fxc: error FX9999: internal error in the runtime: {type(exc).__name__}: {exc}"
-                else:
-                    job.time, job.frames = frame.median_time, len(frame.times)
-                    if job.input_for:
-                        inputs[job.input_for] = frame
-                    if self.progress is None:
-                        self.say(f"{head} {job.time * 1000:.2f} ms")
-                    shown = []
-                    for d in list(warm.diagnostics) + list(frame.diagnostics):
-                        text = d.render(caret=self.caret)
-                        if text not in shown:
-                            shown.append(text)
-                            self.say(text)
-                    images.append(frame)
-                    labels.append(job.label)
-                    marks.append(bool(job.placeholders))
-                    continue
-                self.say(f"{head} FAILED")
-                self.say(job.error)
-                try:  # a failed effect's GL objects go, the runtime stays usable
-                    rt.release_effect(job.effect)
-                except Exception:  # noqa: BLE001
-                    pass
+                    if os.environ.get("FXC_DEBUG") and not type(result).__name__ == "WorkerDied":
+                        raise result
+                    text = failure_text("gallery", unit["group"], result)
+                    result = [(k, {"error": text}) for k, *_ in unit["jobs"]]
+                elif isinstance(result, str):  # no Runtime: nothing renders
+                    self.say(result)
+                    return 1
+                for k, r in result:
+                    with interrupts.deferred():  # a signal waits for the image and its listing
+                        self._show(k, r, n, width, images, labels, marks)
+
         finally:
-            rt.release()
+            results.close()  # (stopped early: the workers stop)
+            release_runtime()  # this process's, when it rendered here
         cell = max(128, min(256, max(self.size)))
         sheet = contact_sheet(images, labels, columns=COLUMNS, cell=cell, marked=marks)
         self._write("contact_sheet.png", lambda tmp: save_png(tmp, sheet))
@@ -611,6 +608,39 @@ class Gallery:
             f"{self.out_dir} (contact_sheet.png, index.html) in {time.perf_counter() - t_start:.1f} s"
         )
         return 1 if failed else 0
+
+    def _show(self, k: int, r: dict, n: int, width: int, images: list, labels: list, marks: list) -> None:
+        """Render k's result: its image written (and listed in gallery.json), its lines printed."""
+        from ..runtime.images import save_png
+
+        job = self.jobs[k]
+        head = f"[{k + 1:>{width}}/{n}] {job.title} ..."
+        if self.progress is not None:
+            self.progress(k + 1, n, job.title)
+        if job.effect is None:
+            self.say(f"{head} FAILED (did not load)")
+            self.say(job.error)
+            return
+        if "image" not in r:
+            job.error = r["error"]
+            self.say(f"{head} FAILED")
+            self.say(job.error)
+            return
+        job.placeholders = r["placeholders"]
+        text = (
+            {"fxc-placeholder-textures": "\n".join(f"{k}: {v}" for k, v in job.placeholders.items())}
+            if job.placeholders
+            else None
+        )
+        self._write(job.file, lambda tmp, im=r["image"], tx=text: save_png(tmp, im, text=tx))
+        job.time, job.frames = r["time"], r["frames"]
+        if self.progress is None:
+            self.say(f"{head} {job.time * 1000:.2f} ms")
+        for line in r["diagnostics"]:
+            self.say(line)
+        images.append(r["image"])
+        labels.append(job.label)
+        marks.append(bool(job.placeholders))
 
     # -- index.html ---------------------------------------------------------------------
     def _figure(self, j: Job) -> list[str]:
@@ -749,6 +779,124 @@ def _anchor(name: str) -> str:
     return "e-" + _UNSAFE.sub("-", name.replace("/", "-"))
 
 
+# -- the renders, in a worker process (fxc.app.pool) or in this one ---------------------------
+_runtime: Any = None  # this process's Runtime, made by the first unit it renders
+_runtime_key: tuple = ()
+_effects: dict = {}  # (path, root) -> the Effect (None: it did not load), for this process's Runtime
+
+
+def release_runtime() -> None:
+    global _runtime
+    _effects.clear()
+    if _runtime is not None:
+        rt, _runtime = _runtime, None
+        rt.release()
+
+
+def known_effects(effects: dict) -> None:
+    """Effects already loaded here ((path, root) -> Effect): a unit rendered in this process
+    uses them instead of loading them again (the Runtime keeps their programs, as before)."""
+    _effects.update(effects)
+
+
+def _unit_runtime(size, max_texture_bytes):
+    """This process's Runtime for `size` (one serves every unit a worker renders, as one served
+    the whole run before the pool)."""
+    global _runtime, _runtime_key
+    if _runtime is not None and _runtime_key == (size, max_texture_bytes):
+        return _runtime
+    release_runtime()
+    from multiprocessing import util
+
+    from ..runtime.runtime import Runtime
+    from . import interrupts
+
+    rt = Runtime(size=size, **budget_kwargs(max_texture_bytes))
+    rt.stop_check = interrupts.check  # SIGINT / SIGTERM stop a render at a pass boundary
+    _runtime, _runtime_key = rt, (size, max_texture_bytes)
+    util.Finalize(rt, release_runtime, exitpriority=10)  # (a worker ends with os._exit: no atexit)
+    return rt
+
+
+def render_unit(unit: dict):
+    """Render one section's jobs (`Gallery._units`): [(job index, result)], a result being
+    {"image": float32 (h, w, 4), "time", "frames", "placeholders", "diagnostics": [text]} or
+    {"error": text}; a str when no Runtime can be made (its diagnostics)."""
+    import numpy as np
+
+    from ..diagnostics import FxError
+    from ..effect.load import run_frontend
+    from ..runtime.scene import Scene
+    from . import interrupts
+
+    caret = unit["caret"]
+    try:
+        rt = _unit_runtime(tuple(unit["size"]), unit["max_texture_bytes"])
+    except FxError as exc:
+        return "\n".join(d.render(caret=caret) for d in exc.diagnostics)
+
+    def load(path):
+        key = (path, unit["root"])
+        if key not in _effects:
+            r = run_frontend(path, root=unit["root"])
+            _effects[key] = None if r.effect is None or r.diagnostics.has_errors else r.effect
+        return _effects[key]
+
+    inp = None
+    if unit["input"] is not None:
+        scene_effect = load(unit["input"][0])
+        inp = None if scene_effect is None else (scene_effect, unit["input"][1])
+    own_input = None  # the frame of the section's own input scene (INPUT_SCENE_FOR)
+    out: list = []
+    for k, path, technique, mesh, params, post in unit["jobs"]:
+        if path is None:  # did not load (the caller has its diagnostics)
+            out.append((k, {"error": ""}))
+            continue
+        effect = load(path)
+        if effect is None:
+            out.append((k, {"error": "error: the effect did not load"}))
+            continue
+        scene = Scene()
+        scene.rotate(math.radians(ROTATION[0]), math.radians(ROTATION[1]))
+        job_input = (own_input if own_input is not None else inp) if post else None
+        kw: dict = dict(params=dict(params), scene=scene, mesh=mesh, input=job_input)
+        try:
+            # one untimed warm-up frame (GLSL compile and link, texture uploads), then
+            # the timed frames
+            with interrupts.deferred():
+                warm = rt.render(effect, technique, strict=unit["strict"], **kw)
+                frame = rt.render(effect, technique, frames=unit["frames"], **kw)
+        except FxError as exc:
+            error = "\n".join(d.render(caret=caret) for d in exc.diagnostics)
+        except Exception as exc:  # noqa: BLE001 - reported, the gallery goes on
+            if os.environ.get("FXC_DEBUG"):
+                raise
+            error = f"fxc: error FX9999: internal error in the runtime: {type(exc).__name__}: {exc}"
+        else:
+            if k == unit.get("scene_of"):
+                own_input = frame
+            shown: list[str] = []
+            for d in list(warm.diagnostics) + list(frame.diagnostics):
+                text = d.render(caret=caret)
+                if text not in shown:
+                    shown.append(text)
+            result = {
+                "image": np.array(frame, np.float32),
+                "time": frame.median_time,
+                "frames": len(frame.times),
+                "placeholders": {**warm.placeholders, **frame.placeholders},
+                "diagnostics": shown,
+            }
+            out.append((k, result))
+            continue
+        out.append((k, {"error": error}))
+        try:  # a failed effect's GL objects go, the runtime stays usable
+            rt.release_effect(effect)
+        except Exception:  # noqa: BLE001
+            pass
+    return out
+
+
 def run_gallery(
     out_dir="gallery",
     size=(256, 256),
@@ -761,9 +909,10 @@ def run_gallery(
     strict=False,
     progress=None,
     max_texture_bytes=None,
+    workers=None,
 ) -> int:
     return Gallery(
-        out_dir, size, only, frames, effects_dir, log, caret, root, strict, progress, max_texture_bytes
+        out_dir, size, only, frames, effects_dir, log, caret, root, strict, progress, max_texture_bytes, workers
     ).run()
 
 

@@ -40,7 +40,7 @@ import os
 
 TYPE_CHECKING = False
 if TYPE_CHECKING:
-    from collections.abc import Callable, Iterable, Iterator, Sequence
+    from collections.abc import Callable, Generator, Iterable, Sequence
     from typing import Any
 
 STOP_S = 10.0  # seconds a signalled worker has to end its job before it is killed
@@ -70,6 +70,46 @@ def _context():
 
 
 _stopping = 0  # in a worker: the signal that stopped a job of it (later jobs refuse at once)
+_busy = False  # in a worker: a job is running
+
+
+def _watch_parent(pid: int) -> None:
+    """A worker's thread: once the process that made the pool has ended (killed: it could not
+    stop us), stop the running job as SIGTERM would (its outputs clean up), then end.  Without
+    it a worker outlives a SIGKILLed fxc, blocked on the queue, holding its stdout and stderr
+    (a `subprocess.run` of fxc would then wait on the pipes)."""
+    import select
+    import signal
+    import time
+
+    try:
+        fd = os.pidfd_open(pid)  # readable once it has ended (a zombie too)
+        select.select([fd], [], [])
+    except ProcessLookupError:
+        pass  # already gone
+    except (AttributeError, OSError):  # no pidfd (not Linux 5.3+): look every half second
+        while _alive(pid):
+            time.sleep(0.5)
+    if _busy:
+        os.kill(os.getpid(), signal.SIGTERM)
+        end = time.monotonic() + STOP_S
+        while _busy and time.monotonic() < end:
+            time.sleep(0.05)
+    os._exit(1)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as f:
+            return f.read().rsplit(b")", 1)[-1].split()[0] != b"Z"
+    except OSError:
+        return True
 
 
 def _note_signal(signum: int, frame) -> None:
@@ -77,14 +117,16 @@ def _note_signal(signum: int, frame) -> None:
     _stopping = _stopping or signum
 
 
-def _worker_start(initializer, initargs) -> None:
+def _worker_start(parent: int, initializer, initargs) -> None:
     """A worker's first step: SIGINT / SIGTERM between jobs only noted (Ctrl-C reaches the
     whole process group: an idle worker must neither die with a traceback nor start another
     job), then the caller's initializer."""
     import signal
+    import threading
 
     for s in (signal.SIGINT, signal.SIGTERM):
         signal.signal(s, _note_signal)
+    threading.Thread(target=_watch_parent, args=(parent,), name="fxc-pool-parent", daemon=True).start()
     if initializer is not None:
         initializer(*initargs)
 
@@ -92,17 +134,20 @@ def _worker_start(initializer, initargs) -> None:
 def _worker_call(fn, item):
     """Run one job in a worker, SIGINT / SIGTERM raising `Interrupted` inside it; once a
     signal has come, every later job of this worker ends at once with `Interrupted`."""
-    global _stopping
+    global _stopping, _busy
     from .interrupts import Interrupted, handling
 
     if _stopping:
         raise Interrupted(_stopping)
+    _busy = True
     try:
         with handling():
             return fn(item)
     except Interrupted as exc:
         _stopping = exc.signum
         raise
+    finally:
+        _busy = False
 
 
 def _how_it_died(ex) -> str:
@@ -158,7 +203,9 @@ def _executor(fn, workers: int, initializer, initargs, preload=()):
         module = getattr(fn, "__module__", None)
         names = [m for m in (module, *preload) if m and m != "__main__"]
         ctx.set_forkserver_preload(list(dict.fromkeys(names)))  # (only before the server has started)
-    return ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_start, initargs=(initializer, initargs))
+    return ProcessPoolExecutor(
+        workers, mp_context=ctx, initializer=_worker_start, initargs=(os.getpid(), initializer, initargs)
+    )
 
 
 def _run_parallel(fn, items: list, todo: list[int], workers: int, initializer, initargs, preload, done: dict):
@@ -220,7 +267,7 @@ def run_pool(
     initializer: Callable[..., object] | None = None,
     initargs: tuple = (),
     preload: Sequence[str] = (),
-) -> Iterator[tuple[Any, Any]]:
+) -> Generator[tuple[Any, Any], None, None]:
     """Yield `(item, fn(item))` for each item, in the items' order, the jobs running on up to
     `jobs` worker processes (default `jobs_default()`); an exception a job raised is its
     result (as an object, not raised), a job whose worker died gives `WorkerDied`.  With

@@ -22,6 +22,13 @@ Items:
   5. The cold start-up budget (tools/bench_startup.py): interpreter start, the compile path's
      imports step by step, and the whole cold `fxc compile`, median of N fresh processes.
   6. Runtime: the output of tools/bench_runtime.py (run as a subprocess).
+  7. Batch work on the process pool (tools/bench/batch_check.py): `fxc check -j 2 DIR` of 120
+     effects against `-j 1` and against one `fxc check FILE` process per file.
+  8. Direct SPIR-V: one cold `fxc compile effects/X.fx -t spirv` process per shipped effect (with
+     and without spirv-val) against `glslangValidator -G` once per pass stage on our glsl450
+     GLSL, paired runs, wall and CPU; the back end in process (direct vs glslang route); and where
+     one cold `fxc compile effects/bump.fx -t spirv` spends its time
+     (tools/bench/bench_spirv_direct.py).
 Each figure is a median with its spread (min..max) over N runs.  The fxc subprocesses run with
 bytecode caching allowed (PYTHONDONTWRITEBYTECODE unset), as an installed package would, and
 with a private temporary FXC_CACHE_DIR; everything temporary is removed afterwards.
@@ -44,6 +51,8 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
 sys.path.insert(0, str(ROOT / "tools" / "bench"))
 
+import batch_check  # noqa: E402
+import bench_spirv_direct  # noqa: E402
 import per_effect  # noqa: E402
 
 import bench_startup  # noqa: E402  (tools/bench_startup.py)
@@ -167,7 +176,7 @@ def main(argv=None) -> int:
     ap.add_argument("--runs", type=int, default=15, help="paired process runs (items 1, 2)")
     ap.add_argument("--repeat", type=int, default=5, help="in-process repeats (items 3, 4)")
     ap.add_argument("--quick", action="store_true", help="fewer runs, no 100k-line input")
-    ap.add_argument("--no-runtime", action="store_true", help="skip item 5")
+    ap.add_argument("--no-runtime", action="store_true", help="skip item 6")
     ap.add_argument("--out", default=str(ROOT / "tools" / "bench" / "RESULTS.md"))
     args = ap.parse_args(argv)
     runs, repeat = (5, 2) if args.quick else (args.runs, args.repeat)
@@ -223,6 +232,8 @@ def main(argv=None) -> int:
     lines += ["## 5. Cold start-up budget (tools/bench_startup.py)", ""] + bench_startup.table(max(runs, 5)) + [""]
     lines += ["## 6. Runtime (tools/bench_runtime.py)", ""]
     lines += (["(skipped: --no-runtime)"] if args.no_runtime else ["```", runtime_table(600), "```"]) + [""]
+    lines += batch_check.section(runs=min(runs, 5), jobs=2)
+    lines += [""] + bench_spirv_direct.section(3 if args.quick else 7) + [""]
 
     text = "\n".join(lines)
     Path(args.out).write_text(text, encoding="utf-8")
