@@ -129,12 +129,15 @@ def section(runs: int = 5, jobs: int = 2, copies: int = 2, gallery: bool = False
                 fxc + ["check", f] for f in files
             ],
         }
+        load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
         how = ("(the pool's fork server and workers reaped and counted)" if reaped
                else "(NOT of orphaned processes: no subreaper here)")
         lines = [HEADING, "",
                  f"`fxc check` of {len(files)} effects ({copies} copies of effects/ and tests/in/ in a temporary "
                  f"folder); {runs} runs of each, in alternating order, fresh processes, bytecode cached, "
-                 f"`FXC_NO_CACHE=1`; CPU of every process under the command {how}.",
+                 f"`FXC_NO_CACHE=1`; CPU of every process under the command {how}. Load average "
+                 f"(1 min) when it started: {load:.1f} on {os.cpu_count()} CPUs (other work on the machine "
+                 f"takes CPUs the pool's workers would use).",
                  ""]
         lines += table(measure(check, runs, env), next(iter(check)))
         if gallery:
