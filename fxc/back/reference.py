@@ -114,6 +114,7 @@ Semantics and documented choices:
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -196,9 +197,20 @@ def shape_of(t) -> tuple:
 _F32_TINY = 2.0**-126  # the smallest normal float32
 
 
+_F32_TINY_2X = np.uint64(2 * 0x3810000000000000 - 2)  # twice the bits of 2**-126 as a float64, less 2
+
+
 def flush_denormals(a):
-    """Values below float32's normal range as zeros of the same sign (D3D10+ arithmetic)."""
+    """Values below float32's normal range as zeros of the same sign (D3D10+ arithmetic).
+    `a` itself when nothing changes (no value with 0 < |x| < 2**-126: zeros are their own
+    flushed value), which is the common case; a value is never modified in place."""
     a = np.asarray(a, np.float64)
+    # 0 < |x| < 2**-126 in one integer test on the bits: shifted left the sign goes, and
+    # (bits << 1) - 2 wraps for +-0; NaN and Inf have the largest exponent
+    t = np.left_shift(a.view(np.uint64), 1)
+    t -= np.uint64(2)
+    if not (t < _F32_TINY_2X).any():
+        return a
     return np.where(np.abs(a) < _F32_TINY, np.copysign(0.0, a), a)
 
 
@@ -218,7 +230,7 @@ def to_kind(a, kind):
     d = base_kind(kind)
     a = np.asarray(a)
     if d == T.FLOAT:
-        return a.astype(np.float64)
+        return a.astype(np.float64, copy=False)  # (values are never modified in place: sharing is safe)
     if d == T.BOOL:
         return a != 0
     if a.dtype.kind == "f":
@@ -651,6 +663,18 @@ class Evaluator:
         self.conts: list[_Ctx] = []
         self._consts: dict = {}
         self._ar = np.arange(n)
+        self._flushed: dict = {}  # id(array) -> weakref of an array `flush` has seen (this run)
+
+    def flush(self, a):
+        """`flush_denormals(a)`, remembering what it returned (flushing is idempotent and a
+        value is never modified in place, so a value seen before this run is returned as is)."""
+        w = self._flushed.get(id(a))
+        if w is not None and w() is a:
+            return a
+        r = flush_denormals(a)
+        if isinstance(r, np.ndarray):
+            self._flushed[id(r)] = weakref.ref(r)
+        return r
 
     # -- services for intrinsics ------------------------------------------------------------
     def discard(self, lanes=None) -> None:
@@ -889,7 +913,7 @@ class Evaluator:
         k = base_kind(t.kind)
         one = np.ones_like(cur) if k != T.BOOL else np.ones(cur.shape, np.int64)
         c = cur if k != T.BOOL else cur.astype(np.int64)
-        new = to_kind(arith("+" if e.op == "++" else "-", c, one, k if k != T.BOOL else T.INT), t.kind)
+        new = to_kind(arith("+" if e.op == "++" else "-", c, one, k if k != T.BOOL else T.INT, self.flush), t.kind)
         self.write_lvalue(lv, new)
         return new if e.prefix else cur
 
@@ -902,7 +926,7 @@ class Evaluator:
             return a & b
         if op == "||":
             return a | b
-        return arith(op, a, b, base_kind(e.type.kind))
+        return arith(op, a, b, base_kind(e.type.kind), self.flush)
 
     def _x_Assign(self, e: N.Assign):
         tt = e.target.type
@@ -913,7 +937,7 @@ class Evaluator:
         else:  # a op= b: computed in `compute` (the IR's choice), then converted back to the target
             cur = self.read_lvalue(lv)
             ck = base_kind(e.compute.kind)
-            new = to_kind(arith(e.op[:-1], to_kind(cur, ck), rhs, ck), tt.kind)
+            new = to_kind(arith(e.op[:-1], to_kind(cur, ck), rhs, ck, self.flush), tt.kind)
         self.write_lvalue(lv, new)
         return new
 
@@ -1168,15 +1192,17 @@ def _fit(v, t, n):
     return np.ascontiguousarray(a)
 
 
-def arith(op, a, b, kind):
-    """A binary arithmetic / bitwise operation on two values of the same shape and kind."""
+def arith(op, a, b, kind, flush=flush_denormals):
+    """A binary arithmetic / bitwise operation on two values of the same shape and kind.
+    `flush`: `flush_denormals`, or an equivalent that knows values already flushed
+    (`Evaluator.flush`)."""
     k = base_kind(kind)
     if k == T.FLOAT and op in "+-*/":
         # D3D10+ flushes float32 denormals on the input and the output of arithmetic (D3D11
         # functional spec 3.1.3; moves and bit casts keep them)
-        a, b = flush_denormals(a), flush_denormals(b)
+        a, b = flush(a), flush(b)
         r = a + b if op == "+" else a - b if op == "-" else a * b if op == "*" else a / b
-        return flush_denormals(r)
+        return flush(r)
     if k == T.FLOAT:
         if op == "%":
             return np.fmod(a, b)
@@ -1345,7 +1371,7 @@ class ReferencePass(_Scope):
         for leaf, v in _run_stage(ev, self.stages["vertex"], value_for)[1]:
             key = (leaf.sem, leaf.index)
             if key not in out and v is not None and _is_np(leaf.type):
-                out[key] = to_kind(np.asarray(v).reshape(n, -1), T.FLOAT)
+                out[key] = np.array(np.asarray(v).reshape(n, -1), np.float64)  # fresh: the caller's
         return out
 
     def run_pixel(
@@ -1408,7 +1434,7 @@ class ReferencePass(_Scope):
                 if key not in outputs:
                     outputs[key] = _float4(v, n).reshape(h, w, 4)
             elif leaf.sem in ("DEPTH", "SV_DEPTH") and depth is None:
-                depth = to_kind(np.asarray(v).reshape(n, -1)[:, 0], T.FLOAT).reshape(h, w)
+                depth = np.array(np.asarray(v).reshape(n, -1)[:, 0], np.float64).reshape(h, w)  # fresh
         return PixelResult(outputs, depth, ev.discarded.reshape(h, w))
 
 
@@ -1439,7 +1465,7 @@ def _float4(v, n: int) -> np.ndarray:
     if k == 1:
         return np.repeat(flat, 4, axis=1)
     if k >= 4:
-        return np.ascontiguousarray(flat[:, :4])
+        return np.array(flat[:, :4], np.float64)  # a fresh array: the caller may write into it
     pad = np.zeros((n, 4 - k))
     pad[:, -1] = 1.0
     return np.concatenate([flat, pad], axis=1)

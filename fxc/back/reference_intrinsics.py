@@ -163,7 +163,7 @@ def fit(x, kind: str) -> np.ndarray:
     or bool."""
     x = np.asarray(x)
     if kind in _FLOATS or kind is None:
-        return x.astype(np.float64)
+        return x.astype(np.float64, copy=False)  # (values are never modified in place)
     if kind == T.BOOL:
         return x.astype(bool)
     if x.dtype.kind == "f":
@@ -826,7 +826,9 @@ def _wrap_index(i: np.ndarray, n: int, mode: str):
 def _reduce_coord(x: np.ndarray, n: int, mode: str) -> np.ndarray:
     """Texel-space coordinate brought into a range where int64 indices are safe, without
     changing which texels and weights a lookup gets."""
-    x = np.where(np.isfinite(x), x, 0.0)
+    fin = np.isfinite(x)
+    if not fin.all():
+        x = np.where(fin, x, 0.0)
     if mode in ("wrap", "mirror"):
         return np.mod(x, 2.0 * n)
     if mode == "cube":
@@ -844,8 +846,23 @@ def _log2_lod(rho, mode="exact"):
     return np.where(r2 > 0, np.where(np.isfinite(r2), 0.5 * fast, np.inf), -np.inf)
 
 
+def _sum_sq(t: np.ndarray) -> np.ndarray:
+    """(t * t).sum(-1) for a short last axis, as numpy sums it (left to right), without the
+    slow reduction over a 2- or 3-long axis."""
+    r = t[:, 0] * t[:, 0]
+    for k in range(1, t.shape[1]):
+        r += t[:, k] * t[:, k]
+    return r
+
+
 def _lerp(a, b, f):
-    return a + f * (b - a)
+    """a + f * (b - a), computed in one temporary (the same operations, in the same order)."""
+    d = np.subtract(b, a)
+    if d.shape != np.broadcast_shapes(d.shape, np.shape(f)):
+        return a + f * d
+    d *= f
+    d += a
+    return d
 
 
 class SampledTexture:
@@ -868,7 +885,7 @@ class SampledTexture:
                 a = a[None]  # one layer: (1, h, w, 4)
             if a.ndim != 4 or a.shape[-1] != 4:
                 raise ValueError(f"{kind} texture levels must be (layers/depth, h, w, 4); got {a.shape}")
-            lv.append(a)
+            lv.append(np.ascontiguousarray(a))  # (`_fetch` indexes it flat)
         if not lv:
             raise ValueError("a texture needs at least one level")
         self._levels = lv
@@ -973,7 +990,7 @@ class SampledTexture:
         with np.errstate(all="ignore"):
             tx = self._tc_deriv(c, dx) * scale
             ty = self._tc_deriv(c, dy) * scale
-            return np.fmax(np.sqrt((tx * tx).sum(-1)), np.sqrt((ty * ty).sum(-1)))
+            return np.fmax(np.sqrt(_sum_sq(tx)), np.sqrt(_sum_sq(ty)))
 
     # -- level of detail ------------------------------------------------------------------
     def _lambda(self, c, desc, lod=None, bias=None, grads=None, grid=None):
@@ -1041,13 +1058,17 @@ class SampledTexture:
     def _fetch(self, level, layer, idx, valid, border, cmp):
         """Texels (M, 4) at integer indices idx = [i (x), j (y)(, k (z))] of one level."""
         a = self._levels[level]
+        _, h, w, _ = a.shape
         if self.kind == "3D":
-            t = a[idx[2], idx[1], idx[0]]
+            flat = (idx[2] * h + idx[1]) * w + idx[0]
         else:
             if self.kind == "CUBE":
                 layer, i, j = _cube_seam(layer, idx[0], idx[1], a.shape[2])
                 idx = [i, j]
-            t = a[layer, idx[1], idx[0]]
+            flat = idx[1] * w + idx[0]
+            if self.kind not in ("1D", "2D"):  # (one layer, 0, for 1D / 2D: `_layer_uv`)
+                flat += np.asarray(layer, np.int64) * (h * w)
+        t = np.take(a.reshape(-1, 4), flat, axis=0)  # = a[layer, j, i] (every index is in range)
         if valid is not None:
             t = np.where(valid[:, None], t, np.asarray(border, np.float64)[None, :])
         if cmp is not None:
@@ -1134,10 +1155,20 @@ class SampledTexture:
         off = None if offset is None else np.asarray(offset).astype(np.int64).reshape(n, -1)
 
         def lookup(levels_, lanes):
+            sel_l = levels_ if lanes is None else levels_[lanes]
+            sel_lin = linear if lanes is None else linear[lanes]
+            if sel_l.size and sel_l.min() == sel_l.max() and (sel_lin.all() or not sel_lin.any()):
+                # one level and one filter for every lane (the common case): no gather / scatter
+                ids = slice(None) if lanes is None else np.flatnonzero(lanes)
+                cmp = None if op is None else (op, cmp_ref[ids])
+                r1 = self._filter(
+                    int(sel_l[0]), layer[ids], tc[ids], bool(sel_lin[0]), desc, None if off is None else off[ids], cmp
+                )
+                return np.asarray(r1, np.float64)
+            if lanes is None:
+                lanes = np.ones(n, bool)
             r = np.zeros((lanes.sum(), 4), np.float64)
-            sel_l = levels_[lanes]
-            sel_lin = linear[lanes]
-            for lv in np.unique(sel_l):
+            for lv in np.flatnonzero(np.bincount(sel_l)):  # (the levels present, ascending)
                 for lin in (False, True):
                     g = (sel_l == lv) & (sel_lin == lin)
                     if not g.any():
@@ -1149,8 +1180,7 @@ class SampledTexture:
                     )
             return r
 
-        every = np.ones(n, bool)
-        ra = lookup(la, every)
+        ra = lookup(la, None)
         blend = lb != la
         out[:] = ra
         if blend.any():
