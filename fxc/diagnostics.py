@@ -123,6 +123,7 @@ CODES = {
     "FX3006": "SPIR-V tool missing (glslangValidator: glslang-tools; spirv-val / spirv-dis: spirv-tools)",
     "FX3007": "glslang rejected the generated GLSL",
     "FX3008": "spirv-val rejected a SPIR-V module",
+    "FX3010": "SPIR-V made without spirv-val installed: not validated",
     # runtime (fxc's own)
     "FX4001": "OpenGL context or driver problem",
     "FX4002": "texture file missing or unreadable (a checker placeholder is used)",

@@ -1,5 +1,6 @@
-"""SPIR-V backend (glslang + spirv-val): every module of the corpus validates in both flavours
-and matches its disassembly snapshot; the reflection agrees with the decorations in the
+"""SPIR-V backends (the direct one from the IR, and glslang from our GLSL; spirv-val): every
+module of the corpus validates in both flavours and on both routes and matches its disassembly
+snapshot (tests/out/spirv[-vk] direct, tests/out/spirv[-vk]-glslang); the reflection agrees with the decorations in the
 modules; output is deterministic; `fxc compile -t spirv|spirv-vk`; missing tools are
 diagnostics.
 
@@ -24,7 +25,8 @@ from fxc.effect.load import run_frontend
 
 FILES = sorted(glob.glob(str(ROOT / "tests/in/*.fx"))) + sorted(glob.glob(str(ROOT / "effects/*.fx")))
 D3D10 = {"DIRECT3D_VERSION": "0xa00"}
-SNAP_DIR = {"opengl": "spirv", "vulkan": "spirv-vk"}
+SNAP_DIR = {("opengl", "direct"): "spirv", ("vulkan", "direct"): "spirv-vk",
+            ("opengl", "glslang"): "spirv-glslang", ("vulkan", "glslang"): "spirv-vk-glslang"}
 STAGES = (("vertex", "vert"), ("fragment", "frag"))
 
 # Modules the GLSL backend still gets wrong for a flavour: (variant name, flavour) -> why.
@@ -43,10 +45,12 @@ def _variants(flavour_marks: bool = False):
             variants.append((f, D3D10, name + "_d3d10"))
         for path, defines, vname in variants:
             for flavour in S.FLAVOURS:
-                marks = []
-                if flavour_marks and (vname, flavour) in KNOWN_INVALID:
-                    marks = [pytest.mark.xfail(strict=True, reason=KNOWN_INVALID[(vname, flavour)])]
-                out.append(pytest.param(path, defines, vname, flavour, id=f"{vname}-{flavour}", marks=marks))
+                for via in S.VIAS:
+                    marks = []
+                    if flavour_marks and (vname, flavour) in KNOWN_INVALID:
+                        marks = [pytest.mark.xfail(strict=True, reason=KNOWN_INVALID[(vname, flavour)])]
+                    out.append(pytest.param(path, defines, vname, flavour, via, id=f"{vname}-{flavour}-{via}",
+                                            marks=marks))
     return out
 
 
@@ -59,15 +63,15 @@ def _tools():
 _CACHE: dict = {}
 
 
-def _compiled(path, defines, flavour):
+def _compiled(path, defines, flavour, via="direct"):
     """(passes, {(tech, pass, ext): stable disassembly}) of one variant, compiled once, without
     spirv-val (test_spirv_val runs it per module, so one bad module does not hide the others)."""
-    key = (path, tuple(sorted(defines.items())), flavour)
+    key = (path, tuple(sorted(defines.items())), flavour, via)
     if key not in _CACHE:
         _tools()
         r = run_frontend(path, defines=defines)
         assert r.effect is not None and not r.diagnostics.has_errors, r.diagnostics.render()
-        passes = S.compile_effect_spirv(r.effect, flavour, diagnostics=r.diagnostics, check=False)
+        passes = S.compile_effect_spirv(r.effect, flavour, diagnostics=r.diagnostics, check=False, via=via)
         assert not r.diagnostics.has_errors, r.diagnostics.render(caret=False)
         assert passes and len(passes) == sum(len(t.passes) for t in r.effect.techniques)
         asm = {}
@@ -79,9 +83,9 @@ def _compiled(path, defines, flavour):
 
 
 # ----------------------------------------------------------------------------- (a) spirv-val
-@pytest.mark.parametrize("path,defines,name,flavour", _variants(flavour_marks=True))
-def test_spirv_val(path, defines, name, flavour):
-    passes, _ = _compiled(path, defines, flavour)
+@pytest.mark.parametrize("path,defines,name,flavour,via", _variants(flavour_marks=True))
+def test_spirv_val(path, defines, name, flavour, via):
+    passes, _ = _compiled(path, defines, flavour, via)
     bad = []
     for (tech, ps), sp in passes.items():
         assert sp.flavour == flavour and sp.glsl.target == S.GLSL_TARGET[flavour]
@@ -97,12 +101,12 @@ def test_spirv_val(path, defines, name, flavour):
 
 
 # ----------------------------------------------------------------------------- (b) snapshots
-@pytest.mark.parametrize("path,defines,name,flavour", _variants())
-def test_spvasm_snapshot(path, defines, name, flavour, update_snapshots):
-    _, asm = _compiled(path, defines, flavour)
+@pytest.mark.parametrize("path,defines,name,flavour,via", _variants())
+def test_spvasm_snapshot(path, defines, name, flavour, via, update_snapshots):
+    _, asm = _compiled(path, defines, flavour, via)
     for (tech, ps, ext), text in asm.items():
         assert "; Generator:" not in text and "OpEntryPoint" in text
-        compare_snapshot(ROOT / "tests/out" / SNAP_DIR[flavour] / name / tech / f"{ps}.{ext}.spvasm", text,
+        compare_snapshot(ROOT / "tests/out" / SNAP_DIR[(flavour, via)] / name / tech / f"{ps}.{ext}.spvasm", text,
                          update_snapshots)
 
 
@@ -137,9 +141,9 @@ def _parse(text: str) -> dict:
     return out
 
 
-@pytest.mark.parametrize("path,defines,name,flavour", _variants())
-def test_reflection_matches_decorations(path, defines, name, flavour):
-    passes, asm = _compiled(path, defines, flavour)
+@pytest.mark.parametrize("path,defines,name,flavour,via", _variants())
+def test_reflection_matches_decorations(path, defines, name, flavour, via):
+    passes, asm = _compiled(path, defines, flavour, via)
     for (tech, ps), sp in passes.items():
         refl = sp.reflection
         where = f"{name} {tech}/{ps}"
@@ -191,13 +195,14 @@ def test_reflection_matches_decorations(path, defines, name, flavour):
 
 
 # ----------------------------------------------------------------------------- (d) determinism
+@pytest.mark.parametrize("via", S.VIAS)
 @pytest.mark.parametrize("flavour", S.FLAVOURS)
 @pytest.mark.parametrize("rel", ["tests/in/techniques_d3d9.fx", "effects/bloom.fx", "effects/parallax.fx"])
-def test_deterministic(rel, flavour):
+def test_deterministic(rel, flavour, via):
     path = str(ROOT / rel)
-    passes, _ = _compiled(path, {}, flavour)
+    passes, _ = _compiled(path, {}, flavour, via)
     r = run_frontend(path)
-    again = S.compile_effect_spirv(r.effect, flavour, check=False)
+    again = S.compile_effect_spirv(r.effect, flavour, check=False, via=via)
     assert list(again) == list(passes)
     for k, sp in passes.items():
         assert (again[k].vertex, again[k].fragment) == (sp.vertex, sp.fragment), k
@@ -253,7 +258,7 @@ def test_glslang_error_is_located(monkeypatch):
     r = run_frontend(str(ROOT / "effects/phong.fx"))
     for flavour in S.FLAVOURS:
         d = Diagnostics(r.effect.unit)
-        assert S.compile_pass_spirv(r.effect, "Phong", "p0", flavour, d) is None
+        assert S.compile_pass_spirv(r.effect, "Phong", "p0", flavour, d, via="glslang") is None
         (err,) = d.errors
         assert err.code == "FX3007" and "undeclared_thing" in err.message and "Phong/p0 frag" in err.message
         line = next(i for i, t in enumerate(Path(ROOT / "effects/phong.fx").read_text().splitlines(), 1)
@@ -273,8 +278,14 @@ def test_missing_glslang_is_fx3006(monkeypatch, tmp_path):
     assert e.value.code == "FX3006" and "spirv-tools" in e.value.message
     r = run_frontend(str(ROOT / "effects/phong.fx"))
     d = Diagnostics(r.effect.unit)
-    assert S.compile_effect_spirv(r.effect, "opengl", diagnostics=d) == {}
+    assert S.compile_effect_spirv(r.effect, "opengl", diagnostics=d, via="glslang") == {}
     assert [x.code for x in d.errors] == ["FX3006"]  # once, not per pass and stage
+    # the direct route needs no tool: SPIR-V all the same, with one warning that it is not validated
+    d = Diagnostics(r.effect.unit)
+    passes = S.compile_effect_spirv(r.effect, "opengl", diagnostics=d)
+    assert len(passes) == sum(len(t.passes) for t in r.effect.techniques) and not d.errors
+    assert [x.code for x in d.warnings] == ["FX3010"] and "not validated" in d.warnings[0].message
+    assert all(sp.vertex[:4] == S.SPIRV_MAGIC for sp in passes.values())
 
 
 # ----------------------------------------------------------------------------- (e) CLI

@@ -255,6 +255,10 @@ def _finish(effect, pp: PassProgram, flavour: str, results: dict, d: Diagnostics
 
 
 VIAS = ("direct", "glslang")
+NOT_VALIDATED = (
+    "spirv-val not found: the SPIR-V was made but not validated "
+    "(install the Debian package spirv-tools: apt install spirv-tools)"
+)
 
 
 def _check_via(via: str) -> None:
@@ -332,9 +336,13 @@ def compile_pass_spirv(
     if via == "direct":
         from .spirv_direct import compile_pass_direct
 
-        return compile_pass_direct(
-            effect, technique, pass_name, flavour, diagnostics, alpha_test, check and can_validate(), safe_math, select
+        d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
+        sp = compile_pass_direct(
+            effect, technique, pass_name, flavour, d, alpha_test, check and can_validate(), safe_math, select
         )
+        if sp is not None and check and not can_validate():
+            d.warning("FX3010", NOT_VALIDATED)
+        return sp
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
     pp = compile_pass(
         effect, technique, pass_name, GLSL_TARGET[flavour], d, alpha_test, safe_math=safe_math, select=select
@@ -366,7 +374,10 @@ def compile_effect_spirv(
             "FX3005", f"no technique '{technique}' ({did_you_mean(technique, effect.technique_names(), 'techniques')})"
         )
     if via == "direct":
-        return _effect_direct(effect, flavour, techs, d, check and can_validate(), safe_math)
+        out = _effect_direct(effect, flavour, techs, d, check and can_validate(), safe_math)
+        if out and check and not can_validate():
+            d.warning("FX3010", NOT_VALIDATED)
+        return out
     glsl = []  # every pass program; a shader-array pass has one per combination of elements
     for t in techs:
         for p in t.passes:

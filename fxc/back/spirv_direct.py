@@ -479,7 +479,7 @@ def compile_pass_direct(
 ):
     """Both stages of one pass as SPIR-V made here, or None (the reason is a diagnostic: the
     GLSL backend's, FX3001 for code this backend cannot express, FX3008 from spirv-val)."""
-    from .spirv import GLSL_TARGET, SpirvError, SpirvPass, _check_flavour, validate
+    from .spirv import GLSL_TARGET, VAL_ENV, SpirvError, SpirvPass, _check_flavour, _global_span, _span_of, validate
 
     _check_flavour(flavour)
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
@@ -503,11 +503,13 @@ def compile_pass_direct(
         d.internal_error(exc, "the SPIR-V backend")
         return None
     if check:
-        for name, blob in (("vert", vert), ("frag", frag)):
+        for stage, name, blob in (("vertex", "vert", vert), ("pixel", "frag", frag)):
             try:
                 validate(blob, flavour)
-            except SpirvError as exc:
-                d.error(exc.code, f"spirv-val rejected the SPIR-V of {technique}/{pass_name} {name}: {exc.message}")
+            except SpirvError as exc:  # located as the glslang route locates it: the global, else the entry
+                ep = pg.ps.shaders.get(stage)
+                msg = f"spirv-val ({VAL_ENV[flavour]}) rejected the SPIR-V of {pp.technique}/{pp.pass_name} {name}"
+                d.error(exc.code, f"{msg}: {exc.message}", _global_span(effect, exc.message) or _span_of(effect, ep, None))
                 return None
     return SpirvPass(pp.technique, pp.pass_name, flavour, vert, frag, pp.reflection, pp)
 

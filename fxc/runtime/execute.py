@@ -351,6 +351,7 @@ class Execution:
                 alpha_test=alpha,
                 safe_math=self.rt.safe_math,
                 select=select,
+                via=self.rt.spirv_via,
             )
             if sp is None:
                 es.programs[key] = None

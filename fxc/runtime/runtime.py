@@ -227,7 +227,9 @@ class Runtime(Caches):
     use it as a context manager) to free everything fxc made (a context passed in stays the
     application's).  `safe_math=True` compiles every pass with the GLSL backend's guards for
     what HLSL leaves undefined (normalize of a zero vector -> 0, pow(0, 0) -> 1; frac below 1,
-    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).  `max_passes_per_frame`: a frame
+    fmod of a huge quotient 0; `fxc.back.glsl.compile_pass`).  `backend="spirv"` loads SPIR-V
+    (GL_ARB_gl_spirv) made from the IR (`spirv_via="direct"`, fxc/back/spirv_direct.py) or from
+    our GLSL by glslang (`spirv_via="glslang"`, the cross-check).  `max_passes_per_frame`: a frame
     that would run more passes is refused before it runs (FX4012, counted from the Script's
     loops; default 100,000).  `max_texture_bytes` is the
     texture memory budget (default 2 GiB, fxc/runtime/texdata.py): a texture file that would
@@ -256,6 +258,7 @@ class Runtime(Caches):
         safe_math: bool = False,
         max_passes_per_frame: int = MAX_PASSES_PER_FRAME,
         max_texture_bytes: int = DEFAULT_MAX_TEXTURE_BYTES,
+        spirv_via: str = "direct",
     ) -> None:
         self._size = _size_arg(size)
         try:
@@ -271,6 +274,8 @@ class Runtime(Caches):
             raise argument_error("FX4006", f"unknown output format '{format}' (expected rgba8, rgba16f or rgba32f)")
         if backend not in ("glsl", "spirv"):
             raise argument_error("FX4006", f"unknown backend '{backend}' (expected glsl or spirv)")
+        if spirv_via not in ("direct", "glslang"):
+            raise argument_error("FX4006", f"unknown spirv_via '{spirv_via}' (expected direct or glslang)")
         if state_scope not in ("technique", "pass"):
             raise ValueError("state_scope must be 'technique' or 'pass'")
         if not isinstance(max_passes_per_frame, int) or isinstance(max_passes_per_frame, bool):
@@ -306,6 +311,7 @@ class Runtime(Caches):
             ctx.__exit__(None, None, None)
             glstate.make_current(was)
         self.backend = backend
+        self.spirv_via = spirv_via  # backend="spirv": SPIR-V from the IR ("direct") or from our GLSL through glslang
         self.max_texture_bytes = budget  # (texdata: each texture; all of one effect's, twice it)
         # compile every pass with the GLSL backend's safe_math guards (normalize(0) -> 0,
         # pow(0, 0) -> 1, ...); part of the program cache key, so it may be switched between renders
