@@ -434,16 +434,18 @@ def profile(effect: str, runs: int) -> list[str]:
         groups[_group(name)] = groups.get(_group(name), 0) + med(x[0] for x in v)
     top_groups = sorted(groups.items(), key=lambda kv: -kv[1])[:10]
     top_mods = sorted(((med(x[0] for x in v), name) for name, v in per.items()), reverse=True)[:10]
+    top_cum = sorted(((med(x[1] for x in v), name) for name, v in per.items()), reverse=True)[:10]
     out += [
         f"`python -X importtime -m fxc compile ...`: {len(per)} modules, self times sum to {med(sums) / 1e3:.1f} ms "
-        f"(median of {runs}; importtime's own overhead included). Costliest packages (self time summed) and "
-        "modules:",
+        f"(median of {runs}; importtime's own overhead included). Costliest packages (self time summed), "
+        "modules (self time) and modules with what they import (cumulative; `site` and the editable finder "
+        "belong to interpreter start-up):",
         "",
-        "| package | self ms | | module | self ms |",
-        "|---|---:|---|---|---:|",
+        "| package | self ms | | module | self ms | | module | cumulative ms |",
+        "|---|---:|---|---|---:|---|---|---:|",
     ]
-    for (g, gv), (mv, m) in zip(top_groups, top_mods):
-        out.append(f"| {g} | {gv / 1e3:.1f} | | {m} | {mv / 1e3:.1f} |")
+    for (g, gv), (mv, m), (cv, c) in zip(top_groups, top_mods, top_cum):
+        out.append(f"| {g} | {gv / 1e3:.1f} | | {m} | {mv / 1e3:.1f} | | {c} | {cv / 1e3:.1f} |")
     out += [
         "",
         f"cProfile of one run (profiler overhead inflates the Python parts; total {total_tt * 1e3:.0f} ms): "
