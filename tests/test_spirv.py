@@ -335,10 +335,27 @@ def test_cli_without_glslang(target, tmp_path, monkeypatch):
     empty.mkdir()
     monkeypatch.setenv("PATH", str(empty))
     out = tmp_path / "o"
-    p = fxc("compile", "effects/phong.fx", "-t", target, "-o", str(out), env=dict(os.environ))
+    p = fxc("compile", "effects/phong.fx", "-t", target, "-o", str(out), "--spirv-via", "glslang",
+            env=dict(os.environ))
     assert p.returncode == 1, p.stderr
     assert "FX3006" in p.stderr and "glslang-tools" in p.stderr and "Traceback" not in p.stderr
     assert not out.exists()
+    # the direct route needs neither glslang nor spirv-tools: the SPIR-V and its text, not validated
+    p = fxc("compile", "effects/phong.fx", "-t", target, "-o", str(out), env=dict(os.environ))
+    assert p.returncode == 0 and "FX3010" in p.stderr and "not validated" in p.stderr, p.stderr
+    m = json.loads((out / "manifest.json").read_text())
+    assert m["via"] == "direct" and m["validated_with"] is None
+    assert (out / "Phong" / "p0.frag.spv").read_bytes()[:4] == S.SPIRV_MAGIC
+    assert "OpEntryPoint Fragment" in (out / "Phong" / "p0.frag.spvasm").read_text()
+
+
+def test_cli_spirv_asm_is_text_only(tmp_path):
+    out = tmp_path / "o"
+    p = fxc("compile", "effects/phong.fx", "-t", "spirv-vk-asm", "-o", str(out))
+    assert p.returncode == 0, p.stderr
+    assert not list(out.rglob("*.spv")) and (out / "Phong" / "p0.vert.spvasm").is_file()
+    m = json.loads((out / "manifest.json").read_text())
+    assert m["flavour"] == "vulkan" and "vertex" not in m["passes"][0] and m["passes"][0]["vertex_asm"]
 
 
 def test_cli_spirv_val_rejection_is_located(tmp_path, monkeypatch):

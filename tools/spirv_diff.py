@@ -51,7 +51,8 @@ class Summary:
     def line(self, unit: str) -> str:
         return (
             f"{self.what}: {self.compared} compared, {self.identical} identical, worst difference "
-            f"{self.worst:g} {unit}" + (f" ({self.worst_at})" if self.worst_at else "")
+            f"{self.worst:g} {unit}"
+            + (f" ({self.worst_at})" if self.worst_at else "")
             + (f", {len(self.failures)} failed to render" if self.failures else "")
         )
 
@@ -68,9 +69,9 @@ def runtimes(ctx, size, fmt):
 
 def case_values(ctx, via: str, cases: list) -> dict:
     """{case id: the four float32 components} on one SPIR-V route, or the error text."""
+    import conformance as C
     import numpy as np
 
-    import conformance as C
     from fxc.diagnostics import FxError
     from fxc.runtime.runtime import Runtime
 

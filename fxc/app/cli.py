@@ -396,10 +396,12 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             default="glsl330",
             type=_target,
             metavar="TARGET",
-            help="glsl330 (default), glsl450, essl300, glsl450vk, spirv (OpenGL SPIR-V via glslang, "
-            "validated with spirv-val) or spirv-vk (Vulkan SPIR-V); an fxc.exe profile like fx_2_0 keeps "
-            "the default target and is the --fx-profile",
+            help="glsl330 (default), glsl450, essl300, glsl450vk, spirv (OpenGL SPIR-V, made from the IR and "
+            "validated with spirv-val when installed), spirv-vk (Vulkan SPIR-V), spirv-asm / spirv-vk-asm (their "
+            "text only, from fxc's own disassembler); an fxc.exe profile like fx_2_0 keeps the default target "
+            "and is the --fx-profile",
         )
+        _spirv_via_option(k)
         k.add_argument("--technique", default=None, metavar="T", help="only this technique")
         k.add_argument(
             "-o",
@@ -444,8 +446,9 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
             "--backend",
             default="glsl",
             choices=["glsl", "spirv"],
-            help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv; needs glslang-tools)",
+            help="glsl (default) or spirv (SPIR-V through GL_ARB_gl_spirv, made from the IR; see --spirv-via)",
         )
+        _spirv_via_option(r)
         r.add_argument("--time", type=_finite, default=0.0, metavar="S", help="the Time semantic, seconds (default 0)")
         r.add_argument(
             "-o",
@@ -619,6 +622,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         )
         _root_option(q)
         _budget_option(q)
+        _jobs_option(q, "rows")
     return ap
 
 
@@ -755,7 +759,17 @@ def cmd_info(args) -> int:
 
 
 _GLSL_TARGETS = ("glsl330", "glsl450", "essl300", "glsl450vk")  # = fxc.back.glsl.TARGETS
-_SPIRV_TARGETS = ("spirv", "spirv-vk")
+_SPIRV_TARGETS = ("spirv", "spirv-vk", "spirv-asm", "spirv-vk-asm")  # = fxc.app.compile.SPIRV_TARGETS
+
+
+def _spirv_via_option(p) -> None:
+    p.add_argument(
+        "--spirv-via",
+        default="direct",
+        choices=["direct", "glslang"],
+        help="how SPIR-V is made: direct (default: from fxc's IR, no glslang needed) or glslang (our GLSL "
+        "through glslangValidator, the cross-check; needs glslang-tools)",
+    )
 
 
 def _tools_fingerprint() -> tuple:
@@ -785,6 +799,8 @@ def _compile_cache_key(args, file: str, target: str) -> str:
         bool(args.no_caret),
         _tools_fingerprint() if target in _SPIRV_TARGETS else None,
     )
+    if target in _SPIRV_TARGETS and args.spirv_via != "direct":  # appended only off the default
+        opts += (("spirv_via", args.spirv_via),)
     if getattr(args, "safe_math", False):  # appended only when on: the default keys stay as they were
         opts += ("safe_math",)
     if args.max_source_bytes != 16 << 20:  # a larger cap may admit what the default refused
@@ -874,7 +890,12 @@ def _compile_one(args, file: str, out: str, target: str, color: bool, log) -> in
             from ..back.spirv import compile_effect_spirv
 
             progs = compile_effect_spirv(
-                r.effect, SPIRV_TARGETS[target], args.technique, diagnostics=r.diagnostics, safe_math=args.safe_math
+                r.effect,
+                SPIRV_TARGETS[target],
+                args.technique,
+                diagnostics=r.diagnostics,
+                safe_math=args.safe_math,
+                via=args.spirv_via,
             )
         else:
             progs = compile_effect(
@@ -889,9 +910,11 @@ def _compile_one(args, file: str, out: str, target: str, color: bool, log) -> in
             from ..back.spirv import SpirvError
 
             try:
-                files = render_spirv_outputs(r.effect, progs, target)
-            except SpirvError as exc:  # spirv-dis missing or refusing a module: nothing written
+                files = render_spirv_outputs(r.effect, progs, target, args.spirv_via)
+            except SpirvError as exc:  # spirv-dis refusing a module: nothing written
                 r.diagnostics.error(exc.code, exc.message, None)
+            except ValueError as exc:  # fxc's own disassembler refusing one (a bug: say so, no traceback)
+                r.diagnostics.error("FX3008", f"cannot disassemble a module: {exc}", None)
         else:
             files = render_outputs(r.effect, progs, target)
     err_text = r.diagnostics.render(caret=not args.no_caret)
@@ -918,7 +941,7 @@ def cmd_compile(args) -> int:
     target = args.target
     inputs, empty = batch.expand(args.files)
     outs = _compile_outs(args, target, inputs)
-    if target in _SPIRV_TARGETS:  # before the front end: no glslang is the one thing to say
+    if target in _SPIRV_TARGETS and args.spirv_via == "glslang":  # before the front end: the one thing to say
         from ..back.spirv import MISSING_GLSLANG, glslang_path
 
         if glslang_path() is None:
@@ -1156,6 +1179,7 @@ def render_one(args) -> int:
             safe_math=args.safe_math,
             max_passes_per_frame=args.max_passes,
             max_texture_bytes=budget,
+            spirv_via=args.spirv_via,
         ) as rt:
             rt.stop_check = interrupts.check  # SIGINT / SIGTERM stop the render at a pass boundary
             if args.scene:
@@ -1221,7 +1245,7 @@ def render_one(args) -> int:
             written = ", ".join(x for x in (args.out, args.raw) if x) or "nothing written (give -o / --raw)"
             print(
                 f"{os.path.basename(args.file)}: technique {frame.technique}, {size[0]}x{size[1]} {args.format}, "
-                f"{args.backend}, "
+                f"{args.backend}{' (via glslang)' if args.backend == 'spirv' and args.spirv_via == 'glslang' else ''}, "
                 f"median frame {frame.median_time * 1000:.2f} ms over {len(frame.times)} frame(s); {written}"
             )
     except FxError as exc:
@@ -1376,6 +1400,7 @@ def cmd_report(args) -> int:
             root=args.root,
             progress=None if bar is None else bar.update,
             max_texture_bytes=args.max_texture_bytes,
+            jobs=args.jobs,
         )
     finally:
         if bar is not None:

@@ -24,7 +24,8 @@ import re
 from ..back.glsl import TARGETS, compile_effect, compile_pass  # noqa: F401 - re-exported
 
 DEFAULT_TARGET = "glsl330"
-SPIRV_TARGETS = {"spirv": "opengl", "spirv-vk": "vulkan"}  # fxc compile -t NAME -> SPIR-V flavour
+# fxc compile -t NAME -> SPIR-V flavour; the -asm targets write the text only
+SPIRV_TARGETS = {"spirv": "opengl", "spirv-vk": "vulkan", "spirv-asm": "opengl", "spirv-vk-asm": "vulkan"}
 
 
 def _manifest_text(manifest: dict) -> str:
@@ -169,20 +170,17 @@ def format_report(programs: dict) -> str:
 
 
 # ----------------------------------------------------------------------------- SPIR-V
-def spirv_manifest(effect, passes: dict, target: str) -> dict:
-    from ..back.spirv import GLSL_TARGET, VAL_ENV
+def spirv_manifest(effect, passes: dict, target: str, via: str = "direct") -> dict:
+    from ..back.spirv import GLSL_TARGET, VAL_ENV, can_validate
 
     flavour = SPIRV_TARGETS[target]
+    text_only = target.endswith("-asm")
     out = []
 
     def files(sp):
         d = variant_base(effect, sp.technique, sp.pass_name, sp.glsl.selection)
-        return {
-            "vertex": d + ".vert.spv",
-            "fragment": d + ".frag.spv",
-            "vertex_asm": d + ".vert.spvasm",
-            "fragment_asm": d + ".frag.spvasm",
-        }
+        binary = {} if text_only else {"vertex": d + ".vert.spv", "fragment": d + ".frag.spv"}
+        return {**binary, "vertex_asm": d + ".vert.spvasm", "fragment_asm": d + ".frag.spvasm"}
 
     for (tech, ps), sp in passes.items():
         entry = {
@@ -205,32 +203,43 @@ def spirv_manifest(effect, passes: dict, target: str) -> dict:
         "target": target,
         "flavour": flavour,
         "glsl_target": GLSL_TARGET[flavour],
-        "validated_with": f"spirv-val --target-env {VAL_ENV[flavour]}",
+        "via": via,  # direct: from the IR (fxc/back/spirv_direct.py); glslang: our GLSL through glslangValidator
+        "validated_with": f"spirv-val --target-env {VAL_ENV[flavour]}" if can_validate() else None,
         "passes": out,
         "d3d_registers": d3d_registers(effect),
     }
 
 
-def render_spirv_outputs(effect, passes: dict, target: str) -> list[tuple[str, bytes]]:
-    """The files `write_spirv_outputs` writes: (path relative to the output folder, bytes).
-    Everything is disassembled here, so a missing spirv-dis (SpirvError FX3006) raises before
-    anything is written."""
-    from ..back.spirv import disassemble
+def spirv_text(module: bytes) -> str:
+    """A module's text, from fxc's own disassembler (fxc/back/spirv_text.py): the text spirv-dis
+    prints (tests/test_spirv_text.py holds them equal), without a child process per module
+    (spirv-dis cost ~2.3 ms a module, 82 ms of blur.fx's 427 ms cold compile)."""
+    from ..back.spirv_text import disassemble as own_disassemble
 
+    return own_disassemble(bytes(module))
+
+
+def render_spirv_outputs(effect, passes: dict, target: str, via: str = "direct") -> list[tuple[str, bytes]]:
+    """The files `write_spirv_outputs` writes: (path relative to the output folder, bytes):
+    `.spv` modules (not for the -asm targets), their `.spvasm` text and manifest.json.
+    Everything is disassembled here, so a module the disassembler refuses (ValueError) raises
+    before anything is written."""
+    text_only = target.endswith("-asm")
     files = []
     for (tech, ps), sp0 in passes.items():
         for sp in sp0.variants or [sp0]:
             for ext, mod in (("vert", sp.vertex), ("frag", sp.fragment)):
                 base = f"{variant_base(effect, tech, ps, sp.glsl.selection)}.{ext}"
-                files.append((base + ".spv", bytes(mod)))
-                files.append((base + ".spvasm", disassemble(mod).encode("utf-8")))
-    man = _manifest_text(spirv_manifest(effect, passes, target)) + "\n"
+                if not text_only:
+                    files.append((base + ".spv", bytes(mod)))
+                files.append((base + ".spvasm", spirv_text(mod).encode("utf-8")))
+    man = _manifest_text(spirv_manifest(effect, passes, target, via)) + "\n"
     files.append(("manifest.json", man.encode("utf-8")))
     return files
 
 
-def write_spirv_outputs(effect, passes: dict, target: str, out_dir: str) -> str:
+def write_spirv_outputs(effect, passes: dict, target: str, out_dir: str, via: str = "direct") -> str:
     """Write `.spv` modules, their `.spvasm` disassembly and manifest.json; returns the
     manifest path.  Everything is disassembled before anything is written, so a missing
     spirv-dis (SpirvError FX3006) leaves no half-written folder."""
-    return write_files(out_dir, render_spirv_outputs(effect, passes, target))
+    return write_files(out_dir, render_spirv_outputs(effect, passes, target, via))

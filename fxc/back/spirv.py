@@ -303,6 +303,16 @@ def _check_flavour(flavour: str) -> None:
         raise ValueError(f"unknown SPIR-V flavour {flavour!r} (expected one of {', '.join(FLAVOURS)})")
 
 
+def _run_jobs_fn(fn, items: list) -> list:
+    """[fn(item)] in order, side by side in threads (each item a child process's work)."""
+    if len(items) <= 1:
+        return [fn(x) for x in items]
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=_workers(len(items))) as pool:
+        return list(pool.map(fn, items))
+
+
 def _run_jobs(jobs: list) -> list:
     """[(src, stage, flavour, check)] -> [module | SpirvError], in order; the tools run side by
     side (each glslang start costs ~0.1 s of builtin-table setup)."""
@@ -374,10 +384,10 @@ def compile_effect_spirv(
             "FX3005", f"no technique '{technique}' ({did_you_mean(technique, effect.technique_names(), 'techniques')})"
         )
     if via == "direct":
-        out = _effect_direct(effect, flavour, techs, d, check and can_validate(), safe_math)
-        if out and check and not can_validate():
+        made = _effect_direct(effect, flavour, techs, d, check and can_validate(), safe_math)
+        if made and check and not can_validate():
             d.warning("FX3010", NOT_VALIDATED)
-        return out
+        return made
     glsl = []  # every pass program; a shader-array pass has one per combination of elements
     for t in techs:
         for p in t.passes:

@@ -33,7 +33,8 @@ from .spirv_stage import Place, StageSpirv
 FLOAT4 = T.Vector(T.FLOAT, 4)
 _DIMS = {
     "sampler2D": ("2D", False, False), "sampler3D": ("3D", False, False), "samplerCube": ("Cube", False, False),
-    "sampler2DArray": ("2D", True, False), "samplerCubeArray": ("Cube", True, False), "sampler2DMS": ("2D", False, True),
+    "sampler2DArray": ("2D", True, False), "samplerCubeArray": ("Cube", True, False),
+    "sampler2DMS": ("2D", False, True),
     "sampler2DShadow": ("2D", False, False), "samplerCubeShadow": ("Cube", False, False),
     "sampler2DArrayShadow": ("2D", True, False),
 }  # fmt: skip
@@ -49,7 +50,7 @@ class PassStage(StageSpirv):
         self.vk = flavour == "vulkan"
         self.bindings = {s["glsl_name"]: s.get("binding", s.get("unit")) for s in refl["samplers"]}
         self.interface: list[Id] = []
-        self.ubo: Id | None = None
+        self.ubo: Id = Id(0)  # the Vulkan uniform block's variable (0: none)
         self.block_members: dict[str | None, int] = {}
         self.si_types: dict[Id, Id] = {}  # loaded sampled-image value -> its type
         self.combined_vars: dict[tuple, tuple[Id, Id]] = {}
@@ -156,7 +157,7 @@ class PassStage(StageSpirv):
     def declare_samplers(self) -> None:
         for v in self.sm.samplers:
             base = v.type.elem if isinstance(v.type, T.Array) else v.type
-            if base.dim in ("State", "CmpState"):
+            if getattr(base, "dim", None) in ("State", "CmpState"):
                 continue
             gtype = self.pg.sampler_type(v.symbol)
             var, sit = self.sampler_var(self.pg.global_name(v.symbol), gtype)
@@ -169,7 +170,9 @@ class PassStage(StageSpirv):
         m = self.m
         inits = []
         for gl in self.sm.copies:
-            var = m.global_variable(self.ptr("Private", gl.var.type), "Private", "_fxc_w_" + self.pg.global_name(gl.var.origin))
+            var = m.global_variable(
+                self.ptr("Private", gl.var.type), "Private", "_fxc_w_" + self.pg.global_name(gl.var.origin)
+            )
             self.places[gl.var] = Place(var, "Private", gl.var.type)
             if gl.init is not None:
                 inits.append(gl)
@@ -312,7 +315,8 @@ class PassStage(StageSpirv):
                         val = self.op("OpLoad", self.ty(vt), var)
                     self.emit("OpStore", dst.ptr, self.conv(val, vt, leaf.type))
                 else:
-                    val, vt = self.ps_builtin(leaf, ep.profile)
+                    got, vt = self.ps_builtin(leaf, ep.profile)
+                    val = got  # type: ignore[assignment]  # (None: not a builtin)
                     if val is None and leaf.key in pg.varyings:
                         loc, wleaf = pg.varyings[leaf.key]
                         wt = norm(wleaf.type)
@@ -379,7 +383,9 @@ class PassStage(StageSpirv):
             y = self.op("OpCompositeExtract", f32, pos, 1)
             pos = self.op("OpCompositeInsert", v4, self.op("OpFNegate", f32, y), pos, 1)
             if is_d3d9_profile(ep.profile):
-                hp = self.runtime_uniform("half_pixel", "_fxc_half_pixel", T.Vector(T.FLOAT, 2), self.refl_half_pixel_loc())
+                hp = self.runtime_uniform(
+                    "half_pixel", "_fxc_half_pixel", T.Vector(T.FLOAT, 2), self.refl_half_pixel_loc()
+                )
                 v2 = self.ty(T.Vector(T.FLOAT, 2))
                 w = self.op("OpCompositeExtract", f32, pos, 3)
                 xy = self.op("OpVectorShuffle", v2, pos, pos, 0, 1)
@@ -423,7 +429,9 @@ class PassStage(StageSpirv):
             self.terminate("OpKill")
             return
         f32, bt = self.m.float(), self.m.bool()
-        ref = self.runtime_uniform("alpha_ref", "_fxc_alpha_ref", T.FLOAT_T, None if self.vk else self.pg.uniform_locs[None] + 1)
+        ref = self.runtime_uniform(
+            "alpha_ref", "_fxc_alpha_ref", T.FLOAT_T, None if self.vk else self.pg.uniform_locs[None] + 1
+        )
         col = self.op("OpLoad", self.ty(ot), var)
         a = self.op("OpCompositeExtract", f32, col, 3) if _count(ot) == 4 else col
         a = self.ext("FClamp", f32, a, self.fconst(0.0), self.fconst(1.0))
@@ -454,6 +462,22 @@ class PassStage(StageSpirv):
 def _count(t: Any) -> int:
     t = norm(t)
     return 1 if isinstance(t, T.Scalar) else t.n
+
+
+# modules spirv-val accepted in this process ((bytes, flavour) -> True): a pass stage that is
+# the same module as another (blur.fx: 18 pass stages, 10 distinct modules) is checked once
+_VALID: dict = {}
+
+
+def _validated(blob: bytes, flavour: str):
+    """None when spirv-val accepts the module, else the SpirvError (run in a worker thread)."""
+    from .spirv import SpirvError, validate
+
+    try:
+        validate(blob, flavour)
+        return None
+    except SpirvError as exc:
+        return exc
 
 
 def stage_module(pg: Any, sm: N.StageModule | None, flavour: str, refl: dict) -> bytes:
@@ -503,13 +527,23 @@ def compile_pass_direct(
         d.internal_error(exc, "the SPIR-V backend")
         return None
     if check:
+        from .spirv import _run_jobs_fn
+
+        todo = [blob for blob in (vert, frag) if (blob, flavour) not in _VALID]
+        for blob, err in zip(todo, _run_jobs_fn(lambda b: _validated(b, flavour), todo)):
+            if err is None:
+                _VALID[(blob, flavour)] = True
         for stage, name, blob in (("vertex", "vert", vert), ("pixel", "frag", frag)):
+            if (blob, flavour) in _VALID:
+                continue
             try:
                 validate(blob, flavour)
             except SpirvError as exc:  # located as the glslang route locates it: the global, else the entry
                 ep = pg.ps.shaders.get(stage)
                 msg = f"spirv-val ({VAL_ENV[flavour]}) rejected the SPIR-V of {pp.technique}/{pp.pass_name} {name}"
-                d.error(exc.code, f"{msg}: {exc.message}", _global_span(effect, exc.message) or _span_of(effect, ep, None))
+                d.error(
+                    exc.code, f"{msg}: {exc.message}", _global_span(effect, exc.message) or _span_of(effect, ep, None)
+                )
                 return None
     return SpirvPass(pp.technique, pp.pass_name, flavour, vert, frag, pp.reflection, pp)
 

@@ -79,7 +79,7 @@ def apply(g: Any, name: str, e: Any, r: Any, args: list) -> Id:  # noqa: C901
             return args[0]
         return g.ext("FAbs" if k == T.FLOAT else "SAbs", rt, args[0])
     if name in _MINMAX:
-        return g.ext(_MINMAX[name][k], rt, *args)
+        return g.ext(_MINMAX[name][k or T.FLOAT], rt, *args)
     if name == "pow":
         return _pow(g, args[0], args[1], n)
     if name == "smoothstep":
@@ -135,7 +135,9 @@ def apply(g: Any, name: str, e: Any, r: Any, args: list) -> Id:  # noqa: C901
     if name == "fmod":
         return g.fmod(args[0], args[1], n)
     if name == "log10":
-        return g.op("OpVectorTimesScalar" if n > 1 else "OpFMul", rt, g.ext("Log2", rt, args[0]), g.fconst(0.30102999566398120))
+        return g.op(
+            "OpVectorTimesScalar" if n > 1 else "OpFMul", rt, g.ext("Log2", rt, args[0]), g.fconst(0.30102999566398120)
+        )
     if name == "ldexp":
         return g.op("OpFMul", rt, args[0], g.ext("Exp2", rt, args[1]))
     if name == "mad":
@@ -161,10 +163,13 @@ def apply(g: Any, name: str, e: Any, r: Any, args: list) -> Id:  # noqa: C901
             return g.arith("*", pt, args[0], args[1])
         if _kind(pt.kind) in (T.INT, T.UINT):
             st = g.ty(T.Scalar(pt.k))
-            acc = None
+            acc: Id | None = None
             for i in range(pt.n):
-                p = g.op("OpIMul", st, g.op("OpCompositeExtract", st, args[0], i), g.op("OpCompositeExtract", st, args[1], i))
+                p = g.op(
+                    "OpIMul", st, g.op("OpCompositeExtract", st, args[0], i), g.op("OpCompositeExtract", st, args[1], i)
+                )
                 acc = p if acc is None else g.op("OpIAdd", st, acc, p)
+            assert acc is not None
             return acc
         return g.op("OpDot", rt, args[0], args[1])
     if name in ("all", "any"):
@@ -179,7 +184,12 @@ def apply(g: Any, name: str, e: Any, r: Any, args: list) -> Id:  # noqa: C901
         f = g.m.float()
         ndl, ndh, m = args
         bt = g.m.bool()
-        neg = g.op("OpLogicalOr", bt, g.op("OpFOrdLessThan", bt, ndl, g.fconst(0.0)), g.op("OpFOrdLessThan", bt, ndh, g.fconst(0.0)))
+        neg = g.op(
+            "OpLogicalOr",
+            bt,
+            g.op("OpFOrdLessThan", bt, ndl, g.fconst(0.0)),
+            g.op("OpFOrdLessThan", bt, ndh, g.fconst(0.0)),
+        )
         spec = g.op("OpSelect", f, neg, g.fconst(0.0), g.ext("Pow", f, ndh, m))
         diff = g.ext("FMax", f, ndl, g.fconst(0.0))
         return g.op("OpCompositeConstruct", rt, g.fconst(1.0), diff, spec, g.fconst(1.0))
@@ -226,8 +236,19 @@ def _pow(g: Any, x: Id, y: Id, n: int) -> Id:
 def _smoothstep(g: Any, args: list, n: int) -> Id:
     a, b, x = args
     ft, bt = _vt(g, T.FLOAT, n), _vt(g, T.BOOL, n)
-    t = g.ext("FClamp", ft, g.op("OpFDiv", ft, g.op("OpFSub", ft, x, a), g.op("OpFSub", ft, b, a)), g.fconst(0.0, n), g.fconst(1.0, n))
-    poly = g.op("OpFMul", ft, g.op("OpFMul", ft, t, t), g.op("OpFSub", ft, g.fconst(3.0, n), g.op("OpFMul", ft, g.fconst(2.0, n), t)))
+    t = g.ext(
+        "FClamp",
+        ft,
+        g.op("OpFDiv", ft, g.op("OpFSub", ft, x, a), g.op("OpFSub", ft, b, a)),
+        g.fconst(0.0, n),
+        g.fconst(1.0, n),
+    )
+    poly = g.op(
+        "OpFMul",
+        ft,
+        g.op("OpFMul", ft, t, t),
+        g.op("OpFSub", ft, g.fconst(3.0, n), g.op("OpFMul", ft, g.fconst(2.0, n), t)),
+    )
     above = g.op("OpSelect", ft, g.op("OpFOrdGreaterThan", bt, x, a), g.fconst(1.0, n), g.fconst(0.0, n))
     return g.op("OpSelect", ft, g.op("OpFOrdEqual", bt, a, b), above, poly)
 
@@ -256,7 +277,10 @@ def _inverse_trig(g: Any, name: str, args: list, n: int) -> Id:
         ax, ay = g.ext("FAbs", ft, x), g.ext("FAbs", ft, y)
         t = mul(g.op("OpFDiv", ft, c(1.0), g.ext("FMax", ft, ax, ay)), g.ext("FMin", ft, ax, ay))
         t2 = mul(t, t)
-        poly = add(mul(sub(mul(add(mul(sub(mul(c(0.0208351), t2), c(0.085133)), t2), c(0.180141)), t2), c(0.3302995)), t2), c(0.999866))
+        poly = add(
+            mul(sub(mul(add(mul(sub(mul(c(0.0208351), t2), c(0.085133)), t2), c(0.180141)), t2), c(0.3302995)), t2),
+            c(0.999866),
+        )
         a = mul(t, poly)
         a = g.op("OpSelect", ft, g.op("OpFOrdLessThan", bt, ax, ay), sub(c(1.57079633), a), a)
         a = g.op("OpSelect", ft, g.op("OpFOrdLessThan", bt, x, c(0.0)), sub(a, c(3.14159265)), a)
@@ -292,10 +316,13 @@ def _mul(g: Any, e: Any, r: Any, args: list) -> Id:
             return g.op("OpOuterProduct", rt, args[1], args[0])
         if a.kind in (T.INT, T.UINT):
             st = g.ty(T.Scalar(a.k))
-            acc = None
+            acc: Id | None = None
             for i in range(a.n):
-                p = g.op("OpIMul", st, g.op("OpCompositeExtract", st, args[0], i), g.op("OpCompositeExtract", st, args[1], i))
+                p = g.op(
+                    "OpIMul", st, g.op("OpCompositeExtract", st, args[0], i), g.op("OpCompositeExtract", st, args[1], i)
+                )
                 acc = p if acc is None else g.op("OpIAdd", st, acc, p)
+            assert acc is not None
             return acc
         return g.op("OpDot", rt, args[0], args[1])
     if a.kind != T.FLOAT or b.kind != T.FLOAT:
@@ -306,6 +333,16 @@ def _mul(g: Any, e: Any, r: Any, args: list) -> Id:
         ft = T.with_kind(ret, T.FLOAT)
         prod = _mul_float(g, fa_t, fb_t, g.ty(ft), fa, fb, e)
         return g.conv(prod, ft, ret) if not isinstance(ret, T.Matrix) else prod
+    ta, tb = (x if isinstance(x, N.IntrinsicCall) and x.name == "transpose" else None for x in e.args)
+    if isinstance(a, T.Matrix) and isinstance(b, T.Matrix) and ta is not None and tb is not None:
+        ma, mb = norm(ta.args[0].type), norm(tb.args[0].type)
+        if isinstance(ma, T.Matrix) and isinstance(mb, T.Matrix):
+            # mul(transpose(P), transpose(Q)) as transpose(GP * GQ): the same products summed in
+            # the same order; Mesa 22's SPIR-V front end crashes (SIGSEGV in glLinkProgram) on
+            # GQ^T * GP^T of non-square matrices (glsl_stage `mul`, found by tools/fuzz_diff.py)
+            p_, q_ = g.value(ta.args[0]), g.value(tb.args[0])
+            inner = g.op("OpMatrixTimesMatrix", g.ty(T.Matrix(T.FLOAT, mb.rows, ma.cols)), p_, q_)
+            return g.op("OpTranspose", rt, inner)
     return _mul_float(g, a, b, rt, args[0], args[1], e)
 
 
@@ -350,12 +387,13 @@ def _matrix_any_all(g: Any, name: str, nt: Any, v: Id) -> Id:
     bt = g.m.bool()
     bvt = g.ty(T.Vector(T.BOOL, nt.cols))
     fvt = g.ty(T.Vector(T.FLOAT, nt.cols))
-    acc = None
+    acc: Id | None = None
     for i in range(nt.rows):
         col = g.op("OpCompositeExtract", fvt, v, i)
         ne = g.op("OpFUnordNotEqual", bvt, col, g.fconst(0.0, nt.cols))
         x = g.op("OpAny" if name == "any" else "OpAll", bt, ne)
         acc = x if acc is None else g.op("OpLogicalOr" if name == "any" else "OpLogicalAnd", bt, acc, x)
+    assert acc is not None
     return acc
 
 
@@ -385,7 +423,7 @@ def _with_outs(g: Any, e: N.IntrinsicCall, r: Any) -> Id:
     nt = norm(pt)
     ft = g.ty(nt)
     if name == "sincos":
-        for a, p, inst in ((e.args[1], r.params[1], "Sin"), (e.args[2], r.params[2], "Cos")):
+        for a, inst in ((e.args[1], "Sin"), (e.args[2], "Cos")):
             g.store(a, g.conv(g.ext(inst, ft, x), pt, a.type), a.type)
         return Id(0)
     if name == "modf":

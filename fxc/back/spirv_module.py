@@ -16,6 +16,7 @@ and `spirv-dis`, which would reject or misname a wrong number.
 
 from __future__ import annotations
 
+import builtins
 import struct
 
 MAGIC = 0x07230203
@@ -150,16 +151,16 @@ class Module:
 
     def __init__(self) -> None:
         self.bound = 1
-        self.capabilities: list[list[int]] = []
-        self.extensions: list[list[int]] = []
-        self.imports: list[list[int]] = []
-        self.memory_model: list[list[int]] = []
-        self.entry_points: list[list[int]] = []
-        self.exec_modes: list[list[int]] = []
-        self.names: list[list[int]] = []
-        self.annotations: list[list[int]] = []
-        self.globals: list[list[int]] = []  # types, constants, global variables (in dependency order)
-        self.functions: list[list[int]] = []
+        self.capabilities: list[list[builtins.int]] = []
+        self.extensions: list[list[builtins.int]] = []
+        self.imports: list[list[builtins.int]] = []
+        self.memory_model: list[list[builtins.int]] = []
+        self.entry_points: list[list[builtins.int]] = []
+        self.exec_modes: list[list[builtins.int]] = []
+        self.names: list[list[builtins.int]] = []
+        self.annotations: list[list[builtins.int]] = []
+        self.globals: list[list[builtins.int]] = []  # types, constants, global variables (in dependency order)
+        self.functions: list[list[builtins.int]] = []
         self._types: dict[tuple, Id] = {}
         self._consts: dict[tuple, Id] = {}
         self._caps: set[str] = set()
@@ -172,8 +173,8 @@ class Module:
         return i
 
     @staticmethod
-    def inst(op: str, *operands) -> list[int]:
-        words: list[int] = []
+    def inst(op: str, *operands) -> list[builtins.int]:
+        words: list[builtins.int] = []
         for x in operands:
             if isinstance(x, str):
                 words += string_words(x)
@@ -194,16 +195,18 @@ class Module:
             self.imports.append(self.inst("OpExtInstImport", self._glsl, "GLSL.std.450"))
         return self._glsl
 
-    def name(self, target: int, name: str) -> None:
+    def name(self, target: builtins.int, name: str) -> None:
         self.names.append(self.inst("OpName", target, name))
 
-    def member_name(self, target: int, member: int, name: str) -> None:
+    def member_name(self, target: builtins.int, member: builtins.int, name: str) -> None:
         self.names.append(self.inst("OpMemberName", target, member, name))
 
-    def decorate(self, target: int, decoration: str, *literals: int) -> None:
+    def decorate(self, target: builtins.int, decoration: str, *literals: builtins.int) -> None:
         self.annotations.append(self.inst("OpDecorate", target, DECORATION[decoration], *literals))
 
-    def member_decorate(self, target: int, member: int, decoration: str, *literals: int) -> None:
+    def member_decorate(
+        self, target: builtins.int, member: builtins.int, decoration: str, *literals: builtins.int
+    ) -> None:
         self.annotations.append(self.inst("OpMemberDecorate", target, member, DECORATION[decoration], *literals))
 
     # -- types ---------------------------------------------------------------------------
@@ -223,16 +226,16 @@ class Module:
     def bool(self) -> Id:
         return self.type("OpTypeBool")
 
-    def int(self, signed: bool = True) -> Id:
+    def int(self, signed: builtins.bool = True) -> Id:
         return self.type("OpTypeInt", 32, 1 if signed else 0)
 
     def float(self) -> Id:
         return self.type("OpTypeFloat", 32)
 
-    def vector(self, comp: Id, n: int) -> Id:
+    def vector(self, comp: Id, n: builtins.int) -> Id:
         return comp if n == 1 else self.type("OpTypeVector", comp, n)
 
-    def matrix(self, column: Id, n: int) -> Id:
+    def matrix(self, column: Id, n: builtins.int) -> Id:
         return self.type("OpTypeMatrix", column, n)
 
     def pointer(self, storage: str, pointee: Id) -> Id:
@@ -242,7 +245,7 @@ class Module:
         return self.type("OpTypeFunction", ret, *params)
 
     # -- constants -----------------------------------------------------------------------
-    def constant(self, type_id: Id, *words: int) -> Id:
+    def constant(self, type_id: Id, *words: builtins.int) -> Id:
         k = ("c", type_id, *words)
         c = self._consts.get(k)
         if c is None:
@@ -250,7 +253,7 @@ class Module:
             self.globals.append(self.inst("OpConstant", type_id, c, *words))
         return c
 
-    def const_bool(self, v: bool) -> Id:
+    def const_bool(self, v: builtins.bool) -> Id:
         k = ("b", bool(v))
         c = self._consts.get(k)
         if c is None:
@@ -258,13 +261,13 @@ class Module:
             self.globals.append(self.inst("OpConstantTrue" if v else "OpConstantFalse", self.bool(), c))
         return c
 
-    def const_float(self, v: float) -> Id:
+    def const_float(self, v: builtins.float) -> Id:
         return self.constant(self.float(), float_word(v))
 
-    def const_int(self, v: int) -> Id:
+    def const_int(self, v: builtins.int) -> Id:
         return self.constant(self.int(True), int(v) & 0xFFFFFFFF)
 
-    def const_uint(self, v: int) -> Id:
+    def const_uint(self, v: builtins.int) -> Id:
         return self.constant(self.int(False), int(v) & 0xFFFFFFFF)
 
     def const_composite(self, type_id: Id, parts: list[Id]) -> Id:
@@ -292,7 +295,7 @@ class Module:
         return v
 
     # -- the binary ----------------------------------------------------------------------
-    def words(self) -> list[int]:
+    def words(self) -> list[builtins.int]:
         out = [MAGIC, VERSION, GENERATOR, self.bound, 0]
         for section in (
             self.capabilities,

@@ -36,7 +36,7 @@ from ..ir.lower import CONVERSIONS, walk
 from ..ir.lower import calc_kind as _kind
 from ..ir.lower import flat_size as _flat_size
 from .glsl_stage import BackendError, _array_reshape, _has_effects, _plain_divisor, ident, norm
-from .spirv_module import GLSL450, IMAGE_OPERANDS, Id, Module
+from .spirv_module import GLSL450, Id, Module
 
 FLOAT4 = T.Vector(T.FLOAT, 4)
 
@@ -101,7 +101,9 @@ class StageSpirv:
         if isinstance(t, T.Array):
             if t.length is None:
                 raise BackendError("FX3001", f"an unsized array ('{t.name()}') cannot be used here")
-            return m.type("OpTypeArray", self.ty(t.elem), m.const_uint(t.length), key=("array", self.ty(t.elem), t.length))
+            return m.type(
+                "OpTypeArray", self.ty(t.elem), m.const_uint(t.length), key=("array", self.ty(t.elem), t.length)
+            )
         if isinstance(t, T.StructType):
             key = ("struct", id(t))
             got = m._types.get(key)
@@ -153,7 +155,8 @@ class StageSpirv:
                     m.decorate(got, "ArrayStride", std140(t, self.pg.kept_fields)[0] // (t.length or 1))
             return got
         if isinstance(t, T.StructType):
-            key = ("struct", mode, id(t))
+            skey: tuple = ("struct", mode, id(t))
+            key = skey
             got = m._types.get(key)
             if got is None:
                 fields = self.pg.kept_fields(t)
@@ -238,9 +241,7 @@ class StageSpirv:
         """A Function variable (declared in the entry block, zero-initialised)."""
         tid = type_id if type_id is not None else self.ty(t)
         v = self.m.id()
-        self.fvars.append(
-            self.m.inst("OpVariable", self.m.pointer("Function", tid), v, 7, self.m.const_null(tid))
-        )
+        self.fvars.append(self.m.inst("OpVariable", self.m.pointer("Function", tid), v, 7, self.m.const_null(tid)))
         if name:
             self.m.name(v, name)
         return v
@@ -282,7 +283,9 @@ class StageSpirv:
         kind = _kind(t.kind)  # a matrix: float columns (int / bool values converted)
         fl = [self._mat_component(v, kind) for v in vals]
         cols = [
-            m.const_composite(self.ty(T.Vector(T.FLOAT, nt.cols)), [m.const_float(x) for x in fl[r * nt.cols : (r + 1) * nt.cols]])
+            m.const_composite(
+                self.ty(T.Vector(T.FLOAT, nt.cols)), [m.const_float(x) for x in fl[r * nt.cols : (r + 1) * nt.cols]]
+            )
             for r in range(nt.rows)
         ]
         return m.const_composite(self.ty(nt), cols)
@@ -409,12 +412,11 @@ class StageSpirv:
             vec = self.op("OpCompositeConstruct", self.ty(T.Vector(T.FLOAT, want)), *[c for c, _ in comps[:want]])
             return self._from_float(vec, dk, want)
         # scalar / vector -> matrix
-        comps = [c for c, _ in self.components(v, s)]
-        comps = [self.kind_conv(c, T.Scalar(s.k), T.FLOAT) for c in comps]
-        if len(comps) == 1:
-            comps = comps * (d.rows * d.cols)
+        fcomps = [self.kind_conv(c, T.Scalar(s.k), T.FLOAT) for c, _ in self.components(v, s)]
+        if len(fcomps) == 1:
+            fcomps = fcomps * (d.rows * d.cols)
         col = self.ty(T.Vector(T.FLOAT, d.cols))
-        cols = [self.op("OpCompositeConstruct", col, *comps[r * d.cols : (r + 1) * d.cols]) for r in range(d.rows)]
+        cols = [self.op("OpCompositeConstruct", col, *fcomps[r * d.cols : (r + 1) * d.cols]) for r in range(d.rows)]
         out = self.op("OpCompositeConstruct", self.ty(d), *cols)
         return self._matrix_kind(out, d, s.k, dk)
 
@@ -596,14 +598,18 @@ class StageSpirv:
                 if f in kept:
                     out += self.flat(self.op("OpCompositeExtract", self.ty(f.type), v, kept.index(f)), f.type)
                 else:  # a field no code reads: its components are zeros here (never read)
-                    out += [(self.zero_of(T.Scalar(_kind(getattr(f.type, "kind", T.FLOAT)))), T.FLOAT_T)] * _flat_size(f.type)
+                    out += [(self.zero_of(T.Scalar(_kind(getattr(f.type, "kind", T.FLOAT)))), T.FLOAT_T)] * _flat_size(
+                        f.type
+                    )
             return out
         k = _kind(t.kind)
         return [(c, T.Scalar(k if not isinstance(norm(t), T.Matrix) else T.FLOAT)) for c, _ in self.components(v, t)]
 
     def rebuild(self, t: Any, comps: list, pos: list) -> Id:
         if isinstance(t, T.Array):
-            return self.op("OpCompositeConstruct", self.ty(t), *[self.rebuild(t.elem, comps, pos) for _ in range(t.length or 0)])
+            return self.op(
+                "OpCompositeConstruct", self.ty(t), *[self.rebuild(t.elem, comps, pos) for _ in range(t.length or 0)]
+            )
         if isinstance(t, T.StructType):
             kept = self.pg.kept_fields(t)
             parts = [(f, self.rebuild(f.type, comps, pos)) for f in t.fields]
@@ -712,7 +718,12 @@ class StageSpirv:
 
                 return self.per_column(nt, col, [a, b])
             return self.op("OpLogicalAnd" if op == "&&" else "OpLogicalOr", self.ty(nt), a, b)
-        if op in "/%" and _kind(t.kind) in (T.INT, T.UINT) and not isinstance(norm(t), T.Matrix) and _plain_divisor(e.right, op, _kind(t.kind)):
+        if (
+            op in "/%"
+            and _kind(t.kind) in (T.INT, T.UINT)
+            and not isinstance(norm(t), T.Matrix)
+            and _plain_divisor(e.right, op, _kind(t.kind))
+        ):
             a, b = self.value(e.left), self.value(e.right)
             name = {("/", T.INT): "OpSDiv", ("/", T.UINT): "OpUDiv", ("%", T.UINT): "OpUMod"}[(op, _kind(t.kind))]
             return self.op(name, self.ty(t), a, b)
@@ -823,7 +834,12 @@ class StageSpirv:
         else:
             if op not in ("<<", ">>"):
                 val = self.conv(val, e.value.type, tt)
-            if op in "/%" and _kind(tt.kind) in (T.INT, T.UINT) and not isinstance(norm(tt), T.Matrix) and _plain_divisor(e.value, op, _kind(tt.kind)):
+            if (
+                op in "/%"
+                and _kind(tt.kind) in (T.INT, T.UINT)
+                and not isinstance(norm(tt), T.Matrix)
+                and _plain_divisor(e.value, op, _kind(tt.kind))
+            ):
                 name = {("/", T.INT): "OpSDiv", ("/", T.UINT): "OpUDiv", ("%", T.UINT): "OpUMod"}[(op, _kind(tt.kind))]
                 new = self.op(name, self.ty(tt), old, val)
             else:
@@ -973,8 +989,8 @@ class StageSpirv:
                 copies.append((a, tmp, v.type))
         r = self.op("OpFunctionCall", self.ty(f.ret), fid, *args)
         for a, tmp, pt in copies:  # copy-out, converted back to the argument's type
-            v = self.op("OpLoad", self.ty(pt), tmp)
-            self.store(a, self.convert_any(v, pt, a.type), a.type)
+            out = self.op("OpLoad", self.ty(pt), tmp)
+            self.store(a, self.convert_any(out, pt, a.type), a.type)
         return r
 
     def convert_any(self, v: Id, src: Any, dst: Any) -> Id:

@@ -442,6 +442,7 @@ class Caches:
     background: tuple
     backend: str
     safe_math: bool
+    spirv_via: str
     max_passes_per_frame: int
     max_texture_size: int
     max_texture_bytes: int  # the texture memory budget (texdata.py)
