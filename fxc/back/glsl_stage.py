@@ -14,7 +14,7 @@ import math
 from .. import types as T
 from .._lazy import lazy_compile
 from ..ir import nodes as N
-from ..ir.lower import CONVERSIONS, walk
+from ..ir.lower import aggregate_reshape, conversion_operand, walk
 from ..ir.lower import calc_kind as _kind
 from ..ir.lower import flat_size as _flat_size
 from ..sema.check import FunctionSymbol
@@ -362,24 +362,8 @@ class StageGen:
         return f"{name}({text})"
 
     def expr_of_chain(self, e: Any) -> N.Expr:
-        """The operand one implicit conversion converts: `lower.coerce` builds, outermost first,
-        Splat [Convert] [Reshape] or Convert [Truncate | Pad | Reshape] or one shape node; a
-        node past that (a second cast: `(float)(int)x`) or an array cast starts another."""
-        if not isinstance(e, CONVERSIONS) or _array_reshape(e):
-            return e
-        if isinstance(e, N.Splat):
-            e = e.operand
-            if isinstance(e, N.Convert):
-                e = e.operand
-            if isinstance(e, N.Reshape) and not _array_reshape(e):
-                e = e.operand
-            return e
-        if isinstance(e, N.Convert):
-            e = e.operand
-            if isinstance(e, (N.Truncate, N.Pad, N.Reshape)) and not _array_reshape(e):
-                e = e.operand
-            return e
-        return e.operand
+        """The operand one implicit conversion converts (`fxc.ir.lower.conversion_operand`)."""
+        return conversion_operand(e)
 
     def helper(self, name: str, code: str) -> str:
         self.helpers.setdefault(name, code)
@@ -1523,5 +1507,4 @@ def _same_glsl_array(a: Any, b: Any, tname: Any) -> bool:
 
 def _array_reshape(e: N.Expr) -> bool:
     """A Reshape with an array or a struct either side (an aggregate cast)."""
-    agg = (T.Array, T.StructType)
-    return isinstance(e, N.Reshape) and (isinstance(e.type, agg) or isinstance(e.operand.type, agg))
+    return aggregate_reshape(e)

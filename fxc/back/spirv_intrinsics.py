@@ -162,15 +162,7 @@ def apply(g: Any, name: str, e: Any, r: Any, args: list) -> Id:  # noqa: C901
         if isinstance(pt, T.Scalar):
             return g.arith("*", pt, args[0], args[1])
         if _kind(pt.kind) in (T.INT, T.UINT):
-            st = g.ty(T.Scalar(pt.k))
-            acc: Id | None = None
-            for i in range(pt.n):
-                p = g.op(
-                    "OpIMul", st, g.op("OpCompositeExtract", st, args[0], i), g.op("OpCompositeExtract", st, args[1], i)
-                )
-                acc = p if acc is None else g.op("OpIAdd", st, acc, p)
-            assert acc is not None
-            return acc
+            return _int_dot(g, pt, args[0], args[1])
         return g.op("OpDot", rt, args[0], args[1])
     if name in ("all", "any"):
         pt = norm(ps[0].type)
@@ -217,6 +209,17 @@ def apply(g: Any, name: str, e: Any, r: Any, args: list) -> Id:  # noqa: C901
 
 
 # ----------------------------------------------------------------------------- math sequences
+def _int_dot(g: Any, vt: Any, x: Id, y: Id) -> Id:
+    """dot of int / uint vectors: the products summed in order (OpDot takes floats only)."""
+    st = g.ty(T.Scalar(vt.k))
+    acc: Id | None = None
+    for i in range(vt.n):
+        p = g.op("OpIMul", st, g.op("OpCompositeExtract", st, x, i), g.op("OpCompositeExtract", st, y, i))
+        acc = p if acc is None else g.op("OpIAdd", st, acc, p)
+    assert acc is not None
+    return acc
+
+
 def _pow(g: Any, x: Id, y: Id, n: int) -> Id:
     """HLSL's pow table (glsl_stage `_math_helper`): x < 0 NaN, pow(0, y < 0) = +inf,
     pow(x > 0, 0) = 1 (safe_math: x >= 0), else GLSL.std.450 Pow."""
@@ -315,15 +318,7 @@ def _mul(g: Any, e: Any, r: Any, args: list) -> Id:
         if isinstance(ra, T.Matrix) and ra.cols == 1 and isinstance(rb, T.Matrix) and rb.rows == 1:
             return g.op("OpOuterProduct", rt, args[1], args[0])
         if a.kind in (T.INT, T.UINT):
-            st = g.ty(T.Scalar(a.k))
-            acc: Id | None = None
-            for i in range(a.n):
-                p = g.op(
-                    "OpIMul", st, g.op("OpCompositeExtract", st, args[0], i), g.op("OpCompositeExtract", st, args[1], i)
-                )
-                acc = p if acc is None else g.op("OpIAdd", st, acc, p)
-            assert acc is not None
-            return acc
+            return _int_dot(g, a, args[0], args[1])
         return g.op("OpDot", rt, args[0], args[1])
     if a.kind != T.FLOAT or b.kind != T.FLOAT:
         fa = g.kind_conv(args[0], a, T.FLOAT) if a.kind != T.FLOAT and not isinstance(a, T.Matrix) else args[0]

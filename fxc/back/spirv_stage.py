@@ -32,8 +32,8 @@ from typing import Any
 
 from .. import types as T
 from ..ir import nodes as N
-from ..ir.lower import CONVERSIONS, walk
 from ..ir.lower import calc_kind as _kind
+from ..ir.lower import conversion_operand, walk
 from ..ir.lower import flat_size as _flat_size
 from .glsl_stage import BackendError, _array_reshape, _has_effects, _plain_divisor, ident, norm
 from .spirv_module import GLSL450, Id, Module
@@ -558,28 +558,10 @@ class StageSpirv:
         assert p is not None
         return self.load(p)
 
-    def chain_operand(self, e: N.Expr) -> N.Expr:
-        """The operand one implicit conversion converts (glsl_stage.StageGen.expr_of_chain)."""
-        if not isinstance(e, CONVERSIONS) or _array_reshape(e):
-            return e
-        if isinstance(e, N.Splat):
-            e = e.operand
-            if isinstance(e, N.Convert):
-                e = e.operand
-            if isinstance(e, N.Reshape) and not _array_reshape(e):
-                e = e.operand
-            return e
-        if isinstance(e, N.Convert):
-            e = e.operand
-            if isinstance(e, (N.Truncate, N.Pad, N.Reshape)) and not _array_reshape(e):
-                e = e.operand
-            return e
-        return e.operand
-
     def _conversion(self, e: N.Expr) -> Id:
         if isinstance(e, N.Reshape) and _array_reshape(e):
             return self.aggregate_cast(self.value(e.operand), e.operand.type, e.type)
-        inner = self.chain_operand(e)
+        inner = conversion_operand(e)
         return self.conv(self.value(inner), inner.type, e.type)
 
     _x_Convert = _x_Splat = _x_Truncate = _x_Reshape = _x_Pad = _conversion

@@ -110,6 +110,34 @@ def conversion_source(e: N.Expr) -> N.Expr:
 CONVERSIONS = (N.Convert, N.Splat, N.Truncate, N.Reshape, N.Pad)
 
 
+def aggregate_reshape(e: N.Expr) -> bool:
+    """A Reshape with an array or a struct either side (an aggregate cast)."""
+    agg = (T.Array, T.StructType)
+    return isinstance(e, N.Reshape) and (isinstance(e.type, agg) or isinstance(e.operand.type, agg))
+
+
+def conversion_operand(e: N.Expr) -> N.Expr:
+    """The operand the one implicit conversion at `e` converts (`coerce` builds, outermost
+    first, Splat [Convert] [Reshape] or Convert [Truncate | Pad | Reshape] or one shape node);
+    a node past that (a second cast: `(float)(int)x`) or an aggregate cast starts another.
+    `e` itself when it is no conversion.  Every backend reads conversion chains through this."""
+    if not isinstance(e, CONVERSIONS) or aggregate_reshape(e):
+        return e
+    if isinstance(e, N.Splat):
+        e = e.operand
+        if isinstance(e, N.Convert):
+            e = e.operand
+        if isinstance(e, N.Reshape) and not aggregate_reshape(e):
+            e = e.operand
+        return e
+    if isinstance(e, N.Convert):
+        e = e.operand
+        if isinstance(e, (N.Truncate, N.Pad, N.Reshape)) and not aggregate_reshape(e):
+            e = e.operand
+        return e
+    return e.operand
+
+
 # ----------------------------------------------------------------------------- I/O
 def split_semantic(sem: str) -> tuple[str, int]:
     s = sem.upper()
