@@ -664,6 +664,7 @@ class Evaluator:
         self._consts: dict = {}
         self._ar = np.arange(n)
         self._flushed: dict = {}  # id(array) -> weakref of an array `flush` has seen (this run)
+        self.warned: list | None = None  # where warnings go instead of the diagnostics (bands)
 
     def flush(self, a):
         """`flush_denormals(a)`, remembering what it returned (flushing is idempotent and a
@@ -684,6 +685,9 @@ class Evaluator:
             self.mask = self.mask & ~m
 
     def warn(self, code: str, message: str, span: Any = None) -> None:
+        if self.warned is not None:  # (a band of `run_pixel`: the caller decides)
+            self.warned.append((code, message, span))
+            return
         self.rp.diagnostics.warning(code, message, span)
 
     def sampler_name(self, e: N.Expr) -> str | None:
@@ -1340,6 +1344,7 @@ class ReferencePass(_Scope):
         vs, fs = self.stages["vertex"], self.stages.get("pixel")
         self.vertex_inputs = _io_list([leaf for leaf in vs.inputs if not vs_system_input(leaf)])
         self.vertex_outputs = _io_list(vs.outputs)
+        self._bandable = fs is not None and not _lane_coupled(fs)  # run_pixel may run it in bands
         if fs is not None:
             self.pixel_inputs = _io_list(fs.inputs)
         else:  # the null fragment shader reads the COLOR0 varying
@@ -1377,7 +1382,10 @@ class ReferencePass(_Scope):
     def run_pixel(
         self, varyings: dict, uniforms: dict | None = None, textures: dict | None = None, grid=None, frag_coord=None
     ) -> PixelResult:
-        """The pixel shader over an H x W grid (lane = y * W + x, row 0 at the top)."""
+        """The pixel shader over an H x W grid (lane = y * W + x, row 0 at the top).  A large grid
+        runs as bands of rows (`BAND_LANES` lanes or so, an even number of rows each, so that no
+        2x2 quad is split: every lane's value is the one the whole grid gives, only the working
+        set is smaller); `_bandable` says when a stage allows it."""
         vary = {(str(k[0]).upper(), int(k[1])): np.asarray(v, np.float64) for k, v in (varyings or {}).items()}
         if grid is None:
             shape = next((a.shape[:2] for a in vary.values()), None)
@@ -1407,8 +1415,46 @@ class ReferencePass(_Scope):
             col = flat.get(("COLOR", 0))
             c = np.ones((n, 4)) if col is None else _float4(col, n)
             return PixelResult({("COLOR", 0): c.reshape(h, w, 4)}, None, np.zeros((h, w), bool))
+        bands = _bands(h, w) if self._bandable else [(0, h)]
+        got = self._run_bands(fs, bands, w, flat, fc, uniforms, textures) if len(bands) > 1 else None
+        if got is None:  # one band, or a band warned or failed: the whole grid at once, as it does
+            got = self._run_pixel_lanes(fs, h, w, flat, fc, uniforms, textures, None)
+        outputs, depth, discarded = got
+        return PixelResult(
+            {k: v.reshape(h, w, 4) for k, v in outputs.items()},
+            None if depth is None else depth.reshape(h, w),
+            discarded.reshape(h, w),
+        )
+
+    def _run_bands(self, fs, bands, w, flat, fc, uniforms, textures):
+        """`_run_pixel_lanes` band by band, joined; None when a band warned or raised (the
+        caller then runs the whole grid, so that diagnostics and errors are the whole grid's)."""
+        parts = []
+        for r0, r1 in bands:
+            a, b = r0 * w, r1 * w
+            warned: list = []
+            try:
+                part = self._run_pixel_lanes(
+                    fs, r1 - r0, w, {k: v[a:b] for k, v in flat.items()}, fc[a:b], uniforms, textures, warned
+                )
+            except Exception:  # noqa: BLE001 - the whole grid's run raises it (or not) as it would
+                return None
+            first = parts[0] if parts else part
+            if warned or part[0].keys() != first[0].keys() or (part[1] is None) != (first[1] is None):
+                return None
+            parts.append(part)
+        outputs = {k: np.concatenate([p[0][k] for p in parts]) for k in parts[0][0]}
+        depth = None if parts[0][1] is None else np.concatenate([p[1] for p in parts])
+        return outputs, depth, np.concatenate([p[2] for p in parts])
+
+    def _run_pixel_lanes(self, fs, h, w, flat, fc, uniforms, textures, warned):
+        """The pixel stage over an h x w grid of lanes: ({("COLOR", i): (n, 4)}, depth (n,) or
+        None, discarded (n,)); `warned`: a list that takes the run's warnings instead of
+        `diagnostics` (None: diagnostics)."""
+        n = h * w
         profile = fs.profile
         ev = Evaluator(self, "pixel", profile, n, uniforms, textures, (h, w))
+        ev.warned = warned
 
         def value_for(leaf):
             key = (leaf.sem, leaf.index)
@@ -1432,10 +1478,36 @@ class ReferencePass(_Scope):
             if leaf.sem in ("COLOR", "SV_TARGET"):
                 key = ("COLOR", leaf.index)
                 if key not in outputs:
-                    outputs[key] = _float4(v, n).reshape(h, w, 4)
+                    outputs[key] = _float4(v, n)
             elif leaf.sem in ("DEPTH", "SV_DEPTH") and depth is None:
-                depth = np.array(np.asarray(v).reshape(n, -1)[:, 0], np.float64).reshape(h, w)  # fresh
-        return PixelResult(outputs, depth, ev.discarded.reshape(h, w))
+                depth = np.array(np.asarray(v).reshape(n, -1)[:, 0], np.float64)  # fresh: the caller's
+        return outputs, depth, ev.discarded
+
+
+BAND_LANES = 1 << 16  # about how many lanes a band of `run_pixel` holds
+
+
+def _bands(h: int, w: int) -> list[tuple[int, int]]:
+    """Row ranges [r0, r1) covering an h x w grid: an even number of rows each (2x2 quads stay
+    whole), about `BAND_LANES` lanes; the last takes what is left, never one row alone (an odd
+    last row's derivatives extrapolate from the row above it)."""
+    rows = max(2, (BAND_LANES // max(1, w)) & ~1)
+    if h < 2 * rows:
+        return [(0, h)]
+    out = [(r, r + rows) for r in range(0, h - h % rows, rows)]
+    if h % rows:
+        if h % rows == 1:
+            out[-1] = (out[-1][0], h)
+        else:
+            out.append((out[-1][1], h))
+    return out
+
+
+def _lane_coupled(stage: N.StageModule) -> bool:
+    """Whether a lane's value in `stage` can depend on lanes outside its 2x2 quad: an array of
+    samplers indexed per lane (the first active lane's index is used)."""
+    roots = [*stage.functions, *(g.init for g in stage.copies + stage.statics if g.init is not None)]
+    return any(isinstance(x, N.Index) and isinstance(_leaf(x.base.type), _OBJECTS) for r in roots for x in walk(r))
 
 
 def _input_value(a, leaf, n):

@@ -1157,7 +1157,9 @@ class SampledTexture:
         def lookup(levels_, lanes):
             sel_l = levels_ if lanes is None else levels_[lanes]
             sel_lin = linear if lanes is None else linear[lanes]
-            if sel_l.size and sel_l.min() == sel_l.max() and (sel_lin.all() or not sel_lin.any()):
+            if not sel_l.size:
+                return np.zeros((0, 4), np.float64)
+            if sel_l.min() == sel_l.max() and (sel_lin.all() or not sel_lin.any()):
                 # one level and one filter for every lane (the common case): no gather / scatter
                 ids = slice(None) if lanes is None else np.flatnonzero(lanes)
                 cmp = None if op is None else (op, cmp_ref[ids])
@@ -1165,17 +1167,18 @@ class SampledTexture:
                     int(sel_l[0]), layer[ids], tc[ids], bool(sel_lin[0]), desc, None if off is None else off[ids], cmp
                 )
                 return np.asarray(r1, np.float64)
-            if lanes is None:
-                lanes = np.ones(n, bool)
-            r = np.zeros((lanes.sum(), 4), np.float64)
+            base = None if lanes is None else np.flatnonzero(lanes)  # selection position -> lane
+            r = np.zeros((sel_l.size, 4), np.float64)
+            one_filter = sel_lin.all() or not sel_lin.any()
             for lv in np.flatnonzero(np.bincount(sel_l)):  # (the levels present, ascending)
-                for lin in (False, True):
-                    g = (sel_l == lv) & (sel_lin == lin)
-                    if not g.any():
+                at_level = sel_l == lv
+                for lin in (bool(sel_lin[0]),) if one_filter else (False, True):
+                    pos = np.flatnonzero(at_level if one_filter else at_level & (sel_lin == lin))
+                    if not pos.size:
                         continue
-                    ids = np.flatnonzero(lanes)[g]
+                    ids = pos if base is None else base[pos]
                     cmp = None if op is None else (op, cmp_ref[ids])
-                    r[g] = self._filter(
+                    r[pos] = self._filter(
                         int(lv), layer[ids], tc[ids], bool(lin), desc, None if off is None else off[ids], cmp
                     )
             return r
