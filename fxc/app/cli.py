@@ -622,6 +622,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         )
         _root_option(q)
         _budget_option(q)
+        _jobs_option(q, "rows")
     return ap
 
 
@@ -1399,6 +1400,7 @@ def cmd_report(args) -> int:
             root=args.root,
             progress=None if bar is None else bar.update,
             max_texture_bytes=args.max_texture_bytes,
+            jobs=args.jobs,
         )
     finally:
         if bar is not None:
