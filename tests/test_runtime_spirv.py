@@ -66,17 +66,22 @@ def test_spirv_comparison_can_fail(pair):
 
 
 def test_spirv_backend_without_glslang_is_a_clear_error(pair, tmp_path, monkeypatch):
+    """The glslang route without glslang is FX3006; the direct route needs no tool at all."""
     import fxc
     from fxc.diagnostics import FxError
     monkeypatch.setenv("PATH", str(tmp_path))
-    r = runtime(size=(8, 8), backend="spirv")
+    r = runtime(size=(8, 8), backend="spirv", spirv_via="glslang")
+    direct = runtime(size=(8, 8), backend="spirv")
     try:
         eff = fxc.load(os.path.join(EFFECTS, "phong.fx"))
         with pytest.raises(FxError) as ei:
             r.render(eff, "Phong")
         assert ei.value.diagnostics[0].code == "FX3006" and "glslang-tools" in str(ei.value)
+        frame = direct.render(eff, "Phong")
+        assert np.asarray(frame).shape[:2] == (8, 8)
     finally:
         r.release()
+        direct.release()
 
 
 def test_cli_render_backend_spirv(tmp_path):

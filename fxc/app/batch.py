@@ -55,11 +55,12 @@ def folder_effects(folder: str) -> list[str]:
 def expand(args: list[str]) -> tuple[list[Input], list[str]]:
     """The inputs the FILE arguments name, in order (a folder's files where the folder is), and
     the folders that hold no `.fx` file.  A path that is not a folder stays as given (the front
-    end says if it is missing)."""
+    end says if it is missing), and so does a folder named like an effect (`x.fx/`): whoever
+    names it means a file, and hears the front end's located X1507 "is a directory"."""
     inputs: list[Input] = []
     empty: list[str] = []
     for a in args:
-        if os.path.isdir(a):
+        if os.path.isdir(a) and not a.rstrip("/" + os.sep).lower().endswith(".fx"):
             found = folder_effects(a)
             if not found:
                 empty.append(a)
@@ -72,7 +73,7 @@ def expand(args: list[str]) -> tuple[list[Input], list[str]]:
 
 def is_batch(args: list[str]) -> bool:
     """More than one FILE, or a folder: outputs then go into `-o DIR` by name."""
-    return len(args) != 1 or os.path.isdir(args[0])
+    return len(args) != 1 or (os.path.isdir(args[0]) and not args[0].rstrip("/" + os.sep).lower().endswith(".fx"))
 
 
 # ----------------------------------------------------------------------------- the summary
