@@ -110,3 +110,37 @@ def test_differential_effects():
     assert vs_glsl.compared >= 80, vs_glsl.line("levels")
     assert vs_glsl.worst <= 1, vs_glsl.line("levels")
     assert vs_glslang.worst <= 1, vs_glslang.line("levels")
+
+
+MS_LOAD = """
+Texture2DMS<float4, 4> MS;
+float4 PS(float4 p : SV_Position) : SV_Target { return MS.Load(int2(p.xy), 2) + MS.Load(int2(p.xy), 1, int2(1, 0)); }
+float4 VS(float4 p : POSITION) : SV_Position { return p; }
+technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }
+"""
+
+
+def test_texture2dms_load_takes_a_sample_index(tmp_path):
+    """Texture2DMS.Load(location, sampleIndex[, offset]): texelFetch(s, location (+ offset),
+    sample) in GLSL, OpImageFetch ... Sample in SPIR-V (the index was once taken for an offset)."""
+    from fxc.back.glsl import compile_effect
+    from fxc.diagnostics import Diagnostics
+
+    f = tmp_path / "ms.fx"
+    f.write_text(MS_LOAD)
+    r = run_frontend(str(f))
+    assert not r.diagnostics.has_errors, r.diagnostics.render()
+    frag = compile_effect(r.effect, "glsl450")[("T", "P")].fragment
+    assert "texelFetch(_fxc_MS, ivec2(p.xy).xy, 2)" in frag.replace("_fxc_p0", "p")
+    assert "texelFetch(_fxc_MS, (ivec2(p.xy).xy + ivec2(1, 0)), 1)" in frag.replace("_fxc_p0", "p")
+    for via in S.VIAS:
+        if via == "glslang":
+            require_tool("glslangValidator")
+        for flavour in S.FLAVOURS:
+            d = Diagnostics(r.effect.unit)
+            out = S.compile_effect_spirv(r.effect, flavour, diagnostics=d, via=via)
+            assert out and not d.errors, d.render()
+    from fxc.back.spirv_text import disassemble
+
+    sp = S.compile_effect_spirv(r.effect, "opengl", via="direct")[("T", "P")]
+    assert disassemble(sp.fragment).count("OpImageFetch") == 2 and " Sample " in disassemble(sp.fragment)

@@ -1236,6 +1236,9 @@ class StageGen:
             if len(args) == 4:
                 return f"textureGradOffset({cs}, {args[0]}, {args[1]}, {args[2]}, {args[3]})"
             return f"textureGrad({cs}, {args[0]}, {args[1]}, {args[2]})"
+        if m == "Load" and dim == "2DMS":  # Load(int2 location, int sampleIndex [, int2 offset])
+            coord = f"{args[0]}.xy" if len(args) < 3 else f"({args[0]}.xy + {args[2]})"
+            return f"texelFetch({cs}, {coord}, {args[1]})"
         if m == "Load":
             n = {"1D": 1, "2D": 2, "3D": 3, "1DArray": 2, "2DArray": 3}.get(dim, 2)
             st = _sampler_glsl(dim)

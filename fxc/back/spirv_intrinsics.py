@@ -666,7 +666,9 @@ def _load(g: Any, e: Any, si: Id, dim: str, args: list) -> Id:
     else:
         coord = g.op("OpVectorShuffle", g.ty(T.Vector(T.INT, n)), loc, loc, *range(n))
     v4 = g.ty(T.Vector(T.FLOAT, 4))
-    if dim == "2DMS":
+    if dim == "2DMS":  # Load(int2 location, int sampleIndex [, int2 offset]): no offset operand with Sample
+        if len(args) >= 3:
+            coord = g.op("OpIAdd", g.ty(T.Vector(T.INT, 2)), coord, args[2])
         return g.op("OpImageFetch", v4, img, coord, IMAGE_OPERANDS["Sample"], args[1])
     lod = comp(n)
     mask = IMAGE_OPERANDS["Lod"]
