@@ -27,9 +27,9 @@ import os
 import re
 import shutil
 import subprocess
-from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostics, did_you_mean
+from ..records import Record
 from .glsl import PassProgram, compile_pass, ident
 
 FLAVOURS = ("opengl", "vulkan")
@@ -141,16 +141,23 @@ def disassemble(module: bytes, stable: bool = False) -> str:
 
 
 # ----------------------------------------------------------------------------- passes
-@dataclass
-class SpirvPass:
-    technique: str
-    pass_name: str
-    flavour: str
-    vertex: bytes
-    fragment: bytes
-    reflection: dict
-    glsl: PassProgram
-    variants: list = field(default_factory=list, repr=False, compare=False)  # as PassProgram.variants
+class SpirvPass(Record):
+    """Both stages of one pass as SPIR-V: the modules, the reflection the host binds by, the
+    GLSL PassProgram whose decisions they share; `variants` as PassProgram.variants."""
+
+    # record: technique: str, pass_name: str, flavour: str, vertex: bytes, fragment: bytes, reflection: dict,
+    #   glsl: PassProgram, meta variants: list = []
+    # fmt: off
+    __slots__ = ('technique', 'pass_name', 'flavour', 'vertex', 'fragment', 'reflection', 'glsl', 'variants')
+    _meta: tuple[str, ...] = ('variants',)
+
+    def __init__(self, technique: str, pass_name: str, flavour: str, vertex: bytes, fragment: bytes,
+        reflection: dict, glsl: PassProgram, variants: list | None = None) -> None:
+        (self.technique, self.pass_name, self.flavour, self.vertex, self.fragment, self.reflection, self.glsl,
+            self.variants) = (technique, pass_name, flavour, vertex, fragment, reflection, glsl,
+            [] if variants is None else variants)
+    # fmt: on
+    # end record
 
     @property
     def report(self) -> dict:  # what dead-code elimination left out (of the GLSL)
