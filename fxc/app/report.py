@@ -31,7 +31,14 @@ Groups:
 Knob rows render at 512x512 (`--knob-size`).
 
 Frame times are the median of `frames` GL frames after a warm-up; the reference time is one
-frame of the float64 backend (numpy, single-threaded: it is not meant to be fast).
+frame of the float64 backend (numpy, one thread, its pixel grid in bands of whole quad rows).
+Every row also says how long it took (`seconds`: loading, every render and the reference;
+`cpu_seconds`: the measuring process's CPU time meanwhile).  The rows are measured on the
+process pool (fxc.app.pool, `jobs` workers, each with Runtimes of its own; `-j 1` in this
+process), as jobs (`plan_jobs`) in the plan's order: a knob row that is the same render as a
+row before it (`same_render`) shares that row's job and its measurement (`shared`), and the
+procedural rows of one freq share a job and their ideal image.  The files list the rows in the
+plan's order whatever the number of workers; only the times differ.
 """
 
 from __future__ import annotations

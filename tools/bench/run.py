@@ -29,6 +29,8 @@ Items:
      GLSL, paired runs, wall and CPU; the back end in process (direct vs glslang route); and where
      one cold `fxc compile effects/bump.fx -t spirv` spends its time
      (tools/bench/bench_spirv_direct.py).
+  9. `fxc report` over the shipped effects, `-j 2`: wall and CPU of every process under it, beside
+     the figure before issue 18 part 4, and its slowest rows (tools/bench/bench_report.py).
 Each figure is a median with its spread (min..max) over N runs.  The fxc subprocesses run with
 bytecode caching allowed (PYTHONDONTWRITEBYTECODE unset), as an installed package would, and
 with a private temporary FXC_CACHE_DIR; everything temporary is removed afterwards.
@@ -52,6 +54,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 sys.path.insert(0, str(ROOT / "tools" / "bench"))
 
 import batch_check  # noqa: E402
+import bench_report  # noqa: E402
 import bench_spirv_direct  # noqa: E402
 import per_effect  # noqa: E402
 
@@ -234,6 +237,7 @@ def main(argv=None) -> int:
     lines += (["(skipped: --no-runtime)"] if args.no_runtime else ["```", runtime_table(600), "```"]) + [""]
     lines += batch_check.section(runs=min(runs, 5), jobs=2)
     lines += [""] + bench_spirv_direct.section(3 if args.quick else 7) + [""]
+    lines += bench_report.section(runs=1, jobs=2) + [""]
 
     text = "\n".join(lines)
     Path(args.out).write_text(text, encoding="utf-8")
