@@ -21,7 +21,7 @@ shader-array combination a pass of its own, as fxc's glslang route compiles them
 that stage's glsl450 GLSL (`fxc.back.glsl.compile_pass`), written once to a temporary folder
 before the timing. Each pair runs A, the wheel's A, A0 and B back to back, the order reversed
 every other pair; wall time and CPU time (user + system from wait4: the process and the
-children it waited for, spirv-val and spirv-dis included) are recorded; a pair's ratio is A /
+children it waited for, spirv-val included) are recorded; a pair's ratio is A /
 B. Figures are the median (min..max) over the pairs; the total row sums one pair's effects
 before dividing. One untimed round first writes the .pyc files (bytecode cached, as an
 installed package runs); FXC_CACHE_DIR points at a temporary folder, removed afterwards, like
@@ -264,7 +264,8 @@ def section(pairs: int, only=(), profile_effect: str | None = "effects/bump.fx",
             f"Measured {time.strftime('%Y-%m-%d %H:%M')} by `python tools/bench/bench_spirv_direct.py"
             f"{f' --pairs {pairs}' if pairs != 7 else ''}`. A = one `{res['fxc'].replace(str(ROOT) + '/', '')} "
             f"compile effects/X.fx -t spirv -o TMP --no-cache` process (SPIR-V straight from the IR, every "
-            f"module through spirv-val and spirv-dis, as the command does by default); wheel = the same "
+            f"distinct module through spirv-val side by side, the .spvasm from fxc's own disassembler, as the "
+            f"command does by default); wheel = the same "
             f"command of a wheel of this checkout installed in a fresh venv (a user's `pip install`: no "
             f"editable-install path finder at start-up); no-val = the checkout's "
             f"command with no spirv-val on PATH (fxc has no flag to skip validation; the direct route "
