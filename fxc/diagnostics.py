@@ -106,6 +106,8 @@ CODES = {
     "FX1007": "effect parameter assigned in a function (D3D9 compatibility: a per-invocation copy)",
     "FX1008": "pass state of the other effect dialect (a D3D9 state in a technique10/11 pass or beside "
     "Set...() calls; a fx_5_0 stage in a technique10)",
+    "FX1009": "geometry shader signature ([maxvertexcount(N)], one input primitive array, an inout stream; "
+    "gs_4_0's output limit)",
     "FX1010": "texture shader (procedural texture annotations) cannot be used; a placeholder is drawn",
     "FX1011": "a local variable larger than a shader's temporary registers (4096 float4)",
     "FX2001": "unknown SAS Script command",

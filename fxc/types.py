@@ -243,6 +243,23 @@ class TextureType(Type, FrozenRecord):
         return "texture" + self.dim
 
 
+class StreamType(Type, FrozenRecord):
+    """A geometry shader's output stream: `PointStream<T>` / `LineStream<T>` / `TriangleStream<T>`
+    (prim "point" | "line" | "triangle"; `elem` the vertex type it Appends)."""
+
+    # record frozen: prim: str, elem: Type
+    # fmt: off
+    __slots__ = ('prim', 'elem')
+
+    def __init__(self, prim: str, elem: Type) -> None:
+        (self.prim, self.elem) = (prim, elem)
+    # fmt: on
+    # end record
+
+    def name(self):
+        return f"{self.prim.capitalize()}Stream<{self.elem.name()}>"
+
+
 class StringType(Type, FrozenRecord):
     # record frozen:
     # fmt: off
@@ -361,6 +378,9 @@ _TEXTURE_NAMES = {
     "TextureCubeArray": "CUBEArray",
 }
 STATE_OBJECT_NAMES = ("BlendState", "DepthStencilState", "RasterizerState")
+STREAM_NAMES = {"PointStream": "point", "LineStream": "line", "TriangleStream": "triangle"}
+# a geometry shader's input primitive -> the vertex count of its input array
+PRIMITIVE_VERTICES = {"point": 1, "line": 2, "triangle": 3, "lineadj": 4, "triangleadj": 6}
 SHADER_TYPE_NAMES = {
     "vertexshader": "vertex",
     "pixelshader": "pixel",

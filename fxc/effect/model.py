@@ -1123,10 +1123,13 @@ class EffectBuilder:
         """The varying inputs need semantics; a vertex shader must output a position, a pixel
         shader a colour or depth."""
         decl = fn.decl
+        if stage == "geometry":
+            self.check_geometry_signature(fn, c)
         for p in fn.params:
-            if p.is_uniform:
+            if p.is_uniform or isinstance(p.type, T.StreamType):
                 continue
-            if not _has_semantics(p.type, p.semantic):
+            pt = p.type.elem if stage == "geometry" and isinstance(p.type, T.Array) else p.type
+            if not _has_semantics(pt, p.semantic):
                 self.d.error(
                     "X3503" if "out" in p.modifiers else "X3502",
                     f"'{fn.name}': {'output' if 'out' in p.modifiers else 'input'} parameter "
@@ -1160,6 +1163,56 @@ class EffectBuilder:
                     f"'{fn.name}' cannot be a pixel shader: it outputs no COLOR, SV_Target or DEPTH",
                     c.span,
                     [self.d.note(f"declared here: {fn.signature()}", decl.name_span or decl.span)],
+                )
+
+    def check_geometry_signature(self, fn: FunctionSymbol, c: A.Compile) -> None:
+        """FX1009: a geometry shader has `[maxvertexcount(N)]` (1 <= N), exactly one input
+        primitive (`point` / `line` / `triangle` / `lineadj` / `triangleadj` with an array of
+        1 / 2 / 3 / 4 / 6 vertices), an `inout` Point/Line/TriangleStream, and under gs_4_0 at
+        most 1024 32-bit values out (N times the stream vertex's components: D3D10's limit)."""
+        decl = fn.decl
+        where = decl.name_span or decl.span
+        attr = next((a for a in decl.attributes if a.name.lower() == "maxvertexcount"), None)
+        count = None
+        if attr is None:
+            self.d.error("FX1009", f"geometry shader '{fn.name}' needs [maxvertexcount(N)]", where)
+        else:
+            v = _VALUES.fold(attr.args[0]) if len(attr.args) == 1 else None
+            x = v.scalar() if v is not None and len(v.values) == 1 else None
+            count = int(x) if isinstance(x, (int, float)) and not isinstance(x, bool) and x == int(x) else None
+            if count is None or count < 1:
+                self.d.error("FX1009", "maxvertexcount takes one positive integer constant", attr.span)
+                count = None
+        prims = []
+        for p in fn.params:
+            prim = next((m for m in p.modifiers if m in T.PRIMITIVE_VERTICES), None)
+            if prim is None:
+                continue
+            prims.append(p)
+            n = T.PRIMITIVE_VERTICES[prim]
+            if not isinstance(p.type, T.Array) or p.type.length != n:
+                self.d.error(
+                    "FX1009",
+                    f"'{prim}' input '{p.name}' must be an array of {n} vertices ({prim} X {p.name}[{n}])",
+                    p.span,
+                )
+        if len(prims) != 1:
+            self.d.error("FX1009", f"geometry shader '{fn.name}' needs exactly one input primitive "
+                         "(point, line, triangle, lineadj or triangleadj X name[n])", where)  # fmt: skip
+        streams = [p for p in fn.params if isinstance(p.type, T.StreamType)]
+        if len(streams) != 1 or "inout" not in streams[0].modifiers:
+            self.d.error("FX1009", f"geometry shader '{fn.name}' needs one inout PointStream / LineStream / "
+                         "TriangleStream parameter", where)  # fmt: skip
+        elif count is not None and c.profile.lower().startswith("gs_4_0"):
+            st = streams[0].type
+            assert isinstance(st, T.StreamType)
+            per_vertex = st.elem.size
+            if count * per_vertex > 1024:
+                self.d.error(
+                    "FX1009",
+                    f"maxvertexcount({count}) x {per_vertex} output components = {count * per_vertex}: "
+                    f"gs_4_0 outputs at most 1024 32-bit values",
+                    attr.span if attr is not None else where,
                 )
 
     def check_semantic_indices(self, fn: FunctionSymbol, stage: str, c: A.Compile) -> None:

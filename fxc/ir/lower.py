@@ -907,6 +907,17 @@ def lower_pass(
             f"pass '{technique.name}/{pass_model.name}' has no vertex shader: "
             "fixed-function vertex processing is not supported",
         )
+    for stage in ("geometry", "hull", "domain", "compute"):
+        ep = pass_model.shaders.get(stage)
+        if ep is not None:  # checked by the front end (FX1009 ...), but no backend runs the stage yet
+            decl = getattr(getattr(ep, "symbol", None), "decl", None)
+            raise LowerError(
+                "FX3001",
+                f"pass '{technique.name}/{pass_model.name}' sets a {stage} shader ('{ep.function}', "
+                f"{ep.profile}): fxc checks it but runs vertex and pixel shaders only "
+                f"(Set{stage.capitalize()}Shader(NULL) runs the pass without it)",
+                getattr(decl, "name_span", None) or getattr(decl, "span", None),
+            )
     mod = N.PassModule(technique.name, pass_model.name, [], [], [], {}, reach, technique, pass_model)
     vin, vout = signature(reach, vs, "vertex")
     fin, fout = signature(reach, fs, "pixel") if fs is not None else ([], [])

@@ -622,11 +622,25 @@ class Checker(Values):
             if isinstance(base, T.TextureType):
                 elem = self.resolve_type(args[0]) if isinstance(args[0], A.TypeRef) else None
                 return T.TextureType(base.dim, elem, True)
+            if name in T.STREAM_NAMES:  # a geometry shader's output stream of one vertex type
+                if len(args) != 1 or not isinstance(args[0], A.TypeRef):
+                    self.err("X3000", f"'{name}' takes one vertex type: {name}<T>", tr.span)
+                    return T.ERROR
+                elem = self.resolve_type(args[0])
+                if isinstance(elem, T.ErrorType):
+                    return T.ERROR
+                if not (isinstance(elem, T.StructType) or T.is_numeric(elem)):
+                    self.err("X3000", f"'{elem.name()}' cannot be the vertex type of a {name}", tr.span)
+                    return T.ERROR
+                return T.StreamType(T.STREAM_NAMES[name], elem)
             self.err("X3000", f"'{name}' does not take template arguments", tr.span)
             return T.ERROR
         bt = T.builtin_type(name)
         if bt is not None:
             return bt
+        if name in T.STREAM_NAMES:
+            self.err("X3000", f"'{name}' needs its vertex type: {name}<T>", tr.span)
+            return T.ERROR
         sym = self.scope.lookup(name)
         if isinstance(sym, TypeSymbol):
             return sym.type
@@ -1836,7 +1850,8 @@ class Checker(Values):
 
     def _e_Compile(self, e: A.Compile):
         self.compile_expr(e)
-        return T.ShaderType("vertex" if e.profile.startswith("vs") else "pixel")
+        stage = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
+        return T.ShaderType(stage.get(e.profile[:2].lower(), "pixel"))
 
     def _e_SamplerStateBlock(self, e):
         self.sampler_block(e)
@@ -1847,6 +1862,8 @@ class Checker(Values):
         args = [self.check_expr(a) for a in e.args]
         if isinstance(ot, T.ErrorType) or any(isinstance(a, T.ErrorType) for a in args):
             return T.ERROR
+        if isinstance(ot, T.StreamType):
+            return self.stream_method(e, ot, args)
         if not isinstance(ot, T.TextureType):
             self.err("X3018", f"'{ot.name()}' has no method '{e.method}'", e.span)
             return T.ERROR
@@ -1855,6 +1872,25 @@ class Checker(Values):
             self.err("X3018", f"invalid subscript '{e.method}': '{ot.name()}' has no such method", e.span)
             return T.ERROR
         return self.apply_resolution(e, f"{ot.name()}.{e.method}", r, e.args)
+
+    def stream_method(self, e: A.MethodCall, st: T.StreamType, args: list) -> T.Type:
+        """`stream.Append(vertex)` (the vertex converted to the stream's type, as an argument)
+        and `stream.RestartStrip()` (strips only: Point streams have none)."""
+        if e.method == "Append" and len(args) == 1:
+            cost = intrinsics.conversion_cost(args[0], st.elem)
+            if cost is None:
+                self.err("X3017", f"cannot convert from '{args[0].name()}' to '{st.elem.name()}'", e.args[0].span)
+                return T.ERROR
+            e.target = intrinsics.Resolution(
+                "Append", (intrinsics.Param(st.elem, False, "vertex"),), T.VOID, (cost,), True
+            )
+            return T.VOID
+        if e.method == "RestartStrip" and not args and st.prim != "point":
+            e.target = intrinsics.Resolution("RestartStrip", (), T.VOID, (), True)
+            return T.VOID
+        have = "Append(vertex)" + (", RestartStrip()" if st.prim != "point" else "")
+        self.err("X3018", f"invalid subscript '{e.method}': '{st.name()}' has {have}", e.span)
+        return T.ERROR
 
     def _e_Call(self, e: A.Call):
         args = [self.check_expr(a) for a in e.args]
