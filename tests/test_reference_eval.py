@@ -692,7 +692,8 @@ def test_pass_without_pixel_shader_passes_color0():
 # ----------------------------------------------------------------------------- unsupported
 @pytest.mark.parametrize("src, what", [
     ("""float4 VS(float4 p : POSITION) : SV_Position { return p; }
-        float4 GS(float4 p : SV_Position) : SV_Position { return p; }
+        struct G { float4 p : SV_Position; };
+        [maxvertexcount(1)] void GS(point G v[1], inout PointStream<G> s) { s.Append(v[0]); }
         float4 PS(float4 p : SV_Position) : SV_Target { return p; }
         technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS()));
             SetGeometryShader(CompileShader(gs_4_0, GS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }""",
