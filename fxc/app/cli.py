@@ -260,6 +260,12 @@ def _root_option(p) -> None:
     )
 
 
+# without -j, a worker per this many files at most (a worker's start costs ~0.2-0.3 s: a check
+# takes ~9 ms a file, a compile ~40-60 ms; tools/bench/batch_check.py); -j N is taken as given
+CHECK_FILES_PER_WORKER = 200
+COMPILE_FILES_PER_WORKER = 8
+
+
 def _jobs_option(p: argparse.ArgumentParser, what: str = "files") -> None:
     p.add_argument(
         "-j",
@@ -267,8 +273,9 @@ def _jobs_option(p: argparse.ArgumentParser, what: str = "files") -> None:
         type=_positive_int,
         default=None,
         metavar="N",
-        help=f"work on N {what} at a time, in worker processes (default: the CPU count; 1: one after "
-        f"the other in this process); the output is printed in the {what}' order either way",
+        help=f"work on N {what} at a time, in worker processes (default: the CPU count, fewer for a batch too "
+        f"small to win back the workers' start; 1: one after the other in this process); the output is "
+        f"printed in the {what}' order either way",
     )
 
 
@@ -707,7 +714,13 @@ def cmd_check(args) -> int:
     status = 1 if empty else 0
     outcomes = []
     try:
-        results = run_pool(batch.check_job, [(f, opts) for f in files], args.jobs, preload=("fxc.effect.load",))
+        results = run_pool(
+            batch.check_job,
+            [(f, opts) for f in files],
+            args.jobs,
+            preload=("fxc.effect.load",),
+            min_per_worker=CHECK_FILES_PER_WORKER,
+        )
         for n, ((f, _), result) in enumerate(results, 1):
             if bar is not None:
                 bar.update(n, len(files), f)
@@ -967,7 +980,13 @@ def cmd_compile(args) -> int:
             from .pool import run_pool
 
             tasks = [(args, file, out, target, color) for file, out in outs]
-            results = run_pool(batch.compile_job, tasks, args.jobs, preload=("fxc.effect.load", "fxc.app.compile"))
+            results = run_pool(
+                batch.compile_job,
+                tasks,
+                args.jobs,
+                preload=("fxc.effect.load", "fxc.app.compile"),
+                min_per_worker=COMPILE_FILES_PER_WORKER,
+            )
             for n, (task, result) in enumerate(results, 1):
                 file, out = task[1], task[2]
                 if bar is not None:

@@ -267,6 +267,7 @@ def run_pool(
     initializer: Callable[..., object] | None = None,
     initargs: tuple = (),
     preload: Sequence[str] = (),
+    min_per_worker: int = 1,
 ) -> Generator[tuple[Any, Any], None, None]:
     """Yield `(item, fn(item))` for each item, in the items' order, the jobs running on up to
     `jobs` worker processes (default `jobs_default()`); an exception a job raised is its
@@ -274,9 +275,15 @@ def run_pool(
     `jobs == 1` or a single item everything runs here (the initializer too, once).
     `Interrupted` and KeyboardInterrupt are never results: they are raised.  `preload`: more
     modules the fork server imports once for every worker (`fn`'s own module always is).
-    Iterate it to the end or close it (`contextlib.closing`): stopping early stops the pool."""
+    Iterate it to the end or close it (`contextlib.closing`): stopping early stops the pool.
+    `min_per_worker`: with `jobs` not given, no more workers than items / min_per_worker (at
+    least 1): starting a worker costs ~0.2-0.3 s, which small batches of quick jobs never win
+    back (`fxc check` of 120 effects: 1.09 s in one process, 1.36 s on two workers)."""
     items = list(items)
-    workers = min(jobs_default() if jobs is None else max(1, jobs), len(items))
+    if jobs is None:
+        workers = max(1, min(jobs_default(), len(items) // max(1, min_per_worker)))
+    else:
+        workers = min(max(1, jobs), len(items))
     if workers <= 1:
         if items and initializer is not None:
             initializer(*initargs)
