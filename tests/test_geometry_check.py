@@ -125,3 +125,24 @@ def test_a_pass_with_a_geometry_shader_is_refused_not_dropped(tmp_path):
         rt.render(r.effect, "NoGS")  # SetGeometryShader(NULL): the pass runs
     finally:
         rt.release()
+
+
+@pytest.mark.parametrize(
+    "src,words",
+    [
+        (
+            "interface ILight { float3 Get(); };\n",
+            "'interface' (dynamic shader linkage: interfaces and classes) is not supported",
+        ),
+        ("class Amb { float3 c; };\n", "'class' (dynamic shader linkage: interfaces and classes) is not supported"),
+        ("Buffer<float4> Palette;\n", "'Buffer' does not take template arguments"),
+    ],
+)
+def test_refused_at_check_with_a_clear_message(tmp_path, src, words):
+    r = check(
+        tmp_path,
+        src + HEAD + TECH.split("technique10 NoGS")[0].replace("SetGeometryShader(CompileShader(gs_4_0, GS()));", ""),
+    )
+    got = codes(r)
+    assert got and words in got[0][1], got
+    assert r.diagnostics.errors[0].loc.line_col == (1, 1)

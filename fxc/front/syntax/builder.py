@@ -1088,6 +1088,12 @@ class _Context:
         P = self.P
         n = self.names
         if tok.type == "IDENT" and "TYPE_NAME" in E and "IDENT" not in E:
+            if tok.value in ("interface", "class"):  # SM5 dynamic shader linkage
+                return (
+                    f"'{tok.value}' (dynamic shader linkage: interfaces and classes) is not supported by fxc",
+                    a,
+                    b,
+                )
             return f"unknown type '{tok.value}'", a, b
         if "ERR" in E:  # between two declarations / statements / states
             return f"unexpected token {self._show(tok)}", a, b
