@@ -1380,12 +1380,22 @@ class ReferencePass(_Scope):
         return out
 
     def run_pixel(
-        self, varyings: dict, uniforms: dict | None = None, textures: dict | None = None, grid=None, frag_coord=None
+        self,
+        varyings: dict,
+        uniforms: dict | None = None,
+        textures: dict | None = None,
+        grid=None,
+        frag_coord=None,
+        need=None,
     ) -> PixelResult:
         """The pixel shader over an H x W grid (lane = y * W + x, row 0 at the top).  A large grid
         runs as bands of rows (`BAND_LANES` lanes or so, an even number of rows each, so that no
         2x2 quad is split: every lane's value is the one the whole grid gives, only the working
-        set is smaller); `_bandable` says when a stage allows it."""
+        set is smaller); `_bandable` says when a stage allows it.  `need`: an (H, W) bool mask of
+        the pixels whose results the caller reads (a geometry draw's covered pixels); when the
+        stage is bandable and the 2x2 quads holding them are a small enough part of the grid,
+        only those quads run (`_run_needed`: each lane's value is still the whole grid's), and
+        the other pixels read 0 (outputs, depth) and not discarded."""
         vary = {(str(k[0]).upper(), int(k[1])): np.asarray(v, np.float64) for k, v in (varyings or {}).items()}
         if grid is None:
             shape = next((a.shape[:2] for a in vary.values()), None)
@@ -1415,8 +1425,12 @@ class ReferencePass(_Scope):
             col = flat.get(("COLOR", 0))
             c = np.ones((n, 4)) if col is None else _float4(col, n)
             return PixelResult({("COLOR", 0): c.reshape(h, w, 4)}, None, np.zeros((h, w), bool))
-        bands = _bands(h, w) if self._bandable else [(0, h)]
-        got = self._run_bands(fs, bands, w, flat, fc, uniforms, textures) if len(bands) > 1 else None
+        got = None
+        if need is not None and self._bandable:
+            got = self._run_needed(fs, h, w, flat, fc, uniforms, textures, np.asarray(need, bool))
+        if got is None:
+            bands = _bands(h, w) if self._bandable else [(0, h)]
+            got = self._run_bands(fs, bands, w, flat, fc, uniforms, textures) if len(bands) > 1 else None
         if got is None:  # one band, or a band warned or failed: the whole grid at once, as it does
             got = self._run_pixel_lanes(fs, h, w, flat, fc, uniforms, textures, None)
         outputs, depth, discarded = got
@@ -1446,6 +1460,84 @@ class ReferencePass(_Scope):
         outputs = {k: np.concatenate([p[0][k] for p in parts]) for k in parts[0][0]}
         depth = None if parts[0][1] is None else np.concatenate([p[1] for p in parts])
         return outputs, depth, np.concatenate([p[2] for p in parts])
+
+    def _run_needed(self, fs, h, w, flat, fc, uniforms, textures, need):
+        """`run_pixel` over the 2x2 quads of an h x w grid that hold a pixel of `need` (and the
+        odd last row / column), or None (the whole grid then runs: the quads are most of it, the
+        grid is small, a part warned or raised, the parts disagree on their outputs).  Pieces,
+        each a grid of its own whose lanes get exactly the whole grid's values (derivatives are
+        differences within a quad, the odd edge's from the row / column before it): the needed
+        whole quads side by side, `QUAD_ROW` to a row of quads (so `_bands` can split them);
+        for an odd height the last three rows (the last one extrapolates from the quad row
+        above), for an odd width the last three columns.  Only for a bandable stage (no lane
+        reads another quad's value: the order and number of lanes do not matter)."""
+        if need.shape != (h, w) or h < 4 or w < 4:
+            return None
+        hq, wq = h // 2, w // 2
+        qy, qx = np.nonzero(need[: 2 * hq, : 2 * wq].reshape(hq, 2, wq, 2).any(axis=(1, 3)))
+        k = len(qy)
+        odd_h = h % 2 == 1 and bool(need[h - 1].any())
+        odd_w = w % 2 == 1 and bool(need[:, w - 1].any())
+        if 4 * k + 3 * w * odd_h + 3 * h * odd_w > COMPACT_MAX * h * w:
+            return None
+        pieces = []  # (flat pixel index per lane (hr, wr), lanes whose results are taken (hr, wr))
+        if k:
+            c = min(k, QUAD_ROW)
+            r = -(-k // c)
+            q = np.minimum(np.arange(r * c), k - 1).reshape(r, 1, c, 1)  # the last row padded
+            a = np.arange(2).reshape(1, 2, 1, 1)
+            b = np.arange(2).reshape(1, 1, 1, 2)
+            pix = ((2 * qy[q] + a) * w + 2 * qx[q] + b).reshape(2 * r, 2 * c)
+            take = np.broadcast_to(np.arange(r * c).reshape(r, 1, c, 1) < k, (r, 2, c, 2)).reshape(2 * r, 2 * c)
+            pieces.append((pix, take))
+        if odd_h:
+            pix = (np.arange(h - 3, h)[:, None] * w + np.arange(w)).reshape(3, w)
+            take = np.zeros((3, w), bool)
+            take[2] = need[h - 1]
+            pieces.append((pix, take))
+        if odd_w:
+            pix = np.arange(h)[:, None] * w + np.arange(w - 3, w)
+            take = np.zeros((h, 3), bool)
+            take[:, 2] = need[:, w - 1]
+            pieces.append((pix, take))
+        if not pieces:  # nothing needed: one quad runs, for the outputs' names
+            pieces.append((np.array([[0, 1], [w, w + 1]]), np.zeros((2, 2), bool)))
+        n = h * w
+        outputs: dict = {}
+        depth = None
+        discarded = np.zeros(n, bool)
+        first = None
+        for pix, take in pieces:
+            hr, wr = pix.shape
+            lanes = pix.ravel()
+            sub = {kk: v[lanes] for kk, v in flat.items()}
+            bands = _bands(hr, wr)
+            if len(bands) > 1:
+                part = self._run_bands(fs, bands, wr, sub, fc[lanes], uniforms, textures)
+            else:
+                warned: list = []
+                try:
+                    part = self._run_pixel_lanes(fs, hr, wr, sub, fc[lanes], uniforms, textures, warned)
+                except Exception:  # noqa: BLE001 - the whole grid's run raises it (or not) as it would
+                    return None
+                if warned:
+                    part = None
+            if part is None:
+                return None
+            if first is None:
+                first = part
+                outputs = {kk: np.zeros((n, 4)) for kk in part[0]}
+                depth = None if part[1] is None else np.zeros(n)
+            elif part[0].keys() != first[0].keys() or (part[1] is None) != (first[1] is None):
+                return None
+            sel = take.ravel()
+            dst = lanes[sel]
+            for kk, v in part[0].items():
+                outputs[kk][dst] = v[sel]
+            if depth is not None:
+                depth[dst] = part[1][sel]
+            discarded[dst] = part[2][sel]
+        return outputs, depth, discarded
 
     def _run_pixel_lanes(self, fs, h, w, flat, fc, uniforms, textures, warned):
         """The pixel stage over an h x w grid of lanes: ({("COLOR", i): (n, 4)}, depth (n,) or
@@ -1485,6 +1577,8 @@ class ReferencePass(_Scope):
 
 
 BAND_LANES = 1 << 16  # about how many lanes a band of `run_pixel` holds
+COMPACT_MAX = 0.75  # `run_pixel(need=)` runs the needed quads alone when they are at most this part of the grid
+QUAD_ROW = 256  # quads side by side in a row of the needed quads' grid
 
 
 def _bands(h: int, w: int) -> list[tuple[int, int]]:

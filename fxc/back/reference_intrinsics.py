@@ -280,6 +280,35 @@ def _quad_origin(v, grid) -> np.ndarray:
     return g[ys][:, xs].reshape(v.shape)
 
 
+def _origin_diffs(c: np.ndarray, grid) -> tuple:
+    """(values, ddx, ddy) of a lane array c (N, k) at the quad origins of an (H, W) grid (even x
+    and y), (Q, k) each, Q = ceil(H / 2) * ceil(W / 2) in row-major order: the differences
+    `ddx` / `ddy` give there (the odd last row / column extrapolated from the one before it)."""
+    h, w = grid
+    g = c.reshape(h, w, -1)
+    o = g[0::2, 0::2]
+    dx = np.zeros_like(o)
+    dy = np.zeros_like(o)
+    px, py = w // 2, h // 2
+    if px:
+        dx[:, :px] = g[0::2, 1 : 2 * px : 2] - g[0::2, 0 : 2 * px : 2]
+    if w % 2 and w >= 2:
+        dx[:, px] = g[0::2, w - 1] - g[0::2, w - 2]
+    if py:
+        dy[:py] = g[1 : 2 * py : 2, 0::2] - g[0 : 2 * py : 2, 0::2]
+    if h % 2 and h >= 2:
+        dy[py] = g[h - 1, 0::2] - g[h - 2, 0::2]
+    k = c.shape[1]
+    return tuple(a.reshape(-1, k) for a in (o, dx, dy))
+
+
+def _from_origins(v: np.ndarray, grid) -> np.ndarray:
+    """A per-quad-origin value (Q,) (as `_origin_diffs` orders them) given to every lane (N,)."""
+    h, w = grid
+    q = v.reshape((h + 1) // 2, (w + 1) // 2)
+    return np.repeat(np.repeat(q, 2, axis=0), 2, axis=1)[:h, :w].reshape(h * w)
+
+
 # =============================================================================================
 # Component-wise intrinsics
 # =============================================================================================
@@ -1000,15 +1029,23 @@ class SampledTexture:
             if lod is not None:
                 lam = np.broadcast_to(np.asarray(lod, np.float64), (n,)).astype(np.float64)
             else:
+                lam = None
                 if grads is not None:
                     dx, dy = (np.asarray(g, np.float64).reshape(n, -1) for g in grads)
                     rho = self._rho(c, dx, dy)
+                elif self.kind != "CUBE" and grid is not None and c.ndim == 2:
+                    # one lod per quad (its top-left lane's): computed at the quad origins only
+                    # (the same differences and operations there), then given to the quad's lanes
+                    co, dx, dy = _origin_diffs(c, grid)
+                    lam = _log2_lod(self._rho(co, dx, dy), self.lod_log2)
+                    lam = _from_origins(lam, grid)
                 else:
                     dx, dy = ddx(c, grid), ddy(c, grid)
                     rho = self._rho(c, dx, dy)
                     if self.kind != "CUBE":  # one lod per quad; cube maps per pixel (llvmpipe)
                         rho = _quad_origin(rho, grid)
-                lam = _log2_lod(rho, self.lod_log2)
+                if lam is None:
+                    lam = _log2_lod(rho, self.lod_log2)
                 if bias is not None:
                     lam = lam + np.asarray(bias, np.float64)
             return lam + float(desc.lod_bias)

@@ -90,6 +90,10 @@ def channel_errors(gl: np.ndarray, ref: np.ndarray) -> np.ndarray:
     passes a tolerance)."""
     gl = np.asarray(gl, np.float64)
     ref = np.asarray(ref, np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = np.abs(gl - ref)
+    if np.isfinite(d).all():  # both finite everywhere (a NaN or Inf on either side is not)
+        return d
     fin_g, fin_r = np.isfinite(gl), np.isfinite(ref)
     same = (~fin_g & ~fin_r) & ((np.isnan(gl) & np.isnan(ref)) | (gl == ref))
     with np.errstate(invalid="ignore"):
@@ -103,12 +107,12 @@ def compare(name, gl: np.ndarray, ref: np.ndarray, source="reference") -> Target
     h, w = ref.shape[:2]
     fin_g, fin_r = np.isfinite(gl), np.isfinite(ref)
     diff = channel_errors(gl, ref)
+    nan_g = 0 if fin_g.all() else int((~fin_g).any(axis=-1).sum())
+    nan_r = 0 if fin_r.all() else int((~fin_r).any(axis=-1).sum())
     mx = float(diff.max()) if diff.size else 0.0
     rms = float(np.sqrt(np.mean(diff**2))) if diff.size else 0.0
     psnr = float("inf") if rms == 0 else (20 * np.log10(1.0 / rms) if np.isfinite(rms) else float("-inf"))
-    return TargetError(
-        name, (w, h), mx, rms, psnr, int((~fin_g).any(axis=-1).sum()), int((~fin_r).any(axis=-1).sum()), source
-    )
+    return TargetError(name, (w, h), mx, rms, psnr, nan_g, nan_r, source)
 
 
 # ----------------------------------------------------------------------------- formats
@@ -119,7 +123,7 @@ def store(fmt, value: np.ndarray) -> np.ndarray:
     if fmt is None:
         return v
     if fmt.dtype in ("f1", "nu1", "nu2"):
-        v = np.clip(np.nan_to_num(v, nan=0.0), 0.0, 1.0)  # UNORM: D3D clamps, NaN -> 0
+        np.clip(np.nan_to_num(v, nan=0.0, copy=False), 0.0, 1.0, out=v)  # UNORM: D3D clamps, NaN -> 0 (v: a copy)
     elif fmt.dtype == "f2":
         big = np.abs(v) > 65504.0  # half overflow is +-Inf in D3D10+ and on GL (round to nearest)
         v = np.where(big & np.isfinite(v), np.copysign(np.inf, v), v)
@@ -145,7 +149,7 @@ def rasterize(clip: np.ndarray, tris: np.ndarray, attrs: dict, size, d3d9: bool)
     off = 0.0 if d3d9 else 0.5
     xs = (np.arange(w) + off) * (2.0 / w) - 1.0
     ys = 1.0 - (np.arange(h) + off) * (2.0 / h)
-    X, Y = np.meshgrid(xs, ys)
+    X, Y = xs[None, :], ys[:, None]  # the grid's x and y, broadcast (a row, a column)
     covered = np.zeros((h, w), bool)
     bary = np.zeros((h, w, 3))
     tri_of = np.full((h, w), -1)
@@ -165,22 +169,30 @@ def rasterize(clip: np.ndarray, tris: np.ndarray, attrs: dict, size, d3d9: bool)
         if not inside.any():
             continue
         covered |= inside
-        tri_of[inside] = t
-        bary[inside] = np.stack([l0[inside], l1[inside], l2[inside]], axis=-1)
+        np.copyto(tri_of, t, where=inside)
+        for i, li in enumerate((l0, l1, l2)):
+            np.copyto(bary[..., i], li, where=inside)
+        if covered.all():
+            break  # (no later triangle can take a sample)
     # perspective correction: weights l_i / w_i, normalised
     out = {}
     ids = np.where(covered, tri_of, 0)
-    idx = tris[ids]  # (H, W, 3) vertex indices
-    inv_w = bary / safe_w[idx]
+    # per-vertex values at each pixel's triangle's vertices, (H, W, 3, ...): gathered by triangle
+    # (one row of a small (T, 3, ...) table per pixel; the same values as by vertex index)
+
+    def at_vertices(a):
+        return np.take(np.asarray(a)[tris], ids, axis=0)
+
+    inv_w = bary / at_vertices(safe_w)
     s = inv_w.sum(axis=-1, keepdims=True)
     s = np.where(s == 0, 1.0, s)
     pw = inv_w / s
     for key, v in attrs.items():
         v = np.asarray(v, np.float64)
         v = v.reshape(v.shape[0], -1)
-        out[key] = np.einsum("hwk,hwkc->hwc", pw, v[idx])
-    z = np.einsum("hwk,hwk->hw", bary, (clip[:, 2] / safe_w)[idx])  # window z: linear in screen space
-    rw = np.einsum("hwk,hwk->hw", bary, (1.0 / safe_w)[idx])
+        out[key] = np.einsum("hwk,hwkc->hwc", pw, at_vertices(v))
+    z = np.einsum("hwk,hwk->hw", bary, at_vertices(clip[:, 2] / safe_w))  # window z: linear in screen space
+    rw = np.einsum("hwk,hwk->hw", bary, at_vertices(1.0 / safe_w))
     return out, covered, z, rw
 
 
@@ -252,19 +264,38 @@ def fill_helpers(value: np.ndarray, dx: np.ndarray, dy: np.ndarray, covered: np.
     the affine interpolation within a triangle).  (H, W, k) arrays; other pixels unchanged."""
     h, w = covered.shape
     out = value.copy()
-    todo = ~covered
+    ys, xs = np.nonzero(~covered & _near_covered(covered))  # only these have a covered quad neighbour
+    left = np.ones(len(ys), bool)
     for ox, oy in ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (-1, 1), (1, -1), (-1, -1)):
-        if not todo.any():
+        idx = np.flatnonzero(left)
+        if not len(idx):
             break
-        ys, xs = np.nonzero(todo)
-        px, py = xs + ox, ys + oy
+        px, py = xs[idx] + ox, ys[idx] + oy
         ok = (px >= 0) & (px < w) & (py >= 0) & (py < h)
-        ok[ok] &= ((px[ok] >> 1) == (xs[ok] >> 1)) & ((py[ok] >> 1) == (ys[ok] >> 1))  # same quad
+        ok[ok] &= ((px[ok] >> 1) == (xs[idx][ok] >> 1)) & ((py[ok] >> 1) == (ys[idx][ok] >> 1))  # same quad
         ok[ok] &= covered[py[ok], px[ok]]
-        ys, xs, px, py = ys[ok], xs[ok], px[ok], py[ok]
-        out[ys, xs] = value[py, px] - ox * dx[py, px] - oy * dy[py, px]
-        todo[ys, xs] = False
+        sel, px, py = idx[ok], px[ok], py[ok]
+        out[ys[sel], xs[sel]] = value[py, px] - ox * dx[py, px] - oy * dy[py, px]
+        left[sel] = False
     return out
+
+
+def _any_row(c: np.ndarray) -> np.ndarray:
+    """np.any(c, axis=-1) of an (N, k) bool array, as k - 1 ORs of columns (~10x faster for small k)."""
+    out = c[:, 0].copy()
+    for j in range(1, c.shape[1]):
+        out |= c[:, j]
+    return out
+
+
+def _near_covered(covered: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the pixels whose 2x2 quad (quad origin at even x, y) holds a covered pixel."""
+    h, w = covered.shape
+    hq, wq = (h + 1) // 2, (w + 1) // 2
+    pad = np.zeros((2 * hq, 2 * wq), bool)
+    pad[:h, :w] = covered
+    q = pad.reshape(hq, 2, wq, 2).any(axis=(1, 3))
+    return np.repeat(np.repeat(q, 2, axis=0), 2, axis=1)[:h, :w]
 
 
 # ----------------------------------------------------------------------------- the shadow
@@ -480,7 +511,9 @@ class Shadow(FrameObserver):
         X, Y = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
         frag = np.stack([X, Y, z, np.where(rw == 0, 0.0, 1.0 / np.where(rw == 0, 1.0, rw))], -1)
         textures = self._textures(p, state)
-        res = rp.run_pixel(vary, values, textures, grid=(h, w), frag_coord=frag)
+        # geometry: only the 2x2 quads holding a covered pixel need to run (run_pixel's `need`)
+        need = covered if what != "buffer" else None
+        res = rp.run_pixel(vary, values, textures, grid=(h, w), frag_coord=frag, need=need)
         if what != "buffer":
             self._own_quads(rp, vary, values, textures, frag, res, covered)
         write = covered & ~np.asarray(res.discarded, bool)
@@ -588,7 +621,7 @@ class Shadow(FrameObserver):
                 vao.render(moderngl.TRIANGLES)
                 rt.ctx.finish()
                 for o, t in zip(outs, texs):
-                    got[o[:2]] = np.frombuffer(t.read(), np.float32).reshape(h, w, 4).astype(np.float64)
+                    got[o[:2]] = np.frombuffer(t.read(), np.float32).reshape(h, w, 4)  # float64 where used
             finally:
                 fbo.release()
                 for t in texs:
@@ -597,19 +630,19 @@ class Shadow(FrameObserver):
                 ex.forget_gl_state()
         from ..ir.lower import split_semantic
 
-        coord = got[("coord", "(coord)")]
+        coord = got[("coord", "(coord)")].astype(np.float64)
         covered = coord[..., 3] > 0
         vary = {}
         k_of = {o[1]: _WIDTH[o[3]] for _, outs in cap for o in outs if o[0] == "value"}
         derivs = {}
         for sem, k in k_of.items():
-            v = got[("value", sem)]
+            v = got[("value", sem)][..., :k].astype(np.float64)  # the k channels a varying has
             key2 = split_semantic(sem)
             if ("ddx", sem) in got:
-                dx, dy = got[("ddx", sem)][..., :k], got[("ddy", sem)][..., :k]
-                derivs[key2] = (dx, dy, got[("ddxy", sem)][..., :k])
-                v = fill_helpers(v[..., :k], dx, dy, covered)
-            vary[key2] = v[..., :k]
+                dx, dy, dxy = (got[(d, sem)][..., :k].astype(np.float64) for d in ("ddx", "ddy", "ddxy"))
+                derivs[key2] = (dx, dy, dxy)
+                v = fill_helpers(v, dx, dy, covered)
+            vary[key2] = v
         z = coord[..., 2]
         rw = np.where(covered, 1.0 / np.where(coord[..., 3] == 0, 1.0, coord[..., 3]), 0.0)
         face = np.where(coord[..., 0] < 0, -1.0, 1.0)[..., None]  # what the pixel shader sees
@@ -625,25 +658,39 @@ class Shadow(FrameObserver):
         invocations see it: the pixel's varyings plus the differences GL's fine derivatives
         captured there (dFdx, dFdy, and dFdx(dFdy) for the diagonal lane).  Their derivatives are
         then GL's (fine, per row / column of the quad)."""
+        from ..back.reference import QUAD_ROW
+
         derivs, _ = self._derivs
         if not derivs:
             return
         h, w = covered.shape
-        ys, xs = np.mgrid[0:h, 0:w]
         flag = np.zeros((h, w), bool)
+        cy, cx = np.nonzero(covered)  # the test below, on the covered pixels only
+        lane = cy * w + cx
+        flat = {
+            key: (vary[key].reshape(h * w, -1), dx.reshape(h * w, -1), dy.reshape(h * w, -1))
+            for key, (dx, dy, _) in derivs.items()
+        }
+        done = np.zeros(len(cy), bool)  # flagged so far (of the covered pixels)
         for ox, oy in ((1, 0), (0, 1)):
-            qx, qy = xs ^ ox, ys ^ oy
+            qx, qy = cx ^ ox, cy ^ oy
             inside = (qx < w) & (qy < h)
             qxc, qyc = np.minimum(qx, w - 1), np.minimum(qy, h - 1)
-            flag |= covered & (~inside | ~covered[qyc, qxc])
-            for key, (dx, dy, _) in derivs.items():
-                v = vary[key]
-                d = dx if ox else dy
-                sign = np.where((xs & 1 if ox else ys & 1) == 0, 1.0, -1.0)[..., None]
-                pred = v + sign * d
-                actual = v[qyc, qxc]
-                tol = 1e-2 * np.abs(d) + 1e-6 * (1 + np.abs(v))
-                flag |= covered & inside & np.any(np.abs(actual - pred) > tol, axis=-1)
+            done |= ~inside | ~covered[qyc, qxc]
+            other = qyc * w + qxc
+            for v, dx, dy in flat.values():
+                i = np.flatnonzero(~done)  # (inside, the neighbour covered, not yet flagged)
+                if not len(i):
+                    break
+                here = lane[i]
+                vi = np.take(v, here, axis=0)
+                d = np.take(dx if ox else dy, here, axis=0)
+                sign = np.where(((cx[i] if ox else cy[i]) & 1) == 0, 1.0, -1.0)[..., None]
+                pred = vi + sign * d
+                actual = np.take(v, other[i], axis=0)
+                tol = 1e-2 * np.abs(d) + 1e-6 * (1 + np.abs(vi))
+                done[i] |= _any_row(np.abs(actual - pred) > tol)
+        flag[cy, cx] = done
         if not flag.any():
             return
         py, px = np.nonzero(flag)
@@ -653,18 +700,30 @@ class Shadow(FrameObserver):
         oy = cy - (py[blk] & 1)
         ox = (cx & 1) - (px[blk] & 1)
         vary2 = {}
+        at = (py[blk], px[blk])
         for key, v in vary.items():
-            base = v[py[blk], px[blk]]
+            base = v[at]
             if key in derivs:  # the quad's lanes as GL's fine derivatives see them (diagonal: + the mixed term)
                 dx, dy, dxy = derivs[key]
-                at = (py[blk], px[blk])
                 base = base + ox[..., None] * dx[at] + oy[..., None] * dy[at] + (ox * oy)[..., None] * dxy[at]
             vary2[key] = base
-        f2 = frag[py[blk], px[blk]].copy()
+        f2 = frag[at].copy()
         f2[..., 0] += ox
         f2[..., 1] += oy
-        r2 = rp.run_pixel(vary2, values, textures, grid=(2, 2 * k), frag_coord=f2)
         sel = (py & 1, 2 * np.arange(k) + (px & 1))
+        if getattr(rp, "_bandable", False) and k > QUAD_ROW:
+            # quads are independent lanes in a bandable stage: lay them out QUAD_ROW to a row of
+            # quads (run_pixel then runs them in bands); the last row repeats the last quad
+            c = QUAD_ROW
+            r = -(-k // c)
+            gy, gx = np.mgrid[0 : 2 * r, 0 : 2 * c]
+            q = np.minimum((gy >> 1) * c + (gx >> 1), k - 1)
+            src = (gy & 1, 2 * q + (gx & 1))
+            vary2 = {key: v[src] for key, v in vary2.items()}
+            f2 = f2[src]
+            t = np.arange(k)
+            sel = (2 * (t // c) + (py & 1), 2 * (t % c) + (px & 1))
+        r2 = rp.run_pixel(vary2, values, textures, grid=f2.shape[:2], frag_coord=f2)
         for key, out in r2.outputs.items():
             if key in res.outputs:
                 res.outputs[key][py, px] = out[sel]
