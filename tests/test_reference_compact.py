@@ -137,14 +137,20 @@ def test_sphere_compacted_is_the_whole_grid(monkeypatch):
     try:
         e = fxc.load("sphere.fx", text=SPHERE)
         flags = []
-        real_own = RR.Shadow._own_quads
+        real_flag, real_own = RR.Shadow._requad_pixels, RR.Shadow._own_quads
 
-        def own(self, rp, vary, values, textures, frag, res, covered):
-            flags.append(int(_own_quads_flag_whole_grid(vary, self._derivs[0], covered).sum()))
+        def flag(self, vary, covered):
+            got = real_flag(self, vary, covered)
+            assert got.tobytes() == _own_quads_flag_whole_grid(vary, self._derivs[0], covered).tobytes()
+            flags.append(int(got.sum()))
+            return got
+
+        def own(self, *a):
             before = getattr(self, "requads", 0)
-            real_own(self, rp, vary, values, textures, frag, res, covered)
+            real_own(self, *a)
             flags.append(self.requads - before)
 
+        monkeypatch.setattr(RR.Shadow, "_requad_pixels", flag)
         monkeypatch.setattr(RR.Shadow, "_own_quads", own)
         images = []
         for frac in (0.0, 1.0):  # 0: never compact (the whole grid), 1: always
@@ -230,3 +236,27 @@ def test_lambda_at_quad_origins_is_the_per_lane_formulation(h, w):
     with np.errstate(all="ignore"):
         want = RI._log2_lod(RI._quad_origin(st._rho(c, dx, dy), (h, w)), st.lod_log2) + float(st.desc.lod_bias)
     assert st._lambda(c, st.desc, grid=(h, w)).tobytes() == want.tobytes()
+
+
+def _store_whole(fmt, value):  # the formulation store replaces (UNORM, half)
+    v = np.array(value, np.float64, copy=True)
+    if fmt.dtype in ("f1", "nu1", "nu2"):
+        v = np.clip(np.nan_to_num(v, nan=0.0), 0.0, 1.0)
+    elif fmt.dtype == "f2":
+        big = np.abs(v) > 65504.0
+        v = np.where(big & np.isfinite(v), np.copysign(np.inf, v), v)
+    return v
+
+
+@pytest.mark.parametrize("dtype", ["f1", "nu2", "f2", "f4"])
+def test_store_is_the_whole_array_formulation(dtype):
+    from types import SimpleNamespace
+
+    fmt = SimpleNamespace(dtype=dtype, components=4, swizzle="RGBA")
+    rng = np.random.default_rng(5)
+    v = rng.standard_normal((33, 17, 4)) * (1e5 if dtype == "f2" else 2)
+    for x, p in ((np.nan, 0.1), (np.inf, 0.05), (-np.inf, 0.05), (-0.0, 0.05), (0.0, 0.05)):
+        v[rng.random(v.shape) < p] = x
+    assert RR.store(fmt, v).tobytes() == _store_whole(fmt, v).tobytes()
+    small = np.clip(v, -1, 1)
+    assert RR.store(fmt, small).tobytes() == _store_whole(fmt, small).tobytes()

@@ -123,10 +123,16 @@ def store(fmt, value: np.ndarray) -> np.ndarray:
     if fmt is None:
         return v
     if fmt.dtype in ("f1", "nu1", "nu2"):
-        np.clip(np.nan_to_num(v, nan=0.0, copy=False), 0.0, 1.0, out=v)  # UNORM: D3D clamps, NaN -> 0 (v: a copy)
+        # UNORM: D3D clamps, NaN -> 0 (v is a copy: in place; clamping first, then the NaNs
+        # clip kept, is clip(nan_to_num(v)): +-Inf clamp to 1 / 0 either way)
+        np.clip(v, 0.0, 1.0, out=v)
+        nan = np.isnan(v)
+        if nan.any():
+            v[nan] = 0.0
     elif fmt.dtype == "f2":
         big = np.abs(v) > 65504.0  # half overflow is +-Inf in D3D10+ and on GL (round to nearest)
-        v = np.where(big & np.isfinite(v), np.copysign(np.inf, v), v)
+        if big.any():
+            v = np.where(big & np.isfinite(v), np.copysign(np.inf, v), v)
     if fmt.components == 4 and fmt.swizzle == "RGBA":
         return v
     out = np.zeros_like(v)
@@ -275,7 +281,8 @@ def fill_helpers(value: np.ndarray, dx: np.ndarray, dy: np.ndarray, covered: np.
         ok[ok] &= ((px[ok] >> 1) == (xs[idx][ok] >> 1)) & ((py[ok] >> 1) == (ys[idx][ok] >> 1))  # same quad
         ok[ok] &= covered[py[ok], px[ok]]
         sel, px, py = idx[ok], px[ok], py[ok]
-        out[ys[sel], xs[sel]] = value[py, px] - ox * dx[py, px] - oy * dy[py, px]
+        ddx, ddy = (np.asarray(d[py, px], np.float64) for d in (dx, dy))
+        out[ys[sel], xs[sel]] = value[py, px] - ox * ddx - oy * ddy
         left[sel] = False
     return out
 
@@ -508,14 +515,20 @@ class Shadow(FrameObserver):
         else:
             vary, covered, z, rw = self._capture(tech, p, state, size)
         # pixel positions for VPOS / SV_Position: D3D10 style (x + .5, y + .5, z, w)
-        X, Y = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
-        frag = np.stack([X, Y, z, np.where(rw == 0, 0.0, 1.0 / np.where(rw == 0, 1.0, rw))], -1)
+        frag = np.empty((h, w, 4))
+        frag[..., 0] = np.arange(w) + 0.5
+        frag[..., 1] = (np.arange(h) + 0.5)[:, None]
+        frag[..., 2] = z
+        zero = rw == 0
+        frag[..., 3] = np.where(zero, 0.0, 1.0 / np.where(zero, 1.0, rw))
         textures = self._textures(p, state)
         # geometry: only the 2x2 quads holding a covered pixel need to run (run_pixel's `need`)
-        need = covered if what != "buffer" else None
+        # (less the pixels _own_quads shades again in quads of their own)
+        flag = self._requad_pixels(vary, covered) if what != "buffer" else None
+        need = None if flag is None else covered & ~flag
         res = rp.run_pixel(vary, values, textures, grid=(h, w), frag_coord=frag, need=need)
-        if what != "buffer":
-            self._own_quads(rp, vary, values, textures, frag, res, covered)
+        if flag is not None:
+            self._own_quads(rp, vary, values, textures, frag, res, flag)
         write = covered & ~np.asarray(res.discarded, bool)
         if state.alpha_test and state.alpha_variant:
             a = res.outputs.get(("COLOR", 0))
@@ -580,7 +593,25 @@ class Shadow(FrameObserver):
         tris = np.asarray(mesh.indices).reshape(-1, 3)
         d3d9 = is_d3d9_profile(p.vertex.profile if p.vertex is not None else "vs_3_0")
         vary = {k: v for k, v in outs.items() if k not in (("POSITION", 0), ("SV_POSITION", 0))}
-        return rasterize(pos, tris, vary, size, d3d9)
+        # the passes of a post-process chain mostly rasterise the same vertices: the last few
+        # results are kept (read-only; the reference never writes a value in place)
+        key = (
+            pos.tobytes(),
+            tris.tobytes(),
+            tuple((k, np.asarray(v).shape, np.asarray(v).tobytes()) for k, v in vary.items()),
+            tuple(size),
+            d3d9,
+        )
+        cache = self.__dict__.setdefault("_rasterized", {})
+        got = cache.get(key)
+        if got is None:
+            got = rasterize(pos, tris, vary, size, d3d9)
+            for a in (*got[0].values(), *got[1:]):
+                a.flags.writeable = False
+            if len(cache) >= 2:
+                cache.pop(next(iter(cache)))
+            cache[key] = got
+        return got[0].copy(), *got[1:]
 
     def _capture(self, tech, p, state, size):
         ex, rt = self.ex, self.ex.rt
@@ -639,7 +670,8 @@ class Shadow(FrameObserver):
             v = got[("value", sem)][..., :k].astype(np.float64)  # the k channels a varying has
             key2 = split_semantic(sem)
             if ("ddx", sem) in got:
-                dx, dy, dxy = (got[(d, sem)][..., :k].astype(np.float64) for d in ("ddx", "ddy", "ddxy"))
+                # the derivatives stay float32 (read where needed, exactly as float64)
+                dx, dy, dxy = (got[(d, sem)][..., :k] for d in ("ddx", "ddy", "ddxy"))
                 derivs[key2] = (dx, dy, dxy)
                 v = fill_helpers(v, dx, dy, covered)
             vary[key2] = v
@@ -651,20 +683,15 @@ class Shadow(FrameObserver):
         self._derivs = (derivs, covered)
         return vary, covered, z, rw
 
-    def _own_quads(self, rp, vary, values, textures, frag, res, covered):
-        """Pixels whose 2x2 quad GL shades with other values than the grid holds -- the quad is
-        partly uncovered, or a neighbour lies on another primitive across a discontinuity
-        (a UV seam) -- are shaded again, each in a quad of its own built the way GL's helper
-        invocations see it: the pixel's varyings plus the differences GL's fine derivatives
-        captured there (dFdx, dFdy, and dFdx(dFdy) for the diagonal lane).  Their derivatives are
-        then GL's (fine, per row / column of the quad)."""
-        from ..back.reference import QUAD_ROW
-
+    def _requad_pixels(self, vary, covered):
+        """(H, W) bool: the pixels `_own_quads` shades again (its docstring): a covered pixel
+        whose x or y quad neighbour is outside the grid or uncovered, or whose neighbour's value
+        of a varying is not the pixel's own plus GL's derivative there (within a tolerance)."""
         derivs, _ = self._derivs
-        if not derivs:
-            return
         h, w = covered.shape
         flag = np.zeros((h, w), bool)
+        if not derivs:  # (no varying with derivatives: nothing is shaded again)
+            return flag
         cy, cx = np.nonzero(covered)  # the test below, on the covered pixels only
         lane = cy * w + cx
         flat = {
@@ -684,15 +711,28 @@ class Shadow(FrameObserver):
                     break
                 here = lane[i]
                 vi = np.take(v, here, axis=0)
-                d = np.take(dx if ox else dy, here, axis=0)
+                d = np.take(dx if ox else dy, here, axis=0).astype(np.float64)
                 sign = np.where(((cx[i] if ox else cy[i]) & 1) == 0, 1.0, -1.0)[..., None]
                 pred = vi + sign * d
                 actual = np.take(v, other[i], axis=0)
                 tol = 1e-2 * np.abs(d) + 1e-6 * (1 + np.abs(vi))
                 done[i] |= _any_row(np.abs(actual - pred) > tol)
         flag[cy, cx] = done
-        if not flag.any():
+        return flag
+
+    def _own_quads(self, rp, vary, values, textures, frag, res, flag):
+        """Pixels whose 2x2 quad GL shades with other values than the grid holds -- the quad is
+        partly uncovered, or a neighbour lies on another primitive across a discontinuity
+        (a UV seam): `flag`, from `_requad_pixels` -- are shaded again, each in a quad of its
+        own built the way GL's helper invocations see it: the pixel's varyings plus the
+        differences GL's fine derivatives captured there (dFdx, dFdy, and dFdx(dFdy) for the
+        diagonal lane).  Their derivatives are then GL's (fine, per row / column of the quad)."""
+        from ..back.reference import QUAD_ROW
+
+        derivs, _ = self._derivs
+        if not derivs or not flag.any():
             return
+        h, w = flag.shape
         py, px = np.nonzero(flag)
         k = len(py)
         cy, cx = np.mgrid[0:2, 0 : 2 * k]
@@ -700,14 +740,18 @@ class Shadow(FrameObserver):
         oy = cy - (py[blk] & 1)
         ox = (cx & 1) - (px[blk] & 1)
         vary2 = {}
-        at = (py[blk], px[blk])
+        at = py[blk] * w + px[blk]  # (2, 2k) lanes of the grid
+
+        def pick(a):  # a (H, W, ...) array at `at`, float64
+            return np.take(a.reshape(h * w, -1), at, axis=0).astype(np.float64, copy=False)
+
         for key, v in vary.items():
-            base = v[at]
+            base = pick(v)
             if key in derivs:  # the quad's lanes as GL's fine derivatives see them (diagonal: + the mixed term)
-                dx, dy, dxy = derivs[key]
-                base = base + ox[..., None] * dx[at] + oy[..., None] * dy[at] + (ox * oy)[..., None] * dxy[at]
+                dx, dy, dxy = (pick(d) for d in derivs[key])
+                base = base + ox[..., None] * dx + oy[..., None] * dy + (ox * oy)[..., None] * dxy
             vary2[key] = base
-        f2 = frag[at].copy()
+        f2 = pick(frag)
         f2[..., 0] += ox
         f2[..., 1] += oy
         sel = (py & 1, 2 * np.arange(k) + (px & 1))
