@@ -1510,14 +1510,15 @@ class ReferencePass(_Scope):
         for pix, take in pieces:
             hr, wr = pix.shape
             lanes = pix.ravel()
-            sub = {kk: v[lanes] for kk, v in flat.items()}
+            sub = {kk: np.take(v, lanes, axis=0) for kk, v in flat.items()}
+            fcs = np.take(fc, lanes, axis=0)
             bands = _bands(hr, wr)
             if len(bands) > 1:
-                part = self._run_bands(fs, bands, wr, sub, fc[lanes], uniforms, textures)
+                part = self._run_bands(fs, bands, wr, sub, fcs, uniforms, textures)
             else:
                 warned: list = []
                 try:
-                    part = self._run_pixel_lanes(fs, hr, wr, sub, fc[lanes], uniforms, textures, warned)
+                    part = self._run_pixel_lanes(fs, hr, wr, sub, fcs, uniforms, textures, warned)
                 except Exception:  # noqa: BLE001 - the whole grid's run raises it (or not) as it would
                     return None
                 if warned:

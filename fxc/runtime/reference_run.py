@@ -572,6 +572,9 @@ class Shadow(FrameObserver):
             new = store(c.fmt, src)
             mask = state.color_write[i] if i < len(state.color_write) else 15
             chans = np.array([(mask >> k) & 1 for k in range(4)], bool)
+            if chans.all() and write.all():  # every pixel, every channel: the new values (a fresh array)
+                self.set(c, new)
+                continue
             sel = write[..., None] & chans
             self.set(c, np.where(sel, new, dst))
 
