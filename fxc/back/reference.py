@@ -209,7 +209,7 @@ def flush_denormals(a):
     # (bits << 1) - 2 wraps for +-0; NaN and Inf have the largest exponent
     t = np.left_shift(a.view(np.uint64), 1)
     t -= np.uint64(2)
-    if not (t < _F32_TINY_2X).any():
+    if not t.size or t.min() >= _F32_TINY_2X:  # (no t < the bound: one pass, no mask)
         return a
     return np.where(np.abs(a) < _F32_TINY, np.copysign(0.0, a), a)
 

@@ -569,14 +569,17 @@ class Shadow(FrameObserver):
                     dst[..., 3] * f(state.dest_blend_alpha if sep else state.dest_blend)[..., 3],
                 )
                 src = np.concatenate([rgb, alpha[..., None]], -1)
-            new = store(c.fmt, src)
             mask = state.color_write[i] if i < len(state.color_write) else 15
             chans = np.array([(mask >> k) & 1 for k in range(4)], bool)
-            if chans.all() and write.all():  # every pixel, every channel: the new values (a fresh array)
-                self.set(c, new)
+            if write.all():
+                new = store(c.fmt, src)
+                # every pixel, every channel: the new values as they are (a fresh array)
+                self.set(c, new if chans.all() else np.where(chans, new, dst))
                 continue
-            sel = write[..., None] & chans
-            self.set(c, np.where(sel, new, dst))
+            ys, xs = np.nonzero(write)  # (store is per pixel: only the written ones)
+            out = dst.copy()
+            out[ys, xs] = np.where(chans, store(c.fmt, src[ys, xs]), dst[ys, xs])
+            self.set(c, out)
 
     def _quad_varyings(self, rp, p, values, size):
         from ..effect.model import is_d3d9_profile
