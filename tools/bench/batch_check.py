@@ -15,6 +15,7 @@ starts (Linux `PR_SET_CHILD_SUBREAPER`), so the orphaned fork server is reaped h
 counted.  `--write` puts the section into tools/bench/RESULTS.md (replacing its previous
 one); tools/bench/run.py regenerates it with everything else.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -101,19 +102,23 @@ def measure(variants: dict, runs: int, env: dict) -> dict[str, list[tuple[float,
 
 
 def table(results: dict, base: str) -> list[str]:
-    lines = ["| | wall ms | CPU ms (user+sys, all processes) | wall ratio to the first row | CPU ratio |",
-             "|---|---:|---:|---:|---:|"]
+    lines = [
+        "| | wall ms | CPU ms (user+sys, all processes) | wall ratio to the first row | CPU ratio |",
+        "|---|---:|---:|---:|---:|",
+    ]
     for name, xs in results.items():
         walls, cpus = [w for w, _ in xs], [c for _, c in xs]
         rw = [w / b for (w, _), (b, _) in zip(xs, results[base])]
         rc = [c / b for (_, c), (_, b) in zip(xs, results[base])]
-        lines.append(f"| {name} | {spread(walls)} | {spread(cpus)} | {spread(rw, 1, '{:.2f}')} | "
-                     f"{spread(rc, 1, '{:.2f}')} |")
+        lines.append(
+            f"| {name} | {spread(walls)} | {spread(cpus)} | {spread(rw, 1, '{:.2f}')} | {spread(rc, 1, '{:.2f}')} |"
+        )
     return lines
 
 
-def section(runs: int = 5, jobs: int = 2, copies: int = 2, gallery: bool = False,
-            conformance: bool = False) -> list[str]:
+def section(
+    runs: int = 5, jobs: int = 2, copies: int = 2, gallery: bool = False, conformance: bool = False
+) -> list[str]:
     reaped = _subreaper()
     fxc = per_effect.fxc_command()
     tmp = Path(tempfile.mkdtemp(prefix="fxc-bench-batch-"))
@@ -130,24 +135,34 @@ def section(runs: int = 5, jobs: int = 2, copies: int = 2, gallery: bool = False
             ],
         }
         load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-        how = ("(the pool's fork server and workers reaped and counted)" if reaped
-               else "(NOT of orphaned processes: no subreaper here)")
-        lines = [HEADING, "",
-                 f"`fxc check` of {len(files)} effects ({copies} copies of effects/ and tests/in/ in a temporary "
-                 f"folder); {runs} runs of each, in alternating order, fresh processes, bytecode cached, "
-                 f"`FXC_NO_CACHE=1`; CPU of every process under the command {how}. Load average "
-                 f"(1 min) when it started: {load:.1f} on {os.cpu_count()} CPUs (other work on the machine "
-                 f"takes CPUs the pool's workers would use).",
-                 ""]
+        how = (
+            "(the pool's fork server and workers reaped and counted)"
+            if reaped
+            else "(NOT of orphaned processes: no subreaper here)"
+        )
+        lines = [
+            HEADING,
+            "",
+            f"`fxc check` of {len(files)} effects ({copies} copies of effects/ and tests/in/ in a temporary "
+            f"folder); {runs} runs of each, in alternating order, fresh processes, bytecode cached, "
+            f"`FXC_NO_CACHE=1`; CPU of every process under the command {how}. Load average "
+            f"(1 min) when it started: {load:.1f} on {os.cpu_count()} CPUs (other work on the machine "
+            f"takes CPUs the pool's workers would use).",
+            "",
+        ]
         lines += table(measure(check, runs, env), next(iter(check)))
         if gallery:
-            g = {f"`fxc gallery -j {jobs}`": fxc + ["gallery", "-j", str(jobs), "-o", str(tmp / "g2")],
-                 "`fxc gallery -j 1`": fxc + ["gallery", "-j", "1", "-o", str(tmp / "g1")]}
+            g = {
+                f"`fxc gallery -j {jobs}`": fxc + ["gallery", "-j", str(jobs), "-o", str(tmp / "g2")],
+                "`fxc gallery -j 1`": fxc + ["gallery", "-j", "1", "-o", str(tmp / "g1")],
+            }
             lines += ["", f"`fxc gallery` (every shipped technique, 256x256, 3 frames each), {runs} runs of each:", ""]
             lines += table(measure(g, runs, env), next(iter(g)))
         if conformance:
-            c = {f"`tools/conformance.py -j {jobs}`": [sys.executable, "tools/conformance.py", "-j", str(jobs)],
-                 "`tools/conformance.py -j 1`": [sys.executable, "tools/conformance.py", "-j", "1"]}
+            c = {
+                f"`tools/conformance.py -j {jobs}`": [sys.executable, "tools/conformance.py", "-j", str(jobs)],
+                "`tools/conformance.py -j 1`": [sys.executable, "tools/conformance.py", "-j", "1"],
+            }
             lines += ["", f"`tools/conformance.py` (every case on every path), {runs} runs of each:", ""]
             lines += table(measure(c, runs, env), next(iter(c)))
         return lines + [""]
@@ -155,17 +170,20 @@ def section(runs: int = 5, jobs: int = 2, copies: int = 2, gallery: bool = False
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def write_section(lines: list[str], path: Path) -> None:
-    """Put the section into RESULTS.md: in place of its previous one, else at the end."""
+def write_section(lines: list[str], path: Path, heading: str | None = None) -> None:
+    """Put a section (its first line `heading`, by default this script's) into RESULTS.md: in
+    place of its previous one, else at the end; one blank line before the next section.  The
+    other benchmark scripts write their sections through this too."""
+    heading = HEADING if heading is None else heading
     text = path.read_text(encoding="utf-8")
-    new = "\n".join(lines)
-    if HEADING in text:
-        start = text.index(HEADING)
-        nxt = text.find("\n## ", start + len(HEADING))
-        text = text[:start] + new + ("\n" + text[nxt + 1:] if nxt >= 0 else "")
+    new = "\n".join(lines).rstrip("\n")
+    if heading in text:
+        start = text.index(heading)
+        nxt = text.find("\n## ", start + len(heading))
+        text = text[:start] + new + ("\n\n" + text[nxt + 1 :] if nxt >= 0 else "\n")
     else:
-        text = text.rstrip("\n") + "\n\n" + new
-    path.write_text(text if text.endswith("\n") else text + "\n", encoding="utf-8")
+        text = text.rstrip("\n") + "\n\n" + new + "\n"
+    path.write_text(text, encoding="utf-8")
 
 
 def main(argv=None) -> int:

@@ -14,6 +14,7 @@ no longer be measured from this checkout: 407 s wall, 410 s CPU (312.7 user + 97
 machine.  `--write` puts the section into tools/bench/RESULTS.md (replacing its previous one);
 tools/bench/run.py regenerates it with everything else.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -66,45 +67,49 @@ def section(runs: int = 1, jobs: int = 2, serial: bool = False) -> list[str]:
                 got[name].append(batch_check.timed_tree(fxc + ["report", "-o", str(out), "-j", str(j)], env))
                 last[name] = out
         how = "(fork server and workers reaped here)" if reaped else "(workers not counted: no subreaper)"
-        lines = [HEADING, "",
-                 f"{runs} run(s) of each, fresh processes, bytecode cached, `FXC_NO_CACHE=1`, output in a "
-                 f"temporary folder; CPU of every process under the command {how}. Load average (1 min) "
-                 f"when it started: {load:.1f} on {os.cpu_count()} CPUs.", "",
-                 "| command | rows | wall s | CPU s (user+sys) | wall vs before |", "|---|---:|---:|---:|---:|",
-                 f"| before: `fxc report` at {BEFORE['commit']}, one process (measured once, /usr/bin/time) "
-                 f"| {BEFORE['rows']} | {BEFORE['wall']:.0f} | {BEFORE['cpu']:.0f} | 1 |"]
+        lines = [
+            HEADING,
+            "",
+            f"{runs} run(s) of each, fresh processes, bytecode cached, `FXC_NO_CACHE=1`, output in a "
+            f"temporary folder; CPU of every process under the command {how}. Load average (1 min) "
+            f"when it started: {load:.1f} on {os.cpu_count()} CPUs.",
+            "",
+            "| command | rows | wall s | CPU s (user+sys) | wall vs before |",
+            "|---|---:|---:|---:|---:|",
+            f"| before: `fxc report` at {BEFORE['commit']}, one process (measured once, /usr/bin/time) "
+            f"| {BEFORE['rows']} | {BEFORE['wall']:.0f} | {BEFORE['cpu']:.0f} | 1 |",
+        ]
         for name, res in got.items():
             walls, cpus = [w for w, _ in res], [c for _, c in res]
             n = len(_rows(last[name] / "accuracy.csv"))
-            lines.append(f"| {name} | {n} | {_fmt(walls)} | {_fmt(cpus)} | "
-                         f"{BEFORE['wall'] / statistics.median(walls):.1f}x faster |")
+            lines.append(
+                f"| {name} | {n} | {_fmt(walls)} | {_fmt(cpus)} | "
+                f"{BEFORE['wall'] / statistics.median(walls):.1f}x faster |"
+            )
         rows = _rows(last[next(iter(variants))] / "accuracy.csv")
         rows = [r for r in rows if not r.get("shared_with")]
         total = sum(float(r["row_cpu_s"]) for r in rows)
         slow = sorted(rows, key=lambda r: -float(r["row_s"]))[:8]
-        lines += ["", f"The slowest rows of the `-j {jobs}` run (`row s` of accuracy.md; its rows' CPU time "
-                      f"adds up to {total:.0f} s):", "",
-                  "| group | effect | technique | knob | size | row s | of it, reference s |",
-                  "|---|---|---|---|---|---:|---:|"]
+        lines += [
+            "",
+            f"The slowest rows of the `-j {jobs}` run (`row s` of accuracy.md; its rows' CPU time "
+            f"adds up to {total:.0f} s):",
+            "",
+            "| group | effect | technique | knob | size | row s | of it, reference s |",
+            "|---|---|---|---|---|---:|---:|",
+        ]
         for r in slow:
-            lines.append(f"| {r['group']} | {r['effect']} | {r['technique']} | {r['knob']} | "
-                         f"{r['width']}x{r['height']} | {float(r['row_s']):.1f} | {float(r['reference_s']):.1f} |")
+            lines.append(
+                f"| {r['group']} | {r['effect']} | {r['technique']} | {r['knob']} | "
+                f"{r['width']}x{r['height']} | {float(r['row_s']):.1f} | {float(r['reference_s']):.1f} |"
+            )
         return lines
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
 def write_section(lines: list[str], path: Path) -> None:
-    """Put the section into RESULTS.md: in place of its previous one, else at the end."""
-    text = path.read_text(encoding="utf-8")
-    new = "\n".join(lines)
-    if HEADING in text:
-        start = text.index(HEADING)
-        nxt = text.find("\n## ", start + len(HEADING))
-        text = text[:start] + new + ("\n" + text[nxt + 1:] if nxt >= 0 else "\n")
-    else:
-        text = text.rstrip("\n") + "\n\n" + new + "\n"
-    path.write_text(text, encoding="utf-8")
+    batch_check.write_section(lines, path, HEADING)
 
 
 def main(argv=None) -> int:

@@ -64,6 +64,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
 sys.path.insert(0, str(ROOT / "tools" / "bench"))
 
+import batch_check  # noqa: E402
 import per_effect  # noqa: E402
 
 HEADING = "## 8. Direct SPIR-V: cold `fxc compile -t spirv` vs `glslangValidator -G` once per stage"
@@ -474,16 +475,7 @@ def _pstats_rows(st: pstats.Stats) -> list[tuple[str, str, float, float]]:
 
 
 def write_section(lines: list[str], path: Path) -> None:
-    """Put the section into RESULTS.md: in place of its previous one, else at the end."""
-    text = path.read_text(encoding="utf-8")
-    new = "\n".join(lines)
-    if HEADING in text:
-        start = text.index(HEADING)
-        nxt = text.find("\n## ", start + len(HEADING))
-        text = text[:start] + new + ("\n\n" + text[nxt + 1 :] if nxt >= 0 else "")
-    else:
-        text = text.rstrip("\n") + "\n\n" + new
-    path.write_text(text if text.endswith("\n") else text + "\n", encoding="utf-8")
+    batch_check.write_section(lines, path, HEADING)
 
 
 def main(argv=None) -> int:
