@@ -117,14 +117,73 @@ def validate(module: bytes, flavour: str = "opengl") -> None:
     if flavour not in FLAVOURS:
         raise ValueError(f"unknown SPIR-V flavour {flavour!r} (expected one of {', '.join(FLAVOURS)})")
     r = _run([_tool("spirv-val"), "--target-env", VAL_ENV[flavour], "-"], bytes(module))
-    if r.returncode != 0:
-        log = (_text(r.stderr) + _text(r.stdout)).strip() or f"spirv-val exited with {r.returncode}"
-        lines = log.splitlines()
-        msg = re.sub(r"^error: (?:line \d+: )?", "", lines[0])
-        inst = next((ln.strip() for ln in lines[1:] if ln.strip().startswith(("%", "Op"))), None)
-        if inst:
-            msg += f" (at `{inst}`)"
-        raise SpirvError("FX3008", msg, None, log)
+    err = _val_error(r.returncode, r.stdout, r.stderr)
+    if err is not None:
+        raise err
+
+
+def validate_many(modules: list[bytes], flavour: str = "opengl") -> list[SpirvError | None]:
+    """`validate` of each module, the spirv-val processes side by side (started together, fed
+    through their pipes; no thread pool: `concurrent.futures` costs ~7 ms to import on the cold
+    compile path): None where a module is valid, else its SpirvError.  Raises SpirvError FX3006
+    without spirv-val."""
+    if flavour not in FLAVOURS:
+        raise ValueError(f"unknown SPIR-V flavour {flavour!r} (expected one of {', '.join(FLAVOURS)})")
+    if len(modules) <= 1:
+        out: list[SpirvError | None] = []
+        for m in modules:
+            try:
+                validate(m, flavour)
+                out.append(None)
+            except SpirvError as exc:
+                out.append(exc)
+        return out
+    argv = [_tool("spirv-val"), "--target-env", VAL_ENV[flavour], "-"]
+    procs = []
+    try:
+        for m in modules:
+            p = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+            procs.append(p)
+            stdin, p.stdin = p.stdin, None  # fed here, not by communicate(): the processes run side by side
+            assert stdin is not None
+            try:
+                stdin.write(bytes(m))  # spirv-val reads all of it before it writes anything
+            except BrokenPipeError:
+                pass
+            finally:
+                stdin.close()
+        results: list[SpirvError | None] = []
+        for p in procs:
+            try:
+                stdout, stderr = p.communicate(timeout=_TIMEOUT)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.communicate()
+                results.append(SpirvError("FX3008", f"spirv-val timed out after {_TIMEOUT:.0f} s"))
+                continue
+            results.append(_val_error(p.returncode, stdout, stderr))
+        return results
+    except OSError as exc:  # found by which() but not runnable
+        return [SpirvError("FX3008", f"cannot run {argv[0]}: {exc}")] * len(modules)
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+
+
+def _val_error(returncode: int, stdout: bytes, stderr: bytes) -> SpirvError | None:
+    """spirv-val's verdict: None when it accepted the module, else FX3008 with its first line
+    (and the instruction it quotes)."""
+    if returncode == 0:
+        return None
+    log = (_text(stderr) + _text(stdout)).strip() or f"spirv-val exited with {returncode}"
+    lines = log.splitlines()
+    msg = re.sub(r"^error: (?:line \d+: )?", "", lines[0])
+    inst = next((ln.strip() for ln in lines[1:] if ln.strip().startswith(("%", "Op"))), None)
+    if inst:
+        msg += f" (at `{inst}`)"
+    return SpirvError("FX3008", msg, None, log)
 
 
 def disassemble(module: bytes, stable: bool = False) -> str:
@@ -308,16 +367,6 @@ def _effect_direct(effect, flavour: str, techs: list, d: Diagnostics, check: boo
 def _check_flavour(flavour: str) -> None:
     if flavour not in FLAVOURS:
         raise ValueError(f"unknown SPIR-V flavour {flavour!r} (expected one of {', '.join(FLAVOURS)})")
-
-
-def _run_jobs_fn(fn, items: list) -> list:
-    """[fn(item)] in order, side by side in threads (each item a child process's work)."""
-    if len(items) <= 1:
-        return [fn(x) for x in items]
-    from concurrent.futures import ThreadPoolExecutor
-
-    with ThreadPoolExecutor(max_workers=_workers(len(items))) as pool:
-        return list(pool.map(fn, items))
 
 
 def _run_jobs(jobs: list) -> list:

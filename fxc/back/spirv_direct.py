@@ -469,17 +469,6 @@ def _count(t: Any) -> int:
 _VALID: dict = {}
 
 
-def _validated(blob: bytes, flavour: str):
-    """None when spirv-val accepts the module, else the SpirvError (run in a worker thread)."""
-    from .spirv import SpirvError, validate
-
-    try:
-        validate(blob, flavour)
-        return None
-    except SpirvError as exc:
-        return exc
-
-
 def stage_module(pg: Any, sm: N.StageModule | None, flavour: str, refl: dict) -> bytes:
     """One stage's SPIR-V module (sm None: the NULL pixel shader)."""
     m = Module()
@@ -503,7 +492,16 @@ def compile_pass_direct(
 ):
     """Both stages of one pass as SPIR-V made here, or None (the reason is a diagnostic: the
     GLSL backend's, FX3001 for code this backend cannot express, FX3008 from spirv-val)."""
-    from .spirv import GLSL_TARGET, VAL_ENV, SpirvError, SpirvPass, _check_flavour, _global_span, _span_of, validate
+    from .spirv import (
+        GLSL_TARGET,
+        VAL_ENV,
+        SpirvError,
+        SpirvPass,
+        _check_flavour,
+        _global_span,
+        _span_of,
+        validate_many,
+    )
 
     _check_flavour(flavour)
     d = diagnostics if diagnostics is not None else Diagnostics(getattr(effect, "unit", None))
@@ -527,24 +525,22 @@ def compile_pass_direct(
         d.internal_error(exc, "the SPIR-V backend")
         return None
     if check:
-        from .spirv import _run_jobs_fn
-
-        todo = [blob for blob in (vert, frag) if (blob, flavour) not in _VALID]
-        for blob, err in zip(todo, _run_jobs_fn(lambda b: _validated(b, flavour), todo)):
+        todo = list(dict.fromkeys(blob for blob in (vert, frag) if (blob, flavour) not in _VALID))
+        try:
+            verdicts = dict(zip(todo, validate_many(todo, flavour)))
+        except SpirvError as exc:  # FX3006: spirv-val went missing
+            d.error(exc.code, exc.message)
+            return None
+        for stage, name, blob in (("vertex", "vert", vert), ("pixel", "frag", frag)):
+            err = verdicts.get(blob)
             if err is None:
                 _VALID[(blob, flavour)] = True
-        for stage, name, blob in (("vertex", "vert", vert), ("pixel", "frag", frag)):
-            if (blob, flavour) in _VALID:
                 continue
-            try:
-                validate(blob, flavour)
-            except SpirvError as exc:  # located as the glslang route locates it: the global, else the entry
-                ep = pg.ps.shaders.get(stage)
-                msg = f"spirv-val ({VAL_ENV[flavour]}) rejected the SPIR-V of {pp.technique}/{pp.pass_name} {name}"
-                d.error(
-                    exc.code, f"{msg}: {exc.message}", _global_span(effect, exc.message) or _span_of(effect, ep, None)
-                )
-                return None
+            # located as the glslang route locates it: the global, else the entry
+            ep = pg.ps.shaders.get(stage)
+            msg = f"spirv-val ({VAL_ENV[flavour]}) rejected the SPIR-V of {pp.technique}/{pp.pass_name} {name}"
+            d.error(err.code, f"{msg}: {err.message}", _global_span(effect, err.message) or _span_of(effect, ep, None))
+            return None
     return SpirvPass(pp.technique, pp.pass_name, flavour, vert, frag, pp.reflection, pp)
 
 
