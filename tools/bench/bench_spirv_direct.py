@@ -195,8 +195,10 @@ def measure(pairs: int, only=(), wheel: bool = True) -> dict:
         for e in effects:
             rows[e]["direct"], rows[e]["glslang"] = in_process(ROOT / "effects" / f"{e}.fx", pairs)
         total: dict = {
-            k: [tuple(map(sum, zip(*(rows[e][k][i] for e in effects)))) for i in range(pairs)] for k in "awnb"
+            k: [tuple(map(sum, zip(*(rows[e][k][i] for e in effects)))) for i in range(pairs)]
+            for k in ("awnb" if wours else "anb")
         }
+        total.setdefault("w", [])  # --no-wheel: an empty wheel column, as each effect's
         for k in ("direct", "glslang"):
             total[k] = [sum(rows[e][k][i] for e in effects) for i in range(pairs)]
         total["stages"] = sum(rows[e]["stages"] for e in effects)
