@@ -72,6 +72,29 @@ ATTRIBUTE_LOCATIONS = {
 EXTRA_ATTRIBUTE_BASE = 16  # other vertex input semantics: 16, 17, ... in order of appearance
 
 
+def io_type(t: Any) -> Any:
+    """The type a stage's input / output variable (vertex attribute, varying) holds for HLSL
+    type `t`: the emitted shape, a bool as an int (neither GLSL nor SPIR-V has bool I/O)."""
+    t = norm(t)
+    if t.kind == T.BOOL:
+        return T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
+    return t
+
+
+def interpolation(leaf: Any) -> tuple[str, ...]:
+    """A varying's interpolation qualifiers, in GLSL's words: "flat" for integer and bool
+    values or `nointerpolation`, else "noperspective" for `noperspective`; "centroid" for
+    `centroid` unless flat.  (The SPIR-V backend decorates with the same words.)"""
+    q = []
+    if norm(leaf.type).kind in (T.INT, T.UINT, T.BOOL) or "nointerpolation" in leaf.interp:
+        q.append("flat")
+    elif "noperspective" in leaf.interp:
+        q.append("noperspective")
+    if "centroid" in leaf.interp and "flat" not in q:
+        q.append("centroid")
+    return tuple(q)
+
+
 # ----------------------------------------------------------------------------- records
 class PassProgram(Record):
     # selection: shader-array elements compiled ({stage: index})
@@ -212,16 +235,8 @@ class PassGen:
 
     def varying_decl(self, direction, leaf, loc) -> str:
         g = StageGen(self, "", None)
-        t = norm(leaf.type)
-        q = []
-        if t.kind in (T.INT, T.UINT, T.BOOL) or "nointerpolation" in leaf.interp:
-            q.append("flat")
-        elif "noperspective" in leaf.interp and self.target != "essl300":  # ES has no noperspective
-            q.append("noperspective")
-        if "centroid" in leaf.interp and "flat" not in q:
-            q.append("centroid")
-        if t.kind == T.BOOL:
-            t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
+        t = io_type(leaf.type)
+        q = [w for w in interpolation(leaf) if w != "noperspective" or self.target != "essl300"]  # ES: none
         lay = f"layout(location = {loc}) " if self.target in _T450 else ""
         return f"{lay}{' '.join(q + [direction])} {g.tname(t)} _fxc_v_{leaf.key};"
 
@@ -567,9 +582,7 @@ class PassGen:
                             if loc is None:
                                 loc = extra_loc
                                 extra_loc += 1
-                            t = norm(leaf.type)
-                            if t.kind == T.BOOL:
-                                t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
+                            t = io_type(leaf.type)
                             name = f"_fxc_a_{leaf.key}"
                             attr_seen[key] = (name, t)
                             decls.append(f"layout(location = {loc}) in {g.tname(t)} {name};")
@@ -586,9 +599,7 @@ class PassGen:
                         body.append(f"    {dst} = {g.conv(bi[0], bi[1], leaf.type)};")
                     elif leaf.key in self.varyings:
                         loc, wleaf = self.varyings[leaf.key]
-                        wt = norm(wleaf.type)
-                        if wt.kind == T.BOOL:
-                            wt = T.with_kind(wt, T.INT) if not isinstance(wt, T.Scalar) else T.INT_T
+                        wt = io_type(wleaf.type)
                         body.append(f"    {dst} = {g.conv(f'_fxc_v_{leaf.key}', wt, leaf.type)};")
                         decls.append(self.varying_decl("in", wleaf, loc))
                     else:
@@ -614,8 +625,7 @@ class PassGen:
                         loc, wleaf = self.varyings[leaf.key]
                         if wleaf is not leaf:
                             continue
-                        t = norm(leaf.type)
-                        dt = t if t.kind != T.BOOL else T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
+                        dt = io_type(leaf.type)
                         decls.append(self.varying_decl("out", leaf, loc))
                         body.append(f"    _fxc_v_{leaf.key} = {g.conv(src, leaf.type, dt)};")
                 else:

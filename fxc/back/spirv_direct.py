@@ -17,18 +17,20 @@ the y flip, the emulated alpha test.
 
 from __future__ import annotations
 
-from typing import Any
-
 from .. import types as T
 from ..diagnostics import Diagnostics
 from ..effect.model import is_d3d9_profile
 from ..ir import nodes as N
 from ..ir.lower import LowerError
 from ..ir.lower import vs_builtin_out as _vs_builtin_out
-from .glsl import ATTRIBUTE_LOCATIONS, EXTRA_ATTRIBUTE_BASE, _group, _ps_builtin_in, _vs_builtin_in, compile_pass_gen
-from .glsl_stage import BackendError, _sampler_glsl, _shadow_glsl, ident, norm
+from .glsl import _group, _ps_builtin_in, _vs_builtin_in, compile_pass_gen, interpolation, io_type
+from .glsl_stage import BackendError, ident, norm
 from .spirv_module import BUILTIN, DIM, EXECUTION_MODEL, Id, Module
 from .spirv_stage import Place, StageSpirv
+
+TYPE_CHECKING = False  # typing stays off the run-time path (as fxc/back/glsl.py); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 FLOAT4 = T.Vector(T.FLOAT, 4)
 _DIMS = {
@@ -52,7 +54,6 @@ class PassStage(StageSpirv):
         self.interface: list[Id] = []
         self.ubo: Id = Id(0)  # the Vulkan uniform block's variable (0: none)
         self.block_members: dict[str | None, int] = {}
-        self.si_types: dict[Id, Id] = {}  # loaded sampled-image value -> its type
         self.combined_vars: dict[tuple, tuple[Id, Id]] = {}
         self.combined: dict[tuple, str] = {}  # what PassGen.combined_sampler fills
 
@@ -64,7 +65,9 @@ class PassStage(StageSpirv):
         if dim == "Cube" and arrayed:
             m.capability("SampledCubeArray")
         img = m.type("OpTypeImage", m.float(), DIM[dim], depth, 1 if arrayed else 0, 1 if ms else 0, 1, 0)
-        return m.type("OpTypeSampledImage", img)
+        sit = m.type("OpTypeSampledImage", img)
+        self.image_types[sit] = img
+        return sit
 
     def sampler_var(self, glsl_name: str, glsl_type: str) -> tuple[Id, Id]:
         sit = self.sampled_image_type(glsl_type)
@@ -83,20 +86,7 @@ class PassStage(StageSpirv):
         if got is None:
             gtype = self.pg.combined_type(key)
             got = self.combined_vars[key] = self.sampler_var(name, gtype)
-        var, sit = got
-        v = self.op("OpLoad", sit, var)
-        self.si_types[v] = sit
-        return v
-
-    def sampler_type_of(self, si: Id) -> Id:
-        return self.si_types[si]
-
-    def _x_VarRef(self, e: N.VarRef) -> Id:
-        if e.var in self.samplers:
-            v = self.op("OpLoad", self.sampler_types[e.var], self.samplers[e.var])
-            self.si_types[v] = self.sampler_types[e.var]
-            return v
-        return super()._x_VarRef(e)
+        return self.load_sampled(*got)
 
     def place(self, e: N.Expr) -> Place | None:
         if isinstance(e, N.VarRef):
@@ -251,15 +241,11 @@ class PassStage(StageSpirv):
             got = self._builtins[key] = self.io_var(storage, t, "gl_" + name, builtin=name)
         return got
 
-    def varying_quals(self, leaf: Any, t: Any) -> tuple:
-        q = []
-        if t.kind in (T.INT, T.UINT, T.BOOL) or "nointerpolation" in leaf.interp:
-            q.append("Flat")
-        elif "noperspective" in leaf.interp:
-            q.append("NoPerspective")
-        if "centroid" in leaf.interp and "Flat" not in q:
-            q.append("Centroid")
-        return tuple(q)
+    _DECORATIONS = {"flat": "Flat", "noperspective": "NoPerspective", "centroid": "Centroid"}
+
+    def varying_quals(self, leaf: Any) -> tuple:
+        """The varying's interpolation decorations (glsl.interpolation's words)."""
+        return tuple(self._DECORATIONS[w] for w in interpolation(leaf))
 
     def path_place(self, base: Place, path: tuple) -> Place:
         p = base
@@ -288,7 +274,7 @@ class PassStage(StageSpirv):
             if p.is_uniform:
                 continue
             params[i] = Place(self.local_var(p.type, f"_fxc_p{i}"), "Function", p.type)
-        extra_loc = EXTRA_ATTRIBUTE_BASE
+        attr_locs = {a["semantic"]: a["location"] for a in self.refl["attributes"]}  # the GLSL backend's
         attr_seen: dict = {}
         for i, lv in ins:
             for leaf in lv:
@@ -301,17 +287,11 @@ class PassStage(StageSpirv):
                         var = self.builtin("Input", bname, T.INT_T)
                         val, vt = self.op("OpLoad", self.ty(T.INT_T), var), T.INT_T
                     else:
-                        key = (leaf.sem, leaf.index)
-                        if key not in attr_seen:
-                            loc = ATTRIBUTE_LOCATIONS.get(key)
-                            if loc is None:
-                                loc = extra_loc
-                                extra_loc += 1
-                            t = norm(leaf.type)
-                            if t.kind == T.BOOL:
-                                t = T.with_kind(t, T.INT) if not isinstance(t, T.Scalar) else T.INT_T
-                            attr_seen[key] = (self.io_var("Input", t, f"_fxc_a_{leaf.key}", loc), t)
-                        var, vt = attr_seen[key]
+                        if leaf.key not in attr_seen:
+                            t = io_type(leaf.type)
+                            var = self.io_var("Input", t, f"_fxc_a_{leaf.key}", attr_locs[leaf.key])
+                            attr_seen[leaf.key] = (var, t)
+                        var, vt = attr_seen[leaf.key]
                         val = self.op("OpLoad", self.ty(vt), var)
                     self.emit("OpStore", dst.ptr, self.conv(val, vt, leaf.type))
                 else:
@@ -319,9 +299,7 @@ class PassStage(StageSpirv):
                     val = got  # type: ignore[assignment]  # (None: not a builtin)
                     if val is None and leaf.key in pg.varyings:
                         loc, wleaf = pg.varyings[leaf.key]
-                        wt = norm(wleaf.type)
-                        if wt.kind == T.BOOL:
-                            wt = T.with_kind(wt, T.INT) if not isinstance(wt, T.Scalar) else T.INT_T
+                        wt = io_type(wleaf.type)
                         var = self.varying_in(leaf.key, wleaf, wt, loc)
                         val, vt = self.op("OpLoad", self.ty(wt), var), wt
                     if val is None:
@@ -353,9 +331,8 @@ class PassStage(StageSpirv):
                     loc, wleaf = pg.varyings[leaf.key]
                     if wleaf is not leaf:
                         continue
-                    t = norm(leaf.type)
-                    dt = t if t.kind != T.BOOL else T.INT_T if isinstance(t, T.Scalar) else T.with_kind(t, T.INT)
-                    var = self.io_var("Output", dt, f"_fxc_v_{leaf.key}", loc, interp=self.varying_quals(leaf, dt))
+                    dt = io_type(leaf.type)
+                    var = self.io_var("Output", dt, f"_fxc_v_{leaf.key}", loc, interp=self.varying_quals(leaf))
                     self.emit("OpStore", var, self.conv(val, leaf.type, dt))
             else:
                 if leaf.sem in ("COLOR", "SV_TARGET"):
@@ -418,7 +395,7 @@ class PassStage(StageSpirv):
     def varying_in(self, key: str, wleaf: Any, wt: Any, loc: int) -> Id:
         got = self._builtins.get(("varying", key))
         if got is None:
-            got = self.io_var("Input", wt, f"_fxc_v_{key}", loc, interp=self.varying_quals(wleaf, wt))
+            got = self.io_var("Input", wt, f"_fxc_v_{key}", loc, interp=self.varying_quals(wleaf))
             self._builtins[("varying", key)] = got
         return got
 
@@ -449,9 +426,7 @@ class PassStage(StageSpirv):
         var = self.io_var("Output", FLOAT4, "_fxc_o_COLOR0", 0)
         if "COLOR0" in pg.varyings:
             loc, leaf = pg.varyings["COLOR0"]
-            wt = norm(leaf.type)
-            if wt.kind == T.BOOL:
-                wt = T.with_kind(wt, T.INT) if not isinstance(wt, T.Scalar) else T.INT_T
+            wt = io_type(leaf.type)
             vin = self.varying_in("COLOR0", leaf, wt, loc)
             val = self.conv(self.op("OpLoad", self.ty(wt), vin), wt, FLOAT4)
         else:
@@ -542,6 +517,3 @@ def compile_pass_direct(
             d.error(err.code, f"{msg}: {err.message}", _global_span(effect, err.message) or _span_of(effect, ep, None))
             return None
     return SpirvPass(pp.technique, pp.pass_name, flavour, vert, frag, pp.reflection, pp)
-
-
-__all__ = ["compile_pass_direct", "stage_module", "_sampler_glsl", "_shadow_glsl"]
