@@ -10,13 +10,15 @@ where they do not (pow, smoothstep, step, fmod, the inverse trigonometric functi
 
 from __future__ import annotations
 
-from typing import Any
-
 from .. import types as T
 from ..ir import nodes as N
 from ..ir.lower import calc_kind as _kind
 from .glsl_stage import _COMPONENTWISE, _TEX_CALL, BackendError, norm
 from .spirv_module import IMAGE_OPERANDS, Id
+
+TYPE_CHECKING = False  # typing stays off the run-time path (as fxc/back/glsl.py); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 # HLSL name -> GLSL.std.450 instruction (float operands)
 _EXT = {
@@ -60,6 +62,10 @@ def intrinsic(g: Any, e: N.IntrinsicCall, r: Any) -> Id:  # noqa: C901 - one cas
         return _clip(g, e, ps)
     if name in ("sincos", "modf", "frexp"):
         return _with_outs(g, e, r)
+    if name == "mul":
+        got = _mul_of_transposes(g, e, r)
+        if got is not None:
+            return got
     args = [g.value(a) for a in e.args]
     return apply(g, name, e, r, args)
 
@@ -328,17 +334,24 @@ def _mul(g: Any, e: Any, r: Any, args: list) -> Id:
         ft = T.with_kind(ret, T.FLOAT)
         prod = _mul_float(g, fa_t, fb_t, g.ty(ft), fa, fb, e)
         return g.conv(prod, ft, ret) if not isinstance(ret, T.Matrix) else prod
-    ta, tb = (x if isinstance(x, N.IntrinsicCall) and x.name == "transpose" else None for x in e.args)
-    if isinstance(a, T.Matrix) and isinstance(b, T.Matrix) and ta is not None and tb is not None:
-        ma, mb = norm(ta.args[0].type), norm(tb.args[0].type)
-        if isinstance(ma, T.Matrix) and isinstance(mb, T.Matrix):
-            # mul(transpose(P), transpose(Q)) as transpose(GP * GQ): the same products summed in
-            # the same order; Mesa 22's SPIR-V front end crashes (SIGSEGV in glLinkProgram) on
-            # GQ^T * GP^T of non-square matrices (glsl_stage `mul`, found by tools/fuzz_diff.py)
-            p_, q_ = g.value(ta.args[0]), g.value(tb.args[0])
-            inner = g.op("OpMatrixTimesMatrix", g.ty(T.Matrix(T.FLOAT, mb.rows, ma.cols)), p_, q_)
-            return g.op("OpTranspose", rt, inner)
     return _mul_float(g, a, b, rt, args[0], args[1], e)
+
+
+def _mul_of_transposes(g: Any, e: N.IntrinsicCall, r: Any) -> Id | None:
+    """mul(transpose(P), transpose(Q)) of float matrices as transpose(GP * GQ), P and Q
+    evaluated once each: the same products summed in the same order; Mesa 22's SPIR-V front end
+    crashes (SIGSEGV in glLinkProgram) on GQ^T * GP^T of non-square matrices (glsl_stage
+    `mul`, found by tools/fuzz_diff.py).  None for any other mul."""
+    ta, tb = (x if isinstance(x, N.IntrinsicCall) and x.name == "transpose" else None for x in e.args)
+    if ta is None or tb is None:
+        return None
+    a, b = norm(r.params[0].type), norm(r.params[1].type)
+    ma, mb = norm(ta.args[0].type), norm(tb.args[0].type)
+    if not all(isinstance(t, T.Matrix) and t.kind == T.FLOAT for t in (a, b, ma, mb)):
+        return None
+    p_, q_ = g.value(ta.args[0]), g.value(tb.args[0])
+    inner = g.op("OpMatrixTimesMatrix", g.ty(T.Matrix(T.FLOAT, mb.rows, ma.cols)), p_, q_)
+    return g.op("OpTranspose", g.ty(norm(r.ret)), inner)
 
 
 def _mul_float(g: Any, a: Any, b: Any, rt: Id, x: Id, y: Id, e: Any) -> Id:
@@ -436,14 +449,6 @@ def _with_outs(g: Any, e: N.IntrinsicCall, r: Any) -> Id:
 
 
 # ----------------------------------------------------------------------------- textures
-def _image_of(g: Any, sampled_image_type: Id) -> Id:
-    """The OpTypeImage operand of an OpTypeSampledImage (the builder keyed it)."""
-    for k, v in g.m._types.items():
-        if v == sampled_image_type and k[0] == "OpTypeSampledImage":
-            return k[1]
-    raise KeyError(sampled_image_type)
-
-
 def sample(g: Any, si: Id, coord: Id, ops: dict, dref: Id | None = None, proj: bool = False) -> Id:
     """OpImageSample*: implicit LOD in fragment shaders, else explicit (vertex: LOD 0, as GLSL's
     texture() outside the fragment stage).  `ops`: image operands by name."""
@@ -653,7 +658,7 @@ def _load(g: Any, e: Any, si: Id, dim: str, args: list) -> Id:
     it = g.m.int()
     n = {"1D": 1, "2D": 2, "3D": 3, "1DArray": 2, "2DArray": 3, "2DMS": 2}.get(dim, 2)
     loc = args[0]
-    img_t = _image_of(g, g.sampler_type_of(si))
+    img_t = g.image_of(si)
     img = g.op("OpImage", img_t, si)
 
     def comp(i: int) -> Id:
@@ -683,7 +688,7 @@ def _load(g: Any, e: Any, si: Id, dim: str, args: list) -> Id:
 def _get_dimensions(g: Any, e: Any, tex: Any, si: Id, dim: str, rest: list) -> Id:
     g.m.capability("ImageQuery")
     it = g.m.int()
-    img_t = _image_of(g, g.sampler_type_of(si))
+    img_t = g.image_of(si)
     img = g.op("OpImage", img_t, si)
     ins = [a for a, p in rest if not p.out]
     outs = [(a, p) for a, p in rest if p.out]

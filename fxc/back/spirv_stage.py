@@ -27,16 +27,17 @@ the other printer of the same nodes; its docstrings say why each rule is what it
 
 from __future__ import annotations
 
-import math
-from typing import Any
-
 from .. import types as T
 from ..ir import nodes as N
 from ..ir.lower import calc_kind as _kind
-from ..ir.lower import conversion_operand, walk
+from ..ir.lower import conversion_operand
 from ..ir.lower import flat_size as _flat_size
-from .glsl_stage import BackendError, _array_reshape, _has_effects, _plain_divisor, ident, norm
+from .glsl_stage import BackendError, _array_reshape, _plain_divisor, ident, norm
 from .spirv_module import GLSL450, Id, Module
+
+TYPE_CHECKING = False  # typing stays off the run-time path (as fxc/back/glsl.py); mypy reads the block
+if TYPE_CHECKING:
+    from typing import Any
 
 FLOAT4 = T.Vector(T.FLOAT, 4)
 
@@ -74,6 +75,8 @@ class StageSpirv:
         self.places: dict[Any, Place] = {}  # Var -> Place (globals, then each function's own)
         self.samplers: dict[Any, Id] = {}  # sampler Var / (texture, sampler) key -> UniformConstant variable
         self.sampler_types: dict[Any, Id] = {}  # the same keys -> OpTypeSampledImage
+        self.image_types: dict[Id, Id] = {}  # OpTypeSampledImage -> its OpTypeImage
+        self.si_types: dict[Id, Id] = {}  # a loaded sampled-image value -> its OpTypeSampledImage
         self.funcs: dict[Any, Id] = {}  # Function -> id
         self.ftypes: dict[Any, tuple] = {}  # Function -> (function type id, param pointer types)
         self.combined_key: Any = None  # how spirv_direct makes a combined sampler (a callable)
@@ -553,10 +556,20 @@ class StageSpirv:
         if v.storage == "texture":
             raise BackendError("FX3001", f"texture object '{v.name}' can only be used through its methods", e.span)
         if v in self.samplers:
-            return self.op("OpLoad", self.sampler_types[v], self.samplers[v])
+            return self.load_sampled(self.samplers[v], self.sampler_types[v])
         p = self.place(e)
         assert p is not None
         return self.load(p)
+
+    def load_sampled(self, var: Id, sampled_type: Id) -> Id:
+        """A sampler variable's value (its type kept: `image_of` needs it for Load / queries)."""
+        v = self.op("OpLoad", sampled_type, var)
+        self.si_types[v] = sampled_type
+        return v
+
+    def image_of(self, si: Id) -> Id:
+        """The OpTypeImage of a loaded sampled image."""
+        return self.image_types[self.si_types[si]]
 
     def _conversion(self, e: N.Expr) -> Id:
         if isinstance(e, N.Reshape) and _array_reshape(e):
@@ -1034,14 +1047,7 @@ class StageSpirv:
                 self.terminate("OpBranchConditional", c, body, merge)
             else:
                 self.terminate("OpBranch", body)
-            self.label(body)
-            self.loops.append((merge, cont))
-            self.breaks.append(merge)
-            self.stmt(s.body)
-            self.breaks.pop()
-            self.loops.pop()
-            self.branch(cont)
-            self.label(cont)
+            self.loop_body(s.body, body, merge, cont)
             if isinstance(s, N.For) and s.step is not None:
                 self.value(s.step)
             self.terminate("OpBranch", header)
@@ -1051,14 +1057,7 @@ class StageSpirv:
             self.label(header)
             self.emit("OpLoopMerge", merge, cont, 0)
             self.terminate("OpBranch", body)
-            self.label(body)
-            self.loops.append((merge, cont))
-            self.breaks.append(merge)
-            self.stmt(s.body)
-            self.breaks.pop()
-            self.loops.pop()
-            self.branch(cont)
-            self.label(cont)
+            self.loop_body(s.body, body, merge, cont)
             c = self.value(s.cond)
             self.terminate("OpBranchConditional", c, header, merge)
             self.label(merge)
@@ -1078,6 +1077,18 @@ class StageSpirv:
             self.terminate("OpKill")
         else:
             raise BackendError("FX3001", f"{type(s).__name__} is not supported by the SPIR-V backend", s.span)
+
+    def loop_body(self, stmt: N.Stmt, body: Id, merge: Id, cont: Id) -> None:
+        """A loop's body block (`break` to `merge`, `continue` to `cont`), then the continue
+        block's label, where the caller emits the step / condition."""
+        self.label(body)
+        self.loops.append((merge, cont))
+        self.breaks.append(merge)
+        self.stmt(stmt)
+        self.breaks.pop()
+        self.loops.pop()
+        self.branch(cont)
+        self.label(cont)
 
     def switch(self, s: N.Switch) -> None:
         m = self.m
@@ -1166,6 +1177,3 @@ class StageSpirv:
         m.functions += self.fvars
         m.functions += self.body
         m.functions.append(m.inst("OpFunctionEnd"))
-
-
-__all__ = ["Place", "StageSpirv", "FLOAT4", "walk", "math", "_has_effects"]
