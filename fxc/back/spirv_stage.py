@@ -713,20 +713,13 @@ class StageSpirv:
 
                 return self.per_column(nt, col, [a, b])
             return self.op("OpLogicalAnd" if op == "&&" else "OpLogicalOr", self.ty(nt), a, b)
-        if (
-            op in "/%"
-            and _kind(t.kind) in (T.INT, T.UINT)
-            and not isinstance(norm(t), T.Matrix)
-            and _plain_divisor(e.right, op, _kind(t.kind))
-        ):
-            a, b = self.value(e.left), self.value(e.right)
-            name = {("/", T.INT): "OpSDiv", ("/", T.UINT): "OpUDiv", ("%", T.UINT): "OpUMod"}[(op, _kind(t.kind))]
-            return self.op(name, self.ty(t), a, b)
         a, b = self.value(e.left), self.value(e.right)
-        return self.arith(op, t, a, b, e.right.type)
+        return self.arith(op, t, a, b, e.right.type, divisor=e.right)
 
-    def arith(self, op: str, t: Any, a: Id, b: Id, bt: Any = None) -> Id:
-        """`a op b` of HLSL type `t` (both operands of type `t`, except a shift's count)."""
+    def arith(self, op: str, t: Any, a: Id, b: Id, bt: Any = None, divisor: N.Expr | None = None) -> Id:
+        """`a op b` of HLSL type `t` (both operands of type `t`, except a shift's count).
+        `divisor`: the IR of `b` for an int `/` or `%`, which is the plain SPIR-V division when
+        it is a constant with which that is D3D's (glsl_stage `_plain_divisor`)."""
         nt = norm(t)
         k = _kind(t.kind)
         if isinstance(nt, T.Matrix):
@@ -737,8 +730,7 @@ class StageSpirv:
             name = {"+": "OpFAdd", "-": "OpFSub", "*": "OpFMul", "/": "OpFDiv"}.get(op)
             if name is None:
                 raise BackendError("FX3001", f"'{op}' on matrices is not supported")
-            r = self.per_column(nt, lambda x, y, vt: self.op(name, vt, x, y), [a, b])
-            return self._matrix_kind(r, nt, T.FLOAT, k) if k in (T.INT, T.UINT) and op == "/" else r
+            return self.per_column(nt, lambda x, y, vt: self.op(name, vt, x, y), [a, b])
         tid = self.ty(nt)
         if op in ("<<", ">>"):
             if bt is not None and _n(bt) != _n(nt):
@@ -757,6 +749,9 @@ class StageSpirv:
         if k == T.BOOL:  # arithmetic on bools is done in int (HLSL promotes), as the checker types it
             raise BackendError("FX3001", f"'{op}' on bool values is not supported")
         if op in "/%":
+            if divisor is not None and _plain_divisor(divisor, op, k):
+                plain = {("/", T.INT): "OpSDiv", ("/", T.UINT): "OpUDiv", ("%", T.UINT): "OpUMod"}[(op, k)]
+                return self.op(plain, tid, a, b)
             return self.int_divide(op, nt, a, b)
         return self.op({"+": "OpIAdd", "-": "OpISub", "*": "OpIMul"}[op], tid, a, b)
 
@@ -829,16 +824,7 @@ class StageSpirv:
         else:
             if op not in ("<<", ">>"):
                 val = self.conv(val, e.value.type, tt)
-            if (
-                op in "/%"
-                and _kind(tt.kind) in (T.INT, T.UINT)
-                and not isinstance(norm(tt), T.Matrix)
-                and _plain_divisor(e.value, op, _kind(tt.kind))
-            ):
-                name = {("/", T.INT): "OpSDiv", ("/", T.UINT): "OpUDiv", ("%", T.UINT): "OpUMod"}[(op, _kind(tt.kind))]
-                new = self.op(name, self.ty(tt), old, val)
-            else:
-                new = self.arith(op, tt, old, val, e.value.type)
+            new = self.arith(op, tt, old, val, e.value.type, divisor=e.value)
         self.store(e.target, new, tt)
         return new
 
